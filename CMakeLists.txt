@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(texkit VERSION 0.1.0 LANGUAGES CXX)
+
+option(TEXKIT_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(TEXKIT_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+set(TEXKIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TexkitHelpers)
+
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO target names /usr/include/opencv4, which exists only
+# when OpenCV's headers are installed; texkit does not use OpenCV.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    list(FILTER dirs EXCLUDE REGEX "opencv")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+  endif()
+endforeach()
+# Debian 12's OpenColorIOConfig.cmake computes a wrong prefix; pkg-config is right.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+add_library(OpenColorIO::OpenColorIO ALIAS PkgConfig::OCIO)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(Imath CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lib/texkit)
+add_subdirectory(tools)
+add_subdirectory(man)
+
+if(TEXKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

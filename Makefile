@@ -1,0 +1,51 @@
+# texkit: the two commands that do all the set-up on a fresh Debian 12 machine.
+#   make demo   install what is missing, build, bake and render the samples
+#   make test   install what is missing, build, run the whole test suite
+# Other targets: build, install (PREFIX=/usr/local), bench, clean, deps.
+
+BUILD   ?= build
+PREFIX  ?= /usr/local
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+ifeq ($(CI),true)
+  CMAKE_FLAGS += -DTEXKIT_WERROR=ON
+endif
+
+# Debian packages: libraries to build against, and the peer tools that the
+# tests and benchmarks compare with.
+DEB_PACKAGES = build-essential cmake pkg-config \
+  libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools \
+  libopenexr-dev openexr libimath-dev libcli11-dev libgtest-dev \
+  nlohmann-json3-dev libtinyobjloader-dev \
+  libnvtt-bin libosmesa6-dev time
+
+.PHONY: all deps build test demo bench install clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh $(DEB_PACKAGES)
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	$(MAKE) -C samples TEXKIT_BIN=$(abspath $(BUILD))/tools
+	@echo
+	@echo "demo: the baked assets are in samples/out/ (open samples/out/*_sheet.png to see every MIP level)"
+
+bench: build
+	bash bench/mipgen_vs_maketx.sh
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	rm -rf $(BUILD)
+	$(MAKE) -C samples clean

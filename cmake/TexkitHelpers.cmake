@@ -1,0 +1,24 @@
+# Shared compile settings and the one-line tool helper.
+
+# Warnings, optional -Werror, optional sanitizers. Never -ffast-math: it breaks
+# the NaN checks and the bit-for-bit determinism the tools promise.
+function(texkit_target_settings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(TEXKIT_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(TEXKIT_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${TEXKIT_SANITIZE} -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=${TEXKIT_SANITIZE})
+  endif()
+endfunction()
+
+# texkit_add_tool(NAME): builds tools/NAME/main.cpp against the library and
+# installs it.
+function(texkit_add_tool name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/main.cpp)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+  target_link_libraries(${name} PRIVATE texkit::texkit)
+  texkit_target_settings(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()

@@ -1,0 +1,52 @@
+// Atomic output: an asset appears at its final path whole, or not at all.
+//
+// AtomicFile picks a temporary name in the output's folder
+// (".NAME.tmp-PID-N"), the caller writes there, and commit() fsyncs the file,
+// renames it into place and fsyncs the folder. Until commit() the temporary is
+// registered for removal: the destructor removes it (errors, exceptions), and
+// so do the SIGINT/SIGTERM handlers that install_signal_cleanup() sets up,
+// before the signal's default action ends the process.
+//
+// refuse_overwriting_inputs() compares device and inode, so an output that is
+// an input under another name (a hard or symbolic link) is refused too.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+class AtomicFile {
+public:
+    explicit AtomicFile(std::string final_path);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    const std::string& temp_path() const { return temp_; }
+    const std::string& final_path() const { return final_; }
+    // fsync, rename into place, fsync the folder. Throws Error on failure.
+    void commit();
+    // Removes the temporary now (idempotent).
+    void discard();
+
+private:
+    std::string final_;
+    std::string temp_;
+    int slot_ = -1;
+    bool done_ = false;
+};
+
+// Commits several files together: call after every one of them is written.
+void commit_all(const std::vector<AtomicFile*>& files);
+
+// Installs SIGINT, SIGTERM and SIGHUP handlers that remove every uncommitted
+// temporary, then re-raise the signal. Idempotent.
+void install_signal_cleanup();
+
+// Throws Error(output, "is also an input ...") when output is the same file
+// as one of inputs (same device and inode), or when two outputs collide.
+void refuse_overwriting_inputs(const std::vector<std::string>& outputs,
+                               const std::vector<std::string>& inputs);
+
+}  // namespace texkit

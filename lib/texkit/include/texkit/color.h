@@ -1,0 +1,62 @@
+// Colour management through OpenColorIO.
+//
+// Pixels in memory are linear ("linear" in the bundled config: Rec.709
+// primaries, scene-referred). Files are converted at the boundary: to linear
+// after reading, back to the file's space before writing. Data images
+// (heights, normals, masks, depth) are never converted.
+//
+// The config is, in order: the --colorconfig file, $OCIO, or texkit's bundled
+// default (config_text()), which defines
+//     linear   (aliases: lin_rec709, lin_srgb; role scene_linear)
+//     sRGB     (aliases: srgb_texture, sRGB - Texture)
+//     Rec709   (Rec. ITU-R BT.709 OETF)
+//     Gamma2.2 (pure power)
+//     raw      (aliases: none, non-color; role data): no conversion
+// so that the names OpenImageIO writes in oiio:ColorSpace all resolve.
+#pragma once
+
+#include "texkit/image.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+class ColorConfig {
+public:
+    // path: a config file; empty means $OCIO, or the bundled default.
+    explicit ColorConfig(const std::string& path = "");
+    ~ColorConfig();
+    ColorConfig(const ColorConfig&) = delete;
+    ColorConfig& operator=(const ColorConfig&) = delete;
+
+    // Where the config came from: a path, or "built-in".
+    const std::string& source() const;
+    // The canonical name of a colour space, or "" when the config lacks it.
+    std::string resolve(const std::string& name) const;
+    // The canonical name of the linear working space (role scene_linear).
+    std::string linear() const;
+    // True for names that mean "no conversion" (raw, data, ...).
+    bool is_data(const std::string& name) const;
+
+    // Converts the colour channels (the first three, or the one grey channel,
+    // never alpha) of img in place. With unpremult, colour is divided by alpha
+    // before and multiplied after. Throws Error naming a missing space.
+    void convert(Image& img, const std::string& from, const std::string& to,
+                 bool unpremult, int threads = 0) const;
+
+    // Table of n entries: out[k] = transform(k / (n - 1)) through from->to,
+    // for integer inputs (n = 256 or 65536). Built by OCIO, so exact.
+    std::vector<float> table(const std::string& from, const std::string& to,
+                             int n) const;
+
+    // The bundled default config, as OCIO text.
+    static const char* config_text();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace texkit

@@ -1,0 +1,57 @@
+// mipgen: a source image in, one tiled multi-resolution texture out.
+//
+// run_mipgen() is the whole operation; the mipgen tool only parses its
+// command line into MipgenOptions and calls it. Steps:
+//   read (limits, colour space -> linear, premultiply) -> NaN check/repair
+//   -> optional power-of-two resize -> build_pyramid() -> write every level
+//   (linear -> output colour space, type, tiles, compression, provenance)
+//   -> optional per-level files and contact sheet -> depfile
+// All outputs are written to temporaries and committed together.
+#pragma once
+
+#include "texkit/cli.h"
+#include "texkit/mipmap.h"
+
+#include <string>
+
+namespace texkit {
+
+enum class ResizeMode { None, Up, Down, Nearest };
+ResizeMode parse_resize(const std::string& word);  // "none|up|down|nearest"
+const char* to_string(ResizeMode r);
+// The power-of-two size for w x h under mode (per axis; None keeps it).
+LevelSize power_of_two_size(int w, int h, ResizeMode mode);
+
+struct MipgenOptions {
+    std::string input;
+    std::string output;
+    MipOptions mip;               // filter, source, wrap, normal map
+    std::string colorspace;       // input space; "" = from the file
+    std::string out_colorspace;   // "" = input's for 8/16-bit, linear for half/float
+    bool data = false;            // no colour conversion at all
+    std::string datatype;         // uint8|uint16|half|float; "" = the input's
+    int tile_w = 64, tile_h = 64;
+    std::string compression = "zip";
+    ResizeMode resize = ResizeMode::None;
+    FixNan fixnan = FixNan::None;
+    std::string levels_out;       // pattern with %d (or %0Nd) for the level
+    std::string contact_sheet;    // one picture of all levels
+    CommonOptions common;
+
+    // The options that shape the output's pixels and layout, in a canonical
+    // printable form (recorded as texkit:options, compared by -u).
+    std::string canonical() const;
+};
+
+struct MipgenResult {
+    bool skipped = false;  // -u found the output up to date
+    int nlevels = 0;
+    int width = 0, height = 0;  // level 0 as written
+};
+
+MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log);
+
+// The file name for level k under a --levels-out pattern ("%d", "%02d").
+std::string level_filename(const std::string& pattern, int level);
+
+}  // namespace texkit

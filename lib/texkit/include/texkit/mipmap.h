@@ -1,0 +1,65 @@
+// Williams' MIP pyramid (chapter 12.3).
+//
+// Level 0 is the full-resolution image (the chapter's level i = 1). Each next
+// level is ROUND_DOWN half size, max(1, w/2) x max(1, h/2), down to 1x1, as
+// OpenEXR's MIPMAP_LEVELS with ROUND_DOWN. Every level covers the same
+// [0,1]^2 texture space (filter.h maps texel centres through texture space),
+// so non-power-of-two sizes carry no half-texel shift.
+//
+// Two ways to build the levels:
+//   previous  each level is filtered from the one above: Williams' pyramid,
+//             the cheapest; errors of a sharp filter compound a little.
+//   level0    each level is filtered directly from level 0 with the kernel
+//             stretched by 2^k: the best quality, more work per level.
+//
+// Colour levels are filtered in linear light with alpha premultiplied (the
+// caller converts; see imageio.h). Normal maps (normal_map) are decoded from
+// RGB = N/2 + 1/2, filtered as vectors and renormalised at every level.
+#pragma once
+
+#include "texkit/filter.h"
+#include "texkit/image.h"
+#include "texkit/wrap.h"
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace texkit {
+
+enum class MipSource { Previous, Level0 };
+MipSource parse_mipsource(std::string_view word);  // "previous" | "level0"
+const char* to_string(MipSource m);
+
+struct LevelSize {
+    int width, height;
+    bool operator==(const LevelSize& o) const {
+        return width == o.width && height == o.height;
+    }
+};
+
+// Sizes of every level, level 0 first, ending at 1x1.
+std::vector<LevelSize> level_sizes(int width, int height);
+
+struct MipOptions {
+    FilterKind filter = kDefaultFilter;
+    MipSource source = MipSource::Previous;
+    WrapModes wrap;
+    bool normal_map = false;
+    int threads = 0;
+    std::string to_string() const;  // "filter=mitchell source=previous ..."
+    bool operator==(const MipOptions& o) const;
+};
+
+using Pyramid = std::vector<Image>;
+
+// Builds all levels from level0 (which becomes levels[0]). progress, if set,
+// is called after each level with (levels done, levels total).
+Pyramid build_pyramid(Image level0, const MipOptions& opts,
+                      const std::function<void(int, int)>& progress = {});
+
+// Renormalises encoded normals (RGB = N/2 + 1/2) of one image in place.
+void renormalize_encoded_normals(Image& img);
+
+}  // namespace texkit

@@ -1,0 +1,29 @@
+// Progress on stderr for long work: shown when stderr is a terminal or when
+// forced (--progress), never otherwise. Thread-safe.
+#pragma once
+
+#include <atomic>
+#include <mutex>
+#include <string>
+
+namespace texkit {
+
+class Progress {
+public:
+    Progress(std::string tool, bool enabled);
+    ~Progress();
+    // Reports "tool: what done/total".
+    void update(const std::string& what, int done, int total);
+    void finish();
+    bool enabled() const { return enabled_; }
+    // True when stderr is a terminal.
+    static bool stderr_is_terminal();
+
+private:
+    std::string tool_;
+    bool enabled_;
+    bool dirty_ = false;
+    std::mutex mutex_;
+};
+
+}  // namespace texkit

@@ -1,0 +1,44 @@
+// Provenance: what made an asset, so a later step can check what it was given.
+//
+// Every asset carries
+//     texkit:tool        the tool that made it ("mipgen")
+//     texkit:version     texkit's version
+//     texkit:options     the canonical string of the options that shape pixels
+//     texkit:sourcehash  a 64-bit hash of the source pixels, as hex
+// and -u/--update skips the work when an existing output carries the same
+// four values and is newer than every input.
+#pragma once
+
+#include "texkit/image.h"
+
+#include <OpenImageIO/paramlist.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+struct Provenance {
+    std::string tool;
+    std::string version;
+    std::string options;
+    std::string source_hash;
+    void add_to(OIIO::ParamValueList& attrs) const;
+};
+
+// Hash of the pixel values and layout of img (farmhash over the floats), hex.
+std::string hash_pixels(const Image& img);
+// Hash of a string (for combining several sources), hex.
+std::string hash_string(const std::string& s);
+
+// True when output exists, is newer than every input, and carries exactly
+// this provenance.
+bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
+                const Provenance& p);
+
+// Make syntax "target: dep1 dep2 ...", with spaces and '$' escaped.
+std::string depfile_text(const std::vector<std::string>& targets,
+                         const std::vector<std::string>& deps);
+
+}  // namespace texkit

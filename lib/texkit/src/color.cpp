@@ -1,0 +1,227 @@
+#include "texkit/color.h"
+
+#include "texkit/error.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/parallel.h>
+
+#include <cstdlib>
+#include <sstream>
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace texkit {
+
+namespace {
+
+const char* kBundledConfig = R"ocio(ocio_profile_version: 2
+
+environment: {}
+search_path: ""
+strictparsing: true
+luma: [0.2126, 0.7152, 0.0722]
+name: texkit-default
+description: texkit's bundled config; linear Rec.709 working space
+
+roles:
+  default: raw
+  reference: linear
+  scene_linear: linear
+  data: raw
+  color_picking: sRGB
+  texture_paint: sRGB
+  matte_paint: sRGB
+  compositing_log: linear
+  color_timing: linear
+
+file_rules:
+  - !<Rule> {name: Default, colorspace: default}
+
+displays:
+  sRGB:
+    - !<View> {name: Standard, colorspace: sRGB}
+    - !<View> {name: Raw, colorspace: raw}
+
+active_displays: [sRGB]
+active_views: [Standard, Raw]
+
+colorspaces:
+  - !<ColorSpace>
+    name: linear
+    aliases: [lin_rec709, lin_srgb, "Linear Rec.709 (sRGB)", "Utility - Linear - sRGB"]
+    family: Linear
+    bitdepth: 32f
+    description: scene-linear light, Rec.709 primaries
+    isdata: false
+    encoding: scene-linear
+
+  - !<ColorSpace>
+    name: sRGB
+    aliases: [srgb_texture, "sRGB - Texture", "Utility - sRGB - Texture", srgb_tx]
+    family: Texture
+    bitdepth: 8ui
+    description: the sRGB transfer function (IEC 61966-2-1), Rec.709 primaries
+    isdata: false
+    encoding: sdr-video
+    to_scene_reference: !<ExponentWithLinearTransform> {gamma: 2.4, offset: 0.055}
+
+  - !<ColorSpace>
+    name: Rec709
+    aliases: [rec709_display, "Utility - Rec.709 - Camera"]
+    family: Texture
+    bitdepth: 8ui
+    description: the Rec. ITU-R BT.709 OETF, Rec.709 primaries
+    isdata: false
+    encoding: sdr-video
+    to_scene_reference: !<ExponentWithLinearTransform> {gamma: 2.2222222222222222, offset: 0.099}
+
+  - !<ColorSpace>
+    name: Gamma2.2
+    aliases: [GammaCorrected2.2, gamma22]
+    family: Texture
+    bitdepth: 8ui
+    description: a pure 2.2 power, Rec.709 primaries
+    isdata: false
+    encoding: sdr-video
+    to_scene_reference: !<ExponentTransform> {value: [2.2, 2.2, 2.2, 1]}
+
+  - !<ColorSpace>
+    name: raw
+    aliases: [none, "Utility - Raw", non-color]
+    family: Data
+    bitdepth: 32f
+    description: not colour; never converted
+    isdata: true
+    encoding: data
+)ocio";
+
+}  // namespace
+
+struct ColorConfig::Impl {
+    OCIO::ConstConfigRcPtr config;
+    std::string source;
+
+    OCIO::ConstCPUProcessorRcPtr cpu(const std::string& from, const std::string& to) const {
+        try {
+            auto proc = config->getProcessor(from.c_str(), to.c_str());
+            return proc->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
+        } catch (const OCIO::Exception& e) {
+            throw Error(source, std::string("cannot convert '") + from + "' to '" + to +
+                                    "': " + e.what());
+        }
+    }
+};
+
+ColorConfig::ColorConfig(const std::string& path) : impl_(std::make_unique<Impl>()) {
+    std::string file = path;
+    if (file.empty()) {
+        const char* env = std::getenv("OCIO");
+        if (env && *env)
+            file = env;
+    }
+    try {
+        if (file.empty()) {
+            std::istringstream text(kBundledConfig);
+            impl_->config = OCIO::Config::CreateFromStream(text);
+            impl_->source = "built-in";
+        } else {
+            impl_->config = OCIO::Config::CreateFromFile(file.c_str());
+            impl_->source = file;
+        }
+    } catch (const OCIO::Exception& e) {
+        throw Error(file.empty() ? "built-in OCIO config" : file,
+                    std::string("cannot load the OCIO config: ") + e.what() +
+                        " (name another with --colorconfig or $OCIO)");
+    }
+}
+
+ColorConfig::~ColorConfig() = default;
+
+const std::string& ColorConfig::source() const { return impl_->source; }
+
+const char* ColorConfig::config_text() { return kBundledConfig; }
+
+std::string ColorConfig::resolve(const std::string& name) const {
+    if (name.empty())
+        return "";
+    auto cs = impl_->config->getColorSpace(name.c_str());
+    return cs ? std::string(cs->getName()) : std::string();
+}
+
+std::string ColorConfig::linear() const {
+    auto cs = impl_->config->getColorSpace(OCIO::ROLE_SCENE_LINEAR);
+    return cs ? std::string(cs->getName()) : std::string("linear");
+}
+
+bool ColorConfig::is_data(const std::string& name) const {
+    auto cs = impl_->config->getColorSpace(name.c_str());
+    return cs && cs->isData();
+}
+
+void ColorConfig::convert(Image& img, const std::string& from, const std::string& to,
+                          bool unpremult, int threads) const {
+    if (img.empty() || from == to)
+        return;
+    auto cpu = impl_->cpu(from, to);
+    if (cpu->isNoOp())
+        return;
+    const int nc = img.nchannels;
+    const int a = unpremult ? img.alpha_channel : -1;
+    const int w = img.width;
+    OIIO::parallel_for_chunked(
+        0, img.height, 0,
+        [&](int64_t y0, int64_t y1) {
+            std::vector<float> rgb;
+            for (int64_t y = y0; y < y1; ++y) {
+                float* row = img.row(int(y));
+                if (a >= 0)
+                    for (int x = 0; x < w; ++x) {
+                        float* p = row + size_t(x) * nc;
+                        if (p[a] != 0.0f)
+                            for (int c = 0; c < nc; ++c)
+                                if (c != a)
+                                    p[c] /= p[a];
+                    }
+                if (nc >= 3) {
+                    OCIO::PackedImageDesc desc(row, w, 1, 3, OCIO::BIT_DEPTH_F32,
+                                               sizeof(float), ptrdiff_t(nc * sizeof(float)),
+                                               ptrdiff_t(size_t(w) * nc * sizeof(float)));
+                    cpu->apply(desc);
+                } else {
+                    rgb.resize(size_t(w) * 3);
+                    for (int x = 0; x < w; ++x)
+                        rgb[3 * x] = rgb[3 * x + 1] = rgb[3 * x + 2] = row[size_t(x) * nc];
+                    OCIO::PackedImageDesc desc(rgb.data(), w, 1, 3);
+                    cpu->apply(desc);
+                    for (int x = 0; x < w; ++x)
+                        row[size_t(x) * nc] = rgb[3 * x];
+                }
+                if (a >= 0)
+                    for (int x = 0; x < w; ++x) {
+                        float* p = row + size_t(x) * nc;
+                        for (int c = 0; c < nc; ++c)
+                            if (c != a)
+                                p[c] *= p[a];
+                    }
+            }
+        },
+        OIIO::paropt(threads));
+}
+
+std::vector<float> ColorConfig::table(const std::string& from, const std::string& to,
+                                      int n) const {
+    std::vector<float> rgb(size_t(n) * 3);
+    for (int k = 0; k < n; ++k)
+        rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = float(k) / float(n - 1);
+    if (from != to) {
+        auto cpu = impl_->cpu(from, to);
+        OCIO::PackedImageDesc desc(rgb.data(), n, 1, 3);
+        cpu->apply(desc);
+    }
+    std::vector<float> out(size_t(n), 0.0f);
+    for (int k = 0; k < n; ++k)
+        out[k] = rgb[3 * k];
+    return out;
+}
+
+}  // namespace texkit

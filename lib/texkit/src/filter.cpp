@@ -1,0 +1,209 @@
+#include "texkit/filter.h"
+
+#include "texkit/error.h"
+
+#include <OpenImageIO/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace texkit {
+
+namespace {
+
+struct FilterName {
+    FilterKind kind;
+    const char* word;
+};
+constexpr FilterName kFilters[] = {
+    {FilterKind::Box, "box"},           {FilterKind::Triangle, "triangle"},
+    {FilterKind::Gaussian, "gaussian"}, {FilterKind::Mitchell, "mitchell"},
+    {FilterKind::CatmullRom, "catmull-rom"}, {FilterKind::Lanczos3, "lanczos3"},
+    {FilterKind::Kaiser, "kaiser"},
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+double sinc(double x) {
+    if (std::abs(x) < 1e-8)
+        return 1.0;
+    return std::sin(kPi * x) / (kPi * x);
+}
+
+// Mitchell-Netravali cubic with parameters B, C.
+double bc_cubic(double x, double B, double C) {
+    x = std::abs(x);
+    if (x < 1)
+        return ((12 - 9 * B - 6 * C) * x * x * x + (-18 + 12 * B + 6 * C) * x * x +
+                (6 - 2 * B)) / 6.0;
+    if (x < 2)
+        return ((-B - 6 * C) * x * x * x + (6 * B + 30 * C) * x * x +
+                (-12 * B - 48 * C) * x + (8 * B + 24 * C)) / 6.0;
+    return 0.0;
+}
+
+// Zeroth-order modified Bessel function of the first kind (series).
+double bessel_i0(double x) {
+    double sum = 1.0, term = 1.0, q = x * x / 4.0;
+    for (int k = 1; k < 50; ++k) {
+        term *= q / (double(k) * double(k));
+        sum += term;
+        if (term < sum * 1e-16)
+            break;
+    }
+    return sum;
+}
+
+}  // namespace
+
+FilterKind parse_filter(std::string_view word) {
+    for (const auto& f : kFilters)
+        if (word == f.word)
+            return f.kind;
+    throw UsageError("filter", "unknown filter '" + std::string(word) + "' (use " +
+                                   filter_words() + ")");
+}
+
+const char* to_string(FilterKind f) {
+    for (const auto& n : kFilters)
+        if (n.kind == f)
+            return n.word;
+    return "box";
+}
+
+const char* filter_words() {
+    return "box, triangle, gaussian, mitchell, catmull-rom, lanczos3, kaiser";
+}
+
+float filter_radius(FilterKind f) {
+    switch (f) {
+    case FilterKind::Box: return 0.5f;
+    case FilterKind::Triangle: return 1.0f;
+    case FilterKind::Gaussian: return 1.5f;
+    case FilterKind::Mitchell: return 2.0f;
+    case FilterKind::CatmullRom: return 2.0f;
+    case FilterKind::Lanczos3: return 3.0f;
+    case FilterKind::Kaiser: return 3.0f;
+    }
+    return 1.0f;
+}
+
+float filter_eval(FilterKind f, float xf) {
+    const double x = xf;
+    const double ax = std::abs(x);
+    if (ax > filter_radius(f))
+        return 0.0f;
+    switch (f) {
+    case FilterKind::Box: return 1.0f;
+    case FilterKind::Triangle: return float(1.0 - ax);
+    case FilterKind::Gaussian: {
+        const double sigma = 0.5;
+        return float(std::exp(-x * x / (2 * sigma * sigma)));
+    }
+    case FilterKind::Mitchell: return float(bc_cubic(x, 1.0 / 3.0, 1.0 / 3.0));
+    case FilterKind::CatmullRom: return float(bc_cubic(x, 0.0, 0.5));
+    case FilterKind::Lanczos3: return float(sinc(x) * sinc(x / 3.0));
+    case FilterKind::Kaiser: {
+        const double alpha = 4.0, r = 3.0;
+        double t = x / r;
+        double w = bessel_i0(alpha * std::sqrt(std::max(0.0, 1.0 - t * t))) /
+                   bessel_i0(alpha);
+        return float(sinc(x) * w);
+    }
+    }
+    return 0.0f;
+}
+
+AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
+    AxisWeights aw;
+    aw.offset.reserve(size_t(n_out) + 1);
+    aw.offset.push_back(0);
+    const double ratio = double(n_in) / double(n_out);
+    const double scale = std::max(1.0, ratio);  // kernel stretch when minifying
+    const double radius = filter_radius(f) * scale;
+    std::vector<std::pair<int, double>> taps;
+    for (int i = 0; i < n_out; ++i) {
+        const double c = (i + 0.5) * ratio - 0.5;
+        int lo = int(std::floor(c - radius));
+        int hi = int(std::ceil(c + radius));
+        taps.clear();
+        double total = 0.0;
+        for (int k = lo; k <= hi; ++k) {
+            double w;
+            if (f == FilterKind::Box) {
+                // Exact overlap of texel [k-0.5, k+0.5] with [c-radius, c+radius].
+                double a = std::max(double(k) - 0.5, c - radius);
+                double b = std::min(double(k) + 0.5, c + radius);
+                w = std::max(0.0, b - a);
+            } else {
+                w = filter_eval(f, float((double(k) - c) / scale));
+            }
+            if (w == 0.0)
+                continue;
+            total += w;
+            int idx = wrap_index(wrap, k, n_in);
+            if (idx < 0)
+                continue;  // black: weight counts, value is 0
+            // Merge repeated indices (clamp, mirror, small periodic images).
+            auto it = std::find_if(taps.begin(), taps.end(),
+                                   [idx](const auto& p) { return p.first == idx; });
+            if (it != taps.end())
+                it->second += w;
+            else
+                taps.emplace_back(idx, w);
+        }
+        if (total == 0.0)
+            total = 1.0;
+        std::sort(taps.begin(), taps.end());
+        for (const auto& t : taps) {
+            aw.index.push_back(t.first);
+            aw.weight.push_back(float(t.second / total));
+        }
+        aw.offset.push_back(int(aw.index.size()));
+    }
+    return aw;
+}
+
+Image resample(const Image& img, int w, int h, FilterKind f, WrapModes wrap,
+               int threads) {
+    if (w <= 0 || h <= 0)
+        throw Error("", "resample to an empty size");
+    Image out(w, h, img.nchannels);
+    out.copy_layout_from(img);
+    const AxisWeights wx = axis_weights(f, img.width, w, wrap.s);
+    const AxisWeights wy = axis_weights(f, img.height, h, wrap.t);
+    const int nc = img.nchannels;
+    const size_t in_row = size_t(img.width) * nc;
+    // Vertical pass into a per-task row buffer, then the horizontal pass: no
+    // full-size temporary, and each output row depends only on its own taps.
+    OIIO::parallel_for_chunked(
+        0, h, 0,
+        [&](int64_t y0, int64_t y1) {
+            std::vector<float> tmp(in_row);
+            for (int64_t y = y0; y < y1; ++y) {
+                std::fill(tmp.begin(), tmp.end(), 0.0f);
+                for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
+                    const float wgt = wy.weight[k];
+                    const float* src = img.row(wy.index[k]);
+                    for (size_t i = 0; i < in_row; ++i)
+                        tmp[i] += wgt * src[i];
+                }
+                float* dst = out.row(int(y));
+                for (int x = 0; x < w; ++x) {
+                    float* d = dst + size_t(x) * nc;
+                    for (int c = 0; c < nc; ++c)
+                        d[c] = 0.0f;
+                    for (int k = wx.offset[x]; k < wx.offset[x + 1]; ++k) {
+                        const float wgt = wx.weight[k];
+                        const float* s = tmp.data() + size_t(wx.index[k]) * nc;
+                        for (int c = 0; c < nc; ++c)
+                            d[c] += wgt * s[c];
+                    }
+                }
+            }
+        },
+        OIIO::paropt(threads));
+    return out;
+}
+
+}  // namespace texkit

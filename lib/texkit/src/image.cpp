@@ -1,0 +1,136 @@
+#include "texkit/image.h"
+
+#include "texkit/error.h"
+
+#include <cmath>
+
+namespace texkit {
+
+std::vector<std::string> default_channel_names(int c) {
+    switch (c) {
+    case 1: return {"Y"};
+    case 2: return {"Y", "A"};
+    case 3: return {"R", "G", "B"};
+    case 4: return {"R", "G", "B", "A"};
+    default: break;
+    }
+    std::vector<std::string> names = {"R", "G", "B", "A"};
+    for (int i = 4; i < c; ++i)
+        names.push_back(std::to_string(i));
+    names.resize(size_t(c));
+    return names;
+}
+
+void Image::reset(int w, int h, int c) {
+    width = w;
+    height = h;
+    nchannels = c;
+    pixels.assign(size_t(w) * size_t(h) * size_t(c), 0.0f);
+    channelnames = default_channel_names(c);
+    alpha_channel = (c == 2 || c == 4) ? c - 1 : -1;
+}
+
+void Image::copy_layout_from(const Image& other) {
+    channelnames = other.channelnames;
+    alpha_channel = other.alpha_channel;
+    metadata = other.metadata;
+}
+
+void premultiply(Image& img) {
+    const int a = img.alpha_channel;
+    if (a < 0)
+        return;
+    const int nc = img.nchannels;
+    float* p = img.pixels.data();
+    for (size_t i = 0, n = img.npixels(); i < n; ++i, p += nc)
+        for (int c = 0; c < nc; ++c)
+            if (c != a)
+                p[c] *= p[a];
+}
+
+void unpremultiply(Image& img) {
+    const int a = img.alpha_channel;
+    if (a < 0)
+        return;
+    const int nc = img.nchannels;
+    float* p = img.pixels.data();
+    for (size_t i = 0, n = img.npixels(); i < n; ++i, p += nc)
+        if (p[a] != 0.0f)
+            for (int c = 0; c < nc; ++c)
+                if (c != a)
+                    p[c] /= p[a];
+}
+
+NonFinite find_nonfinite(const Image& img) {
+    NonFinite r;
+    const float* p = img.pixels.data();
+    const size_t n = img.nvalues();
+    for (size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(p[i])) {
+            if (r.count == 0) {
+                size_t pix = i / size_t(img.nchannels);
+                r.c = int(i % size_t(img.nchannels));
+                r.x = int(pix % size_t(img.width));
+                r.y = int(pix / size_t(img.width));
+            }
+            ++r.count;
+        }
+    }
+    return r;
+}
+
+FixNan parse_fixnan(const std::string& word) {
+    if (word == "none")
+        return FixNan::None;
+    if (word == "black")
+        return FixNan::Black;
+    if (word == "box3")
+        return FixNan::Box3;
+    throw UsageError("--fixnan", "unknown value '" + word + "' (use none, black or box3)");
+}
+
+const char* to_string(FixNan f) {
+    switch (f) {
+    case FixNan::None: return "none";
+    case FixNan::Black: return "black";
+    case FixNan::Box3: return "box3";
+    }
+    return "none";
+}
+
+size_t fix_nonfinite(Image& img, FixNan how) {
+    if (how == FixNan::None)
+        return 0;
+    const Image src = img;  // neighbours are read from the unrepaired image
+    size_t fixed = 0;
+    const int nc = img.nchannels;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < nc; ++c) {
+                float& v = img.at(x, y)[c];
+                if (std::isfinite(v))
+                    continue;
+                ++fixed;
+                if (how == FixNan::Black) {
+                    v = 0.0f;
+                    continue;
+                }
+                double sum = 0.0;
+                int n = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        int xx = x + dx, yy = y + dy;
+                        if (xx < 0 || yy < 0 || xx >= img.width || yy >= img.height)
+                            continue;
+                        float u = src.at(xx, yy)[c];
+                        if (std::isfinite(u)) {
+                            sum += u;
+                            ++n;
+                        }
+                    }
+                v = n ? float(sum / n) : 0.0f;
+            }
+    return fixed;
+}
+
+}  // namespace texkit

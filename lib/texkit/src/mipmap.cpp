@@ -1,0 +1,100 @@
+#include "texkit/mipmap.h"
+
+#include "texkit/error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace texkit {
+
+MipSource parse_mipsource(std::string_view word) {
+    if (word == "previous")
+        return MipSource::Previous;
+    if (word == "level0")
+        return MipSource::Level0;
+    throw UsageError("--mip-source", "unknown value '" + std::string(word) +
+                                         "' (use previous or level0)");
+}
+
+const char* to_string(MipSource m) { return m == MipSource::Previous ? "previous" : "level0"; }
+
+std::vector<LevelSize> level_sizes(int width, int height) {
+    std::vector<LevelSize> sizes;
+    if (width <= 0 || height <= 0)
+        return sizes;
+    int w = width, h = height;
+    sizes.push_back({w, h});
+    while (w > 1 || h > 1) {
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+        sizes.push_back({w, h});
+    }
+    return sizes;
+}
+
+std::string MipOptions::to_string() const {
+    std::ostringstream s;
+    s << "filter=" << texkit::to_string(filter) << " source=" << texkit::to_string(source)
+      << " wrap=" << texkit::to_string(wrap) << " normalmap=" << (normal_map ? 1 : 0);
+    return s.str();
+}
+
+bool MipOptions::operator==(const MipOptions& o) const {
+    return filter == o.filter && source == o.source && wrap == o.wrap &&
+           normal_map == o.normal_map;
+}
+
+void renormalize_encoded_normals(Image& img) {
+    if (img.nchannels < 3)
+        throw Error("", "a normal map needs three channels, this image has " +
+                            std::to_string(img.nchannels));
+    const int nc = img.nchannels;
+    float* p = img.pixels.data();
+    for (size_t i = 0, n = img.npixels(); i < n; ++i, p += nc) {
+        double x = 2.0 * p[0] - 1.0, y = 2.0 * p[1] - 1.0, z = 2.0 * p[2] - 1.0;
+        double len = std::sqrt(x * x + y * y + z * z);
+        if (len > 1e-12) {
+            x /= len;
+            y /= len;
+            z /= len;
+        } else {
+            x = 0.0;
+            y = 0.0;
+            z = 1.0;
+        }
+        p[0] = float(0.5 * x + 0.5);
+        p[1] = float(0.5 * y + 0.5);
+        p[2] = float(0.5 * z + 0.5);
+    }
+}
+
+Pyramid build_pyramid(Image level0, const MipOptions& opts,
+                      const std::function<void(int, int)>& progress) {
+    const auto sizes = level_sizes(level0.width, level0.height);
+    if (sizes.empty())
+        throw Error("", "cannot build a pyramid of an empty image");
+    const int n = int(sizes.size());
+    Pyramid levels;
+    levels.reserve(sizes.size());
+    // Encoded normals filter as vectors: the encoding is affine and the
+    // weights sum to one, so filtering the codes filters the vectors; only
+    // the renormalisation has to decode.
+    if (opts.normal_map)
+        renormalize_encoded_normals(level0);
+    levels.push_back(std::move(level0));
+    if (progress)
+        progress(1, n);
+    for (int k = 1; k < n; ++k) {
+        const Image& src = opts.source == MipSource::Previous ? levels[k - 1] : levels[0];
+        Image next = resample(src, sizes[k].width, sizes[k].height, opts.filter, opts.wrap,
+                              opts.threads);
+        if (opts.normal_map)
+            renormalize_encoded_normals(next);
+        levels.push_back(std::move(next));
+        if (progress)
+            progress(k + 1, n);
+    }
+    return levels;
+}
+
+}  // namespace texkit

@@ -1,0 +1,113 @@
+#include "texkit/provenance.h"
+
+#include "texkit/imageio.h"
+
+#include <OpenImageIO/hash.h>
+#include <OpenImageIO/parallel.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+
+namespace texkit {
+
+namespace {
+
+std::string hex64(uint64_t v) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)v);
+    return buf;
+}
+
+}  // namespace
+
+void Provenance::add_to(OIIO::ParamValueList& attrs) const {
+    attrs.attribute("texkit:tool", tool);
+    attrs.attribute("texkit:version", version);
+    attrs.attribute("texkit:options", options);
+    attrs.attribute("texkit:sourcehash", source_hash);
+}
+
+std::string hash_pixels(const Image& img) {
+    // Fixed 4 MiB chunks hashed in parallel, combined in order: the same value
+    // whatever the thread count.
+    const char* bytes = reinterpret_cast<const char*>(img.pixels.data());
+    const size_t total = img.pixels.size() * sizeof(float);
+    const size_t chunk = size_t(4) << 20;
+    const size_t nchunks = (total + chunk - 1) / chunk;
+    std::vector<uint64_t> parts(nchunks + 1);
+    OIIO::parallel_for(int64_t(0), int64_t(nchunks), [&](int64_t i) {
+        size_t begin = size_t(i) * chunk;
+        size_t len = std::min(chunk, total - begin);
+        parts[size_t(i)] = OIIO::farmhash::Fingerprint64(bytes + begin, len);
+    });
+    std::string layout = std::to_string(img.width) + "x" + std::to_string(img.height) + "x" +
+                         std::to_string(img.nchannels);
+    for (const auto& n : img.channelnames)
+        layout += ":" + n;
+    parts[nchunks] = OIIO::farmhash::Fingerprint64(layout.data(), layout.size());
+    return hex64(OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(parts.data()),
+                                               parts.size() * sizeof(uint64_t)));
+}
+
+std::string hash_string(const std::string& s) {
+    return hex64(OIIO::farmhash::Fingerprint64(s.data(), s.size()));
+}
+
+bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
+                const Provenance& p) {
+    struct stat out_st;
+    if (::stat(output.c_str(), &out_st) != 0)
+        return false;
+    for (const auto& in : inputs) {
+        struct stat in_st;
+        if (::stat(in.c_str(), &in_st) != 0)
+            return false;
+        if (in_st.st_mtim.tv_sec > out_st.st_mtim.tv_sec ||
+            (in_st.st_mtim.tv_sec == out_st.st_mtim.tv_sec &&
+             in_st.st_mtim.tv_nsec > out_st.st_mtim.tv_nsec))
+            return false;
+    }
+    try {
+        OIIO::ImageSpec spec = read_spec(output);
+        return spec.get_string_attribute("texkit:tool") == p.tool &&
+               spec.get_string_attribute("texkit:version") == p.version &&
+               spec.get_string_attribute("texkit:options") == p.options &&
+               spec.get_string_attribute("texkit:sourcehash") == p.source_hash;
+    } catch (...) {
+        return false;  // unreadable output: rebuild it
+    }
+}
+
+namespace {
+
+std::string make_escape(const std::string& path) {
+    std::string r;
+    for (char c : path) {
+        if (c == ' ' || c == '#' || c == '\\')
+            r += '\\';
+        if (c == '$')
+            r += '$';
+        r += c;
+    }
+    return r;
+}
+
+}  // namespace
+
+std::string depfile_text(const std::vector<std::string>& targets,
+                         const std::vector<std::string>& deps) {
+    std::string s;
+    for (size_t i = 0; i < targets.size(); ++i)
+        s += (i ? " " : "") + make_escape(targets[i]);
+    s += ":";
+    for (const auto& d : deps)
+        s += " " + make_escape(d);
+    s += "\n";
+    // Empty rules for the dependencies, so a deleted input does not break make.
+    for (const auto& d : deps)
+        s += make_escape(d) + ":\n";
+    return s;
+}
+
+}  // namespace texkit

@@ -1,0 +1,153 @@
+#include "texkit/sampler.h"
+
+#include "texkit/error.h"
+#include "texkit/texspace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace texkit {
+
+SampleMode parse_samplemode(std::string_view word) {
+    if (word == "nearest")
+        return SampleMode::Nearest;
+    if (word == "bilinear")
+        return SampleMode::Bilinear;
+    if (word == "trilinear")
+        return SampleMode::Trilinear;
+    if (word == "anisotropic")
+        return SampleMode::Anisotropic;
+    throw UsageError("sample mode", "unknown value '" + std::string(word) +
+                                        "' (use nearest, bilinear, trilinear or anisotropic)");
+}
+
+const char* to_string(SampleMode m) {
+    switch (m) {
+    case SampleMode::Nearest: return "nearest";
+    case SampleMode::Bilinear: return "bilinear";
+    case SampleMode::Trilinear: return "trilinear";
+    case SampleMode::Anisotropic: return "anisotropic";
+    }
+    return "trilinear";
+}
+
+float williams_rho(const Footprint& fp, int width, int height) {
+    const float a = std::hypot(fp.dsdx * float(width), fp.dtdx * float(height));
+    const float b = std::hypot(fp.dsdy * float(width), fp.dtdy * float(height));
+    return std::max(a, b);
+}
+
+float williams_lod(const Footprint& fp, int width, int height) {
+    return std::log2(williams_rho(fp, width, height));
+}
+
+void sample_nearest(const Image& level, float s, float t, WrapModes wrap, float* out) {
+    const int nc = level.nchannels;
+    int x = wrap_index(wrap.s, int(std::floor(s * float(level.width))), level.width);
+    int y = wrap_index(wrap.t, int(std::floor((1.0f - t) * float(level.height))), level.height);
+    if (x < 0 || y < 0) {
+        std::fill(out, out + nc, 0.0f);
+        return;
+    }
+    std::copy(level.at(x, y), level.at(x, y) + nc, out);
+}
+
+void sample_bilinear(const Image& level, float s, float t, WrapModes wrap, float* out) {
+    const int nc = level.nchannels;
+    float fx, fy;
+    st_to_texel(s, t, level.width, level.height, fx, fy);
+    const float x0f = std::floor(fx), y0f = std::floor(fy);
+    const float ax = fx - x0f, ay = fy - y0f;
+    const int x0 = int(x0f), y0 = int(y0f);
+    const int xs[2] = {wrap_index(wrap.s, x0, level.width), wrap_index(wrap.s, x0 + 1, level.width)};
+    const int ys[2] = {wrap_index(wrap.t, y0, level.height), wrap_index(wrap.t, y0 + 1, level.height)};
+    const float wx[2] = {1.0f - ax, ax}, wy[2] = {1.0f - ay, ay};
+    std::fill(out, out + nc, 0.0f);
+    for (int j = 0; j < 2; ++j) {
+        if (ys[j] < 0)
+            continue;
+        for (int i = 0; i < 2; ++i) {
+            if (xs[i] < 0)
+                continue;
+            const float w = wx[i] * wy[j];
+            const float* p = level.at(xs[i], ys[j]);
+            for (int c = 0; c < nc; ++c)
+                out[c] += w * p[c];
+        }
+    }
+}
+
+namespace {
+
+void trilinear_at(const Pyramid& pyr, float s, float t, float lod, WrapModes wrap,
+                  float* out, float* tmp) {
+    const int nc = pyr[0].nchannels;
+    const int last = int(pyr.size()) - 1;
+    lod = std::clamp(lod, 0.0f, float(last));
+    const int l0 = std::min(int(std::floor(lod)), last);
+    const float f = lod - float(l0);
+    sample_bilinear(pyr[l0], s, t, wrap, out);
+    if (f > 0.0f && l0 < last) {
+        sample_bilinear(pyr[l0 + 1], s, t, wrap, tmp);
+        for (int c = 0; c < nc; ++c)
+            out[c] = out[c] * (1.0f - f) + tmp[c] * f;
+    }
+}
+
+}  // namespace
+
+float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
+             const SampleOptions& opts, float* out) {
+    if (pyr.empty())
+        throw Error("", "sampling an empty pyramid");
+    const Image& base = pyr[0];
+    const int nc = base.nchannels;
+    const int last = int(pyr.size()) - 1;
+    std::vector<float> tmp(size_t(nc) * 2);
+    switch (opts.mode) {
+    case SampleMode::Nearest:
+        sample_nearest(base, s, t, opts.wrap, out);
+        return 0.0f;
+    case SampleMode::Bilinear:
+        sample_bilinear(base, s, t, opts.wrap, out);
+        return 0.0f;
+    case SampleMode::Trilinear: {
+        float lod = std::clamp(williams_lod(fp, base.width, base.height) + opts.lod_bias, 0.0f,
+                               float(last));
+        trilinear_at(pyr, s, t, lod, opts.wrap, out, tmp.data());
+        return lod;
+    }
+    case SampleMode::Anisotropic: {
+        const float W = float(base.width), H = float(base.height);
+        const float lx = std::hypot(fp.dsdx * W, fp.dtdx * H);
+        const float ly = std::hypot(fp.dsdy * W, fp.dtdy * H);
+        float major = std::max(lx, ly), minor = std::min(lx, ly);
+        const float ms = lx >= ly ? fp.dsdx : fp.dsdy;  // major axis, in s,t
+        const float mt = lx >= ly ? fp.dtdx : fp.dtdy;
+        int n = 1;
+        if (minor > 0.0f)
+            n = int(std::ceil(major / minor - 1e-3f));
+        else if (major > 0.0f)
+            n = opts.max_aniso;
+        n = std::clamp(n, 1, std::max(1, opts.max_aniso));
+        float lod = std::log2(std::max(major / float(n), minor)) + opts.lod_bias;
+        lod = std::clamp(std::isfinite(lod) ? lod : 0.0f, 0.0f, float(last));
+        std::fill(out, out + nc, 0.0f);
+        float* probe = tmp.data();
+        float* scratch = tmp.data() + nc;
+        for (int i = 0; i < n; ++i) {
+            const float u = (float(i) + 0.5f) / float(n) - 0.5f;
+            trilinear_at(pyr, s + u * ms, t + u * mt, lod, opts.wrap, probe, scratch);
+            for (int c = 0; c < nc; ++c)
+                out[c] += probe[c];
+        }
+        for (int c = 0; c < nc; ++c)
+            out[c] /= float(n);
+        return lod;
+    }
+    }
+    return 0.0f;
+}
+
+}  // namespace texkit

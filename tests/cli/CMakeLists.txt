@@ -1,0 +1,13 @@
+# End-to-end and contract tests: one shell script per case, each registered
+# with CTest on its own. Scripts get the tool folder and a scratch folder.
+file(GLOB TEXKIT_CLI_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.sh)
+foreach(script ${TEXKIT_CLI_CASES})
+  get_filename_component(case ${script} NAME_WE)
+  get_filename_component(dir ${script} DIRECTORY)
+  get_filename_component(tool ${dir} NAME)
+  add_test(NAME cli.${tool}.${case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${script})
+  set_tests_properties(cli.${tool}.${case} PROPERTIES
+    ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case}"
+    TIMEOUT 300)
+endforeach()

@@ -1,0 +1,64 @@
+#include "helpers.h"
+#include "texkit/atomic.h"
+#include "texkit/error.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace texkit;
+namespace fs = std::filesystem;
+
+namespace {
+size_t files_in(const std::string& dir) {
+    return size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+}  // namespace
+
+TEST(Atomic, UncommittedFileLeavesNothing) {
+    std::string dir = texkit_test::scratch("atomic_discard");
+    {
+        AtomicFile f(dir + "/out.tx");
+        std::ofstream(f.temp_path()) << "partial";
+        EXPECT_TRUE(fs::exists(f.temp_path()));
+        EXPECT_EQ(fs::path(f.temp_path()).parent_path(), fs::path(dir));
+    }
+    EXPECT_EQ(files_in(dir), 0u);
+}
+
+TEST(Atomic, CommitRenamesIntoPlace) {
+    std::string dir = texkit_test::scratch("atomic_commit");
+    std::ofstream(dir + "/out.tx") << "old";
+    AtomicFile f(dir + "/out.tx");
+    std::ofstream(f.temp_path()) << "new";
+    EXPECT_EQ(files_in(dir), 2u);
+    f.commit();
+    EXPECT_EQ(files_in(dir), 1u);
+    std::ifstream in(dir + "/out.tx");
+    std::string s;
+    in >> s;
+    EXPECT_EQ(s, "new");
+}
+
+TEST(Atomic, MissingFolderIsAnError) {
+    std::string dir = texkit_test::scratch("atomic_nofolder");
+    EXPECT_THROW(AtomicFile(dir + "/no/such/out.tx"), Error);
+    EXPECT_THROW(AtomicFile{dir}, Error);  // a folder, not a file
+}
+
+TEST(Atomic, RefusesAnOutputThatIsAnInputEvenThroughLinks) {
+    std::string dir = texkit_test::scratch("atomic_refuse");
+    std::ofstream(dir + "/in.png") << "pixels";
+    fs::create_symlink(dir + "/in.png", dir + "/sym.png");
+    fs::create_hard_link(dir + "/in.png", dir + "/hard.png");
+    const std::vector<std::string> in = {dir + "/in.png"};
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/in.png"}, in), UsageError);
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/sym.png"}, in), UsageError);
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/hard.png"}, in), UsageError);
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/./in.png"}, in), UsageError);
+    EXPECT_NO_THROW(refuse_overwriting_inputs({dir + "/new.tx", ""}, in));
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/a.tx"}, in), UsageError);
+}

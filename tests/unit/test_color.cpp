@@ -1,0 +1,96 @@
+#include "helpers.h"
+#include "texkit/color.h"
+#include "texkit/error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace texkit;
+
+namespace {
+double srgb_to_linear(double v) {
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+}  // namespace
+
+TEST(Color, BundledConfigLoadsAndResolvesOIIONames) {
+    unsetenv("OCIO");
+    ColorConfig cfg;
+    EXPECT_EQ(cfg.source(), "built-in");
+    EXPECT_EQ(cfg.linear(), "linear");
+    EXPECT_EQ(cfg.resolve("sRGB"), "sRGB");
+    EXPECT_EQ(cfg.resolve("srgb_texture"), "sRGB");
+    EXPECT_EQ(cfg.resolve("Linear"), "linear");  // what OIIO writes for EXR
+    EXPECT_EQ(cfg.resolve("lin_srgb"), "linear");
+    EXPECT_EQ(cfg.resolve("Raw"), "raw");
+    EXPECT_EQ(cfg.resolve("scene_linear"), "linear");  // a role
+    EXPECT_EQ(cfg.resolve("no such space"), "");
+    EXPECT_TRUE(cfg.is_data("raw"));
+    EXPECT_FALSE(cfg.is_data("sRGB"));
+}
+
+TEST(Color, SrgbTableMatchesTheIecFormula) {
+    ColorConfig cfg;
+    auto t = cfg.table("sRGB", "linear", 256);
+    for (int k = 0; k < 256; ++k)
+        EXPECT_NEAR(t[k], srgb_to_linear(k / 255.0), 2e-6) << k;
+    EXPECT_NEAR(t[188], 0.5, 0.003);  // why a black-and-white checker shrinks to sRGB 188
+}
+
+TEST(Color, ConvertRoundTripsAndLeavesAlphaAlone) {
+    ColorConfig cfg;
+    Image img = texkit_test::noise_image(7, 5, 4, 3);
+    img.alpha_channel = 3;
+    Image orig = img;
+    cfg.convert(img, "sRGB", "linear", false);
+    EXPECT_NEAR(img.pixels[0], srgb_to_linear(orig.pixels[0]), 1e-5);
+    EXPECT_EQ(img.pixels[3], orig.pixels[3]);
+    cfg.convert(img, "linear", "sRGB", false);
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+        EXPECT_NEAR(img.pixels[i], orig.pixels[i], 1e-5);
+}
+
+TEST(Color, ConvertUnpremultipliesWhenAsked) {
+    ColorConfig cfg;
+    Image img(1, 1, 4);
+    img.alpha_channel = 3;
+    // Premultiplied sRGB 0.5 at alpha 0.5.
+    img.pixels = {0.25f, 0.25f, 0.25f, 0.5f};
+    cfg.convert(img, "sRGB", "linear", true);
+    EXPECT_NEAR(img.pixels[0], 0.5 * srgb_to_linear(0.5), 1e-5);
+    EXPECT_EQ(img.pixels[3], 0.5f);
+}
+
+TEST(Color, GreyImagesConvertToo) {
+    ColorConfig cfg;
+    Image img(3, 1, 1);
+    img.pixels = {0.0f, 0.5f, 1.0f};
+    cfg.convert(img, "sRGB", "linear", false);
+    EXPECT_NEAR(img.pixels[1], srgb_to_linear(0.5), 1e-5);
+    EXPECT_NEAR(img.pixels[2], 1.0f, 1e-6);
+}
+
+TEST(Color, UnknownSpaceIsAnError) {
+    ColorConfig cfg;
+    Image img(1, 1, 3);
+    EXPECT_THROW(cfg.convert(img, "sRGB", "ACEScg", false), Error);
+}
+
+TEST(Color, ConfigFromAFileAndFromOCIO) {
+    std::string dir = texkit_test::scratch("color_config");
+    std::string path = dir + "/config.ocio";
+    {
+        FILE* f = std::fopen(path.c_str(), "w");
+        std::fputs(ColorConfig::config_text(), f);
+        std::fclose(f);
+    }
+    ColorConfig a(path);
+    EXPECT_EQ(a.source(), path);
+    setenv("OCIO", path.c_str(), 1);
+    ColorConfig b;
+    EXPECT_EQ(b.source(), path);
+    unsetenv("OCIO");
+    EXPECT_THROW(ColorConfig(dir + "/missing.ocio"), Error);
+}

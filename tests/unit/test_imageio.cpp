@@ -1,0 +1,165 @@
+#include "helpers.h"
+#include "texkit/error.h"
+#include "texkit/imageio.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace texkit;
+
+namespace {
+
+void write_png8(const std::string& path, int w, int h, int c, const std::vector<uint8_t>& px) {
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(w, h, c, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // px holds PNG's own convention
+    ASSERT_TRUE(out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    out->close();
+}
+
+// Reads one MIP level (or subimage, for TIFF) back as float.
+std::vector<float> read_level(const std::string& path, int level, OIIO::ImageSpec* spec_out) {
+    auto in = OIIO::ImageInput::open(path);
+    EXPECT_TRUE(in);
+    EXPECT_TRUE(in->seek_subimage(0, level));  // TIFF levels read as MIP levels too
+    OIIO::ImageSpec spec = in->spec();
+    std::vector<float> px(spec.image_pixels() * spec.nchannels);
+    EXPECT_TRUE(in->read_image(in->current_subimage(), in->current_miplevel(), 0,
+                               spec.nchannels, OIIO::TypeFloat, px.data()));
+    if (spec_out)
+        *spec_out = spec;
+    return px;
+}
+
+}  // namespace
+
+TEST(ImageIO, ReadsSrgbPngToLinear) {
+    std::string dir = texkit_test::scratch("imageio_srgb");
+    write_png8(dir + "/a.png", 2, 1, 3, {188, 188, 188, 255, 0, 0});
+    ColorConfig cfg;
+    SourceInfo info;
+    Image img = read_image(dir + "/a.png", cfg, ReadOptions{}, &info);
+    EXPECT_EQ(info.format, "png");
+    EXPECT_EQ(info.colorspace, "sRGB");
+    EXPECT_EQ(info.type, OIIO::TypeDesc::UINT8);
+    EXPECT_NEAR(img.pixels[0], 0.5, 0.003);
+    EXPECT_FLOAT_EQ(img.pixels[3], 1.0f);
+    ReadOptions data;
+    data.data = true;
+    Image raw = read_image(dir + "/a.png", cfg, data);
+    EXPECT_NEAR(raw.pixels[0], 188 / 255.0, 1e-6);
+}
+
+TEST(ImageIO, AlphaIsPremultipliedAfterTheColourConversion) {
+    std::string dir = texkit_test::scratch("imageio_alpha");
+    write_png8(dir + "/a.png", 1, 1, 4, {255, 128, 0, 128});
+    ColorConfig cfg;
+    Image img = read_image(dir + "/a.png", cfg, ReadOptions{});
+    const float a = 128 / 255.0f;
+    EXPECT_EQ(img.alpha_channel, 3);
+    EXPECT_NEAR(img.pixels[0], 1.0f * a, 1e-6);
+    EXPECT_NEAR(img.pixels[1], cfg.table("sRGB", "linear", 256)[128] * a, 1e-6);
+    EXPECT_NEAR(img.pixels[3], a, 1e-6);
+}
+
+TEST(ImageIO, LimitsAreCheckedBeforeReading) {
+    std::string dir = texkit_test::scratch("imageio_limits");
+    write_png8(dir + "/a.png", 40, 10, 1, std::vector<uint8_t>(400, 7));
+    ColorConfig cfg;
+    ReadOptions o;
+    o.limits.max_side = 32;
+    try {
+        read_image(dir + "/a.png", cfg, o);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), dir + "/a.png");
+        EXPECT_NE(std::string(e.what()).find("--max-side"), std::string::npos);
+    }
+    o.limits.max_side = 100;
+    o.limits.max_bytes = 1000;  // 40*10*1*4 = 1600 bytes
+    EXPECT_THROW(read_image(dir + "/a.png", cfg, o), Error);
+    o.limits.max_bytes = 1600;
+    EXPECT_NO_THROW(read_image(dir + "/a.png", cfg, o));
+}
+
+TEST(ImageIO, MissingEmptyAndTruncatedInputsNameTheFile) {
+    std::string dir = texkit_test::scratch("imageio_bad");
+    ColorConfig cfg;
+    auto message_of = [&](const std::string& path) {
+        try {
+            read_image(path, cfg, ReadOptions{});
+        } catch (const Error& e) {
+            EXPECT_EQ(e.subject(), path);
+            return std::string(e.what());
+        }
+        ADD_FAILURE() << path << " read without error";
+        return std::string();
+    };
+    EXPECT_NE(message_of(dir + "/missing.png").find("No such file"), std::string::npos);
+    std::ofstream(dir + "/empty.png").close();
+    EXPECT_NE(message_of(dir + "/empty.png").find("empty"), std::string::npos);
+    write_png8(dir + "/full.png", 64, 64, 3, std::vector<uint8_t>(64 * 64 * 3, 99));
+    {
+        std::ifstream in(dir + "/full.png", std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream(dir + "/cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    EXPECT_FALSE(message_of(dir + "/cut.png").empty());
+}
+
+TEST(ImageIO, WritesTiledMipLevelsToExrAndTiff) {
+    std::string dir = texkit_test::scratch("imageio_write");
+    ColorConfig cfg;
+    std::vector<Image> levels = {texkit_test::noise_image(8, 4, 3, 1),
+                                 texkit_test::noise_image(4, 2, 3, 2),
+                                 texkit_test::noise_image(2, 1, 3, 3),
+                                 texkit_test::noise_image(1, 1, 3, 4)};
+    for (const char* name : {"t.exr", "t.tx"}) {
+        TextureWriteOptions o;
+        o.type = OIIO::TypeDesc::FLOAT;
+        o.colorspace = "linear";
+        o.tile_w = o.tile_h = 16;
+        o.attributes.attribute("texkit:tool", "unit");
+        const std::string path = dir + "/" + name;
+        write_texture(path, path, levels, cfg, o);
+        for (int k = 0; k < 4; ++k) {
+            OIIO::ImageSpec spec;
+            std::vector<float> px = read_level(path, k, &spec);
+            EXPECT_EQ(spec.width, levels[k].width) << name;
+            EXPECT_EQ(spec.tile_width, 16) << name;
+            EXPECT_EQ(px, levels[k].pixels) << name << " level " << k;
+        }
+        EXPECT_EQ(read_spec(path).get_string_attribute("texkit:tool"), "unit") << name;
+    }
+}
+
+TEST(ImageIO, EightBitSrgbOutputRoundTripsTheInputBytes) {
+    std::string dir = texkit_test::scratch("imageio_roundtrip");
+    std::vector<uint8_t> px(256 * 3);
+    for (int i = 0; i < 256 * 3; ++i)
+        px[i] = uint8_t(i / 3);
+    write_png8(dir + "/ramp.png", 256, 1, 3, px);
+    ColorConfig cfg;
+    Image img = read_image(dir + "/ramp.png", cfg, ReadOptions{});
+    TextureWriteOptions o;
+    o.colorspace = "sRGB";
+    write_texture(dir + "/ramp.tx", dir + "/ramp.tx", {img}, cfg, o);
+    auto in = OIIO::ImageInput::open(dir + "/ramp.tx");
+    std::vector<uint8_t> back(256 * 3);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    EXPECT_EQ(back, px);
+}
+
+TEST(ImageIO, UsageErrors) {
+    EXPECT_THROW(texture_format_for("a.png"), UsageError);
+    EXPECT_EQ(texture_format_for("a.EXR"), "openexr");
+    EXPECT_EQ(texture_format_for("dir.v2/a.tx"), "tiff");
+    EXPECT_THROW(parse_datatype("int8"), UsageError);
+    EXPECT_EQ(to_string(parse_datatype("half")), "half");
+    ColorConfig cfg;
+    TextureWriteOptions o;  // uint8 into EXR
+    EXPECT_THROW(write_texture("/tmp/x.exr", "/tmp/x.exr", {Image(1, 1, 1)}, cfg, o), UsageError);
+}

@@ -1,0 +1,48 @@
+#include "helpers.h"
+#include "texkit/imageio.h"
+#include "texkit/provenance.h"
+
+#include <gtest/gtest.h>
+
+using namespace texkit;
+
+TEST(Provenance, PixelHashSeesOneValueChange) {
+    Image a = texkit_test::noise_image(300, 200, 4);
+    Image b = a;
+    EXPECT_EQ(hash_pixels(a), hash_pixels(b));
+    b.pixels[12345] = std::nextafter(b.pixels[12345], 2.0f);
+    EXPECT_NE(hash_pixels(a), hash_pixels(b));
+    Image c(1, 2, 1), d(2, 1, 1);  // same values, other layout
+    EXPECT_NE(hash_pixels(c), hash_pixels(d));
+    EXPECT_EQ(hash_pixels(a).size(), 16u);
+}
+
+TEST(Provenance, DepfileEscapesForMake) {
+    EXPECT_EQ(depfile_text({"out.tx"}, {"my tex.png", "a$b"}),
+              "out.tx: my\\ tex.png a$$b\nmy\\ tex.png:\na$$b:\n");
+}
+
+TEST(Provenance, UpToDateNeedsTheSameProvenanceAndANewerOutput) {
+    std::string dir = texkit_test::scratch("provenance_update");
+    ColorConfig cfg;
+    std::string in = dir + "/in.exr", out = dir + "/out.exr";
+    Image img(4, 4, 1);
+    TextureWriteOptions o;
+    o.type = OIIO::TypeDesc::HALF;
+    write_texture(in, in, {img}, cfg, o);
+    Provenance p{"mipgen", "1", "filter=box", "abc"};
+    EXPECT_FALSE(up_to_date(out, {in}, p));  // no output yet
+    p.add_to(o.attributes);
+    write_texture(out, out, {img}, cfg, o);
+    EXPECT_TRUE(up_to_date(out, {in}, p));
+    Provenance q = p;
+    q.options = "filter=kaiser";
+    EXPECT_FALSE(up_to_date(out, {in}, q));
+    q = p;
+    q.source_hash = "abd";
+    EXPECT_FALSE(up_to_date(out, {in}, q));
+    // An input touched after the output.
+    std::filesystem::last_write_time(
+        in, std::filesystem::last_write_time(out) + std::chrono::seconds(5));
+    EXPECT_FALSE(up_to_date(out, {in}, p));
+}

@@ -1,0 +1,147 @@
+#include "helpers.h"
+#include "texkit/sampler.h"
+#include "texkit/texspace.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace texkit;
+
+namespace {
+// The footprint of a pixel whose pre-image is n x n texels of a size x size map.
+Footprint square_preimage(float n, int size) { return {n / size, 0.0f, 0.0f, n / size}; }
+}  // namespace
+
+TEST(Williams, Exercise12_11) {
+    // A 512x512 image. The chapter's level i satisfies 2^(i-1) = rho; our
+    // level index is i - 1 = log2(rho).
+    // 1. A 4x4-texel pre-image: rho = 4, i = 3, our level 2 (128x128).
+    EXPECT_FLOAT_EQ(williams_rho(square_preimage(4, 512), 512, 512), 4.0f);
+    EXPECT_FLOAT_EQ(williams_lod(square_preimage(4, 512), 512, 512), 2.0f);
+    EXPECT_EQ(level_sizes(512, 512)[2], (LevelSize{128, 128}));
+    // 2. 128x128 texels: rho = 128, i = 8, our level 7 (4x4).
+    EXPECT_FLOAT_EQ(williams_lod(square_preimage(128, 512), 512, 512), 7.0f);
+    EXPECT_EQ(level_sizes(512, 512)[7], (LevelSize{4, 4}));
+    // 3. 200x200 texels: 2^(i-1) = 200, i = 8.64: between our levels 7 (4x4)
+    //    and 8 (2x2), nearer 8; trilinear blends them 36% / 64%.
+    const float lod = williams_lod(square_preimage(200, 512), 512, 512);
+    EXPECT_NEAR(lod, std::log2(200.0f), 1e-5);
+    EXPECT_NEAR(lod + 1.0f, 8.64f, 0.01f);
+    EXPECT_EQ(int(std::lround(lod)), 8);
+}
+
+TEST(Williams, TakesTheLargerOfTheTwoPixelAxes) {
+    Footprint fp{3.0f / 64, 4.0f / 64, 1.0f / 64, 0.0f};  // |du| = 5 texels, |dv| = 1
+    EXPECT_FLOAT_EQ(williams_rho(fp, 64, 64), 5.0f);
+}
+
+TEST(Sampler, BilinearReproducesARampExactly) {
+    Image ramp = texkit_test::ramp_s(16, 4);
+    for (float s : {0.05f, 0.25f, 0.5f, 0.61f, 0.9f}) {
+        float v;
+        sample_bilinear(ramp, s, 0.5f, {Wrap::Clamp, Wrap::Clamp}, &v);
+        EXPECT_NEAR(v, s, 1e-6) << s;
+    }
+}
+
+TEST(Sampler, TCountsFromTheBottomRow) {
+    Image img(2, 2, 1);
+    img.at(0, 0)[0] = 1.0f;  // memory row 0 is the top of the picture
+    img.at(1, 0)[0] = 1.0f;
+    float top, bottom;
+    sample_nearest(img, 0.5f, 0.9f, {Wrap::Clamp, Wrap::Clamp}, &top);
+    sample_nearest(img, 0.5f, 0.1f, {Wrap::Clamp, Wrap::Clamp}, &bottom);
+    EXPECT_EQ(top, 1.0f);
+    EXPECT_EQ(bottom, 0.0f);
+    float x, y;
+    st_to_texel(0.25f, 0.75f, 2, 2, x, y);  // centre of the top-left texel
+    EXPECT_FLOAT_EQ(x, 0.0f);
+    EXPECT_FLOAT_EQ(y, 0.0f);
+}
+
+TEST(Sampler, WrapModesAtTheEdge) {
+    Image ramp = texkit_test::ramp_s(4, 1);  // 0.125 0.375 0.625 0.875
+    float v;
+    const float s = 0.0f;  // halfway between texel 3 (wrapped) and texel 0
+    sample_bilinear(ramp, s, 0.5f, {Wrap::Periodic, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.5f, 1e-6);
+    sample_bilinear(ramp, s, 0.5f, {Wrap::Clamp, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.125f, 1e-6);
+    sample_bilinear(ramp, s, 0.5f, {Wrap::Mirror, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.125f, 1e-6);
+    sample_bilinear(ramp, s, 0.5f, {Wrap::Black, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.0625f, 1e-6);
+    sample_nearest(ramp, -0.1f, 0.5f, {Wrap::Black, Wrap::Clamp}, &v);
+    EXPECT_EQ(v, 0.0f);
+    sample_nearest(ramp, 1.2f, 0.5f, {Wrap::Periodic, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.125f, 1e-6);
+    sample_nearest(ramp, 1.2f, 0.5f, {Wrap::Mirror, Wrap::Clamp}, &v);
+    EXPECT_NEAR(v, 0.875f, 1e-6);
+}
+
+TEST(Sampler, TrilinearOnACheckerboardFadesToGreyWithDistance) {
+    Image checker(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            checker.at(x, y)[0] = float((x + y) & 1);
+    MipOptions mo;
+    mo.filter = FilterKind::Box;
+    mo.wrap = {Wrap::Periodic, Wrap::Periodic};
+    Pyramid p = build_pyramid(checker, mo);
+    SampleOptions so;
+    so.wrap = mo.wrap;
+    float v;
+    // One texel per pixel, at a texel centre: level 0, the texel itself.
+    float lod = sample(p, 0.5f / 64, 0.5f / 64, square_preimage(1, 64), so, &v);
+    EXPECT_FLOAT_EQ(lod, 0.0f);
+    EXPECT_FLOAT_EQ(v, float((0 + 63) & 1));
+    // Two or more texels per pixel: every level above 0 is uniform 0.5.
+    for (float n : {2.0f, 3.0f, 8.0f, 100.0f}) {
+        lod = sample(p, 0.3f, 0.7f, square_preimage(n, 64), so, &v);
+        EXPECT_NEAR(v, 0.5f, 1e-6) << n;
+        EXPECT_NEAR(lod, std::min(std::log2(n), 6.0f), 1e-5);
+    }
+    // Halfway between level 0 and 1 at a texel centre: half texel, half grey.
+    lod = sample(p, 0.5f / 64, 0.5f / 64, square_preimage(std::sqrt(2.0f), 64), so, &v);
+    EXPECT_NEAR(lod, 0.5f, 1e-5);
+    EXPECT_NEAR(v, 0.5f * 1.0f + 0.5f * 0.5f, 1e-5);
+}
+
+TEST(Sampler, AnisotropicKeepsDetailAlongTheMinorAxis) {
+    // Vertical stripes (vary with s) seen with a footprint long in t and one
+    // texel wide in s: trilinear blurs them (lod from the major axis),
+    // anisotropic keeps them (lod from the minor axis).
+    Image stripes(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            stripes.at(x, y)[0] = float((x / 4) & 1);
+    MipOptions mo;
+    mo.filter = FilterKind::Box;
+    mo.wrap = {Wrap::Periodic, Wrap::Periodic};
+    Pyramid p = build_pyramid(stripes, mo);
+    Footprint fp{1.0f / 64, 0.0f, 0.0f, 16.0f / 64};
+    SampleOptions tri, aniso;
+    tri.wrap = aniso.wrap = mo.wrap;
+    aniso.mode = SampleMode::Anisotropic;
+    float vt, va;
+    const float s = 2.0f / 64;  // inside the first (black) stripe
+    float lt = sample(p, s, 0.5f, fp, tri, &vt);
+    float la = sample(p, s, 0.5f, fp, aniso, &va);
+    EXPECT_NEAR(lt, 4.0f, 1e-5);
+    EXPECT_NEAR(la, 0.0f, 1e-5);
+    EXPECT_NEAR(vt, 0.5f, 1e-5);
+    EXPECT_NEAR(va, 0.0f, 1e-5);
+}
+
+TEST(TexSpace, ProjectDividesByQ) {
+    TexCoord4 c{1.0f, 0.5f, 0.0f, 2.0f};
+    float s, t;
+    project(c, s, t);
+    EXPECT_FLOAT_EQ(s, 0.5f);
+    EXPECT_FLOAT_EQ(t, 0.25f);
+    float ss, tt;
+    texel_to_st(0, 0, 4, 2, ss, tt);
+    EXPECT_FLOAT_EQ(ss, 0.125f);
+    EXPECT_FLOAT_EQ(tt, 0.75f);
+}

@@ -1,0 +1,105 @@
+// mipgen: Williams MIP pyramids, filtered in linear light, written as one
+// tiled multi-resolution OpenEXR or TIFF file. All the work is in the library
+// (texkit/mipgen.h); this file only parses the command line.
+#include "texkit/cli.h"
+#include "texkit/mipgen.h"
+
+int main(int argc, char** argv) {
+    using namespace texkit;
+    MipgenOptions o;
+    std::string filter = to_string(kDefaultFilter), source = "previous", wrap = "black";
+    std::string swrap, twrap, resize = "none", fixnan = "none";
+    std::vector<int> tile = {64, 64};
+
+    CLI::App app{
+        "Builds the Williams MIP pyramid of INPUT, filtered in linear light, and writes it as "
+        "one tiled multi-resolution file: OpenEXR for .exr, TIFF for .tif/.tx.",
+        "mipgen"};
+    app.footer("Example:\n  mipgen brick.png -o brick.tx --wrap periodic\n"
+               "See mipgen(1) for the details.");
+    app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads)")
+        ->required();
+    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif or .tx")->required();
+
+    app.add_option("--filter", filter,
+                   std::string("Filter for the levels: ") + filter_words() + " (default " +
+                       to_string(kDefaultFilter) + ")")
+        ->check(CLI::IsMember({"box", "triangle", "gaussian", "mitchell", "catmull-rom",
+                               "lanczos3", "kaiser"}))
+        ->group("Filtering");
+    app.add_option("--mip-source", source,
+                   "previous: each level from the one above (Williams' pyramid, default); "
+                   "level0: each level from level 0 (sharper, slower)")
+        ->check(CLI::IsMember({"previous", "level0"}))
+        ->group("Filtering");
+    app.add_option("--wrap", wrap, "Wrap mode of both axes: black, clamp, periodic, mirror "
+                                   "(default black)")
+        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->group("Filtering");
+    app.add_option("--swrap", swrap, "Wrap mode of s (horizontal), overriding --wrap")
+        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->group("Filtering");
+    app.add_option("--twrap", twrap, "Wrap mode of t (vertical), overriding --wrap")
+        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->group("Filtering");
+    app.add_flag("--normal-map", o.mip.normal_map,
+                 "INPUT is a tangent-space normal map (RGB = N/2 + 1/2): filter the vectors "
+                 "and renormalise every level; implies --data")
+        ->group("Filtering");
+    app.add_option("--resize", resize,
+                   "Resample to a power of two first: none (default), up, down, nearest")
+        ->check(CLI::IsMember({"none", "up", "down", "nearest"}))
+        ->group("Filtering");
+    app.add_option("--fixnan", fixnan,
+                   "Repair NaN and Inf instead of refusing them: none (default), black, box3")
+        ->check(CLI::IsMember({"none", "black", "box3"}))
+        ->group("Filtering");
+
+    app.add_option("--colorspace", o.colorspace,
+                   "Colour space of INPUT when its file does not say (e.g. sRGB, linear)")
+        ->group("Colour");
+    app.add_option("--out-colorspace", o.out_colorspace,
+                   "Colour space to write (default: the input's for uint8/uint16, linear for "
+                   "half/float)")
+        ->group("Colour");
+    app.add_flag("--data", o.data,
+                 "INPUT is data (heights, normals, masks): no colour conversion at all")
+        ->group("Colour");
+
+    app.add_option("-d,--datatype", o.datatype,
+                   "Output pixel type: uint8, uint16, half, float (default: the input's; half "
+                   "for an 8/16-bit input written as .exr)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->group("Output");
+    app.add_option("--tile", tile, "Tile width and height (default 64 64)")
+        ->expected(2)
+        ->check(CLI::Range(1, 65536))
+        ->group("Output");
+    app.add_option("--compression", o.compression,
+                   "TIFF: none, zip, lzw, packbits; OpenEXR: none, rle, zip, zips, piz, pxr24, "
+                   "b44, b44a, dwaa, dwab (default zip)")
+        ->group("Output");
+    app.add_option("--levels-out", o.levels_out,
+                   "Also write each level as a file of its own; %d (or %0Nd) in the pattern is "
+                   "the level number, e.g. brick_%d.png")
+        ->group("Output");
+    app.add_option("--contact-sheet", o.contact_sheet,
+                   "Also write one picture of all the levels side by side, for review")
+        ->group("Output");
+    add_common_options(app, o.common);
+
+    return run_tool("mipgen", app, argc, argv, [&] {
+        o.mip.filter = parse_filter(filter);
+        o.mip.source = parse_mipsource(source);
+        o.mip.wrap = parse_wrapmodes(wrap);
+        if (!swrap.empty())
+            o.mip.wrap.s = parse_wrap(swrap);
+        if (!twrap.empty())
+            o.mip.wrap.t = parse_wrap(twrap);
+        o.resize = parse_resize(resize);
+        o.fixnan = parse_fixnan(fixnan);
+        o.tile_w = tile[0];
+        o.tile_h = tile[1];
+        run_mipgen(o, Log("mipgen", o.common.quiet, o.common.verbose));
+    });
+}
