@@ -5,7 +5,10 @@
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/parallel.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -223,5 +226,92 @@ std::vector<float> ColorConfig::table(const std::string& from, const std::string
         out[k] = rgb[3 * k];
     return out;
 }
+
+void ColorConfig::apply_rgb(const std::string& from, const std::string& to, float* rgb,
+                            long n) const {
+    auto cpu = impl_->cpu(from, to);
+    OCIO::PackedImageDesc desc(rgb, n, 1, 3);
+    cpu->apply(desc);
+}
+
+namespace {
+
+constexpr int kEncShift = 12;                     // table step: 2^12 float ulps
+constexpr uint32_t kEncTop = 0x43800000u;         // 256.0f
+constexpr uint32_t kEncSize = (kEncTop >> kEncShift) + 2;
+
+inline uint32_t float_bits(float v) {
+    uint32_t b;
+    std::memcpy(&b, &v, 4);
+    return b;
+}
+inline float bits_float(uint32_t b) {
+    float v;
+    std::memcpy(&v, &b, 4);
+    return v;
+}
+
+}  // namespace
+
+Encoder::Encoder(const ColorConfig& config, const std::string& to) {
+    identity_ = to.empty() || config.is_data(to) || to == config.linear();
+    if (identity_)
+        return;
+    std::vector<float> rgb(size_t(kEncSize) * 3);
+    for (uint32_t i = 0; i < kEncSize; ++i)
+        rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = bits_float(i << kEncShift);
+    config.apply_rgb(config.linear(), to, rgb.data(), long(kEncSize));
+    table_.resize(kEncSize);
+    for (uint32_t i = 0; i < kEncSize; ++i)
+        table_[i] = rgb[3 * i];
+}
+
+float Encoder::encode(float v) const {
+    if (identity_)
+        return v;
+    if (!(v > 0.0f))
+        return table_[0];
+    uint32_t b = float_bits(v);
+    if (b >= kEncTop)
+        return table_[kEncTop >> kEncShift];
+    const uint32_t i = b >> kEncShift;
+    const float lo = bits_float(i << kEncShift), hi = bits_float((i + 1) << kEncShift);
+    const float f = (v - lo) / (hi - lo);
+    return table_[i] + f * (table_[i + 1] - table_[i]);
+}
+
+template <typename T>
+void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
+                       bool unassociated, float maxcode) const {
+    auto quant = [maxcode](float e) {
+        float q = e * maxcode + 0.5f;
+        q = q < 0.0f ? 0.0f : (q > maxcode ? maxcode : q);
+        return T(q);  // truncation of a non-negative value: floor
+    };
+    for (size_t i = 0; i < npixels; ++i, src += nc, dst += nc) {
+        if (a < 0) {
+            for (int c = 0; c < nc; ++c)
+                dst[c] = quant(encode(src[c]));
+            continue;
+        }
+        const float alpha = src[a];
+        for (int c = 0; c < nc; ++c) {
+            if (c == a)
+                dst[c] = quant(alpha);
+            else if (alpha == 1.0f)
+                dst[c] = quant(encode(src[c]));
+            else if (alpha > 0.0f)
+                dst[c] = quant(unassociated ? encode(src[c] / alpha)
+                                            : alpha * encode(src[c] / alpha));
+            else
+                dst[c] = T(0);
+        }
+    }
+}
+
+template void Encoder::to_codes<uint8_t>(const float*, uint8_t*, size_t, int, int, bool,
+                                         float) const;
+template void Encoder::to_codes<uint16_t>(const float*, uint16_t*, size_t, int, int, bool,
+                                          float) const;
 
 }  // namespace texkit

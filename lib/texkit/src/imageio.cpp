@@ -245,22 +245,76 @@ std::string texture_format_for(const std::string& path) {
 
 namespace {
 
-// Copies rows [y0, y1) of img into buf and converts them to the file's space.
-void prepare_band(const Image& img, int y0, int y1, const ColorConfig& config,
-                  const std::string& to, bool convert, bool unassociated,
-                  std::vector<float>& buf, int threads) {
-    Image band;
-    band.width = img.width;
-    band.height = y1 - y0;
-    band.nchannels = img.nchannels;
-    band.alpha_channel = img.alpha_channel;
-    band.pixels.assign(img.row(y0), img.row(y0) + size_t(band.height) * img.width * img.nchannels);
-    if (unassociated)
-        unpremultiply(band);
-    if (convert)
-        config.convert(band, config.linear(), to, !unassociated, threads);
-    buf.swap(band.pixels);
+bool is_int_type(OIIO::TypeDesc t) {
+    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
 }
+
+// Turns rows [y0, y1) of a linear, premultiplied image into what the file
+// stores: integer codes through an Encoder, or floats (converted by OCIO when
+// the file's space is not linear). Returns a pointer to the band, which may
+// be the image's own memory when nothing needs converting.
+class BandConverter {
+public:
+    BandConverter(const ColorConfig& config, const std::string& to, bool convert,
+                  OIIO::TypeDesc type, bool unassociated, int threads)
+        : config_(config), to_(to), convert_(convert), type_(type),
+          unassociated_(unassociated), threads_(threads),
+          encoder_(config, convert ? to : std::string()) {}
+
+    const void* band(const Image& img, int y0, int y1) {
+        const size_t row_values = size_t(img.width) * img.nchannels;
+        const size_t n = size_t(y1 - y0) * row_values;
+        if (is_int_type(type_)) {
+            const bool u16 = type_.basetype == OIIO::TypeDesc::UINT16;
+            codes_.resize(n * (u16 ? 2 : 1));
+            OIIO::parallel_for_chunked(
+                y0, y1, 0,
+                [&](int64_t a, int64_t b) {
+                    for (int64_t y = a; y < b; ++y) {
+                        const size_t off = size_t(y - y0) * row_values;
+                        if (u16)
+                            encoder_.to_codes(img.row(int(y)),
+                                              reinterpret_cast<uint16_t*>(codes_.data()) + off,
+                                              size_t(img.width), img.nchannels,
+                                              img.alpha_channel, unassociated_, 65535.0f);
+                        else
+                            encoder_.to_codes(img.row(int(y)), codes_.data() + off,
+                                              size_t(img.width), img.nchannels,
+                                              img.alpha_channel, unassociated_, 255.0f);
+                    }
+                },
+                OIIO::paropt(threads_));
+            return codes_.data();
+        }
+        if (!convert_ && !(unassociated_ && img.alpha_channel >= 0))
+            return img.row(y0);
+        Image tmp;
+        tmp.width = img.width;
+        tmp.height = y1 - y0;
+        tmp.nchannels = img.nchannels;
+        tmp.alpha_channel = img.alpha_channel;
+        tmp.pixels.assign(img.row(y0), img.row(y0) + n);
+        if (unassociated_)
+            unpremultiply(tmp);
+        if (convert_)
+            config_.convert(tmp, config_.linear(), to_, !unassociated_, threads_);
+        floats_.swap(tmp.pixels);
+        return floats_.data();
+    }
+
+    OIIO::TypeDesc buffer_type() const { return is_int_type(type_) ? type_ : OIIO::TypeFloat; }
+
+private:
+    const ColorConfig& config_;
+    std::string to_;
+    bool convert_;
+    OIIO::TypeDesc type_;
+    bool unassociated_;
+    int threads_;
+    Encoder encoder_;
+    std::vector<unsigned char> codes_;
+    std::vector<float> floats_;
+};
 
 OIIO::ImageSpec make_spec(const Image& img, OIIO::TypeDesc type) {
     OIIO::ImageSpec spec(img.width, img.height, img.nchannels, type);
@@ -286,6 +340,7 @@ void write_texture(const std::string& path, const std::string& final_path,
                                    "; use -d half|float or a .tif/.tx output");
     const bool convert = !opts.data && !opts.colorspace.empty() &&
                          !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
+    BandConverter conv(config, opts.colorspace, convert, opts.type, false, opts.threads);
     for (size_t k = 0; k < levels.size(); ++k) {
         const Image& img = levels[k];
         OIIO::ImageSpec spec = make_spec(img, opts.type);
@@ -319,13 +374,13 @@ void write_texture(const std::string& path, const std::string& final_path,
                                                       : OIIO::ImageOutput::AppendSubimage);
         if (!out->open(path, spec, mode))
             throw Error(final_path, "cannot write: " + first_line(out->geterror()));
-        // A band of whole tile rows at a time keeps memory small.
-        const int band = std::max(opts.tile_h, 64 / opts.tile_h * opts.tile_h);
-        std::vector<float> buf;
+        // A band of whole tile rows at a time keeps memory small, and is
+        // large enough for OIIO to compress its tiles in parallel.
+        const int band = std::max(opts.tile_h, 256 / opts.tile_h * opts.tile_h);
         for (int y0 = 0; y0 < img.height; y0 += band) {
             int y1 = std::min(img.height, y0 + band);
-            prepare_band(img, y0, y1, config, opts.colorspace, convert, false, buf, opts.threads);
-            if (!out->write_tiles(0, img.width, y0, y1, 0, 1, OIIO::TypeFloat, buf.data()))
+            const void* buf = conv.band(img, y0, y1);
+            if (!out->write_tiles(0, img.width, y0, y1, 0, 1, conv.buffer_type(), buf))
                 throw Error(final_path, "cannot write: " + first_line(out->geterror()));
         }
     }
@@ -351,9 +406,9 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
         spec.attribute("oiio:ColorSpace", colorspace);
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
-    std::vector<float> buf;
-    prepare_band(img, 0, img.height, config, colorspace, convert, unassociated, buf, 0);
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeFloat, buf.data()) || !out->close())
+    BandConverter conv(config, colorspace, convert, type, unassociated, 0);
+    const void* buf = conv.band(img, 0, img.height);
+    if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
 }
 

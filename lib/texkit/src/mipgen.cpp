@@ -8,6 +8,7 @@
 #include "texkit/version.h"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/timer.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -213,7 +214,14 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     ro.threads = o.common.threads;
     SourceInfo info;
     progress.update("reading", 0, 1);
+    OIIO::Timer timer;
+    auto lap = [&timer](const char* what) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s in %.2f s", what, timer.lap());
+        return std::string(buf);
+    };
     Image img = read_image(o.input, config, ro, &info);
+    log.info(lap("read"));
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              " " + std::to_string(info.nchannels) + " channels, " + to_string(info.type) + ", " +
              (data ? std::string("data") : "colour space " + info.colorspace));
@@ -230,7 +238,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         return r;
     }
 
-    NonFinite bad = find_nonfinite(img);
+    // Integer pixels cannot be NaN or infinite.
+    NonFinite bad = is_integer_type(info.type) ? NonFinite{} : find_nonfinite(img);
     if (bad.count) {
         if (o.fixnan == FixNan::None)
             throw Error(o.input, "has " + std::to_string(bad.count) +
@@ -260,6 +269,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     Pyramid levels = build_pyramid(std::move(img), mo, [&](int done, int total) {
         progress.update("filtering levels", done, total);
     });
+    log.info(lap("filtered the levels"));
 
     // 4. Output type and colour space.
     if (o.datatype.empty())
@@ -299,6 +309,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     progress.update("writing", 0, 1);
     AtomicFile& main = temp_for(o.output);
     write_texture(main.temp_path(), o.output, levels, config, wo);
+    log.info(lap("wrote the texture"));
 
     if (!o.levels_out.empty()) {
         std::vector<std::string> names;

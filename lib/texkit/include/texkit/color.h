@@ -51,12 +51,44 @@ public:
     std::vector<float> table(const std::string& from, const std::string& to,
                              int n) const;
 
+    // The OCIO processor from -> to applied to n float values spaced by
+    // float bit pattern (see Encoder); exposed for Encoder.
+    void apply_rgb(const std::string& from, const std::string& to, float* rgb, long n) const;
+
     // The bundled default config, as OCIO text.
     static const char* config_text();
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
+};
+
+// Linear float -> integer codes of an output colour space, for 8- and 16-bit
+// files. The encoding curve is tabulated by OCIO once, at every 2^12-th float
+// bit pattern over [0, 256], and interpolated linearly in between: relative
+// spacing 2^-11, so the table differs from OCIO's own float result by about
+// 1e-8 (far below half a 16-bit code), and an 8- or 16-bit sRGB input comes
+// back to its own codes exactly. Per channel it is one table lookup instead of
+// a powf, which is what makes writing 8-bit sRGB levels cheap.
+//
+// Alpha: colour in memory is premultiplied; the file gets the associated
+// convention of TIFF and OpenEXR, code = round(max * a * encode(c / a)), or
+// with unassociated true (PNG), round(max * encode(c / a)).
+class Encoder {
+public:
+    // to: the file's colour space; "" or a data space: no conversion.
+    Encoder(const ColorConfig& config, const std::string& to);
+    float encode(float linear) const;  // one colour value
+    // Converts n pixels of nc channels (alpha at index a, or -1) to codes
+    // 0..maxcode (255 or 65535) of type T.
+    template <typename T>
+    void to_codes(const float* src, T* dst, size_t npixels, int nc, int a, bool unassociated,
+                  float maxcode) const;
+    bool identity() const { return identity_; }
+
+private:
+    std::vector<float> table_;
+    bool identity_ = true;
 };
 
 }  // namespace texkit
