@@ -294,15 +294,20 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
                 dst[c] = quant(encode(src[c]));
             continue;
         }
+        // Associated codes are premultiplied by the alpha CODE, so that a
+        // reader's colour / alpha gives back encode(c / a) as closely as the
+        // codes allow, and an opaque white stays exactly equal to its alpha.
         const float alpha = src[a];
+        const T acode = quant(alpha);
+        const float afrac = float(acode) / maxcode;
         for (int c = 0; c < nc; ++c) {
             if (c == a)
-                dst[c] = quant(alpha);
+                dst[c] = acode;
             else if (alpha == 1.0f)
                 dst[c] = quant(encode(src[c]));
             else if (alpha > 0.0f)
                 dst[c] = quant(unassociated ? encode(src[c] / alpha)
-                                            : alpha * encode(src[c] / alpha));
+                                            : afrac * encode(src[c] / alpha));
             else
                 dst[c] = T(0);
         }

@@ -5,10 +5,13 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/parallel.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace texkit {
@@ -39,6 +42,33 @@ void check_input_file(const std::string& path) {
     if (st.st_size == 0)
         throw Error(path, "is empty (0 bytes)");
 }
+
+// Some codecs (libpng) print their own complaints on stderr before
+// OpenImageIO reports the same error to us; texkit says it in one line.
+// This keeps stderr closed while a file is opened and decoded.
+class QuietStderr {
+public:
+    QuietStderr() {
+        std::fflush(stderr);
+        saved_ = ::dup(2);
+        int devnull = ::open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && devnull >= 0)
+            ::dup2(devnull, 2);
+        if (devnull >= 0)
+            ::close(devnull);
+    }
+    ~QuietStderr() {
+        if (saved_ >= 0) {
+            ::dup2(saved_, 2);
+            ::close(saved_);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_ = -1;
+};
 
 bool starts_with(const std::string& s, const char* prefix) {
     return s.compare(0, std::strlen(prefix), prefix) == 0;
@@ -99,6 +129,7 @@ std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& conf
 
 OIIO::ImageSpec read_spec(const std::string& path) {
     check_input_file(path);
+    QuietStderr quiet;
     auto in = OIIO::ImageInput::open(path);
     if (!in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
@@ -123,6 +154,7 @@ OIIO::ImageSpec read_spec(const std::string& path) {
 Image read_image(const std::string& path, const ColorConfig& config,
                  const ReadOptions& opts, SourceInfo* info) {
     check_input_file(path);
+    QuietStderr quiet;
     OIIO::ImageSpec hints;
     hints.attribute("oiio:UnassociatedAlpha", 1);  // convert colour before premultiplying
     auto in = OIIO::ImageInput::open(path, &hints);
@@ -316,6 +348,33 @@ private:
     std::vector<float> floats_;
 };
 
+// TIFF stores whole tiles, and OpenImageIO pads the edge tiles of a level
+// with whatever its scratch memory holds. Handing it zero-padded tiles one by
+// one keeps the file the same bytes from run to run.
+bool write_padded_tiles(OIIO::ImageOutput& out, const Image& img, int y0, int y1,
+                        const void* band, OIIO::TypeDesc type) {
+    const OIIO::ImageSpec& spec = out.spec();
+    const int tw = spec.tile_width, th = spec.tile_height, nc = img.nchannels;
+    const size_t px = type.size() * size_t(nc);
+    const size_t band_row = px * size_t(img.width);
+    std::vector<unsigned char> tile(px * size_t(tw) * size_t(th));
+    const auto* src = static_cast<const unsigned char*>(band);
+    for (int ty = y0; ty < y1; ty += th) {
+        const int h = std::min(th, y1 - ty);
+        for (int tx = 0; tx < img.width; tx += tw) {
+            const int w = std::min(tw, img.width - tx);
+            if (w < tw || h < th)
+                std::fill(tile.begin(), tile.end(), 0);
+            for (int y = 0; y < h; ++y)
+                std::memcpy(tile.data() + size_t(y) * tw * px,
+                            src + size_t(ty - y0 + y) * band_row + size_t(tx) * px, size_t(w) * px);
+            if (!out.write_tile(tx, ty, 0, type, tile.data()))
+                return false;
+        }
+    }
+    return true;
+}
+
 OIIO::ImageSpec make_spec(const Image& img, OIIO::TypeDesc type) {
     OIIO::ImageSpec spec(img.width, img.height, img.nchannels, type);
     spec.channelnames = img.channelnames;
@@ -380,8 +439,12 @@ void write_texture(const std::string& path, const std::string& final_path,
         for (int y0 = 0; y0 < img.height; y0 += band) {
             int y1 = std::min(img.height, y0 + band);
             const void* buf = conv.band(img, y0, y1);
-            if (!out->write_tiles(0, img.width, y0, y1, 0, 1, conv.buffer_type(), buf))
+            if (format == "tiff") {
+                if (!write_padded_tiles(*out, img, y0, y1, buf, conv.buffer_type()))
+                    throw Error(final_path, "cannot write: " + first_line(out->geterror()));
+            } else if (!out->write_tiles(0, img.width, y0, y1, 0, 1, conv.buffer_type(), buf)) {
                 throw Error(final_path, "cannot write: " + first_line(out->geterror()));
+            }
         }
     }
     if (!out->close())

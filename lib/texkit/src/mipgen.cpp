@@ -10,7 +10,10 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/timer.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -120,6 +123,20 @@ Image contact_sheet(const Pyramid& levels) {
         x0 += l.width + gap;
     }
     return sheet;
+}
+
+// The input's modification time, "YYYY:MM:DD HH:MM:SS" in UTC, for the
+// DateTime tag: like maketx, and unlike "now", it keeps the bytes the same
+// from run to run.
+std::string source_datetime(const std::string& path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0)
+        return "";
+    std::tm tm{};
+    gmtime_r(&st.st_mtime, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+    return buf;
 }
 
 void write_text_file(const std::string& path, const std::string& final_path,
@@ -292,6 +309,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     wo.format = format;
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
+    wo.attributes.attribute("DateTime", source_datetime(o.input));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));

@@ -1,0 +1,17 @@
+# A missing, empty, truncated or non-image input exits 1 with one line that
+# names the file, and leaves no output and no temporary.
+source "$TEXKIT_CLI_LIB"
+make_checker full.png 256
+head -c 300 full.png >truncated.png
+: >empty.png
+echo "not an image" >text.png
+oiiotool --pattern noise 512x512 3 -d half -o full.exr
+head -c 4000 full.exr >truncated.exr
+mkdir folder.png
+for f in missing.png empty.png truncated.png text.png truncated.exr folder.png; do
+  expect_exit 1 mipgen "$f" -o out.tx --depfile out.d --levels-out 'lvl_%d.png' --contact-sheet sheet.png
+  expect_one_line_error mipgen "$f"
+  expect_no_file out.tx out.d lvl_0.png sheet.png
+  expect_no_temporaries
+done
+grep -q "empty" <(mipgen empty.png -o out.tx 2>&1) || fail "empty input: message does not say empty"
