@@ -166,27 +166,36 @@ AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
 
 Image resample(const Image& img, int w, int h, FilterKind f, WrapModes wrap,
                int threads) {
+    Image out = resample(ImageRows(img), w, h, f, wrap, threads);
+    out.metadata = img.metadata;
+    return out;
+}
+
+Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
+               int threads) {
     if (w <= 0 || h <= 0)
         throw Error("", "resample to an empty size");
-    Image out(w, h, img.nchannels);
-    out.copy_layout_from(img);
-    const AxisWeights wx = axis_weights(f, img.width, w, wrap.s);
-    const AxisWeights wy = axis_weights(f, img.height, h, wrap.t);
-    const int nc = img.nchannels;
-    const size_t in_row = size_t(img.width) * nc;
+    const int nc = src.nchannels();
+    Image out(w, h, nc);
+    out.channelnames = src.channelnames();
+    out.alpha_channel = src.alpha_channel();
+    const AxisWeights wx = axis_weights(f, src.width(), w, wrap.s);
+    const AxisWeights wy = axis_weights(f, src.height(), h, wrap.t);
+    const size_t in_row = size_t(src.width()) * nc;
     // Vertical pass into a per-task row buffer, then the horizontal pass: no
-    // full-size temporary, and each output row depends only on its own taps.
+    // full-size temporary, and each output row depends only on its own taps,
+    // summed in a fixed order, so the thread count cannot change a bit.
     OIIO::parallel_for_chunked(
         0, h, 0,
         [&](int64_t y0, int64_t y1) {
-            std::vector<float> tmp(in_row);
+            std::vector<float> tmp(in_row), scratch;
             for (int64_t y = y0; y < y1; ++y) {
                 std::fill(tmp.begin(), tmp.end(), 0.0f);
                 for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
                     const float wgt = wy.weight[k];
-                    const float* src = img.row(wy.index[k]);
+                    const float* s = src.row(wy.index[k], scratch);
                     for (size_t i = 0; i < in_row; ++i)
-                        tmp[i] += wgt * src[i];
+                        tmp[i] += wgt * s[i];
                 }
                 float* dst = out.row(int(y));
                 for (int x = 0; x < w; ++x) {

@@ -1,6 +1,7 @@
 #include "texkit/imageio.h"
 
 #include "texkit/error.h"
+#include "texkit/provenance.h"
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/parallel.h>
@@ -105,15 +106,6 @@ bool is_unsigned_int(OIIO::TypeDesc t) {
     return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
 }
 
-// Converts one band of integer samples to float through per-channel tables.
-template <typename T>
-void map_band(const T* src, float* dst, size_t npix, int nc,
-              const std::vector<const float*>& tables) {
-    for (size_t i = 0; i < npix; ++i)
-        for (int c = 0; c < nc; ++c)
-            dst[i * nc + c] = tables[c][src[i * nc + c]];
-}
-
 }  // namespace
 
 std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& config) {
@@ -151,96 +143,195 @@ OIIO::ImageSpec read_spec(const std::string& path) {
     return spec;
 }
 
-Image read_image(const std::string& path, const ColorConfig& config,
-                 const ReadOptions& opts, SourceInfo* info) {
+namespace {
+
+// What read_image() and SourceCodes::read() decide from the header.
+struct OpenedInput {
+    std::unique_ptr<OIIO::ImageInput> in;
+    OIIO::ImageSpec spec;
+    std::string from;        // the file's colour space ("" for data)
+    bool convert = false;    // from != linear
+    bool unassociated = false;
+};
+
+OpenedInput open_input(const std::string& path, const ColorConfig& config,
+                       const ReadOptions& opts) {
     check_input_file(path);
-    QuietStderr quiet;
+    OpenedInput r;
     OIIO::ImageSpec hints;
     hints.attribute("oiio:UnassociatedAlpha", 1);  // convert colour before premultiplying
-    auto in = OIIO::ImageInput::open(path, &hints);
-    if (!in)
+    r.in = OIIO::ImageInput::open(path, &hints);
+    if (!r.in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
-    const OIIO::ImageSpec spec = in->spec();
-    check_limits(path, spec, opts.limits);
-
-    // Colour space of the file, and whether a conversion is needed.
-    std::string from;
-    bool convert = false;
+    r.spec = r.in->spec();
+    check_limits(path, r.spec, opts.limits);
     if (!opts.data) {
         if (!opts.colorspace.empty()) {
-            from = config.resolve(opts.colorspace);
-            if (from.empty())
+            r.from = config.resolve(opts.colorspace);
+            if (r.from.empty())
                 throw UsageError("--colorspace", "'" + opts.colorspace +
                                                      "' is not a colour space of the OCIO config (" +
                                                      config.source() + ")");
         } else {
-            from = file_colorspace(spec, config);
-            if (config.resolve(from).empty())
-                throw Error(path, "its colour space '" + from +
+            r.from = file_colorspace(r.spec, config);
+            if (config.resolve(r.from).empty())
+                throw Error(path, "its colour space '" + r.from +
                                       "' is not in the OCIO config; say what it is with "
                                       "--colorspace NAME, or use --data");
         }
-        convert = !config.is_data(from) && from != config.linear();
+        if (config.is_data(r.from))
+            r.from.clear();
+        r.convert = !r.from.empty() && r.from != config.linear();
     }
-    const bool unassociated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+    r.unassociated = r.spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+    return r;
+}
 
+void fill_info(OpenedInput& r, SourceInfo* info) {
+    if (!info)
+        return;
+    info->format = r.in->format_name();
+    info->type = r.spec.format;
+    info->colorspace = r.from;
+    info->width = r.spec.width;
+    info->height = r.spec.height;
+    info->nchannels = r.spec.nchannels;
+    int levels = 1;
+    while (r.in->seek_subimage(0, levels))
+        ++levels;
+    info->nlevels = levels;
+}
+
+}  // namespace
+
+std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const ColorConfig& config,
+                                               const ReadOptions& opts, SourceInfo* info) {
+    QuietStderr quiet;
+    OpenedInput r = open_input(path, config, opts);
+    const OIIO::ImageSpec& spec = r.spec;
+    const int a = spec.alpha_channel;
+    if (!is_unsigned_int(spec.format) || spec.tile_width != 0 ||
+        !(r.unassociated || a < 0 || !r.convert))
+        return nullptr;
+    std::unique_ptr<SourceCodes> src(new SourceCodes);
+    src->width_ = spec.width;
+    src->height_ = spec.height;
+    src->nchannels_ = spec.nchannels;
+    src->alpha_ = a;
+    src->names_ = spec.channelnames;
+    src->type_ = spec.format.basetype == OIIO::TypeDesc::UINT16 ? OIIO::TypeDesc::UINT16
+                                                                 : OIIO::TypeDesc::UINT8;
+    src->colorspace_ = r.from;
+    src->unassociated_ = r.unassociated && a >= 0;
+    const int n = src->type_ == OIIO::TypeDesc::UINT16 ? 65536 : 256;
+    std::vector<float> ident = config.table(config.linear(), config.linear(), n);
+    std::vector<float> colour = r.convert ? config.table(r.from, config.linear(), n) : ident;
+    for (int c = 0; c < spec.nchannels; ++c)
+        src->tables_.push_back(c < 3 && c != a ? colour : ident);
+    src->codes_.resize(src->row_bytes() * size_t(spec.height));
+    if (!r.in->read_image(0, 0, 0, spec.nchannels, src->type_, src->codes_.data()))
+        throw Error(path, "cannot read pixels (truncated or corrupt?): " +
+                              first_line(r.in->geterror()));
+    fill_info(r, info);
+    return src;
+}
+
+const float* SourceCodes::row(int y, std::vector<float>& scratch) const {
+    const size_t n = size_t(width_) * nchannels_;
+    scratch.resize(n);
+    float* out = scratch.data();
+    const int nc = nchannels_;
+    const std::vector<float>* t = tables_.data();
+    if (type_ == OIIO::TypeDesc::UINT16) {
+        const uint16_t* in = reinterpret_cast<const uint16_t*>(codes_.data() + row_bytes() * y);
+        for (size_t i = 0; i < n; ++i)
+            out[i] = t[i % nc][in[i]];
+    } else {
+        const uint8_t* in = codes_.data() + row_bytes() * y;
+        for (size_t i = 0; i < n; ++i)
+            out[i] = t[i % nc][in[i]];
+    }
+    if (unassociated_)
+        for (int x = 0; x < width_; ++x) {
+            float* p = out + size_t(x) * nc;
+            for (int c = 0; c < nc; ++c)
+                if (c != alpha_)
+                    p[c] *= p[alpha_];
+        }
+    return out;
+}
+
+bool SourceCodes::codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs,
+                        bool unassociated, void* dst) const {
+    if (t.basetype != type_.basetype || cs != colorspace_)
+        return false;
+    const size_t bytes = row_bytes() * size_t(y1 - y0);
+    const unsigned char* src = codes_.data() + row_bytes() * size_t(y0);
+    if (alpha_ < 0 || unassociated == unassociated_) {
+        std::memcpy(dst, src, bytes);
+        return true;
+    }
+    if (!unassociated_)
+        return false;  // never: associated sources are not kept as codes
+    // Unassociated codes to associated: colour code times the alpha code.
+    auto assoc = [&](auto* out, const auto* in, uint32_t maxcode) {
+        const size_t npix = size_t(width_) * size_t(y1 - y0);
+        const int nc = nchannels_, a = alpha_;
+        for (size_t i = 0; i < npix; ++i, in += nc, out += nc)
+            for (int c = 0; c < nc; ++c)
+                out[c] = c == a ? in[c]
+                                : (uint32_t(in[c]) * in[a] * 2 + maxcode) / (2 * maxcode);
+    };
+    if (type_ == OIIO::TypeDesc::UINT16)
+        assoc(static_cast<uint16_t*>(dst), reinterpret_cast<const uint16_t*>(src), 65535u);
+    else
+        assoc(static_cast<uint8_t*>(dst), src, 255u);
+    return true;
+}
+
+std::string SourceCodes::hash() const {
+    std::string layout = std::to_string(width_) + "x" + std::to_string(height_) + "x" +
+                         std::to_string(nchannels_) + ":" + type_.c_str();
+    for (const auto& n : names_)
+        layout += ":" + n;
+    return hash_bytes(codes_.data(), codes_.size(), layout);
+}
+
+Image SourceCodes::to_image(int threads) const {
+    Image img(width_, height_, nchannels_);
+    img.channelnames = names_;
+    img.alpha_channel = alpha_;
+    OIIO::parallel_for_chunked(
+        0, height_, 0,
+        [&](int64_t y0, int64_t y1) {
+            std::vector<float> scratch;
+            for (int64_t y = y0; y < y1; ++y) {
+                const float* r = row(int(y), scratch);
+                std::copy(r, r + size_t(width_) * nchannels_, img.row(int(y)));
+            }
+        },
+        OIIO::paropt(threads));
+    return img;
+}
+
+Image read_image(const std::string& path, const ColorConfig& config,
+                 const ReadOptions& opts, SourceInfo* info) {
+    if (auto codes = SourceCodes::read(path, config, opts, info))
+        return codes->to_image(opts.threads);
+    QuietStderr quiet;
+    OpenedInput r = open_input(path, config, opts);
+    const OIIO::ImageSpec& spec = r.spec;
     Image img(spec.width, spec.height, spec.nchannels);
     img.channelnames = spec.channelnames;
     img.alpha_channel = spec.alpha_channel;
-    const int nc = spec.nchannels;
-    const int a = spec.alpha_channel;
-
-    if (is_unsigned_int(spec.format) && spec.tile_width == 0 &&
-        (unassociated || a < 0 || !convert)) {
-        // Fast exact path: integer samples through OCIO-built tables, in bands.
-        const bool u16 = spec.format.basetype == OIIO::TypeDesc::UINT16;
-        const int n = u16 ? 65536 : 256;
-        std::vector<float> ident = config.table(config.linear(), config.linear(), n);
-        std::vector<float> colour = convert ? config.table(from, config.linear(), n) : ident;
-        std::vector<const float*> tables(size_t(nc), ident.data());
-        for (int c = 0; c < std::min(nc, 3); ++c)
-            if (c != a)
-                tables[c] = colour.data();
-        if (nc == 2 && a == 1)
-            tables[0] = colour.data();
-        const int band = 64;
-        std::vector<unsigned char> buf(size_t(band) * spec.width * nc * (u16 ? 2 : 1));
-        for (int y0 = 0; y0 < spec.height; y0 += band) {
-            int y1 = std::min(spec.height, y0 + band);
-            if (!in->read_scanlines(0, 0, y0 + spec.y, y1 + spec.y, 0, 0, nc, spec.format,
-                                    buf.data()))
-                throw Error(path, "cannot read pixels (truncated or corrupt?): " +
-                                      first_line(in->geterror()));
-            size_t npix = size_t(y1 - y0) * spec.width;
-            float* dst = img.row(y0);
-            if (u16)
-                map_band(reinterpret_cast<const uint16_t*>(buf.data()), dst, npix, nc, tables);
-            else
-                map_band(buf.data(), dst, npix, nc, tables);
-        }
-    } else {
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeFloat, img.pixels.data()))
-            throw Error(path, "cannot read pixels (truncated or corrupt?): " +
-                                  first_line(in->geterror()));
-        if (convert)
-            config.convert(img, from, config.linear(), !unassociated, opts.threads);
-    }
-    if (unassociated || a < 0)
+    if (!r.in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+        throw Error(path, "cannot read pixels (truncated or corrupt?): " +
+                              first_line(r.in->geterror()));
+    if (r.convert)
+        config.convert(img, r.from, config.linear(), !r.unassociated, opts.threads);
+    if (r.unassociated && img.alpha_channel >= 0)
         premultiply(img);
-
-    if (info) {
-        info->format = in->format_name();
-        info->type = spec.format;
-        info->colorspace = opts.data ? std::string() : from;
-        info->width = spec.width;
-        info->height = spec.height;
-        info->nchannels = nc;
-        int levels = 1;
-        while (in->seek_subimage(0, levels))
-            ++levels;
-        info->nlevels = levels;
-    }
-    in->close();
+    fill_info(r, info);
     return img;
 }
 
@@ -293,39 +384,44 @@ public:
           unassociated_(unassociated), threads_(threads),
           encoder_(config, convert ? to : std::string()) {}
 
-    const void* band(const Image& img, int y0, int y1) {
-        const size_t row_values = size_t(img.width) * img.nchannels;
+    const void* band(const RowSource& img, int y0, int y1) {
+        const int w = img.width(), nc = img.nchannels(), a = img.alpha_channel();
+        const size_t row_values = size_t(w) * nc;
         const size_t n = size_t(y1 - y0) * row_values;
         if (is_int_type(type_)) {
             const bool u16 = type_.basetype == OIIO::TypeDesc::UINT16;
             codes_.resize(n * (u16 ? 2 : 1));
+            if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
+                          codes_.data()))
+                return codes_.data();
             OIIO::parallel_for_chunked(
                 y0, y1, 0,
-                [&](int64_t a, int64_t b) {
-                    for (int64_t y = a; y < b; ++y) {
+                [&](int64_t b0, int64_t b1) {
+                    std::vector<float> scratch;
+                    for (int64_t y = b0; y < b1; ++y) {
                         const size_t off = size_t(y - y0) * row_values;
+                        const float* src = img.row(int(y), scratch);
                         if (u16)
-                            encoder_.to_codes(img.row(int(y)),
-                                              reinterpret_cast<uint16_t*>(codes_.data()) + off,
-                                              size_t(img.width), img.nchannels,
-                                              img.alpha_channel, unassociated_, 65535.0f);
+                            encoder_.to_codes(src, reinterpret_cast<uint16_t*>(codes_.data()) + off,
+                                              size_t(w), nc, a, unassociated_, 65535.0f);
                         else
-                            encoder_.to_codes(img.row(int(y)), codes_.data() + off,
-                                              size_t(img.width), img.nchannels,
-                                              img.alpha_channel, unassociated_, 255.0f);
+                            encoder_.to_codes(src, codes_.data() + off, size_t(w), nc, a,
+                                              unassociated_, 255.0f);
                     }
                 },
                 OIIO::paropt(threads_));
             return codes_.data();
         }
-        if (!convert_ && !(unassociated_ && img.alpha_channel >= 0))
-            return img.row(y0);
-        Image tmp;
-        tmp.width = img.width;
-        tmp.height = y1 - y0;
-        tmp.nchannels = img.nchannels;
-        tmp.alpha_channel = img.alpha_channel;
-        tmp.pixels.assign(img.row(y0), img.row(y0) + n);
+        const bool plain = !convert_ && !(unassociated_ && a >= 0);
+        if (plain && img.contiguous())
+            return img.contiguous() + size_t(y0) * row_values;
+        Image tmp(w, y1 - y0, nc);
+        tmp.alpha_channel = a;
+        std::vector<float> scratch;
+        for (int y = y0; y < y1; ++y) {
+            const float* r = img.row(y, scratch);
+            std::copy(r, r + row_values, tmp.row(y - y0));
+        }
         if (unassociated_)
             unpremultiply(tmp);
         if (convert_)
@@ -351,18 +447,18 @@ private:
 // TIFF stores whole tiles, and OpenImageIO pads the edge tiles of a level
 // with whatever its scratch memory holds. Handing it zero-padded tiles one by
 // one keeps the file the same bytes from run to run.
-bool write_padded_tiles(OIIO::ImageOutput& out, const Image& img, int y0, int y1,
-                        const void* band, OIIO::TypeDesc type) {
+bool write_padded_tiles(OIIO::ImageOutput& out, int width, int y0, int y1, const void* band,
+                        OIIO::TypeDesc type) {
     const OIIO::ImageSpec& spec = out.spec();
-    const int tw = spec.tile_width, th = spec.tile_height, nc = img.nchannels;
+    const int tw = spec.tile_width, th = spec.tile_height, nc = spec.nchannels;
     const size_t px = type.size() * size_t(nc);
-    const size_t band_row = px * size_t(img.width);
+    const size_t band_row = px * size_t(width);
     std::vector<unsigned char> tile(px * size_t(tw) * size_t(th));
     const auto* src = static_cast<const unsigned char*>(band);
     for (int ty = y0; ty < y1; ty += th) {
         const int h = std::min(th, y1 - ty);
-        for (int tx = 0; tx < img.width; tx += tw) {
-            const int w = std::min(tw, img.width - tx);
+        for (int tx = 0; tx < width; tx += tw) {
+            const int w = std::min(tw, width - tx);
             if (w < tw || h < th)
                 std::fill(tile.begin(), tile.end(), 0);
             for (int y = 0; y < h; ++y)
@@ -375,10 +471,10 @@ bool write_padded_tiles(OIIO::ImageOutput& out, const Image& img, int y0, int y1
     return true;
 }
 
-OIIO::ImageSpec make_spec(const Image& img, OIIO::TypeDesc type) {
-    OIIO::ImageSpec spec(img.width, img.height, img.nchannels, type);
-    spec.channelnames = img.channelnames;
-    spec.alpha_channel = img.alpha_channel;
+OIIO::ImageSpec make_spec(const RowSource& img, OIIO::TypeDesc type) {
+    OIIO::ImageSpec spec(img.width(), img.height(), img.nchannels(), type);
+    spec.channelnames = img.channelnames();
+    spec.alpha_channel = img.alpha_channel();
     return spec;
 }
 
@@ -387,68 +483,118 @@ OIIO::ImageSpec make_spec(const Image& img, OIIO::TypeDesc type) {
 void write_texture(const std::string& path, const std::string& final_path,
                    const std::vector<Image>& levels, const ColorConfig& config,
                    const TextureWriteOptions& opts) {
-    if (levels.empty())
-        throw Error(final_path, "nothing to write");
-    const std::string format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out)
-        throw Error(final_path, "no OpenImageIO writer for '" + format + "'");
-    if (format == "openexr" && (opts.type.basetype == OIIO::TypeDesc::UINT8 ||
-                                opts.type.basetype == OIIO::TypeDesc::UINT16))
+    std::vector<ImageRows> rows;
+    rows.reserve(levels.size());
+    std::vector<const RowSource*> ptrs;
+    for (const auto& l : levels) {
+        rows.emplace_back(l);
+        ptrs.push_back(&rows.back());
+    }
+    write_texture(path, final_path, ptrs, config, opts);
+}
+
+struct TextureWriter::Impl {
+    std::string path, final_path, format;
+    const ColorConfig& config;
+    TextureWriteOptions opts;
+    std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<BandConverter> conv;
+    int nlevels = 0;
+    bool closed = false;
+    Impl(const ColorConfig& c) : config(c) {}
+};
+
+TextureWriter::TextureWriter(const std::string& path, const std::string& final_path,
+                             const ColorConfig& config, const TextureWriteOptions& opts)
+    : impl_(std::make_unique<Impl>(config)) {
+    Impl& m = *impl_;
+    m.path = path;
+    m.final_path = final_path;
+    m.opts = opts;
+    m.format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
+    if (m.format == "openexr" && is_int_type(opts.type))
         throw UsageError(final_path, "OpenEXR holds half or float, not " + to_string(opts.type) +
-                                   "; use -d half|float or a .tif/.tx output");
+                                         "; use -d half|float or a .tif/.tx output");
+    m.out = OIIO::ImageOutput::create(m.format);
+    if (!m.out)
+        throw Error(final_path, "no OpenImageIO writer for '" + m.format + "'");
     const bool convert = !opts.data && !opts.colorspace.empty() &&
                          !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
-    BandConverter conv(config, opts.colorspace, convert, opts.type, false, opts.threads);
-    for (size_t k = 0; k < levels.size(); ++k) {
-        const Image& img = levels[k];
-        OIIO::ImageSpec spec = make_spec(img, opts.type);
-        spec.tile_width = opts.tile_w;
-        spec.tile_height = opts.tile_h;
-        spec.tile_depth = 1;
-        spec.attribute("compression", opts.compression);
-        // OpenImageIO's writers store levels only for a texture.
-        spec.attribute("textureformat", "Plain Texture");
-        if (format == "openexr") {
-            spec.attribute("openexr:levelmode", 1);      // MIPMAP_LEVELS
-            spec.attribute("openexr:roundingmode", 0);   // ROUND_DOWN
-        }
-        for (const auto& p : opts.attributes)
-            spec.attribute(p.name().string(), p.type(), p.data());
-        if (format == "tiff") {
-            // TIFF has no free-form attributes: carry texkit's in the
-            // ImageDescription, one "name=value" a line (maketx does the same
-            // with its oiio:SHA-1); read_spec() turns them back.
-            std::string desc;
-            for (const auto& p : opts.attributes)
-                if (starts_with(p.name().string(), "texkit:"))
-                    desc += p.name().string() + "=" + p.get_string() + "\n";
-            if (!desc.empty())
-                spec.attribute("ImageDescription", desc);
-        }
-        // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages
-        // that readers treat as levels of a "textureformat" file (as maketx).
-        auto mode = k == 0 ? OIIO::ImageOutput::Create
-                           : (out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
-                                                      : OIIO::ImageOutput::AppendSubimage);
-        if (!out->open(path, spec, mode))
-            throw Error(final_path, "cannot write: " + first_line(out->geterror()));
-        // A band of whole tile rows at a time keeps memory small, and is
-        // large enough for OIIO to compress its tiles in parallel.
-        const int band = std::max(opts.tile_h, 256 / opts.tile_h * opts.tile_h);
-        for (int y0 = 0; y0 < img.height; y0 += band) {
-            int y1 = std::min(img.height, y0 + band);
-            const void* buf = conv.band(img, y0, y1);
-            if (format == "tiff") {
-                if (!write_padded_tiles(*out, img, y0, y1, buf, conv.buffer_type()))
-                    throw Error(final_path, "cannot write: " + first_line(out->geterror()));
-            } else if (!out->write_tiles(0, img.width, y0, y1, 0, 1, conv.buffer_type(), buf)) {
-                throw Error(final_path, "cannot write: " + first_line(out->geterror()));
-            }
-        }
+    m.conv = std::make_unique<BandConverter>(config, opts.colorspace, convert, opts.type, false,
+                                             opts.threads);
+}
+
+TextureWriter::~TextureWriter() {
+    if (impl_ && impl_->out && !impl_->closed)
+        impl_->out->close();  // the caller's AtomicFile removes what is left
+}
+
+void TextureWriter::add_level(const RowSource& img) {
+    Impl& m = *impl_;
+    const TextureWriteOptions& opts = m.opts;
+    OIIO::ImageSpec spec = make_spec(img, opts.type);
+    spec.tile_width = opts.tile_w;
+    spec.tile_height = opts.tile_h;
+    spec.tile_depth = 1;
+    spec.attribute("compression", opts.compression);
+    // OpenImageIO's writers store levels only for a texture.
+    spec.attribute("textureformat", "Plain Texture");
+    if (m.format == "openexr") {
+        spec.attribute("openexr:levelmode", 1);     // MIPMAP_LEVELS
+        spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN
     }
-    if (!out->close())
-        throw Error(final_path, "cannot finish writing: " + first_line(out->geterror()));
+    for (const auto& p : opts.attributes)
+        spec.attribute(p.name().string(), p.type(), p.data());
+    if (m.format == "tiff") {
+        // TIFF has no free-form attributes: carry texkit's in the
+        // ImageDescription, one "name=value" a line (maketx does the same
+        // with its oiio:SHA-1); read_spec() turns them back.
+        std::string desc;
+        for (const auto& p : opts.attributes)
+            if (starts_with(p.name().string(), "texkit:"))
+                desc += p.name().string() + "=" + p.get_string() + "\n";
+        if (!desc.empty())
+            spec.attribute("ImageDescription", desc);
+    }
+    // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages that
+    // readers treat as the levels of a "textureformat" file (as maketx does).
+    auto mode = m.nlevels == 0 ? OIIO::ImageOutput::Create
+                               : (m.out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
+                                                            : OIIO::ImageOutput::AppendSubimage);
+    if (!m.out->open(m.path, spec, mode))
+        throw Error(m.final_path, "cannot write: " + first_line(m.out->geterror()));
+    // A band of whole tile rows at a time keeps memory small.
+    const int band = std::max(opts.tile_h, 256 / opts.tile_h * opts.tile_h);
+    for (int y0 = 0; y0 < img.height(); y0 += band) {
+        int y1 = std::min(img.height(), y0 + band);
+        const void* buf = m.conv->band(img, y0, y1);
+        bool ok = m.format == "tiff"
+                      ? write_padded_tiles(*m.out, img.width(), y0, y1, buf, m.conv->buffer_type())
+                      : m.out->write_tiles(0, img.width(), y0, y1, 0, 1, m.conv->buffer_type(), buf);
+        if (!ok)
+            throw Error(m.final_path, "cannot write: " + first_line(m.out->geterror()));
+    }
+    ++m.nlevels;
+}
+
+void TextureWriter::close() {
+    Impl& m = *impl_;
+    if (m.nlevels == 0)
+        throw Error(m.final_path, "nothing to write");
+    m.closed = true;
+    if (!m.out->close())
+        throw Error(m.final_path, "cannot finish writing: " + first_line(m.out->geterror()));
+}
+
+void write_texture(const std::string& path, const std::string& final_path,
+                   const std::vector<const RowSource*>& levels, const ColorConfig& config,
+                   const TextureWriteOptions& opts) {
+    if (levels.empty())
+        throw Error(final_path, "nothing to write");
+    TextureWriter w(path, final_path, config, opts);
+    for (const RowSource* l : levels)
+        w.add_level(*l);
+    w.close();
 }
 
 void write_flat(const std::string& path, const std::string& final_path, const Image& img,
@@ -458,7 +604,7 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
     if (!out)
         throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
                                          first_line(OIIO::geterror()));
-    OIIO::ImageSpec spec = make_spec(img, type);
+    OIIO::ImageSpec spec = make_spec(ImageRows(img), type);
     // Formats that store unassociated alpha get it directly from us.
     const std::string fmt = out->format_name();
     const bool unassociated = img.alpha_channel >= 0 &&
@@ -470,7 +616,7 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
     BandConverter conv(config, colorspace, convert, type, unassociated, 0);
-    const void* buf = conv.band(img, 0, img.height);
+    const void* buf = conv.band(ImageRows(img), 0, img.height);
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
 }

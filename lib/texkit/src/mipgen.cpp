@@ -16,6 +16,7 @@
 #include <ctime>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 namespace texkit {
@@ -97,20 +98,22 @@ bool is_integer_type(OIIO::TypeDesc t) {
 }
 
 // All levels side by side, bottom-aligned, over mid grey, for review.
-Image contact_sheet(const Pyramid& levels) {
+Image contact_sheet(const std::vector<const Image*>& levels) {
+    const Image& level0 = *levels[0];
     const int gap = 4;
     int w = 0;
-    for (const auto& l : levels)
-        w += l.width + gap;
+    for (const Image* l : levels)
+        w += l->width + gap;
     w -= gap;
-    const int h = levels[0].height;
-    const int nc_in = levels[0].nchannels;
-    const int a = levels[0].alpha_channel;
+    const int h = level0.height;
+    const int nc_in = level0.nchannels;
+    const int a = level0.alpha_channel;
     const int nc = nc_in >= 3 ? 3 : 1;
     Image sheet(w, h, nc);
     std::fill(sheet.pixels.begin(), sheet.pixels.end(), 0.18f);
     int x0 = 0;
-    for (const auto& l : levels) {
+    for (const Image* lp : levels) {
+        const Image& l = *lp;
         const int y0 = h - l.height;
         for (int y = 0; y < l.height; ++y)
             for (int x = 0; x < l.width; ++x) {
@@ -237,7 +240,15 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         std::snprintf(buf, sizeof buf, "%s in %.2f s", what, timer.lap());
         return std::string(buf);
     };
-    Image img = read_image(o.input, config, ro, &info);
+    // Level 0 stays in the file's own 8/16-bit codes when nothing has to
+    // change it (no resize, no renormalising): a quarter of the memory of
+    // float, and its codes can be written back as they are.
+    std::unique_ptr<SourceCodes> codes;
+    Image img;
+    if (o.resize == ResizeMode::None && !o.mip.normal_map)
+        codes = SourceCodes::read(o.input, config, ro, &info);
+    if (!codes)
+        img = read_image(o.input, config, ro, &info);
     log.info(lap("read"));
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              " " + std::to_string(info.nchannels) + " channels, " + to_string(info.type) + ", " +
@@ -246,7 +257,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(img.nchannels) + " channel(s)");
 
-    Provenance prov{"mipgen", kVersion, o.canonical(), hash_pixels(img)};
+    Provenance prov{"mipgen", kVersion, o.canonical(), codes ? codes->hash() : hash_pixels(img)};
     const std::vector<std::string> deps = {o.input};
     if (o.common.update && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
@@ -256,7 +267,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     }
 
     // Integer pixels cannot be NaN or infinite.
-    NonFinite bad = is_integer_type(info.type) ? NonFinite{} : find_nonfinite(img);
+    NonFinite bad = codes || is_integer_type(info.type) ? NonFinite{} : find_nonfinite(img);
     if (bad.count) {
         if (o.fixnan == FixNan::None)
             throw Error(o.input, "has " + std::to_string(bad.count) +
@@ -275,20 +286,25 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
             log.info("resizing " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                      " to " + std::to_string(s.width) + "x" + std::to_string(s.height));
             img = resample(img, s.width, s.height, o.mip.filter, o.mip.wrap, o.common.threads);
-            if (o.mip.normal_map)
-                renormalize_encoded_normals(img);
         }
     }
+    if (o.mip.normal_map)
+        renormalize_encoded_normals(img);
 
-    // 3. The pyramid.
-    MipOptions mo = o.mip;
-    mo.threads = o.common.threads;
-    Pyramid levels = build_pyramid(std::move(img), mo, [&](int done, int total) {
-        progress.update("filtering levels", done, total);
-    });
-    log.info(lap("filtered the levels"));
+    ImageRows img_rows(img);
+    const RowSource& level0 = codes ? static_cast<const RowSource&>(*codes) : img_rows;
+    const std::vector<LevelSize> sizes = level_sizes(level0.width(), level0.height());
+    const size_t nlevels = sizes.size();
+    std::vector<std::string> level_names;
+    if (!o.levels_out.empty()) {
+        for (size_t k = 0; k < nlevels; ++k)
+            level_names.push_back(level_filename(o.levels_out, int(k)));
+        std::vector<std::string> all = outputs;
+        all.insert(all.end(), level_names.begin(), level_names.end());
+        refuse_overwriting_inputs(all, {o.input});
+    }
 
-    // 4. Output type and colour space.
+    // 3. Output type and colour space.
     if (o.datatype.empty())
         type = default_type(info.type, format);
     if (out_cs.empty() && !data)
@@ -318,32 +334,59 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         wo.attributes.attribute("texkit:normalmap", 1);
     prov.add_to(wo.attributes);
 
-    // 5. Write everything to temporaries, then commit them together.
+    // 4. Filter the levels and write them as they come: each level is written
+    // in a second thread while the next one is filtered (writing is one
+    // stream, filtering is parallel), and a level is dropped once it is
+    // written and filtered from, unless a per-level view still needs it.
+    // Every level is computed the same way whatever the timing, so the bytes
+    // do not depend on it.
     std::vector<std::unique_ptr<AtomicFile>> files;
     auto temp_for = [&](const std::string& path) -> AtomicFile& {
         files.push_back(std::make_unique<AtomicFile>(path));
         return *files.back();
     };
-    progress.update("writing", 0, 1);
+    const bool keep_all = !o.levels_out.empty() || !o.contact_sheet.empty();
+    const bool keep_level0 = keep_all || o.mip.source == MipSource::Level0;
     AtomicFile& main = temp_for(o.output);
-    write_texture(main.temp_path(), o.output, levels, config, wo);
-    log.info(lap("wrote the texture"));
+    TextureWriter writer(main.temp_path(), o.output, config, wo);
+    std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
+    std::future<void> writing = std::async(std::launch::async, [&] { writer.add_level(level0); });
+    for (size_t k = 1; k < nlevels; ++k) {
+        progress.update("levels", int(k), int(nlevels));
+        const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
+        auto next = std::make_unique<Image>(
+            from_previous ? resample(ImageRows(*levels[k - 1]), sizes[k].width, sizes[k].height,
+                                     o.mip.filter, o.mip.wrap, o.common.threads)
+                          : resample(level0, sizes[k].width, sizes[k].height, o.mip.filter,
+                                     o.mip.wrap, o.common.threads));
+        if (o.mip.normal_map)
+            renormalize_encoded_normals(*next);
+        writing.get();  // level k-1 is in the file
+        if (!keep_all && k >= 2)
+            levels[k - 1].reset();
+        if (!keep_level0 && k == 1)
+            codes.reset();  // level 0 is written and level 1 made from it
+        levels[k] = std::move(next);
+        const Image& ready = *levels[k];
+        writing = std::async(std::launch::async, [&writer, &ready] { writer.add_level(ImageRows(ready)); });
+    }
+    writing.get();
+    writer.close();
+    log.info(lap("filtered and wrote the levels"));
 
-    if (!o.levels_out.empty()) {
-        std::vector<std::string> names;
-        for (size_t k = 0; k < levels.size(); ++k)
-            names.push_back(level_filename(o.levels_out, int(k)));
-        std::vector<std::string> all = outputs;
-        all.insert(all.end(), names.begin(), names.end());
-        refuse_overwriting_inputs(all, {o.input});
-        for (size_t k = 0; k < levels.size(); ++k) {
-            AtomicFile& f = temp_for(names[k]);
-            write_flat(f.temp_path(), names[k], levels[k], config, type, out_cs, data);
-        }
+    if (codes && keep_all)
+        img = codes->to_image(o.common.threads);  // the per-level views want an Image
+    auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
+    for (size_t k = 0; k < level_names.size(); ++k) {
+        AtomicFile& f = temp_for(level_names[k]);
+        write_flat(f.temp_path(), level_names[k], level_image(k), config, type, out_cs, data);
     }
     if (!o.contact_sheet.empty()) {
         AtomicFile& f = temp_for(o.contact_sheet);
-        Image sheet = contact_sheet(levels);
+        std::vector<const Image*> all_levels;
+        for (size_t k = 0; k < nlevels; ++k)
+            all_levels.push_back(&level_image(k));
+        Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
         write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
                    sheet_cs, data);
@@ -357,9 +400,9 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     progress.finish();
 
     MipgenResult r;
-    r.nlevels = int(levels.size());
-    r.width = levels[0].width;
-    r.height = levels[0].height;
+    r.nlevels = int(nlevels);
+    r.width = sizes[0].width;
+    r.height = sizes[0].height;
     log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(type) +
              ", " + (data ? std::string("data") : out_cs));
     return r;

@@ -68,32 +68,46 @@ void renormalize_encoded_normals(Image& img) {
     }
 }
 
-Pyramid build_pyramid(Image level0, const MipOptions& opts,
-                      const std::function<void(int, int)>& progress) {
-    const auto sizes = level_sizes(level0.width, level0.height);
+std::vector<Image> build_levels(const RowSource& level0, const MipOptions& opts,
+                                const std::function<void(int, int)>& progress) {
+    const auto sizes = level_sizes(level0.width(), level0.height());
     if (sizes.empty())
         throw Error("", "cannot build a pyramid of an empty image");
     const int n = int(sizes.size());
-    Pyramid levels;
-    levels.reserve(sizes.size());
-    // Encoded normals filter as vectors: the encoding is affine and the
-    // weights sum to one, so filtering the codes filters the vectors; only
-    // the renormalisation has to decode.
-    if (opts.normal_map)
-        renormalize_encoded_normals(level0);
-    levels.push_back(std::move(level0));
+    std::vector<Image> levels;
+    levels.reserve(sizes.size());  // no reallocation: ImageRows below keep references
     if (progress)
         progress(1, n);
     for (int k = 1; k < n; ++k) {
-        const Image& src = opts.source == MipSource::Previous ? levels[k - 1] : levels[0];
-        Image next = resample(src, sizes[k].width, sizes[k].height, opts.filter, opts.wrap,
-                              opts.threads);
+        Image next;
+        if (opts.source == MipSource::Previous && k > 1)
+            next = resample(ImageRows(levels[size_t(k) - 2]), sizes[k].width, sizes[k].height,
+                            opts.filter, opts.wrap, opts.threads);
+        else
+            next = resample(level0, sizes[k].width, sizes[k].height, opts.filter, opts.wrap,
+                            opts.threads);
+        // Encoded normals filter as vectors: the encoding is affine and the
+        // weights sum to one, so filtering the codes filters the vectors;
+        // only the renormalisation has to decode.
         if (opts.normal_map)
             renormalize_encoded_normals(next);
         levels.push_back(std::move(next));
         if (progress)
             progress(k + 1, n);
     }
+    return levels;
+}
+
+Pyramid build_pyramid(Image level0, const MipOptions& opts,
+                      const std::function<void(int, int)>& progress) {
+    if (opts.normal_map)
+        renormalize_encoded_normals(level0);
+    std::vector<Image> rest = build_levels(ImageRows(level0), opts, progress);
+    Pyramid levels;
+    levels.reserve(rest.size() + 1);
+    levels.push_back(std::move(level0));
+    for (auto& l : rest)
+        levels.push_back(std::move(l));
     return levels;
 }
 

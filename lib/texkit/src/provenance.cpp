@@ -28,11 +28,10 @@ void Provenance::add_to(OIIO::ParamValueList& attrs) const {
     attrs.attribute("texkit:sourcehash", source_hash);
 }
 
-std::string hash_pixels(const Image& img) {
+std::string hash_bytes(const void* data, size_t total, const std::string& layout) {
     // Fixed 4 MiB chunks hashed in parallel, combined in order: the same value
     // whatever the thread count.
-    const char* bytes = reinterpret_cast<const char*>(img.pixels.data());
-    const size_t total = img.pixels.size() * sizeof(float);
+    const char* bytes = static_cast<const char*>(data);
     const size_t chunk = size_t(4) << 20;
     const size_t nchunks = (total + chunk - 1) / chunk;
     std::vector<uint64_t> parts(nchunks + 1);
@@ -41,13 +40,17 @@ std::string hash_pixels(const Image& img) {
         size_t len = std::min(chunk, total - begin);
         parts[size_t(i)] = OIIO::farmhash::Fingerprint64(bytes + begin, len);
     });
-    std::string layout = std::to_string(img.width) + "x" + std::to_string(img.height) + "x" +
-                         std::to_string(img.nchannels);
-    for (const auto& n : img.channelnames)
-        layout += ":" + n;
     parts[nchunks] = OIIO::farmhash::Fingerprint64(layout.data(), layout.size());
     return hex64(OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(parts.data()),
                                                parts.size() * sizeof(uint64_t)));
+}
+
+std::string hash_pixels(const Image& img) {
+    std::string layout = std::to_string(img.width) + "x" + std::to_string(img.height) + "x" +
+                         std::to_string(img.nchannels) + ":float";
+    for (const auto& n : img.channelnames)
+        layout += ":" + n;
+    return hash_bytes(img.pixels.data(), img.pixels.size() * sizeof(float), layout);
 }
 
 std::string hash_string(const std::string& s) {

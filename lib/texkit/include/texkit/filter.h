@@ -22,6 +22,7 @@
 #pragma once
 
 #include "texkit/image.h"
+#include "texkit/rows.h"
 #include "texkit/wrap.h"
 
 #include <string>
@@ -58,6 +59,8 @@ AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap);
 // Deterministic: each output row is computed independently, so the result is
 // the same whatever the thread count (threads <= 0: all cores).
 Image resample(const Image& img, int w, int h, FilterKind f, WrapModes wrap,
+               int threads = 0);
+Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
                int threads = 0);
 
 }  // namespace texkit

@@ -11,11 +11,13 @@
 
 #include "texkit/color.h"
 #include "texkit/image.h"
+#include "texkit/rows.h"
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/typedesc.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,44 @@ struct ReadOptions {
 Image read_image(const std::string& path, const ColorConfig& config,
                  const ReadOptions& opts, SourceInfo* info = nullptr);
 
+// An 8- or 16-bit scanline image kept in its own codes: a quarter (or half)
+// of the memory of a float image. Rows come out linear and premultiplied,
+// converted through OCIO-built tables as they are asked for. A writer that
+// wants the same type and colour space gets the codes themselves (codes()).
+class SourceCodes final : public RowSource {
+public:
+    // Reads the file when it is an 8/16-bit scanline image whose colour can
+    // be converted before premultiplying; returns null otherwise (use
+    // read_image()). Throws Error like read_image().
+    static std::unique_ptr<SourceCodes> read(const std::string& path, const ColorConfig& config,
+                                             const ReadOptions& opts, SourceInfo* info);
+
+    int width() const override { return width_; }
+    int height() const override { return height_; }
+    int nchannels() const override { return nchannels_; }
+    int alpha_channel() const override { return alpha_; }
+    const std::vector<std::string>& channelnames() const override { return names_; }
+    const float* row(int y, std::vector<float>& scratch) const override;
+    bool codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs, bool unassociated,
+               void* dst) const override;
+
+    // Hash of the codes and layout (provenance.h).
+    std::string hash() const;
+    // The whole image as linear premultiplied floats.
+    Image to_image(int threads = 0) const;
+
+private:
+    SourceCodes() = default;
+    int width_ = 0, height_ = 0, nchannels_ = 0, alpha_ = -1;
+    std::vector<std::string> names_;
+    OIIO::TypeDesc type_;
+    std::string colorspace_;   // "" for data
+    bool unassociated_ = false;
+    std::vector<unsigned char> codes_;
+    std::vector<std::vector<float>> tables_;  // per channel: code -> linear
+    size_t row_bytes() const { return size_t(width_) * nchannels_ * type_.size(); }
+};
+
 // Reads only the header (and all attributes) of subimage 0, level 0. Throws.
 OIIO::ImageSpec read_spec(const std::string& path);
 
@@ -73,9 +113,30 @@ struct TextureWriteOptions {
 // UsageError naming the path.
 std::string texture_format_for(const std::string& path);
 
+// Writes a tiled multi-resolution file one level at a time, so a caller can
+// drop each level once it is written (and compute the next meanwhile).
+class TextureWriter {
+public:
+    // path: where to write (a temporary); final_path names the file in
+    // errors and, unless opts.format is set, picks the format.
+    TextureWriter(const std::string& path, const std::string& final_path,
+                  const ColorConfig& config, const TextureWriteOptions& opts);
+    ~TextureWriter();
+    // Level 0 first, then each the ROUND_DOWN half of the one before.
+    void add_level(const RowSource& level);
+    void close();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 // Writes the levels (level 0 first, each the ROUND_DOWN half of the one before)
 // as one tiled multi-resolution file at path (a temporary); errors name
 // final_path, whose extension picks the format unless opts.format is set.
+void write_texture(const std::string& path, const std::string& final_path,
+                   const std::vector<const RowSource*>& levels, const ColorConfig& config,
+                   const TextureWriteOptions& opts);
 void write_texture(const std::string& path, const std::string& final_path,
                    const std::vector<Image>& levels, const ColorConfig& config,
                    const TextureWriteOptions& opts);

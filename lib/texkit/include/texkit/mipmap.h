@@ -59,6 +59,11 @@ using Pyramid = std::vector<Image>;
 Pyramid build_pyramid(Image level0, const MipOptions& opts,
                       const std::function<void(int, int)>& progress = {});
 
+// Builds levels 1..n-1 from a level 0 that is only read (rows.h), so that
+// level 0 can stay in its file's own codes. Level 0 is not renormalised.
+std::vector<Image> build_levels(const RowSource& level0, const MipOptions& opts,
+                                const std::function<void(int, int)>& progress = {});
+
 // Renormalises encoded normals (RGB = N/2 + 1/2) of one image in place.
 void renormalize_encoded_normals(Image& img);
 

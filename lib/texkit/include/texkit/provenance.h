@@ -29,6 +29,8 @@ struct Provenance {
 
 // Hash of the pixel values and layout of img (farmhash over the floats), hex.
 std::string hash_pixels(const Image& img);
+// Hash of raw bytes plus a layout string, hex (fixed chunks: thread-proof).
+std::string hash_bytes(const void* data, size_t size, const std::string& layout);
 // Hash of a string (for combining several sources), hex.
 std::string hash_string(const std::string& s);
 

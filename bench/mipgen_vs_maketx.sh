@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# mipgen vs maketx, side by side in one run, on the same 8192x4096 RGBA 8-bit
+# PNG: same filter (box), same output format (TIFF .tx), same tile size
+# (64x64), same compression (zip). Reports the median wall time and peak
+# memory of each over ROUNDS alternating rounds, their ratios, and the floor:
+# the time to decode the input and encode a tiled zip TIFF of it.
+#
+#   bench/mipgen_vs_maketx.sh [ROUNDS]      (default 3)
+# Environment: TEXKIT_BIN (default build/tools), BENCH_OUT (default bench/out)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+bin=${TEXKIT_BIN:-$root/build/tools}
+out=${BENCH_OUT:-$here/out}
+rounds=${1:-3}
+mkdir -p "$out"
+src=$out/bench_8192x4096_rgba8.png
+if [ ! -f "$src" ]; then
+  echo "making $src ..." >&2
+  # A colour gradient with alpha, plus gaussian noise so that it compresses
+  # like a photograph rather than like a flat gradient.
+  oiiotool --pattern fill:topleft=1,0,0,1:topright=0,1,0,1:bottomleft=0,0,1,0.5:bottomright=1,1,1,1 8192x4096 4 \
+    --pattern noise:type=gaussian:mean=0:stddev=0.05:seed=1 8192x4096 4 --add -d uint8 -o "$src"
+fi
+for t in maketx oiiotool /usr/bin/time; do command -v $t >/dev/null || { echo "missing $t (make deps)" >&2; exit 1; }; done
+
+measure() {  # label cmd... -> appends "label seconds KB" to $out/times.txt
+  local label=$1; shift
+  /usr/bin/time -f "$label %e %M" -a -o "$out/times.txt" "$@" >/dev/null 2>"$out/$label.err" ||
+    { cat "$out/$label.err" >&2; exit 1; }
+}
+: >"$out/times.txt"
+for r in $(seq "$rounds"); do
+  measure mipgen "$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box --tile 64 64 --compression zip
+  measure maketx maketx "$src" -o "$out/maketx.tx" --filter box --tile 64 64 --compression zip
+  measure floor oiiotool "$src" --tile 64 64 --compression zip -o "$out/floor.tif"
+done
+median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/times.txt" | median; }
+mt=$(col mipgen 2); mm=$(col mipgen 3); xt=$(col maketx 2); xm=$(col maketx 3); ft=$(col floor 2)
+"$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box -v 2>&1 | grep " in " | sed 's/^/  /' >"$out/phases.txt" || true
+cpu=$(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2; exit}')
+echo "machine: $cpu, $(nproc) cores, $(free -g | awk '/Mem:/ {print $2}') GiB"
+echo "input: 8192x4096 RGBA uint8 PNG ($(du -h "$src" | cut -f1)); $rounds rounds; medians"
+printf '%-8s %8s %10s\n' tool "wall s" "peak MiB"
+printf '%-8s %8.2f %10d\n' mipgen "$mt" $((mm / 1024)) maketx "$xt" $((xm / 1024))
+printf '%-8s %8.2f %10s\n' floor "$ft" "(oiiotool: decode + encode level 0 only)"
+awk -v a="$mt" -v b="$xt" -v c="$mm" -v d="$xm" -v f="$ft" 'BEGIN {
+  printf "time ratio mipgen/maketx: %.2f (goal <= 0.20)\n", a / b
+  printf "peak memory ratio mipgen/maketx: %.2f (goal <= 0.50)\n", c / d
+  printf "mipgen / floor: %.2f\n", a / f }'
+echo "mipgen phases (one run):"; cat "$out/phases.txt"
