@@ -163,3 +163,29 @@ TEST(ImageIO, UsageErrors) {
     TextureWriteOptions o;  // uint8 into EXR
     EXPECT_THROW(write_texture("/tmp/x.exr", "/tmp/x.exr", {Image(1, 1, 1)}, cfg, o), UsageError);
 }
+
+TEST(ImageIO, DataIsNeverPremultiplied) {
+    std::string dir = texkit_test::scratch("imageio_data_alpha");
+    write_png8(dir + "/n.png", 1, 1, 4, {128, 128, 255, 128});
+    ColorConfig cfg;
+    ReadOptions o;
+    o.data = true;
+    Image img = read_image(dir + "/n.png", cfg, o);
+    EXPECT_EQ(img.alpha_channel, -1);
+    EXPECT_NEAR(img.pixels[0], 128 / 255.0, 1e-6);
+    EXPECT_NEAR(img.pixels[2], 1.0, 1e-6);
+}
+
+TEST(ImageIO, ColourSpaceSurvivesInEveryTextureFormat) {
+    std::string dir = texkit_test::scratch("imageio_colorspace");
+    ColorConfig cfg;
+    for (const char* name : {"t.exr", "t.tx"}) {
+        TextureWriteOptions o;
+        o.type = OIIO::TypeDesc::HALF;
+        o.colorspace = "sRGB";
+        o.attributes.attribute("texkit:colorspace", "sRGB");
+        const std::string path = dir + "/" + name;
+        write_texture(path, path, {Image(2, 2, 3)}, cfg, o);
+        EXPECT_EQ(file_colorspace(read_spec(path), cfg), "sRGB") << name;
+    }
+}

@@ -154,3 +154,20 @@ TEST(Pyramid, OptionsPrintAndCompare) {
     EXPECT_EQ(parse_mipsource("level0"), MipSource::Level0);
     EXPECT_THROW(parse_mipsource("chain"), UsageError);
 }
+
+TEST(Pyramid, BlackWrapDoesNotDarkenTheBorders) {
+    // Black is what a lookup returns outside [0,1]^2; inside, every level of
+    // a constant texture stays that constant, whatever the filter.
+    Image img(20, 12, 1);
+    std::fill(img.pixels.begin(), img.pixels.end(), 0.5f);
+    for (FilterKind f : {FilterKind::Lanczos3, FilterKind::Mitchell, FilterKind::Gaussian}) {
+        MipOptions o;
+        o.filter = f;
+        o.wrap = {Wrap::Black, Wrap::Black};
+        for (const auto& l : build_pyramid(img, o))
+            for (float v : l.pixels)
+                ASSERT_NEAR(v, 0.5f, 1e-5) << to_string(f);
+    }
+    EXPECT_EQ(filter_wrap({Wrap::Black, Wrap::Mirror}).s, Wrap::Clamp);
+    EXPECT_EQ(filter_wrap({Wrap::Black, Wrap::Mirror}).t, Wrap::Mirror);
+}

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                "See mipgen(1) for the details.");
     app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads)")
         ->required();
-    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif or .tx")->required();
+    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif, .tiff or .tx")->required();
 
     app.add_option("--filter", filter,
                    std::string("Filter for the levels: ") + filter_words() + " (default " +
@@ -56,11 +56,11 @@ int main(int argc, char** argv) {
         ->group("Filtering");
 
     app.add_option("--colorspace", o.colorspace,
-                   "Colour space of INPUT when its file does not say (e.g. sRGB, linear)")
+                   "Colour space of INPUT, overriding what its file says (e.g. sRGB, linear)")
         ->group("Colour");
     app.add_option("--out-colorspace", o.out_colorspace,
-                   "Colour space to write (default: the input's for uint8/uint16, linear for "
-                   "half/float)")
+                   "Colour space to write (default: the input's when the output type is "
+                   "uint8/uint16, linear when it is half/float)")
         ->group("Colour");
     app.add_flag("--data", o.data,
                  "INPUT is data (heights, normals, masks): no colour conversion at all")
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                    "for an 8/16-bit input written as .exr)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
         ->group("Output");
-    app.add_option("--tile", tile, "Tile width and height (default 64 64)")
+    app.add_option("--tile", tile, "Tile width and height (default 64 64; multiples of 16 for TIFF)")
         ->expected(2)
         ->check(CLI::Range(1, 65536))
         ->group("Output");

@@ -34,13 +34,14 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
         ->group("Common");
     app.add_option("--max-side", o.limits.max_side,
                    "Refuse inputs wider or taller than this many pixels")
-        ->check(CLI::Range(int64_t(1), int64_t(1) << 31))
+        ->check(CLI::Range(int64_t(1), (int64_t(1) << 31) - 1))
         ->default_val(o.limits.max_side)
         ->group("Common");
     app.add_option_function<double>(
            "--max-gib",
            [&o](double gib) { o.limits.max_bytes = int64_t(gib * double(int64_t(1) << 30)); },
-           "Refuse inputs whose float pixels need more than this many GiB (default 16)")
+           "Refuse inputs whose float pixels need more than this many GiB")
+        ->default_str("16")
         ->check(CLI::Range(0.0001, 1.0e6))
         ->group("Common");
 }

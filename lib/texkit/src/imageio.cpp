@@ -108,8 +108,30 @@ bool is_unsigned_int(OIIO::TypeDesc t) {
 
 }  // namespace
 
+// texkit attributes that a TIFF carries in its ImageDescription, one
+// "name=value" a line, become attributes again.
+void merge_description_attributes(OIIO::ImageSpec& spec) {
+    const std::string desc = spec.get_string_attribute("ImageDescription");
+    size_t pos = 0;
+    while (pos < desc.size()) {
+        size_t end = desc.find('\n', pos);
+        if (end == std::string::npos)
+            end = desc.size();
+        const std::string line = desc.substr(pos, end - pos);
+        const size_t eq = line.find('=');
+        if (starts_with(line, "texkit:") && eq != std::string::npos &&
+            !spec.extra_attribs.contains(line.substr(0, eq)))
+            spec.attribute(line.substr(0, eq), line.substr(eq + 1));
+        pos = end + 1;
+    }
+}
+
 std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& config) {
-    std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+    // texkit's own record first: OpenEXR files read back as "Linear"
+    // whatever OpenImageIO was told, and TIFF keeps only sRGB.
+    std::string cs = spec.get_string_attribute("texkit:colorspace");
+    if (cs.empty())
+        cs = spec.get_string_attribute("oiio:ColorSpace");
     if (!cs.empty()) {
         std::string r = config.resolve(cs);
         return r.empty() ? cs : r;  // unresolved names are reported by the caller
@@ -126,20 +148,7 @@ OIIO::ImageSpec read_spec(const std::string& path) {
     if (!in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
     OIIO::ImageSpec spec = in->spec();
-    // texkit attributes that a TIFF carries in its ImageDescription.
-    const std::string desc = spec.get_string_attribute("ImageDescription");
-    size_t pos = 0;
-    while (pos < desc.size()) {
-        size_t end = desc.find('\n', pos);
-        if (end == std::string::npos)
-            end = desc.size();
-        const std::string line = desc.substr(pos, end - pos);
-        const size_t eq = line.find('=');
-        if (starts_with(line, "texkit:") && eq != std::string::npos &&
-            !spec.extra_attribs.contains(line.substr(0, eq)))
-            spec.attribute(line.substr(0, eq), line.substr(eq + 1));
-        pos = end + 1;
-    }
+    merge_description_attributes(spec);
     return spec;
 }
 
@@ -164,6 +173,7 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
     if (!r.in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
     r.spec = r.in->spec();
+    merge_description_attributes(r.spec);
     check_limits(path, r.spec, opts.limits);
     if (!opts.data) {
         if (!opts.colorspace.empty()) {
@@ -184,6 +194,10 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
         r.convert = !r.from.empty() && r.from != config.linear();
     }
     r.unassociated = r.spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+    // Data (heights, normals, masks) is filtered channel by channel, never
+    // premultiplied: its fourth channel is just another number.
+    if (opts.data)
+        r.spec.alpha_channel = -1;
     return r;
 }
 
@@ -229,9 +243,16 @@ std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const Co
     for (int c = 0; c < spec.nchannels; ++c)
         src->tables_.push_back(c < 3 && c != a ? colour : ident);
     src->codes_.resize(src->row_bytes() * size_t(spec.height));
-    if (!r.in->read_image(0, 0, 0, spec.nchannels, src->type_, src->codes_.data()))
-        throw Error(path, "cannot read pixels (truncated or corrupt?): " +
-                              first_line(r.in->geterror()));
+    // In bands of scanlines: a whole-image read makes some readers (PNG)
+    // hold a second copy of the image.
+    const int band = 256;
+    for (int y0 = 0; y0 < spec.height; y0 += band) {
+        const int y1 = std::min(spec.height, y0 + band);
+        if (!r.in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels,
+                                  src->type_, src->codes_.data() + src->row_bytes() * size_t(y0)))
+            throw Error(path, "cannot read pixels (truncated or corrupt?): " +
+                                  first_line(r.in->geterror()));
+    }
     fill_info(r, info);
     return src;
 }

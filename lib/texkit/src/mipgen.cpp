@@ -60,7 +60,7 @@ int pow2_axis(int n, ResizeMode mode) {
     }
 }
 
-const char* const kTiffCompressions[] = {"none", "zip", "lzw", "packbits", "ccittrle"};
+const char* const kTiffCompressions[] = {"none", "zip", "lzw", "packbits"};
 const char* const kExrCompressions[] = {"none", "rle", "zip", "zips", "piz",
                                         "pxr24", "b44", "b44a", "dwaa", "dwab"};
 
@@ -78,8 +78,8 @@ void check_compression(const std::string& format, const std::string& c) {
     else
         scan(kTiffCompressions);
     if (!ok)
-        throw UsageError("--compression", "'" + c + "' is not a " +
-                                              (format == "openexr" ? "OpenEXR" : "TIFF") +
+        throw UsageError("--compression", "'" + c + "' is not " +
+                                              (format == "openexr" ? "an OpenEXR" : "a TIFF") +
                                               " compression (use " + words + ")");
 }
 
@@ -140,6 +140,24 @@ std::string source_datetime(const std::string& path) {
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
     return buf;
+}
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+    auto dot = path.find_last_of('.');
+    if (dot == std::string::npos)
+        return false;
+    std::string e = path.substr(dot + 1);
+    for (auto& ch : e)
+        ch = char(std::tolower((unsigned char)ch));
+    for (const char* x : exts)
+        if (e == x)
+            return true;
+    return false;
+}
+
+// Formats that hold half and float pixels.
+bool texture_format_ok(const std::string& path) {
+    return has_extension(path, {"exr", "tif", "tiff", "tx", "hdr", "pfm"});
 }
 
 void write_text_file(const std::string& path, const std::string& final_path,
@@ -258,9 +276,16 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
                                  std::to_string(img.nchannels) + " channel(s)");
 
     Provenance prov{"mipgen", kVersion, o.canonical(), codes ? codes->hash() : hash_pixels(img)};
-    const std::vector<std::string> deps = {o.input};
+    std::vector<std::string> deps = {o.input};
+    if (config.source() != "built-in")
+        deps.push_back(config.source());
     if (o.common.update && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
+        if (!o.common.depfile.empty()) {  // the depfile is still wanted
+            AtomicFile f(o.common.depfile);
+            write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
+            f.commit();
+        }
         MipgenResult r;
         r.skipped = true;
         return r;
@@ -285,7 +310,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         if (s.width != img.width || s.height != img.height) {
             log.info("resizing " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                      " to " + std::to_string(s.width) + "x" + std::to_string(s.height));
-            img = resample(img, s.width, s.height, o.mip.filter, o.mip.wrap, o.common.threads);
+            img = resample(img, s.width, s.height, o.mip.filter, filter_wrap(o.mip.wrap),
+                           o.common.threads);
         }
     }
     if (o.mip.normal_map)
@@ -328,6 +354,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     wo.attributes.attribute("DateTime", source_datetime(o.input));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : out_cs);
+    wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));
     wo.attributes.attribute("texkit:mipsource", to_string(o.mip.source));
     if (o.mip.normal_map)
@@ -350,15 +377,16 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     AtomicFile& main = temp_for(o.output);
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
+    const WrapModes fwrap = filter_wrap(o.mip.wrap);
     std::future<void> writing = std::async(std::launch::async, [&] { writer.add_level(level0); });
     for (size_t k = 1; k < nlevels; ++k) {
         progress.update("levels", int(k), int(nlevels));
         const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
         auto next = std::make_unique<Image>(
             from_previous ? resample(ImageRows(*levels[k - 1]), sizes[k].width, sizes[k].height,
-                                     o.mip.filter, o.mip.wrap, o.common.threads)
+                                     o.mip.filter, fwrap, o.common.threads)
                           : resample(level0, sizes[k].width, sizes[k].height, o.mip.filter,
-                                     o.mip.wrap, o.common.threads));
+                                     fwrap, o.common.threads));
         if (o.mip.normal_map)
             renormalize_encoded_normals(*next);
         writing.get();  // level k-1 is in the file
@@ -379,7 +407,18 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
     for (size_t k = 0; k < level_names.size(); ++k) {
         AtomicFile& f = temp_for(level_names[k]);
-        write_flat(f.temp_path(), level_names[k], level_image(k), config, type, out_cs, data);
+        // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
+        // in sRGB rather than banded linear.
+        OIIO::TypeDesc lt = type;
+        std::string lcs = out_cs;
+        const bool float_ok = texture_format_ok(level_names[k]);
+        if (!is_integer_type(type) && !float_ok) {
+            lt = has_extension(level_names[k], {"png"}) ? OIIO::TypeDesc::UINT16
+                                                        : OIIO::TypeDesc::UINT8;
+            if (!data && lcs == config.linear())
+                lcs = config.resolve("sRGB");
+        }
+        write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data);
     }
     if (!o.contact_sheet.empty()) {
         AtomicFile& f = temp_for(o.contact_sheet);

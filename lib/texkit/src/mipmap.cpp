@@ -18,6 +18,11 @@ MipSource parse_mipsource(std::string_view word) {
 
 const char* to_string(MipSource m) { return m == MipSource::Previous ? "previous" : "level0"; }
 
+WrapModes filter_wrap(WrapModes w) {
+    auto f = [](Wrap m) { return m == Wrap::Black ? Wrap::Clamp : m; };
+    return {f(w.s), f(w.t)};
+}
+
 std::vector<LevelSize> level_sizes(int width, int height) {
     std::vector<LevelSize> sizes;
     if (width <= 0 || height <= 0)
@@ -82,10 +87,10 @@ std::vector<Image> build_levels(const RowSource& level0, const MipOptions& opts,
         Image next;
         if (opts.source == MipSource::Previous && k > 1)
             next = resample(ImageRows(levels[size_t(k) - 2]), sizes[k].width, sizes[k].height,
-                            opts.filter, opts.wrap, opts.threads);
+                            opts.filter, filter_wrap(opts.wrap), opts.threads);
         else
-            next = resample(level0, sizes[k].width, sizes[k].height, opts.filter, opts.wrap,
-                            opts.threads);
+            next = resample(level0, sizes[k].width, sizes[k].height, opts.filter,
+                            filter_wrap(opts.wrap), opts.threads);
         // Encoded normals filter as vectors: the encoding is affine and the
         // weights sum to one, so filtering the codes filters the vectors;
         // only the renormalisation has to decode.

@@ -12,6 +12,13 @@
 //   level0    each level is filtered directly from level 0 with the kernel
 //             stretched by 2^k: the best quality, more work per level.
 //
+// Wrap modes while filtering: periodic and mirror filter across the edge as
+// the texture repeats; clamp extends the edge texels; and black filters like
+// clamp too. The black beyond the edge is the lookup's business (sampler.h
+// returns it): a level must stand for the texture inside [0,1]^2, and
+// filtering black in would darken every border of every coarser level (and
+// tilt the border normals of a normal map). maketx does the same.
+//
 // Colour levels are filtered in linear light with alpha premultiplied (the
 // caller converts; see imageio.h). Normal maps (normal_map) are decoded from
 // RGB = N/2 + 1/2, filtered as vectors and renormalised at every level.
@@ -38,6 +45,9 @@ struct LevelSize {
         return width == o.width && height == o.height;
     }
 };
+
+// The wrap modes the filters use for a texture's wrap modes (black -> clamp).
+WrapModes filter_wrap(WrapModes texture_wrap);
 
 // Sizes of every level, level 0 first, ending at 1x1.
 std::vector<LevelSize> level_sizes(int width, int height);
