@@ -1,0 +1,49 @@
+# texkit samples: make the source textures, bake them with the tools, and put
+# everything in out/. Run through the top-level `make demo`, or here with
+#   make TEXKIT_BIN=../build/tools
+# The rules use -u and --depfile, as a game or film asset build would: a
+# second `make` does nothing, and touching a source rebuilds what uses it.
+
+TEXKIT_BIN ?= ../build/tools
+MIPGEN := $(TEXKIT_BIN)/mipgen
+OUT := out
+
+SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
+ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx
+
+.PHONY: all clean
+all: $(ASSETS)
+	@echo "samples: baked $(words $(ASSETS)) textures into $(OUT)/ (contact sheets: $(OUT)/*_sheet.png)"
+
+$(OUT)/src:
+	mkdir -p $@
+
+# Source textures, made here so that the repository stays small.
+# An 8-bit sRGB brick-like pattern with noise, tileable.
+$(OUT)/src/bricks.png: | $(OUT)/src
+	oiiotool --pattern checker:width=64:height=32:color1=0.55,0.22,0.15:color2=0.62,0.3,0.2 512x512 3 \
+	  --pattern noise:type=gaussian:mean=0:stddev=0.04:seed=7 512x512 3 --add -d uint8 -o $@
+# A one-pixel black-and-white checker: the classic linear-light test.
+$(OUT)/src/checker.png: | $(OUT)/src
+	oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 256x256 3 -d uint8 -o $@
+# An HDR sky: a float gradient with a bright sun.
+$(OUT)/src/sky.exr: | $(OUT)/src
+	oiiotool --pattern fill:top=0.2,0.35,0.9:bottom=0.9,0.9,1.0 1024x512 3 \
+	  --pattern constant:color=40,38,30 32x32 3 --paste +700+100 -d half -o $@
+# A non-power-of-two photo-like image with alpha.
+$(OUT)/src/odd.png: | $(OUT)/src
+	oiiotool --pattern fill:topleft=1,0.5,0,1:topright=0,0.6,1,1:bottomleft=0.2,1,0.2,0.3:bottomright=1,1,1,1 300x170 4 -d uint8 -o $@
+
+$(OUT)/bricks.tx: $(OUT)/src/bricks.png
+	$(MIPGEN) $< -o $@ --wrap periodic -u --depfile $@.d --contact-sheet $(OUT)/bricks_sheet.png
+$(OUT)/checker.tx: $(OUT)/src/checker.png
+	$(MIPGEN) $< -o $@ --wrap periodic --filter box -u --depfile $@.d --contact-sheet $(OUT)/checker_sheet.png
+$(OUT)/sky.exr: $(OUT)/src/sky.exr
+	$(MIPGEN) $< -o $@ --swrap periodic --twrap clamp -d half -u --depfile $@.d --contact-sheet $(OUT)/sky_sheet.png
+$(OUT)/odd.tx: $(OUT)/src/odd.png
+	$(MIPGEN) $< -o $@ --filter lanczos3 --wrap clamp -u --depfile $@.d --contact-sheet $(OUT)/odd_sheet.png
+
+-include $(wildcard $(OUT)/*.d)
+
+clean:
+	rm -rf $(OUT)
