@@ -130,7 +130,8 @@ TEST(ImageIO, WritesTiledMipLevelsToExrAndTiff) {
             std::vector<float> px = read_level(path, k, &spec);
             EXPECT_EQ(spec.width, levels[k].width) << name;
             EXPECT_EQ(spec.tile_width, 16) << name;
-            EXPECT_EQ(px, levels[k].pixels) << name << " level " << k;
+            EXPECT_EQ(px, std::vector<float>(levels[k].pixels.begin(), levels[k].pixels.end()))
+                << name << " level " << k;
         }
         EXPECT_EQ(read_spec(path).get_string_attribute("texkit:tool"), "unit") << name;
     }

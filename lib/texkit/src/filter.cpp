@@ -176,7 +176,7 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
     if (w <= 0 || h <= 0)
         throw Error("", "resample to an empty size");
     const int nc = src.nchannels();
-    Image out(w, h, nc);
+    Image out = Image::uninitialized(w, h, nc);  // every value is written below
     out.channelnames = src.channelnames();
     out.alpha_channel = src.alpha_channel();
     const AxisWeights wx = axis_weights(f, src.width(), w, wrap.s);
@@ -185,33 +185,48 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
     // Vertical pass into a per-task row buffer, then the horizontal pass: no
     // full-size temporary, and each output row depends only on its own taps,
     // summed in a fixed order, so the thread count cannot change a bit.
-    OIIO::parallel_for_chunked(
-        0, h, 0,
-        [&](int64_t y0, int64_t y1) {
-            std::vector<float> tmp(in_row), scratch;
-            for (int64_t y = y0; y < y1; ++y) {
-                std::fill(tmp.begin(), tmp.end(), 0.0f);
-                for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
-                    const float wgt = wy.weight[k];
-                    const float* s = src.row(wy.index[k], scratch);
-                    for (size_t i = 0; i < in_row; ++i)
-                        tmp[i] += wgt * s[i];
-                }
-                float* dst = out.row(int(y));
-                for (int x = 0; x < w; ++x) {
-                    float* d = dst + size_t(x) * nc;
+    auto rows = [&](int64_t y0, int64_t y1) {
+        std::vector<float> tmp(in_row), scratch;
+        for (int64_t y = y0; y < y1; ++y) {
+            std::fill(tmp.begin(), tmp.end(), 0.0f);
+            for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
+                const float wgt = wy.weight[k];
+                const float* s = src.row(wy.index[k], scratch);
+                for (size_t i = 0; i < in_row; ++i)
+                    tmp[i] += wgt * s[i];
+            }
+            float* dst = out.row(int(y));
+            for (int x = 0; x < w; ++x) {
+                float* d = dst + size_t(x) * nc;
+                for (int c = 0; c < nc; ++c)
+                    d[c] = 0.0f;
+                for (int k = wx.offset[x]; k < wx.offset[x + 1]; ++k) {
+                    const float wgt = wx.weight[k];
+                    const float* s = tmp.data() + size_t(wx.index[k]) * nc;
                     for (int c = 0; c < nc; ++c)
-                        d[c] = 0.0f;
-                    for (int k = wx.offset[x]; k < wx.offset[x + 1]; ++k) {
-                        const float wgt = wx.weight[k];
-                        const float* s = tmp.data() + size_t(wx.index[k]) * nc;
-                        for (int c = 0; c < nc; ++c)
-                            d[c] += wgt * s[c];
-                    }
+                        d[c] += wgt * s[c];
                 }
             }
-        },
-        OIIO::paropt(threads));
+        }
+    };
+    if (!src.frees_rows()) {
+        OIIO::parallel_for_chunked(0, h, 0, rows, OIIO::paropt(threads));
+        return out;
+    }
+    // A source that frees rows is read in bands, top to bottom, telling it
+    // after each band which rows no later output row needs.
+    std::vector<int> need(size_t(h) + 1, src.height());  // min input row of rows >= y
+    for (int y = h - 1; y >= 0; --y) {
+        need[size_t(y)] = need[size_t(y) + 1];
+        for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k)
+            need[size_t(y)] = std::min(need[size_t(y)], wy.index[k]);
+    }
+    const int band = 64;
+    for (int y0 = 0; y0 < h; y0 += band) {
+        const int y1 = std::min(h, y0 + band);
+        OIIO::parallel_for_chunked(y0, y1, 0, rows, OIIO::paropt(threads));
+        src.done_before(need[size_t(y1)], RowSource::kFilter);
+    }
     return out;
 }
 

@@ -30,6 +30,17 @@ void Image::reset(int w, int h, int c) {
     alpha_channel = (c == 2 || c == 4) ? c - 1 : -1;
 }
 
+Image Image::uninitialized(int w, int h, int c) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.nchannels = c;
+    img.pixels.resize(size_t(w) * size_t(h) * size_t(c));  // default-init: untouched
+    img.channelnames = default_channel_names(c);
+    img.alpha_channel = (c == 2 || c == 4) ? c - 1 : -1;
+    return img;
+}
+
 void Image::copy_layout_from(const Image& other) {
     channelnames = other.channelnames;
     alpha_channel = other.alpha_channel;

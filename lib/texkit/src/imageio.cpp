@@ -242,19 +242,35 @@ std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const Co
     std::vector<float> colour = r.convert ? config.table(r.from, config.linear(), n) : ident;
     for (int c = 0; c < spec.nchannels; ++c)
         src->tables_.push_back(c < 3 && c != a ? colour : ident);
-    src->codes_.resize(src->row_bytes() * size_t(spec.height));
     // In bands of scanlines: a whole-image read makes some readers (PNG)
-    // hold a second copy of the image.
-    const int band = 256;
-    for (int y0 = 0; y0 < spec.height; y0 += band) {
-        const int y1 = std::min(spec.height, y0 + band);
+    // hold a second copy of the image; and bands can be freed one by one.
+    for (int y0 = 0; y0 < spec.height; y0 += kBandRows) {
+        const int y1 = std::min(spec.height, y0 + kBandRows);
+        src->bands_.emplace_back(src->row_bytes() * size_t(y1 - y0));
         if (!r.in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels,
-                                  src->type_, src->codes_.data() + src->row_bytes() * size_t(y0)))
+                                  src->type_, src->bands_.back().data()))
             throw Error(path, "cannot read pixels (truncated or corrupt?): " +
                                   first_line(r.in->geterror()));
     }
     fill_info(r, info);
     return src;
+}
+
+const unsigned char* SourceCodes::row_codes(int y) const {
+    const auto& band = bands_[size_t(y / kBandRows)];
+    if (band.empty())
+        throw Error("", "internal error: row " + std::to_string(y) + " read after it was freed");
+    return band.data() + row_bytes() * size_t(y % kBandRows);
+}
+
+void SourceCodes::done_before(int y, Consumer who) const {
+    if (!frees_)
+        return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_[who] = std::max(done_[who], y);
+    const int safe = std::min(done_[0], done_[1]);
+    for (int b = 0; (b + 1) * kBandRows <= safe && size_t(b) < bands_.size(); ++b)
+        std::vector<unsigned char>().swap(bands_[size_t(b)]);
 }
 
 const float* SourceCodes::row(int y, std::vector<float>& scratch) const {
@@ -264,11 +280,11 @@ const float* SourceCodes::row(int y, std::vector<float>& scratch) const {
     const int nc = nchannels_;
     const std::vector<float>* t = tables_.data();
     if (type_ == OIIO::TypeDesc::UINT16) {
-        const uint16_t* in = reinterpret_cast<const uint16_t*>(codes_.data() + row_bytes() * y);
+        const uint16_t* in = reinterpret_cast<const uint16_t*>(row_codes(y));
         for (size_t i = 0; i < n; ++i)
             out[i] = t[i % nc][in[i]];
     } else {
-        const uint8_t* in = codes_.data() + row_bytes() * y;
+        const uint8_t* in = row_codes(y);
         for (size_t i = 0; i < n; ++i)
             out[i] = t[i % nc][in[i]];
     }
@@ -286,27 +302,28 @@ bool SourceCodes::codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs,
                         bool unassociated, void* dst) const {
     if (t.basetype != type_.basetype || cs != colorspace_)
         return false;
-    const size_t bytes = row_bytes() * size_t(y1 - y0);
-    const unsigned char* src = codes_.data() + row_bytes() * size_t(y0);
-    if (alpha_ < 0 || unassociated == unassociated_) {
-        std::memcpy(dst, src, bytes);
-        return true;
-    }
-    if (!unassociated_)
+    if (alpha_ >= 0 && unassociated != unassociated_ && !unassociated_)
         return false;  // never: associated sources are not kept as codes
-    // Unassociated codes to associated: colour code times the alpha code.
-    auto assoc = [&](auto* out, const auto* in, uint32_t maxcode) {
-        const size_t npix = size_t(width_) * size_t(y1 - y0);
-        const int nc = nchannels_, a = alpha_;
-        for (size_t i = 0; i < npix; ++i, in += nc, out += nc)
-            for (int c = 0; c < nc; ++c)
-                out[c] = c == a ? in[c]
-                                : (uint32_t(in[c]) * in[a] * 2 + maxcode) / (2 * maxcode);
-    };
-    if (type_ == OIIO::TypeDesc::UINT16)
-        assoc(static_cast<uint16_t*>(dst), reinterpret_cast<const uint16_t*>(src), 65535u);
-    else
-        assoc(static_cast<uint8_t*>(dst), src, 255u);
+    const size_t rb = row_bytes();
+    for (int y = y0; y < y1; ++y) {
+        const unsigned char* src = row_codes(y);
+        unsigned char* out = static_cast<unsigned char*>(dst) + rb * size_t(y - y0);
+        if (alpha_ < 0 || unassociated == unassociated_) {
+            std::memcpy(out, src, rb);
+            continue;
+        }
+        // Unassociated codes to associated: colour code times the alpha code.
+        auto assoc = [&](auto* o, const auto* in, uint32_t maxcode) {
+            const int nc = nchannels_, a = alpha_;
+            for (int x = 0; x < width_; ++x, in += nc, o += nc)
+                for (int c = 0; c < nc; ++c)
+                    o[c] = c == a ? in[c] : (uint32_t(in[c]) * in[a] * 2 + maxcode) / (2 * maxcode);
+        };
+        if (type_ == OIIO::TypeDesc::UINT16)
+            assoc(reinterpret_cast<uint16_t*>(out), reinterpret_cast<const uint16_t*>(src), 65535u);
+        else
+            assoc(out, src, 255u);
+    }
     return true;
 }
 
@@ -315,7 +332,10 @@ std::string SourceCodes::hash() const {
                          std::to_string(nchannels_) + ":" + type_.c_str();
     for (const auto& n : names_)
         layout += ":" + n;
-    return hash_bytes(codes_.data(), codes_.size(), layout);
+    std::string parts;
+    for (const auto& band : bands_)
+        parts += hash_bytes(band.data(), band.size(), "");
+    return hash_string(parts + layout);
 }
 
 Image SourceCodes::to_image(int threads) const {
@@ -406,6 +426,12 @@ public:
           encoder_(config, convert ? to : std::string()) {}
 
     const void* band(const RowSource& img, int y0, int y1) {
+        const void* r = convert_band(img, y0, y1);
+        img.done_before(y1, RowSource::kWriter);
+        return r;
+    }
+
+    const void* convert_band(const RowSource& img, int y0, int y1) {
         const int w = img.width(), nc = img.nchannels(), a = img.alpha_channel();
         const size_t row_values = size_t(w) * nc;
         const size_t n = size_t(y1 - y0) * row_values;
@@ -462,7 +488,7 @@ private:
     int threads_;
     Encoder encoder_;
     std::vector<unsigned char> codes_;
-    std::vector<float> floats_;
+    PixelBuffer floats_;
 };
 
 // TIFF stores whole tiles, and OpenImageIO pads the edge tiles of a level

@@ -374,6 +374,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     };
     const bool keep_all = !o.levels_out.empty() || !o.contact_sheet.empty();
     const bool keep_level0 = keep_all || o.mip.source == MipSource::Level0;
+    if (codes && !keep_level0)
+        codes->free_rows_when_done();  // each band, once written and filtered from
     AtomicFile& main = temp_for(o.output);
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0

@@ -14,16 +14,40 @@
 #include <OpenImageIO/paramlist.h>
 
 #include <cstddef>
+#include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
 namespace texkit {
 
+// An allocator that leaves new floats uninitialised (default-initialised)
+// instead of zeroing them, so a large image that is about to be written row
+// by row does not touch all of its memory at once.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <typename U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    using std::allocator<T>::allocator;
+    template <typename U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+using PixelBuffer = std::vector<float, DefaultInitAllocator<float>>;
+
 struct Image {
     int width = 0;
     int height = 0;
     int nchannels = 0;
-    std::vector<float> pixels;              // width * height * nchannels
+    PixelBuffer pixels;                     // width * height * nchannels
     std::vector<std::string> channelnames;  // one per channel
     int alpha_channel = -1;                 // -1: no alpha
     OIIO::ParamValueList metadata;          // attributes carried along
@@ -33,6 +57,9 @@ struct Image {
 
     // Resizes to w x h x c, zero-filled, with default channel names R,G,B,A.
     void reset(int w, int h, int c);
+    // Like Image(w, h, c), but the pixels are left uninitialised: for
+    // outputs that are about to be written whole.
+    static Image uninitialized(int w, int h, int c);
 
     size_t npixels() const { return size_t(width) * size_t(height); }
     size_t nvalues() const { return npixels() * size_t(nchannels); }

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,12 @@ public:
     bool codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs, bool unassociated,
                void* dst) const override;
 
+    void done_before(int y, Consumer who) const override;
+    bool frees_rows() const override { return frees_; }
+    // From now on, free the rows that both the writer and the filter are
+    // past (done_before()); reading a freed row is an error.
+    void free_rows_when_done() { frees_ = true; }
+
     // Hash of the codes and layout (provenance.h).
     std::string hash() const;
     // The whole image as linear premultiplied floats.
@@ -82,9 +89,14 @@ private:
     OIIO::TypeDesc type_;
     std::string colorspace_;   // "" for data
     bool unassociated_ = false;
-    std::vector<unsigned char> codes_;
+    static constexpr int kBandRows = 256;
+    mutable std::vector<std::vector<unsigned char>> bands_;  // kBandRows rows each
     std::vector<std::vector<float>> tables_;  // per channel: code -> linear
+    bool frees_ = false;
+    mutable std::mutex mutex_;
+    mutable int done_[2] = {0, 0};
     size_t row_bytes() const { return size_t(width_) * nchannels_ * type_.size(); }
+    const unsigned char* row_codes(int y) const;
 };
 
 // Reads only the header (and all attributes) of subimage 0, level 0. Throws.

@@ -26,6 +26,12 @@ public:
     // the next call with the same scratch; scratch may be used or not.
     // Thread-safe for distinct scratch buffers.
     virtual const float* row(int y, std::vector<float>& scratch) const = 0;
+    // Consumers that read rows top to bottom may say which rows they will not
+    // read again (rows < y), so that a source can free them. A source frees a
+    // row once every consumer it was told about (release_after()) is past it.
+    enum Consumer { kWriter = 0, kFilter = 1 };
+    virtual void done_before(int /*y*/, Consumer /*who*/) const {}
+    virtual bool frees_rows() const { return false; }
     // The whole image as one block of floats, when it is one (else null).
     virtual const float* contiguous() const { return nullptr; }
     // Optional fast path for writers: rows [y0, y1) as integer codes of type
