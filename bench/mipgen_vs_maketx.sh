@@ -3,7 +3,8 @@
 # PNG: same filter (box), same output format (TIFF .tx), same tile size
 # (64x64), same compression (zip). Reports the median wall time and peak
 # memory of each over ROUNDS alternating rounds, their ratios, and the floor:
-# the time to decode the input and encode a tiled zip TIFF of it.
+# the time to decode the input and encode a tiled zip TIFF of all its levels
+# (bench/floor.cpp, built as build/bench/texkit_bench_floor).
 #
 #   bench/mipgen_vs_maketx.sh [ROUNDS]      (default 3)
 # Environment: TEXKIT_BIN (default build/tools), BENCH_OUT (default bench/out)
@@ -11,6 +12,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
 bin=${TEXKIT_BIN:-$root/build/tools}
+floor_bin=${TEXKIT_FLOOR:-$root/build/bench/texkit_bench_floor}
 out=${BENCH_OUT:-$here/out}
 rounds=${1:-3}
 mkdir -p "$out"
@@ -33,7 +35,7 @@ measure() {  # label cmd... -> appends "label seconds KB" to $out/times.txt
 for r in $(seq "$rounds"); do
   measure mipgen "$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box --tile 64 64 --compression zip
   measure maketx maketx "$src" -o "$out/maketx.tx" --filter box --tile 64 64 --compression zip
-  measure floor oiiotool "$src" --tile 64 64 --compression zip -o "$out/floor.tif"
+  measure floor "$floor_bin" "$src" "$out/floor.tx"
 done
 median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/times.txt" | median; }
@@ -44,7 +46,7 @@ echo "machine: $cpu, $(nproc) cores, $(free -g | awk '/Mem:/ {print $2}') GiB"
 echo "input: 8192x4096 RGBA uint8 PNG ($(du -h "$src" | cut -f1)); $rounds rounds; medians"
 printf '%-8s %8s %10s\n' tool "wall s" "peak MiB"
 printf '%-8s %8.2f %10d\n' mipgen "$mt" $((mm / 1024)) maketx "$xt" $((xm / 1024))
-printf '%-8s %8.2f %10s\n' floor "$ft" "(oiiotool: decode + encode level 0 only)"
+printf '%-8s %8.2f %10s\n' floor "$ft" "(decode + encode all levels, no filtering: bench/floor.cpp)"
 awk -v a="$mt" -v b="$xt" -v c="$mm" -v d="$xm" -v f="$ft" 'BEGIN {
   printf "time ratio mipgen/maketx: %.2f (goal <= 0.20)\n", a / b
   printf "peak memory ratio mipgen/maketx: %.2f (goal <= 0.50)\n", c / d

@@ -1,0 +1,61 @@
+// The floor for mipgen's benchmark: the time any tool must spend to decode
+// the input and encode the output, with no filtering and no colour work.
+// Decodes INPUT in its own pixel type, then writes a tiled zip TIFF of it
+// plus every ROUND_DOWN level made by plain decimation (every other texel),
+// all in the input's type, through OpenImageIO, as mipgen and maketx do.
+//   texkit_bench_floor INPUT OUTPUT.tx
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/timer.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: texkit_bench_floor INPUT OUTPUT.tx\n");
+        return 2;
+    }
+    OIIO::Timer timer;
+    auto in = OIIO::ImageInput::open(argv[1]);
+    if (!in) {
+        std::fprintf(stderr, "texkit_bench_floor: %s\n", OIIO::geterror().c_str());
+        return 1;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    const OIIO::TypeDesc type = spec.format;
+    const size_t px = type.size() * size_t(spec.nchannels);
+    std::vector<unsigned char> level(size_t(spec.width) * spec.height * px);
+    for (int y = 0; y < spec.height; y += 256)
+        if (!in->read_scanlines(0, 0, y, std::min(spec.height, y + 256), 0, 0, spec.nchannels,
+                                type, level.data() + size_t(y) * spec.width * px))
+            return 1;
+    in.reset();
+    const double decode = timer.lap();
+    auto out = OIIO::ImageOutput::create("tiff");
+    int w = spec.width, h = spec.height;
+    for (int k = 0;; ++k) {
+        OIIO::ImageSpec os(w, h, spec.nchannels, type);
+        os.tile_width = os.tile_height = 64;
+        os.attribute("compression", "zip");
+        os.attribute("textureformat", "Plain Texture");
+        if (!out->open(argv[2], os, k ? OIIO::ImageOutput::AppendSubimage : OIIO::ImageOutput::Create) ||
+            !out->write_image(type, level.data()))
+            return 1;
+        if (w == 1 && h == 1)
+            break;
+        const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+        std::vector<unsigned char> next(size_t(nw) * nh * px);
+        for (int y = 0; y < nh; ++y)
+            for (int x = 0; x < nw; ++x)
+                std::memcpy(&next[(size_t(y) * nw + x) * px],
+                            &level[(size_t(std::min(2 * y, h - 1)) * w + std::min(2 * x, w - 1)) * px], px);
+        level.swap(next);
+        w = nw;
+        h = nh;
+    }
+    out->close();
+    std::printf("decode %.2f s, encode %.2f s\n", decode, timer.lap());
+    return 0;
+}
