@@ -24,23 +24,22 @@ int main(int argc, char** argv) {
     app.add_option("--filter", filter,
                    std::string("Filter for the levels: ") + filter_words() + " (default " +
                        to_string(kDefaultFilter) + ")")
-        ->check(CLI::IsMember({"box", "triangle", "gaussian", "mitchell", "catmull-rom",
-                               "lanczos3", "kaiser"}))
+        ->check(CLI::IsMember(words_of(kFilterWords)))
         ->group("Filtering");
     app.add_option("--mip-source", source,
                    "previous: each level from the one above (Williams' pyramid, default); "
                    "level0: each level from level 0 (sharper, slower)")
-        ->check(CLI::IsMember({"previous", "level0"}))
+        ->check(CLI::IsMember(words_of(kMipSourceWords)))
         ->group("Filtering");
     app.add_option("--wrap", wrap, "Wrap mode of both axes: black, clamp, periodic, mirror "
                                    "(default black)")
-        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->check(CLI::IsMember(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_option("--swrap", swrap, "Wrap mode of s (horizontal), overriding --wrap")
-        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->check(CLI::IsMember(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_option("--twrap", twrap, "Wrap mode of t (vertical), overriding --wrap")
-        ->check(CLI::IsMember({"black", "clamp", "periodic", "mirror"}))
+        ->check(CLI::IsMember(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_flag("--normal-map", o.mip.normal_map,
                  "INPUT is a tangent-space normal map (RGB = N/2 + 1/2): filter the vectors "
@@ -48,11 +47,11 @@ int main(int argc, char** argv) {
         ->group("Filtering");
     app.add_option("--resize", resize,
                    "Resample to a power of two first: none (default), up, down, nearest")
-        ->check(CLI::IsMember({"none", "up", "down", "nearest"}))
+        ->check(CLI::IsMember(words_of(kResizeWords)))
         ->group("Filtering");
     app.add_option("--fixnan", fixnan,
                    "Repair NaN and Inf instead of refusing them: none (default), black, box3")
-        ->check(CLI::IsMember({"none", "black", "box3"}))
+        ->check(CLI::IsMember(words_of(kFixNanWords)))
         ->group("Filtering");
 
     app.add_option("--colorspace", o.colorspace,

@@ -11,17 +11,6 @@ namespace texkit {
 
 namespace {
 
-struct FilterName {
-    FilterKind kind;
-    const char* word;
-};
-constexpr FilterName kFilters[] = {
-    {FilterKind::Box, "box"},           {FilterKind::Triangle, "triangle"},
-    {FilterKind::Gaussian, "gaussian"}, {FilterKind::Mitchell, "mitchell"},
-    {FilterKind::CatmullRom, "catmull-rom"}, {FilterKind::Lanczos3, "lanczos3"},
-    {FilterKind::Kaiser, "kaiser"},
-};
-
 constexpr double kPi = 3.14159265358979323846;
 
 double sinc(double x) {
@@ -56,23 +45,13 @@ double bessel_i0(double x) {
 
 }  // namespace
 
-FilterKind parse_filter(std::string_view word) {
-    for (const auto& f : kFilters)
-        if (word == f.word)
-            return f.kind;
-    throw UsageError("filter", "unknown filter '" + std::string(word) + "' (use " +
-                                   filter_words() + ")");
-}
+FilterKind parse_filter(std::string_view word) { return parse_word(kFilterWords, word, "filter"); }
 
-const char* to_string(FilterKind f) {
-    for (const auto& n : kFilters)
-        if (n.kind == f)
-            return n.word;
-    return "box";
-}
+const char* to_string(FilterKind f) { return word_of(kFilterWords, f); }
 
 const char* filter_words() {
-    return "box, triangle, gaussian, mitchell, catmull-rom, lanczos3, kaiser";
+    static const std::string words = word_list(kFilterWords);
+    return words.c_str();
 }
 
 float filter_radius(FilterKind f) {

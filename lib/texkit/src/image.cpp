@@ -90,24 +90,9 @@ NonFinite find_nonfinite(const Image& img) {
     return r;
 }
 
-FixNan parse_fixnan(const std::string& word) {
-    if (word == "none")
-        return FixNan::None;
-    if (word == "black")
-        return FixNan::Black;
-    if (word == "box3")
-        return FixNan::Box3;
-    throw UsageError("--fixnan", "unknown value '" + word + "' (use none, black or box3)");
-}
+FixNan parse_fixnan(const std::string& word) { return parse_word(kFixNanWords, word, "--fixnan"); }
 
-const char* to_string(FixNan f) {
-    switch (f) {
-    case FixNan::None: return "none";
-    case FixNan::Black: return "black";
-    case FixNan::Box3: return "box3";
-    }
-    return "none";
-}
+const char* to_string(FixNan f) { return word_of(kFixNanWords, f); }
 
 size_t fix_nonfinite(Image& img, FixNan how) {
     if (how == FixNan::None)

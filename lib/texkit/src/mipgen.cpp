@@ -22,26 +22,10 @@
 namespace texkit {
 
 ResizeMode parse_resize(const std::string& word) {
-    if (word == "none")
-        return ResizeMode::None;
-    if (word == "up")
-        return ResizeMode::Up;
-    if (word == "down")
-        return ResizeMode::Down;
-    if (word == "nearest")
-        return ResizeMode::Nearest;
-    throw UsageError("--resize", "unknown value '" + word + "' (use none, up, down or nearest)");
+    return parse_word(kResizeWords, word, "--resize");
 }
 
-const char* to_string(ResizeMode r) {
-    switch (r) {
-    case ResizeMode::None: return "none";
-    case ResizeMode::Up: return "up";
-    case ResizeMode::Down: return "down";
-    case ResizeMode::Nearest: return "nearest";
-    }
-    return "none";
-}
+const char* to_string(ResizeMode r) { return word_of(kResizeWords, r); }
 
 namespace {
 

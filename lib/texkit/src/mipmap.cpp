@@ -8,15 +8,10 @@
 namespace texkit {
 
 MipSource parse_mipsource(std::string_view word) {
-    if (word == "previous")
-        return MipSource::Previous;
-    if (word == "level0")
-        return MipSource::Level0;
-    throw UsageError("--mip-source", "unknown value '" + std::string(word) +
-                                         "' (use previous or level0)");
+    return parse_word(kMipSourceWords, word, "--mip-source");
 }
 
-const char* to_string(MipSource m) { return m == MipSource::Previous ? "previous" : "level0"; }
+const char* to_string(MipSource m) { return word_of(kMipSourceWords, m); }
 
 WrapModes filter_wrap(WrapModes w) {
     auto f = [](Wrap m) { return m == Wrap::Black ? Wrap::Clamp : m; };

@@ -10,27 +10,10 @@
 namespace texkit {
 
 SampleMode parse_samplemode(std::string_view word) {
-    if (word == "nearest")
-        return SampleMode::Nearest;
-    if (word == "bilinear")
-        return SampleMode::Bilinear;
-    if (word == "trilinear")
-        return SampleMode::Trilinear;
-    if (word == "anisotropic")
-        return SampleMode::Anisotropic;
-    throw UsageError("sample mode", "unknown value '" + std::string(word) +
-                                        "' (use nearest, bilinear, trilinear or anisotropic)");
+    return parse_word(kSampleModeWords, word, "sample mode");
 }
 
-const char* to_string(SampleMode m) {
-    switch (m) {
-    case SampleMode::Nearest: return "nearest";
-    case SampleMode::Bilinear: return "bilinear";
-    case SampleMode::Trilinear: return "trilinear";
-    case SampleMode::Anisotropic: return "anisotropic";
-    }
-    return "trilinear";
-}
+const char* to_string(SampleMode m) { return word_of(kSampleModeWords, m); }
 
 float williams_rho(const Footprint& fp, int width, int height) {
     const float a = std::hypot(fp.dsdx * float(width), fp.dtdx * float(height));

@@ -4,18 +4,7 @@
 
 namespace texkit {
 
-Wrap parse_wrap(std::string_view word) {
-    if (word == "black")
-        return Wrap::Black;
-    if (word == "clamp")
-        return Wrap::Clamp;
-    if (word == "periodic")
-        return Wrap::Periodic;
-    if (word == "mirror")
-        return Wrap::Mirror;
-    throw UsageError("wrap mode", "unknown word '" + std::string(word) +
-                                      "' (use " + wrap_words() + ")");
-}
+Wrap parse_wrap(std::string_view word) { return parse_word(kWrapWords, word, "wrap mode"); }
 
 WrapModes parse_wrapmodes(std::string_view words) {
     auto comma = words.find(',');
@@ -26,20 +15,15 @@ WrapModes parse_wrapmodes(std::string_view words) {
     return {parse_wrap(words.substr(0, comma)), parse_wrap(words.substr(comma + 1))};
 }
 
-const char* to_string(Wrap w) {
-    switch (w) {
-    case Wrap::Black: return "black";
-    case Wrap::Clamp: return "clamp";
-    case Wrap::Periodic: return "periodic";
-    case Wrap::Mirror: return "mirror";
-    }
-    return "black";
-}
+const char* to_string(Wrap w) { return word_of(kWrapWords, w); }
 
 std::string to_string(const WrapModes& w) {
     return std::string(to_string(w.s)) + "," + to_string(w.t);
 }
 
-const char* wrap_words() { return "black, clamp, periodic, mirror"; }
+const char* wrap_words() {
+    static const std::string words = word_list(kWrapWords);
+    return words.c_str();
+}
 
 }  // namespace texkit

@@ -32,6 +32,11 @@
 namespace texkit {
 
 enum class FilterKind { Box, Triangle, Gaussian, Mitchell, CatmullRom, Lanczos3, Kaiser };
+inline constexpr Word<FilterKind> kFilterWords[] = {
+    {FilterKind::Box, "box"},           {FilterKind::Triangle, "triangle"},
+    {FilterKind::Gaussian, "gaussian"}, {FilterKind::Mitchell, "mitchell"},
+    {FilterKind::CatmullRom, "catmull-rom"}, {FilterKind::Lanczos3, "lanczos3"},
+    {FilterKind::Kaiser, "kaiser"}};
 
 constexpr FilterKind kDefaultFilter = FilterKind::Mitchell;
 

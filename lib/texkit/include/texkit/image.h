@@ -11,6 +11,8 @@
 // imageio.h converts at the file boundary as the format expects.
 #pragma once
 
+#include "texkit/words.h"
+
 #include <OpenImageIO/paramlist.h>
 
 #include <cstddef>
@@ -98,6 +100,8 @@ struct NonFinite {
 NonFinite find_nonfinite(const Image& img);
 
 enum class FixNan { None, Black, Box3 };
+inline constexpr Word<FixNan> kFixNanWords[] = {
+    {FixNan::None, "none"}, {FixNan::Black, "black"}, {FixNan::Box3, "box3"}};
 FixNan parse_fixnan(const std::string& word);  // "none" | "black" | "box3"
 const char* to_string(FixNan f);
 // black: every non-finite value becomes 0. box3: it becomes the mean of the

@@ -17,6 +17,10 @@
 namespace texkit {
 
 enum class ResizeMode { None, Up, Down, Nearest };
+inline constexpr Word<ResizeMode> kResizeWords[] = {{ResizeMode::None, "none"},
+                                                    {ResizeMode::Up, "up"},
+                                                    {ResizeMode::Down, "down"},
+                                                    {ResizeMode::Nearest, "nearest"}};
 ResizeMode parse_resize(const std::string& word);  // "none|up|down|nearest"
 const char* to_string(ResizeMode r);
 // The power-of-two size for w x h under mode (per axis; None keeps it).

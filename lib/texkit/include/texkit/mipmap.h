@@ -36,6 +36,8 @@
 namespace texkit {
 
 enum class MipSource { Previous, Level0 };
+inline constexpr Word<MipSource> kMipSourceWords[] = {{MipSource::Previous, "previous"},
+                                                      {MipSource::Level0, "level0"}};
 MipSource parse_mipsource(std::string_view word);  // "previous" | "level0"
 const char* to_string(MipSource m);
 

@@ -24,6 +24,9 @@
 namespace texkit {
 
 enum class SampleMode { Nearest, Bilinear, Trilinear, Anisotropic };
+inline constexpr Word<SampleMode> kSampleModeWords[] = {
+    {SampleMode::Nearest, "nearest"}, {SampleMode::Bilinear, "bilinear"},
+    {SampleMode::Trilinear, "trilinear"}, {SampleMode::Anisotropic, "anisotropic"}};
 SampleMode parse_samplemode(std::string_view word);
 const char* to_string(SampleMode m);
 

@@ -11,12 +11,17 @@
 // means both axes. parse_*() and to_string() round-trip.
 #pragma once
 
+#include "texkit/words.h"
+
 #include <string>
 #include <string_view>
 
 namespace texkit {
 
 enum class Wrap { Black, Clamp, Periodic, Mirror };
+inline constexpr Word<Wrap> kWrapWords[] = {
+    {Wrap::Black, "black"}, {Wrap::Clamp, "clamp"}, {Wrap::Periodic, "periodic"},
+    {Wrap::Mirror, "mirror"}};
 
 struct WrapModes {
     Wrap s = Wrap::Black;
