@@ -10,3 +10,11 @@ for out in a.tx a.exr; do
     same_bytes t1_$out t0_$out
   done
 done
+# Level 0 of an 8-bit input is freed band by band (256 rows) once written and
+# filtered from, unless a per-level view keeps it: both ways, the same bytes.
+oiiotool --pattern noise:seed=4 97x1100 4 -d uint8 -o tall.png
+for filter in box mitchell lanczos3; do
+  mipgen tall.png -o freed.tx --filter $filter --wrap mirror
+  mipgen tall.png -o kept.tx --filter $filter --wrap mirror --contact-sheet sheet.png
+  same_bytes freed.tx kept.tx
+done
