@@ -87,7 +87,15 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
     const Image& base = pyr[0];
     const int nc = base.nchannels;
     const int last = int(pyr.size()) - 1;
-    std::vector<float> tmp(size_t(nc) * 2);
+    // Scratch for two pixels: on the stack for the usual channel counts
+    // (this runs once per rendered pixel), on the heap beyond.
+    float stack[32];
+    std::vector<float> heap;
+    float* tmp = stack;
+    if (nc > 16) {
+        heap.resize(size_t(nc) * 2);
+        tmp = heap.data();
+    }
     switch (opts.mode) {
     case SampleMode::Nearest:
         sample_nearest(base, s, t, opts.wrap, out);
@@ -98,7 +106,7 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
     case SampleMode::Trilinear: {
         float lod = std::clamp(williams_lod(fp, base.width, base.height) + opts.lod_bias, 0.0f,
                                float(last));
-        trilinear_at(pyr, s, t, lod, opts.wrap, out, tmp.data());
+        trilinear_at(pyr, s, t, lod, opts.wrap, out, tmp);
         return lod;
     }
     case SampleMode::Anisotropic: {
@@ -117,8 +125,8 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
         float lod = std::log2(std::max(major / float(n), minor)) + opts.lod_bias;
         lod = std::clamp(std::isfinite(lod) ? lod : 0.0f, 0.0f, float(last));
         std::fill(out, out + nc, 0.0f);
-        float* probe = tmp.data();
-        float* scratch = tmp.data() + nc;
+        float* probe = tmp;
+        float* scratch = tmp + nc;
         for (int i = 0; i < n; ++i) {
             const float u = (float(i) + 0.5f) / float(n) - 0.5f;
             trilinear_at(pyr, s + u * ms, t + u * mt, lod, opts.wrap, probe, scratch);
