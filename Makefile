@@ -1,5 +1,5 @@
 # texkit: the two commands that do all the set-up on a fresh Debian 12 machine.
-#   make demo   install what is missing, build, bake and render the samples
+#   make demo   install what is missing, build, bake the samples
 #   make test   install what is missing, build, run the whole test suite
 # Other targets: build, install (PREFIX=/usr/local), bench, clean, deps.
 

@@ -13,7 +13,7 @@ ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx
 
 .PHONY: all clean
 all: $(ASSETS)
-	@echo "samples: baked $(words $(ASSETS)) textures into $(OUT)/ (contact sheets: $(OUT)/*_sheet.png)"
+	@echo "samples: the textures are in $(OUT)/ ($(notdir $(ASSETS))); contact sheets: $(OUT)/*_sheet.png"
 
 $(OUT)/src:
 	mkdir -p $@
@@ -28,8 +28,8 @@ $(OUT)/src/checker.png: | $(OUT)/src
 	oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 256x256 3 -d uint8 -o $@
 # An HDR sky: a float gradient with a bright sun.
 $(OUT)/src/sky.exr: | $(OUT)/src
-	oiiotool --pattern fill:top=0.2,0.35,0.9:bottom=0.9,0.9,1.0 1024x512 3 \
-	  --pattern constant:color=40,38,30 32x32 3 --paste +700+100 -d half -o $@
+	oiiotool --pattern constant:color=40,38,30 32x32 3 \
+	  --pattern fill:top=0.2,0.35,0.9:bottom=0.9,0.9,1.0 1024x512 3 --paste +700+100 -d half -o $@
 # A non-power-of-two photo-like image with alpha.
 $(OUT)/src/odd.png: | $(OUT)/src
 	oiiotool --pattern fill:topleft=1,0.5,0,1:topright=0,0.6,1,1:bottomleft=0.2,1,0.2,0.3:bottomright=1,1,1,1 300x170 4 -d uint8 -o $@

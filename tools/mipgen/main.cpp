@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
 
     CLI::App app{
         "Builds the Williams MIP pyramid of INPUT, filtered in linear light, and writes it as "
-        "one tiled multi-resolution file: OpenEXR for .exr, TIFF for .tif/.tx.",
+        "one tiled multi-resolution file: OpenEXR for .exr, TIFF for .tif/.tiff/.tx.",
         "mipgen"};
     app.footer("Example:\n  mipgen brick.png -o brick.tx --wrap periodic\n"
                "See mipgen(1) for the details.");
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
         ->group("Output");
     app.add_option("--tile", tile, "Tile width and height (default 64 64; multiples of 16 for TIFF)")
         ->expected(2)
-        ->check(CLI::Range(1, 65536))
+        ->check(CLI::Range(1, 4096))
         ->group("Output");
     app.add_option("--compression", o.compression,
                    "TIFF: none, zip, lzw, packbits; OpenEXR: none, rle, zip, zips, piz, pxr24, "

@@ -85,8 +85,12 @@ AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
         throw UsageError("-o", "the output path is empty");
     const std::string dir = dirname_of(final_);
     struct stat st;
-    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-        throw Error(final_, "its folder '" + dir + "' does not exist");
+    if (::stat(dir.c_str(), &st) != 0)
+        throw Error(final_, "cannot write into '" + dir + "': " + std::strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        throw Error(final_, "'" + dir + "' is not a folder");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw Error(final_, "cannot write into '" + dir + "': " + std::strerror(errno));
     if (::stat(final_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
         throw Error(final_, "is a folder; name a file to write");
     temp_ = (dir == "." && final_.find('/') == std::string::npos ? std::string() : dir + "/") +
@@ -161,9 +165,9 @@ void refuse_overwriting_inputs(const std::vector<std::string>& outputs,
         for (const auto& [name, id] : ins)
             if (st.st_dev == id.dev && st.st_ino == id.ino)
                 throw UsageError(out, name == out
-                                          ? "is the input; refusing to overwrite it (choose another -o)"
+                                          ? "is the input; refusing to overwrite it (name another output)"
                                           : "is the same file as the input '" + name +
-                                                "'; refusing to overwrite it (choose another -o)");
+                                                "'; refusing to overwrite it (name another output)");
     }
 }
 

@@ -646,7 +646,8 @@ void write_texture(const std::string& path, const std::string& final_path,
 
 void write_flat(const std::string& path, const std::string& final_path, const Image& img,
                 const ColorConfig& config, OIIO::TypeDesc type,
-                const std::string& colorspace, bool data) {
+                const std::string& colorspace, bool data,
+                const OIIO::ParamValueList& attributes) {
     auto out = OIIO::ImageOutput::create(final_path);
     if (!out)
         throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
@@ -660,6 +661,8 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
         spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!data && !colorspace.empty())
         spec.attribute("oiio:ColorSpace", colorspace);
+    for (const auto& p : attributes)
+        spec.attribute(p.name().string(), p.type(), p.data());
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
     BandConverter conv(config, colorspace, convert, type, unassociated, 0);

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstring>
 #include <ctime>
 #include <cstdio>
 #include <fstream>
@@ -144,13 +145,18 @@ bool texture_format_ok(const std::string& path) {
     return has_extension(path, {"exr", "tif", "tiff", "tx", "hdr", "pfm"});
 }
 
+bool file_exists(const std::string& path) {
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0;
+}
+
 void write_text_file(const std::string& path, const std::string& final_path,
                      const std::string& text) {
     std::ofstream f(path, std::ios::binary);
     f << text;
     f.close();
     if (!f)
-        throw Error(final_path, "cannot write");
+        throw Error(final_path, std::string("cannot write: ") + std::strerror(errno));
 }
 
 }  // namespace
@@ -196,8 +202,9 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         throw UsageError("-o", "no output named");
     const std::string format = texture_format_for(o.output);
     check_compression(format, o.compression);
-    if (o.tile_w <= 0 || o.tile_h <= 0)
-        throw UsageError("--tile", "tile sizes must be positive");
+    if (o.tile_w <= 0 || o.tile_h <= 0 || o.tile_w > 4096 || o.tile_h > 4096)
+        throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
+                                       std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
     if (format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
                                        std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
@@ -251,10 +258,11 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         codes = SourceCodes::read(o.input, config, ro, &info);
     if (!codes)
         img = read_image(o.input, config, ro, &info);
-    log.info(lap("read"));
+    progress.update("reading", 1, 1);
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              " " + std::to_string(info.nchannels) + " channels, " + to_string(info.type) + ", " +
-             (data ? std::string("data") : "colour space " + info.colorspace));
+             (data ? std::string("data") : "colour space " + info.colorspace) + ", " +
+             lap("read"));
     if (o.mip.normal_map && img.nchannels < 3)
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(img.nchannels) + " channel(s)");
@@ -263,7 +271,19 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     std::vector<std::string> deps = {o.input};
     if (config.source() != "built-in")
         deps.push_back(config.source());
-    if (o.common.update && up_to_date(o.output, deps, prov)) {
+    // -u: up to date only when every requested output is there too.
+    auto side_outputs_exist = [&] {
+        if (!o.contact_sheet.empty() && !file_exists(o.contact_sheet))
+            return false;
+        if (!o.levels_out.empty()) {
+            LevelSize s0 = power_of_two_size(info.width, info.height, o.resize);
+            for (size_t k = 0; k < level_sizes(s0.width, s0.height).size(); ++k)
+                if (!file_exists(level_filename(o.levels_out, int(k))))
+                    return false;
+        }
+        return true;
+    };
+    if (o.common.update && side_outputs_exist() && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
         if (!o.common.depfile.empty()) {  // the depfile is still wanted
             AtomicFile f(o.common.depfile);
@@ -321,6 +341,12 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         out_cs = is_integer_type(type) ? info.colorspace : config.linear();
     if (data)
         out_cs.clear();
+    if (format == "tiff" && type.basetype == OIIO::TypeDesc::HALF) {
+        // libtiff has no half: OpenImageIO would silently write float.
+        if (!o.datatype.empty())
+            log.warn(o.output + ": TIFF cannot hold half floats; writing float (use .exr for half)");
+        type = OIIO::TypeDesc::FLOAT;
+    }
     if (!data && type.basetype == OIIO::TypeDesc::UINT8 && out_cs == config.linear())
         log.warn(o.output + ": 8-bit linear output bands in the darks; "
                             "consider --out-colorspace sRGB");
@@ -386,11 +412,15 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     }
     writing.get();
     writer.close();
+    progress.update("levels", int(nlevels), int(nlevels));
     log.info(lap("filtered and wrote the levels"));
 
     if (codes && keep_all)
         img = codes->to_image(o.common.threads);  // the per-level views want an Image
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
+    // The same DateTime as the texture (the source's mtime), never the clock.
+    OIIO::ParamValueList flat_attrs;
+    flat_attrs.attribute("DateTime", source_datetime(o.input));
     for (size_t k = 0; k < level_names.size(); ++k) {
         AtomicFile& f = temp_for(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
@@ -404,7 +434,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
             if (!data && lcs == config.linear())
                 lcs = config.resolve("sRGB");
         }
-        write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data);
+        write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data,
+                   flat_attrs);
     }
     if (!o.contact_sheet.empty()) {
         AtomicFile& f = temp_for(o.contact_sheet);
@@ -414,7 +445,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
         write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
-                   sheet_cs, data);
+                   sheet_cs, data, flat_attrs);
     }
     if (!o.common.depfile.empty()) {
         AtomicFile& f = temp_for(o.common.depfile);

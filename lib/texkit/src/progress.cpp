@@ -6,7 +6,8 @@
 
 namespace texkit {
 
-Progress::Progress(std::string tool, bool enabled) : tool_(std::move(tool)), enabled_(enabled) {}
+Progress::Progress(std::string tool, bool enabled)
+    : tool_(std::move(tool)), enabled_(enabled), tty_(stderr_is_terminal()) {}
 
 Progress::~Progress() { finish(); }
 
@@ -16,9 +17,13 @@ void Progress::update(const std::string& what, int done, int total) {
     if (!enabled_)
         return;
     std::lock_guard<std::mutex> lock(mutex_);
-    std::fprintf(stderr, "\r%s: %s %d/%d\033[K", tool_.c_str(), what.c_str(), done, total);
+    if (tty_) {
+        std::fprintf(stderr, "\r%s: %s %d/%d\033[K", tool_.c_str(), what.c_str(), done, total);
+        dirty_ = true;
+    } else {
+        std::fprintf(stderr, "%s: %s %d/%d\n", tool_.c_str(), what.c_str(), done, total);
+    }
     std::fflush(stderr);
-    dirty_ = true;
 }
 
 void Progress::finish() {

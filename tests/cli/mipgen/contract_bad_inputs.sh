@@ -15,3 +15,10 @@ for f in missing.png empty.png truncated.png text.png truncated.exr folder.png; 
   expect_no_temporaries
 done
 grep -q "empty" <(mipgen empty.png -o out.tx 2>&1) || fail "empty input: message does not say empty"
+# Outputs that cannot be written: exit 1, the reason named, nothing left.
+expect_exit 1 mipgen full.png -o full.png/out.tx
+expect_one_line_error mipgen "full.png/out.tx"
+grep -q "is not a folder" err.txt || { cat err.txt; fail "no 'is not a folder'"; }
+expect_exit 1 mipgen full.png -o no/such/dir/out.tx
+grep -q "No such file or directory" err.txt || { cat err.txt; fail "no reason given"; }
+expect_no_temporaries

@@ -17,6 +17,7 @@ bad in.png -o out.tx -d int8
 bad in.png -o out.tx --tile 0 0
 bad in.png -o out.tx --tile 30 30
 bad in.png -o out.tx --tile 64
+bad in.png -o out.tx --tile 8192 8192
 bad in.png -o out.tx --compression jpeg2000
 bad in.png -o out.exr --compression lzw
 bad in.png -o out.exr -d uint8

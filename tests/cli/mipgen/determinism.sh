@@ -18,3 +18,11 @@ for filter in box mitchell lanczos3; do
   mipgen tall.png -o kept.tx --filter $filter --wrap mirror --contact-sheet sheet.png
   same_bytes freed.tx kept.tx
 done
+# Per-level files and contact sheets carry the source's DateTime, not the
+# clock: the same bytes from runs seconds apart.
+mipgen in.png -o a1.tx --levels-out 'a1_%d.tif' --contact-sheet a1.png
+sleep 1.1
+mipgen in.png -o a2.tx --levels-out 'a2_%d.tif' --contact-sheet a2.png --threads 1
+same_bytes a1_0.tif a2_0.tif
+same_bytes a1_3.tif a2_3.tif
+same_bytes a1.png a2.png

@@ -17,3 +17,7 @@ mipgen ramp16.tif -o r8.tx -d uint8
 iinfo -v r8.tx | grep -q "uint8" || fail "-d uint8"
 mipgen ramp16.tif -o r.exr
 iinfo -v r.exr | grep -q "half" || fail "16-bit input to .exr is not half by default"
+# TIFF holds no half: -d half into .tx says so and writes float.
+expect_exit 0 mipgen f.exr -o half.tx -d half
+grep -q "TIFF cannot hold half" err.txt || { cat err.txt; fail "no warning for half in TIFF"; }
+iinfo -v half.tx | grep -q "float" || fail "half TIFF is not float"

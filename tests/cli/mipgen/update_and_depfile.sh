@@ -33,3 +33,10 @@ for f in out.tx out.exr; do
   grep -q "filter=box" info.txt || fail "$f: options not recorded"
   grep -q 'textureformat: "Plain Texture"' info.txt || fail "$f: textureformat"
 done
+# A newly requested side output makes the texture out of date.
+mipgen "my tex.png" -o side.tx -u
+expect_exit 0 mipgen "my tex.png" -o side.tx -u -v --contact-sheet side.png
+grep -q "up to date" err.txt && fail "-u skipped although the contact sheet is missing"
+[ -f side.png ] || fail "no contact sheet"
+expect_exit 0 mipgen "my tex.png" -o side.tx -u -v --contact-sheet side.png
+grep -q "up to date" err.txt || fail "-u did not skip once everything exists"

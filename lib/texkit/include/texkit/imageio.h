@@ -157,6 +157,7 @@ void write_texture(const std::string& path, const std::string& final_path,
 // (path may be a temporary name). Converts linear -> colorspace unless data.
 void write_flat(const std::string& path, const std::string& final_path,
                 const Image& img, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, bool data);
+                OIIO::TypeDesc type, const std::string& colorspace, bool data,
+                const OIIO::ParamValueList& attributes = {});
 
 }  // namespace texkit

@@ -1,5 +1,6 @@
-// Progress on stderr for long work: shown when stderr is a terminal or when
-// forced (--progress), never otherwise. Thread-safe.
+// Progress on stderr for long work: shown when stderr is a terminal (one line
+// redrawn in place) or when forced with --progress (then, into a log, plain
+// lines), never otherwise. Thread-safe.
 #pragma once
 
 #include <atomic>
@@ -22,6 +23,7 @@ public:
 private:
     std::string tool_;
     bool enabled_;
+    bool tty_;
     bool dirty_ = false;
     std::mutex mutex_;
 };
