@@ -1,1 +1,2 @@
 texkit_add_tool(mipgen)
+texkit_add_tool(bumpnormal)

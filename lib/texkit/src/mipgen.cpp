@@ -2,6 +2,7 @@
 
 #include "texkit/atomic.h"
 #include "texkit/error.h"
+#include "texkit/files.h"
 #include "texkit/imageio.h"
 #include "texkit/progress.h"
 #include "texkit/provenance.h"
@@ -111,52 +112,6 @@ Image contact_sheet(const std::vector<const Image*>& levels) {
         x0 += l.width + gap;
     }
     return sheet;
-}
-
-// The input's modification time, "YYYY:MM:DD HH:MM:SS" in UTC, for the
-// DateTime tag: like maketx, and unlike "now", it keeps the bytes the same
-// from run to run.
-std::string source_datetime(const std::string& path) {
-    struct stat st;
-    if (::stat(path.c_str(), &st) != 0)
-        return "";
-    std::tm tm{};
-    gmtime_r(&st.st_mtime, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
-    return buf;
-}
-
-bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
-    auto dot = path.find_last_of('.');
-    if (dot == std::string::npos)
-        return false;
-    std::string e = path.substr(dot + 1);
-    for (auto& ch : e)
-        ch = char(std::tolower((unsigned char)ch));
-    for (const char* x : exts)
-        if (e == x)
-            return true;
-    return false;
-}
-
-// Formats that hold half and float pixels.
-bool texture_format_ok(const std::string& path) {
-    return has_extension(path, {"exr", "tif", "tiff", "tx", "hdr", "pfm"});
-}
-
-bool file_exists(const std::string& path) {
-    struct stat st;
-    return ::stat(path.c_str(), &st) == 0;
-}
-
-void write_text_file(const std::string& path, const std::string& final_path,
-                     const std::string& text) {
-    std::ofstream f(path, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f)
-        throw Error(final_path, std::string("cannot write: ") + std::strerror(errno));
 }
 
 }  // namespace
@@ -361,7 +316,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     wo.format = format;
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
-    wo.attributes.attribute("DateTime", source_datetime(o.input));
+    wo.attributes.attribute("DateTime", file_datetime(o.input));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : out_cs);
@@ -420,14 +375,14 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
     // The same DateTime as the texture (the source's mtime), never the clock.
     OIIO::ParamValueList flat_attrs;
-    flat_attrs.attribute("DateTime", source_datetime(o.input));
+    flat_attrs.attribute("DateTime", file_datetime(o.input));
     for (size_t k = 0; k < level_names.size(); ++k) {
         AtomicFile& f = temp_for(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
         // in sRGB rather than banded linear.
         OIIO::TypeDesc lt = type;
         std::string lcs = out_cs;
-        const bool float_ok = texture_format_ok(level_names[k]);
+        const bool float_ok = holds_float(level_names[k]);
         if (!is_integer_type(type) && !float_ok) {
             lt = has_extension(level_names[k], {"png"}) ? OIIO::TypeDesc::UINT16
                                                         : OIIO::TypeDesc::UINT8;

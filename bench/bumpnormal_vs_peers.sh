@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# bumpnormal vs nvcompress -tonormal and vs maketx --bumpslopes, side by side
+# in one run, on the same 4096x4096 8-bit grey height map (made here: fBm
+# from bumpnormal itself, quantised to 8 bits by oiiotool).
+#   normal maps: nvcompress -tonormal -rgb -nomips (uncompressed DDS, no MIP)
+#                vs bumpnormal --kind normal to an uncompressed TIFF
+#   slopes:      maketx --bumpslopes (tiled MIP OpenEXR, zip)
+#                vs bumpnormal --kind slopes --mip to the same
+# Reports median wall times over ROUNDS alternating rounds and the ratios.
+#   bench/bumpnormal_vs_peers.sh [ROUNDS]     (default 3)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+bin=${TEXKIT_BIN:-$root/build/tools}
+out=${BENCH_OUT:-$here/out}
+rounds=${1:-3}
+mkdir -p "$out"
+src=$out/bench_height_4096.png
+if [ ! -f "$src" ]; then
+  echo "making $src ..." >&2
+  "$bin/bumpnormal" --procedural fbm:freq=8:octaves=8:seed=1 --size 4096x4096 --kind height -o "$out/h.exr" -d float
+  oiiotool "$out/h.exr" --mulc 0.5 --addc 0.5 --clamp:min=0:max=1 -d uint8 -o "$src"
+fi
+for t in nvcompress maketx /usr/bin/time; do command -v $t >/dev/null || { echo "missing $t (make deps)" >&2; exit 1; }; done
+measure() {  # label cmd...
+  local label=$1; shift
+  /usr/bin/time -f "$label %e %M" -a -o "$out/bn_times.txt" "$@" >/dev/null 2>"$out/$label.err" ||
+    { cat "$out/$label.err" >&2; exit 1; }
+}
+: >"$out/bn_times.txt"
+for r in $(seq "$rounds"); do
+  measure nvcompress nvcompress -tonormal -rgb -nomips "$src" "$out/nv.dds"
+  measure bn_normal "$bin/bumpnormal" "$src" -o "$out/bn_normal.tif" --compression none
+  measure maketx maketx "$src" --bumpslopes -o "$out/mx_slopes.exr" --compression zip --tile 64 64
+  measure bn_slopes "$bin/bumpnormal" "$src" -o "$out/bn_slopes.exr" --kind slopes --mip --compression zip
+done
+median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/bn_times.txt" | median; }
+nv=$(col nvcompress 2); bn=$(col bn_normal 2); mx=$(col maketx 2); bs=$(col bn_slopes 2)
+cpu=$(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2; exit}')
+echo "machine: $cpu, $(nproc) cores; input 4096x4096 uint8 grey PNG; $rounds rounds; medians"
+printf '%-22s %8s %10s\n' run "wall s" "peak MiB"
+for l in nvcompress bn_normal maketx bn_slopes; do
+  printf '%-22s %8.2f %10d\n' "$l" "$(col $l 2)" $(( $(col $l 3) / 1024 ))
+done
+awk -v a="$bn" -v b="$nv" -v c="$bs" -v d="$mx" 'BEGIN {
+  printf "normal map, bumpnormal / nvcompress: %.3f (goal <= 0.10)\n", a / b
+  printf "slopes, bumpnormal / maketx --bumpslopes: %.3f (goal <= 0.20)\n", c / d }'

@@ -1,0 +1,23 @@
+// Small file helpers every tool shares: existence, extensions, the DateTime
+// that keeps outputs reproducible, and text outputs written atomically.
+#pragma once
+
+#include <initializer_list>
+#include <string>
+
+namespace texkit {
+
+bool file_exists(const std::string& path);
+// True when path ends in ".EXT" for one of exts (case-insensitive).
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts);
+// True for formats that hold half and float pixels (exr, tif, tiff, tx, hdr, pfm).
+bool holds_float(const std::string& path);
+// The file's modification time as "YYYY:MM:DD HH:MM:SS" in UTC, for the
+// DateTime tag: like maketx, and unlike "now", it keeps the bytes the same
+// from run to run. "" when the file does not exist.
+std::string file_datetime(const std::string& path);
+// Writes text to path (a temporary); errors name final_path.
+void write_text_file(const std::string& path, const std::string& final_path,
+                     const std::string& text);
+
+}  // namespace texkit

@@ -1,0 +1,228 @@
+#include "texkit/bumpnormal.h"
+
+#include "texkit/atomic.h"
+#include "texkit/error.h"
+#include "texkit/files.h"
+#include "texkit/imageio.h"
+#include "texkit/mipmap.h"
+#include "texkit/progress.h"
+#include "texkit/provenance.h"
+#include "texkit/version.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <sstream>
+
+namespace texkit {
+
+std::string BumpnormalOptions::canonical() const {
+    std::ostringstream s;
+    s << "kind=" << word_of(kBumpKindWords, kind)
+      << " source=" << (procedural.empty() ? std::string("image:") + word_of(kHeightChannelWords, channel)
+                                           : parse_procedural(procedural).to_string() + "@" +
+                                                 std::to_string(width) + "x" + std::to_string(height))
+      << " kernel=" << word_of(kKernelWords, slopes.kernel) << " wrap=" << to_string(slopes.wrap)
+      << " scale=" << slopes.scale << " invert=" << (slopes.invert ? 1 : 0)
+      << " directx=" << (directx ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
+      << " mip=" << (mip ? 1 : 0);
+    if (mip)
+        s << " tile=" << tile_w << "x" << tile_h << " compression=" << compression;
+    return s.str();
+}
+
+Image extract_height(const Image& img, HeightChannel channel, const std::string& name) {
+    Image h(img.width, img.height, 1);
+    const int nc = img.nchannels;
+    int c = -1;
+    switch (channel) {
+    case HeightChannel::R: c = 0; break;
+    case HeightChannel::G: c = 1; break;
+    case HeightChannel::B: c = 2; break;
+    case HeightChannel::A: c = 3; break;
+    case HeightChannel::Luminance: c = nc >= 3 ? -1 : 0; break;
+    }
+    if (c >= nc)
+        throw UsageError("--channel", std::string("'") + word_of(kHeightChannelWords, channel) +
+                                          "': " + name + " has only " + std::to_string(nc) +
+                                          " channel(s)");
+    for (size_t i = 0, n = img.npixels(); i < n; ++i) {
+        const float* p = img.pixels.data() + i * nc;
+        h.pixels[i] = c >= 0 ? p[c] : 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+    }
+    return h;
+}
+
+namespace {
+
+bool is_int(OIIO::TypeDesc t) {
+    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+}
+
+}  // namespace
+
+BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
+    // 1. Everything that can be checked before any work.
+    if (o.input.empty() == o.procedural.empty())
+        throw UsageError("INPUT", o.input.empty() ? "name a height image, or --procedural SPEC --size WxH"
+                                                  : "give a height image or --procedural, not both");
+    if (!o.procedural.empty() && (o.width <= 0 || o.height <= 0))
+        throw UsageError("--size", "--procedural needs --size WIDTHxHEIGHT, e.g. --size 1024x1024");
+    if (o.output.empty())
+        throw UsageError("-o", "no output named");
+    ProceduralSpec spec;
+    if (!o.procedural.empty())
+        spec = parse_procedural(o.procedural);
+    std::string format;
+    if (o.mip) {
+        format = texture_format_for(o.output);
+    } else {
+        auto probe = OIIO::ImageOutput::create(o.output);
+        if (!probe)
+            throw UsageError(o.output, "no image format for this file name (use .png, .tif, .exr, ...)");
+        format = probe->format_name();
+    }
+    // Defaults: 8-bit normals (half where the format holds no integers), float
+    // slopes and heights.
+    OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
+                          : o.kind != BumpKind::Normal ? OIIO::TypeDesc::FLOAT
+                          : format == "openexr"        ? OIIO::TypeDesc::HALF
+                                                       : OIIO::TypeDesc::UINT8;
+    if (!holds_float(o.output) && !is_int(type))
+        throw UsageError(o.output, std::string(o.kind == BumpKind::Normal ? "" : "slopes and heights are "
+                                                                                "floats: ") +
+                                       "this format holds no " + to_string(type) +
+                                       "; write .exr or .tif, or use -d uint8|uint16");
+    if (o.kind == BumpKind::Slopes && is_int(type))
+        throw UsageError("-d", "slopes are signed; use -d half or float");
+    if (format == "openexr" && is_int(type))
+        throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
+    if (format == "tiff" && type.basetype == OIIO::TypeDesc::HALF)
+        type = OIIO::TypeDesc::FLOAT;  // libtiff has no half
+    if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
+        throw UsageError("--tile", "TIFF tiles must be multiples of 16");
+    if (!(o.slopes.scale > 0.0f) && !(o.slopes.scale < 0.0f))
+        throw UsageError("--scale", "must not be 0");
+    std::vector<std::string> inputs;
+    if (!o.input.empty())
+        inputs.push_back(o.input);
+    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
+
+    // 2. The height field.
+    Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
+    progress.update("height", 0, 1);
+    Image height;
+    if (!o.input.empty()) {
+        ColorConfig config(o.common.colorconfig);
+        ReadOptions ro;
+        ro.limits = o.common.limits;
+        ro.data = true;  // heights are data: never colour-converted
+        ro.threads = o.common.threads;
+        Image img = read_image(o.input, config, ro);
+        height = extract_height(img, o.channel, o.input);
+        NonFinite bad = find_nonfinite(height);
+        if (bad.count)
+            throw Error(o.input, "has " + std::to_string(bad.count) +
+                                     " NaN or infinite height(s), the first at pixel (" +
+                                     std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
+    } else {
+        if (double(o.width) * o.height * 4.0 * 8 > double(o.common.limits.max_bytes) ||
+            o.width > o.common.limits.max_side || o.height > o.common.limits.max_side)
+            throw UsageError("--size", "over the limits (--max-side, --max-gib)");
+        height = make_height_field(spec, o.width, o.height, o.common.threads);
+    }
+    progress.update("height", 1, 1);
+    Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
+    const std::vector<std::string> deps = inputs;
+    if (o.common.update && up_to_date(o.output, deps, prov)) {
+        log.info(o.output + ": up to date");
+        if (!o.common.depfile.empty()) {
+            AtomicFile f(o.common.depfile);
+            write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
+            f.commit();
+        }
+        BumpnormalResult r;
+        r.skipped = true;
+        return r;
+    }
+
+    // 3. The asset.
+    SlopeOptions so = o.slopes;
+    so.threads = o.common.threads;
+    Image out;
+    if (o.kind == BumpKind::Height) {
+        out = height;
+        const float k = so.invert ? -so.scale : so.scale;
+        for (auto& v : out.pixels)
+            v *= k;
+        out.channelnames = {"h"};
+        if (is_int(type)) {
+            size_t clipped = 0;
+            for (float v : out.pixels)
+                clipped += (v < 0.0f || v > 1.0f);
+            if (clipped)
+                log.warn(o.output + ": " + std::to_string(clipped) +
+                         " height(s) outside [0, 1] clamped by the integer type; use -d float");
+        }
+    } else {
+        Image d = height_derivatives(height, so);
+        out = o.kind == BumpKind::Normal ? normals_from_derivatives(d, o.directx)
+                                         : bump_slopes(height, d, so);
+    }
+    out.alpha_channel = -1;
+
+    // 4. Write it (a temporary, committed with the depfile).
+    OIIO::ParamValueList attrs;
+    attrs.attribute("DateTime", o.input.empty() ? std::string("2000:01:01 00:00:00")
+                                                : file_datetime(o.input));
+    attrs.attribute("wrapmodes", to_string(so.wrap));
+    attrs.attribute("oiio:ColorSpace", "raw");
+    attrs.attribute("texkit:colorspace", "raw");
+    attrs.attribute("texkit:kind", word_of(kBumpKindWords, o.kind));
+    attrs.attribute("texkit:kernel", word_of(kKernelWords, so.kernel));
+    if (o.kind == BumpKind::Normal)
+        attrs.attribute("texkit:normalmap", o.directx ? "directx" : "opengl");
+    prov.add_to(attrs);
+    AtomicFile main(o.output);
+    progress.update("writing", 0, 1);
+    ColorConfig raw_config;  // data only: no conversion happens
+    if (o.mip) {
+        TextureWriteOptions wo;
+        wo.type = type;
+        wo.data = true;
+        wo.tile_w = o.tile_w;
+        wo.tile_h = o.tile_h;
+        wo.compression = o.compression;
+        wo.format = format;
+        wo.threads = o.common.threads;
+        wo.attributes = attrs;
+        wo.attributes.attribute("textureformat", "Plain Texture");
+        MipOptions mo;
+        mo.filter = kDefaultFilter;
+        mo.wrap = so.wrap;
+        mo.normal_map = o.kind == BumpKind::Normal;
+        mo.threads = o.common.threads;
+        Pyramid levels = build_pyramid(std::move(out), mo);
+        write_texture(main.temp_path(), o.output, levels, raw_config, wo);
+    } else {
+        if (format == "tiff" || format == "openexr")
+            attrs.attribute("compression", o.compression);
+        write_flat(main.temp_path(), o.output, out, raw_config, type, "", true, attrs);
+    }
+    std::unique_ptr<AtomicFile> dep;
+    if (!o.common.depfile.empty()) {
+        dep = std::make_unique<AtomicFile>(o.common.depfile);
+        write_text_file(dep->temp_path(), o.common.depfile, depfile_text({o.output}, deps));
+    }
+    main.commit();
+    if (dep)
+        dep->commit();
+    progress.update("writing", 1, 1);
+    BumpnormalResult r;
+    r.width = height.width;
+    r.height = height.height;
+    log.info(o.output + ": " + std::to_string(r.width) + "x" + std::to_string(r.height) + " " +
+             word_of(kBumpKindWords, o.kind) + ", " + to_string(type));
+    return r;
+}
+
+}  // namespace texkit

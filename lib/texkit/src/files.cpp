@@ -1,0 +1,58 @@
+#include "texkit/files.h"
+
+#include "texkit/error.h"
+
+#include <sys/stat.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+
+namespace texkit {
+
+bool file_exists(const std::string& path) {
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0;
+}
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return false;
+    std::string e = path.substr(dot + 1);
+    for (auto& ch : e)
+        ch = char(std::tolower((unsigned char)ch));
+    for (const char* x : exts)
+        if (e == x)
+            return true;
+    return false;
+}
+
+bool holds_float(const std::string& path) {
+    return has_extension(path, {"exr", "tif", "tiff", "tx", "hdr", "pfm"});
+}
+
+std::string file_datetime(const std::string& path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0)
+        return "";
+    std::tm tm{};
+    gmtime_r(&st.st_mtime, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+    return buf;
+}
+
+void write_text_file(const std::string& path, const std::string& final_path,
+                     const std::string& text) {
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f)
+        throw Error(final_path, std::string("cannot write: ") + std::strerror(errno));
+}
+
+}  // namespace texkit

@@ -1,0 +1,91 @@
+// bumpnormal: Blinn bump-mapping assets (normal maps, slopes, heights) from a
+// height image or procedural noise. All the work is in the library
+// (texkit/bumpnormal.h); this file only parses the command line.
+#include "texkit/bumpnormal.h"
+#include "texkit/cli.h"
+
+int main(int argc, char** argv) {
+    using namespace texkit;
+    BumpnormalOptions o;
+    std::string kind = "normal", channel = "luminance", kernel = word_of(kKernelWords, kDefaultKernel);
+    std::string wrap = "clamp", size;
+    std::vector<int> tile = {64, 64};
+
+    CLI::App app{"Turns a height field (a channel of INPUT, or procedural noise) into the assets of "
+                 "Blinn's bump mapping: a tangent-space normal map, bump slopes, or the height.",
+                 "bumpnormal"};
+    app.footer("Examples:\n"
+               "  bumpnormal rock_height.png -o rock_normal.png --scale 0.05 --wrap periodic\n"
+               "  bumpnormal --procedural fbm:freq=8:periodic=1 --size 1024x1024 -o n.png --wrap periodic --scale 0.02\n"
+               "  bumpnormal h.exr -o h_slopes.exr --kind slopes --mip\n"
+               "See bumpnormal(1) for the details.");
+    app.add_option("INPUT", o.input, "Height image (any format OpenImageIO reads), read as data");
+    app.add_option("-o,--output", o.output, "Output image; a tiled MIP texture with --mip")->required();
+    app.add_option("--procedural", o.procedural,
+                   "Compute the height instead of reading it: KIND[:key=value...], KIND one of " +
+                       std::string(procedural_kind_words()) + " (see bumpnormal(1))")
+        ->group("Height");
+    app.add_option("--size", size, "Size of a procedural height field, WIDTHxHEIGHT")->group("Height");
+    app.add_option("--channel", channel,
+                   "Channel of INPUT that holds the height: R, G, B, A, luminance (default)")
+        ->check(CLI::IsMember(words_of(kHeightChannelWords)))
+        ->group("Height");
+    app.add_option("--scale", o.slopes.scale,
+                   "Height units per texture unit: a height rising by 1 across the image is a "
+                   "slope of --scale, at any resolution (default 1)")
+        ->group("Height");
+    app.add_flag("--invert", o.slopes.invert, "Flip the sense of the height (dents for bumps)")
+        ->group("Height");
+    app.add_option("--kind", kind,
+                   "What to write: normal (RGB = N/2+1/2, default), slopes (maketx --bumpslopes "
+                   "channels), height")
+        ->check(CLI::IsMember(words_of(kBumpKindWords)))
+        ->group("Output");
+    app.add_option("--kernel", kernel,
+                   "Derivative kernel: forward (the chapter's), central (default: centred and "
+                   "sharp), sobel, scharr (smoother)")
+        ->check(CLI::IsMember(words_of(kKernelWords)))
+        ->group("Output");
+    app.add_option("--wrap", wrap,
+                   "What lies past the edges for the derivatives: clamp (default), periodic "
+                   "(tiling), mirror")
+        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->group("Output");
+    app.add_flag("--directx", o.directx, "Flip green (+Y down), as DirectX engines want")
+        ->group("Output");
+    app.add_option("-d,--datatype", o.datatype,
+                   "Pixel type: uint8, uint16, half, float (default: uint8 for normal, half for a "
+                   "normal map in .exr, float for slopes and height)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->group("Output");
+    app.add_flag("--mip", o.mip,
+                 "Write a tiled MIP texture (.exr, .tif, .tx), normals renormalised per level")
+        ->group("Output");
+    app.add_option("--tile", tile, "With --mip: tile width and height (default 64 64)")
+        ->expected(2)
+        ->check(CLI::Range(16, 4096))
+        ->group("Output");
+    app.add_option("--compression", o.compression,
+                   "Compression of a TIFF or OpenEXR output, e.g. none, zip (default), piz")
+        ->group("Output");
+    add_common_options(app, o.common);
+
+    return run_tool("bumpnormal", app, argc, argv, [&] {
+        o.kind = parse_word(kBumpKindWords, kind, "--kind");
+        o.channel = parse_word(kHeightChannelWords, channel, "--channel");
+        o.slopes.kernel = parse_word(kKernelWords, kernel, "--kernel");
+        o.slopes.wrap = parse_wrapmodes(wrap);
+        o.tile_w = tile[0];
+        o.tile_h = tile[1];
+        if (!size.empty()) {
+            int w = 0, h = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' ||
+                w <= 0 || h <= 0)
+                throw UsageError("--size", "'" + size + "' is not WIDTHxHEIGHT, e.g. 1024x1024");
+            o.width = w;
+            o.height = h;
+        }
+        run_bumpnormal(o, Log("bumpnormal", o.common.quiet, o.common.verbose));
+    });
+}
