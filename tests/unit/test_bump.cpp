@@ -193,3 +193,31 @@ TEST(Bump, TangentFrameOfAUnitQuad) {
                                V2d(2, 2)),
                  Error);
 }
+
+TEST(Bump, FusedNormalsEqualTheTwoStepOnes) {
+    Image h = texkit_test::noise_image(53, 37, 1, 8);
+    for (DerivKernel k : {DerivKernel::Forward, DerivKernel::Central, DerivKernel::Sobel,
+                          DerivKernel::Scharr}) {
+        SlopeOptions o;
+        o.kernel = k;
+        o.wrap = {Wrap::Periodic, Wrap::Mirror};
+        o.scale = 0.3f;
+        EXPECT_TRUE(normals_from_height(h, o, true).pixels ==
+                    normals_from_derivatives(height_derivatives(h, o), true).pixels);
+    }
+}
+
+TEST(Bump, NormalRowsAreTheNormalImagesRows) {
+    Image h = texkit_test::noise_image(31, 17, 1, 2);
+    SlopeOptions o;
+    o.kernel = DerivKernel::Sobel;
+    o.wrap = {Wrap::Mirror, Wrap::Periodic};
+    Image n = normals_from_height(h, o);
+    NormalRows rows(h, o, false);
+    std::vector<float> scratch;
+    for (int y = 0; y < h.height; ++y) {
+        const float* r = rows.row(y, scratch);
+        for (int i = 0; i < h.width * 3; ++i)
+            ASSERT_EQ(r[i], n.row(y)[i]);
+    }
+}

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                "  bumpnormal rock_height.png -o rock_normal.png --scale 0.05 --wrap periodic\n"
                "  bumpnormal --procedural fbm:freq=8:periodic=1 --size 1024x1024 -o n.png --wrap periodic --scale 0.02\n"
                "  bumpnormal h.exr -o h_slopes.exr --kind slopes --mip\n"
-               "See bumpnormal(1) for the details.");
+               "See bumpnormal(1) for the details.\n\n" + procedural_help());
     app.add_option("INPUT", o.input, "Height image (any format OpenImageIO reads), read as data");
     app.add_option("-o,--output", o.output, "Output image; a tiled MIP texture with --mip")->required();
     app.add_option("--procedural", o.procedural,

@@ -5,73 +5,118 @@
 #include <OpenImageIO/parallel.h>
 
 #include <cmath>
+#include <vector>
 
 namespace texkit {
 
 namespace {
 
-// Height at memory texel (x, y) after wrapping (black reads as clamp).
-struct Heights {
-    const Image& img;
-    Wrap ws, wt;
-    float scale;
-    float at(int x, int y) const {
-        const int xx = wrap_index(ws == Wrap::Black ? Wrap::Clamp : ws, x, img.width);
-        const int yy = wrap_index(wt == Wrap::Black ? Wrap::Clamp : wt, y, img.height);
-        return img.at(xx, yy)[0] * scale;
+// The 3x3 neighbourhood of one texel, scaled heights, wrapped at the edges
+// (black reads as clamp): n[dy + 1][dx + 1] for dx, dy in -1..1.
+using Neighbours = float[3][3];
+
+// b_s, b_t from a texel's neighbourhood. Memory row y grows downward while t
+// grows upward: dh/dt = -dh/dy * H.
+inline void derivative_from(const Neighbours& n, DerivKernel kernel, float W, float H, float& ds,
+                            float& dt) {
+    switch (kernel) {
+    case DerivKernel::Forward:
+        ds = (n[1][2] - n[1][1]) * W;
+        dt = (n[0][1] - n[1][1]) * H;  // one texel up
+        return;
+    case DerivKernel::Central:
+        ds = (n[1][2] - n[1][0]) * 0.5f * W;
+        dt = (n[0][1] - n[2][1]) * 0.5f * H;
+        return;
+    default: {
+        const float side = kernel == DerivKernel::Sobel ? 0.25f : 3.0f / 16.0f;
+        const float mid = kernel == DerivKernel::Sobel ? 0.5f : 10.0f / 16.0f;
+        ds = (side * (n[0][2] - n[0][0]) + mid * (n[1][2] - n[1][0]) + side * (n[2][2] - n[2][0])) *
+             0.5f * W;
+        dt = (side * (n[0][0] - n[2][0]) + mid * (n[0][1] - n[2][1]) + side * (n[0][2] - n[2][2])) *
+             0.5f * H;
+        return;
     }
-};
+    }
+}
+
+inline void encode_normal(float ds, float dt, bool directx, float* o) {
+    const double x = -ds, y = -dt, z = 1.0;
+    const double inv = 1.0 / std::sqrt(x * x + y * y + z * z);
+    o[0] = float(0.5 * x * inv + 0.5);
+    o[1] = float(0.5 * (directx ? -y : y) * inv + 0.5);
+    o[2] = float(0.5 * z * inv + 0.5);
+}
+
+void check_height(const Image& height) {
+    if (height.nchannels != 1)
+        throw Error("", "a height field has one channel, this image has " +
+                            std::to_string(height.nchannels));
+}
+
+// The wrapped neighbour columns of every column (black reads as clamp).
+void neighbour_columns(const Image& height, const SlopeOptions& opts, std::vector<int>& left,
+                       std::vector<int>& right) {
+    const int w = height.width;
+    const Wrap ws = opts.wrap.s == Wrap::Black ? Wrap::Clamp : opts.wrap.s;
+    left.assign(static_cast<size_t>(w), 0);
+    right.assign(static_cast<size_t>(w), 0);
+    for (int x = 0; x < w; ++x) {
+        left[size_t(x)] = wrap_index(ws, x - 1, w);
+        right[size_t(x)] = wrap_index(ws, x + 1, w);
+    }
+}
+
+// fn(x, ds, dt) for every texel of row y. The wrapped row and column indices
+// are worked out once per row and per column, not per tap.
+template <typename Fn>
+void row_derivatives(const Image& height, const SlopeOptions& opts, const std::vector<int>& left,
+                     const std::vector<int>& right, int y, Fn fn) {
+    const int w = height.width, h = height.height;
+    const Wrap wt = opts.wrap.t == Wrap::Black ? Wrap::Clamp : opts.wrap.t;
+    const float k = opts.invert ? -opts.scale : opts.scale;
+    const float W = float(w), H = float(h);
+    const float* rows[3] = {height.row(wrap_index(wt, y - 1, h)), height.row(y),
+                            height.row(wrap_index(wt, y + 1, h))};
+    for (int x = 0; x < w; ++x) {
+        const int cols[3] = {left[size_t(x)], x, right[size_t(x)]};
+        Neighbours n;
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 3; ++i)
+                n[j][i] = rows[j][cols[i]] * k;
+        float ds, dt;
+        derivative_from(n, opts.kernel, W, H, ds, dt);
+        fn(x, ds, dt);
+    }
+}
+
+// Runs fn(x, y, ds, dt) for every texel, rows in parallel.
+template <typename Fn>
+void for_each_derivative(const Image& height, const SlopeOptions& opts, Fn fn) {
+    std::vector<int> left, right;
+    neighbour_columns(height, opts, left, right);
+    OIIO::parallel_for_chunked(
+        0, height.height, 0,
+        [&](int64_t y0, int64_t y1) {
+            for (int64_t y = y0; y < y1; ++y)
+                row_derivatives(height, opts, left, right, int(y),
+                                [&](int x, float ds, float dt) { fn(x, int(y), ds, dt); });
+        },
+        OIIO::paropt(opts.threads));
+}
 
 }  // namespace
 
 Image height_derivatives(const Image& height, const SlopeOptions& opts) {
-    if (height.nchannels != 1)
-        throw Error("", "a height field has one channel, this image has " +
-                            std::to_string(height.nchannels));
-    const int w = height.width, h = height.height;
-    Image out = Image::uninitialized(w, h, 2);
+    check_height(height);
+    Image out = Image::uninitialized(height.width, height.height, 2);
     out.channelnames = {"dhds", "dhdt"};
     out.alpha_channel = -1;
-    const Heights b{height, opts.wrap.s, opts.wrap.t, opts.invert ? -opts.scale : opts.scale};
-    const float W = float(w), H = float(h);
-    // Memory row y grows downward while t grows upward: dh/dt = -dh/dy * H.
-    OIIO::parallel_for_chunked(
-        0, h, 0,
-        [&](int64_t y0, int64_t y1) {
-            for (int64_t yy = y0; yy < y1; ++yy) {
-                const int y = int(yy);
-                float* d = out.row(y);
-                for (int x = 0; x < w; ++x, d += 2) {
-                    float ds, dt;
-                    switch (opts.kernel) {
-                    case DerivKernel::Forward:
-                        ds = (b.at(x + 1, y) - b.at(x, y)) * W;
-                        dt = (b.at(x, y - 1) - b.at(x, y)) * H;  // one texel up
-                        break;
-                    case DerivKernel::Central:
-                        ds = (b.at(x + 1, y) - b.at(x - 1, y)) * 0.5f * W;
-                        dt = (b.at(x, y - 1) - b.at(x, y + 1)) * 0.5f * H;
-                        break;
-                    default: {
-                        const float side = opts.kernel == DerivKernel::Sobel ? 0.25f : 3.0f / 16.0f;
-                        const float mid = opts.kernel == DerivKernel::Sobel ? 0.5f : 10.0f / 16.0f;
-                        ds = (side * (b.at(x + 1, y - 1) - b.at(x - 1, y - 1)) +
-                              mid * (b.at(x + 1, y) - b.at(x - 1, y)) +
-                              side * (b.at(x + 1, y + 1) - b.at(x - 1, y + 1))) *
-                             0.5f * W;
-                        dt = (side * (b.at(x - 1, y - 1) - b.at(x - 1, y + 1)) +
-                              mid * (b.at(x, y - 1) - b.at(x, y + 1)) +
-                              side * (b.at(x + 1, y - 1) - b.at(x + 1, y + 1))) *
-                             0.5f * H;
-                        break;
-                    }
-                    }
-                    d[0] = ds;
-                    d[1] = dt;
-                }
-            }
-        },
-        OIIO::paropt(opts.threads));
+    for_each_derivative(height, opts, [&](int x, int y, float ds, float dt) {
+        float* d = out.at(x, y);
+        d[0] = ds;
+        d[1] = dt;
+    });
     return out;
 }
 
@@ -79,15 +124,19 @@ Image normals_from_derivatives(const Image& derivs, bool directx) {
     Image out = Image::uninitialized(derivs.width, derivs.height, 3);
     out.alpha_channel = -1;
     const size_t n = derivs.npixels();
-    const float* d = derivs.pixels.data();
-    float* o = out.pixels.data();
-    for (size_t i = 0; i < n; ++i, d += 2, o += 3) {
-        const double x = -d[0], y = -d[1], z = 1.0;
-        const double inv = 1.0 / std::sqrt(x * x + y * y + z * z);
-        o[0] = float(0.5 * x * inv + 0.5);
-        o[1] = float(0.5 * (directx ? -y : y) * inv + 0.5);
-        o[2] = float(0.5 * z * inv + 0.5);
-    }
+    for (size_t i = 0; i < n; ++i)
+        encode_normal(derivs.pixels[2 * i], derivs.pixels[2 * i + 1], directx,
+                      out.pixels.data() + 3 * i);
+    return out;
+}
+
+Image normals_from_height(const Image& height, const SlopeOptions& opts, bool directx) {
+    check_height(height);
+    Image out = Image::uninitialized(height.width, height.height, 3);
+    out.alpha_channel = -1;
+    for_each_derivative(height, opts, [&](int x, int y, float ds, float dt) {
+        encode_normal(ds, dt, directx, out.at(x, y));
+    });
     return out;
 }
 
@@ -107,6 +156,20 @@ Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& 
         o[4] = bt * bt;
         o[5] = bs * bt;
     }
+    return out;
+}
+
+NormalRows::NormalRows(const Image& height, const SlopeOptions& opts, bool directx)
+    : height_(height), opts_(opts), directx_(directx) {
+    check_height(height);
+    neighbour_columns(height, opts, left_, right_);
+}
+
+const float* NormalRows::row(int y, std::vector<float>& scratch) const {
+    scratch.resize(size_t(height_.width) * 3);
+    float* out = scratch.data();
+    row_derivatives(height_, opts_, left_, right_, y,
+                    [&](int x, float ds, float dt) { encode_normal(ds, dt, directx_, out + 3 * x); });
     return out;
 }
 

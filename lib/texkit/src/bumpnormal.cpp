@@ -11,6 +11,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace texkit {
@@ -69,6 +70,12 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         throw UsageError("--size", "--procedural needs --size WIDTHxHEIGHT, e.g. --size 1024x1024");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
+    if (!o.input.empty() && (o.width > 0 || o.height > 0))
+        throw UsageError("--size", "only with --procedural: the size of an image is its own");
+    std::vector<std::string> inputs;
+    if (!o.input.empty())
+        inputs.push_back(o.input);
+    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
     ProceduralSpec spec;
     if (!o.procedural.empty())
         spec = parse_procedural(o.procedural);
@@ -88,10 +95,10 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
                           : format == "openexr"        ? OIIO::TypeDesc::HALF
                                                        : OIIO::TypeDesc::UINT8;
     if (!holds_float(o.output) && !is_int(type))
-        throw UsageError(o.output, std::string(o.kind == BumpKind::Normal ? "" : "slopes and heights are "
-                                                                                "floats: ") +
-                                       "this format holds no " + to_string(type) +
-                                       "; write .exr or .tif, or use -d uint8|uint16");
+        throw UsageError(o.output, o.kind == BumpKind::Slopes
+                                       ? std::string("slopes are signed floats; write .exr or .tif")
+                                       : "this format holds no " + to_string(type) +
+                                             "; write .exr or .tif, or use -d uint8|uint16");
     if (o.kind == BumpKind::Slopes && is_int(type))
         throw UsageError("-d", "slopes are signed; use -d half or float");
     if (format == "openexr" && is_int(type))
@@ -100,12 +107,10 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         type = OIIO::TypeDesc::FLOAT;  // libtiff has no half
     if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16");
-    if (!(o.slopes.scale > 0.0f) && !(o.slopes.scale < 0.0f))
-        throw UsageError("--scale", "must not be 0");
-    std::vector<std::string> inputs;
-    if (!o.input.empty())
-        inputs.push_back(o.input);
-    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
+    if (!std::isfinite(o.slopes.scale) || o.slopes.scale == 0.0f)
+        throw UsageError("--scale", "must be a finite number other than 0");
+    if (format == "tiff" || format == "openexr")
+        check_compression(format, o.compression);
 
     // 2. The height field.
     Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
@@ -117,9 +122,13 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         ro.limits = o.common.limits;
         ro.data = true;  // heights are data: never colour-converted
         ro.threads = o.common.threads;
-        Image img = read_image(o.input, config, ro);
-        height = extract_height(img, o.channel, o.input);
-        NonFinite bad = find_nonfinite(height);
+        SourceInfo info;
+        Image img = read_image(o.input, config, ro, &info);
+        const bool grey = img.nchannels == 1 &&
+                          (o.channel == HeightChannel::Luminance || o.channel == HeightChannel::R);
+        height = grey ? std::move(img) : extract_height(img, o.channel, o.input);
+        // Integer pixels cannot be NaN or infinite.
+        NonFinite bad = info.type.is_floating_point() ? find_nonfinite(height) : NonFinite{};
         if (bad.count)
             throw Error(o.input, "has " + std::to_string(bad.count) +
                                      " NaN or infinite height(s), the first at pixel (" +
@@ -163,10 +172,12 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
                 log.warn(o.output + ": " + std::to_string(clipped) +
                          " height(s) outside [0, 1] clamped by the integer type; use -d float");
         }
+    } else if (o.kind == BumpKind::Normal && o.mip) {
+        out = normals_from_height(height, so, o.directx);
+    } else if (o.kind == BumpKind::Normal) {
+        // Written straight from the heights, a band of rows at a time.
     } else {
-        Image d = height_derivatives(height, so);
-        out = o.kind == BumpKind::Normal ? normals_from_derivatives(d, o.directx)
-                                         : bump_slopes(height, d, so);
+        out = bump_slopes(height, height_derivatives(height, so), so);
     }
     out.alpha_channel = -1;
 
@@ -174,6 +185,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     OIIO::ParamValueList attrs;
     attrs.attribute("DateTime", o.input.empty() ? std::string("2000:01:01 00:00:00")
                                                 : file_datetime(o.input));
+    attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("wrapmodes", to_string(so.wrap));
     attrs.attribute("oiio:ColorSpace", "raw");
     attrs.attribute("texkit:colorspace", "raw");
@@ -195,7 +207,6 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         wo.format = format;
         wo.threads = o.common.threads;
         wo.attributes = attrs;
-        wo.attributes.attribute("textureformat", "Plain Texture");
         MipOptions mo;
         mo.filter = kDefaultFilter;
         mo.wrap = so.wrap;
@@ -206,7 +217,11 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     } else {
         if (format == "tiff" || format == "openexr")
             attrs.attribute("compression", o.compression);
-        write_flat(main.temp_path(), o.output, out, raw_config, type, "", true, attrs);
+        if (o.kind == BumpKind::Normal)
+            write_flat(main.temp_path(), o.output, NormalRows(height, so, o.directx), raw_config,
+                       type, "", true, attrs);
+        else
+            write_flat(main.temp_path(), o.output, out, raw_config, type, "", true, attrs);
     }
     std::unique_ptr<AtomicFile> dep;
     if (!o.common.depfile.empty()) {

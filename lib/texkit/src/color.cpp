@@ -288,6 +288,15 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
         q = q < 0.0f ? 0.0f : (q > maxcode ? maxcode : q);
         return T(q);  // truncation of a non-negative value: floor
     };
+    if (identity_ && a < 0) {  // data: a plain rounding loop the compiler vectorises
+        const size_t n = npixels * size_t(nc);
+        for (size_t i = 0; i < n; ++i) {
+            float q = src[i] * maxcode + 0.5f;
+            q = q < 0.0f ? 0.0f : (q > maxcode ? maxcode : q);
+            dst[i] = T(q);
+        }
+        return;
+    }
     for (size_t i = 0; i < npixels; ++i, src += nc, dst += nc) {
         if (a < 0) {
             for (int c = 0; c < nc; ++c)

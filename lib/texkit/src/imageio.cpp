@@ -398,6 +398,34 @@ std::string to_string(OIIO::TypeDesc t) {
     }
 }
 
+namespace {
+
+const char* const kTiffCompressions[] = {"none", "zip", "lzw", "packbits"};
+const char* const kExrCompressions[] = {"none", "rle", "zip", "zips", "piz",
+                                        "pxr24", "b44", "b44a", "dwaa", "dwab"};
+
+}  // namespace
+
+void check_compression(const std::string& format, const std::string& c) {
+    bool ok = false;
+    std::string words;
+    auto scan = [&](const auto& list) {
+        for (const char* w : list) {
+            words += std::string(words.empty() ? "" : ", ") + w;
+            ok = ok || c == w;
+        }
+    };
+    if (format == "openexr")
+        scan(kExrCompressions);
+    else
+        scan(kTiffCompressions);
+    if (!ok)
+        throw UsageError("--compression", "'" + c + "' is not " +
+                                              (format == "openexr" ? "an OpenEXR" : "a TIFF") +
+                                              " compression (use " + words + ")");
+}
+
+
 std::string texture_format_for(const std::string& path) {
     std::string ext = extension(path);
     if (ext == "exr")
@@ -518,6 +546,18 @@ bool write_padded_tiles(OIIO::ImageOutput& out, int width, int y0, int y1, const
     return true;
 }
 
+// TIFF has no free-form attributes: carry texkit's in the ImageDescription,
+// one "name=value" a line (maketx does the same with its oiio:SHA-1);
+// read_spec() turns them back.
+void pack_description(OIIO::ImageSpec& spec, const OIIO::ParamValueList& attributes) {
+    std::string desc;
+    for (const auto& p : attributes)
+        if (starts_with(p.name().string(), "texkit:"))
+            desc += p.name().string() + "=" + p.get_string() + "\n";
+    if (!desc.empty())
+        spec.attribute("ImageDescription", desc);
+}
+
 OIIO::ImageSpec make_spec(const RowSource& img, OIIO::TypeDesc type) {
     OIIO::ImageSpec spec(img.width(), img.height(), img.nchannels(), type);
     spec.channelnames = img.channelnames();
@@ -592,17 +632,8 @@ void TextureWriter::add_level(const RowSource& img) {
     }
     for (const auto& p : opts.attributes)
         spec.attribute(p.name().string(), p.type(), p.data());
-    if (m.format == "tiff") {
-        // TIFF has no free-form attributes: carry texkit's in the
-        // ImageDescription, one "name=value" a line (maketx does the same
-        // with its oiio:SHA-1); read_spec() turns them back.
-        std::string desc;
-        for (const auto& p : opts.attributes)
-            if (starts_with(p.name().string(), "texkit:"))
-                desc += p.name().string() + "=" + p.get_string() + "\n";
-        if (!desc.empty())
-            spec.attribute("ImageDescription", desc);
-    }
+    if (m.format == "tiff")
+        pack_description(spec, opts.attributes);
     // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages that
     // readers treat as the levels of a "textureformat" file (as maketx does).
     auto mode = m.nlevels == 0 ? OIIO::ImageOutput::Create
@@ -648,14 +679,21 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
                 const ColorConfig& config, OIIO::TypeDesc type,
                 const std::string& colorspace, bool data,
                 const OIIO::ParamValueList& attributes) {
+    write_flat(path, final_path, ImageRows(img), config, type, colorspace, data, attributes);
+}
+
+void write_flat(const std::string& path, const std::string& final_path, const RowSource& img,
+                const ColorConfig& config, OIIO::TypeDesc type,
+                const std::string& colorspace, bool data,
+                const OIIO::ParamValueList& attributes) {
     auto out = OIIO::ImageOutput::create(final_path);
     if (!out)
         throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
                                          first_line(OIIO::geterror()));
-    OIIO::ImageSpec spec = make_spec(ImageRows(img), type);
+    OIIO::ImageSpec spec = make_spec(img, type);
     // Formats that store unassociated alpha get it directly from us.
     const std::string fmt = out->format_name();
-    const bool unassociated = img.alpha_channel >= 0 &&
+    const bool unassociated = img.alpha_channel() >= 0 &&
                               (fmt == "png" || fmt == "targa" || fmt == "webp" || fmt == "gif");
     if (unassociated)
         spec.attribute("oiio:UnassociatedAlpha", 1);
@@ -663,10 +701,12 @@ void write_flat(const std::string& path, const std::string& final_path, const Im
         spec.attribute("oiio:ColorSpace", colorspace);
     for (const auto& p : attributes)
         spec.attribute(p.name().string(), p.type(), p.data());
+    if (fmt == "tiff")
+        pack_description(spec, attributes);
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
     BandConverter conv(config, colorspace, convert, type, unassociated, 0);
-    const void* buf = conv.band(ImageRows(img), 0, img.height);
+    const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
 }

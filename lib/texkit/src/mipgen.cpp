@@ -46,29 +46,6 @@ int pow2_axis(int n, ResizeMode mode) {
     }
 }
 
-const char* const kTiffCompressions[] = {"none", "zip", "lzw", "packbits"};
-const char* const kExrCompressions[] = {"none", "rle", "zip", "zips", "piz",
-                                        "pxr24", "b44", "b44a", "dwaa", "dwab"};
-
-void check_compression(const std::string& format, const std::string& c) {
-    bool ok = false;
-    std::string words;
-    auto scan = [&](const auto& list) {
-        for (const char* w : list) {
-            words += std::string(words.empty() ? "" : ", ") + w;
-            ok = ok || c == w;
-        }
-    };
-    if (format == "openexr")
-        scan(kExrCompressions);
-    else
-        scan(kTiffCompressions);
-    if (!ok)
-        throw UsageError("--compression", "'" + c + "' is not " +
-                                              (format == "openexr" ? "an OpenEXR" : "a TIFF") +
-                                              " compression (use " + words + ")");
-}
-
 OIIO::TypeDesc default_type(OIIO::TypeDesc in, const std::string& format) {
     const bool exr = format == "openexr";
     switch (in.basetype) {

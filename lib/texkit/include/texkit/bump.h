@@ -29,6 +29,7 @@
 #pragma once
 
 #include "texkit/image.h"
+#include "texkit/rows.h"
 #include "texkit/words.h"
 #include "texkit/wrap.h"
 
@@ -58,6 +59,10 @@ Image height_derivatives(const Image& height, const SlopeOptions& opts);
 // Tangent-space normals (-b_s, -b_t, 1)/|.| encoded N/2 + 1/2, three
 // channels; directx flips green.
 Image normals_from_derivatives(const Image& derivs, bool directx = false);
+// The same from the heights in one parallel pass, without the derivative
+// image: normals_from_derivatives(height_derivatives(height, opts)), bit
+// for bit.
+Image normals_from_height(const Image& height, const SlopeOptions& opts, bool directx = false);
 
 // maketx --bumpslopes' six channels: b0_h, b1_dhds, b2_dhdt, b3_dhds2,
 // b4_dhdt2, b5_dh2dsdt, where b3..b5 are the products of first derivatives
@@ -66,6 +71,27 @@ Image normals_from_derivatives(const Image& derivs, bool directx = false);
 // texture unit with t up, as everywhere in texkit. height is scaled/inverted
 // as opts says.
 Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& opts);
+
+// The normals of normals_from_height() as rows computed when asked for
+// (rows.h): a writer turns them into codes band by band, and the float
+// normal image never exists. Keeps a reference to height.
+class NormalRows final : public RowSource {
+public:
+    NormalRows(const Image& height, const SlopeOptions& opts, bool directx);
+    int width() const override { return height_.width; }
+    int height() const override { return height_.height; }
+    int nchannels() const override { return 3; }
+    int alpha_channel() const override { return -1; }
+    const std::vector<std::string>& channelnames() const override { return names_; }
+    const float* row(int y, std::vector<float>& scratch) const override;
+
+private:
+    const Image& height_;
+    SlopeOptions opts_;
+    bool directx_;
+    std::vector<std::string> names_ = {"R", "G", "B"};
+    std::vector<int> left_, right_;
+};
 
 // Blinn's perturbed normal (not normalised) and displaced point.
 Imath::V3d blinn_normal(const Imath::V3d& r_u, const Imath::V3d& r_v, double b_s, double b_t);

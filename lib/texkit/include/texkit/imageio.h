@@ -121,6 +121,11 @@ struct TextureWriteOptions {
     int threads = 0;
 };
 
+// Throws UsageError("--compression", ...) unless c is a compression of the
+// format ("openexr": none rle zip zips piz pxr24 b44 b44a dwaa dwab; "tiff":
+// none zip lzw packbits; other formats take no compression option).
+void check_compression(const std::string& format, const std::string& c);
+
 // The OIIO format name for a texture path ("openexr" or "tiff"), or throws a
 // UsageError naming the path.
 std::string texture_format_for(const std::string& path);
@@ -157,6 +162,11 @@ void write_texture(const std::string& path, const std::string& final_path,
 // (path may be a temporary name). Converts linear -> colorspace unless data.
 void write_flat(const std::string& path, const std::string& final_path,
                 const Image& img, const ColorConfig& config,
+                OIIO::TypeDesc type, const std::string& colorspace, bool data,
+                const OIIO::ParamValueList& attributes = {});
+// The same from rows, which may be computed as they are asked for.
+void write_flat(const std::string& path, const std::string& final_path,
+                const RowSource& img, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, bool data,
                 const OIIO::ParamValueList& attributes = {});
 
