@@ -42,6 +42,7 @@ demo: build
 
 bench: build
 	bash bench/mipgen_vs_maketx.sh
+	bash bench/bumpnormal_vs_peers.sh
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -6,10 +6,12 @@
 
 TEXKIT_BIN ?= ../build/tools
 MIPGEN := $(TEXKIT_BIN)/mipgen
+BUMPNORMAL := $(TEXKIT_BIN)/bumpnormal
 OUT := out
 
 SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
-ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx
+ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx \
+  $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr
 
 .PHONY: all clean
 all: $(ASSETS)
@@ -42,6 +44,19 @@ $(OUT)/sky.exr: $(OUT)/src/sky.exr
 	$(MIPGEN) $< -o $@ --swrap periodic --twrap clamp -d half -u --depfile $@.d --contact-sheet $(OUT)/sky_sheet.png
 $(OUT)/odd.tx: $(OUT)/src/odd.png
 	$(MIPGEN) $< -o $@ --filter lanczos3 --wrap clamp -u --depfile $@.d --contact-sheet $(OUT)/odd_sheet.png
+
+# Bump mapping: a tiling fBm rock as a normal map (and its MIP pyramid with
+# renormalised normals), Perlin's marble as a height field, and slopes.
+$(OUT)/rock_normal.png: | $(OUT)/src
+	$(BUMPNORMAL) --procedural fbm:freq=8:octaves=6:periodic=1:seed=3 --size 512x512 -o $@ \
+	  --wrap periodic --scale 0.02 -u --depfile $@.d
+$(OUT)/rock_normal.tx: $(OUT)/rock_normal.png
+	$(MIPGEN) $< -o $@ --normal-map --wrap periodic -u --depfile $@.d --contact-sheet $(OUT)/rock_normal_sheet.png
+$(OUT)/marble_height.exr: | $(OUT)/src
+	$(BUMPNORMAL) --procedural marble:freq=4:periodic=1 --size 512x512 -o $@ --kind height -u --depfile $@.d
+$(OUT)/rock_slopes.exr: | $(OUT)/src
+	$(BUMPNORMAL) --procedural fbm:freq=8:octaves=6:periodic=1:seed=3 --size 512x512 -o $@ \
+	  --kind slopes --mip --wrap periodic --scale 0.02 -u --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 
