@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     app.add_option("--compression", o.compression,
                    "Compression of a TIFF or OpenEXR output, e.g. none, zip (default), piz")
         ->group("Output");
-    add_common_options(app, o.common);
+    add_common_options(app, o.common, /*colour=*/false);  // heights are data
 
     return run_tool("bumpnormal", app, argc, argv, [&] {
         o.kind = parse_word(kBumpKindWords, kind, "--kind");

@@ -117,7 +117,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     progress.update("height", 0, 1);
     Image height;
     if (!o.input.empty()) {
-        ColorConfig config(o.common.colorconfig);
+        ColorConfig config("", false);  // heights are data: no colour config is needed
         ReadOptions ro;
         ro.limits = o.common.limits;
         ro.data = true;  // heights are data: never colour-converted
@@ -196,7 +196,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     prov.add_to(attrs);
     AtomicFile main(o.output);
     progress.update("writing", 0, 1);
-    ColorConfig raw_config;  // data only: no conversion happens
+    ColorConfig raw_config("", false);  // data only: no conversion happens
     if (o.mip) {
         TextureWriteOptions wo;
         wo.type = type;

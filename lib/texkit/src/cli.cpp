@@ -10,7 +10,7 @@
 
 namespace texkit {
 
-void add_common_options(CLI::App& app, CommonOptions& o) {
+void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
     app.add_option("--threads", o.threads,
                    "Worker threads; 0 uses every core. The output is the same bytes whatever N is")
         ->check(CLI::Range(0, 1024))
@@ -25,10 +25,11 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
                  "Skip the work when the output is newer than the input and was made "
                  "from the same pixels, options and version")
         ->group("Common");
-    app.add_option("--colorconfig", o.colorconfig,
-                   "OpenColorIO config file (default: $OCIO, else texkit's built-in config)")
-        ->check(CLI::ExistingFile)
-        ->group("Common");
+    if (colour)
+        app.add_option("--colorconfig", o.colorconfig,
+                       "OpenColorIO config file (default: $OCIO, else texkit's built-in config)")
+            ->check(CLI::ExistingFile)
+            ->group("Common");
     app.add_option("--depfile", o.depfile,
                    "Also write a Make dependency file listing what the run read")
         ->group("Common");

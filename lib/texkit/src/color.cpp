@@ -115,9 +115,10 @@ struct ColorConfig::Impl {
     }
 };
 
-ColorConfig::ColorConfig(const std::string& path) : impl_(std::make_unique<Impl>()) {
+ColorConfig::ColorConfig(const std::string& path, bool use_env)
+    : impl_(std::make_unique<Impl>()) {
     std::string file = path;
-    if (file.empty()) {
+    if (file.empty() && use_env) {
         const char* env = std::getenv("OCIO");
         if (env && *env)
             file = env;

@@ -28,7 +28,8 @@ struct CommonOptions {
     Limits limits;
 };
 
-void add_common_options(CLI::App& app, CommonOptions& opts);
+// colour: offer --colorconfig (tools that only read data do not).
+void add_common_options(CLI::App& app, CommonOptions& opts, bool colour = true);
 
 // Messages on stderr, prefixed with the tool's name.
 class Log {

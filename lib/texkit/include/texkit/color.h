@@ -25,8 +25,10 @@ namespace texkit {
 
 class ColorConfig {
 public:
-    // path: a config file; empty means $OCIO, or the bundled default.
-    explicit ColorConfig(const std::string& path = "");
+    // path: a config file; empty means $OCIO (unless use_env is false), or
+    // the bundled default. Tools that only read data use the bundled one, so
+    // a broken $OCIO cannot stop them.
+    explicit ColorConfig(const std::string& path = "", bool use_env = true);
     ~ColorConfig();
     ColorConfig(const ColorConfig&) = delete;
     ColorConfig& operator=(const ColorConfig&) = delete;
