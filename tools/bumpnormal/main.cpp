@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
     using namespace texkit;
     BumpnormalOptions o;
     std::string kind = "normal", channel = "luminance", kernel = word_of(kKernelWords, kDefaultKernel);
-    std::string wrap = "clamp", size;
+    std::string wrap = "clamp", swrap, twrap, size;
     std::vector<int> tile = {64, 64};
 
     CLI::App app{"Turns a height field (a channel of INPUT, or procedural noise) into the assets of "
@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
                    "(tiling), mirror")
         ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
         ->group("Output");
+    app.add_option("--swrap", swrap, "Wrap of s (horizontal), overriding --wrap")
+        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->group("Output");
+    app.add_option("--twrap", twrap, "Wrap of t (vertical), overriding --wrap")
+        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->group("Output");
     app.add_flag("--directx", o.directx, "Flip green (+Y down), as DirectX engines want")
         ->group("Output");
     app.add_option("-d,--datatype", o.datatype,
@@ -75,6 +81,10 @@ int main(int argc, char** argv) {
         o.channel = parse_word(kHeightChannelWords, channel, "--channel");
         o.slopes.kernel = parse_word(kKernelWords, kernel, "--kernel");
         o.slopes.wrap = parse_wrapmodes(wrap);
+        if (!swrap.empty())
+            o.slopes.wrap.s = parse_wrap(swrap);
+        if (!twrap.empty())
+            o.slopes.wrap.t = parse_wrap(twrap);
         o.tile_w = tile[0];
         o.tile_h = tile[1];
         if (!size.empty()) {

@@ -24,3 +24,6 @@ for k in 1 3 5; do
   grep -Eq "Stats Min: (0.99999|1.0000)" s.txt && grep -Eq "Stats Max: (0.99999|1.0000)" s.txt ||
     { cat s.txt; fail "mipgen level $k of a bumpnormal map is not unit length"; }
 done
+# Per-axis wrap: periodic in s, clamp in t.
+bumpnormal h.exr -o mixed.exr --swrap periodic --twrap clamp -d float --scale 0.05
+iinfo -v mixed.exr | grep -q 'wrapmodes: "periodic,clamp"' || fail "per-axis wrap not recorded"
