@@ -62,3 +62,9 @@ TEST(Atomic, RefusesAnOutputThatIsAnInputEvenThroughLinks) {
     EXPECT_NO_THROW(refuse_overwriting_inputs({dir + "/new.tx", ""}, in));
     EXPECT_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/a.tx"}, in), UsageError);
 }
+
+TEST(Atomic, TwoNamesOfOneOutputAreRefused) {
+    std::string dir = texkit_test::scratch("atomic_two_names");
+    EXPECT_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/./a.tx"}, {}), UsageError);
+    EXPECT_NO_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/b.tx"}, {}));
+}

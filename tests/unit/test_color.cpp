@@ -94,3 +94,24 @@ TEST(Color, ConfigFromAFileAndFromOCIO) {
     unsetenv("OCIO");
     EXPECT_THROW(ColorConfig(dir + "/missing.ocio"), Error);
 }
+
+TEST(Color, TransparentPixelsKeepTheirColourThroughAConversion) {
+    ColorConfig cfg;
+    Image img(1, 1, 4);
+    img.alpha_channel = 3;
+    img.pixels = {0.5f, 0.5f, 0.5f, 0.0f};
+    cfg.convert(img, "linear", "sRGB", true);
+    EXPECT_GT(img.pixels[0], 0.5f);  // converted, not zeroed
+    EXPECT_EQ(img.pixels[3], 0.0f);
+}
+
+TEST(Color, EncoderSendsNanToZero) {
+    ColorConfig cfg;
+    Encoder enc(cfg, "");
+    float src[3] = {std::nanf(""), 2.0f, -1.0f};
+    uint8_t dst[3];
+    enc.to_codes(src, dst, 1, 3, -1, false, 255.0f);
+    EXPECT_EQ(dst[0], 0);
+    EXPECT_EQ(dst[1], 255);
+    EXPECT_EQ(dst[2], 0);
+}

@@ -190,3 +190,55 @@ TEST(ImageIO, ColourSpaceSurvivesInEveryTextureFormat) {
         EXPECT_EQ(file_colorspace(read_spec(path), cfg), "sRGB") << name;
     }
 }
+
+TEST(ImageIO, SixteenBitAlphaRoundTripsWithoutOverflow) {
+    // Opaque white at 16 bits: 65535 * 65535 * 2 overflows 32 bits.
+    std::string dir = texkit_test::scratch("imageio_alpha16");
+    {
+        auto out = OIIO::ImageOutput::create(dir + "/w.png");
+        OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::UINT16);
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        ASSERT_TRUE(out->open(dir + "/w.png", spec));
+        std::vector<uint16_t> px(4 * 4 * 4, 65535);
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, px.data()));
+        out->close();
+    }
+    ColorConfig cfg;
+    auto codes = SourceCodes::read(dir + "/w.png", cfg, ReadOptions{}, nullptr);
+    ASSERT_TRUE(codes);
+    std::vector<uint16_t> back(4 * 4);
+    ASSERT_TRUE(codes->codes(0, 1, OIIO::TypeDesc::UINT16, "sRGB", false, back.data()));
+    for (uint16_t v : back)
+        EXPECT_EQ(v, 65535);
+}
+
+TEST(ImageIO, ChannelsAfterRgbAreDataBothWays) {
+    // RGBA + Z: Z is neither decoded on read nor encoded on write.
+    std::string dir = texkit_test::scratch("imageio_five");
+    {
+        auto out = OIIO::ImageOutput::create(dir + "/f.tif");
+        OIIO::ImageSpec spec(2, 2, 5, OIIO::TypeDesc::UINT8);
+        spec.channelnames = {"R", "G", "B", "A", "Z"};
+        spec.alpha_channel = 3;
+        ASSERT_TRUE(out->open(dir + "/f.tif", spec));
+        std::vector<uint8_t> px(2 * 2 * 5);
+        for (int i = 0; i < 4; ++i) {
+            px[5 * i + 0] = px[5 * i + 1] = px[5 * i + 2] = 128;
+            px[5 * i + 3] = 255;
+            px[5 * i + 4] = 51;
+        }
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+        out->close();
+    }
+    ColorConfig cfg;
+    Image img = read_image(dir + "/f.tif", cfg, ReadOptions{});
+    EXPECT_NEAR(img.pixels[4], 0.2f, 1e-6);  // Z as data
+    TextureWriteOptions o;
+    o.colorspace = "sRGB";
+    write_texture(dir + "/f.tx", dir + "/f.tx", {img}, cfg, o);
+    auto in = OIIO::ImageInput::open(dir + "/f.tx");
+    std::vector<uint8_t> back(2 * 2 * 5);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 5, OIIO::TypeDesc::UINT8, back.data()));
+    EXPECT_EQ(back[4], 51);
+    EXPECT_EQ(back[0], 128);
+}

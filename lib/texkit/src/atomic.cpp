@@ -140,6 +140,18 @@ void install_signal_cleanup() {
         ::sigaction(sig, &sa, nullptr);
 }
 
+// True when a and b name the same file, existing or not: the same name in
+// the same folder (compared by device and inode), so "./a.tx" is "a.tx".
+static bool same_place(const std::string& a, const std::string& b) {
+    if (a == b)
+        return true;
+    if (a.empty() || b.empty() || basename_of(a) != basename_of(b))
+        return false;
+    struct stat sa, sb;
+    return ::stat(dirname_of(a).c_str(), &sa) == 0 && ::stat(dirname_of(b).c_str(), &sb) == 0 &&
+           sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 void refuse_overwriting_inputs(const std::vector<std::string>& outputs,
                                const std::vector<std::string>& inputs) {
     struct Id {
@@ -157,7 +169,7 @@ void refuse_overwriting_inputs(const std::vector<std::string>& outputs,
         if (out.empty())
             continue;
         for (size_t j = 0; j < i; ++j)
-            if (outputs[j] == out)
+            if (same_place(outputs[j], out))
                 throw UsageError(out, "is named as two different outputs");
         struct stat st;
         if (::stat(out.c_str(), &st) != 0)

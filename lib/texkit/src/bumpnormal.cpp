@@ -12,6 +12,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace texkit {
@@ -23,7 +24,7 @@ std::string BumpnormalOptions::canonical() const {
                                            : parse_procedural(procedural).to_string() + "@" +
                                                  std::to_string(width) + "x" + std::to_string(height))
       << " kernel=" << word_of(kKernelWords, slopes.kernel) << " wrap=" << to_string(slopes.wrap)
-      << " scale=" << slopes.scale << " invert=" << (slopes.invert ? 1 : 0)
+      << " scale=" << std::setprecision(9) << slopes.scale << std::setprecision(6) << " invert=" << (slopes.invert ? 1 : 0)
       << " directx=" << (directx ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
       << " mip=" << (mip ? 1 : 0);
     if (mip)
@@ -107,8 +108,9 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         type = OIIO::TypeDesc::FLOAT;  // libtiff has no half
     if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16");
-    if (!std::isfinite(o.slopes.scale) || o.slopes.scale == 0.0f)
-        throw UsageError("--scale", "must be a finite number other than 0");
+    if (!std::isfinite(o.slopes.scale) || o.slopes.scale == 0.0f ||
+        std::abs(o.slopes.scale) > 1.0e6f)
+        throw UsageError("--scale", "must be a number other than 0, at most 1e6 in size");
     if (format == "tiff" || format == "openexr")
         check_compression(format, o.compression);
 
@@ -207,8 +209,12 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         wo.format = format;
         wo.threads = o.common.threads;
         wo.attributes = attrs;
+        // Slopes carry moments (b3 >= b1^2 ...) that a kernel with negative
+        // lobes would break: they are box-filtered, as LEAN-style moment maps
+        // want. Normals and heights take the default filter.
         MipOptions mo;
-        mo.filter = kDefaultFilter;
+        mo.filter = o.kind == BumpKind::Slopes ? FilterKind::Box : kDefaultFilter;
+        wo.attributes.attribute("texkit:filter", to_string(mo.filter));
         mo.wrap = so.wrap;
         mo.normal_map = o.kind == BumpKind::Normal;
         mo.threads = o.common.threads;

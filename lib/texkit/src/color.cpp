@@ -157,6 +157,10 @@ std::string ColorConfig::linear() const {
     return cs ? std::string(cs->getName()) : std::string("linear");
 }
 
+std::string ColorConfig::cache_id() const {
+    return impl_->config->getCacheID();
+}
+
 bool ColorConfig::is_data(const std::string& name) const {
     auto cs = impl_->config->getColorSpace(name.c_str());
     return cs && cs->isData();
@@ -200,12 +204,13 @@ void ColorConfig::convert(Image& img, const std::string& from, const std::string
                     for (int x = 0; x < w; ++x)
                         row[size_t(x) * nc] = rgb[3 * x];
                 }
-                if (a >= 0)
+                if (a >= 0)  // multiply back only where it was divided
                     for (int x = 0; x < w; ++x) {
                         float* p = row + size_t(x) * nc;
-                        for (int c = 0; c < nc; ++c)
-                            if (c != a)
-                                p[c] *= p[a];
+                        if (p[a] != 0.0f)
+                            for (int c = 0; c < nc; ++c)
+                                if (c != a)
+                                    p[c] *= p[a];
                     }
             }
         },
@@ -286,14 +291,14 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
                        bool unassociated, float maxcode) const {
     auto quant = [maxcode](float e) {
         float q = e * maxcode + 0.5f;
-        q = q < 0.0f ? 0.0f : (q > maxcode ? maxcode : q);
+        q = q >= 0.0f ? (q > maxcode ? maxcode : q) : 0.0f;  // NaN -> 0
         return T(q);  // truncation of a non-negative value: floor
     };
     if (identity_ && a < 0) {  // data: a plain rounding loop the compiler vectorises
         const size_t n = npixels * size_t(nc);
         for (size_t i = 0; i < n; ++i) {
             float q = src[i] * maxcode + 0.5f;
-            q = q < 0.0f ? 0.0f : (q > maxcode ? maxcode : q);
+            q = q >= 0.0f ? (q > maxcode ? maxcode : q) : 0.0f;  // NaN -> 0
             dst[i] = T(q);
         }
         return;
@@ -301,7 +306,7 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
     for (size_t i = 0; i < npixels; ++i, src += nc, dst += nc) {
         if (a < 0) {
             for (int c = 0; c < nc; ++c)
-                dst[c] = quant(encode(src[c]));
+                dst[c] = quant(is_colour_channel(c, nc, a) ? encode(src[c]) : src[c]);
             continue;
         }
         // Associated codes are premultiplied by the alpha CODE, so that a
@@ -313,6 +318,8 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
         for (int c = 0; c < nc; ++c) {
             if (c == a)
                 dst[c] = acode;
+            else if (!is_colour_channel(c, nc, a))
+                dst[c] = quant(src[c]);  // data channels: neither encoded nor premultiplied
             else if (alpha == 1.0f)
                 dst[c] = quant(encode(src[c]));
             else if (alpha > 0.0f)

@@ -241,7 +241,7 @@ std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const Co
     std::vector<float> ident = config.table(config.linear(), config.linear(), n);
     std::vector<float> colour = r.convert ? config.table(r.from, config.linear(), n) : ident;
     for (int c = 0; c < spec.nchannels; ++c)
-        src->tables_.push_back(c < 3 && c != a ? colour : ident);
+        src->tables_.push_back(is_colour_channel(c, spec.nchannels, a) ? colour : ident);
     // In bands of scanlines: a whole-image read makes some readers (PNG)
     // hold a second copy of the image; and bands can be freed one by one.
     for (int y0 = 0; y0 < spec.height; y0 += kBandRows) {
@@ -313,11 +313,12 @@ bool SourceCodes::codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs,
             continue;
         }
         // Unassociated codes to associated: colour code times the alpha code.
-        auto assoc = [&](auto* o, const auto* in, uint32_t maxcode) {
+        auto assoc = [&](auto* o, const auto* in, uint64_t maxcode) {
             const int nc = nchannels_, a = alpha_;
             for (int x = 0; x < width_; ++x, in += nc, o += nc)
                 for (int c = 0; c < nc; ++c)
-                    o[c] = c == a ? in[c] : (uint32_t(in[c]) * in[a] * 2 + maxcode) / (2 * maxcode);
+                    o[c] = c == a ? in[c]
+                                : (uint64_t(in[c]) * in[a] * 2 + maxcode) / (2 * uint64_t(maxcode));
         };
         if (type_ == OIIO::TypeDesc::UINT16)
             assoc(reinterpret_cast<uint16_t*>(out), reinterpret_cast<const uint16_t*>(src), 65535u);
@@ -602,6 +603,12 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     if (m.format == "openexr" && is_int_type(opts.type))
         throw UsageError(final_path, "OpenEXR holds half or float, not " + to_string(opts.type) +
                                          "; use -d half|float or a .tif/.tx output");
+    if (opts.tile_w < 1 || opts.tile_h < 1 || opts.tile_w > 4096 || opts.tile_h > 4096)
+        throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
+                                       std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
+    if (m.format == "tiff" && (opts.tile_w % 16 || opts.tile_h % 16))
+        throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
+                                       std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
     m.out = OIIO::ImageOutput::create(m.format);
     if (!m.out)
         throw Error(final_path, "no OpenImageIO writer for '" + m.format + "'");
@@ -632,8 +639,12 @@ void TextureWriter::add_level(const RowSource& img) {
     }
     for (const auto& p : opts.attributes)
         spec.attribute(p.name().string(), p.type(), p.data());
-    if (m.format == "tiff")
+    if (m.format == "tiff") {
         pack_description(spec, opts.attributes);
+        // Classic TIFF ends at 4 GiB; the pyramid is 4/3 of level 0.
+        if (m.nlevels == 0 && double(spec.image_bytes()) * 4.0 / 3.0 > 3.5 * double(1u << 30))
+            spec.attribute("tiff:bigtiff", 1);
+    }
     // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages that
     // readers treat as the levels of a "textureformat" file (as maketx does).
     auto mode = m.nlevels == 0 ? OIIO::ImageOutput::Create
@@ -709,6 +720,16 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
     const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
+    // Some writers (PNG) do not report a failed write, a full disk among
+    // them; read the file back whole before it may be committed.
+    if (fmt != "tiff" && fmt != "openexr") {
+        QuietStderr quiet;
+        auto in = OIIO::ImageInput::open(path);
+        std::vector<unsigned char> back(in ? in->spec().image_bytes() : 0);
+        if (!in || !in->read_image(0, 0, 0, in->spec().nchannels, in->spec().format, back.data()))
+            throw Error(final_path, "the written file does not read back (disk full?): " +
+                                        first_line(in ? in->geterror() : OIIO::geterror()));
+    }
 }
 
 }  // namespace texkit

@@ -199,7 +199,10 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(img.nchannels) + " channel(s)");
 
-    Provenance prov{"mipgen", kVersion, o.canonical(), codes ? codes->hash() : hash_pixels(img)};
+    // The colour config shapes the pixels too: its identity joins the options.
+    Provenance prov{"mipgen", kVersion,
+                    o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
+                    codes ? codes->hash() : hash_pixels(img)};
     std::vector<std::string> deps = {o.input};
     if (config.source() != "built-in")
         deps.push_back(config.source());
@@ -357,6 +360,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         AtomicFile& f = temp_for(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
         // in sRGB rather than banded linear.
+        // OpenEXR holds no integers: half, linear.
         OIIO::TypeDesc lt = type;
         std::string lcs = out_cs;
         const bool float_ok = holds_float(level_names[k]);
@@ -365,6 +369,10 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
                                                         : OIIO::TypeDesc::UINT8;
             if (!data && lcs == config.linear())
                 lcs = config.resolve("sRGB");
+        } else if (is_integer_type(type) && has_extension(level_names[k], {"exr"})) {
+            lt = OIIO::TypeDesc::HALF;
+            if (!data)
+                lcs = config.linear();
         }
         write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data,
                    flat_attrs);

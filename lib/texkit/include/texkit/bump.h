@@ -13,7 +13,8 @@
 //
 // Derivatives are taken in texture space, s to the right and t UP
 // (texspace.h), per unit of s and t: a ramp that rises by 1 across the image
-// has b_s = 1 at any resolution. --scale multiplies the height first.
+// has b_s = 1 at any resolution (away from clamped or mirrored edges, where
+// the central difference is one-sided). --scale multiplies the height first.
 //
 //   kernel   b_s at texel i (texel spacing ds = 1/W)    notes
 //   forward  (b[i+1] - b[i]) / ds                       the chapter's Obs. 12.1;

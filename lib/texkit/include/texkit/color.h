@@ -23,6 +23,15 @@
 
 namespace texkit {
 
+// Which channels are colour (converted and, with alpha, premultiplied): the
+// first three, or the one grey channel of a 1- or 2-channel image; never the
+// alpha channel; channels after the third are data.
+inline bool is_colour_channel(int c, int nchannels, int alpha) {
+    if (c == alpha)
+        return false;
+    return nchannels >= 3 ? c < 3 : c == 0;
+}
+
 class ColorConfig {
 public:
     // path: a config file; empty means $OCIO (unless use_env is false), or
@@ -39,6 +48,8 @@ public:
     std::string resolve(const std::string& name) const;
     // The canonical name of the linear working space (role scene_linear).
     std::string linear() const;
+    // Identifies the config's content (OCIO's cache ID), for provenance.
+    std::string cache_id() const;
     // True for names that mean "no conversion" (raw, data, ...).
     bool is_data(const std::string& name) const;
 

@@ -2,9 +2,10 @@
 //
 // run_mipgen() is the whole operation; the mipgen tool only parses its
 // command line into MipgenOptions and calls it. Steps:
-//   read (limits, colour space -> linear, premultiply) -> NaN check/repair
-//   -> optional power-of-two resize -> build_pyramid() -> write every level
-//   (linear -> output colour space, type, tiles, compression, provenance)
+//   read (limits, colour space -> linear, premultiply; 8/16-bit level 0 kept
+//   in its codes) -> NaN check/repair -> optional power-of-two resize ->
+//   filter each level and write the one before meanwhile (TextureWriter:
+//   linear -> output colour space, type, tiles, compression, provenance)
 //   -> optional per-level files and contact sheet -> depfile
 // All outputs are written to temporaries and committed together.
 #pragma once

@@ -1,9 +1,10 @@
 // A read-only source of image rows: linear, premultiplied float, memory order.
 //
-// The filters read their input through this interface so that level 0 of a
-// pyramid need not exist as a float image: an 8- or 16-bit source can stay in
+// The filters and writers read their input through this interface so that a
+// level need not exist as a float image: an 8- or 16-bit source can stay in
 // its own codes (a quarter or half of the memory) and be converted a row at
-// a time, even while it is still being decoded (imageio.h, DecodedSource).
+// a time (imageio.h, SourceCodes), and rows can be computed on demand
+// (bump.h, NormalRows).
 #pragma once
 
 #include "texkit/image.h"
@@ -27,8 +28,9 @@ public:
     // Thread-safe for distinct scratch buffers.
     virtual const float* row(int y, std::vector<float>& scratch) const = 0;
     // Consumers that read rows top to bottom may say which rows they will not
-    // read again (rows < y), so that a source can free them. A source frees a
-    // row once every consumer it was told about (release_after()) is past it.
+    // read again (rows < y), so that a source can free them. A source that
+    // frees rows (SourceCodes::free_rows_when_done()) frees a row once both
+    // the writer and the filter are past it.
     enum Consumer { kWriter = 0, kFilter = 1 };
     virtual void done_before(int /*y*/, Consumer /*who*/) const {}
     virtual bool frees_rows() const { return false; }
