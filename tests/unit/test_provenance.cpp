@@ -20,6 +20,10 @@ TEST(Provenance, PixelHashSeesOneValueChange) {
 TEST(Provenance, DepfileEscapesForMake) {
     EXPECT_EQ(depfile_text({"out.tx"}, {"my tex.png", "a$b"}),
               "out.tx: my\\ tex.png a$$b\nmy\\ tex.png:\na$$b:\n");
+    // ':' would end the targets; a '%' target would be a pattern rule, so a
+    // name with '%' gets no empty rule.
+    EXPECT_EQ(depfile_text({"o.tx"}, {"a:b.png", "p%q.png"}),
+              "o.tx: a\\:b.png p%q.png\na\\:b.png:\n");
 }
 
 TEST(Provenance, UpToDateNeedsTheSameProvenanceAndANewerOutput) {

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace texkit {
@@ -43,6 +44,12 @@ int register_temp(const std::string& path) {
 void unregister_temp(int slot) {
     if (slot >= 0)
         g_used[slot].store(0);
+}
+
+extern "C" void cleanup_at_exit() {
+    for (int i = 0; i < kSlots; ++i)
+        if (g_used[i].load() == 1)
+            ::unlink(g_paths[i]);
 }
 
 extern "C" void cleanup_handler(int sig) {
@@ -138,6 +145,9 @@ void install_signal_cleanup() {
     sigemptyset(&sa.sa_mask);
     for (int sig : {SIGINT, SIGTERM, SIGHUP})
         ::sigaction(sig, &sa, nullptr);
+    // Some codecs call exit() on an error of their own (libjpeg's default);
+    // their temporaries go too.
+    std::atexit(cleanup_at_exit);
 }
 
 // True when a and b name the same file, existing or not: the same name in

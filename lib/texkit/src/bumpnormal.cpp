@@ -26,9 +26,9 @@ std::string BumpnormalOptions::canonical() const {
       << " kernel=" << word_of(kKernelWords, slopes.kernel) << " wrap=" << to_string(slopes.wrap)
       << " scale=" << std::setprecision(9) << slopes.scale << std::setprecision(6) << " invert=" << (slopes.invert ? 1 : 0)
       << " directx=" << (directx ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
-      << " mip=" << (mip ? 1 : 0);
+      << " mip=" << (mip ? 1 : 0) << " compression=" << compression;
     if (mip)
-        s << " tile=" << tile_w << "x" << tile_h << " compression=" << compression;
+        s << " tile=" << tile_w << "x" << tile_h;
     return s.str();
 }
 
@@ -40,7 +40,13 @@ Image extract_height(const Image& img, HeightChannel channel, const std::string&
     case HeightChannel::R: c = 0; break;
     case HeightChannel::G: c = 1; break;
     case HeightChannel::B: c = 2; break;
-    case HeightChannel::A: c = 3; break;
+    case HeightChannel::A: {
+        c = 3;
+        for (size_t i = 0; i < img.channelnames.size(); ++i)
+            if (img.channelnames[i] == "A")
+                c = int(i);
+        break;
+    }
     case HeightChannel::Luminance: c = nc >= 3 ? -1 : 0; break;
     }
     if (c >= nc)
@@ -84,10 +90,10 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     if (o.mip) {
         format = texture_format_for(o.output);
     } else {
-        auto probe = OIIO::ImageOutput::create(o.output);
-        if (!probe)
-            throw UsageError(o.output, "no image format for this file name (use .png, .tif, .exr, ...)");
-        format = probe->format_name();
+        check_flat_format(o.output);
+        format = has_extension(o.output, {"png"}) ? "png"
+                 : has_extension(o.output, {"exr"}) ? "openexr"
+                                                    : "tiff";
     }
     // Defaults: 8-bit normals (half where the format holds no integers), float
     // slopes and heights.
@@ -113,6 +119,8 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         throw UsageError("--scale", "must be a number other than 0, at most 1e6 in size");
     if (format == "tiff" || format == "openexr")
         check_compression(format, o.compression);
+    else if (o.compression != "zip")
+        throw UsageError("--compression", "PNG takes no compression choice");
 
     // 2. The height field.
     Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
@@ -172,7 +180,8 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
                 clipped += (v < 0.0f || v > 1.0f);
             if (clipped)
                 log.warn(o.output + ": " + std::to_string(clipped) +
-                         " height(s) outside [0, 1] clamped by the integer type; use -d float");
+                         " height(s) outside [0, 1] clamped by the integer type; use -d float with "
+                         ".exr or .tif");
         }
     } else if (o.kind == BumpKind::Normal && o.mip) {
         out = normals_from_height(height, so, o.directx);

@@ -32,6 +32,7 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
             ->group("Common");
     app.add_option("--depfile", o.depfile,
                    "Also write a Make dependency file listing what the run read")
+        ->check([](const std::string& s) { return s.empty() ? std::string("must name a file") : std::string(); })
         ->group("Common");
     app.add_option("--max-side", o.limits.max_side,
                    "Refuse inputs wider or taller than this many pixels")

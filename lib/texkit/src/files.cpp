@@ -35,6 +35,12 @@ bool holds_float(const std::string& path) {
     return has_extension(path, {"exr", "tif", "tiff", "tx", "hdr", "pfm"});
 }
 
+void check_flat_format(const std::string& path) {
+    if (!has_extension(path, {"png", "tif", "tiff", "exr"}))
+        throw UsageError(path, "write images as .png, .tif, .tiff or .exr (formats that keep "
+                               "the values and the metadata)");
+}
+
 std::string file_datetime(const std::string& path) {
     struct stat st;
     if (::stat(path.c_str(), &st) != 0)

@@ -148,7 +148,9 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
                                        "; use -d half|float, or write .tif/.tx");
     }
     if (!o.levels_out.empty())
-        level_filename(o.levels_out, 0);  // validates the pattern
+        check_flat_format(level_filename(o.levels_out, 0));  // validates the pattern too
+    if (!o.contact_sheet.empty())
+        check_flat_format(o.contact_sheet);
     const bool data = o.data || o.mip.normal_map;
     ColorConfig config(o.common.colorconfig);
     std::string out_cs;

@@ -87,7 +87,7 @@ namespace {
 std::string make_escape(const std::string& path) {
     std::string r;
     for (char c : path) {
-        if (c == ' ' || c == '#' || c == '\\')
+        if (c == ' ' || c == '#' || c == '\\' || c == ':')
             r += '\\';
         if (c == '$')
             r += '$';
@@ -107,9 +107,11 @@ std::string depfile_text(const std::vector<std::string>& targets,
     for (const auto& d : deps)
         s += " " + make_escape(d);
     s += "\n";
-    // Empty rules for the dependencies, so a deleted input does not break make.
+    // Empty rules for the dependencies, so a deleted input does not break
+    // make; not for names with '%', which would make them pattern rules.
     for (const auto& d : deps)
-        s += make_escape(d) + ":\n";
+        if (d.find('%') == std::string::npos)
+            s += make_escape(d) + ":\n";
     return s;
 }
 

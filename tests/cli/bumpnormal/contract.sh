@@ -28,6 +28,11 @@ bad h.png -o out.exr --kind slopes -d uint8
 bad h.png -o out.exr -d uint8
 bad h.png -o out.tx --mip --tile 24 24
 bad h.png -o out.nosuchformat
+bad h.png -o out.jpg
+bad h.png -o out.jp2
+bad h.png -o out.png --compression lzw
+bad h.png -o out.tif --compression piz
+bad h.png -o out.png --depfile ""
 bad -o out.png
 bad h.png --procedural sine --size 8x8 -o out.png
 bad --procedural sine -o out.png

@@ -35,4 +35,7 @@ bad in.png -o out.tx --frobnicate
 bad in.png
 bad -o out.tx
 bad in.png -o out.tx --contact-sheet in.png
+bad in.png -o out.tx --contact-sheet sheet.jpg
+bad in.png -o out.tx --levels-out 'out_%d.bmp'
+bad in.png -o out.tx --contact-sheet ./out.tx
 bad in.png -o out.tx --depfile link.png

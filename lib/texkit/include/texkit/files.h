@@ -12,6 +12,11 @@ bool file_exists(const std::string& path);
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts);
 // True for formats that hold half and float pixels (exr, tif, tiff, tx, hdr, pfm).
 bool holds_float(const std::string& path);
+// Throws UsageError(path, ...) unless path names a format that texkit writes
+// flat images in: PNG, TIFF or OpenEXR (exact values, metadata kept, write
+// errors reported).
+void check_flat_format(const std::string& path);
+
 // The file's modification time as "YYYY:MM:DD HH:MM:SS" in UTC, for the
 // DateTime tag: like maketx, and unlike "now", it keeps the bytes the same
 // from run to run. "" when the file does not exist.
