@@ -1,0 +1,112 @@
+#include "texkit/envmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texkit {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+Imath::V2d sphere_st(const Imath::V3d& r0) {
+    const Imath::V3d r = r0.normalized();
+    const double m = 2.0 * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+    if (m == 0.0)
+        return {1.0, 0.5};  // straight behind: any point of the rim; pick +x's side
+    return {r.x / m + 0.5, r.y / m + 0.5};
+}
+
+bool sphere_direction(double s, double t, Imath::V3d& dir) {
+    const double x = 2.0 * s - 1.0, y = 2.0 * t - 1.0;
+    const double rr = x * x + y * y;
+    if (rr > 1.0) {
+        dir = {0.0, 0.0, -1.0};
+        return false;
+    }
+    // N = (x, y, z) on the ball; R = V - 2 N (N.V) with V = (0, 0, -1).
+    const double z = std::sqrt(std::max(0.0, 1.0 - rr));
+    dir = {2.0 * z * x, 2.0 * z * y, 2.0 * z * z - 1.0};
+    return true;
+}
+
+Imath::V2d latlong_pixel(const Imath::V3d& dir, int w, int h) {
+    const double r = std::sqrt(dir.z * dir.z + dir.x * dir.x);
+    const double len = dir.length();
+    const double lat = r < std::abs(dir.y) ? std::acos(r / len) * (dir.y < 0 ? -1.0 : 1.0)
+                                            : std::asin(dir.y / len);
+    const double lon = (dir.z == 0 && dir.x == 0) ? 0.0 : std::atan2(dir.x, dir.z);
+    const double u = lon / (-2.0 * kPi) + 0.5, v = lat / -kPi + 0.5;
+    return {u * double(w - 1), v * double(h - 1)};
+}
+
+Imath::V3d latlong_direction(const Imath::V2d& p, int w, int h) {
+    const double lat = h > 1 ? -kPi * (p.y / double(h - 1) - 0.5) : 0.0;
+    const double lon = w > 1 ? -2.0 * kPi * (p.x / double(w - 1) - 0.5) : 0.0;
+    return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
+}
+
+void cube_face_position(const Imath::V3d& d, int size, CubeFace& face, Imath::V2d& pos) {
+    const double ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+    const double n = double(size - 1);
+    if (ax >= ay && ax >= az) {
+        if (ax == 0) {
+            face = CubeFace::PosX;
+            pos = {0, 0};
+            return;
+        }
+        pos = {(d.y / ax + 1) / 2 * n, (d.z / ax + 1) / 2 * n};
+        face = d.x > 0 ? CubeFace::PosX : CubeFace::NegX;
+    } else if (ay >= az) {
+        pos = {(d.x / ay + 1) / 2 * n, (d.z / ay + 1) / 2 * n};
+        face = d.y > 0 ? CubeFace::PosY : CubeFace::NegY;
+    } else {
+        pos = {(d.x / az + 1) / 2 * n, (d.y / az + 1) / 2 * n};
+        face = d.z > 0 ? CubeFace::PosZ : CubeFace::NegZ;
+    }
+}
+
+Imath::V3d cube_direction(CubeFace face, const Imath::V2d& pif, int size) {
+    const Imath::V2d p = size > 1 ? Imath::V2d(pif.x / (size - 1) * 2 - 1, pif.y / (size - 1) * 2 - 1)
+                                  : Imath::V2d(0, 0);
+    switch (face) {
+    case CubeFace::PosX: return {1, p.x, p.y};
+    case CubeFace::NegX: return {-1, p.x, p.y};
+    case CubeFace::PosY: return {p.x, 1, p.y};
+    case CubeFace::NegY: return {p.x, -1, p.y};
+    case CubeFace::PosZ: return {p.x, p.y, 1};
+    case CubeFace::NegZ: return {p.x, p.y, -1};
+    }
+    return {1, 0, 0};
+}
+
+Imath::V2d cube_pixel(CubeFace face, const Imath::V2d& p, int size) {
+    const double x0 = 0, x1 = size - 1;
+    const double y0 = double(int(face) * size), y1 = y0 + size - 1;
+    switch (face) {
+    case CubeFace::PosX: return {x0 + p.y, y1 - p.x};
+    case CubeFace::NegX: return {x1 - p.y, y1 - p.x};
+    case CubeFace::PosY: return {x0 + p.x, y1 - p.y};
+    case CubeFace::NegY: return {x0 + p.x, y0 + p.y};
+    case CubeFace::PosZ: return {x1 - p.x, y1 - p.y};
+    case CubeFace::NegZ: return {x0 + p.x, y1 - p.y};
+    }
+    return {0, 0};
+}
+
+void cube_face_of_pixel(const Imath::V2d& px, int size, CubeFace& face, Imath::V2d& p) {
+    const int f = std::clamp(int(std::floor((px.y + 0.5) / size)), 0, 5);
+    face = CubeFace(f);
+    const double x0 = 0, x1 = size - 1;
+    const double y0 = double(f * size), y1 = y0 + size - 1;
+    switch (face) {
+    case CubeFace::PosX: p = {y1 - px.y, px.x - x0}; break;
+    case CubeFace::NegX: p = {y1 - px.y, x1 - px.x}; break;
+    case CubeFace::PosY: p = {px.x - x0, y1 - px.y}; break;
+    case CubeFace::NegY: p = {px.x - x0, px.y - y0}; break;
+    case CubeFace::PosZ: p = {x1 - px.x, y1 - px.y}; break;
+    case CubeFace::NegZ: p = {px.x - x0, y1 - px.y}; break;
+    }
+}
+
+}  // namespace texkit
