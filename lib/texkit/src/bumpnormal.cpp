@@ -154,11 +154,8 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     const std::vector<std::string> deps = inputs;
     if (o.common.update && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
-        if (!o.common.depfile.empty()) {
-            AtomicFile f(o.common.depfile);
-            write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
-            f.commit();
-        }
+        if (!o.common.depfile.empty())  // the depfile is still wanted
+            write_depfile(o.common.depfile, {o.output}, deps);
         BumpnormalResult r;
         r.skipped = true;
         return r;

@@ -222,11 +222,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     };
     if (o.common.update && side_outputs_exist() && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
-        if (!o.common.depfile.empty()) {  // the depfile is still wanted
-            AtomicFile f(o.common.depfile);
-            write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
-            f.commit();
-        }
+        if (!o.common.depfile.empty())  // the depfile is still wanted
+            write_depfile(o.common.depfile, {o.output}, deps);
         MipgenResult r;
         r.skipped = true;
         return r;

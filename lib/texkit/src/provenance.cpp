@@ -1,5 +1,7 @@
 #include "texkit/provenance.h"
 
+#include "texkit/atomic.h"
+#include "texkit/files.h"
 #include "texkit/imageio.h"
 
 #include <OpenImageIO/hash.h>
@@ -97,6 +99,13 @@ std::string make_escape(const std::string& path) {
 }
 
 }  // namespace
+
+void write_depfile(const std::string& depfile, const std::vector<std::string>& targets,
+                   const std::vector<std::string>& deps) {
+    AtomicFile f(depfile);
+    write_text_file(f.temp_path(), depfile, depfile_text(targets, deps));
+    f.commit();
+}
 
 std::string depfile_text(const std::vector<std::string>& targets,
                          const std::vector<std::string>& deps) {

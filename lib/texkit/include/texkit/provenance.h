@@ -39,6 +39,10 @@ std::string hash_string(const std::string& s);
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p);
 
+// Writes a depfile now, atomically (for runs that -u found up to date).
+void write_depfile(const std::string& depfile, const std::vector<std::string>& targets,
+                   const std::vector<std::string>& deps);
+
 // Make syntax "target: dep1 dep2 ...", with spaces and '$' escaped.
 std::string depfile_text(const std::vector<std::string>& targets,
                          const std::vector<std::string>& deps);
