@@ -114,6 +114,9 @@ TEST(Mipgen, LevelFilenames) {
     EXPECT_THROW(level_filename("a.png", 0), UsageError);
     EXPECT_THROW(level_filename("a_%s.png", 0), UsageError);
     EXPECT_THROW(level_filename("a_%d_%d.png", 0), UsageError);
+    EXPECT_THROW(level_filename("a_%99d.png", 0), UsageError);
+    EXPECT_THROW(level_filename("a_%5d.png", 0), UsageError);
+    EXPECT_EQ(level_filename("a_%03d.png", 7), "a_007.png");
 }
 
 TEST(Mipgen, CanonicalOptionsChangeWithEveryPixelShapingChoice) {

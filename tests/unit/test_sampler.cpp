@@ -145,3 +145,15 @@ TEST(TexSpace, ProjectDividesByQ) {
     EXPECT_FLOAT_EQ(ss, 0.125f);
     EXPECT_FLOAT_EQ(tt, 0.75f);
 }
+
+TEST(Sampler, NonFiniteCoordinatesAreSafe) {
+    // texrender can divide by a q near 0: NaN or huge s must not be UB.
+    Image img = texkit_test::ramp_s(4, 4);
+    float v = -1.0f;
+    for (float s : {std::nanf(""), 1e30f, -1e30f, INFINITY}) {
+        sample_bilinear(img, s, 0.5f, {Wrap::Periodic, Wrap::Clamp}, &v);
+        EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << s;
+        sample_nearest(img, s, 0.5f, {Wrap::Black, Wrap::Clamp}, &v);
+        EXPECT_EQ(v, 0.0f) << s;
+    }
+}

@@ -32,16 +32,16 @@ const char* to_string(ResizeMode r) { return word_of(kResizeWords, r); }
 namespace {
 
 int pow2_axis(int n, ResizeMode mode) {
-    int down = 1;
+    int64_t down = 1;
     while (down * 2 <= n)
         down *= 2;
     if (down == n || mode == ResizeMode::None)
         return n;
-    int up = down * 2;
+    const int64_t up = std::min<int64_t>(down * 2, int64_t(1) << 30);
     switch (mode) {
-    case ResizeMode::Up: return up;
-    case ResizeMode::Down: return down;
-    case ResizeMode::Nearest: return (n - down) < (up - n) ? down : up;
+    case ResizeMode::Up: return int(up);
+    case ResizeMode::Down: return int(down);
+    case ResizeMode::Nearest: return int((n - down) < (up - n) ? down : up);
     default: return n;
     }
 }
@@ -105,7 +105,10 @@ std::string level_filename(const std::string& pattern, int level) {
     size_t end = pct + 1;
     while (end < pattern.size() && std::isdigit((unsigned char)pattern[end]))
         ++end;
-    if (end >= pattern.size() || pattern[end] != 'd' || end - pct > 3)
+    const size_t digits = end - pct - 1;
+    // %d, or %0Nd with N one digit.
+    if (end >= pattern.size() || pattern[end] != 'd' || digits == 1 || digits > 2 ||
+        (digits == 2 && pattern[pct + 1] != '0'))
         throw UsageError("--levels-out", "the pattern '" + pattern +
                                              "' must use %d or %0Nd for the level number");
     if (pattern.find('%', end) != std::string::npos)

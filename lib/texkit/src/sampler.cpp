@@ -25,10 +25,25 @@ float williams_lod(const Footprint& fp, int width, int height) {
     return std::log2(williams_rho(fp, width, height));
 }
 
+namespace {
+
+// floor(v) as an int, for any float: NaN and values past the int range (a
+// texture coordinate divided by a q near 0) land far outside, where every
+// wrap mode still gives a texel.
+inline int floor_to_int(float v) {
+    if (!(v > -1.0e9f))
+        return -1000000000;
+    if (v > 1.0e9f)
+        return 1000000000;
+    return int(std::floor(v));
+}
+
+}  // namespace
+
 void sample_nearest(const Image& level, float s, float t, WrapModes wrap, float* out) {
     const int nc = level.nchannels;
-    int x = wrap_index(wrap.s, int(std::floor(s * float(level.width))), level.width);
-    int y = wrap_index(wrap.t, int(std::floor((1.0f - t) * float(level.height))), level.height);
+    int x = wrap_index(wrap.s, floor_to_int(s * float(level.width)), level.width);
+    int y = wrap_index(wrap.t, floor_to_int((1.0f - t) * float(level.height)), level.height);
     if (x < 0 || y < 0) {
         std::fill(out, out + nc, 0.0f);
         return;
@@ -40,9 +55,9 @@ void sample_bilinear(const Image& level, float s, float t, WrapModes wrap, float
     const int nc = level.nchannels;
     float fx, fy;
     st_to_texel(s, t, level.width, level.height, fx, fy);
-    const float x0f = std::floor(fx), y0f = std::floor(fy);
-    const float ax = fx - x0f, ay = fy - y0f;
-    const int x0 = int(x0f), y0 = int(y0f);
+    const int x0 = floor_to_int(fx), y0 = floor_to_int(fy);
+    const float ax = std::isfinite(fx) ? fx - std::floor(fx) : 0.0f;
+    const float ay = std::isfinite(fy) ? fy - std::floor(fy) : 0.0f;
     const int xs[2] = {wrap_index(wrap.s, x0, level.width), wrap_index(wrap.s, x0 + 1, level.width)};
     const int ys[2] = {wrap_index(wrap.t, y0, level.height), wrap_index(wrap.t, y0 + 1, level.height)};
     const float wx[2] = {1.0f - ax, ax}, wy[2] = {1.0f - ay, ay};
