@@ -1,0 +1,60 @@
+// Looking up an environment by direction, filtered over a footprint
+// (issue 4, library part). An EnvironmentMap holds a lat-long or cube
+// environment as MIP pyramids (the cube as six face pyramids, so that coarse
+// levels never mix faces); lookup() picks the level whose texels match the
+// footprint's angular size and filters bilinearly between texels and
+// linearly between levels. Taps that fall past a cube face's edge are carried
+// onto the neighbouring face through their direction, and lat-long taps wrap
+// across the seam (longitude) and clamp at the poles, so lookups are seamless.
+// Values are not clamped: HDR survives.
+//
+// A single lookup is one filtered probe; integrating over an output texel's
+// footprint is the caller's job: several lookups at stratified directions
+// inside the texel, each with the sub-footprint (see integrate_texel()).
+#pragma once
+
+#include "texkit/envmap.h"
+#include "texkit/mipmap.h"
+
+#include <array>
+#include <functional>
+
+namespace texkit {
+
+class EnvironmentMap {
+public:
+    // A lat-long image (w x h) or a cube image (w x 6w, OpenEXR's face
+    // order), linear; mip says how to build the levels (filter, threads).
+    EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip = {});
+
+    EnvLayout layout() const { return layout_; }
+    int nchannels() const { return nchannels_; }
+    // The angle one level-0 texel spans, in radians (at the equator, or a
+    // face's centre).
+    double texel_angle() const { return texel_angle_; }
+
+    // The environment along direction dir (any length > 0), filtered over a
+    // cone of the given angular diameter in radians; writes nchannels()
+    // floats.
+    void lookup(const Imath::V3d& dir, double footprint, float* out) const;
+
+private:
+    EnvLayout layout_;
+    int nchannels_ = 0;
+    double texel_angle_ = 0;
+    Pyramid latlong_;
+    std::array<Pyramid, 6> faces_;
+    void bilinear_latlong(const Image& level, const Imath::V2d& pixel0, int w0, int h0,
+                          float* out) const;
+    void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;
+};
+
+// The mean of f over an output texel, from n x n stratified sub-texel
+// samples at their centres (a fixed pattern: the same bytes every run).
+// dir_of(u, v) gives the direction at (u, v) in [0,1]^2 of the texel, or
+// returns false for points outside the map (they count as 0, with weight).
+void integrate_texel(const EnvironmentMap& env, int n, double texel_footprint,
+                     const std::function<bool(double u, double v, Imath::V3d& dir)>& dir_of,
+                     float* out);
+
+}  // namespace texkit

@@ -1,0 +1,160 @@
+#include "texkit/envsample.h"
+
+#include "texkit/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace texkit {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Face f of a w x 6w cube image, as an image of its own.
+Image face_image(const Image& img, int f) {
+    const int n = img.width;
+    Image out(n, n, img.nchannels);
+    out.channelnames = img.channelnames;
+    out.alpha_channel = img.alpha_channel;
+    for (int y = 0; y < n; ++y)
+        std::copy(img.row(f * n + y), img.row(f * n + y) + size_t(n) * img.nchannels, out.row(y));
+    return out;
+}
+
+}  // namespace
+
+EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip)
+    : layout_(layout), nchannels_(img.nchannels) {
+    MipOptions o = mip;
+    if (layout == EnvLayout::LatLong) {
+        o.wrap = {Wrap::Periodic, Wrap::Clamp};
+        latlong_ = build_pyramid(img, o);
+        texel_angle_ = 2.0 * kPi / std::max(1, img.width - 1);
+    } else if (layout == EnvLayout::Cube) {
+        if (img.height != 6 * img.width)
+            throw Error("", "a cube map is one image of width W and height 6W, this one is " +
+                                std::to_string(img.width) + "x" + std::to_string(img.height));
+        o.wrap = {Wrap::Clamp, Wrap::Clamp};
+        for (int f = 0; f < 6; ++f)
+            faces_[size_t(f)] = build_pyramid(face_image(img, f), o);
+        texel_angle_ = 2.0 / std::max(1, img.width - 1);  // at a face's centre, tan ~ angle
+    } else {
+        throw Error("", "an EnvironmentMap reads lat-long or cube maps");
+    }
+}
+
+void EnvironmentMap::bilinear_latlong(const Image& level, const Imath::V2d& p0, int w0, int h0,
+                                      float* out) const {
+    // Level coordinates: the same longitudes over [0, w-1] at every level.
+    const int w = level.width, h = level.height, nc = nchannels_;
+    const double x = w0 > 1 ? p0.x * double(w - 1) / double(w0 - 1) : 0.0;
+    const double y = h0 > 1 ? p0.y * double(h - 1) / double(h0 - 1) : 0.0;
+    const int period = std::max(1, w - 1);  // columns 0 and w-1 are one meridian
+    const double fx = std::floor(x), fy = std::floor(y);
+    const double ax = x - fx, ay = y - fy;
+    std::fill(out, out + nc, 0.0f);
+    for (int j = 0; j < 2; ++j) {
+        const int yy = std::clamp(int(fy) + j, 0, h - 1);
+        const double wy = j ? ay : 1.0 - ay;
+        for (int i = 0; i < 2; ++i) {
+            int xx = (int(fx) + i) % period;
+            if (xx < 0)
+                xx += period;
+            const double wgt = wy * (i ? ax : 1.0 - ax);
+            const float* p = level.at(xx, yy);
+            for (int c = 0; c < nc; ++c)
+                out[c] += float(wgt) * p[c];
+        }
+    }
+}
+
+void EnvironmentMap::bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0,
+                                   float* out) const {
+    const int n0 = faces_[0][0].width;
+    const int n = faces_[0][size_t(lod)].width, nc = nchannels_;
+    const double scale = n0 > 1 ? double(n - 1) / double(n0 - 1) : 0.0;
+    const Imath::V2d p(pos0.x * scale, pos0.y * scale);
+    const double fx = std::floor(p.x), fy = std::floor(p.y);
+    const double ax = p.x - fx, ay = p.y - fy;
+    std::fill(out, out + nc, 0.0f);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            Imath::V2d tap(fx + i, fy + j);
+            CubeFace f = face;
+            if (n > 1 && (tap.x < 0 || tap.y < 0 || tap.x > n - 1 || tap.y > n - 1)) {
+                // Past the edge: onto the neighbouring face, through the direction.
+                cube_face_position(cube_direction(face, tap, n), n, f, tap);
+            }
+            const int xi = std::clamp(int(std::lround(tap.x)), 0, n - 1);
+            const int yi = std::clamp(int(std::lround(tap.y)), 0, n - 1);
+            // Face position (x along the face's first axis, y its second) to
+            // the face image's memory texel: the same as cube_pixel does in
+            // the stacked image, with the face's own origin.
+            const Imath::V2d px = cube_pixel(f, Imath::V2d(xi, yi), n);
+            const int mx = std::clamp(int(std::lround(px.x)), 0, n - 1);
+            const int my = std::clamp(int(std::lround(px.y)) - int(f) * n, 0, n - 1);
+            const double wgt = (i ? ax : 1.0 - ax) * (j ? ay : 1.0 - ay);
+            const float* q = faces_[size_t(f)][size_t(lod)].at(mx, my);
+            for (int c = 0; c < nc; ++c)
+                out[c] += float(wgt) * q[c];
+        }
+}
+
+void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out) const {
+    const Imath::V3d dir = dir0.normalized();
+    const int nc = nchannels_;
+    std::vector<float> a(static_cast<size_t>(nc), 0.0f), b(static_cast<size_t>(nc), 0.0f);
+    const Pyramid& levels0 = layout_ == EnvLayout::LatLong ? latlong_ : faces_[0];
+    const int last = int(levels0.size()) - 1;
+    double texels = footprint / texel_angle_;
+    if (layout_ == EnvLayout::LatLong) {
+        // Longitude texels shrink toward the poles: count the wider axis,
+        // capped at the whole circle.
+        const double c = std::sqrt(std::max(0.0, 1.0 - dir.y * dir.y));
+        texels = std::max(texels, std::min(double(levels0[0].width), texels / std::max(c, 1e-6)) * 0.5);
+    }
+    const double lod = std::clamp(std::log2(std::max(texels, 1e-9)), 0.0, double(last));
+    const int l0 = std::min(int(std::floor(lod)), last);
+    const double f = lod - l0;
+    auto probe = [&](int l, float* dst) {
+        if (layout_ == EnvLayout::LatLong) {
+            const Image& base = latlong_[0];
+            bilinear_latlong(latlong_[size_t(l)], latlong_pixel(dir, base.width, base.height),
+                             base.width, base.height, dst);
+        } else {
+            CubeFace face;
+            Imath::V2d pos;
+            cube_face_position(dir, faces_[0][0].width, face, pos);
+            bilinear_cube(l, face, pos, dst);
+        }
+    };
+    probe(l0, a.data());
+    if (f > 0.0 && l0 < last) {
+        probe(l0 + 1, b.data());
+        for (int c = 0; c < nc; ++c)
+            a[size_t(c)] = float(a[size_t(c)] * (1.0 - f) + b[size_t(c)] * f);
+    }
+    std::copy(a.begin(), a.end(), out);
+}
+
+void integrate_texel(const EnvironmentMap& env, int n, double texel_footprint,
+                     const std::function<bool(double, double, Imath::V3d&)>& dir_of, float* out) {
+    const int nc = env.nchannels();
+    std::vector<double> sum(size_t(nc), 0.0);
+    std::vector<float> v(static_cast<size_t>(nc), 0.0f);
+    n = std::max(1, n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            Imath::V3d d;
+            if (!dir_of((i + 0.5) / n, (j + 0.5) / n, d))
+                continue;
+            env.lookup(d, texel_footprint / n, v.data());
+            for (int c = 0; c < nc; ++c)
+                sum[size_t(c)] += v[size_t(c)];
+        }
+    for (int c = 0; c < nc; ++c)
+        out[c] = float(sum[size_t(c)] / (double(n) * n));
+}
+
+}  // namespace texkit

@@ -1,0 +1,107 @@
+#include "texkit/envsample.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace texkit;
+using Imath::V2d;
+using Imath::V3d;
+
+namespace {
+
+// f(d) = 1 + 0.5 dx + 0.25 dy + 0.125 dz: smooth, different along every axis.
+float smooth(const V3d& d) { return float(1.0 + 0.5 * d.x + 0.25 * d.y + 0.125 * d.z); }
+
+Image latlong_of(int w, int h, float (*f)(const V3d&)) {
+    Image img(w, h, 1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            img.at(x, y)[0] = f(latlong_direction(V2d(x, y), w, h));
+    return img;
+}
+
+Image cube_of(int n, float (*f)(const V3d&)) {
+    Image img(n, 6 * n, 1);
+    for (int y = 0; y < 6 * n; ++y)
+        for (int x = 0; x < n; ++x) {
+            CubeFace face;
+            V2d pos;
+            cube_face_of_pixel(V2d(x, y), n, face, pos);
+            img.at(x, y)[0] = f(cube_direction(face, pos, n).normalized());
+        }
+    return img;
+}
+
+std::vector<V3d> directions(int n) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    std::vector<V3d> d;
+    while (int(d.size()) < n) {
+        V3d v(g(rng), g(rng), g(rng));
+        if (v.length() > 1e-3)
+            d.push_back(v.normalized());
+    }
+    // The hard places: poles, the lat-long seam, cube edges and corners.
+    for (V3d v : {V3d(0, 1, 0), V3d(0, -1, 0), V3d(0, 0, -1), V3d(1e-9, 0, -1), V3d(-1e-9, 0, -1),
+                  V3d(1, 1, 0), V3d(1, 1, 1), V3d(-1, 1, -1), V3d(1, -0.999, 0.3)})
+        d.push_back(v.normalized());
+    return d;
+}
+
+}  // namespace
+
+TEST(EnvSample, AConstantEnvironmentStaysConstantEverywhere) {
+    Image ll(64, 32, 3);
+    std::fill(ll.pixels.begin(), ll.pixels.end(), 2.5f);  // HDR: above 1
+    Image cube(16, 96, 3);
+    std::fill(cube.pixels.begin(), cube.pixels.end(), 2.5f);
+    for (const EnvironmentMap& env : {EnvironmentMap(ll, EnvLayout::LatLong),
+                                      EnvironmentMap(cube, EnvLayout::Cube)})
+        for (const V3d& d : directions(300))
+            for (double fp : {0.0, 0.01, 0.2, 1.0, 4.0}) {
+                float v[3];
+                env.lookup(d, fp, v);
+                for (float c : v)
+                    ASSERT_NEAR(c, 2.5f, 1e-5) << d << " fp " << fp;
+            }
+}
+
+TEST(EnvSample, SmallFootprintsFollowTheEnvironmentAcrossSeamsAndFaces) {
+    const EnvironmentMap ll(latlong_of(256, 128, smooth), EnvLayout::LatLong);
+    const EnvironmentMap cube(cube_of(64, smooth), EnvLayout::Cube);
+    for (const V3d& d : directions(2000)) {
+        float v;
+        ll.lookup(d, 0.0, &v);
+        ASSERT_NEAR(v, smooth(d), 0.01) << "lat-long " << d;
+        cube.lookup(d, 0.0, &v);
+        ASSERT_NEAR(v, smooth(d), 0.01) << "cube " << d;
+    }
+}
+
+TEST(EnvSample, HdrValuesSurvive) {
+    Image ll(64, 32, 1);
+    ll.at(20, 10)[0] = 5000.0f;  // a sun
+    const EnvironmentMap env(ll, EnvLayout::LatLong);
+    float v;
+    env.lookup(latlong_direction(V2d(20, 10), 64, 32), 0.0, &v);
+    EXPECT_FLOAT_EQ(v, 5000.0f);
+    // Wide footprints spread it, never clip it.
+    env.lookup(latlong_direction(V2d(20, 10), 64, 32), 0.5, &v);
+    EXPECT_GT(v, 1.0f);
+    EXPECT_LT(v, 5000.0f);
+}
+
+TEST(EnvSample, IntegrateTexelAveragesItsSamples) {
+    Image ll(64, 32, 1);
+    std::fill(ll.pixels.begin(), ll.pixels.end(), 1.0f);
+    const EnvironmentMap env(ll, EnvLayout::LatLong);
+    float v;
+    // Half the texel lies outside the map: it counts as 0.
+    integrate_texel(env, 4, 0.05, [](double u, double, V3d& d) {
+        d = V3d(0, 0, 1);
+        return u < 0.5;
+    }, &v);
+    EXPECT_NEAR(v, 0.5f, 1e-6);
+}
