@@ -30,7 +30,7 @@ EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOpti
     if (layout == EnvLayout::LatLong) {
         o.wrap = {Wrap::Periodic, Wrap::Clamp};
         latlong_ = build_pyramid(img, o);
-        texel_angle_ = 2.0 * kPi / std::max(1, img.width - 1);
+        texel_angle_ = kPi / std::max(1, img.height - 1);  // one texel of latitude
     } else if (layout == EnvLayout::Cube) {
         if (img.height != 6 * img.width)
             throw Error("", "a cube map is one image of width W and height 6W, this one is " +
@@ -107,13 +107,11 @@ void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out
     std::vector<float> a(static_cast<size_t>(nc), 0.0f), b(static_cast<size_t>(nc), 0.0f);
     const Pyramid& levels0 = layout_ == EnvLayout::LatLong ? latlong_ : faces_[0];
     const int last = int(levels0.size()) - 1;
-    double texels = footprint / texel_angle_;
-    if (layout_ == EnvLayout::LatLong) {
-        // Longitude texels shrink toward the poles: count the wider axis,
-        // capped at the whole circle.
-        const double c = std::sqrt(std::max(0.0, 1.0 - dir.y * dir.y));
-        texels = std::max(texels, std::min(double(levels0[0].width), texels / std::max(c, 1e-6)) * 0.5);
-    }
+    // The level from the footprint in latitude texels (for lat-long maps):
+    // toward the poles a footprint covers more longitude texels, but picking
+    // the level from those would blur (and bias) along latitude; the
+    // caller's sub-texel samples and the levels' own filtering cover the rest.
+    const double texels = footprint / texel_angle_;
     const double lod = std::clamp(std::log2(std::max(texels, 1e-9)), 0.0, double(last));
     const int l0 = std::min(int(std::floor(lod)), last);
     const double f = lod - l0;
