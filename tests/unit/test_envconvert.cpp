@@ -142,3 +142,32 @@ TEST(EnvConvert, SameValuesWhateverTheThreadCount) {
     const EnvironmentMap env(latlong_of(64, 32), EnvLayout::LatLong);
     EXPECT_TRUE(render_environment(env, a).pixels == render_environment(env, b).pixels);
 }
+
+TEST(EnvConvert, SphereMapBackToLatLongMatchesButBehind) {
+    // lat-long -> sphere -> lat-long matches the original everywhere except
+    // around -z, straight behind the sphere, where the sphere map is
+    // singular. Measured here (sphere 128, lat-long 64 x 32): within 0.02
+    // for every direction more than 20 degrees from -z; 10 degrees from -z
+    // it is off by 0.037. So the region is a cone of about 20 degrees around
+    // -z: (1 - cos 20)/2 = 3% of all directions.
+    EnvConvertOptions os;
+    os.size = 128;
+    const Image sph = render_environment(EnvironmentMap(latlong_of(256, 128), EnvLayout::LatLong), os);
+    Image rgb(sph.width, sph.height, 1);  // drop alpha: the colour is what is read
+    for (size_t i = 0; i < rgb.npixels(); ++i)
+        rgb.pixels[i] = sph.pixels[2 * i + 1] > 0 ? sph.pixels[2 * i] / sph.pixels[2 * i + 1] : 0.0f;
+    EnvConvertOptions ol;
+    ol.layout = EnvLayout::LatLong;
+    ol.size = 32;
+    const Image back = render_environment(EnvironmentMap(rgb, EnvLayout::Sphere), ol);
+    int compared = 0;
+    for (int y = 1; y < back.height - 1; ++y)
+        for (int x = 0; x < back.width; ++x) {
+            const V3d d = latlong_direction(V2d(x, y), back.width, back.height);
+            if (d.z < -std::cos(20.0 * 3.14159265358979 / 180.0))
+                continue;  // within 20 degrees of -z
+            ASSERT_NEAR(back.at(x, y)[0], smooth(d), 0.02) << x << "," << y;
+            ++compared;
+        }
+    EXPECT_GT(compared, 1500);
+}

@@ -1,6 +1,8 @@
 #include "texkit/envsample.h"
 
 #include "texkit/error.h"
+#include "texkit/sampler.h"
+#include "texkit/texspace.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,11 @@ EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOpti
             faces_[size_t(f)] = build_pyramid(face_image(img, f), o);
         texel_angle_ = 2.0 / std::max(1, img.width - 1);  // at a face's centre, tan ~ angle
     } else {
-        throw Error("", "an EnvironmentMap reads lat-long or cube maps");
+        o.wrap = {Wrap::Clamp, Wrap::Clamp};
+        latlong_ = build_pyramid(img, o);
+        // Near the centre one texel turns the normal by 2/w and the
+        // reflection by twice that.
+        texel_angle_ = 4.0 / std::max(1, img.width);
     }
 }
 
@@ -105,7 +111,7 @@ void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out
     const Imath::V3d dir = dir0.normalized();
     const int nc = nchannels_;
     std::vector<float> a(static_cast<size_t>(nc), 0.0f), b(static_cast<size_t>(nc), 0.0f);
-    const Pyramid& levels0 = layout_ == EnvLayout::LatLong ? latlong_ : faces_[0];
+    const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
     const int last = int(levels0.size()) - 1;
     // The level from the footprint in latitude texels (for lat-long maps):
     // toward the poles a footprint covers more longitude texels, but picking
@@ -116,7 +122,11 @@ void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out
     const int l0 = std::min(int(std::floor(lod)), last);
     const double f = lod - l0;
     auto probe = [&](int l, float* dst) {
-        if (layout_ == EnvLayout::LatLong) {
+        if (layout_ == EnvLayout::Sphere) {
+            const Image& level = latlong_[size_t(l)];
+            const Imath::V2d st = sphere_st(dir);
+            sample_bilinear(level, float(st.x), float(st.y), {Wrap::Clamp, Wrap::Clamp}, dst);
+        } else if (layout_ == EnvLayout::LatLong) {
             const Image& base = latlong_[0];
             bilinear_latlong(latlong_[size_t(l)], latlong_pixel(dir, base.width, base.height),
                              base.width, base.height, dst);

@@ -23,8 +23,9 @@ namespace texkit {
 
 class EnvironmentMap {
 public:
-    // A lat-long image (w x h) or a cube image (w x 6w, OpenEXR's face
-    // order), linear; mip says how to build the levels (filter, threads).
+    // A lat-long image (w x h), a cube image (w x 6w, OpenEXR's face order)
+    // or a sphere map (w x w, for the identity view frame), linear; mip says
+    // how to build the levels (filter, threads).
     EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip = {});
 
     EnvLayout layout() const { return layout_; }
@@ -42,7 +43,7 @@ private:
     EnvLayout layout_;
     int nchannels_ = 0;
     double texel_angle_ = 0;
-    Pyramid latlong_;
+    Pyramid latlong_;  // also the sphere map's levels
     std::array<Pyramid, 6> faces_;
     void bilinear_latlong(const Image& level, const Imath::V2d& pixel0, int w0, int h0,
                           float* out) const;
