@@ -7,11 +7,13 @@
 TEXKIT_BIN ?= ../build/tools
 MIPGEN := $(TEXKIT_BIN)/mipgen
 BUMPNORMAL := $(TEXKIT_BIN)/bumpnormal
+SPHEREMAP := $(TEXKIT_BIN)/spheremap
 OUT := out
 
 SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
 ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx \
-  $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr
+  $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr \
+  $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr
 
 .PHONY: all clean
 all: $(ASSETS)
@@ -57,6 +59,12 @@ $(OUT)/marble_height.exr: | $(OUT)/src
 $(OUT)/rock_slopes.exr: | $(OUT)/src
 	$(BUMPNORMAL) --procedural fbm:freq=8:octaves=6:periodic=1:seed=3 --size 512x512 -o $@ \
 	  --kind slopes --mip --wrap periodic --scale 0.02 -u --depfile $@.d
+
+# Environment maps from the HDR sky: a sphere map to look at, and a cube map.
+$(OUT)/sky_sphere.png: $(OUT)/src/sky.exr
+	$(SPHEREMAP) $< -o $@ --size 256 -u --depfile $@.d
+$(OUT)/sky_cube.exr: $(OUT)/src/sky.exr
+	$(SPHEREMAP) $< -o $@ --layout cube --size 128 -u --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

@@ -1,2 +1,3 @@
 texkit_add_tool(mipgen)
 texkit_add_tool(bumpnormal)
+texkit_add_tool(spheremap)

@@ -1,0 +1,192 @@
+#include "texkit/spheremap.h"
+
+#include "texkit/atomic.h"
+#include "texkit/error.h"
+#include "texkit/files.h"
+#include "texkit/imageio.h"
+#include "texkit/progress.h"
+#include "texkit/provenance.h"
+#include "texkit/version.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace texkit {
+
+std::string SpheremapOptions::canonical() const {
+    std::ostringstream s;
+    s << "layout=" << word_of(kEnvLayoutWords, layout)
+      << " input=" << (input_layout.empty() ? "auto" : input_layout) << " size=" << size
+      << " view=" << (view.empty() ? "default" : view) << " samples=" << samples
+      << " type=" << (datatype.empty() ? "auto" : datatype)
+      << " colorspace=" << (colorspace.empty() ? "auto" : colorspace)
+      << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace);
+    return s.str();
+}
+
+namespace {
+
+Imath::V3d parse_vector(const std::string& text, const std::string& whole) {
+    double v[3];
+    char comma1 = 0, comma2 = 0, extra = 0;
+    std::istringstream in(text);
+    in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2];
+    if (!in || comma1 != ',' || comma2 != ',' || (in >> extra) || !std::isfinite(v[0]) ||
+        !std::isfinite(v[1]) || !std::isfinite(v[2]))
+        throw UsageError("--view", "'" + whole + "' is not DX,DY,DZ or DX,DY,DZ:UX,UY,UZ");
+    return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+ViewFrame parse_view(const std::string& spec) {
+    ViewFrame f;
+    if (spec.empty())
+        return f;
+    const auto colon = spec.find(':');
+    f.look = parse_vector(spec.substr(0, colon), spec);
+    if (colon != std::string::npos)
+        f.up = parse_vector(spec.substr(colon + 1), spec);
+    try {
+        f.to_world(Imath::V3d(0, 0, 1));  // validates
+    } catch (const Error& e) {
+        throw UsageError("--view", std::string(e.what()) + " in '" + spec + "'");
+    }
+    return f;
+}
+
+EnvLayout detect_layout(const OIIO::ImageSpec& spec, const std::string& path) {
+    const std::string tf = spec.get_string_attribute("textureformat");
+    if (tf == "LatLong Environment")
+        return EnvLayout::LatLong;
+    if (tf == "CubeFace Environment")
+        return EnvLayout::Cube;
+    const std::string k = spec.get_string_attribute("texkit:envmap");
+    if (k == "sphere")
+        return EnvLayout::Sphere;
+    if (spec.width == 2 * spec.height)
+        return EnvLayout::LatLong;
+    if (spec.height == 6 * spec.width)
+        return EnvLayout::Cube;
+    if (spec.width == spec.height)
+        return EnvLayout::Sphere;
+    throw Error(path, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                          ": not 2:1 (lat-long), 1:6 (cube) or 1:1 (sphere), and no envmap "
+                          "attribute says; name it with --input-layout");
+}
+
+void run_spheremap(const SpheremapOptions& o, const Log& log) {
+    // 1. Checks before any work.
+    if (o.input.empty())
+        throw UsageError("INPUT", "no input environment named");
+    if (o.output.empty())
+        throw UsageError("-o", "no output named");
+    check_flat_format(o.output);
+    if (o.size < 1 || o.size > 16384)
+        throw UsageError("--size", "must be between 1 and 16384");
+    if (o.samples < 1 || o.samples > 16)
+        throw UsageError("--samples", "must be between 1 and 16");
+    const ViewFrame view = parse_view(o.view);
+    const bool exr = has_extension(o.output, {"exr"}), png = has_extension(o.output, {"png"});
+    OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
+                          : exr                ? OIIO::TypeDesc::HALF
+                          : png                ? OIIO::TypeDesc::UINT8
+                                               : OIIO::TypeDesc::FLOAT;
+    const bool int_type = type.basetype == OIIO::TypeDesc::UINT8 || type.basetype == OIIO::TypeDesc::UINT16;
+    if (exr && int_type)
+        throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
+    if (png && !int_type)
+        throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
+    if (!exr && type.basetype == OIIO::TypeDesc::HALF)
+        type = OIIO::TypeDesc::FLOAT;  // TIFF holds no half
+    ColorConfig config(o.common.colorconfig);
+    std::string out_cs = o.out_colorspace.empty() ? (int_type ? config.resolve("sRGB") : config.linear())
+                                                  : config.resolve(o.out_colorspace);
+    if (out_cs.empty())
+        throw UsageError("--out-colorspace", "'" + o.out_colorspace +
+                                                 "' is not a colour space of the OCIO config");
+    refuse_overwriting_inputs({o.output, o.common.depfile}, {o.input});
+
+    // 2. The environment.
+    Progress progress("spheremap", o.common.progress || Progress::stderr_is_terminal());
+    progress.update("reading", 0, 1);
+    ReadOptions ro;
+    ro.limits = o.common.limits;
+    ro.colorspace = o.colorspace;
+    ro.threads = o.common.threads;
+    Image img = read_image(o.input, config, ro);
+    const EnvLayout in_layout = o.input_layout.empty()
+                                    ? detect_layout(read_spec(o.input), o.input)
+                                    : parse_word(kEnvLayoutWords, o.input_layout, "--input-layout");
+    if (in_layout == EnvLayout::Cube && img.height != 6 * img.width)
+        throw Error(o.input, "a cube map is W x 6W, this image is " + std::to_string(img.width) +
+                                 "x" + std::to_string(img.height));
+    progress.update("reading", 1, 1);
+    log.info(o.input + ": a " + word_of(kEnvLayoutWords, in_layout) + " map, " +
+             std::to_string(img.width) + "x" + std::to_string(img.height));
+    std::vector<std::string> deps = {o.input};
+    if (config.source() != "built-in")
+        deps.push_back(config.source());
+    Provenance prov{"spheremap", kVersion,
+                    o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
+                    hash_pixels(img)};
+    if (o.common.update && up_to_date(o.output, deps, prov)) {
+        log.info(o.output + ": up to date");
+        if (!o.common.depfile.empty())
+            write_depfile(o.common.depfile, {o.output}, deps);
+        return;
+    }
+    NonFinite bad = find_nonfinite(img);
+    if (bad.count)
+        throw Error(o.input, "has " + std::to_string(bad.count) + " NaN or infinite value(s), the first at pixel (" +
+                                 std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
+
+    // 3. The map.
+    progress.update("mapping", 0, 1);
+    MipOptions mo;
+    mo.filter = FilterKind::Box;  // HDR: no negative lobes around the sun
+    mo.threads = o.common.threads;
+    const EnvironmentMap env(img, in_layout, mo);
+    EnvConvertOptions co;
+    co.layout = o.layout;
+    co.size = o.size;
+    co.view = view;
+    co.samples = o.samples;
+    co.threads = o.common.threads;
+    Image out = render_environment(env, co);
+    progress.update("mapping", 1, 1);
+
+    // 4. Write it, with what a reader needs to know.
+    OIIO::ParamValueList attrs;
+    attrs.attribute("DateTime", file_datetime(o.input));
+    if (o.layout == EnvLayout::LatLong)
+        attrs.attribute("textureformat", "LatLong Environment");
+    else if (o.layout == EnvLayout::Cube)
+        attrs.attribute("textureformat", "CubeFace Environment");
+    else
+        attrs.attribute("textureformat", "Plain Texture");
+    attrs.attribute("texkit:envmap", word_of(kEnvLayoutWords, o.layout));
+    if (o.layout == EnvLayout::Sphere) {
+        std::ostringstream v;
+        v << std::setprecision(9) << view.look.x << "," << view.look.y << "," << view.look.z << ":"
+          << view.up.x << "," << view.up.y << "," << view.up.z;
+        attrs.attribute("texkit:view", v.str());
+    }
+    attrs.attribute("texkit:colorspace", out_cs);
+    prov.add_to(attrs);
+    AtomicFile main(o.output);
+    write_flat(main.temp_path(), o.output, out, config, type, out_cs, false, attrs);
+    std::unique_ptr<AtomicFile> dep;
+    if (!o.common.depfile.empty()) {
+        dep = std::make_unique<AtomicFile>(o.common.depfile);
+        write_text_file(dep->temp_path(), o.common.depfile, depfile_text({o.output}, deps));
+    }
+    main.commit();
+    if (dep)
+        dep->commit();
+    log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
+             std::to_string(out.width) + "x" + std::to_string(out.height));
+}
+
+}  // namespace texkit

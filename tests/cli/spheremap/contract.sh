@@ -1,0 +1,42 @@
+# spheremap's contract: usage, help, version; bad values exit 2 and leave
+# nothing; bad inputs exit 1 with one line; an output that is the input is
+# refused.
+source "$TEXKIT_CLI_LIB"
+expect_exit 2 spheremap
+grep -q "Usage:" err.txt || fail "no usage"
+expect_exit 0 spheremap --help
+grep -q -- "--view" out.txt || fail "--help lists no --view"
+expect_exit 0 spheremap --version
+grep -Eq "^spheremap \(texkit\) [0-9.]+$" out.txt || fail "--version"
+oiiotool --pattern constant:color=0.5,0.5,0.5 64x32 3 -d half -o env.exr
+bad() {
+  expect_exit 2 spheremap "$@"
+  [ "$(wc -l <err.txt)" -eq 1 ] || { cat err.txt; fail "'$*': not one line"; }
+  grep -q "^spheremap: error: " err.txt || { cat err.txt; fail "'$*': no 'spheremap: error:'"; }
+  expect_no_file out.exr out.png out.tif out.d
+  expect_no_temporaries
+}
+bad env.exr -o out.exr --layout octahedral
+bad env.exr -o out.exr --input-layout dome
+bad env.exr -o out.exr --size 0
+bad env.exr -o out.exr --samples 0
+bad env.exr -o out.exr --view 0,0
+bad env.exr -o out.exr --view 0,1,0:0,1,0
+bad env.exr -o out.exr --view a,b,c
+bad env.exr -o out.exr -d uint8
+bad env.exr -o out.png -d half
+bad env.exr -o out.jpg
+bad env.exr -o out.exr --out-colorspace NoSuch
+bad env.exr -o env.exr
+bad -o out.exr
+oiiotool --pattern constant:color=0.5 50x30 3 -d half -o odd.exr
+expect_exit 1 spheremap odd.exr -o out.exr
+expect_one_line_error spheremap odd.exr
+grep -q -- "--input-layout" err.txt || fail "no hint at --input-layout"
+: >empty.exr
+for f in missing.exr empty.exr; do
+  expect_exit 1 spheremap "$f" -o out.exr --depfile out.d
+  expect_one_line_error spheremap "$f"
+  expect_no_file out.exr out.d
+  expect_no_temporaries
+done

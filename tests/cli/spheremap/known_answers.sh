@@ -1,0 +1,37 @@
+# A constant environment gives a constant disc (black, alpha 0, outside); the
+# centre shows +z; the lat-long and cube maps it writes read back in
+# exrenvmap, and exrenvmap's maps read correctly here.
+source "$TEXKIT_CLI_LIB"
+oiiotool --pattern constant:color=2.5,1.5,0.5 64x32 3 -d float -o const.exr
+spheremap const.exr -o disc.exr --size 32 -d float
+oiiotool disc.exr --printstats | grep -q "Stats Max: 2.500000 1.500000 0.500000 1.000000" ||
+  { oiiotool disc.exr --printstats; fail "the disc is not the constant (HDR kept)"; }
+# The middle 8x8 texels are inside the disc: exactly the constant, alpha 1.
+oiiotool disc.exr --cut 8x8+12+12 --printstats | grep -q "Constant Color: 2.500000 1.500000 0.500000 1.000000" ||
+  fail "inside the disc is not constant"
+# The corners are outside: black, alpha 0.
+oiiotool disc.exr --cut 2x2+0+0 --printstats | grep -q "Constant Color: 0.000000 0.000000 0.000000 0.000000" ||
+  fail "outside the disc is not black with alpha 0"
+# A cube whose +Z face is white and the rest black: the sphere map's centre
+# is white (it shows +z, the direction toward the viewer).
+oiiotool --pattern constant:color=0,0,0 32x192 3 -d float -o black.exr
+oiiotool --pattern constant:color=1,1,1 32x32 3 -d float -o white.exr
+oiiotool black.exr white.exr --paste +0+128 -d float -o cube.exr
+spheremap cube.exr -o centre.exr --size 64 -d float
+oiiotool centre.exr --cut 4x4+30+30 --printstats | grep -q "Constant Color: 1.000000 1.000000 1.000000 1.000000" ||
+  { oiiotool centre.exr --cut 4x4+30+30 --printstats; fail "the centre does not show +Z"; }
+# Interop with exrenvmap, both ways, on a smooth environment (no seam).
+spheremap cube.exr -o env_ll.exr --layout latlong --size 64 -d float  # 128x64
+iinfo -v env_ll.exr | grep -q 'textureformat: "LatLong Environment"' || fail "no envmap attribute"
+spheremap env_ll.exr -o ours_cube.exr --layout cube --size 32 -d float
+exrenvmap -l -w 128 ours_cube.exr exr_ll.exr >/dev/null 2>&1
+exrenvmap -c -w 32 env_ll.exr exr_cube.exr >/dev/null 2>&1
+spheremap exr_cube.exr -o our_ll.exr --layout latlong --size 64 -d float
+# Away from the poles (where lat-long rows are a point) they agree.
+for f in env_ll exr_ll our_ll; do oiiotool $f.exr --cut 128x48+0+8 -o ${f}_mid.exr; done
+idiff_ok exr_ll_mid.exr env_ll_mid.exr -fail 0.05 -failpercent 1
+idiff_ok our_ll_mid.exr env_ll_mid.exr -fail 0.05 -failpercent 1
+# Same bytes whatever --threads is.
+spheremap env_ll.exr -o t1.exr --threads 1
+spheremap env_ll.exr -o t2.exr --threads 2
+same_bytes t1.exr t2.exr
