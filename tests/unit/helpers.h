@@ -1,6 +1,7 @@
 // Small helpers shared by the unit tests.
 #pragma once
 
+#include "texkit/envmap.h"
 #include "texkit/image.h"
 
 #include <cstdlib>
@@ -36,6 +37,33 @@ inline texkit::Image ramp_s(int w, int h) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             img.at(x, y)[0] = (float(x) + 0.5f) / float(w);
+    return img;
+}
+
+// f(d) = 1 + 0.5 dx + 0.25 dy + 0.125 dz: a smooth environment, different
+// along every axis.
+inline float smooth_env(const Imath::V3d& d) {
+    return float(1.0 + 0.5 * d.x + 0.25 * d.y + 0.125 * d.z);
+}
+
+// smooth_env as a w x h lat-long map and as a cube map of n x n faces.
+inline texkit::Image smooth_latlong(int w, int h) {
+    texkit::Image img(w, h, 1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            img.at(x, y)[0] = smooth_env(texkit::latlong_direction(Imath::V2d(x, y), w, h));
+    return img;
+}
+
+inline texkit::Image smooth_cube(int n) {
+    texkit::Image img(n, 6 * n, 1);
+    for (int y = 0; y < 6 * n; ++y)
+        for (int x = 0; x < n; ++x) {
+            texkit::CubeFace face;
+            Imath::V2d pos;
+            texkit::cube_face_of_pixel(Imath::V2d(x, y), n, face, pos);
+            img.at(x, y)[0] = smooth_env(texkit::cube_direction(face, pos, n).normalized());
+        }
     return img;
 }
 

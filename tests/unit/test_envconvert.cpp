@@ -1,3 +1,4 @@
+#include "helpers.h"
 #include "texkit/envconvert.h"
 
 #include <gtest/gtest.h>
@@ -9,29 +10,10 @@ using Imath::V2d;
 using Imath::V3d;
 
 namespace {
-
-float smooth(const V3d& d) { return float(1.0 + 0.5 * d.x + 0.25 * d.y + 0.125 * d.z); }
-
-Image latlong_of(int w, int h) {
-    Image img(w, h, 1);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            img.at(x, y)[0] = smooth(latlong_direction(V2d(x, y), w, h));
-    return img;
-}
-
-Image cube_of(int n) {
-    Image img(n, 6 * n, 1);
-    for (int y = 0; y < 6 * n; ++y)
-        for (int x = 0; x < n; ++x) {
-            CubeFace face;
-            V2d pos;
-            cube_face_of_pixel(V2d(x, y), n, face, pos);
-            img.at(x, y)[0] = smooth(cube_direction(face, pos, n).normalized());
-        }
-    return img;
-}
-
+using texkit_test::smooth_env;
+float smooth(const V3d& d) { return smooth_env(d); }
+Image latlong_of(int w, int h) { return texkit_test::smooth_latlong(w, h); }
+Image cube_of(int n) { return texkit_test::smooth_cube(n); }
 }  // namespace
 
 TEST(EnvConvert, AConstantEnvironmentGivesAConstantDisc) {

@@ -1,3 +1,4 @@
+#include "helpers.h"
 #include "texkit/envsample.h"
 
 #include <gtest/gtest.h>
@@ -11,28 +12,7 @@ using Imath::V3d;
 
 namespace {
 
-// f(d) = 1 + 0.5 dx + 0.25 dy + 0.125 dz: smooth, different along every axis.
-float smooth(const V3d& d) { return float(1.0 + 0.5 * d.x + 0.25 * d.y + 0.125 * d.z); }
-
-Image latlong_of(int w, int h, float (*f)(const V3d&)) {
-    Image img(w, h, 1);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            img.at(x, y)[0] = f(latlong_direction(V2d(x, y), w, h));
-    return img;
-}
-
-Image cube_of(int n, float (*f)(const V3d&)) {
-    Image img(n, 6 * n, 1);
-    for (int y = 0; y < 6 * n; ++y)
-        for (int x = 0; x < n; ++x) {
-            CubeFace face;
-            V2d pos;
-            cube_face_of_pixel(V2d(x, y), n, face, pos);
-            img.at(x, y)[0] = f(cube_direction(face, pos, n).normalized());
-        }
-    return img;
-}
+float smooth(const V3d& d) { return texkit_test::smooth_env(d); }
 
 std::vector<V3d> directions(int n) {
     std::mt19937 rng(3);
@@ -69,8 +49,8 @@ TEST(EnvSample, AConstantEnvironmentStaysConstantEverywhere) {
 }
 
 TEST(EnvSample, SmallFootprintsFollowTheEnvironmentAcrossSeamsAndFaces) {
-    const EnvironmentMap ll(latlong_of(256, 128, smooth), EnvLayout::LatLong);
-    const EnvironmentMap cube(cube_of(64, smooth), EnvLayout::Cube);
+    const EnvironmentMap ll(texkit_test::smooth_latlong(256, 128), EnvLayout::LatLong);
+    const EnvironmentMap cube(texkit_test::smooth_cube(64), EnvLayout::Cube);
     for (const V3d& d : directions(2000)) {
         float v;
         ll.lookup(d, 0.0, &v);

@@ -235,14 +235,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         else
             write_flat(main.temp_path(), o.output, out, raw_config, type, "", true, attrs);
     }
-    std::unique_ptr<AtomicFile> dep;
-    if (!o.common.depfile.empty()) {
-        dep = std::make_unique<AtomicFile>(o.common.depfile);
-        write_text_file(dep->temp_path(), o.common.depfile, depfile_text({o.output}, deps));
-    }
-    main.commit();
-    if (dep)
-        dep->commit();
+    commit_with_depfile(main, o.common.depfile, deps);
     progress.update("writing", 1, 1);
     BumpnormalResult r;
     r.width = height.width;

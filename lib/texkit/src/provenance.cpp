@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace texkit {
 
@@ -99,6 +100,18 @@ std::string make_escape(const std::string& path) {
 }
 
 }  // namespace
+
+void commit_with_depfile(AtomicFile& output, const std::string& depfile,
+                         const std::vector<std::string>& deps) {
+    std::unique_ptr<AtomicFile> dep;
+    if (!depfile.empty()) {
+        dep = std::make_unique<AtomicFile>(depfile);
+        write_text_file(dep->temp_path(), depfile, depfile_text({output.final_path()}, deps));
+    }
+    output.commit();
+    if (dep)
+        dep->commit();
+}
 
 void write_depfile(const std::string& depfile, const std::vector<std::string>& targets,
                    const std::vector<std::string>& deps) {

@@ -177,14 +177,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     prov.add_to(attrs);
     AtomicFile main(o.output);
     write_flat(main.temp_path(), o.output, out, config, type, out_cs, false, attrs);
-    std::unique_ptr<AtomicFile> dep;
-    if (!o.common.depfile.empty()) {
-        dep = std::make_unique<AtomicFile>(o.common.depfile);
-        write_text_file(dep->temp_path(), o.common.depfile, depfile_text({o.output}, deps));
-    }
-    main.commit();
-    if (dep)
-        dep->commit();
+    commit_with_depfile(main, o.common.depfile, deps);
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
              std::to_string(out.width) + "x" + std::to_string(out.height));
 }

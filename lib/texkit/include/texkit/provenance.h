@@ -39,6 +39,12 @@ std::string hash_string(const std::string& s);
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p);
 
+class AtomicFile;
+// Commits a written output, with its depfile (when depfile is not empty)
+// written to a temporary first, so that either both appear or neither.
+void commit_with_depfile(AtomicFile& output, const std::string& depfile,
+                         const std::vector<std::string>& deps);
+
 // Writes a depfile now, atomically (for runs that -u found up to date).
 void write_depfile(const std::string& depfile, const std::vector<std::string>& targets,
                    const std::vector<std::string>& deps);
