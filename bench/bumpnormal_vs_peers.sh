@@ -15,6 +15,7 @@ bin=${TEXKIT_BIN:-$root/build/tools}
 out=${BENCH_OUT:-$here/out}
 rounds=${1:-3}
 mkdir -p "$out"
+source "$here/lib.sh"
 src=$out/bench_height_4096.png
 if [ ! -f "$src" ]; then
   echo "making $src ..." >&2
@@ -22,22 +23,16 @@ if [ ! -f "$src" ]; then
   oiiotool "$out/h.exr" --mulc 0.5 --addc 0.5 --clamp:min=0:max=1 -d uint8 -o "$src"
 fi
 for t in nvcompress maketx /usr/bin/time; do command -v $t >/dev/null || { echo "missing $t (make deps)" >&2; exit 1; }; done
-measure() {  # label cmd...
-  local label=$1; shift
-  /usr/bin/time -f "$label %e %M" -a -o "$out/bn_times.txt" "$@" >/dev/null 2>"$out/$label.err" ||
-    { cat "$out/$label.err" >&2; exit 1; }
-}
-: >"$out/bn_times.txt"
+BENCH_TIMES="$out/bn_times.txt"
+: >"$BENCH_TIMES"
 for r in $(seq "$rounds"); do
   measure nvcompress nvcompress -tonormal -rgb -nomips "$src" "$out/nv.dds"
   measure bn_normal "$bin/bumpnormal" "$src" -o "$out/bn_normal.tif" --compression none
   measure maketx maketx "$src" --bumpslopes -o "$out/mx_slopes.exr" --compression zip --tile 64 64
   measure bn_slopes "$bin/bumpnormal" "$src" -o "$out/bn_slopes.exr" --kind slopes --mip --compression zip
 done
-median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/bn_times.txt" | median; }
 nv=$(col nvcompress 2); bn=$(col bn_normal 2); mx=$(col maketx 2); bs=$(col bn_slopes 2)
-cpu=$(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2; exit}')
+cpu=$(cpu_name)
 echo "machine: $cpu, $(nproc) cores; input 4096x4096 uint8 grey PNG; $rounds rounds; medians"
 printf '%-22s %8s %10s\n' run "wall s" "peak MiB"
 for l in nvcompress bn_normal maketx bn_slopes; do

@@ -16,6 +16,7 @@ floor_bin=${TEXKIT_FLOOR:-$root/build/bench/texkit_bench_floor}
 out=${BENCH_OUT:-$here/out}
 rounds=${1:-3}
 mkdir -p "$out"
+source "$here/lib.sh"
 src=$out/bench_8192x4096_rgba8.png
 if [ ! -f "$src" ]; then
   echo "making $src ..." >&2
@@ -26,22 +27,16 @@ if [ ! -f "$src" ]; then
 fi
 for t in maketx oiiotool /usr/bin/time; do command -v $t >/dev/null || { echo "missing $t (make deps)" >&2; exit 1; }; done
 
-measure() {  # label cmd... -> appends "label seconds KB" to $out/times.txt
-  local label=$1; shift
-  /usr/bin/time -f "$label %e %M" -a -o "$out/times.txt" "$@" >/dev/null 2>"$out/$label.err" ||
-    { cat "$out/$label.err" >&2; exit 1; }
-}
-: >"$out/times.txt"
+BENCH_TIMES="$out/times.txt"
+: >"$BENCH_TIMES"
 for r in $(seq "$rounds"); do
   measure mipgen "$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box --tile 64 64 --compression zip
   measure maketx maketx "$src" -o "$out/maketx.tx" --filter box --tile 64 64 --compression zip
   measure floor "$floor_bin" "$src" "$out/floor.tx"
 done
-median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/times.txt" | median; }
 mt=$(col mipgen 2); mm=$(col mipgen 3); xt=$(col maketx 2); xm=$(col maketx 3); ft=$(col floor 2)
 "$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box -v 2>&1 | grep " in " | sed 's/^/  /' >"$out/phases.txt" || true
-cpu=$(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2; exit}')
+cpu=$(cpu_name)
 echo "machine: $cpu, $(nproc) cores, $(free -g | awk '/Mem:/ {print $2}') GiB"
 echo "input: 8192x4096 RGBA uint8 PNG ($(du -h "$src" | cut -f1)); $rounds rounds; medians"
 printf '%-8s %8s %10s\n' tool "wall s" "peak MiB"

@@ -13,6 +13,7 @@ out=${BENCH_OUT:-$here/out}
 rounds=${1:-1}
 samples=${2:-4}
 mkdir -p "$out"
+source "$here/lib.sh"
 src=$out/bench_latlong_4096.exr
 if [ ! -f "$src" ]; then
   echo "making $src ..." >&2
@@ -20,21 +21,15 @@ if [ ! -f "$src" ]; then
     --pattern fill:top=0.15,0.3,0.9:bottom=0.8,0.85,0.9 4096x2048 3 --paste +2600+500 \
     --pattern noise:type=gaussian:mean=0:stddev=0.02:seed=2 4096x2048 3 --add -d half -o "$src"
 fi
-measure() {
-  local label=$1; shift
-  /usr/bin/time -f "$label %e %M" -a -o "$out/env_times.txt" "$@" >/dev/null 2>"$out/$label.err" ||
-    { cat "$out/$label.err" >&2; exit 1; }
-}
-: >"$out/env_times.txt"
+BENCH_TIMES="$out/env_times.txt"
+: >"$BENCH_TIMES"
 for r in $(seq "$rounds"); do
   measure exrenvmap exrenvmap -c -w 1024 "$src" "$out/exr_cube.exr"
   measure sm_cube "$bin/spheremap" "$src" -o "$out/sm_cube.exr" --layout cube --size 1024 --samples "$samples"
   measure sm_sphere "$bin/spheremap" "$src" -o "$out/sm_sphere.exr" --size 2508 --samples "$samples"
 done
-median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-col() { awk -v l="$1" -v c="$2" '$1==l {print $c}' "$out/env_times.txt" | median; }
 ex=$(col exrenvmap 2)
-echo "machine: $(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2; exit}'), $(nproc) cores; $rounds rounds; spheremap --samples $samples"
+echo "machine: $(cpu_name), $(nproc) cores; $rounds rounds; spheremap --samples $samples"
 for l in exrenvmap sm_cube sm_sphere; do
   printf '%-10s %8.2f s %8d MiB\n' "$l" "$(col $l 2)" $(( $(col $l 3) / 1024 ))
 done

@@ -139,3 +139,16 @@ check_man_matches_help() {
 
   [ "$problems" -eq 0 ] || fail "$problems difference(s) between '$tool --help' and $man"
 }
+
+# expect_usage_error TOOL ARGS...: TOOL ARGS exits 2 with exactly one line
+# "TOOL: error: ..." on stderr, and leaves none of the files named in
+# $UNWANTED_OUTPUTS and no temporary behind.
+expect_usage_error() {
+  local tool=$1; shift
+  expect_exit 2 "$tool" "$@"
+  [ "$(wc -l <err.txt)" -eq 1 ] || { cat err.txt; fail "'$tool $*': stderr is not one line"; }
+  grep -q "^$tool: error: " err.txt || { cat err.txt; fail "'$tool $*': no '$tool: error:'"; }
+  # shellcheck disable=SC2086
+  expect_no_file ${UNWANTED_OUTPUTS:-}
+  expect_no_temporaries
+}

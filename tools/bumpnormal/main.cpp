@@ -88,13 +88,9 @@ int main(int argc, char** argv) {
         o.tile_w = tile[0];
         o.tile_h = tile[1];
         if (!size.empty()) {
-            int w = 0, h = 0;
-            char x = 0, extra = 0;
-            if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' ||
-                w <= 0 || h <= 0)
-                throw UsageError("--size", "'" + size + "' is not WIDTHxHEIGHT, e.g. 1024x1024");
-            o.width = w;
-            o.height = h;
+            const LevelSize s = parse_size(size);
+            o.width = s.width;
+            o.height = s.height;
         }
         run_bumpnormal(o, Log("bumpnormal", o.common.quiet, o.common.verbose));
     });

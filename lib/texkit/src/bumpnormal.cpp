@@ -11,6 +11,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -30,6 +31,20 @@ std::string BumpnormalOptions::canonical() const {
     if (mip)
         s << " tile=" << tile_w << "x" << tile_h;
     return s.str();
+}
+
+LevelSize parse_size(const std::string& text) {
+    auto number = [&](const char* b, const char* e, int& v) {
+        auto r = std::from_chars(b, e, v);
+        return r.ec == std::errc() && r.ptr == e && v >= 1;
+    };
+    const auto x = text.find('x');
+    int w = 0, h = 0;
+    if (x == std::string::npos || !number(text.data(), text.data() + x, w) ||
+        !number(text.data() + x + 1, text.data() + text.size(), h))
+        throw UsageError("--size", "'" + text + "' is not WIDTHxHEIGHT with both at least 1, "
+                                                "e.g. 1024x1024");
+    return {w, h};
 }
 
 Image extract_height(const Image& img, HeightChannel channel, const std::string& name) {

@@ -9,13 +9,8 @@ grep -q -- "--procedural" out.txt || fail "--help lists no --procedural"
 expect_exit 0 bumpnormal --version
 grep -Eq "^bumpnormal \(texkit\) [0-9.]+$" out.txt || fail "--version"
 oiiotool --pattern fill:left=0:right=1 32x32 1 -d uint8 -o h.png
-bad() {
-  expect_exit 2 bumpnormal "$@"
-  [ "$(wc -l <err.txt)" -eq 1 ] || { cat err.txt; fail "'$*': not one line"; }
-  grep -q "^bumpnormal: error: " err.txt || { cat err.txt; fail "'$*': no 'bumpnormal: error:'"; }
-  expect_no_file out.png out.exr out.tx out.d
-  expect_no_temporaries
-}
+UNWANTED_OUTPUTS="out.png out.exr out.tx out.d"
+bad() { expect_usage_error bumpnormal "$@"; }
 bad h.png -o out.png --kind bumps
 bad h.png -o out.png --kernel prewitt
 bad h.png -o out.png --wrap black

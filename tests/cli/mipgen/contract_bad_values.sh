@@ -2,13 +2,8 @@
 source "$TEXKIT_CLI_LIB"
 make_checker in.png 16
 ln -s in.png link.png
-bad() {
-  expect_exit 2 mipgen "$@"
-  [ "$(wc -l <err.txt)" -eq 1 ] || { cat err.txt; fail "'$*': stderr is not one line"; }
-  grep -q "^mipgen: error: " err.txt || { cat err.txt; fail "'$*': no 'mipgen: error:'"; }
-  expect_no_file out.tx out.exr out.png out_0.png sheet.png deps.d
-  expect_no_temporaries
-}
+UNWANTED_OUTPUTS="out.tx out.exr out.png out_0.png sheet.png deps.d"
+bad() { expect_usage_error mipgen "$@"; }
 bad in.png -o out.tx --filter sinc
 bad in.png -o out.tx --mip-source chain
 bad in.png -o out.tx --wrap repeat

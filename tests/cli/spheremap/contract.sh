@@ -9,13 +9,8 @@ grep -q -- "--view" out.txt || fail "--help lists no --view"
 expect_exit 0 spheremap --version
 grep -Eq "^spheremap \(texkit\) [0-9.]+$" out.txt || fail "--version"
 oiiotool --pattern constant:color=0.5,0.5,0.5 64x32 3 -d half -o env.exr
-bad() {
-  expect_exit 2 spheremap "$@"
-  [ "$(wc -l <err.txt)" -eq 1 ] || { cat err.txt; fail "'$*': not one line"; }
-  grep -q "^spheremap: error: " err.txt || { cat err.txt; fail "'$*': no 'spheremap: error:'"; }
-  expect_no_file out.exr out.png out.tif out.d
-  expect_no_temporaries
-}
+UNWANTED_OUTPUTS="out.exr out.png out.tif out.d"
+bad() { expect_usage_error spheremap "$@"; }
 bad env.exr -o out.exr --layout octahedral
 bad env.exr -o out.exr --input-layout dome
 bad env.exr -o out.exr --size 0

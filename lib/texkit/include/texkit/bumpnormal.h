@@ -11,6 +11,7 @@
 
 #include "texkit/bump.h"
 #include "texkit/cli.h"
+#include "texkit/mipmap.h"
 #include "texkit/noise.h"
 
 #include <string>
@@ -53,6 +54,10 @@ struct BumpnormalResult {
 };
 
 BumpnormalResult run_bumpnormal(const BumpnormalOptions& opts, const Log& log);
+
+// "WIDTHxHEIGHT" (both at least 1) -> {width, height}. Throws
+// UsageError("--size", ...).
+LevelSize parse_size(const std::string& text);
 
 // One channel of img as a height field (luminance: Rec.709 weights).
 Image extract_height(const Image& img, HeightChannel channel, const std::string& name);
