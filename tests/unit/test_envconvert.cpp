@@ -134,6 +134,7 @@ TEST(EnvConvert, SphereMapBackToLatLongMatchesButBehind) {
     // -z: (1 - cos 20)/2 = 3% of all directions.
     EnvConvertOptions os;
     os.size = 128;
+    os.samples = 4;
     const Image sph = render_environment(EnvironmentMap(latlong_of(256, 128), EnvLayout::LatLong), os);
     Image rgb(sph.width, sph.height, 1);  // drop alpha: the colour is what is read
     for (size_t i = 0; i < rgb.npixels(); ++i)
@@ -141,6 +142,7 @@ TEST(EnvConvert, SphereMapBackToLatLongMatchesButBehind) {
     EnvConvertOptions ol;
     ol.layout = EnvLayout::LatLong;
     ol.size = 32;
+    ol.samples = 4;
     const Image back = render_environment(EnvironmentMap(rgb, EnvLayout::Sphere), ol);
     int compared = 0;
     for (int y = 1; y < back.height - 1; ++y)

@@ -72,6 +72,21 @@ TEST(Envmap, Exercise12_9) {
             }
 }
 
+TEST(Envmap, FastAtan2IsWithin2e8Radians) {
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double a = -3.2 + 6.4 * i / 199999.0;
+        for (const double r : {1e-3, 1.0, 7.0}) {
+            const double y = r * std::sin(a), x = r * std::cos(a);
+            worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
+        }
+    }
+    EXPECT_LT(worst, 2.5e-8);
+    EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
+    EXPECT_NEAR(fast_atan2(0.0, -1.0), 3.14159265358979, 1e-12);
+    EXPECT_NEAR(fast_atan2(-1.0, 0.0), -3.14159265358979 / 2, 1e-12);
+}
+
 TEST(Envmap, LatLongMatchesOpenEXR) {
     const int w = 64, h = 32;
     const Imath::Box2i dw(Imath::V2i(0, 0), Imath::V2i(w - 1, h - 1));
@@ -83,7 +98,8 @@ TEST(Envmap, LatLongMatchesOpenEXR) {
         const V3d back = latlong_direction(ours, w, h);
         const Imath::V3f ref = Imf::LatLongMap::direction(dw, Imath::V2f(float(ours.x), float(ours.y)));
         ASSERT_NEAR((back - V3d(ref)).length(), 0.0, 1e-4);
-        ASSERT_NEAR((back - d).length(), 0.0, 1e-9);
+        // latlong_pixel's angles are good to 2e-8 radians (fast_atan2).
+        ASSERT_NEAR((back - d).length(), 0.0, 4e-8);
     }
     // +z is the centre column, +y the top row.
     EXPECT_NEAR(latlong_pixel(V3d(0, 0, 1), w, h).x, (w - 1) / 2.0, 1e-9);

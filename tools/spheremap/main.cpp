@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
         ->group("Mapping");
     app.add_option("--samples", o.samples,
                    "Quality: N x N samples per output texel, each filtered over its share of the "
-                   "texel (default 4)")
+                   "texel (default 2)")
         ->group("Mapping");
     app.add_option("-d,--datatype", o.datatype,
                    "Pixel type: uint8, uint16, half, float (default half for .exr, uint8 for "

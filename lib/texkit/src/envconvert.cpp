@@ -5,6 +5,8 @@
 #include <OpenImageIO/parallel.h>
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <cmath>
 #include <vector>
 
@@ -25,42 +27,82 @@ Imath::V3d ViewFrame::to_world(const Imath::V3d& eye) const {
 
 namespace {
 
-// Direction of point (u, v) in [0,1]^2 of output texel (x, y) of the layout;
-// false where the layout has no direction (outside the sphere map's disc).
-bool texel_direction(const EnvConvertOptions& o, int w, int h, int x, int y, double u, double v,
-                     Imath::V3d& dir) {
-    const double px = x + u - 0.5, py = y + v - 0.5;  // pixel-centre coordinates
-    switch (o.layout) {
-    case EnvLayout::Sphere: {
-        // Memory row y is t = 1 - (y + 0.5)/h at its centre (texspace.h).
-        const double s = (px + 0.5) / w, t = 1.0 - (py + 0.5) / h;
-        Imath::V3d eye;
-        if (!sphere_direction(s, t, eye))
-            return false;
-        dir = o.view.to_world(eye);
-        return true;
+// Directions of the points (u, v) in [0,1]^2 of output texel (x, y) of a
+// layout; at() is false where the layout has no direction (outside the
+// sphere map's disc). What the hot loop needs is set up once from envmap.h's
+// functions: the view frame's basis, each cube face's affine map from pixel
+// to direction, and the lat-long map's separable sines and cosines.
+class TexelDirections {
+public:
+    TexelDirections(const EnvConvertOptions& o, int w, int h) : o_(o), w_(w), h_(h) {
+        if (o.layout == EnvLayout::Sphere) {
+            bx_ = o.view.to_world({1, 0, 0});
+            by_ = o.view.to_world({0, 1, 0});
+            bz_ = o.view.to_world({0, 0, 1});
+        } else if (o.layout == EnvLayout::Cube) {
+            for (int f = 0; f < 6; ++f) {
+                auto dir = [&](double px, double py) {
+                    CubeFace face;
+                    Imath::V2d pos;
+                    cube_face_of_pixel(Imath::V2d(px, py + f * w), w, face, pos);
+                    return cube_direction(face, pos, w);
+                };
+                // cube_direction(cube_face_of_pixel(.)) is affine in the pixel.
+                origin_[f] = dir(0, 0);
+                du_[f] = dir(1, 0) - origin_[f];
+                dv_[f] = dir(0, 1) - origin_[f];
+            }
+        } else {
+            // latlong_direction(x, y) = (sin lon cos lat, sin lat, cos lon cos lat):
+            // the equator row gives (sin lon, 0, cos lon), the centre column
+            // (0, sin lat, cos lat).
+            equator_ = (h - 1) / 2.0;
+            centre_ = (w - 1) / 2.0;
+        }
     }
-    case EnvLayout::LatLong:
-        dir = latlong_direction(Imath::V2d(std::clamp(px, 0.0, double(w - 1)),
-                                           std::clamp(py, 0.0, double(h - 1))),
-                                w, h);
-        return true;
-    case EnvLayout::Cube: {
-        // Sub-texel points stay on the texel's own face of the stacked image.
-        const int n = w, f = std::clamp(y / n, 0, 5);
-        const Imath::V2d p(px, std::clamp(py, f * n - 0.5 + 1e-9, f * n + n - 0.5 - 1e-9));
-        CubeFace face;
-        Imath::V2d pos;
-        cube_face_of_pixel(p, n, face, pos);
-        dir = cube_direction(face, pos, n).normalized();
-        return true;
+
+    bool at(int x, int y, double u, double v, Imath::V3d& dir) const {
+        const double px = x + u - 0.5, py = y + v - 0.5;  // pixel-centre coordinates
+        switch (o_.layout) {
+        case EnvLayout::Sphere: {
+            // Memory row y is t = 1 - (y + 0.5)/h at its centre (texspace.h).
+            const double s = (px + 0.5) / w_, t = 1.0 - (py + 0.5) / h_;
+            Imath::V3d eye;
+            if (!sphere_direction(s, t, eye))
+                return false;
+            dir = bx_ * eye.x + by_ * eye.y + bz_ * eye.z;
+            return true;
+        }
+        case EnvLayout::LatLong: {
+            // Longitude wraps (past the first column is the last meridian);
+            // latitude stops at the poles.
+            const Imath::V3d lon = latlong_direction(Imath::V2d(px, equator_), w_, h_);
+            const Imath::V3d lat =
+                latlong_direction(Imath::V2d(centre_, std::clamp(py, 0.0, double(h_ - 1))), w_, h_);
+            dir = {lon.x * lat.z, lat.y, lon.z * lat.z};
+            return true;
+        }
+        case EnvLayout::Cube: {
+            // Sub-texel points stay on the texel's own face of the stacked image.
+            const int f = std::clamp(y / w_, 0, 5);
+            const double fy = std::clamp(py - f * w_, -0.5 + 1e-9, w_ - 0.5 - 1e-9);
+            dir = origin_[f] + du_[f] * px + dv_[f] * fy;
+            return true;
+        }
+        }
+        return false;
     }
-    }
-    return false;
-}
+
+private:
+    const EnvConvertOptions& o_;
+    int w_, h_;
+    Imath::V3d bx_, by_, bz_;
+    Imath::V3d origin_[6], du_[6], dv_[6];
+    double equator_ = 0, centre_ = 0;
+};
 
 double angle_between(const Imath::V3d& a, const Imath::V3d& b) {
-    return std::atan2(a.cross(b).length(), a.dot(b));
+    return fast_atan2(a.cross(b).length(), a.dot(b));
 }
 
 }  // namespace
@@ -72,7 +114,7 @@ Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) 
     const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
     const bool alpha = o.layout == EnvLayout::Sphere;
     const int nc = env.nchannels() + (alpha ? 1 : 0);
-    Image out(w, h, nc);
+    Image out = Image::uninitialized(w, h, nc);
     if (alpha) {
         out.alpha_channel = nc - 1;
         if (nc == 2)
@@ -84,41 +126,52 @@ Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) 
         out.channelnames = default_channel_names(nc);
     }
     const int n = std::max(1, o.samples);
+    const int ne = env.nchannels();
+    const TexelDirections dirs(o, w, h);
+    std::atomic<int> rows_done{0};
+    std::mutex progress_mutex;
     OIIO::parallel_for_chunked(
-        0, h, 0,
+        0, h, 16,
         [&](int64_t y0, int64_t y1) {
-            std::vector<float> v(size_t(env.nchannels()));
+            std::vector<float> v(static_cast<size_t>(ne));
+            std::vector<double> sum(static_cast<size_t>(ne));
             for (int64_t yy = y0; yy < y1; ++yy)
                 for (int x = 0; x < w; ++x) {
                     const int y = int(yy);
                     // The texel's angular size, from the mapping itself.
                     Imath::V3d c, cx, cy;
                     double fp = 0;
-                    if (texel_direction(o, w, h, x, y, 0.5, 0.5, c)) {
-                        if (texel_direction(o, w, h, x, y, 1.0, 0.5, cx))
+                    if (dirs.at(x, y, 0.5, 0.5, c)) {
+                        if (dirs.at(x, y, 1.0, 0.5, cx))
                             fp = std::max(fp, 2 * angle_between(c, cx));
-                        if (texel_direction(o, w, h, x, y, 0.5, 1.0, cy))
+                        if (dirs.at(x, y, 0.5, 1.0, cy))
                             fp = std::max(fp, 2 * angle_between(c, cy));
                     }
+                    const double lod = env.lod_for(fp / n);
                     float* dst = out.at(x, y);
-                    std::vector<double> sum(size_t(env.nchannels()), 0.0);
+                    std::fill(sum.begin(), sum.end(), 0.0);
                     int inside = 0;
                     for (int j = 0; j < n; ++j)
                         for (int i = 0; i < n; ++i) {
                             Imath::V3d d;
-                            if (!texel_direction(o, w, h, x, y, (i + 0.5) / n, (j + 0.5) / n, d))
+                            if (!dirs.at(x, y, (i + 0.5) / n, (j + 0.5) / n, d))
                                 continue;
                             ++inside;
-                            env.lookup(d, fp / n, v.data());
-                            for (size_t k = 0; k < v.size(); ++k)
-                                sum[k] += v[k];
+                            env.lookup_lod(d, lod, v.data());
+                            for (int k = 0; k < ne; ++k)
+                                sum[size_t(k)] += v[size_t(k)];
                         }
                     const double total = double(n) * n;
-                    for (size_t k = 0; k < sum.size(); ++k)
-                        dst[k] = float(sum[k] / total);  // premultiplied by coverage
+                    for (int k = 0; k < ne; ++k)
+                        dst[k] = float(sum[size_t(k)] / total);  // premultiplied by coverage
                     if (alpha)
                         dst[nc - 1] = float(inside / total);
                 }
+            const int done = rows_done += int(y1 - y0);
+            if (o.progress) {
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                o.progress(done, h);
+            }
         },
         OIIO::paropt(o.threads));
     return out;

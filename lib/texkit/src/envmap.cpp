@@ -9,6 +9,30 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+double fast_atan2(double y, double x) {
+    // Abramowitz & Stegun 4.4.49: atan(z) = z (1 + a2 z^2 + ... + a16 z^16)
+    // on [0, 1], |error| <= 2e-8; other octants by symmetry.
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double big = std::max(ax, ay), small = std::min(ax, ay);
+    if (big == 0.0)
+        return 0.0;
+    const double z = small / big, z2 = z * z;
+    double p = 0.0028662257;
+    p = p * z2 - 0.0161657367;
+    p = p * z2 + 0.0429096138;
+    p = p * z2 - 0.0752896400;
+    p = p * z2 + 0.1065626393;
+    p = p * z2 - 0.1420889944;
+    p = p * z2 + 0.1999355085;
+    p = p * z2 - 0.3333314528;
+    double a = z * (1.0 + p * z2);
+    if (ay > ax)
+        a = kPi / 2 - a;
+    if (x < 0)
+        a = kPi - a;
+    return y < 0 ? -a : a;
+}
+
 Imath::V2d sphere_st(const Imath::V3d& r0) {
     const Imath::V3d r = r0.normalized();
     const double m = 2.0 * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
@@ -32,10 +56,8 @@ bool sphere_direction(double s, double t, Imath::V3d& dir) {
 
 Imath::V2d latlong_pixel(const Imath::V3d& dir, int w, int h) {
     const double r = std::sqrt(dir.z * dir.z + dir.x * dir.x);
-    const double len = dir.length();
-    const double lat = r < std::abs(dir.y) ? std::acos(r / len) * (dir.y < 0 ? -1.0 : 1.0)
-                                            : std::asin(dir.y / len);
-    const double lon = (dir.z == 0 && dir.x == 0) ? 0.0 : std::atan2(dir.x, dir.z);
+    const double lat = fast_atan2(dir.y, r);
+    const double lon = fast_atan2(dir.x, dir.z);
     const double u = lon / (-2.0 * kPi) + 0.5, v = lat / -kPi + 0.5;
     return {u * double(w - 1), v * double(h - 1)};
 }

@@ -33,6 +33,9 @@ EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOpti
         o.wrap = {Wrap::Periodic, Wrap::Clamp};
         latlong_ = build_pyramid(img, o);
         texel_angle_ = kPi / std::max(1, img.height - 1);  // one texel of latitude
+        for (const Image& l : latlong_)
+            scale_.emplace_back(img.width > 1 ? double(l.width - 1) / (img.width - 1) : 0.0,
+                                img.height > 1 ? double(l.height - 1) / (img.height - 1) : 0.0);
     } else if (layout == EnvLayout::Cube) {
         if (img.height != 6 * img.width)
             throw Error("", "a cube map is one image of width W and height 6W, this one is " +
@@ -50,37 +53,64 @@ EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOpti
     }
 }
 
-void EnvironmentMap::bilinear_latlong(const Image& level, const Imath::V2d& p0, int w0, int h0,
-                                      float* out) const {
+void EnvironmentMap::bilinear_latlong(int lod, const Imath::V2d& p0, float* out) const {
     // Level coordinates: the same longitudes over [0, w-1] at every level.
+    const Image& level = latlong_[size_t(lod)];
     const int w = level.width, h = level.height, nc = nchannels_;
-    const double x = w0 > 1 ? p0.x * double(w - 1) / double(w0 - 1) : 0.0;
-    const double y = h0 > 1 ? p0.y * double(h - 1) / double(h0 - 1) : 0.0;
+    const double x = p0.x * scale_[size_t(lod)].x, y = p0.y * scale_[size_t(lod)].y;
     const int period = std::max(1, w - 1);  // columns 0 and w-1 are one meridian
     const double fx = std::floor(x), fy = std::floor(y);
-    const double ax = x - fx, ay = y - fy;
-    std::fill(out, out + nc, 0.0f);
-    for (int j = 0; j < 2; ++j) {
-        const int yy = std::clamp(int(fy) + j, 0, h - 1);
-        const double wy = j ? ay : 1.0 - ay;
-        for (int i = 0; i < 2; ++i) {
-            int xx = (int(fx) + i) % period;
-            if (xx < 0)
-                xx += period;
-            const double wgt = wy * (i ? ax : 1.0 - ax);
-            const float* p = level.at(xx, yy);
-            for (int c = 0; c < nc; ++c)
-                out[c] += float(wgt) * p[c];
-        }
+    const float ax = float(x - fx), ay = float(y - fy);
+    int x0 = int(fx);
+    if (x0 < 0 || x0 >= period)
+        x0 = ((x0 % period) + period) % period;
+    const int x1 = x0 + 1 < period ? x0 + 1 : 0;
+    const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
+    const float* a = level.at(x0, y0);
+    const float* b = level.at(x1, y0);
+    const float* c = level.at(x0, y1);
+    const float* d = level.at(x1, y1);
+    for (int k = 0; k < nc; ++k) {
+        const float top = a[k] + ax * (b[k] - a[k]);
+        const float bottom = c[k] + ax * (d[k] - c[k]);
+        out[k] = top + ay * (bottom - top);
     }
 }
 
 void EnvironmentMap::bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0,
                                    float* out) const {
     const int n0 = faces_[0][0].width;
-    const int n = faces_[0][size_t(lod)].width, nc = nchannels_;
+    const Image& level = faces_[size_t(face)][size_t(lod)];
+    const int n = level.width, nc = nchannels_;
     const double scale = n0 > 1 ? double(n - 1) / double(n0 - 1) : 0.0;
     const Imath::V2d p(pos0.x * scale, pos0.y * scale);
+    if (n < 2 || p.x < 0 || p.y < 0 || p.x >= n - 1 || p.y >= n - 1) {
+        bilinear_cube_slow(lod, face, p, out);
+        return;
+    }
+    // All four taps inside the face: bilinear in the face image's memory
+    // coordinates (cube_pixel, with the face's own origin, maps the integer
+    // grid onto itself, so the weights are the same).
+    Imath::V2d m = cube_pixel(face, p, n);
+    m.y -= double(int(face) * n);
+    const double fx = std::floor(m.x), fy = std::floor(m.y);
+    const float ax = float(m.x - fx), ay = float(m.y - fy);
+    const int x0 = int(fx), y0 = int(fy);
+    const int x1 = std::min(x0 + 1, n - 1), y1 = std::min(y0 + 1, n - 1);
+    const float* a = level.at(x0, y0);
+    const float* b = level.at(x1, y0);
+    const float* c = level.at(x0, y1);
+    const float* d = level.at(x1, y1);
+    for (int k = 0; k < nc; ++k) {
+        const float top = a[k] + ax * (b[k] - a[k]);
+        const float bottom = c[k] + ax * (d[k] - c[k]);
+        out[k] = top + ay * (bottom - top);
+    }
+}
+
+void EnvironmentMap::bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d& p,
+                                        float* out) const {
+    const int n = faces_[0][size_t(lod)].width, nc = nchannels_;
     const double fx = std::floor(p.x), fy = std::floor(p.y);
     const double ax = p.x - fx, ay = p.y - fy;
     std::fill(out, out + nc, 0.0f);
@@ -107,10 +137,7 @@ void EnvironmentMap::bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos
         }
 }
 
-void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out) const {
-    const Imath::V3d dir = dir0.normalized();
-    const int nc = nchannels_;
-    std::vector<float> a(static_cast<size_t>(nc), 0.0f), b(static_cast<size_t>(nc), 0.0f);
+double EnvironmentMap::lod_for(double footprint) const {
     const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
     const int last = int(levels0.size()) - 1;
     // The level from the footprint in latitude texels (for lat-long maps):
@@ -118,32 +145,48 @@ void EnvironmentMap::lookup(const Imath::V3d& dir0, double footprint, float* out
     // the level from those would blur (and bias) along latitude; the
     // caller's sub-texel samples and the levels' own filtering cover the rest.
     const double texels = footprint / texel_angle_;
-    const double lod = std::clamp(std::log2(std::max(texels, 1e-9)), 0.0, double(last));
-    const int l0 = std::min(int(std::floor(lod)), last);
-    const double f = lod - l0;
-    auto probe = [&](int l, float* dst) {
-        if (layout_ == EnvLayout::Sphere) {
-            const Image& level = latlong_[size_t(l)];
-            const Imath::V2d st = sphere_st(dir);
-            sample_bilinear(level, float(st.x), float(st.y), {Wrap::Clamp, Wrap::Clamp}, dst);
-        } else if (layout_ == EnvLayout::LatLong) {
-            const Image& base = latlong_[0];
-            bilinear_latlong(latlong_[size_t(l)], latlong_pixel(dir, base.width, base.height),
-                             base.width, base.height, dst);
-        } else {
-            CubeFace face;
-            Imath::V2d pos;
-            cube_face_position(dir, faces_[0][0].width, face, pos);
-            bilinear_cube(l, face, pos, dst);
-        }
-    };
-    probe(l0, a.data());
-    if (f > 0.0 && l0 < last) {
-        probe(l0 + 1, b.data());
-        for (int c = 0; c < nc; ++c)
-            a[size_t(c)] = float(a[size_t(c)] * (1.0 - f) + b[size_t(c)] * f);
+    return std::clamp(std::log2(std::max(texels, 1e-9)), 0.0, double(last));
+}
+
+void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {
+    if (layout_ == EnvLayout::Sphere) {
+        const Image& level = latlong_[size_t(l)];
+        const Imath::V2d st = sphere_st(dir);
+        sample_bilinear(level, float(st.x), float(st.y), {Wrap::Clamp, Wrap::Clamp}, dst);
+    } else if (layout_ == EnvLayout::LatLong) {
+        const Image& base = latlong_[0];
+        bilinear_latlong(l, latlong_pixel(dir, base.width, base.height), dst);
+    } else {
+        CubeFace face;
+        Imath::V2d pos;
+        cube_face_position(dir, faces_[0][0].width, face, pos);
+        bilinear_cube(l, face, pos, dst);
     }
-    std::copy(a.begin(), a.end(), out);
+}
+
+void EnvironmentMap::lookup_lod(const Imath::V3d& dir, double lod, float* out) const {
+    const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
+    const int last = int(levels0.size()) - 1;
+    const int l0 = std::clamp(int(lod), 0, last);
+    const float f = float(lod - l0);
+    probe(l0, dir, out);
+    if (f > 0.0f && l0 < last) {
+        constexpr int kStack = 16;
+        float stack[kStack];
+        std::vector<float> heap;
+        float* b = stack;
+        if (nchannels_ > kStack) {
+            heap.resize(size_t(nchannels_));
+            b = heap.data();
+        }
+        probe(l0 + 1, dir, b);
+        for (int c = 0; c < nchannels_; ++c)
+            out[c] += f * (b[c] - out[c]);
+    }
+}
+
+void EnvironmentMap::lookup(const Imath::V3d& dir, double footprint, float* out) const {
+    lookup_lod(dir, lod_for(footprint), out);
 }
 
 void integrate_texel(const EnvironmentMap& env, int n, double texel_footprint,

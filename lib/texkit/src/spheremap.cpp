@@ -143,7 +143,6 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
                                  std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
 
     // 3. The map.
-    progress.update("mapping", 0, 1);
     MipOptions mo;
     mo.filter = FilterKind::Box;  // HDR: no negative lobes around the sun
     mo.threads = o.common.threads;
@@ -154,8 +153,15 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     co.view = view;
     co.samples = o.samples;
     co.threads = o.common.threads;
+    int shown = -1;
+    co.progress = [&](int done, int rows) {
+        const int tenth = int(10LL * done / rows);  // a line a tenth, in logs
+        if (tenth != shown || Progress::stderr_is_terminal()) {
+            shown = tenth;
+            progress.update("mapping rows", done, rows);
+        }
+    };
     Image out = render_environment(env, co);
-    progress.update("mapping", 1, 1);
 
     // 4. Write it, with what a reader needs to know.
     OIIO::ParamValueList attrs;

@@ -15,6 +15,8 @@
 
 #include <Imath/ImathVec.h>
 
+#include <functional>
+
 namespace texkit {
 
 // The eye-space frame of a sphere map: the viewer looks along `look` with
@@ -32,8 +34,11 @@ struct EnvConvertOptions {
     EnvLayout layout = EnvLayout::Sphere;
     int size = 512;      // sphere: size x size; lat-long: 2 size x size; cube: size x 6 size
     ViewFrame view;      // sphere maps only
-    int samples = 4;     // n: n x n sub-texel samples per texel
+    int samples = 2;     // n: n x n sub-texel samples per texel
     int threads = 0;
+    // Called now and then with the rows done so far (from worker threads,
+    // one call at a time).
+    std::function<void(int done, int rows)> progress;
 };
 
 // The output image: the environment's channels, plus alpha for sphere maps.

@@ -52,7 +52,12 @@ Imath::V2d sphere_st(const Imath::V3d& r);
 // (and the direction straight behind, -z) outside the unit disc.
 bool sphere_direction(double s, double t, Imath::V3d& dir);
 
-// Lat-long map of w x h pixels.
+// atan2(y, x) to within 2e-8 radians (a polynomial, several times faster
+// than the C library's; the environment lookups' hot path).
+double fast_atan2(double y, double x);
+
+// Lat-long map of w x h pixels. latlong_pixel is exact to 2e-8 radians
+// (fast_atan2): 1e-5 of a texel on a 4096-wide map.
 Imath::V2d latlong_pixel(const Imath::V3d& dir, int w, int h);
 Imath::V3d latlong_direction(const Imath::V2d& pixel, int w, int h);
 

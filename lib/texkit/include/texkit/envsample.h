@@ -39,15 +39,23 @@ public:
     // floats.
     void lookup(const Imath::V3d& dir, double footprint, float* out) const;
 
+    // The same in two steps, for callers that make many lookups of one
+    // footprint: the level (fractional) for a footprint, then a lookup at
+    // that level. dir need not be normalised.
+    double lod_for(double footprint) const;
+    void lookup_lod(const Imath::V3d& dir, double lod, float* out) const;
+
 private:
     EnvLayout layout_;
     int nchannels_ = 0;
     double texel_angle_ = 0;
     Pyramid latlong_;  // also the sphere map's levels
     std::array<Pyramid, 6> faces_;
-    void bilinear_latlong(const Image& level, const Imath::V2d& pixel0, int w0, int h0,
-                          float* out) const;
+    std::vector<Imath::V2d> scale_;  // level-0 pixel position -> level l's
+    void probe(int lod, const Imath::V3d& dir, float* out) const;
+    void bilinear_latlong(int lod, const Imath::V2d& pixel0, float* out) const;
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;
+    void bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d& p, float* out) const;
 };
 
 // The mean of f over an output texel, from n x n stratified sub-texel

@@ -28,7 +28,7 @@ struct SpheremapOptions {
     EnvLayout layout = EnvLayout::Sphere;
     int size = 512;
     std::string view;            // "DX,DY,DZ" or "DX,DY,DZ:UX,UY,UZ"; "" = down -z, +y up
-    int samples = 4;             // n x n per texel
+    int samples = 2;             // n x n per texel
     std::string datatype;        // "" = half for .exr, uint8 for .png, float for .tif
     std::string colorspace;      // the input's, overriding its file
     std::string out_colorspace;  // "" = linear for half/float, sRGB for integers
