@@ -68,6 +68,20 @@ make_checker() {
   oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 "$2x$2" 3 -d uint8 -o "$1"
 }
 
+# make_sky FILE W: a smooth W x W/2 float lat-long environment with no seam:
+# a sky gradient from top to bottom (the same along every row, so the poles
+# and the seam are consistent) and a soft warm "sun" left of centre (on +x,
+# away from the seam and the poles).
+make_sky() {
+  local w=$2 h=$(($2 / 2)) s=$(($2 / 8))
+  oiiotool --pattern constant:color=1.5,1.2,0.6 ${s}x${s} 3 \
+    --pattern constant:color=0,0,0 ${w}x${h} 3 --paste +$((w / 4 - s / 2))+$((h / 2 - s / 2)) \
+    --blur $((s + 1))x$((s + 1)) -d float -o "$1.sun.exr"
+  oiiotool --pattern fill:top=0.2,0.4,1.0:bottom=0.9,0.7,0.4 ${w}x${h} 3 "$1.sun.exr" --add \
+    -d float -o "$1"
+  rm -f "$1.sun.exr"
+}
+
 # check_man_matches_help TOOL MANPAGE: the man page and --help must not drift
 # apart (STYLE.md, item 12):
 #   - every long option that `TOOL --help` prints, and every short option it

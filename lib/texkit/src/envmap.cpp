@@ -131,4 +131,20 @@ void cube_face_of_pixel(const Imath::V2d& px, int size, CubeFace& face, Imath::V
     }
 }
 
+CrossCell cross_cell(CrossLayout layout, CubeFace face) {
+    switch (face) {
+    case CubeFace::PosY: return {1, 0, false};
+    case CubeFace::NegX: return {0, 1, false};
+    case CubeFace::NegZ: return {1, 1, false};
+    case CubeFace::PosX: return {2, 1, false};
+    case CubeFace::NegY: return {1, 2, false};
+    case CubeFace::PosZ:
+        return layout == CrossLayout::Horizontal ? CrossCell{3, 1, false} : CrossCell{1, 3, true};
+    }
+    return {};
+}
+
+int cross_columns(CrossLayout layout) { return layout == CrossLayout::Horizontal ? 4 : 3; }
+int cross_rows(CrossLayout layout) { return layout == CrossLayout::Horizontal ? 3 : 4; }
+
 }  // namespace texkit

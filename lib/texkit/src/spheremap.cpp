@@ -1,6 +1,7 @@
 #include "texkit/spheremap.h"
 
 #include "texkit/atomic.h"
+#include "texkit/envinput.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/imageio.h"
@@ -40,6 +41,47 @@ Imath::V3d parse_vector(const std::string& text, const std::string& whole) {
 
 }  // namespace
 
+void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layout) {
+    app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png")->required();
+    app.add_option("--layout", layout, "What to write: sphere (default), latlong, cube")
+        ->check(CLI::IsMember(words_of(kEnvLayoutWords)))
+        ->group("Mapping");
+    const std::vector<std::string> forms =
+        o.cube_only ? std::vector<std::string>{"cube", "hcross", "vcross"} : words_of(kEnvFormWords);
+    std::string form_list;
+    for (const auto& f : forms)
+        form_list += (form_list.empty() ? "" : ", ") + f;
+    app.add_option("--input-layout", o.input_layout,
+                   "What INPUT is, when its name, envmap attribute and aspect ratio do not say: " +
+                       form_list)
+        ->check(CLI::IsMember(forms))
+        ->group("Mapping");
+    app.add_option("--size", o.size,
+                   "Sphere: SIZE x SIZE; lat-long: 2 SIZE x SIZE; cube: faces of SIZE x SIZE "
+                   "(default 512)")
+        ->group("Mapping");
+    app.add_option("--view", o.view,
+                   "The eye-space frame of a sphere map: viewing direction DX,DY,DZ, optionally "
+                   ":UX,UY,UZ the up vector (default 0,0,-1:0,1,0)")
+        ->group("Mapping");
+    app.add_option("--samples", o.samples,
+                   "Quality: N x N samples per output texel, each filtered over its share of the "
+                   "texel (default 2)")
+        ->group("Mapping");
+    app.add_option("-d,--datatype", o.datatype,
+                   "Pixel type: uint8, uint16, half, float (default half for .exr, uint8 for "
+                   ".png, float for .tif)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->group("Output");
+    app.add_option("--colorspace", o.colorspace,
+                   "Colour space of INPUT, overriding what its file says")
+        ->group("Output");
+    app.add_option("--out-colorspace", o.out_colorspace,
+                   "Colour space to write (default: linear for half/float, sRGB for uint8/uint16)")
+        ->group("Output");
+    add_common_options(app, o.common);
+}
+
 ViewFrame parse_view(const std::string& spec) {
     ViewFrame f;
     if (spec.empty())
@@ -54,26 +96,6 @@ ViewFrame parse_view(const std::string& spec) {
         throw UsageError("--view", std::string(e.what()) + " in '" + spec + "'");
     }
     return f;
-}
-
-EnvLayout detect_layout(const OIIO::ImageSpec& spec, const std::string& path) {
-    const std::string tf = spec.get_string_attribute("textureformat");
-    if (tf == "LatLong Environment")
-        return EnvLayout::LatLong;
-    if (tf == "CubeFace Environment")
-        return EnvLayout::Cube;
-    const std::string k = spec.get_string_attribute("texkit:envmap");
-    if (k == "sphere")
-        return EnvLayout::Sphere;
-    if (spec.width == 2 * spec.height)
-        return EnvLayout::LatLong;
-    if (spec.height == 6 * spec.width)
-        return EnvLayout::Cube;
-    if (spec.width == spec.height)
-        return EnvLayout::Sphere;
-    throw Error(path, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                          ": not 2:1 (lat-long), 1:6 (cube) or 1:1 (sphere), and no envmap "
-                          "attribute says; name it with --input-layout");
 }
 
 void run_spheremap(const SpheremapOptions& o, const Log& log) {
@@ -106,7 +128,9 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     if (out_cs.empty())
         throw UsageError("--out-colorspace", "'" + o.out_colorspace +
                                                  "' is not a colour space of the OCIO config");
-    refuse_overwriting_inputs({o.output, o.common.depfile}, {o.input});
+    const std::vector<std::string> inputs =
+        is_face_pattern(o.input) ? cube_face_files(o.input) : std::vector<std::string>{o.input};
+    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
 
     // 2. The environment.
     Progress progress("spheremap", o.common.progress || Progress::stderr_is_terminal());
@@ -115,20 +139,17 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     ro.limits = o.common.limits;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
-    Image img = read_image(o.input, config, ro);
-    const EnvLayout in_layout = o.input_layout.empty()
-                                    ? detect_layout(read_spec(o.input), o.input)
-                                    : parse_word(kEnvLayoutWords, o.input_layout, "--input-layout");
-    if (in_layout == EnvLayout::Cube && img.height != 6 * img.width)
-        throw Error(o.input, "a cube map is W x 6W, this image is " + std::to_string(img.width) +
-                                 "x" + std::to_string(img.height));
+    EnvironmentInput in = read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+    Image& img = in.image;
+    const EnvLayout in_layout = in.layout;
     progress.update("reading", 1, 1);
-    log.info(o.input + ": a " + word_of(kEnvLayoutWords, in_layout) + " map, " +
-             std::to_string(img.width) + "x" + std::to_string(img.height));
-    std::vector<std::string> deps = {o.input};
+    log.info(o.input + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
+             std::to_string(img.width) + "x" + std::to_string(img.height) +
+             (in.layout == EnvLayout::Cube ? " as a cube" : ""));
+    std::vector<std::string> deps = in.files;
     if (config.source() != "built-in")
         deps.push_back(config.source());
-    Provenance prov{"spheremap", kVersion,
+    Provenance prov{o.tool, kVersion,
                     o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
                     hash_pixels(img)};
     if (o.common.update && up_to_date(o.output, deps, prov)) {
@@ -138,9 +159,19 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         return;
     }
     NonFinite bad = find_nonfinite(img);
-    if (bad.count)
-        throw Error(o.input, "has " + std::to_string(bad.count) + " NaN or infinite value(s), the first at pixel (" +
-                                 std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
+    if (bad.count) {
+        std::string where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")";
+        std::string file = o.input;
+        if (in.layout == EnvLayout::Cube && (in.form != EnvForm::Cube || in.files.size() == 6)) {
+            const int f = bad.y / img.width;
+            where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y % img.width) +
+                    ") of face " + std::string(word_of(kCubeFaceWords, CubeFace(f)));
+            if (in.files.size() == 6)
+                file = in.files[size_t(f)];
+        }
+        throw Error(file, "has " + std::to_string(bad.count) +
+                              " NaN or infinite value(s), the first at " + where);
+    }
 
     // 3. The map.
     MipOptions mo;

@@ -16,12 +16,16 @@ oiiotool disc.exr --cut 2x2+0+0 --printstats | grep -q "Constant Color: 0.000000
 # is white (it shows +z, the direction toward the viewer).
 oiiotool --pattern constant:color=0,0,0 32x192 3 -d float -o black.exr
 oiiotool --pattern constant:color=1,1,1 32x32 3 -d float -o white.exr
-oiiotool black.exr white.exr --paste +0+128 -d float -o cube.exr
+oiiotool white.exr black.exr --paste +0+128 -d float -o cube.exr  # white onto black
+[ "$(iinfo cube.exr | grep -o '32 x  192')" ] || fail "cube.exr is $(iinfo cube.exr)"
 spheremap cube.exr -o centre.exr --size 64 -d float
 oiiotool centre.exr --cut 4x4+30+30 --printstats | grep -q "Constant Color: 1.000000 1.000000 1.000000 1.000000" ||
   { oiiotool centre.exr --cut 4x4+30+30 --printstats; fail "the centre does not show +Z"; }
-# Interop with exrenvmap, both ways, on a smooth environment (no seam).
-spheremap cube.exr -o env_ll.exr --layout latlong --size 64 -d float  # 128x64
+# Interop with exrenvmap, both ways, on a smooth environment (no seam): a
+# lat-long made by spheremap from the sky's cube.
+make_sky sky.exr 256
+spheremap sky.exr -o sky_cube.exr --layout cube --size 64 -d float
+spheremap sky_cube.exr -o env_ll.exr --layout latlong --size 64 -d float  # 128x64
 iinfo -v env_ll.exr | grep -q 'textureformat: "LatLong Environment"' || fail "no envmap attribute"
 spheremap env_ll.exr -o ours_cube.exr --layout cube --size 32 -d float
 exrenvmap -l -w 128 ours_cube.exr exr_ll.exr >/dev/null 2>&1

@@ -27,6 +27,24 @@
 // draws them; six files are named by a pattern with % replaced by
 // +X, -X, +Y, -Y, +Z, -Z, as exrenvmap does.
 //
+// CROSSES (texkit's, for photographs and other tools' cube maps): the six
+// faces of OpenEXR's cube, unfolded around -Z, the default view. OpenEXR's
+// faces are each the view from inside the cube, so with -Z in the middle
+// no face turns; in the vertical cross +Z, below -Y, is upside down.
+//
+//   horizontal (4N x 3N)          vertical (3N x 4N)
+//        +----+                        +----+
+//        | +Y |                        | +Y |
+//   +----+----+----+----+         +----+----+----+
+//   | -X | -Z | +X | +Z |         | -X | -Z | +X |
+//   +----+----+----+----+         +----+----+----+
+//        | -Y |                        | -Y |
+//        +----+                        +----+
+//                                      | +Z | (turned 180 degrees)
+//                                      +----+
+// The faces keep OpenEXR's pixel positions (centres on the face edges), so
+// a cross and a W x 6W cube hold the same texels, moved.
+//
 // Pixel positions here are continuous, in memory order (y down), with pixel
 // centres on integers, as OpenEXR's functions use them.
 #pragma once
@@ -68,5 +86,17 @@ Imath::V3d cube_direction(CubeFace face, const Imath::V2d& pos, int size);
 // Position inside a face -> pixel of the W x 6W image, and the reverse.
 Imath::V2d cube_pixel(CubeFace face, const Imath::V2d& pos, int size);
 void cube_face_of_pixel(const Imath::V2d& pixel, int size, CubeFace& face, Imath::V2d& pos);
+
+enum class CrossLayout { Horizontal, Vertical };
+// Where a face sits in a cross: its cell (column, row, in faces) and
+// whether it is turned 180 degrees.
+struct CrossCell {
+    int column = 0, row = 0;
+    bool turned = false;
+};
+CrossCell cross_cell(CrossLayout layout, CubeFace face);
+// A cross's size in faces: 4 x 3 (horizontal) or 3 x 4 (vertical).
+int cross_columns(CrossLayout layout);
+int cross_rows(CrossLayout layout);
 
 }  // namespace texkit

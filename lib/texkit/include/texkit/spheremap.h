@@ -5,10 +5,8 @@
 //
 // run_spheremap() is the whole operation; the tool parses into
 // SpheremapOptions and calls it. Steps:
-//   read (colour -> linear) -> layout from the file's envmap attribute
-//   (OpenImageIO's textureformat "LatLong Environment" / "CubeFace
-//   Environment"), else the aspect ratio (2:1 lat-long, 1:6 cube, 1:1
-//   sphere), or --input-layout -> EnvironmentMap -> render_environment ->
+//   read_environment (envinput.h: any form, colour -> linear) ->
+//   EnvironmentMap -> render_environment ->
 //   one image (with the envmap attribute for lat-long and cube) -> depfile
 #pragma once
 
@@ -22,9 +20,11 @@
 namespace texkit {
 
 struct SpheremapOptions {
-    std::string input;
+    std::string tool = "spheremap";  // or cubemap2sphere
+    bool cube_only = false;          // cubemap2sphere: INPUT must be a cube map
+    std::string input;               // a file, or a % pattern of six cube faces
     std::string output;
-    std::string input_layout;    // "" = from the file
+    std::string input_layout;    // "" = from the name and file (envinput.h); kEnvFormWords
     EnvLayout layout = EnvLayout::Sphere;
     int size = 512;
     std::string view;            // "DX,DY,DZ" or "DX,DY,DZ:UX,UY,UZ"; "" = down -z, +y up
@@ -39,10 +39,12 @@ struct SpheremapOptions {
 // "0,0,-1" or "0,0,-1:0,1,0" -> a ViewFrame. Throws UsageError("--view").
 ViewFrame parse_view(const std::string& spec);
 
-// The layout a file holds: its envmap attribute, else its aspect ratio.
-// Throws Error(path, ...) when neither says.
-EnvLayout detect_layout(const OIIO::ImageSpec& spec, const std::string& path);
+// The options the two tools share, into app (Mapping, Output and Common
+// groups); layout receives --layout's word.
+void add_spheremap_options(CLI::App& app, SpheremapOptions& opts, std::string& layout);
 
+// The whole tool, for spheremap and cubemap2sphere (which differ in
+// opts.tool and opts.cube_only).
 void run_spheremap(const SpheremapOptions& opts, const Log& log);
 
 }  // namespace texkit

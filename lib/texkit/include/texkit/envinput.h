@@ -1,0 +1,60 @@
+// Reading an environment in any of the forms it comes in (issue 4):
+//   a lat-long map, a sphere map, or a cube map as one image W x 6W
+//   (OpenEXR's), as six files named by a pattern whose % stands for
+//   +X, -X, +Y, -Y, +Z, -Z (exrenvmap's), or as a horizontal or vertical
+//   cross (envmap.h draws them).
+// The form comes from --input-layout, else the name (a % is six files), else
+// the file's envmap attribute (OpenImageIO's textureformat), else the aspect
+// ratio: 2:1 lat-long, 1:6 cube, 4:3 horizontal cross, 3:4 vertical cross,
+// 1:1 sphere map.
+#pragma once
+
+#include "texkit/envmap.h"
+#include "texkit/image.h"
+#include "texkit/imageio.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+enum class EnvForm { LatLong, Sphere, Cube, HorizontalCross, VerticalCross };
+inline constexpr Word<EnvForm> kEnvFormWords[] = {{EnvForm::LatLong, "latlong"},
+                                                  {EnvForm::Sphere, "sphere"},
+                                                  {EnvForm::Cube, "cube"},
+                                                  {EnvForm::HorizontalCross, "hcross"},
+                                                  {EnvForm::VerticalCross, "vcross"}};
+
+// The six face files of a % pattern, in OpenEXR's face order.
+std::vector<std::string> cube_face_files(const std::string& pattern);
+inline bool is_face_pattern(const std::string& name) {
+    return name.find('%') != std::string::npos;
+}
+
+// The form one file holds, from its attributes, else its aspect ratio.
+// Throws Error(path, ...) when neither says.
+EnvForm detect_form(const OIIO::ImageSpec& spec, const std::string& path);
+
+// A cross (w, h = 4N x 3N or 3N x 4N) as a cube image N x 6N, and back:
+// the same texels, moved (and turned where envmap.h says).
+Image cube_from_cross(const Image& cross, CrossLayout layout);
+Image cross_from_cube(const Image& cube, CrossLayout layout);
+
+struct EnvironmentInput {
+    Image image;                     // linear; a cube is N x 6N whatever the form
+    EnvLayout layout = EnvLayout::LatLong;
+    EnvForm form = EnvForm::LatLong;
+    std::vector<std::string> files;  // what was read
+};
+
+// Reads INPUT (a file or a % pattern). form_word: "" to detect, or one of
+// kEnvFormWords. cube_only refuses lat-long and sphere maps (cubemap2sphere).
+// Throws Error(file, ...) naming the file at fault, UsageError for a bad
+// form_word.
+EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
+                                  bool cube_only, const ColorConfig& config,
+                                  const ReadOptions& ro);
+
+}  // namespace texkit

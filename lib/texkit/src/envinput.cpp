@@ -1,0 +1,200 @@
+#include "texkit/envinput.h"
+
+#include "texkit/error.h"
+#include "texkit/files.h"
+
+#include <OpenEXR/ImfEnvmapAttribute.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfMultiPartInputFile.h>
+
+#include <algorithm>
+
+namespace texkit {
+
+std::vector<std::string> cube_face_files(const std::string& pattern) {
+    std::vector<std::string> files;
+    for (const auto& w : kCubeFaceWords) {
+        std::string name = pattern;
+        for (size_t at = name.find('%'); at != std::string::npos; at = name.find('%', at + 2))
+            name.replace(at, 1, w.word);
+        files.push_back(name);
+    }
+    return files;
+}
+
+namespace {
+
+// OpenEXR's own envmap attribute, read from the header: it is the one
+// exrenvmap sets, and it must win over a textureformat string that a
+// converter copied from its input's header (exrenvmap copies every
+// attribute). Returns false when there is none or the file is not OpenEXR.
+bool exr_envmap(const std::string& path, EnvForm& form) {
+    if (!has_extension(path, {"exr"}))
+        return false;
+    try {
+        Imf::MultiPartInputFile in(path.c_str());
+        const auto* a = in.header(0).findTypedAttribute<Imf::EnvmapAttribute>("envmap");
+        if (!a)
+            return false;
+        form = a->value() == Imf::ENVMAP_CUBE ? EnvForm::Cube : EnvForm::LatLong;
+        return true;
+    } catch (const std::exception&) {
+        return false;  // the reader proper says what is wrong with the file
+    }
+}
+
+}  // namespace
+
+EnvForm detect_form(const OIIO::ImageSpec& spec, const std::string& path) {
+    EnvForm form;
+    if (exr_envmap(path, form))
+        return form;
+    const std::string tf = spec.get_string_attribute("textureformat");
+    if (tf == "LatLong Environment")
+        return EnvForm::LatLong;
+    if (tf == "CubeFace Environment")
+        return EnvForm::Cube;
+    const std::string k = spec.get_string_attribute("texkit:envmap");
+    if (k == "sphere")
+        return EnvForm::Sphere;
+    const int64_t w = spec.width, h = spec.height;
+    if (w == 2 * h)
+        return EnvForm::LatLong;
+    if (h == 6 * w)
+        return EnvForm::Cube;
+    if (3 * w == 4 * h && w % 4 == 0)
+        return EnvForm::HorizontalCross;
+    if (4 * w == 3 * h && w % 3 == 0)
+        return EnvForm::VerticalCross;
+    if (w == h)
+        return EnvForm::Sphere;
+    throw Error(path, "is " + std::to_string(w) + "x" + std::to_string(h) +
+                          ": not 2:1 (lat-long), 1:6 (cube), 4:3 or 3:4 (cross) or 1:1 "
+                          "(sphere), and no envmap attribute says; name it with --input-layout");
+}
+
+namespace {
+
+// Copies face f between a cube image (N x 6N) and a cross, either way.
+void move_face(const Image& from, Image& to, CrossLayout layout, CubeFace f, bool to_cross) {
+    const int n = to_cross ? from.width : to.width;
+    const int nc = from.nchannels;
+    const CrossCell cell = cross_cell(layout, f);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const int cx = cell.turned ? n - 1 - x : x, cy = cell.turned ? n - 1 - y : y;
+            const int crossx = cell.column * n + cx, crossy = cell.row * n + cy;
+            const int cubey = int(f) * n + y;
+            const float* src = to_cross ? from.at(x, cubey) : from.at(crossx, crossy);
+            float* dst = to_cross ? to.at(crossx, crossy) : to.at(x, cubey);
+            std::copy(src, src + nc, dst);
+        }
+}
+
+Image shaped_like(const Image& img, int w, int h) {
+    Image out(w, h, img.nchannels);
+    out.channelnames = img.channelnames;
+    out.alpha_channel = img.alpha_channel;
+    return out;
+}
+
+}  // namespace
+
+Image cube_from_cross(const Image& cross, CrossLayout layout) {
+    const int cols = cross_columns(layout), rows = cross_rows(layout);
+    const int n = cross.width / cols;
+    if (n < 1 || cross.width != cols * n || cross.height != rows * n)
+        throw Error("", "a " + std::string(layout == CrossLayout::Horizontal ? "horizontal" : "vertical") +
+                            " cross is " + std::to_string(cols) + "N x " + std::to_string(rows) +
+                            "N pixels, this one is " + std::to_string(cross.width) + "x" +
+                            std::to_string(cross.height));
+    Image cube = shaped_like(cross, n, 6 * n);
+    for (const auto& w : kCubeFaceWords)
+        move_face(cross, cube, layout, w.value, false);
+    return cube;
+}
+
+Image cross_from_cube(const Image& cube, CrossLayout layout) {
+    const int n = cube.width;
+    if (cube.height != 6 * n)
+        throw Error("", "a cube map is W x 6W");
+    Image cross = shaped_like(cube, cross_columns(layout) * n, cross_rows(layout) * n);
+    for (const auto& w : kCubeFaceWords)
+        move_face(cube, cross, layout, w.value, true);
+    return cross;
+}
+
+EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
+                                  bool cube_only, const ColorConfig& config,
+                                  const ReadOptions& ro) {
+    EnvironmentInput env;
+    if (is_face_pattern(input)) {
+        if (!form_word.empty() && form_word != "cube")
+            throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
+        env.files = cube_face_files(input);
+        std::vector<Image> faces;
+        for (size_t f = 0; f < 6; ++f) {
+            const std::string& file = env.files[f];
+            faces.push_back(read_image(file, config, ro));
+            const Image& face = faces.back();
+            if (face.width != face.height)
+                throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
+                                      ": a cube face must be square");
+            if (f > 0 && (face.width != faces[0].width || face.nchannels != faces[0].nchannels))
+                throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
+                                      " with " + std::to_string(face.nchannels) + " channel(s), but " +
+                                      env.files[0] + " is " + std::to_string(faces[0].width) + "x" +
+                                      std::to_string(faces[0].height) + " with " +
+                                      std::to_string(faces[0].nchannels));
+        }
+        const int n = faces[0].width;
+        env.image = shaped_like(faces[0], n, 6 * n);
+        for (size_t f = 0; f < 6; ++f)
+            std::copy(faces[f].pixels.begin(), faces[f].pixels.end(),
+                      env.image.row(int(f) * n));
+        env.layout = EnvLayout::Cube;
+        env.form = EnvForm::Cube;
+        return env;
+    }
+    env.files = {input};
+    env.image = read_image(input, config, ro);
+    env.form = form_word.empty() ? detect_form(read_spec(input), input)
+                                 : parse_word(kEnvFormWords, form_word, "--input-layout");
+    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))
+        throw Error(input, "is a " + std::string(word_of(kEnvFormWords, env.form)) +
+                               " map, not a cube map (spheremap takes it; or name the form "
+                               "with --input-layout)");
+    try {
+        switch (env.form) {
+        case EnvForm::LatLong: env.layout = EnvLayout::LatLong; break;
+        case EnvForm::Sphere:
+            if (env.image.width != env.image.height)
+                throw Error("", "a sphere map is square, this image is " +
+                                    std::to_string(env.image.width) + "x" +
+                                    std::to_string(env.image.height));
+            env.layout = EnvLayout::Sphere;
+            break;
+        case EnvForm::Cube:
+            if (env.image.height != 6 * env.image.width)
+                throw Error("", "a cube map is W x 6W, this image is " +
+                                    std::to_string(env.image.width) + "x" +
+                                    std::to_string(env.image.height));
+            env.layout = EnvLayout::Cube;
+            break;
+        case EnvForm::HorizontalCross:
+        case EnvForm::VerticalCross:
+            env.image = cube_from_cross(env.image, env.form == EnvForm::HorizontalCross
+                                                       ? CrossLayout::Horizontal
+                                                       : CrossLayout::Vertical);
+            env.layout = EnvLayout::Cube;
+            break;
+        }
+    } catch (const UsageError&) {
+        throw;
+    } catch (const Error& e) {
+        throw Error(input, e.what());
+    }
+    return env;
+}
+
+}  // namespace texkit

@@ -1,0 +1,111 @@
+#include "texkit/envinput.h"
+#include "texkit/error.h"
+
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+using namespace texkit;
+using texkit_test::smooth_cube;
+
+TEST(EnvInput, DetectsForms) {
+    OIIO::ImageSpec s(64, 32, 3, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::LatLong);
+    s = OIIO::ImageSpec(16, 96, 3, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::Cube);
+    s = OIIO::ImageSpec(64, 48, 3, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::HorizontalCross);
+    s = OIIO::ImageSpec(48, 64, 3, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::VerticalCross);
+    s = OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::Sphere);
+    s.attribute("textureformat", "LatLong Environment");  // the attribute wins
+    EXPECT_EQ(detect_form(s, "a"), EnvForm::LatLong);
+    s = OIIO::ImageSpec(50, 30, 3, OIIO::TypeDesc::HALF);
+    EXPECT_THROW(detect_form(s, "a"), Error);
+}
+
+TEST(EnvInput, FaceFilesFollowExrenvmap) {
+    const auto files = cube_face_files("sky_%.exr");
+    ASSERT_EQ(files.size(), 6u);
+    EXPECT_EQ(files[0], "sky_+X.exr");
+    EXPECT_EQ(files[1], "sky_-X.exr");
+    EXPECT_EQ(files[4], "sky_+Z.exr");
+    EXPECT_EQ(files[5], "sky_-Z.exr");
+    EXPECT_EQ(cube_face_files("%/%.tif")[3], "-Y/-Y.tif");
+}
+
+namespace {
+
+// The value at pixel (x, y) of face cell (c, r) of a cross of n x n faces.
+float cross_value(const Image& cross, int n, int c, int r, int x, int y) {
+    return cross.at(c * n + x, r * n + y)[0];
+}
+
+}  // namespace
+
+// Every edge two cells of a cross share shows the same directions on both
+// sides (OpenEXR's faces have their pixel centres on the face edges), so a
+// smooth environment has equal values across it: the faces are placed and
+// turned right.
+TEST(EnvInput, CrossesAreSeamless) {
+    const int n = 9;
+    const Image cube = smooth_cube(n);
+    for (const CrossLayout layout : {CrossLayout::Horizontal, CrossLayout::Vertical}) {
+        const Image cross = cross_from_cube(cube, layout);
+        ASSERT_EQ(cross.width, cross_columns(layout) * n);
+        ASSERT_EQ(cross.height, cross_rows(layout) * n);
+        std::vector<std::vector<bool>> used(size_t(cross_columns(layout)),
+                                            std::vector<bool>(size_t(cross_rows(layout)), false));
+        for (const auto& w : kCubeFaceWords) {
+            const CrossCell c = cross_cell(layout, w.value);
+            used[size_t(c.column)][size_t(c.row)] = true;
+        }
+        int edges = 0;
+        for (int c = 0; c < cross_columns(layout); ++c)
+            for (int r = 0; r < cross_rows(layout); ++r) {
+                if (!used[size_t(c)][size_t(r)])
+                    continue;
+                if (c + 1 < cross_columns(layout) && used[size_t(c + 1)][size_t(r)]) {
+                    ++edges;
+                    for (int i = 0; i < n; ++i)
+                        ASSERT_NEAR(cross_value(cross, n, c, r, n - 1, i),
+                                    cross_value(cross, n, c + 1, r, 0, i), 1e-6)
+                            << "cells " << c << "," << r << " | " << c + 1 << "," << r;
+                }
+                if (r + 1 < cross_rows(layout) && used[size_t(c)][size_t(r + 1)]) {
+                    ++edges;
+                    for (int i = 0; i < n; ++i)
+                        ASSERT_NEAR(cross_value(cross, n, c, r, i, n - 1),
+                                    cross_value(cross, n, c, r + 1, i, 0), 1e-6)
+                            << "cells " << c << "," << r << " over " << c << "," << r + 1;
+                }
+            }
+        EXPECT_EQ(edges, 5);  // the five edges a cross unfolds along
+        // And the horizontal cross's strip closes: the right edge of +Z
+        // meets the left edge of -X.
+        if (layout == CrossLayout::Horizontal) {
+            for (int i = 0; i < n; ++i)
+                ASSERT_NEAR(cross_value(cross, n, 3, 1, n - 1, i), cross_value(cross, n, 0, 1, 0, i),
+                            1e-6);
+        }
+        // Round trip: the same texels.
+        const Image back = cube_from_cross(cross, layout);
+        EXPECT_EQ(back.pixels, cube.pixels);
+    }
+}
+
+TEST(EnvInput, CrossCentreIsMinusZ) {
+    // The middle of the cross is what the default view (down -z) sees.
+    const int n = 9;
+    const Image cross = cross_from_cube(smooth_cube(n), CrossLayout::Horizontal);
+    EXPECT_NEAR(cross.at(n + n / 2, n + n / 2)[0], texkit_test::smooth_env({0, 0, -1}), 1e-6);
+    // Right of -Z is +X, above it +Y.
+    EXPECT_NEAR(cross.at(2 * n + n / 2, n + n / 2)[0], texkit_test::smooth_env({1, 0, 0}), 1e-6);
+    EXPECT_NEAR(cross.at(n + n / 2, n / 2)[0], texkit_test::smooth_env({0, 1, 0}), 1e-6);
+}
+
+TEST(EnvInput, WrongCrossSizeThrows) {
+    EXPECT_THROW(cube_from_cross(Image(10, 9, 1), CrossLayout::Horizontal), Error);
+    EXPECT_THROW(cube_from_cross(Image(12, 12, 1), CrossLayout::Vertical), Error);
+}
