@@ -43,6 +43,7 @@ demo: build
 bench: build
 	bash bench/mipgen_vs_maketx.sh
 	bash bench/bumpnormal_vs_peers.sh
+	bash bench/spheremap_vs_exrenvmap.sh
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

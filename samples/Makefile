@@ -8,12 +8,13 @@ TEXKIT_BIN ?= ../build/tools
 MIPGEN := $(TEXKIT_BIN)/mipgen
 BUMPNORMAL := $(TEXKIT_BIN)/bumpnormal
 SPHEREMAP := $(TEXKIT_BIN)/spheremap
+CUBEMAP2SPHERE := $(TEXKIT_BIN)/cubemap2sphere
 OUT := out
 
 SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
 ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx \
   $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr \
-  $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr
+  $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr $(OUT)/sky_sphere_from_cube.png
 
 .PHONY: all clean
 all: $(ASSETS)
@@ -65,6 +66,10 @@ $(OUT)/sky_sphere.png: $(OUT)/src/sky.exr
 	$(SPHEREMAP) $< -o $@ --size 256 -u --depfile $@.d
 $(OUT)/sky_cube.exr: $(OUT)/src/sky.exr
 	$(SPHEREMAP) $< -o $@ --layout cube --size 128 -u --depfile $@.d
+# And the cube back into a sphere map, seen from +x (cube maps can also come
+# as six files, 'sky_%.exr', or as a cross).
+$(OUT)/sky_sphere_from_cube.png: $(OUT)/sky_cube.exr
+	$(CUBEMAP2SPHERE) $< -o $@ --size 256 --view 1,0,0 -u --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

@@ -158,8 +158,11 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     }
     env.files = {input};
     env.image = read_image(input, config, ro);
-    env.form = form_word.empty() ? detect_form(read_spec(input), input)
+    const OIIO::ImageSpec spec = read_spec(input);
+    env.form = form_word.empty() ? detect_form(spec, input)
                                  : parse_word(kEnvFormWords, form_word, "--input-layout");
+    if (env.form == EnvForm::Sphere)
+        env.view = spec.get_string_attribute("texkit:view");
     if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))
         throw Error(input, "is a " + std::string(word_of(kEnvFormWords, env.form)) +
                                " map, not a cube map (spheremap takes it; or name the form "

@@ -137,6 +137,13 @@ void EnvironmentMap::bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d
         }
 }
 
+void EnvironmentMap::set_sphere_frame(const Imath::V3d& x, const Imath::V3d& y,
+                                      const Imath::V3d& z) {
+    frame_x_ = x;
+    frame_y_ = y;
+    frame_z_ = z;
+}
+
 double EnvironmentMap::lod_for(double footprint) const {
     const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
     const int last = int(levels0.size()) - 1;
@@ -151,7 +158,8 @@ double EnvironmentMap::lod_for(double footprint) const {
 void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {
     if (layout_ == EnvLayout::Sphere) {
         const Image& level = latlong_[size_t(l)];
-        const Imath::V2d st = sphere_st(dir);
+        const Imath::V2d st =
+            sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
         sample_bilinear(level, float(st.x), float(st.y), {Wrap::Clamp, Wrap::Clamp}, dst);
     } else if (layout_ == EnvLayout::LatLong) {
         const Image& base = latlong_[0];

@@ -149,8 +149,16 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     std::vector<std::string> deps = in.files;
     if (config.source() != "built-in")
         deps.push_back(config.source());
+    ViewFrame in_view;
+    if (!in.view.empty()) {
+        try {
+            in_view = parse_view(in.view);
+        } catch (const Error& e) {
+            throw Error(o.input, "has a texkit:view attribute that is not a view ('" + in.view + "')");
+        }
+    }
     Provenance prov{o.tool, kVersion,
-                    o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
+                    o.canonical() + (in.view.empty() ? "" : " inview=" + in.view) + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
                     hash_pixels(img)};
     if (o.common.update && up_to_date(o.output, deps, prov)) {
         log.info(o.output + ": up to date");
@@ -177,7 +185,10 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     MipOptions mo;
     mo.filter = FilterKind::Box;  // HDR: no negative lobes around the sun
     mo.threads = o.common.threads;
-    const EnvironmentMap env(img, in_layout, mo);
+    EnvironmentMap env(img, in_layout, mo);
+    if (in_layout == EnvLayout::Sphere)
+        env.set_sphere_frame(in_view.to_world({1, 0, 0}), in_view.to_world({0, 1, 0}),
+                             in_view.to_world({0, 0, 1}));
     EnvConvertOptions co;
     co.layout = o.layout;
     co.size = o.size;

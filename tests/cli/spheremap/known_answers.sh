@@ -39,3 +39,12 @@ idiff_ok our_ll_mid.exr env_ll_mid.exr -fail 0.05 -failpercent 1
 spheremap env_ll.exr -o t1.exr --threads 1
 spheremap env_ll.exr -o t2.exr --threads 2
 same_bytes t1.exr t2.exr
+# A sphere map made for another view reads back for that view (its
+# texkit:view attribute): the sun on +x comes back on +x. (Read for the
+# default view instead, it would come back on -x.)
+spheremap sky.exr -o sky_look_z.exr --size 128 --view 0,0,1 -d float
+iinfo -v sky_look_z.exr | grep -q 'texkit:view: "0,0,1:0,1,0"' || fail "no texkit:view"
+spheremap sky_look_z.exr -o sky_back.exr --layout latlong --size 128 -d float
+oiiotool sky_back.exr --ch R,G,B --cut 48x48+40+40 -o back_sun.exr
+oiiotool sky.exr --cut 48x48+40+40 -o orig_sun.exr
+idiff_ok back_sun.exr orig_sun.exr -fail 0.03

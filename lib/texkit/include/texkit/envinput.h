@@ -47,6 +47,7 @@ struct EnvironmentInput {
     EnvLayout layout = EnvLayout::LatLong;
     EnvForm form = EnvForm::LatLong;
     std::vector<std::string> files;  // what was read
+    std::string view;                // a sphere map's texkit:view ("" = the default)
 };
 
 // Reads INPUT (a file or a % pattern). form_word: "" to detect, or one of

@@ -28,6 +28,10 @@ public:
     // how to build the levels (filter, threads).
     EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip = {});
 
+    // A sphere map made for another view (spheremap --view): the world
+    // directions of its eye-space axes (default: the identity frame).
+    void set_sphere_frame(const Imath::V3d& x, const Imath::V3d& y, const Imath::V3d& z);
+
     EnvLayout layout() const { return layout_; }
     int nchannels() const { return nchannels_; }
     // The angle one level-0 texel spans, in radians (at the equator, or a
@@ -51,7 +55,8 @@ private:
     double texel_angle_ = 0;
     Pyramid latlong_;  // also the sphere map's levels
     std::array<Pyramid, 6> faces_;
-    std::vector<Imath::V2d> scale_;  // level-0 pixel position -> level l's
+    std::vector<Imath::V2d> scale_;
+    Imath::V3d frame_x_{1, 0, 0}, frame_y_{0, 1, 0}, frame_z_{0, 0, 1};  // level-0 pixel position -> level l's
     void probe(int lod, const Imath::V3d& dir, float* out) const;
     void bilinear_latlong(int lod, const Imath::V2d& pixel0, float* out) const;
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;

@@ -1,0 +1,44 @@
+// The floor for the environment benchmark: the time any tool must spend to
+// decode the input and encode an output of the given size, with no mapping.
+// Decodes INPUT to float (as spheremap and exrenvmap do), then writes a W x H
+// scanline zip OpenEXR in half of the first W*H texels (repeated), through
+// OpenImageIO.
+//   texkit_bench_envfloor INPUT OUTPUT.exr W H
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/timer.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+int main(int argc, char** argv) {
+    if (argc != 5) {
+        std::fprintf(stderr, "usage: texkit_bench_envfloor INPUT OUTPUT.exr W H\n");
+        return 2;
+    }
+    OIIO::Timer timer;
+    auto in = OIIO::ImageInput::open(argv[1]);
+    if (!in) {
+        std::fprintf(stderr, "texkit_bench_envfloor: %s\n", OIIO::geterror().c_str());
+        return 1;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    const int nc = spec.nchannels;
+    std::vector<float> src(size_t(spec.width) * spec.height * nc);
+    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, src.data()))
+        return 1;
+    in.reset();
+    const double decode = timer.lap();
+    const int w = std::atoi(argv[3]), h = std::atoi(argv[4]);
+    std::vector<float> dst(size_t(w) * h * nc);
+    for (size_t i = 0; i < dst.size(); ++i)
+        dst[i] = src[i % src.size()];
+    OIIO::ImageSpec os(w, h, nc, OIIO::TypeDesc::HALF);
+    os.attribute("compression", "zip");
+    auto out = OIIO::ImageOutput::create(argv[2]);
+    if (!out || !out->open(argv[2], os) || !out->write_image(OIIO::TypeDesc::FLOAT, dst.data()) ||
+        !out->close())
+        return 1;
+    std::printf("decode %.2f s, encode %.2f s\n", decode, timer.lap());
+    return 0;
+}
