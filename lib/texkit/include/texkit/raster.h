@@ -1,0 +1,114 @@
+// Triangle rasterisation (chapter 12.2, issue 5): the scanline core of
+// texrender, in screen space.
+//
+// Screen space: x to the right and y down, in pixels; pixel (i, j) covers
+// [i, i+1) x [j, j+1) and is sampled at its centre (i + 1/2, j + 1/2).
+// A pixel belongs to a triangle when its centre is inside, or on an edge that
+// is a top edge (horizontal, the other vertex below it) or a left edge: the
+// top-left rule of Direct3D and OpenGL implementations, so that two triangles
+// sharing an edge cover every pixel along it exactly once. Triangles of
+// either winding are drawn; degenerate ones (zero area) cover nothing.
+//
+// Each covered pixel is visited once, rows top to bottom, pixels left to
+// right, with its screen-space barycentrics l0, l1, l2 (linear in x and y,
+// summing to 1). TriangleSetup carries their gradients, so that shaders can
+// interpolate perspective-correctly and take exact per-pixel derivatives
+// (PerspectiveInterpolator), as Williams' level selection needs.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace texkit {
+
+struct ScreenVertex {
+    double x = 0, y = 0;  // pixels
+    double z = 0;         // depth, 0 near .. 1 far
+    double inv_w = 1;     // 1 / clip-space w (1 for device-space input)
+};
+
+struct TriangleSetup {
+    std::array<ScreenVertex, 3> v;
+    // l_k(x, y) = a[k] x + b[k] y + c[k].
+    std::array<double, 3> a{}, b{}, c{};
+    bool empty = true;
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounds (inclusive), clipped to the image
+};
+
+// Edge setup; empty when the triangle has no area or misses the image.
+TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
+                             const ScreenVertex& p2, int width, int height);
+
+// Visits every pixel the triangle covers: fragment(x, y, l) with l[3] the
+// barycentrics at the pixel centre.
+template <class Fragment>
+void rasterize(const TriangleSetup& t, Fragment&& fragment) {
+    if (t.empty)
+        return;
+    // Which edges are top or left: their pixels on the edge are in. Edge k
+    // is opposite vertex k; l_k == 0 on it.
+    std::array<bool, 3> inclusive{};
+    for (int k = 0; k < 3; ++k) {
+        // On edge k, l_k grows toward the inside with gradient (a, b). A left
+        // edge has the inside to its right (a > 0); a top edge is
+        // horizontal (a == 0) with the inside below it (b > 0, y down).
+        inclusive[size_t(k)] = t.a[size_t(k)] > 0 || (t.a[size_t(k)] == 0 && t.b[size_t(k)] > 0);
+    }
+    for (int y = t.y0; y <= t.y1; ++y) {
+        const double py = y + 0.5;
+        for (int x = t.x0; x <= t.x1; ++x) {
+            const double px = x + 0.5;
+            double l[3];
+            bool in = true;
+            for (int k = 0; k < 3 && in; ++k) {
+                l[k] = t.a[size_t(k)] * px + t.b[size_t(k)] * py + t.c[size_t(k)];
+                in = l[k] > 0 || (l[k] == 0 && inclusive[size_t(k)]);
+            }
+            if (in)
+                fragment(x, y, static_cast<const double*>(l));
+        }
+    }
+}
+
+// Perspective-correct interpolation of a vertex attribute at a pixel, and
+// its exact derivatives along x and y: with W = sum l_k / w_k and
+// A = sum l_k a_k / w_k (both linear in screen space), a = A / W and
+// da/dx = (dA/dx - a dW/dx) / W.
+struct PerspectiveInterpolator {
+    double W = 1, dWdx = 0, dWdy = 0;
+    const TriangleSetup* t = nullptr;
+    const double* l = nullptr;
+
+    PerspectiveInterpolator(const TriangleSetup& setup, const double* lambda) : t(&setup), l(lambda) {
+        W = dWdx = dWdy = 0;
+        for (size_t k = 0; k < 3; ++k) {
+            W += l[k] * t->v[k].inv_w;
+            dWdx += t->a[k] * t->v[k].inv_w;
+            dWdy += t->b[k] * t->v[k].inv_w;
+        }
+    }
+    // Perspective-correct weights of the three vertices (summing to 1).
+    std::array<double, 3> weights() const {
+        return {l[0] * t->v[0].inv_w / W, l[1] * t->v[1].inv_w / W, l[2] * t->v[2].inv_w / W};
+    }
+    // The attribute with vertex values a0, a1, a2, and its derivatives.
+    double value(double a0, double a1, double a2, double* ddx = nullptr, double* ddy = nullptr) const {
+        const double av[3] = {a0, a1, a2};
+        double A = 0, Ax = 0, Ay = 0;
+        for (size_t k = 0; k < 3; ++k) {
+            const double aw = av[k] * t->v[k].inv_w;
+            A += l[k] * aw;
+            Ax += t->a[k] * aw;
+            Ay += t->b[k] * aw;
+        }
+        const double v = A / W;
+        if (ddx)
+            *ddx = (Ax - v * dWdx) / W;
+        if (ddy)
+            *ddy = (Ay - v * dWdy) / W;
+        return v;
+    }
+};
+
+}  // namespace texkit

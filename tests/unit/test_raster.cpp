@@ -1,0 +1,168 @@
+#include "texkit/raster.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <utility>
+
+using namespace texkit;
+
+namespace {
+
+using Pixels = std::set<std::pair<int, int>>;
+
+Pixels covered(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int w, int h) {
+    Pixels p;
+    rasterize(setup_triangle(a, b, c, w, h), [&](int x, int y, const double*) {
+        EXPECT_TRUE(p.insert({x, y}).second) << "pixel visited twice";
+    });
+    return p;
+}
+
+}  // namespace
+
+// Exercise 12.6, triangle 1: (0,0,0.4), (6,0,0.4), (3,8,0.8) in device
+// coordinates. By hand, with pixel centres at (i + 1/2, j + 1/2): row j spans
+// x from 3(j + 1/2)/8 to 6 - 3(j + 1/2)/8, so rows 0..7 hold 6, 4, 4, 4, 2,
+// 2, 2 and 0 pixels (no centre lies on an edge): 24 pixels, the triangle's
+// area. Texture coordinates (0,0), (1,0), (1,1) give s = x/6 + y/16,
+// t = y/8, and z = 0.4 + 0.05 y.
+TEST(Raster, Exercise12_6FirstTriangleByHand) {
+    const ScreenVertex a{0, 0, 0.4}, b{6, 0, 0.4}, c{3, 8, 0.8};
+    const TriangleSetup t = setup_triangle(a, b, c, 16, 16);
+    std::map<int, int> per_row;
+    int n = 0;
+    rasterize(t, [&](int x, int y, const double* l) {
+        ++per_row[y];
+        ++n;
+        const PerspectiveInterpolator in(t, l);
+        const double px = x + 0.5, py = y + 0.5;
+        EXPECT_NEAR(in.value(0, 1, 1), px / 6 + py / 16, 1e-12) << x << "," << y;
+        EXPECT_NEAR(in.value(0, 0, 1), py / 8, 1e-12);
+        EXPECT_NEAR(in.value(a.z, b.z, c.z), 0.4 + 0.05 * py, 1e-12);
+    });
+    EXPECT_EQ(n, 24);
+    const int expected[8] = {6, 4, 4, 4, 2, 2, 2, 0};
+    for (int j = 0; j < 8; ++j)
+        EXPECT_EQ(per_row[j], expected[j]) << "row " << j;
+    // Row 0 is x = 0..5; row 4 is x = 2, 3.
+    const Pixels p = covered(a, b, c, 16, 16);
+    for (int i = 0; i < 6; ++i)
+        EXPECT_TRUE(p.count({i, 0}));
+    EXPECT_TRUE(p.count({2, 4}) && p.count({3, 4}) && !p.count({1, 4}) && !p.count({4, 4}));
+}
+
+// Exercise 12.6 as a whole: both triangles into one z-buffer (nearer z wins).
+// Triangle 2: (2,2,0.6), (8,1,0.2), (5,7,0.2); same texture coordinates.
+// The plane of triangle 2 is z = 0.2 + 0.4 l0 with l0 its first barycentric,
+// and where both cover a pixel the smaller z must be kept.
+TEST(Raster, Exercise12_6ZBuffer) {
+    const ScreenVertex a{0, 0, 0.4}, b{6, 0, 0.4}, c{3, 8, 0.8};
+    const ScreenVertex d{2, 2, 0.6}, e{8, 1, 0.2}, f{5, 7, 0.2};
+    const int w = 10, h = 10;
+    std::vector<double> z(size_t(w * h), 1e9);
+    std::vector<int> owner(size_t(w * h), -1);
+    int tri = 0;
+    for (const auto& v : {std::array<ScreenVertex, 3>{a, b, c}, std::array<ScreenVertex, 3>{d, e, f}}) {
+        const TriangleSetup t = setup_triangle(v[0], v[1], v[2], w, h);
+        rasterize(t, [&](int x, int y, const double* l) {
+            const double depth = PerspectiveInterpolator(t, l).value(v[0].z, v[1].z, v[2].z);
+            if (depth < z[size_t(y * w + x)]) {
+                z[size_t(y * w + x)] = depth;
+                owner[size_t(y * w + x)] = tri;
+            }
+        });
+        ++tri;
+    }
+    // Pixel (3, 3), centre (3.5, 3.5): triangle 1 has z = 0.575 there.
+    // Triangle 2 has twice its area (8-2)(7-2) - (5-2)(1-2) = 33 and, at the
+    // centre, l0 = ((5-8)(3.5-1) - (7-1)(3.5-8))/33 = 19.5/33, so
+    // z = 0.2 + 0.4 * 19.5/33 = 0.436: it wins.
+    EXPECT_EQ(owner[3 * w + 3], 1);
+    EXPECT_NEAR(z[3 * w + 3], 0.2 + 0.4 * 19.5 / 33, 1e-12);
+    // Pixel (1, 0) only triangle 1 covers; pixel (6, 3) only triangle 2
+    // (its barycentrics there are 1.5, 18 and 13.5 over 33); pixel (7, 2)
+    // neither (l0 = -1.5/33).
+    EXPECT_EQ(owner[0 * w + 1], 0);
+    EXPECT_EQ(owner[3 * w + 6], 1);
+    EXPECT_EQ(owner[2 * w + 7], -1);
+    EXPECT_NEAR(z[0 * w + 1], 0.4 + 0.05 * 0.5, 1e-12);
+}
+
+// Two triangles sharing an edge cover every pixel of their union once: no
+// gaps, no double coverage, for edges of every slope through pixel centres.
+TEST(Raster, SharedEdgesHaveNoGapsOrOverlaps) {
+    const int w = 24, h = 24;
+    const ScreenVertex corners[4] = {{2, 2}, {20.5, 3}, {21, 21}, {3, 20.5}};
+    for (int rot = 0; rot < 4; ++rot) {
+        const ScreenVertex& p = corners[rot];
+        const ScreenVertex& q = corners[(rot + 1) % 4];
+        const ScreenVertex& r = corners[(rot + 2) % 4];
+        const ScreenVertex& s = corners[(rot + 3) % 4];
+        std::vector<int> count(size_t(w * h), 0);
+        for (const auto& tri : {std::array<ScreenVertex, 3>{p, q, r}, std::array<ScreenVertex, 3>{p, r, s}})
+            rasterize(setup_triangle(tri[0], tri[1], tri[2], w, h),
+                      [&](int x, int y, const double*) { ++count[size_t(y * w + x)]; });
+        for (int i = 0; i < w * h; ++i)
+            ASSERT_LE(count[size_t(i)], 1) << "pixel " << i % w << "," << i / w;
+        // Pixels wholly inside the quad are covered.
+        for (int y = 5; y < 18; ++y)
+            for (int x = 5; x < 18; ++x)
+                ASSERT_EQ(count[size_t(y * w + x)], 1) << x << "," << y;
+    }
+    // A fan of triangles around a centre on a pixel centre, edges through
+    // pixel centres (ties everywhere): each pixel of the square exactly once.
+    std::vector<int> count(size_t(w * h), 0);
+    const ScreenVertex centre{12.5, 12.5};
+    const ScreenVertex ring[8] = {{4.5, 4.5}, {12.5, 4.5}, {20.5, 4.5}, {20.5, 12.5},
+                                  {20.5, 20.5}, {12.5, 20.5}, {4.5, 20.5}, {4.5, 12.5}};
+    for (int k = 0; k < 8; ++k)
+        rasterize(setup_triangle(centre, ring[k], ring[(k + 1) % 8], w, h),
+                  [&](int x, int y, const double*) { ++count[size_t(y * w + x)]; });
+    int total = 0;
+    for (int i = 0; i < w * h; ++i) {
+        ASSERT_LE(count[size_t(i)], 1);
+        total += count[size_t(i)];
+    }
+    EXPECT_EQ(total, 16 * 16);  // centres 4.5 .. 19.5: the top-left edges are in, the others out
+}
+
+TEST(Raster, DegenerateAndOffscreenTrianglesCoverNothing) {
+    EXPECT_TRUE(setup_triangle({0, 0}, {5, 5}, {10, 10}, 16, 16).empty);
+    EXPECT_TRUE(setup_triangle({-50, -50}, {-40, -50}, {-45, -40}, 16, 16).empty);
+    EXPECT_TRUE(setup_triangle({1e300, 0}, {2e300, 0}, {1e300, 1e300}, 16, 16).empty);
+    // Huge (guard-band) coordinates still cover the visible part.
+    int n = 0;
+    rasterize(setup_triangle({-1e7, -1e7}, {1e7, -1e7}, {0, 1e7}, 8, 8),
+              [&](int, int, const double*) { ++n; });
+    EXPECT_EQ(n, 64);
+}
+
+// Perspective correctness: a segment from w = 1 to w = 4 in screen space;
+// the attribute is linear in the world, not on the screen.
+TEST(Raster, PerspectiveInterpolationAndDerivatives) {
+    // Vertices with inv_w 1, 1/4, 1/4; attribute u = 0, 1, 1.
+    const ScreenVertex a{0, 0, 0, 1.0}, b{64, 0, 0, 0.25}, c{0, 64, 0, 0.25};
+    const TriangleSetup t = setup_triangle(a, b, c, 64, 64);
+    int checked = 0;
+    rasterize(t, [&](int x, int y, const double* l) {
+        if (y != 0 || x % 8)
+            return;
+        const PerspectiveInterpolator in(t, l);
+        double dudx = 0;
+        const double u = in.value(0, 1, 1, &dudx);
+        // Along the row y = 0.5: screen fraction f = l1 + l2; the world
+        // fraction is f/4 / ((1 - f) + f/4).
+        const double f = l[1] + l[2];
+        EXPECT_NEAR(u, (f / 4) / ((1 - f) + f / 4), 1e-12);
+        // The derivative against a central difference of the same formula.
+        auto uf = [&](double px) {
+            const double ff = t.a[1] * px + t.b[1] * 0.5 + t.c[1] + t.a[2] * px + t.b[2] * 0.5 + t.c[2];
+            return (ff / 4) / ((1 - ff) + ff / 4);
+        };
+        EXPECT_NEAR(dudx, (uf(x + 0.5 + 1e-4) - uf(x + 0.5 - 1e-4)) / 2e-4, 1e-6);
+        ++checked;
+    });
+    EXPECT_GT(checked, 5);
+}
