@@ -377,6 +377,29 @@ Image read_image(const std::string& path, const ColorConfig& config,
     return img;
 }
 
+Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts) {
+    QuietStderr quiet;
+    OpenedInput r = open_input(path, config, opts);
+    Pyramid levels;
+    for (int m = 0; r.in->seek_subimage(0, m); ++m) {
+        const OIIO::ImageSpec spec = r.in->spec(0, m);
+        Image img(spec.width, spec.height, spec.nchannels);
+        img.channelnames = spec.channelnames;
+        img.alpha_channel = spec.alpha_channel;
+        if (!r.in->read_image(0, m, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+            throw Error(path, "cannot read MIP level " + std::to_string(m) +
+                                  " (truncated or corrupt?): " + first_line(r.in->geterror()));
+        if (r.convert)
+            config.convert(img, r.from, config.linear(), !r.unassociated, opts.threads);
+        if (r.unassociated && img.alpha_channel >= 0)
+            premultiply(img);
+        levels.push_back(std::move(img));
+    }
+    if (levels.empty())
+        throw Error(path, "has no image");
+    return levels;
+}
+
 OIIO::TypeDesc parse_datatype(const std::string& word) {
     if (word == "uint8")
         return OIIO::TypeDesc::UINT8;

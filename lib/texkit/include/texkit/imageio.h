@@ -11,6 +11,7 @@
 
 #include "texkit/color.h"
 #include "texkit/image.h"
+#include "texkit/mipmap.h"
 #include "texkit/rows.h"
 
 #include <OpenImageIO/imageio.h>
@@ -49,6 +50,10 @@ struct ReadOptions {
 // missing, empty, truncated, unreadable, over the limits.
 Image read_image(const std::string& path, const ColorConfig& config,
                  const ReadOptions& opts, SourceInfo* info = nullptr);
+
+// Every MIP level of subimage 0 (one level for a flat file), linear and
+// premultiplied, level 0 first.
+Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
 
 // An 8- or 16-bit scanline image kept in its own codes: a quarter (or half)
 // of the memory of a float image. Rows come out linear and premultiplied,

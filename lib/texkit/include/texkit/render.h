@@ -1,0 +1,45 @@
+// texrender's pipeline (issue 5, chapter 12.2): model, view and projection
+// in homogeneous coordinates; clipping against the near and far planes (a
+// guard band for the rest: the rasteriser clips to the image); viewport;
+// edge-function rasterisation with the top-left rule (raster.h); a z-buffer;
+// perspective-correct s/w, t/w, q/w and 1/w; per-pixel derivatives of
+// (s/q, t/q) for Williams' level selection; trilinear or anisotropic lookups
+// in mipgen's files honouring their wrap modes (sampler.h); Gouraud, Phong
+// or flat Blinn-Phong shading; OpenGL's texture environments; n x n
+// supersampling. Rows are shaded in bands, in parallel, each band drawing
+// every triangle in scene order: the image is the same whatever the thread
+// count.
+#pragma once
+
+#include "texkit/color.h"
+#include "texkit/image.h"
+#include "texkit/sampler.h"
+#include "texkit/scene.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+enum class Aov { Beauty, Depth, Normal, Uv, MipLevel };
+inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
+                                          {Aov::Depth, "depth"},
+                                          {Aov::Normal, "normal"},
+                                          {Aov::Uv, "uv"},
+                                          {Aov::MipLevel, "miplevel"}};
+
+struct RenderOptions {
+    Aov aov = Aov::Beauty;
+    SampleMode sampling = SampleMode::Trilinear;
+    int threads = 0;
+    std::function<void(int done, int total)> progress;  // rows, now and then
+};
+
+// Linear RGB (beauty, normal), one channel (depth: distance along the view
+// axis; miplevel: the level chosen, -1 where nothing textured was drawn), or
+// (s, t) for uv. warnings gets one line per texture used without levels.
+Image render_scene(const Scene& scene, const ColorConfig& config, const RenderOptions& opts,
+                   std::vector<std::string>* warnings = nullptr);
+
+}  // namespace texkit

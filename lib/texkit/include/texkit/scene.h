@@ -1,0 +1,81 @@
+// texrender's scene (issue 5): the JSON file, read strictly. Every error
+// names the file and the JSON path of what is wrong, for example
+//   scene.json: objects[2].material.texture: no such file 'bricks.tx'
+// for a missing key, a wrong type, an unknown key (probably a typo), a
+// duplicate key or a missing asset. Asset paths are relative to the scene
+// file. man/texrender.5 documents the format with a complete example.
+#pragma once
+
+#include <Imath/ImathMatrix.h>
+#include <Imath/ImathVec.h>
+
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+struct SceneCamera {
+    Imath::V3d position{0, 0, 5}, look_at{0, 0, 0}, up{0, 1, 0};
+    bool orthographic = false;
+    double fov = 45;     // vertical field of view, degrees (perspective)
+    double height = 2;   // world units the image spans vertically (orthographic)
+    double near = 0.1, far = 1000;
+};
+
+struct SceneImage {
+    int width = 640, height = 480;
+    Imath::V3f background{0, 0, 0};
+    int samples = 1;  // n: n x n samples per pixel
+};
+
+enum class TextureMode { Modulate, Decal, Replace, Blend };
+enum class Shading { Flat, Gouraud, Phong };
+
+struct SceneMaterial {
+    Imath::V3f diffuse{0.8f, 0.8f, 0.8f};
+    Imath::V3f specular{0, 0, 0};
+    double shininess = 32;
+    std::string texture;  // resolved path, "" = none
+    std::string texture_path;  // the JSON path, for messages
+    TextureMode mode = TextureMode::Modulate;
+    Imath::V3f blend_color{1, 1, 1};
+    Shading shading = Shading::Gouraud;
+};
+
+struct SceneLight {
+    enum class Kind { Point, Directional, Spot } kind = Kind::Directional;
+    Imath::V3d position{0, 10, 0};
+    Imath::V3d direction{0, -1, 0};  // toward which the light shines
+    Imath::V3f color{1, 1, 1};
+    double intensity = 1;
+    double cone = 30;     // spot: half-angle, degrees
+    double falloff = 0;   // spot: exponent of cos toward the edge
+};
+
+struct SceneObject {
+    std::string name;
+    enum class Kind { Plane, Cube, Sphere, Triangles } kind = Kind::Plane;
+    Imath::M44d transform;  // object -> world
+    SceneMaterial material;
+    Imath::V2d repeat{1, 1};  // texture coordinates scale
+    int segments = 32;        // sphere tessellation
+    // Triangles: three positions a triangle, and optional (s, t, q) each.
+    std::vector<Imath::V3d> positions;
+    std::vector<Imath::V3d> stq;
+};
+
+struct Scene {
+    std::string path;
+    SceneCamera camera;
+    SceneImage image;
+    Imath::V3f ambient{0.1f, 0.1f, 0.1f};
+    std::vector<SceneLight> lights;
+    std::vector<SceneObject> objects;
+};
+
+// Reads and checks a scene file. Throws Error(path, "JSONPATH: what").
+Scene load_scene(const std::string& path);
+// The same from text (path names it in messages and anchors assets).
+Scene parse_scene(const std::string& text, const std::string& path);
+
+}  // namespace texkit

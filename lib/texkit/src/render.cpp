@@ -1,0 +1,436 @@
+#include "texkit/render.h"
+
+#include "texkit/error.h"
+#include "texkit/imageio.h"
+#include "texkit/raster.h"
+
+#include <OpenImageIO/parallel.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace texkit {
+
+namespace {
+
+using Imath::V3d;
+using Imath::V4d;
+
+// A vertex on its way through the pipeline.
+struct Vertex {
+    V4d clip{0, 0, 0, 1};  // clip-space position
+    V3d world{0, 0, 0};    // world position (Phong)
+    V3d normal{0, 0, 1};   // world normal
+    V3d stq{0, 0, 1};
+    V3d color{0, 0, 0};  // Gouraud: lit colour (before texturing)
+    double eye_depth = 0;
+};
+
+Vertex lerp(const Vertex& a, const Vertex& b, double f) {
+    Vertex v;
+    v.clip = a.clip + (b.clip - a.clip) * f;
+    v.world = a.world + (b.world - a.world) * f;
+    v.normal = a.normal + (b.normal - a.normal) * f;
+    v.stq = a.stq + (b.stq - a.stq) * f;
+    v.color = a.color + (b.color - a.color) * f;
+    v.eye_depth = a.eye_depth + (b.eye_depth - a.eye_depth) * f;
+    return v;
+}
+
+struct Texture {
+    Pyramid levels;
+    WrapModes wrap;
+};
+
+struct Camera {
+    V3d pos, x, y, z;  // eye frame in world space (looking down -z)
+    Imath::M44d proj;  // eye -> clip, column vectors
+    bool ortho = false;
+    V4d to_clip(const V3d& w, double* eye_depth) const {
+        const V3d d = w - pos;
+        const V4d e(d.dot(x), d.dot(y), d.dot(z), 1.0);
+        *eye_depth = -e.z;
+        V4d c;
+        for (int i = 0; i < 4; ++i)
+            c[i] = proj[i][0] * e.x + proj[i][1] * e.y + proj[i][2] * e.z + proj[i][3] * e.w;
+        return c;
+    }
+};
+
+Camera make_camera(const SceneCamera& sc, int w, int h) {
+    Camera c;
+    c.pos = sc.position;
+    c.z = (sc.position - sc.look_at).normalized();
+    c.x = sc.up.cross(c.z).normalized();
+    c.y = c.z.cross(c.x);
+    c.ortho = sc.orthographic;
+    const double aspect = double(w) / h, n = sc.near, f = sc.far;
+    Imath::M44d p(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+    if (sc.orthographic) {
+        const double top = sc.height / 2, right = top * aspect;
+        p[0][0] = 1 / right;
+        p[1][1] = 1 / top;
+        p[2][2] = -2 / (f - n);
+        p[2][3] = -(f + n) / (f - n);
+        p[3][3] = 1;
+    } else {
+        const double t = 1.0 / std::tan(sc.fov * M_PI / 360.0);
+        p[0][0] = t / aspect;
+        p[1][1] = t;
+        p[2][2] = (f + n) / (n - f);
+        p[2][3] = 2 * f * n / (n - f);
+        p[3][2] = -1;
+    }
+    c.proj = p;
+    return c;
+}
+
+// Object-space meshes: positions, normals, (s, t, q), triangles.
+struct Mesh {
+    std::vector<V3d> p, n, stq;
+    std::vector<int> tri;
+    void quad(const V3d& a, const V3d& b, const V3d& c, const V3d& d, const V3d& normal) {
+        // a b c d counter-clockwise seen from the front; st (0,0) (1,0) (1,1) (0,1).
+        const int base = int(p.size());
+        for (const V3d& q : {a, b, c, d})
+            p.push_back(q), n.push_back(normal);
+        stq.insert(stq.end(), {V3d(0, 0, 1), V3d(1, 0, 1), V3d(1, 1, 1), V3d(0, 1, 1)});
+        tri.insert(tri.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+};
+
+Mesh make_mesh(const SceneObject& o) {
+    Mesh m;
+    switch (o.kind) {
+    case SceneObject::Kind::Plane:
+        // The unit square in the xz plane, facing +y: s along +x, t along -z.
+        m.quad({-0.5, 0, 0.5}, {0.5, 0, 0.5}, {0.5, 0, -0.5}, {-0.5, 0, -0.5}, {0, 1, 0});
+        break;
+    case SceneObject::Kind::Cube: {
+        // The unit cube centred at the origin, each face with st over [0,1]^2.
+        const double h = 0.5;
+        m.quad({-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}, {0, 0, 1});       // +z
+        m.quad({h, -h, -h}, {-h, -h, -h}, {-h, h, -h}, {h, h, -h}, {0, 0, -1});  // -z
+        m.quad({h, -h, h}, {h, -h, -h}, {h, h, -h}, {h, h, h}, {1, 0, 0});       // +x
+        m.quad({-h, -h, -h}, {-h, -h, h}, {-h, h, h}, {-h, h, -h}, {-1, 0, 0});  // -x
+        m.quad({-h, h, h}, {h, h, h}, {h, h, -h}, {-h, h, -h}, {0, 1, 0});       // +y
+        m.quad({-h, -h, -h}, {h, -h, -h}, {h, -h, h}, {-h, -h, h}, {0, -1, 0});  // -y
+        break;
+    }
+    case SceneObject::Kind::Sphere: {
+        // Radius 0.5 (it fits the unit cube); s = longitude, t = latitude.
+        const int nu = o.segments, nv = std::max(2, o.segments / 2);
+        for (int j = 0; j <= nv; ++j)
+            for (int i = 0; i <= nu; ++i) {
+                const double s = double(i) / nu, t = double(j) / nv;
+                const double lon = 2 * M_PI * s, lat = M_PI * (t - 0.5);
+                const V3d d(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat));
+                m.p.push_back(d * 0.5);
+                m.n.push_back(d);
+                m.stq.emplace_back(s, t, 1);
+            }
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i) {
+                const int a = j * (nu + 1) + i, b = a + 1, c = a + nu + 1, d = c + 1;
+                m.tri.insert(m.tri.end(), {a, b, d, a, d, c});
+            }
+        break;
+    }
+    case SceneObject::Kind::Triangles:
+        for (size_t k = 0; k + 2 < o.positions.size(); k += 3) {
+            const V3d a = o.positions[k], b = o.positions[k + 1], c = o.positions[k + 2];
+            V3d nn = (b - a).cross(c - a);
+            nn = nn.length() > 0 ? nn.normalized() : V3d(0, 0, 1);
+            for (size_t i = 0; i < 3; ++i) {
+                m.p.push_back(o.positions[k + i]);
+                m.n.push_back(nn);
+                m.stq.push_back(o.stq.empty() ? V3d(0, 0, 1) : o.stq[k + i]);
+                m.tri.push_back(int(k + i));
+            }
+        }
+        break;
+    }
+    return m;
+}
+
+V3d to_v3d(const Imath::V3f& c) { return {c.x, c.y, c.z}; }
+
+// Blinn-Phong at a point (world space).
+V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye) {
+    n = n.length() > 0 ? n.normalized() : n;
+    const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
+    V3d c(sc.ambient.x * kd.x, sc.ambient.y * kd.y, sc.ambient.z * kd.z);
+    const V3d v = (eye - p).normalized();
+    for (const SceneLight& l : sc.lights) {
+        V3d L(0, 0, 0);
+        double atten = l.intensity;
+        if (l.kind == SceneLight::Kind::Directional) {
+            L = -l.direction.normalized();
+        } else {
+            L = (l.position - p);
+            const double d = L.length();
+            if (d == 0)
+                continue;
+            L /= d;
+            if (l.kind == SceneLight::Kind::Spot) {
+                const double cosang = (-L).dot(l.direction.normalized());
+                if (cosang < std::cos(l.cone * M_PI / 180.0))
+                    continue;
+                atten *= std::pow(std::max(0.0, cosang), l.falloff);
+            }
+        }
+        const double ndl = n.dot(L);
+        if (ndl <= 0)
+            continue;
+        const V3d hv = (L + v).normalized();
+        const double spec = std::pow(std::max(0.0, n.dot(hv)), m.shininess);
+        const V3d lc = to_v3d(l.color) * atten;
+        c += V3d(lc.x * (kd.x * ndl + ks.x * spec), lc.y * (kd.y * ndl + ks.y * spec),
+                 lc.z * (kd.z * ndl + ks.z * spec));
+    }
+    return c;
+}
+
+struct DrawTriangle {
+    TriangleSetup setup;
+    std::array<Vertex, 3> v;
+    const SceneObject* object = nullptr;
+    const Texture* texture = nullptr;
+    V3d face_color{0, 0, 0};  // flat shading
+};
+
+// Clips a polygon (in clip space) against z >= -w and z <= w.
+std::vector<Vertex> clip_polygon(std::vector<Vertex> poly) {
+    for (int plane = 0; plane < 2; ++plane) {
+        auto dist = [&](const Vertex& v) { return plane == 0 ? v.clip.z + v.clip.w : v.clip.w - v.clip.z; };
+        std::vector<Vertex> out;
+        for (size_t i = 0; i < poly.size(); ++i) {
+            const Vertex& a = poly[i];
+            const Vertex& b = poly[(i + 1) % poly.size()];
+            const double da = dist(a), db = dist(b);
+            if (da >= 0)
+                out.push_back(a);
+            if ((da >= 0) != (db >= 0))
+                out.push_back(lerp(a, b, da / (da - db)));
+        }
+        poly.swap(out);
+        if (poly.empty())
+            break;
+    }
+    return poly;
+}
+
+}  // namespace
+
+Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptions& opts,
+                   std::vector<std::string>* warnings) {
+    const int ns = sc.image.samples;
+    const int W = sc.image.width * ns, H = sc.image.height * ns;
+    const Camera cam = make_camera(sc.camera, W, H);
+
+    // Textures, each read once.
+    std::map<std::string, std::unique_ptr<Texture>> textures;
+    for (const SceneObject& o : sc.objects) {
+        const std::string& path = o.material.texture;
+        if (path.empty() || textures.count(path))
+            continue;
+        auto t = std::make_unique<Texture>();
+        ReadOptions ro;
+        ro.threads = opts.threads;
+        t->levels = read_pyramid(path, config, ro);
+        const std::string wm = read_spec(path).get_string_attribute("wrapmodes", "periodic,periodic");
+        try {
+            t->wrap = parse_wrapmodes(wm);
+        } catch (const std::exception&) {
+            t->wrap = {Wrap::Periodic, Wrap::Periodic};
+        }
+        if (t->levels.size() == 1 && warnings && t->levels[0].width * t->levels[0].height > 1)
+            warnings->push_back(path + ": has no MIP levels, used at level 0 (make them with mipgen)");
+        textures[path] = std::move(t);
+    }
+
+    // Geometry: transform, light (Gouraud), clip, project, set up.
+    std::vector<DrawTriangle> tris;
+    for (const SceneObject& o : sc.objects) {
+        const Mesh m = make_mesh(o);
+        const Imath::M44d& M = o.transform;
+        const Imath::M44d N = M.inverse().transposed();
+        std::vector<Vertex> vs(m.p.size());
+        for (size_t i = 0; i < m.p.size(); ++i) {
+            Vertex& v = vs[i];
+            M.multVecMatrix(m.p[i], v.world);
+            N.multDirMatrix(m.n[i], v.normal);
+            v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
+            v.stq = V3d(m.stq[i].x * o.repeat.x, m.stq[i].y * o.repeat.y, 1) * m.stq[i].z;
+            v.clip = cam.to_clip(v.world, &v.eye_depth);
+            if (o.material.shading == Shading::Gouraud)
+                v.color = shade(sc, o.material, v.world, v.normal, cam.pos);
+        }
+        const Texture* tex = o.material.texture.empty() ? nullptr : textures[o.material.texture].get();
+        for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
+            const Vertex &a = vs[size_t(m.tri[k])], &b = vs[size_t(m.tri[k + 1])], &c = vs[size_t(m.tri[k + 2])];
+            V3d face_color(0, 0, 0);
+            if (o.material.shading == Shading::Flat) {
+                V3d fn = (b.world - a.world).cross(c.world - a.world);
+                face_color = shade(sc, o.material, (a.world + b.world + c.world) / 3.0, fn, cam.pos);
+            }
+            const std::vector<Vertex> poly = clip_polygon({a, b, c});
+            for (size_t i = 1; i + 1 < poly.size(); ++i) {
+                DrawTriangle d;
+                d.v = {poly[0], poly[i], poly[i + 1]};
+                d.object = &o;
+                d.texture = tex;
+                d.face_color = face_color;
+                ScreenVertex sv[3];
+                for (size_t j = 0; j < 3; ++j) {
+                    const V4d& cp = d.v[j].clip;
+                    const double iw = 1.0 / cp.w;
+                    sv[j] = {(cp.x * iw + 1) * 0.5 * W, (1 - cp.y * iw) * 0.5 * H, (cp.z * iw + 1) * 0.5, iw};
+                }
+                d.setup = setup_triangle(sv[0], sv[1], sv[2], W, H);
+                if (!d.setup.empty)
+                    tris.push_back(d);
+            }
+        }
+    }
+
+    // Shading, in bands of rows.
+    const int nc = opts.aov == Aov::Depth || opts.aov == Aov::MipLevel ? 1
+                   : opts.aov == Aov::Uv                             ? 2
+                                                                     : 3;
+    Image fine(W, H, nc);
+    std::vector<float> zbuf(size_t(W) * H, std::numeric_limits<float>::infinity());
+    const V3d bg = to_v3d(sc.image.background);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            float* px = fine.at(x, y);
+            if (opts.aov == Aov::Beauty)
+                px[0] = float(bg.x), px[1] = float(bg.y), px[2] = float(bg.z);
+            else if (opts.aov == Aov::MipLevel)
+                px[0] = -1;
+        }
+    constexpr int kBand = 16;
+    std::atomic<int> rows_done{0};
+    std::mutex progress_mutex;
+    SampleOptions so;
+    so.mode = opts.sampling;
+    OIIO::parallel_for_chunked(
+        0, (H + kBand - 1) / kBand, 1,
+        [&](int64_t b0, int64_t b1) {
+            std::vector<float> texel(16);
+            for (int64_t band = b0; band < b1; ++band) {
+                const int ya = int(band) * kBand, yb = std::min(H - 1, ya + kBand - 1);
+                for (const DrawTriangle& d : tris) {
+                    if (d.setup.y1 < ya || d.setup.y0 > yb)
+                        continue;
+                    TriangleSetup t = d.setup;
+                    t.y0 = std::max(t.y0, ya);
+                    t.y1 = std::min(t.y1, yb);
+                    const SceneMaterial& mat = d.object->material;
+                    rasterize(t, [&](int x, int y, const double* l) {
+                        const PerspectiveInterpolator in(t, l);
+                        const double z = in.value(t.v[0].z, t.v[1].z, t.v[2].z);
+                        float& zb = zbuf[size_t(y) * W + x];
+                        if (!(float(z) < zb))
+                            return;
+                        zb = float(z);
+                        float* px = fine.at(x, y);
+                        const auto wv = in.weights();
+                        auto attr = [&](auto get) {
+                            return get(d.v[0]) * wv[0] + get(d.v[1]) * wv[1] + get(d.v[2]) * wv[2];
+                        };
+                        if (opts.aov == Aov::Depth) {
+                            px[0] = float(attr([](const Vertex& v) { return v.eye_depth; }));
+                            return;
+                        }
+                        V3d normal = attr([](const Vertex& v) { return v.normal; });
+                        if (opts.aov == Aov::Normal) {
+                            normal = normal.length() > 0 ? normal.normalized() : normal;
+                            px[0] = float(normal.x), px[1] = float(normal.y), px[2] = float(normal.z);
+                            return;
+                        }
+                        // s/q and t/q with exact derivatives (texture space per pixel).
+                        double sx, sy, tx, ty, qx, qy;
+                        const double s = in.value(d.v[0].stq.x, d.v[1].stq.x, d.v[2].stq.x, &sx, &sy);
+                        const double tt = in.value(d.v[0].stq.y, d.v[1].stq.y, d.v[2].stq.y, &tx, &ty);
+                        const double q = in.value(d.v[0].stq.z, d.v[1].stq.z, d.v[2].stq.z, &qx, &qy);
+                        const double S = s / q, T = tt / q;
+                        if (opts.aov == Aov::Uv) {
+                            px[0] = float(S), px[1] = float(T);
+                            return;
+                        }
+                        V3d color(0, 0, 0);
+                        if (mat.shading == Shading::Gouraud)
+                            color = attr([](const Vertex& v) { return v.color; });
+                        else if (mat.shading == Shading::Flat)
+                            color = d.face_color;
+                        else
+                            color = shade(sc, mat, attr([](const Vertex& v) { return v.world; }), normal, cam.pos);
+                        float lod = -1;
+                        if (d.texture) {
+                            Footprint fp;
+                            fp.dsdx = float((sx * q - s * qx) / (q * q));
+                            fp.dsdy = float((sy * q - s * qy) / (q * q));
+                            fp.dtdx = float((tx * q - tt * qx) / (q * q));
+                            fp.dtdy = float((ty * q - tt * qy) / (q * q));
+                            SampleOptions o = so;
+                            o.wrap = d.texture->wrap;
+                            const int tc = d.texture->levels[0].nchannels;
+                            if (size_t(tc) > texel.size())
+                                texel.resize(size_t(tc));
+                            lod = sample(d.texture->levels, float(S), float(T), fp, o, texel.data());
+                            const V3d ct = tc >= 3 ? V3d(texel[0], texel[1], texel[2]) : V3d(texel[0], texel[0], texel[0]);
+                            const double at = tc == 4 ? texel[3] : tc == 2 ? texel[1] : 1.0;
+                            const V3d cc = to_v3d(mat.blend_color);
+                            switch (mat.mode) {
+                            case TextureMode::Replace: color = ct; break;
+                            case TextureMode::Modulate:
+                                color = V3d(color.x * ct.x, color.y * ct.y, color.z * ct.z);
+                                break;
+                            case TextureMode::Decal:
+                                // ct is premultiplied by at: C = Cf (1 - At) + Ct At.
+                                color = color * (1 - at) + ct;
+                                break;
+                            case TextureMode::Blend:
+                                color = V3d(color.x * (1 - ct.x) + cc.x * ct.x, color.y * (1 - ct.y) + cc.y * ct.y,
+                                            color.z * (1 - ct.z) + cc.z * ct.z);
+                                break;
+                            }
+                        }
+                        if (opts.aov == Aov::MipLevel) {
+                            px[0] = lod;
+                            return;
+                        }
+                        px[0] = float(color.x), px[1] = float(color.y), px[2] = float(color.z);
+                    });
+                }
+                const int done = rows_done += (yb - ya + 1);
+                if (opts.progress) {
+                    std::lock_guard<std::mutex> lock(progress_mutex);
+                    opts.progress(done, H);
+                }
+            }
+        },
+        OIIO::paropt(opts.threads));
+
+    if (ns == 1)
+        return fine;
+    // Resolve: the mean of each pixel's n x n samples.
+    Image out(sc.image.width, sc.image.height, nc);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int c = 0; c < nc; ++c) {
+                double sum = 0;
+                for (int j = 0; j < ns; ++j)
+                    for (int i = 0; i < ns; ++i)
+                        sum += fine.at(x * ns + i, y * ns + j)[c];
+                out.at(x, y)[c] = float(sum / (ns * ns));
+            }
+    return out;
+}
+
+}  // namespace texkit

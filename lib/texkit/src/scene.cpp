@@ -1,0 +1,373 @@
+#include "texkit/scene.h"
+
+#include "texkit/error.h"
+#include "texkit/files.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace texkit {
+
+namespace {
+
+using nlohmann::json;
+
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+}
+
+// One JSON object, read strictly: every key must be asked for; check_done()
+// reports the first one that was not (an unknown key, probably a typo).
+class Node {
+public:
+    Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {
+        if (!j_.is_object())
+            fail("must be an object, not " + std::string(j_.type_name()));
+    }
+    [[noreturn]] void fail(const std::string& what, const std::string& key = "") const {
+        throw Error(file_, (key.empty() ? path_ : join(path_, key)) + ": " + what);
+    }
+    bool has(const std::string& key) {
+        used_.insert(key);
+        return j_.contains(key);
+    }
+    const json& at(const std::string& key) {
+        if (!has(key))
+            fail("missing (required)", key);
+        return j_.at(key);
+    }
+    std::string path(const std::string& key) const { return join(path_, key); }
+
+    double number(const std::string& key, double def, double lo = -HUGE_VAL, double hi = HUGE_VAL) {
+        if (!has(key))
+            return def;
+        const json& v = j_.at(key);
+        if (!v.is_number())
+            fail("must be a number, not " + std::string(v.type_name()), key);
+        const double d = v.get<double>();
+        if (!(d >= lo && d <= hi))
+            fail("must be between " + num(lo) + " and " + num(hi) + ", not " + num(d), key);
+        return d;
+    }
+    int integer(const std::string& key, int def, int lo, int hi) {
+        if (!has(key))
+            return def;
+        const json& v = j_.at(key);
+        if (!v.is_number_integer())
+            fail("must be an integer, not " + std::string(v.type_name()), key);
+        const long long d = v.get<long long>();
+        if (d < lo || d > hi)
+            fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                     ", not " + std::to_string(d),
+                 key);
+        return int(d);
+    }
+    std::string string(const std::string& key, const std::string& def) {
+        if (!has(key))
+            return def;
+        const json& v = j_.at(key);
+        if (!v.is_string())
+            fail("must be a string, not " + std::string(v.type_name()), key);
+        return v.get<std::string>();
+    }
+    template <class E, size_t N>
+    E word(const std::string& key, E def, const std::pair<E, const char*> (&words)[N]) {
+        if (!has(key))
+            return def;
+        const std::string w = string(key, "");
+        std::string list;
+        for (const auto& p : words) {
+            if (w == p.second)
+                return p.first;
+            list += (list.empty() ? "" : ", ") + std::string(p.second);
+        }
+        fail("'" + w + "' is not one of " + list, key);
+    }
+    std::vector<double> numbers(const json& v, const std::string& key, size_t n) const {
+        if (!v.is_array() || v.size() != n)
+            fail("must be an array of " + std::to_string(n) + " numbers", key);
+        std::vector<double> out;
+        for (const auto& e : v) {
+            if (!e.is_number())
+                fail("must be an array of " + std::to_string(n) + " numbers", key);
+            out.push_back(e.get<double>());
+        }
+        return out;
+    }
+    Imath::V3d vec3(const std::string& key, const Imath::V3d& def) {
+        if (!has(key))
+            return def;
+        const auto v = numbers(j_.at(key), key, 3);
+        return {v[0], v[1], v[2]};
+    }
+    Imath::V3f color(const std::string& key, const Imath::V3f& def) {
+        if (!has(key))
+            return def;
+        const json& v = j_.at(key);
+        if (v.is_number()) {
+            const float g = v.get<float>();
+            return {g, g, g};
+        }
+        const auto c = numbers(v, key, 3);
+        return {float(c[0]), float(c[1]), float(c[2])};
+    }
+    void check_done() const {
+        for (auto it = j_.begin(); it != j_.end(); ++it)
+            if (!used_.count(it.key()))
+                fail("unknown key (a typo?)", it.key());
+    }
+
+private:
+    static std::string num(double d) {
+        std::ostringstream s;
+        s << d;
+        return s.str();
+    }
+    const json& j_;
+    std::string path_;
+    const std::string& file_;
+    std::set<std::string> used_;
+};
+
+const std::pair<TextureMode, const char*> kModes[] = {{TextureMode::Modulate, "modulate"},
+                                                       {TextureMode::Decal, "decal"},
+                                                       {TextureMode::Replace, "replace"},
+                                                       {TextureMode::Blend, "blend"}};
+const std::pair<Shading, const char*> kShadings[] = {
+    {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
+const std::pair<SceneLight::Kind, const char*> kLights[] = {{SceneLight::Kind::Point, "point"},
+                                                             {SceneLight::Kind::Directional, "directional"},
+                                                             {SceneLight::Kind::Spot, "spot"}};
+const std::pair<SceneObject::Kind, const char*> kObjects[] = {{SceneObject::Kind::Plane, "plane"},
+                                                               {SceneObject::Kind::Cube, "cube"},
+                                                               {SceneObject::Kind::Sphere, "sphere"},
+                                                               {SceneObject::Kind::Triangles, "triangles"}};
+const std::pair<bool, const char*> kProjections[] = {{false, "perspective"}, {true, "orthographic"}};
+
+std::string folder_of(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+SceneMaterial read_material(Node n, const std::string& dir) {
+    SceneMaterial m;
+    m.diffuse = n.color("diffuse", m.diffuse);
+    m.specular = n.color("specular", m.specular);
+    m.shininess = n.number("shininess", m.shininess, 0, 1e4);
+    const std::string tex = n.string("texture", "");
+    if (!tex.empty()) {
+        m.texture = tex[0] == '/' ? tex : dir + tex;
+        m.texture_path = n.path("texture");
+        if (!file_exists(m.texture))
+            n.fail("no such file '" + m.texture + "'", "texture");
+    }
+    m.mode = n.word("mode", m.mode, kModes);
+    m.blend_color = n.color("blend_color", m.blend_color);
+    m.shading = n.word("shading", m.shading, kShadings);
+    n.check_done();
+    return m;
+}
+
+Imath::M44d read_transform(Node& n) {
+    Imath::M44d m;  // identity
+    if (n.has("matrix")) {
+        const auto v = n.numbers(n.at("matrix"), "matrix", 16);
+        // Row-major as written, column vectors (M p): Imath's transpose.
+        Imath::M44d r;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                r[j][i] = v[size_t(i * 4 + j)];
+        m = r;
+    }
+    // scale, then rotate (x, then y, then z, degrees), then translate.
+    const Imath::V3d s = n.vec3("scale", {1, 1, 1});
+    const Imath::V3d r = n.vec3("rotate", {0, 0, 0});
+    const Imath::V3d t = n.vec3("translate", {0, 0, 0});
+    Imath::M44d S, R, T;
+    S.setScale(s);
+    R.setEulerAngles(Imath::V3d(r.x, r.y, r.z) * (M_PI / 180.0));
+    T.setTranslation(t);
+    // Imath multiplies row vectors (p * M): the first applied comes first.
+    return m * S * R * T;
+}
+
+SceneObject read_object(Node n, const std::string& dir, const std::string& file) {
+    SceneObject o;
+    o.kind = n.word("type", o.kind, kObjects);
+    if (!n.has("type"))
+        n.fail("missing (required): plane, cube, sphere or triangles", "type");
+    o.name = n.string("name", "");
+    o.transform = read_transform(n);
+    if (n.has("material"))
+        o.material = read_material(Node(n.at("material"), n.path("material"), file), dir);
+    if (n.has("repeat")) {
+        const auto v = n.numbers(n.at("repeat"), "repeat", 2);
+        o.repeat = {v[0], v[1]};
+    }
+    o.segments = n.integer("segments", o.segments, 3, 4096);
+    if (o.kind == SceneObject::Kind::Triangles) {
+        const json& p = n.at("positions");
+        if (!p.is_array() || p.empty() || p.size() % 3)
+            n.fail("must be an array of 3N points [x, y, z]", "positions");
+        for (size_t i = 0; i < p.size(); ++i) {
+            const auto v = n.numbers(p[i], "positions[" + std::to_string(i) + "]", 3);
+            o.positions.emplace_back(v[0], v[1], v[2]);
+        }
+        if (n.has("stq")) {
+            const json& q = n.at("stq");
+            if (!q.is_array() || q.size() != p.size())
+                n.fail("must have one [s, t, q] per position", "stq");
+            for (size_t i = 0; i < q.size(); ++i) {
+                const auto v = n.numbers(q[i], "stq[" + std::to_string(i) + "]", 3);
+                o.stq.emplace_back(v[0], v[1], v[2]);
+            }
+        }
+    }
+    n.check_done();
+    return o;
+}
+
+// Rejects duplicate keys while parsing (nlohmann keeps the last silently),
+// naming their JSON path.
+json parse_strict(const std::string& text, const std::string& file) {
+    struct Level {
+        bool object;
+        std::string key;
+        int index = -1;
+        std::set<std::string> keys;
+    };
+    std::vector<Level> stack;
+    auto path = [&]() {
+        std::string p;
+        for (const Level& l : stack) {
+            if (l.object && !l.key.empty())
+                p = join(p, l.key);
+            else if (!l.object && l.index >= 0)
+                p += "[" + std::to_string(l.index) + "]";
+        }
+        return p;
+    };
+    auto element = [&]() {
+        if (!stack.empty() && !stack.back().object)
+            ++stack.back().index;
+    };
+    json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+        switch (ev) {
+        case json::parse_event_t::object_start:
+            element();
+            stack.push_back({true, "", -1, {}});
+            break;
+        case json::parse_event_t::array_start:
+            element();
+            stack.push_back({false, "", -1, {}});
+            break;
+        case json::parse_event_t::object_end:
+        case json::parse_event_t::array_end:
+            stack.pop_back();
+            break;
+        case json::parse_event_t::key: {
+            const std::string k = parsed.get<std::string>();
+            Level& l = stack.back();
+            l.key = k;
+            if (!l.keys.insert(k).second)
+                throw Error(file, path() + ": duplicate key");
+            break;
+        }
+        case json::parse_event_t::value:
+            element();
+            break;
+        }
+        return true;
+    };
+    try {
+        return json::parse(text, cb);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        const auto colon = what.find("parse error");
+        throw Error(file, "not JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+    }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& file) {
+    Scene sc;
+    sc.path = file;
+    const std::string dir = folder_of(file);
+    const json root = parse_strict(text, file);
+    if (!root.is_object())
+        throw Error(file, "the scene must be a JSON object");
+    Node n(root, "", file);
+    if (n.has("camera")) {
+        Node c(n.at("camera"), "camera", file);
+        sc.camera.position = c.vec3("position", sc.camera.position);
+        sc.camera.look_at = c.vec3("look_at", sc.camera.look_at);
+        sc.camera.up = c.vec3("up", sc.camera.up);
+        sc.camera.orthographic = c.word("projection", false, kProjections);
+        sc.camera.fov = c.number("fov", sc.camera.fov, 0.01, 179.9);
+        sc.camera.height = c.number("height", sc.camera.height, 1e-9, 1e12);
+        sc.camera.near = c.number("near", sc.camera.near, 1e-9, 1e12);
+        sc.camera.far = c.number("far", sc.camera.far, 1e-9, 1e15);
+        if (sc.camera.far <= sc.camera.near)
+            c.fail("must be greater than near", "far");
+        if ((sc.camera.look_at - sc.camera.position).length() == 0)
+            c.fail("is the camera's position", "look_at");
+        if ((sc.camera.look_at - sc.camera.position).cross(sc.camera.up).length() < 1e-12)
+            c.fail("is parallel to the viewing direction", "up");
+        c.check_done();
+    }
+    if (n.has("image")) {
+        Node i(n.at("image"), "image", file);
+        sc.image.width = i.integer("width", sc.image.width, 1, 65536);
+        sc.image.height = i.integer("height", sc.image.height, 1, 65536);
+        sc.image.background = i.color("background", sc.image.background);
+        sc.image.samples = i.integer("samples", sc.image.samples, 1, 16);
+        i.check_done();
+    }
+    sc.ambient = n.color("ambient", sc.ambient);
+    if (n.has("lights")) {
+        const json& ls = n.at("lights");
+        if (!ls.is_array())
+            n.fail("must be an array", "lights");
+        for (size_t k = 0; k < ls.size(); ++k) {
+            Node l(ls[k], "lights[" + std::to_string(k) + "]", file);
+            SceneLight L;
+            if (!l.has("type"))
+                l.fail("missing (required): point, directional or spot", "type");
+            L.kind = l.word("type", L.kind, kLights);
+            L.position = l.vec3("position", L.position);
+            L.direction = l.vec3("direction", L.direction);
+            if (L.kind != SceneLight::Kind::Point && L.direction.length() == 0)
+                l.fail("must not be zero", "direction");
+            L.color = l.color("color", L.color);
+            L.intensity = l.number("intensity", L.intensity, 0, 1e12);
+            L.cone = l.number("cone", L.cone, 0, 90);
+            L.falloff = l.number("falloff", L.falloff, 0, 1e4);
+            l.check_done();
+            sc.lights.push_back(L);
+        }
+    }
+    const json& os = n.at("objects");
+    if (!os.is_array())
+        n.fail("must be an array", "objects");
+    for (size_t k = 0; k < os.size(); ++k) {
+        sc.objects.push_back(read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file));
+    }
+    n.check_done();
+    return sc;
+}
+
+Scene load_scene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, "cannot open the scene (no such file?)");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return parse_scene(s.str(), path);
+}
+
+}  // namespace texkit

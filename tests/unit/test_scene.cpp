@@ -1,0 +1,69 @@
+#include "texkit/error.h"
+#include "texkit/scene.h"
+
+#include <gtest/gtest.h>
+
+using namespace texkit;
+
+namespace {
+
+// The message parse_scene throws for text, or "" when it does not throw.
+std::string error_of(const std::string& text) {
+    try {
+        parse_scene(text, "s.json");
+    } catch (const Error& e) {
+        return e.message();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(Scene, ReadsAWholeScene) {
+    const Scene s = parse_scene(R"({
+      "camera": {"position": [0, 1, 5], "look_at": [0, 0, 0], "fov": 60},
+      "image": {"width": 32, "height": 16, "samples": 2, "background": [0.1, 0.2, 0.3]},
+      "ambient": 0.25,
+      "lights": [{"type": "point", "position": [1, 2, 3], "intensity": 2}],
+      "objects": [{"type": "plane", "name": "floor", "scale": [4, 1, 4],
+                   "material": {"diffuse": [1, 0.5, 0.25], "mode": "decal"}},
+                  {"type": "triangles", "positions": [[0,0,0],[1,0,0],[1,1,0]],
+                   "stq": [[0,0,1],[1,0,1],[1,1,1]]}]})",
+                                "dir/s.json");
+    EXPECT_EQ(s.image.width, 32);
+    EXPECT_EQ(s.image.samples, 2);
+    EXPECT_DOUBLE_EQ(s.camera.fov, 60);
+    EXPECT_FLOAT_EQ(s.ambient.y, 0.25f);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].kind, SceneLight::Kind::Point);
+    ASSERT_EQ(s.objects.size(), 2u);
+    EXPECT_EQ(s.objects[0].name, "floor");
+    EXPECT_EQ(s.objects[0].material.mode, TextureMode::Decal);
+    EXPECT_EQ(s.objects[1].positions.size(), 3u);
+    // scale applies to object points: (0.5, 0, 0) -> (2, 0, 0).
+    Imath::V3d p;
+    s.objects[0].transform.multVecMatrix(Imath::V3d(0.5, 0, 0), p);
+    EXPECT_NEAR(p.x, 2.0, 1e-12);
+}
+
+TEST(Scene, ErrorsNameTheJsonPath) {
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "plane"}, {"type": "plane", "material": {"textur": "a.tx"}}]})"),
+              "s.json: objects[1].material.textur: unknown key (a typo?)");
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "material": {"texture": "nosuch.tx"}}]})"),
+              "s.json: objects[0].material.texture: no such file 'nosuch.tx'");
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "scale": "big"}]})"),
+              "s.json: objects[0].scale: must be an array of 3 numbers");
+    EXPECT_EQ(error_of(R"({"image": {"width": "wide"}, "objects": []})"),
+              "s.json: image.width: must be an integer, not string");
+    EXPECT_EQ(error_of(R"({"camera": {"fov": 30, "fov": 40}, "objects": []})"),
+              "s.json: camera.fov: duplicate key");
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "plane"}, {"type": "cone"}]})"),
+              "s.json: objects[1].type: 'cone' is not one of plane, cube, sphere, triangles");
+    EXPECT_EQ(error_of(R"({"objects": [{"name": "x"}]})"),
+              "s.json: objects[0].type: missing (required): plane, cube, sphere or triangles");
+    EXPECT_EQ(error_of(R"({"camera": {}})"), "s.json: objects: missing (required)");
+    EXPECT_EQ(error_of(R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "objects": []})"),
+              "s.json: lights[0].direction: must not be zero");
+    EXPECT_NE(error_of("{\"objects\": [}").find("s.json: not JSON"), std::string::npos);
+    EXPECT_EQ(error_of(R"({"objects": [], "extra": 1})"), "s.json: extra: unknown key (a typo?)");
+}

@@ -1,0 +1,86 @@
+// texrender: renders a JSON scene (texrender(5)) with the scanline z-buffer
+// pipeline of texkit/render.h. This file only parses the command line and
+// writes the image.
+#include "texkit/atomic.h"
+#include "texkit/cli.h"
+#include "texkit/files.h"
+#include "texkit/imageio.h"
+#include "texkit/progress.h"
+#include "texkit/render.h"
+#include "texkit/scene.h"
+
+int main(int argc, char** argv) {
+    using namespace texkit;
+    std::string scene_path, output, aov = "beauty", sampling = "trilinear", datatype;
+    CommonOptions common;
+    CLI::App app{"Renders the JSON scene SCENE (see texrender(5)) with a scanline z-buffer "
+                 "rasteriser: perspective-correct texture coordinates, Williams' MIP level "
+                 "selection from mipgen's files, OpenGL's texture environments, Gouraud and "
+                 "Phong shading.",
+                 "texrender"};
+    app.footer("Examples:\n"
+               "  texrender scene.json -o scene.png\n"
+               "  texrender scene.json -o levels.exr --aov miplevel\n"
+               "See texrender(1) and texrender(5).");
+    app.add_option("SCENE", scene_path, "The scene: a JSON file (texrender(5))")->required();
+    app.add_option("-o,--output", output, "Image to write: .png, .tif, .tiff or .exr")->required();
+    app.add_option("--aov", aov,
+                   "What to write: beauty (default), depth, normal, uv or miplevel (the level "
+                   "Williams' selection chose)")
+        ->check(CLI::IsMember(words_of(kAovWords)));
+    app.add_option("--sampling", sampling, "Texture filter: nearest, bilinear, trilinear (default), anisotropic")
+        ->check(CLI::IsMember(words_of(kSampleModeWords)));
+    app.add_option("-d,--datatype", datatype,
+                   "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "
+                   "float for .tif)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    add_common_options(app, common);
+    return run_tool("texrender", app, argc, argv, [&] {
+        const Log log("texrender", common.quiet, common.verbose);
+        check_flat_format(output);
+        const bool exr = has_extension(output, {"exr"}), png = has_extension(output, {"png"});
+        OIIO::TypeDesc type = !datatype.empty() ? parse_datatype(datatype)
+                              : exr             ? OIIO::TypeDesc::HALF
+                              : png             ? OIIO::TypeDesc::UINT8
+                                                : OIIO::TypeDesc::FLOAT;
+        const bool int_type = type.basetype == OIIO::TypeDesc::UINT8 || type.basetype == OIIO::TypeDesc::UINT16;
+        if (exr && int_type)
+            throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
+        if (png && !int_type)
+            throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
+        if (!exr && type.basetype == OIIO::TypeDesc::HALF)
+            type = OIIO::TypeDesc::FLOAT;
+        refuse_overwriting_inputs({output}, {scene_path});
+        const Scene scene = load_scene(scene_path);
+        ColorConfig config(common.colorconfig);
+        RenderOptions ro;
+        ro.aov = parse_word(kAovWords, aov, "--aov");
+        ro.sampling = parse_word(kSampleModeWords, sampling, "--sampling");
+        ro.threads = common.threads;
+        Progress progress("texrender", common.progress || Progress::stderr_is_terminal());
+        int shown = -1;
+        ro.progress = [&](int done, int rows) {
+            const int tenth = int(10LL * done / rows);
+            if (tenth != shown || Progress::stderr_is_terminal()) {
+                shown = tenth;
+                progress.update("rendering rows", done, rows);
+            }
+        };
+        std::vector<std::string> warnings;
+        const Image img = render_scene(scene, config, ro, &warnings);
+        progress.finish();
+        for (const auto& w : warnings)
+            log.warn(w);
+        // Colour: 8/16-bit files get the sRGB display encoding; float files
+        // stay linear. AOVs are data.
+        const bool data = ro.aov != Aov::Beauty;
+        const std::string cs = data ? "" : int_type ? config.resolve("sRGB") : config.linear();
+        OIIO::ParamValueList attrs;
+        attrs.attribute("texkit:tool", "texrender");
+        attrs.attribute("texkit:aov", aov);
+        AtomicFile out(output);
+        write_flat(out.temp_path(), output, img, config, type, cs, data, attrs);
+        out.commit();
+        log.info(output + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) + " " + aov);
+    });
+}
