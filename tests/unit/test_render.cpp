@@ -1,0 +1,87 @@
+#include "texkit/render.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace texkit;
+
+namespace {
+
+Scene receding_plane() {
+    Scene s;
+    s.camera.position = {0, 1, 0};
+    s.camera.look_at = {0, 0.2, -1};
+    s.camera.fov = 60;
+    s.image.width = 96;
+    s.image.height = 64;
+    SceneObject plane;
+    plane.kind = SceneObject::Kind::Plane;
+    plane.transform.setScale(Imath::V3d(40, 1, 40));
+    s.objects.push_back(plane);
+    return s;
+}
+
+}  // namespace
+
+// Perspective correctness: on a plane that recedes from the camera, the
+// interpolated (s, t) at pixel centres match the analytic intersection of
+// the pixel's ray with the plane (affine interpolation in screen space is
+// off by whole texels there).
+TEST(Render, PerspectiveCorrectTextureCoordinates) {
+    const Scene s = receding_plane();
+    RenderOptions o;
+    o.aov = Aov::Uv;
+    const Image uv = render_scene(s, ColorConfig(""), o);
+    const Imath::V3d pos = s.camera.position;
+    const Imath::V3d z = (pos - s.camera.look_at).normalized();
+    const Imath::V3d x = s.camera.up.cross(z).normalized();
+    const Imath::V3d y = z.cross(x);
+    const double th = std::tan(s.camera.fov * M_PI / 360.0), aspect = 96.0 / 64.0;
+    int checked = 0;
+    for (int py = 0; py < 64; py += 3)
+        for (int px = 0; px < 96; px += 5) {
+            const double xn = (px + 0.5) / 96 * 2 - 1, yn = 1 - (py + 0.5) / 64 * 2;
+            const Imath::V3d d = x * (xn * th * aspect) + y * (yn * th) - z;
+            if (d.y >= -1e-3)
+                continue;  // above the horizon
+            const Imath::V3d hit = pos + d * (-pos.y / d.y);
+            if (std::abs(hit.x) > 19 || std::abs(hit.z) > 19)
+                continue;
+            const double es = hit.x / 40 + 0.5, et = 0.5 - hit.z / 40;
+            ASSERT_NEAR(uv.at(px, py)[0], es, 2e-5) << px << "," << py;
+            ASSERT_NEAR(uv.at(px, py)[1], et, 2e-5) << px << "," << py;
+            ++checked;
+        }
+    EXPECT_GT(checked, 100);
+}
+
+TEST(Render, SameImageWhateverTheThreadCount) {
+    Scene s = receding_plane();
+    s.image.samples = 2;
+    SceneLight l;
+    s.lights.push_back(l);
+    RenderOptions a, b;
+    a.threads = 1;
+    b.threads = 3;
+    EXPECT_EQ(render_scene(s, ColorConfig(""), a).pixels, render_scene(s, ColorConfig(""), b).pixels);
+}
+
+// Orthographic, face-on, a unit plane filling a 32x32 image: depth is the
+// distance along the view axis, and every pixel is covered exactly once.
+TEST(Render, DepthAndCoverage) {
+    Scene s;
+    s.camera.position = {0, 3, 0};
+    s.camera.look_at = {0, 0, 0};
+    s.camera.up = {0, 0, -1};
+    s.camera.orthographic = true;
+    s.camera.height = 1;
+    s.image.width = s.image.height = 32;
+    SceneObject plane;
+    s.objects.push_back(plane);
+    RenderOptions o;
+    o.aov = Aov::Depth;
+    const Image d = render_scene(s, ColorConfig(""), o);
+    for (size_t i = 0; i < d.npixels(); ++i)
+        ASSERT_NEAR(d.pixels[i], 3.0f, 1e-6);
+}
