@@ -8,7 +8,7 @@ foreach(script ${TEXKIT_CLI_CASES})
   add_test(NAME cli.${tool}.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${script})
   set_tests_properties(cli.${tool}.${case} PROPERTIES
-    ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case}"
+    ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_GLREF=${CMAKE_BINARY_DIR}/tests/reference/texkit_glref;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case}"
     TIMEOUT 300
     SKIP_RETURN_CODE 77)
 endforeach()

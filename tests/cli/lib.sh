@@ -68,6 +68,18 @@ make_checker() {
   oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 "$2x$2" 3 -d uint8 -o "$1"
 }
 
+# psnr_at_least A B DB: the PSNR of B against A (oiiotool --diff, peak 1)
+# is at least DB decibels.
+psnr_at_least() {
+  local diff psnr
+  diff=$(oiiotool "$1" "$2" --diff 2>&1 || true)
+  psnr=$(awk '/Peak SNR/ {print $4}' <<<"$diff")
+  [ -n "$psnr" ] || { [ "$(awk '/RMS error/ {print $4}' <<<"$diff")" = 0 ] && return 0; fail "no PSNR for $1 vs $2: $diff"; }
+  awk -v p="$psnr" -v m="$3" 'BEGIN {exit !(p >= m)}' ||
+    fail "$2 vs $1: PSNR $psnr dB, below $3 dB"
+  echo "$2 vs $1: PSNR $psnr dB (at least $3)"
+}
+
 # make_sky FILE W: a smooth W x W/2 float lat-long environment with no seam:
 # a sky gradient from top to bottom (the same along every row, so the poles
 # and the seam are consistent) and a soft warm "sun" left of centre (on +x,

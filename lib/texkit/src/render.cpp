@@ -68,40 +68,20 @@ Camera make_camera(const SceneCamera& sc, int w, int h) {
     c.x = sc.up.cross(c.z).normalized();
     c.y = c.z.cross(c.x);
     c.ortho = sc.orthographic;
-    const double aspect = double(w) / h, n = sc.near, f = sc.far;
-    Imath::M44d p(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
-    if (sc.orthographic) {
-        const double top = sc.height / 2, right = top * aspect;
-        p[0][0] = 1 / right;
-        p[1][1] = 1 / top;
-        p[2][2] = -2 / (f - n);
-        p[2][3] = -(f + n) / (f - n);
-        p[3][3] = 1;
-    } else {
-        const double t = 1.0 / std::tan(sc.fov * M_PI / 360.0);
-        p[0][0] = t / aspect;
-        p[1][1] = t;
-        p[2][2] = (f + n) / (n - f);
-        p[2][3] = 2 * f * n / (n - f);
-        p[3][2] = -1;
-    }
-    c.proj = p;
+    c.proj = projection_matrix(sc, double(w) / h);
     return c;
 }
 
-// Object-space meshes: positions, normals, (s, t, q), triangles.
-struct Mesh {
-    std::vector<V3d> p, n, stq;
-    std::vector<int> tri;
-    void quad(const V3d& a, const V3d& b, const V3d& c, const V3d& d, const V3d& normal) {
-        // a b c d counter-clockwise seen from the front; st (0,0) (1,0) (1,1) (0,1).
-        const int base = int(p.size());
-        for (const V3d& q : {a, b, c, d})
-            p.push_back(q), n.push_back(normal);
-        stq.insert(stq.end(), {V3d(0, 0, 1), V3d(1, 0, 1), V3d(1, 1, 1), V3d(0, 1, 1)});
-        tri.insert(tri.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    }
-};
+}  // namespace
+
+void Mesh::quad(const V3d& a, const V3d& b, const V3d& c, const V3d& d, const V3d& normal) {
+    // a b c d counter-clockwise seen from the front; st (0,0) (1,0) (1,1) (0,1).
+    const int base = int(p.size());
+    for (const V3d& q : {a, b, c, d})
+        p.push_back(q), n.push_back(normal);
+    stq.insert(stq.end(), {V3d(0, 0, 1), V3d(1, 0, 1), V3d(1, 1, 1), V3d(0, 1, 1)});
+    tri.insert(tri.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
 
 Mesh make_mesh(const SceneObject& o) {
     Mesh m;
@@ -157,12 +137,54 @@ Mesh make_mesh(const SceneObject& o) {
     return m;
 }
 
+Imath::M44d view_matrix(const SceneCamera& sc) {
+    const V3d z = (sc.position - sc.look_at).normalized();
+    const V3d x = sc.up.cross(z).normalized();
+    const V3d y = z.cross(x);
+    Imath::M44d m;
+    const V3d axes[3] = {x, y, z};
+    for (int i = 0; i < 3; ++i) {
+        m[i][0] = axes[i].x;
+        m[i][1] = axes[i].y;
+        m[i][2] = axes[i].z;
+        m[i][3] = -axes[i].dot(sc.position);
+    }
+    m[3][0] = m[3][1] = m[3][2] = 0;
+    m[3][3] = 1;
+    return m;
+}
+
+Imath::M44d projection_matrix(const SceneCamera& sc, double aspect) {
+    const double n = sc.near, f = sc.far;
+    Imath::M44d p(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+    if (sc.orthographic) {
+        const double top = sc.height / 2, right = top * aspect;
+        p[0][0] = 1 / right;
+        p[1][1] = 1 / top;
+        p[2][2] = -2 / (f - n);
+        p[2][3] = -(f + n) / (f - n);
+        p[3][3] = 1;
+    } else {
+        const double t = 1.0 / std::tan(sc.fov * M_PI / 360.0);
+        p[0][0] = t / aspect;
+        p[1][1] = t;
+        p[2][2] = (f + n) / (n - f);
+        p[2][3] = 2 * f * n / (n - f);
+        p[3][2] = -1;
+    }
+    return p;
+}
+
+namespace {
+
 V3d to_v3d(const Imath::V3f& c) { return {c.x, c.y, c.z}; }
 
 // Blinn-Phong at a point (world space).
 V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye) {
     n = n.length() > 0 ? n.normalized() : n;
     const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
+    if (sc.lights.empty())
+        return kd;  // no lights: unlit, as OpenGL with lighting off
     V3d c(sc.ambient.x * kd.x, sc.ambient.y * kd.y, sc.ambient.z * kd.z);
     const V3d v = (eye - p).normalized();
     for (const SceneLight& l : sc.lights) {
@@ -192,7 +214,10 @@ V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3
         c += V3d(lc.x * (kd.x * ndl + ks.x * spec), lc.y * (kd.y * ndl + ks.y * spec),
                  lc.z * (kd.z * ndl + ks.z * spec));
     }
-    return c;
+    // Lit colours are clamped to [0, 1], as OpenGL's fixed function clamps
+    // them (the texture environments are defined on such colours); HDR comes
+    // from textures and environment maps.
+    return V3d(std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0));
 }
 
 struct DrawTriangle {
@@ -265,7 +290,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             M.multVecMatrix(m.p[i], v.world);
             N.multDirMatrix(m.n[i], v.normal);
             v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
-            v.stq = V3d(m.stq[i].x * o.repeat.x, m.stq[i].y * o.repeat.y, 1) * m.stq[i].z;
+            v.stq = V3d(m.stq[i].x * o.repeat.x, m.stq[i].y * o.repeat.y, m.stq[i].z);
             v.clip = cam.to_clip(v.world, &v.eye_depth);
             if (o.material.shading == Shading::Gouraud)
                 v.color = shade(sc, o.material, v.world, v.normal, cam.pos);

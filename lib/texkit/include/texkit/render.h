@@ -36,6 +36,21 @@ struct RenderOptions {
     std::function<void(int done, int total)> progress;  // rows, now and then
 };
 
+// An object's triangles in object space, as the renderer draws them (also
+// what the OpenGL reference program in tests/reference draws).
+struct Mesh {
+    std::vector<Imath::V3d> p, n, stq;  // positions, normals, (s, t, q)
+    std::vector<int> tri;               // three indices a triangle
+    void quad(const Imath::V3d& a, const Imath::V3d& b, const Imath::V3d& c, const Imath::V3d& d,
+              const Imath::V3d& normal);
+};
+Mesh make_mesh(const SceneObject& object);
+
+// The camera's world -> eye matrix (eye looks down -z, +y up) and its
+// OpenGL-style eye -> clip projection, both for column vectors (m[row][col]).
+Imath::M44d view_matrix(const SceneCamera& camera);
+Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
+
 // Linear RGB (beauty, normal), one channel (depth: distance along the view
 // axis; miplevel: the level chosen, -1 where nothing textured was drawn), or
 // (s, t) for uv. warnings gets one line per texture used without levels.

@@ -1,0 +1,7 @@
+# The OpenGL reference renderer (Mesa's llvmpipe through OSMesa) that
+# texrender's images are compared with.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(texkit_glref glref.cpp)
+target_link_libraries(texkit_glref PRIVATE texkit::texkit PkgConfig::OSMESA)
+texkit_target_settings(texkit_glref)
