@@ -9,6 +9,8 @@
 // same mipgen files, as linear 8-bit values (GL filters what it is given), so
 // both sides filter the same pyramid. Single sample per pixel.
 #include "texkit/color.h"
+#include "texkit/envinput.h"
+#include "texkit/envsample.h"
 #include "texkit/error.h"
 #include "texkit/imageio.h"
 #include "texkit/render.h"
@@ -88,6 +90,68 @@ GLuint upload_texture(const std::string& path, const ColorConfig& config) {
     return id;
 }
 
+// An environment for GL: a sphere map as a 2D texture with box levels (for
+// GL_SPHERE_MAP), or a cube or lat-long map resampled onto GL's six cube
+// faces (GL's face orientations, spec table 3.21) for GL_REFLECTION_MAP.
+GLuint upload_environment(const std::string& path, const ColorConfig& config, bool& sphere) {
+    ReadOptions ro;
+    EnvironmentInput in = read_environment(path, "", false, config, ro);
+    Image rgb(in.image.width, in.image.height, 3);
+    for (size_t i = 0; i < rgb.npixels(); ++i)
+        for (size_t k = 0; k < 3; ++k)
+            rgb.pixels[3 * i + k] = in.image.pixels[size_t(in.image.nchannels) * i + (in.image.nchannels >= 3 ? k : 0)];
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    auto bytes = [](const Image& l, bool flip) {
+        std::vector<unsigned char> b(size_t(l.width) * l.height * 3);
+        for (int y = 0; y < l.height; ++y)
+            for (int x = 0; x < l.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    b[(size_t(y) * l.width + x) * 3 + size_t(c)] = (unsigned char)std::lround(
+                        std::clamp(l.at(x, flip ? l.height - 1 - y : y)[c], 0.0f, 1.0f) * 255);
+        return b;
+    };
+    sphere = in.layout == EnvLayout::Sphere;
+    if (sphere) {
+        glBindTexture(GL_TEXTURE_2D, id);
+        MipOptions mo;
+        mo.filter = FilterKind::Box;
+        const Pyramid levels = build_pyramid(rgb, mo);
+        for (size_t k = 0; k < levels.size(); ++k) {
+            const auto b = bytes(levels[k], true);
+            glTexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGB8, levels[k].width, levels[k].height, 0, GL_RGB,
+                         GL_UNSIGNED_BYTE, b.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        return id;
+    }
+    const EnvironmentMap env(rgb, in.layout);
+    const int n = in.layout == EnvLayout::Cube ? in.image.width : in.image.height / 2;
+    glBindTexture(GL_TEXTURE_CUBE_MAP, id);
+    for (int f = 0; f < 6; ++f) {
+        Image face(n, n, 3);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const double sc = 2 * (i + 0.5) / n - 1, tc = 2 * (j + 0.5) / n - 1;
+                const Imath::V3d dirs[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                            {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+                env.lookup(dirs[f], 1e-6, face.at(i, j));  // row j is GL's t
+            }
+        const auto b = bytes(face, false);
+        glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGB8, n, n, 0, GL_RGB,
+                     GL_UNSIGNED_BYTE, b.data());
+    }
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return id;
+}
+
 void set_color4(GLenum pname, const Imath::V3f& c, float scale = 1) {
     const GLfloat v[4] = {c.x * scale, c.y * scale, c.z * scale, 1};
     glMaterialfv(GL_FRONT_AND_BACK, pname, v);
@@ -114,6 +178,8 @@ int main(int argc, char** argv) {
         glClearColor(sc.image.background.x, sc.image.background.y, sc.image.background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
+        glEnable(GL_NORMALIZE);  // texgen uses the eye normal as given
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glDepthFunc(GL_LESS);
         glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
         glMatrixMode(GL_PROJECTION);
@@ -158,7 +224,6 @@ int main(int argc, char** argv) {
             load_matrix(view * o.transform.transposed());
             if (lit) {
                 glEnable(GL_LIGHTING);
-                glEnable(GL_NORMALIZE);
                 set_color4(GL_AMBIENT, m.diffuse);
                 set_color4(GL_DIFFUSE, m.diffuse);
                 set_color4(GL_SPECULAR, m.specular);
@@ -182,6 +247,37 @@ int main(int argc, char** argv) {
                 glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, cc);
             } else {
                 glDisable(GL_TEXTURE_2D);
+            }
+            glDisable(GL_TEXTURE_CUBE_MAP);
+            for (GLenum g : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R})
+                glDisable(g);
+            if (!m.environment.empty()) {
+                // A mirror (reflectivity 1 only: the comparisons use no mix).
+                bool sphere = false;
+                const GLuint id = upload_environment(m.environment, config, sphere);
+                glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+                if (sphere) {
+                    glEnable(GL_TEXTURE_2D);
+                    glBindTexture(GL_TEXTURE_2D, id);
+                    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+                    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+                    glEnable(GL_TEXTURE_GEN_S);
+                    glEnable(GL_TEXTURE_GEN_T);
+                } else {
+                    glDisable(GL_TEXTURE_2D);
+                    glEnable(GL_TEXTURE_CUBE_MAP);
+                    glBindTexture(GL_TEXTURE_CUBE_MAP, id);
+                    for (GLenum c : {GL_S, GL_T, GL_R})
+                        glTexGeni(c, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+                    for (GLenum g : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R})
+                        glEnable(g);
+                    // Eye-space reflections to world space: the view's rotation, inverted.
+                    Imath::M44d r = view;
+                    r[0][3] = r[1][3] = r[2][3] = 0;
+                    glMatrixMode(GL_TEXTURE);
+                    load_matrix(r.transposed());
+                    glMatrixMode(GL_MODELVIEW);
+                }
             }
             const Mesh mesh = make_mesh(o);
             glBegin(GL_TRIANGLES);

@@ -1,5 +1,8 @@
 #include "texkit/render.h"
 
+#include "texkit/bump.h"
+#include "texkit/envinput.h"
+#include "texkit/envsample.h"
 #include "texkit/error.h"
 #include "texkit/imageio.h"
 #include "texkit/raster.h"
@@ -220,11 +223,20 @@ V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3
     return V3d(std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0));
 }
 
+struct Environment {
+    std::unique_ptr<EnvironmentMap> map;
+    bool eye_space = false;  // a sphere map: looked up with eye-space directions
+};
+
 struct DrawTriangle {
     TriangleSetup setup;
     std::array<Vertex, 3> v;
     const SceneObject* object = nullptr;
     const Texture* texture = nullptr;
+    const Texture* bump = nullptr;  // normal map or slopes
+    const Environment* env = nullptr;
+    bool has_frame = false;
+    TangentFrame frame{V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1)};  // world: T along +s, B along +t
     V3d face_color{0, 0, 0};  // flat shading
 };
 
@@ -257,15 +269,19 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     const int W = sc.image.width * ns, H = sc.image.height * ns;
     const Camera cam = make_camera(sc.camera, W, H);
 
-    // Textures, each read once.
+    // Textures, each read once; normal maps and slopes as data.
     std::map<std::string, std::unique_ptr<Texture>> textures;
-    for (const SceneObject& o : sc.objects) {
-        const std::string& path = o.material.texture;
-        if (path.empty() || textures.count(path))
-            continue;
+    auto texture = [&](const std::string& path, bool data) -> const Texture* {
+        if (path.empty())
+            return nullptr;
+        const std::string key = (data ? "data:" : "colour:") + path;
+        auto it = textures.find(key);
+        if (it != textures.end())
+            return it->second.get();
         auto t = std::make_unique<Texture>();
         ReadOptions ro;
         ro.threads = opts.threads;
+        ro.data = data;
         t->levels = read_pyramid(path, config, ro);
         const std::string wm = read_spec(path).get_string_attribute("wrapmodes", "periodic,periodic");
         try {
@@ -275,8 +291,35 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         }
         if (t->levels.size() == 1 && warnings && t->levels[0].width * t->levels[0].height > 1)
             warnings->push_back(path + ": has no MIP levels, used at level 0 (make them with mipgen)");
-        textures[path] = std::move(t);
-    }
+        return (textures[key] = std::move(t)).get();
+    };
+    std::map<std::string, std::unique_ptr<Environment>> environments;
+    auto environment = [&](const std::string& path) -> const Environment* {
+        if (path.empty())
+            return nullptr;
+        auto it = environments.find(path);
+        if (it != environments.end())
+            return it->second.get();
+        ReadOptions ro;
+        ro.threads = opts.threads;
+        EnvironmentInput in = read_environment(path, "", false, config, ro);
+        auto e = std::make_unique<Environment>();
+        MipOptions mo;
+        mo.filter = FilterKind::Box;
+        mo.threads = opts.threads;
+        Image rgb = std::move(in.image);
+        if (in.layout == EnvLayout::Sphere && rgb.alpha_channel >= 0 && rgb.nchannels == 4) {
+            // Drop the disc's coverage alpha: the colour is what reflects.
+            Image c(rgb.width, rgb.height, 3);
+            for (size_t i = 0; i < c.npixels(); ++i)
+                for (size_t k = 0; k < 3; ++k)
+                    c.pixels[3 * i + k] = rgb.pixels[4 * i + k];
+            rgb = std::move(c);
+        }
+        e->map = std::make_unique<EnvironmentMap>(rgb, in.layout, mo);
+        e->eye_space = in.layout == EnvLayout::Sphere;
+        return (environments[path] = std::move(e)).get();
+    };
 
     // Geometry: transform, light (Gouraud), clip, project, set up.
     std::vector<DrawTriangle> tris;
@@ -295,7 +338,11 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             if (o.material.shading == Shading::Gouraud)
                 v.color = shade(sc, o.material, v.world, v.normal, cam.pos);
         }
-        const Texture* tex = o.material.texture.empty() ? nullptr : textures[o.material.texture].get();
+        const Texture* tex = texture(o.material.texture, false);
+        const Texture* bump = texture(!o.material.normal_map.empty() ? o.material.normal_map
+                                                                      : o.material.bump_slopes,
+                                      true);
+        const Environment* env = environment(o.material.environment);
         for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
             const Vertex &a = vs[size_t(m.tri[k])], &b = vs[size_t(m.tri[k + 1])], &c = vs[size_t(m.tri[k + 2])];
             V3d face_color(0, 0, 0);
@@ -303,12 +350,27 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 V3d fn = (b.world - a.world).cross(c.world - a.world);
                 face_color = shade(sc, o.material, (a.world + b.world + c.world) / 3.0, fn, cam.pos);
             }
+            TangentFrame frame{V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1)};
+            bool has_frame = false;
+            if (bump) {
+                auto st = [](const Vertex& v) { return Imath::V2d(v.stq.x / v.stq.z, v.stq.y / v.stq.z); };
+                try {
+                    frame = tangent_frame(a.world, b.world, c.world, st(a), st(b), st(c));
+                    has_frame = true;
+                } catch (const Error&) {
+                    // degenerate texture coordinates: no bump on this triangle
+                }
+            }
             const std::vector<Vertex> poly = clip_polygon({a, b, c});
             for (size_t i = 1; i + 1 < poly.size(); ++i) {
                 DrawTriangle d;
                 d.v = {poly[0], poly[i], poly[i + 1]};
                 d.object = &o;
                 d.texture = tex;
+                d.bump = bump;
+                d.env = env;
+                d.frame = frame;
+                d.has_frame = has_frame;
                 d.face_color = face_color;
                 ScreenVertex sv[3];
                 for (size_t j = 0; j < 3; ++j) {
@@ -388,6 +450,36 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             px[0] = float(S), px[1] = float(T);
                             return;
                         }
+                        Footprint fp;
+                        fp.dsdx = float((sx * q - s * qx) / (q * q));
+                        fp.dsdy = float((sy * q - s * qy) / (q * q));
+                        fp.dtdx = float((tx * q - tt * qx) / (q * q));
+                        fp.dtdy = float((ty * q - tt * qy) / (q * q));
+                        if (d.bump && d.has_frame) {
+                            // Bump mapping, per pixel (12.1.3).
+                            SampleOptions o = so;
+                            o.wrap = d.bump->wrap;
+                            const int bc = d.bump->levels[0].nchannels;
+                            if (size_t(bc) > texel.size())
+                                texel.resize(size_t(bc));
+                            sample(d.bump->levels, float(S), float(T), fp, o, texel.data());
+                            const double k = mat.bump_scale;
+                            if (!mat.normal_map.empty() && bc >= 3) {
+                                const V3d nt((texel[0] * 2 - 1) * k, (texel[1] * 2 - 1) * k, texel[2] * 2 - 1);
+                                TangentFrame f = d.frame;
+                                f.normal = normal;
+                                normal = tangent_to_surface(f, nt);
+                            } else if (bc >= 3) {
+                                // Blinn's perturbation (bump.h) of the face's
+                                // r_s x r_t, carried onto the smooth normal.
+                                const V3d& rs = d.frame.tangent;
+                                const V3d& rt = d.frame.bitangent;
+                                const V3d nf = rs.cross(rt);
+                                const V3d D = blinn_normal(rs, rt, texel[1] * k, texel[2] * k) - nf;
+                                const V3d nn = normal.length() > 0 ? normal.normalized() : normal;
+                                normal = nn * nf.length() + D;
+                            }
+                        }
                         V3d color(0, 0, 0);
                         if (mat.shading == Shading::Gouraud)
                             color = attr([](const Vertex& v) { return v.color; });
@@ -397,11 +489,6 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             color = shade(sc, mat, attr([](const Vertex& v) { return v.world; }), normal, cam.pos);
                         float lod = -1;
                         if (d.texture) {
-                            Footprint fp;
-                            fp.dsdx = float((sx * q - s * qx) / (q * q));
-                            fp.dsdy = float((sy * q - s * qy) / (q * q));
-                            fp.dtdx = float((tx * q - tt * qx) / (q * q));
-                            fp.dtdy = float((ty * q - tt * qy) / (q * q));
                             SampleOptions o = so;
                             o.wrap = d.texture->wrap;
                             const int tc = d.texture->levels[0].nchannels;
@@ -425,6 +512,48 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                                             color.z * (1 - ct.z) + cc.z * ct.z);
                                 break;
                             }
+                        }
+                        if (d.env && mat.reflectivity > 0) {
+                            // Environment reflection: R = V - 2 N (N.V), the
+                            // environment along R filtered over the angle R
+                            // turns from one pixel to the next.
+                            auto reflect = [&](const V3d& p, V3d n) {
+                                n = n.length() > 0 ? n.normalized() : V3d(0, 0, 1);
+                                const V3d v = (p - cam.pos).normalized();
+                                return v - n * (2 * n.dot(v));
+                            };
+                            V3d P, Px, Py;
+                            for (int k = 0; k < 3; ++k) {
+                                double dx, dy;
+                                P[k] = in.value(d.v[0].world[k], d.v[1].world[k], d.v[2].world[k], &dx, &dy);
+                                Px[k] = dx;
+                                Py[k] = dy;
+                            }
+                            V3d Nx, Ny;
+                            for (int k = 0; k < 3; ++k) {
+                                double dx, dy;
+                                in.value(d.v[0].normal[k], d.v[1].normal[k], d.v[2].normal[k], &dx, &dy);
+                                Nx[k] = dx;
+                                Ny[k] = dy;
+                            }
+                            const V3d R = reflect(P, normal);
+                            const V3d Rx = reflect(P + Px, normal + Nx), Ry = reflect(P + Py, normal + Ny);
+                            auto angle = [](const V3d& u, const V3d& w) {
+                                return std::atan2(u.cross(w).length(), u.dot(w));
+                            };
+                            const double foot = std::max(angle(R, Rx), angle(R, Ry));
+                            const V3d dir = d.env->eye_space ? V3d(R.dot(cam.x), R.dot(cam.y), R.dot(cam.z)) : R;
+                            float e[16];
+                            std::vector<float> eh;
+                            float* ev = e;
+                            if (d.env->map->nchannels() > 16) {
+                                eh.resize(size_t(d.env->map->nchannels()));
+                                ev = eh.data();
+                            }
+                            d.env->map->lookup(dir, foot, ev);
+                            const int ec = d.env->map->nchannels();
+                            const V3d E = ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
+                            color = color * (1 - mat.reflectivity) + E * mat.reflectivity;
                         }
                         if (opts.aov == Aov::MipLevel) {
                             px[0] = lod;

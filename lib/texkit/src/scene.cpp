@@ -158,13 +158,26 @@ SceneMaterial read_material(Node n, const std::string& dir) {
     m.diffuse = n.color("diffuse", m.diffuse);
     m.specular = n.color("specular", m.specular);
     m.shininess = n.number("shininess", m.shininess, 0, 1e4);
-    const std::string tex = n.string("texture", "");
-    if (!tex.empty()) {
-        m.texture = tex[0] == '/' ? tex : dir + tex;
+    // Asset paths are relative to the scene file's folder.
+    auto asset = [&](const std::string& key) {
+        const std::string name = n.string(key, "");
+        if (name.empty())
+            return name;
+        const std::string path = name[0] == '/' ? name : dir + name;
+        if (!file_exists(path))
+            n.fail("no such file '" + path + "'", key);
+        return path;
+    };
+    m.texture = asset("texture");
+    if (!m.texture.empty())
         m.texture_path = n.path("texture");
-        if (!file_exists(m.texture))
-            n.fail("no such file '" + m.texture + "'", "texture");
-    }
+    m.environment = asset("environment");
+    m.reflectivity = n.number("reflectivity", m.environment.empty() ? 0.0 : 1.0, 0, 1);
+    m.normal_map = asset("normal_map");
+    m.bump_slopes = asset("bump_slopes");
+    if (!m.normal_map.empty() && !m.bump_slopes.empty())
+        n.fail("give normal_map or bump_slopes, not both", "bump_slopes");
+    m.bump_scale = n.number("bump_scale", m.bump_scale, -1e6, 1e6);
     m.mode = n.word("mode", m.mode, kModes);
     m.blend_color = n.color("blend_color", m.blend_color);
     m.shading = n.word("shading", m.shading, kShadings);

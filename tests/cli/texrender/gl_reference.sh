@@ -3,7 +3,8 @@
 # 35 dB PSNR where the GL specification defines the result:
 #   - a trilinear-filtered checkerboard plane receding to the horizon;
 #   - a Gouraud-lit textured sphere (two lights, specular) with MODULATE,
-#     DECAL and BLEND, beside a flat-shaded cube.
+#     DECAL and BLEND, beside a flat-shaded cube;
+#   - a sphere reflecting a sphere map, and one reflecting a cube map.
 source "$TEXKIT_CLI_LIB"
 glref=${TEXKIT_GLREF:?}
 oiiotool --pattern checker:width=32:height=32 256x256 3 -d uint8 -o checker.png
@@ -40,6 +41,26 @@ JSON
   "$glref" "sphere_$mode.json" "gl_$mode.exr" || fail "glref $mode"
   texrender "sphere_$mode.json" -o "tr_$mode.exr" -d float
   psnr_at_least "gl_$mode.exr" "tr_$mode.exr" 35
+done
+# A mirror sphere reflecting a sphere map (GL_SPHERE_MAP, eye space) and a
+# cube map (GL_REFLECTION_MAP, world space) of an LDR sky (GL's 8-bit
+# textures clamp HDR; texrender does not).
+make_sky sky_hdr.exr 512
+oiiotool sky_hdr.exr --mulc 0.45 -o sky.exr
+spheremap sky.exr -o sky_sphere.exr --size 256
+spheremap sky.exr -o sky_cube.exr --layout cube --size 128
+for env in sky_sphere sky_cube; do
+  cat >"mirror_$env.json" <<JSON
+{
+  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+  "image": {"width": 200, "height": 200},
+  "objects": [{"type": "sphere", "scale": [2, 2, 2], "segments": 64,
+               "material": {"environment": "$env.exr", "shading": "phong"}}]
+}
+JSON
+  "$glref" "mirror_$env.json" "gl_$env.exr" || fail "glref $env"
+  texrender "mirror_$env.json" -o "tr_$env.exr" -d float
+  psnr_at_least "gl_$env.exr" "tr_$env.exr" 35
 done
 # The modes differ from each other (the comparison could not pass by
 # drawing the same thing every time).

@@ -40,6 +40,16 @@ struct SceneMaterial {
     TextureMode mode = TextureMode::Modulate;
     Imath::V3f blend_color{1, 1, 1};
     Shading shading = Shading::Gouraud;
+    // Environment reflection (12.1.1, 12.1.4-5): a sphere map (looked up in
+    // eye space, as GL_SPHERE_MAP) or a cube or lat-long map (world space),
+    // composited by weight: C = (1 - r) C + r E.
+    std::string environment;
+    double reflectivity = 0;
+    // Bump mapping (12.1.3): a tangent-space normal map, or bumpnormal's
+    // slopes (b_s, b_t), with a scale.
+    std::string normal_map;
+    std::string bump_slopes;
+    double bump_scale = 1;
 };
 
 struct SceneLight {
