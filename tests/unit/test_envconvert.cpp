@@ -155,3 +155,16 @@ TEST(EnvConvert, SphereMapBackToLatLongMatchesButBehind) {
         }
     EXPECT_GT(compared, 1500);
 }
+
+// A sphere map's alpha is the fraction of each texel inside the unit disc:
+// summed, the disc's area pi r^2 (r = half the size, in texels).
+TEST(EnvConvert, RimAlphaIsTheCoveredFraction) {
+    EnvConvertOptions o;
+    o.size = 64;
+    o.samples = 2;
+    const Image sph = render_environment(EnvironmentMap(latlong_of(64, 32), EnvLayout::LatLong), o);
+    double area = 0;
+    for (size_t i = 0; i < sph.npixels(); ++i)
+        area += sph.pixels[2 * i + 1];
+    EXPECT_NEAR(area, 3.14159265358979 * 32 * 32, 1.0);
+}

@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <iostream>
+#include <new>
 
 namespace texkit {
 
@@ -89,6 +90,10 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
         return 2;
     } catch (const Error& e) {
         std::cerr << name << ": error: " << e.message() << "\n";
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << name << ": error: out of memory (ask for a smaller output, or check the "
+                             "input's size)\n";
         return 1;
     } catch (const std::exception& e) {
         std::cerr << name << ": error: " << e.what() << "\n";

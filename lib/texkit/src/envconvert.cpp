@@ -162,10 +162,34 @@ Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) 
                                 sum[size_t(k)] += v[size_t(k)];
                         }
                     const double total = double(n) * n;
-                    for (int k = 0; k < ne; ++k)
-                        dst[k] = float(sum[size_t(k)] / total);  // premultiplied by coverage
+                    double coverage = inside / total;
+                    // (The disc is convex: a texel whose corners are all
+                    // inside is wholly inside.)
+                    Imath::V3d corner;
+                    if (alpha && (inside < n * n || !dirs.at(x, y, 0, 0, corner) || !dirs.at(x, y, 1, 0, corner) ||
+                                  !dirs.at(x, y, 0, 1, corner) || !dirs.at(x, y, 1, 1, corner))) {
+                        // A texel the rim crosses: its covered fraction from a
+                        // finer grid of point tests (no lookups), and its
+                        // colour the mean of the samples inside the disc.
+                        constexpr int kFine = 16;
+                        int in = 0;
+                        Imath::V3d d, first;
+                        for (int j = 0; j < kFine; ++j)
+                            for (int i = 0; i < kFine; ++i)
+                                if (dirs.at(x, y, (i + 0.5) / kFine, (j + 0.5) / kFine, d) && in++ == 0)
+                                    first = d;
+                        coverage = in / double(kFine * kFine);
+                        if (inside == 0 && in > 0) {
+                            env.lookup_lod(first, lod, v.data());
+                            for (int k = 0; k < ne; ++k)
+                                sum[size_t(k)] = v[size_t(k)];
+                            inside = 1;
+                        }
+                    }
+                    for (int k = 0; k < ne; ++k)  // premultiplied by coverage
+                        dst[k] = inside ? float(sum[size_t(k)] / inside * coverage) : 0.0f;
                     if (alpha)
-                        dst[nc - 1] = float(inside / total);
+                        dst[nc - 1] = float(coverage);
                 }
             const int done = rows_done += int(y1 - y0);
             if (o.progress) {

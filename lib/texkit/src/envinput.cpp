@@ -100,6 +100,38 @@ Image shaped_like(const Image& img, int w, int h) {
 
 }  // namespace
 
+namespace {
+
+// An environment is colour: an alpha channel is dropped. A sphere map's
+// alpha is its disc coverage (spheremap writes colour premultiplied by it),
+// so the colour is divided by it first; any other alpha leaves the colour
+// as it is over black.
+void drop_alpha(Image& img, bool unpremultiply) {
+    const int a = img.alpha_channel, nc = img.nchannels;
+    if (a < 0 || nc < 2)
+        return;
+    Image out(img.width, img.height, nc - 1);
+    for (size_t i = 0; i < img.npixels(); ++i) {
+        const float* p = &img.pixels[i * size_t(nc)];
+        float* q = &out.pixels[i * size_t(nc - 1)];
+        const float alpha = p[a];
+        for (int c = 0, k = 0; c < nc; ++c) {
+            if (c == a)
+                continue;
+            q[k++] = unpremultiply ? (alpha > 0 ? p[c] / alpha : 0.0f) : p[c];
+        }
+    }
+    for (int c = 0; c < nc; ++c)
+        if (c != a && c < int(img.channelnames.size()))
+            out.channelnames.push_back(img.channelnames[size_t(c)]);
+    if (out.channelnames.size() != size_t(nc - 1))
+        out.channelnames = default_channel_names(nc - 1);
+    out.alpha_channel = -1;
+    img = std::move(out);
+}
+
+}  // namespace
+
 Image cube_from_cross(const Image& cross, CrossLayout layout) {
     const int cols = cross_columns(layout), rows = cross_rows(layout);
     const int n = cross.width / cols;
@@ -140,13 +172,28 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
             if (face.width != face.height)
                 throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
                                       ": a cube face must be square");
-            if (f > 0 && (face.width != faces[0].width || face.nchannels != faces[0].nchannels))
-                throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
-                                      " with " + std::to_string(face.nchannels) + " channel(s), but " +
-                                      env.files[0] + " is " + std::to_string(faces[0].width) + "x" +
-                                      std::to_string(faces[0].height) + " with " +
-                                      std::to_string(faces[0].nchannels));
         }
+        // The faces must agree; the odd one out is the one named (the size
+        // and channel count most faces have is taken as meant).
+        auto shape = [](const Image& f) { return std::make_pair(f.width, f.nchannels); };
+        std::pair<int, int> common = shape(faces[0]);
+        int best = 0;
+        for (const Image& f : faces) {
+            const int votes = int(std::count_if(faces.begin(), faces.end(),
+                                                [&](const Image& g) { return shape(g) == shape(f); }));
+            if (votes > best)
+                best = votes, common = shape(f);
+        }
+        for (size_t f = 0; f < 6; ++f)
+            if (shape(faces[f]) != common)
+                throw Error(env.files[f], "is " + std::to_string(faces[f].width) + "x" +
+                                              std::to_string(faces[f].height) + " with " +
+                                              std::to_string(faces[f].nchannels) +
+                                              " channel(s); the other faces are " +
+                                              std::to_string(common.first) + "x" +
+                                              std::to_string(common.first) + " with " +
+                                              std::to_string(common.second) +
+                                              ": all six must be alike");
         const int n = faces[0].width;
         env.image = shaped_like(faces[0], n, 6 * n);
         for (size_t f = 0; f < 6; ++f)
@@ -154,6 +201,7 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
                       env.image.row(int(f) * n));
         env.layout = EnvLayout::Cube;
         env.form = EnvForm::Cube;
+        drop_alpha(env.image, false);
         return env;
     }
     env.files = {input};
@@ -163,10 +211,20 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
                                  : parse_word(kEnvFormWords, form_word, "--input-layout");
     if (env.form == EnvForm::Sphere)
         env.view = spec.get_string_attribute("texkit:view");
-    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))
+    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere)) {
+        // One face of six, named as exrenvmap names them?
+        for (const auto& w : kCubeFaceWords) {
+            const auto at = input.rfind(w.word);
+            if (at != std::string::npos) {
+                std::string pattern = input;
+                pattern.replace(at, 2, "%");
+                throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
+            }
+        }
         throw Error(input, "is a " + std::string(word_of(kEnvFormWords, env.form)) +
                                " map, not a cube map (spheremap takes it; or name the form "
                                "with --input-layout)");
+    }
     try {
         switch (env.form) {
         case EnvForm::LatLong: env.layout = EnvLayout::LatLong; break;
@@ -197,6 +255,7 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     } catch (const Error& e) {
         throw Error(input, e.what());
     }
+    drop_alpha(env.image, env.layout == EnvLayout::Sphere);
     return env;
 }
 

@@ -187,7 +187,7 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
             if (config.resolve(r.from).empty())
                 throw Error(path, "its colour space '" + r.from +
                                       "' is not in the OCIO config; say what it is with "
-                                      "--colorspace NAME, or use --data");
+                                      "--colorspace NAME");
         }
         if (config.is_data(r.from))
             r.from.clear();

@@ -307,16 +307,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         MipOptions mo;
         mo.filter = FilterKind::Box;
         mo.threads = opts.threads;
-        Image rgb = std::move(in.image);
-        if (in.layout == EnvLayout::Sphere && rgb.alpha_channel >= 0 && rgb.nchannels == 4) {
-            // Drop the disc's coverage alpha: the colour is what reflects.
-            Image c(rgb.width, rgb.height, 3);
-            for (size_t i = 0; i < c.npixels(); ++i)
-                for (size_t k = 0; k < 3; ++k)
-                    c.pixels[3 * i + k] = rgb.pixels[4 * i + k];
-            rgb = std::move(c);
-        }
-        e->map = std::make_unique<EnvironmentMap>(rgb, in.layout, mo);
+        e->map = std::make_unique<EnvironmentMap>(in.image, in.layout, mo);  // alpha dropped
         e->eye_space = in.layout == EnvLayout::Sphere;
         return (environments[path] = std::move(e)).get();
     };

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 namespace texkit {
@@ -104,6 +105,12 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         throw UsageError("INPUT", "no input environment named");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
+    // Six face files when a cube goes to a % pattern, as exrenvmap writes them.
+    const bool six = o.layout == EnvLayout::Cube && is_face_pattern(o.output);
+    const std::vector<std::string> outputs =
+        six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    if (is_face_pattern(o.output) && !six)
+        throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
     check_flat_format(o.output);
     if (o.size < 1 || o.size > 16384)
         throw UsageError("--size", "must be between 1 and 16384");
@@ -130,10 +137,21 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
                                                  "' is not a colour space of the OCIO config");
     const std::vector<std::string> inputs =
         is_face_pattern(o.input) ? cube_face_files(o.input) : std::vector<std::string>{o.input};
-    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
+    std::vector<std::string> targets = outputs;
+    targets.push_back(o.common.depfile);
+    refuse_overwriting_inputs(targets, inputs);
+    {
+        // The output's size against --max-gib, before any work.
+        const int64_t side = o.size, w = o.layout == EnvLayout::LatLong ? 2 * side : side;
+        const int64_t h = o.layout == EnvLayout::Cube ? 6 * side : side;
+        const int64_t bytes = w * h * 5 * int64_t(sizeof(float));  // up to 4 channels + coverage
+        if (bytes > o.common.limits.max_bytes)
+            throw UsageError("--size", std::to_string(o.size) + " makes a " + std::to_string(w) + "x" +
+                                           std::to_string(h) + " map, over the --max-gib limit");
+    }
 
     // 2. The environment.
-    Progress progress("spheremap", o.common.progress || Progress::stderr_is_terminal());
+    Progress progress(o.tool, o.common.progress || Progress::stderr_is_terminal());
     progress.update("reading", 0, 1);
     ReadOptions ro;
     ro.limits = o.common.limits;
@@ -160,10 +178,13 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     Provenance prov{o.tool, kVersion,
                     o.canonical() + (in.view.empty() ? "" : " inview=" + in.view) + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
                     hash_pixels(img)};
-    if (o.common.update && up_to_date(o.output, deps, prov)) {
+    bool fresh = o.common.update;
+    for (const auto& f : outputs)
+        fresh = fresh && up_to_date(f, deps, prov);
+    if (fresh) {
         log.info(o.output + ": up to date");
         if (!o.common.depfile.empty())
-            write_depfile(o.common.depfile, {o.output}, deps);
+            write_depfile(o.common.depfile, outputs, deps);
         return;
     }
     NonFinite bad = find_nonfinite(img);
@@ -221,8 +242,35 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
           << view.up.x << "," << view.up.y << "," << view.up.z;
         attrs.attribute("texkit:view", v.str());
     }
+    // How a texture lookup should wrap it: longitude around, latitude and
+    // faces clamped.
+    attrs.attribute("wrapmodes", o.layout == EnvLayout::LatLong ? "periodic,clamp" : "clamp,clamp");
     attrs.attribute("texkit:colorspace", out_cs);
     prov.add_to(attrs);
+    if (six) {
+        // One face a file: the face's rows of the W x 6W image.
+        std::vector<std::unique_ptr<AtomicFile>> files;
+        std::vector<AtomicFile*> ptrs;
+        OIIO::ParamValueList face_attrs = attrs;
+        face_attrs.remove("textureformat");
+        face_attrs.attribute("textureformat", "Plain Texture");
+        for (size_t f = 0; f < 6; ++f) {
+            const int n = out.width;
+            Image face(n, n, out.nchannels);
+            face.channelnames = out.channelnames;
+            face.alpha_channel = out.alpha_channel;
+            std::copy(out.row(int(f) * n), out.row(int(f) * n) + size_t(n) * n * out.nchannels,
+                      face.pixels.begin());
+            face_attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
+            files.push_back(std::make_unique<AtomicFile>(outputs[f]));
+            write_flat(files.back()->temp_path(), outputs[f], face, config, type, out_cs, false, face_attrs);
+            ptrs.push_back(files.back().get());
+        }
+        commit_with_depfile(ptrs, o.common.depfile, deps);
+        log.info(o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
+                 std::to_string(out.width));
+        return;
+    }
     AtomicFile main(o.output);
     write_flat(main.temp_path(), o.output, out, config, type, out_cs, false, attrs);
     commit_with_depfile(main, o.common.depfile, deps);

@@ -28,7 +28,7 @@ expect_no_temporaries
 oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d half -o face_-Y.exr
 expect_exit 1 cubemap2sphere 'face_%.exr' -o out.exr
 expect_one_line_error cubemap2sphere 'face_-Y.exr'
-grep -q "16x16" err.txt || fail "the error does not say the size expected"
+grep -q "the other faces are 16x16" err.txt || fail "the error does not say the size expected: $(cat err.txt)"
 expect_no_file out.exr
 # A face that is not square.
 oiiotool --pattern constant:color=0.5,0.5,0.5 16x8 3 -d half -o face_-Y.exr
@@ -46,3 +46,9 @@ expect_exit 1 cubemap2sphere ll.exr -o out.exr
 expect_one_line_error cubemap2sphere ll.exr
 grep -q "spheremap" err.txt || fail "no hint at spheremap"
 expect_no_file out.exr
+# One face of six named alone: the error says how to name all six.
+expect_exit 1 cubemap2sphere 'face_+X.exr' -o out.exr
+grep -q "face_%.exr" err.txt || fail "no hint at the % pattern: $(cat err.txt)"
+# A huge --size is refused before any work.
+expect_exit 2 cubemap2sphere 'face_%.exr' -o out.exr --size 16384 --layout cube
+grep -q -- "--max-gib" err.txt || fail "no word of --max-gib: $(cat err.txt)"

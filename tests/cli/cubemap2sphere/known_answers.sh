@@ -55,3 +55,18 @@ cubemap2sphere 'face_%.exr' -o t2.exr -u -v 2>log.txt
 grep -q "up to date" log.txt || fail "-u did not skip"
 cubemap2sphere 'face_%.exr' -o t3.exr --depfile t3.d
 grep -q 'face_-Z.exr' t3.d || fail "the depfile lists no faces"
+# A cube to a % pattern writes six face files, as exrenvmap does, and
+# exrenvmap reads them back: its lat-long of our faces matches ours.
+cubemap2sphere cube.exr -o 'out_%.exr' --layout cube --size 32 -d float --depfile six.d
+for f in +X -X +Y -Y +Z -Z; do
+  iinfo "out_$f.exr" | grep -q "32 x   32" || fail "out_$f.exr: $(iinfo "out_$f.exr" 2>&1)"
+done
+grep -q 'out_-Z.exr' six.d || fail "the depfile lists no faces"
+exrenvmap -l -w 64 'out_%.exr' exr_from_faces.exr >/dev/null 2>&1 || fail "exrenvmap cannot read our faces"
+cubemap2sphere cube.exr -o our_ll32.exr --layout latlong --size 32 -d float
+oiiotool exr_from_faces.exr --cut 64x24+0+4 -o a_mid.exr
+oiiotool our_ll32.exr --cut 64x24+0+4 -o b_mid.exr
+idiff_ok a_mid.exr b_mid.exr -fail 0.03 -failpercent 2
+# A pattern with another layout is a usage error.
+expect_exit 2 cubemap2sphere cube.exr -o 'x_%.exr'
+expect_no_file 'x_%.exr' 'x_+X.exr'

@@ -48,3 +48,13 @@ spheremap sky_look_z.exr -o sky_back.exr --layout latlong --size 128 -d float
 oiiotool sky_back.exr --ch R,G,B --cut 48x48+40+40 -o back_sun.exr
 oiiotool sky.exr --cut 48x48+40+40 -o orig_sun.exr
 idiff_ok back_sun.exr orig_sun.exr -fail 0.03
+# An input's alpha is not carried along: a sphere map of ours (RGBA, alpha
+# the disc coverage) made into a sphere map again is RGBA, not five
+# channels; as a lat-long it is RGB. A grey+alpha input gives Y,A.
+spheremap sky_look_z.exr -o again.exr --size 64
+iinfo -v again.exr | grep -q "channel list: R, G, B, A$" || fail "again.exr: $(iinfo -v again.exr | grep 'channel list')"
+spheremap sky_look_z.exr -o again_ll.exr --layout latlong --size 32
+iinfo -v again_ll.exr | grep -q "channel list: R, G, B$" || fail "again_ll.exr: $(iinfo -v again_ll.exr | grep 'channel list')"
+oiiotool --pattern constant:color=0.5,1 64x32 2 --chnames Y,A -d uint8 -o ya.png
+spheremap ya.png -o ya_sphere.exr --size 32
+iinfo -v ya_sphere.exr | grep -q "channel list: Y, A$" || fail "ya_sphere.exr: $(iinfo -v ya_sphere.exr | grep 'channel list')"
