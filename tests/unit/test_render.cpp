@@ -85,3 +85,28 @@ TEST(Render, DepthAndCoverage) {
     for (size_t i = 0; i < d.npixels(); ++i)
         ASSERT_NEAR(d.pixels[i], 3.0f, 1e-6);
 }
+
+// Watertight: from inside a closed sphere every pixel sees the sphere, for
+// views in many directions (shared edges leave no cracks, whatever the
+// clipping and the fill rule make of them).
+TEST(Render, ClosedMeshesHaveNoCracks) {
+    Scene s;
+    s.image.width = s.image.height = 33;
+    s.camera.position = {0, 0, 0};
+    s.camera.fov = 90;
+    SceneObject sphere;
+    sphere.kind = SceneObject::Kind::Sphere;
+    sphere.transform.setScale(Imath::V3d(0.5, 0.5, 0.5));
+    sphere.material.diffuse = {0.5f, 0.5f, 0.5f};
+    s.objects.push_back(sphere);
+    RenderOptions o;
+    const Imath::V3d dirs[] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {1, 2, 3}, {-2, 1, 0.5}, {0.3, -1, 0.1}};
+    for (const auto& d : dirs) {
+        s.camera.look_at = d;
+        s.camera.up = std::abs(d.y) > 0.9 * d.length() ? Imath::V3d(1, 0, 0) : Imath::V3d(0, 1, 0);
+        const Image img = render_scene(s, ColorConfig(""), o);
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                ASSERT_EQ(img.at(x, y)[0], 0.5f) << "looking along " << d << ": a crack at " << x << "," << y;
+    }
+}

@@ -2,6 +2,7 @@
 // pipeline of texkit/render.h. This file only parses the command line and
 // writes the image.
 #include "texkit/atomic.h"
+#include "texkit/envinput.h"
 #include "texkit/cli.h"
 #include "texkit/files.h"
 #include "texkit/imageio.h"
@@ -9,9 +10,30 @@
 #include "texkit/render.h"
 #include "texkit/scene.h"
 
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+// "X,Y,Z" -> a point; UsageError(option) otherwise.
+Imath::V3d parse_point(const std::string& text, const std::string& option) {
+    double v[3];
+    char c1 = 0, c2 = 0, extra = 0;
+    std::istringstream in(text);
+    in >> v[0] >> c1 >> v[1] >> c2 >> v[2];
+    if (!in || c1 != ',' || c2 != ',' || (in >> extra) || !std::isfinite(v[0]) ||
+        !std::isfinite(v[1]) || !std::isfinite(v[2]))
+        throw texkit::UsageError(option, "'" + text + "' is not X,Y,Z");
+    return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace texkit;
-    std::string scene_path, output, aov = "beauty", sampling = "trilinear", datatype;
+    std::string scene_path, output, aov = "beauty", sampling = "trilinear", datatype, cubemap_at;
+    std::vector<std::string> exclude;
+    int face_size = 0;
     CommonOptions common;
     CLI::App app{"Renders the JSON scene SCENE (see texrender(5)) with a scanline z-buffer "
                  "rasteriser: perspective-correct texture coordinates, Williams' MIP level "
@@ -34,6 +56,14 @@ int main(int argc, char** argv) {
                    "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "
                    "float for .tif)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    app.add_option("--cubemap-at", cubemap_at,
+                   "Render the six 90-degree views from the point X,Y,Z as a cube map (OpenEXR's "
+                   "faces): one W x 6W file, or six files when OUTPUT has a %")
+        ->group("Cube maps");
+    app.add_option("--exclude", exclude, "Leave out the object of this name (repeatable)")
+        ->group("Cube maps");
+    app.add_option("--size", face_size, "Cube faces of SIZE x SIZE (default: the scene's image height)")
+        ->group("Cube maps");
     add_common_options(app, common);
     return run_tool("texrender", app, argc, argv, [&] {
         const Log log("texrender", common.quiet, common.verbose);
@@ -50,7 +80,14 @@ int main(int argc, char** argv) {
             throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
         if (!exr && type.basetype == OIIO::TypeDesc::HALF)
             type = OIIO::TypeDesc::FLOAT;
-        refuse_overwriting_inputs({output}, {scene_path});
+        if (is_face_pattern(output) && cubemap_at.empty())
+            throw UsageError("-o", "a % pattern names six cube faces; use it with --cubemap-at");
+        const std::vector<std::string> outputs =
+            is_face_pattern(output) ? cube_face_files(output) : std::vector<std::string>{output};
+        refuse_overwriting_inputs(outputs, {scene_path});
+        if (!cubemap_at.empty() && face_size < 0)
+            throw UsageError("--size", "must be at least 2");
+        const Imath::V3d at = cubemap_at.empty() ? Imath::V3d(0, 0, 0) : parse_point(cubemap_at, "--cubemap-at");
         const Scene scene = load_scene(scene_path);
         ColorConfig config(common.colorconfig);
         RenderOptions ro;
@@ -67,7 +104,10 @@ int main(int argc, char** argv) {
             }
         };
         std::vector<std::string> warnings;
-        const Image img = render_scene(scene, config, ro, &warnings);
+        const bool cube = !cubemap_at.empty();
+        const Image img = cube ? render_cube_faces(scene, at, face_size ? face_size : scene.image.height,
+                                                   exclude, config, ro, &warnings)
+                               : render_scene(scene, config, ro, &warnings);
         progress.finish();
         for (const auto& w : warnings)
             log.warn(w);
@@ -78,6 +118,12 @@ int main(int argc, char** argv) {
         OIIO::ParamValueList attrs;
         attrs.attribute("texkit:tool", "texrender");
         attrs.attribute("texkit:aov", aov);
+        if (cube) {
+            write_cube(img, output, config, type, cs, attrs, "", {});
+            log.info(output + ": a cube map of faces " + std::to_string(img.width) + "x" +
+                     std::to_string(img.width) + " from " + cubemap_at);
+            return;
+        }
         AtomicFile out(output);
         write_flat(out.temp_path(), output, img, config, type, cs, data, attrs);
         out.commit();

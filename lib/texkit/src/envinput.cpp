@@ -1,13 +1,16 @@
 #include "texkit/envinput.h"
 
+#include "texkit/atomic.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
+#include "texkit/provenance.h"
 
 #include <OpenEXR/ImfEnvmapAttribute.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
 
 #include <algorithm>
+#include <memory>
 
 namespace texkit {
 
@@ -154,6 +157,36 @@ Image cross_from_cube(const Image& cube, CrossLayout layout) {
     for (const auto& w : kCubeFaceWords)
         move_face(cube, cross, layout, w.value, true);
     return cross;
+}
+
+void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
+                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                const std::string& depfile, const std::vector<std::string>& deps) {
+    const int n = cube.width;
+    attrs.attribute("wrapmodes", "clamp,clamp");
+    attrs.attribute("texkit:envmap", "cube");
+    if (!is_face_pattern(output)) {
+        attrs.attribute("textureformat", "CubeFace Environment");
+        AtomicFile file(output);
+        write_flat(file.temp_path(), output, cube, config, type, colorspace, false, attrs);
+        commit_with_depfile(file, depfile, deps);
+        return;
+    }
+    // One face a file: the face's rows of the N x 6N image.
+    const std::vector<std::string> names = cube_face_files(output);
+    std::vector<std::unique_ptr<AtomicFile>> files;
+    std::vector<AtomicFile*> ptrs;
+    attrs.attribute("textureformat", "Plain Texture");
+    for (size_t f = 0; f < 6; ++f) {
+        Image face = shaped_like(cube, n, n);
+        std::copy(cube.row(int(f) * n), cube.row(int(f) * n) + size_t(n) * n * cube.nchannels,
+                  face.pixels.begin());
+        attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
+        files.push_back(std::make_unique<AtomicFile>(names[f]));
+        write_flat(files.back()->temp_path(), names[f], face, config, type, colorspace, false, attrs);
+        ptrs.push_back(files.back().get());
+    }
+    commit_with_depfile(ptrs, depfile, deps);
 }
 
 EnvironmentInput read_environment(const std::string& input, const std::string& form_word,

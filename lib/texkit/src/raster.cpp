@@ -6,20 +6,39 @@ TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
                              const ScreenVertex& p2, int width, int height) {
     TriangleSetup t;
     t.v = {p0, p1, p2};
-    // Twice the signed area; l_k is the area of the sub-triangle opposite
-    // vertex k over the whole.
+    // Snap to 1/256 pixel (clamped far outside any image: the guard band).
+    constexpr double kLimit = double(1LL << 40);
+    for (size_t k = 0; k < 3; ++k) {
+        if (!std::isfinite(t.v[k].x) || !std::isfinite(t.v[k].y))
+            return t;
+        t.X[k] = std::llround(std::clamp(t.v[k].x * 256.0, -kLimit, kLimit));
+        t.Y[k] = std::llround(std::clamp(t.v[k].y * 256.0, -kLimit, kLimit));
+    }
+    const __int128 area2 = __int128(t.X[1] - t.X[0]) * (t.Y[2] - t.Y[0]) -
+                           __int128(t.X[2] - t.X[0]) * (t.Y[1] - t.Y[0]);
+    if (area2 == 0)
+        return t;
+    t.positive = area2 > 0;
+    // Interpolation from the exact vertices (coverage is the snapped
+    // triangle's; at its edges l may dip below 0 by 1/512 pixel's worth):
+    // l_k is the area of the sub-triangle opposite vertex k over the whole,
+    // a plane through the other two vertices, 1 at vertex k.
     const double area = (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
     if (!(area != 0) || !std::isfinite(area))
         return t;
     for (int k = 0; k < 3; ++k) {
-        const ScreenVertex& q = t.v[size_t((k + 1) % 3)];
-        const ScreenVertex& r = t.v[size_t((k + 2) % 3)];
-        // l_k(x, y) = ((r.x - q.x)(y - q.y) - (x - q.x)(r.y - q.y)) ... as a
-        // plane through q and r, 1 at vertex k.
-        const double a = (q.y - r.y) / area, b = (r.x - q.x) / area;
+        const size_t q = size_t((k + 1) % 3), r = size_t((k + 2) % 3);
+        const double qx = t.v[q].x, qy = t.v[q].y, rx = t.v[r].x, ry = t.v[r].y;
+        const double a = (qy - ry) / area, b = (rx - qx) / area;
         t.a[size_t(k)] = a;
         t.b[size_t(k)] = b;
-        t.c[size_t(k)] = -(a * q.x + b * q.y);
+        t.c[size_t(k)] = -(a * qx + b * qy);
+        // Top-left: a left edge has the inside to its right (a > 0); a top
+        // edge is horizontal with the inside below it (b > 0, y down).
+        const long long dy = t.Y[q] - t.Y[r], dx = t.X[r] - t.X[q];
+        const int sa = (dy > 0) - (dy < 0), sb = (dx > 0) - (dx < 0);
+        const int sign = t.positive ? 1 : -1;
+        t.inclusive[size_t(k)] = sa * sign > 0 || (sa == 0 && sb * sign > 0);
     }
     // Pixel bounds: centres inside the vertices' box.
     const double minx = std::min({p0.x, p1.x, p2.x}), maxx = std::max({p0.x, p1.x, p2.x});

@@ -2,6 +2,7 @@
 
 #include "texkit/bump.h"
 #include "texkit/envinput.h"
+#include "texkit/envmap.h"
 #include "texkit/envsample.h"
 #include "texkit/error.h"
 #include "texkit/imageio.h"
@@ -15,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <tuple>
 
 namespace texkit {
 
@@ -111,7 +113,13 @@ Mesh make_mesh(const SceneObject& o) {
             for (int i = 0; i <= nu; ++i) {
                 const double s = double(i) / nu, t = double(j) / nv;
                 const double lon = 2 * M_PI * s, lat = M_PI * (t - 0.5);
-                const V3d d(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat));
+                V3d d(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat));
+                // Exactly the same points on the seam and at the poles, so
+                // that the triangles meeting there share their edges' bits.
+                if (i == nu)
+                    d = V3d(0, d.y, std::cos(lat));
+                if (j == 0 || j == nv)
+                    d = V3d(0, j == 0 ? -1 : 1, 0);
                 m.p.push_back(d * 0.5);
                 m.n.push_back(d);
                 m.stq.emplace_back(s, t, 1);
@@ -251,8 +259,13 @@ std::vector<Vertex> clip_polygon(std::vector<Vertex> poly) {
             const double da = dist(a), db = dist(b);
             if (da >= 0)
                 out.push_back(a);
-            if ((da >= 0) != (db >= 0))
-                out.push_back(lerp(a, b, da / (da - db)));
+            if ((da >= 0) != (db >= 0)) {
+                // The same edge clipped in two triangles must give the same
+                // bits, whichever way round they walk it: no cracks.
+                const bool ab = std::make_tuple(a.clip.x, a.clip.y, a.clip.z, a.clip.w) <
+                                std::make_tuple(b.clip.x, b.clip.y, b.clip.z, b.clip.w);
+                out.push_back(ab ? lerp(a, b, da / (da - db)) : lerp(b, a, db / (db - da)));
+            }
         }
         poly.swap(out);
         if (poly.empty())
@@ -576,6 +589,47 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 out.at(x, y)[c] = float(sum / (ns * ns));
             }
     return out;
+}
+
+Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
+                        const std::vector<std::string>& exclude, const ColorConfig& config,
+                        const RenderOptions& opts, std::vector<std::string>* warnings) {
+    if (size < 2)
+        throw UsageError("--size", "a cube face needs at least 2x2 pixels");
+    Scene sc = scene;
+    for (const std::string& name : exclude) {
+        const auto it = std::find_if(sc.objects.begin(), sc.objects.end(),
+                                     [&](const SceneObject& o) { return o.name == name; });
+        if (it == sc.objects.end())
+            throw UsageError("--exclude", "no object is named '" + name + "' in " + scene.path);
+        sc.objects.erase(it);
+    }
+    const int n = size;
+    Image cube(n, 6 * n, opts.aov == Aov::Depth || opts.aov == Aov::MipLevel ? 1
+                         : opts.aov == Aov::Uv                             ? 2
+                                                                           : 3);
+    for (int f = 0; f < 6; ++f) {
+        // The face's pixel -> direction map is affine (envmap.h): centre C,
+        // A per column to the right, B per row down.
+        auto dir = [&](double mx, double my) {
+            CubeFace face;
+            Imath::V2d pos;
+            cube_face_of_pixel(Imath::V2d(mx, my + f * n), n, face, pos);
+            return cube_direction(face, pos, n);
+        };
+        const V3d c = dir((n - 1) / 2.0, (n - 1) / 2.0);
+        const V3d b = dir(0, 1) - dir(0, 0);
+        sc.camera.position = at;
+        sc.camera.look_at = at + c;
+        sc.camera.up = -b;
+        sc.camera.orthographic = false;
+        sc.camera.fov = 2 * std::atan(double(n) / (n - 1)) * 180.0 / M_PI;
+        sc.image.width = sc.image.height = n;
+        const Image face = render_scene(sc, config, opts, f == 0 ? warnings : nullptr);
+        std::copy(face.pixels.begin(), face.pixels.end(), cube.row(f * n));
+    }
+    cube.channelnames = default_channel_names(cube.nchannels);
+    return cube;
 }
 
 }  // namespace texkit

@@ -247,28 +247,12 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     attrs.attribute("wrapmodes", o.layout == EnvLayout::LatLong ? "periodic,clamp" : "clamp,clamp");
     attrs.attribute("texkit:colorspace", out_cs);
     prov.add_to(attrs);
-    if (six) {
-        // One face a file: the face's rows of the W x 6W image.
-        std::vector<std::unique_ptr<AtomicFile>> files;
-        std::vector<AtomicFile*> ptrs;
-        OIIO::ParamValueList face_attrs = attrs;
-        face_attrs.remove("textureformat");
-        face_attrs.attribute("textureformat", "Plain Texture");
-        for (size_t f = 0; f < 6; ++f) {
-            const int n = out.width;
-            Image face(n, n, out.nchannels);
-            face.channelnames = out.channelnames;
-            face.alpha_channel = out.alpha_channel;
-            std::copy(out.row(int(f) * n), out.row(int(f) * n) + size_t(n) * n * out.nchannels,
-                      face.pixels.begin());
-            face_attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
-            files.push_back(std::make_unique<AtomicFile>(outputs[f]));
-            write_flat(files.back()->temp_path(), outputs[f], face, config, type, out_cs, false, face_attrs);
-            ptrs.push_back(files.back().get());
-        }
-        commit_with_depfile(ptrs, o.common.depfile, deps);
-        log.info(o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
-                 std::to_string(out.width));
+    if (o.layout == EnvLayout::Cube) {
+        write_cube(out, o.output, config, type, out_cs, attrs, o.common.depfile, deps);
+        log.info(six ? o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
+                           std::to_string(out.width)
+                     : o.output + ": a cube map, " + std::to_string(out.width) + "x" +
+                           std::to_string(out.height));
         return;
     }
     AtomicFile main(o.output);

@@ -42,6 +42,14 @@ EnvForm detect_form(const OIIO::ImageSpec& spec, const std::string& path);
 Image cube_from_cross(const Image& cross, CrossLayout layout);
 Image cross_from_cube(const Image& cube, CrossLayout layout);
 
+// Writes a cube image (N x 6N) to output: one OpenEXR-style cube file, or,
+// when output is a % pattern, six face files (as exrenvmap writes them),
+// with attrs (textureformat "CubeFace Environment" on the one file) and
+// the depfile, all committed together. Outputs go through write_flat.
+void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
+                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                const std::string& depfile, const std::vector<std::string>& deps);
+
 struct EnvironmentInput {
     Image image;                     // linear; a cube is N x 6N whatever the form
     EnvLayout layout = EnvLayout::LatLong;

@@ -3,6 +3,10 @@
 //
 // Screen space: x to the right and y down, in pixels; pixel (i, j) covers
 // [i, i+1) x [j, j+1) and is sampled at its centre (i + 1/2, j + 1/2).
+// Vertices are snapped to 1/256 of a pixel and coverage is decided with
+// exact integer edge functions (as Direct3D's 8 bits of sub-pixel precision):
+// triangles that share a vertex or an edge decide every tie the same way, so
+// a closed mesh is watertight.
 // A pixel belongs to a triangle when its centre is inside, or on an edge that
 // is a top edge (horizontal, the other vertex below it) or a left edge: the
 // top-left rule of Direct3D and OpenGL implementations, so that two triangles
@@ -30,6 +34,11 @@ struct ScreenVertex {
 
 struct TriangleSetup {
     std::array<ScreenVertex, 3> v;
+    // Snapped vertices (1/256 pixel) and, per edge k (opposite vertex k),
+    // whether pixels exactly on it are in.
+    std::array<long long, 3> X{}, Y{};
+    std::array<bool, 3> inclusive{};
+    bool positive = true;  // orientation of the snapped triangle
     // l_k(x, y) = a[k] x + b[k] y + c[k].
     std::array<double, 3> a{}, b{}, c{};
     bool empty = true;
@@ -42,31 +51,37 @@ TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
 
 // Visits every pixel the triangle covers: fragment(x, y, l) with l[3] the
 // barycentrics at the pixel centre.
+// The edge function of edge k at sub-pixel point (px, py), exact, with the
+// sign making the inside positive.
+inline __int128 edge_value(const TriangleSetup& t, int k, long long px, long long py) {
+    const size_t q = size_t((k + 1) % 3), r = size_t((k + 2) % 3);
+    const __int128 e = __int128(t.X[r] - t.X[q]) * (py - t.Y[q]) - __int128(t.Y[r] - t.Y[q]) * (px - t.X[q]);
+    return t.positive ? e : -e;
+}
+
+// Visits every pixel the triangle covers: fragment(x, y, l) with l[3] the
+// barycentrics at the pixel centre.
 template <class Fragment>
 void rasterize(const TriangleSetup& t, Fragment&& fragment) {
     if (t.empty)
         return;
-    // Which edges are top or left: their pixels on the edge are in. Edge k
-    // is opposite vertex k; l_k == 0 on it.
-    std::array<bool, 3> inclusive{};
-    for (int k = 0; k < 3; ++k) {
-        // On edge k, l_k grows toward the inside with gradient (a, b). A left
-        // edge has the inside to its right (a > 0); a top edge is
-        // horizontal (a == 0) with the inside below it (b > 0, y down).
-        inclusive[size_t(k)] = t.a[size_t(k)] > 0 || (t.a[size_t(k)] == 0 && t.b[size_t(k)] > 0);
-    }
     for (int y = t.y0; y <= t.y1; ++y) {
         const double py = y + 0.5;
+        const long long sy = (2LL * y + 1) * 128;
         for (int x = t.x0; x <= t.x1; ++x) {
-            const double px = x + 0.5;
-            double l[3];
+            const long long sx = (2LL * x + 1) * 128;
             bool in = true;
             for (int k = 0; k < 3 && in; ++k) {
-                l[k] = t.a[size_t(k)] * px + t.b[size_t(k)] * py + t.c[size_t(k)];
-                in = l[k] > 0 || (l[k] == 0 && inclusive[size_t(k)]);
+                const __int128 e = edge_value(t, k, sx, sy);
+                in = e > 0 || (e == 0 && t.inclusive[size_t(k)]);
             }
-            if (in)
-                fragment(x, y, static_cast<const double*>(l));
+            if (!in)
+                continue;
+            const double px = x + 0.5;
+            double l[3];
+            for (int k = 0; k < 3; ++k)
+                l[k] = t.a[size_t(k)] * px + t.b[size_t(k)] * py + t.c[size_t(k)];
+            fragment(x, y, static_cast<const double*>(l));
         }
     }
 }

@@ -57,4 +57,14 @@ Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
 Image render_scene(const Scene& scene, const ColorConfig& config, const RenderOptions& opts,
                    std::vector<std::string>* warnings = nullptr);
 
+// The six 90-degree views from a point (12.1.5) as one OpenEXR cube image of
+// faces size x size (W x 6W, +X, -X, +Y, -Y, +Z, -Z, each face oriented and
+// sampled as envmap.h's cube_direction says: pixel centres on the face
+// edges, so each view spans 2 atan(size / (size - 1)), a little over 90
+// degrees). Objects named in exclude are left out (the object the map is
+// for). Throws Error naming an unknown excluded name.
+Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
+                        const std::vector<std::string>& exclude, const ColorConfig& config,
+                        const RenderOptions& opts, std::vector<std::string>* warnings = nullptr);
+
 }  // namespace texkit

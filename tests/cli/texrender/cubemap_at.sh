@@ -1,0 +1,46 @@
+# texrender --cubemap-at renders the six 90-degree views from a point as
+# OpenEXR's cube faces: each face's centre shows the object along its axis,
+# and a marker along (2, 1, 0) lands where envmap.h's mapping puts that
+# direction (+X face, column 16, row 8 of 33). The faces come as one cube
+# file or six % files, and cubemap2sphere reads both the same.
+source "$TEXKIT_CLI_LIB"
+cat >six.json <<'JSON'
+{
+  "image": {"width": 64, "height": 64},
+  "objects": [
+    {"name": "px", "type": "cube", "translate": [5, 0, 0], "scale": [2, 2, 2], "material": {"diffuse": [1, 0, 0]}},
+    {"name": "nx", "type": "cube", "translate": [-5, 0, 0], "scale": [2, 2, 2], "material": {"diffuse": [0, 1, 0]}},
+    {"name": "py", "type": "cube", "translate": [0, 5, 0], "scale": [2, 2, 2], "material": {"diffuse": [0, 0, 1]}},
+    {"name": "ny", "type": "cube", "translate": [0, -5, 0], "scale": [2, 2, 2], "material": {"diffuse": [1, 1, 0]}},
+    {"name": "pz", "type": "cube", "translate": [0, 0, 5], "scale": [2, 2, 2], "material": {"diffuse": [0, 1, 1]}},
+    {"name": "nz", "type": "cube", "translate": [0, 0, -5], "scale": [2, 2, 2], "material": {"diffuse": [1, 0, 1]}},
+    {"name": "marker", "type": "cube", "translate": [10, 5, 0], "scale": [0.5, 0.5, 0.5], "material": {"diffuse": [1, 1, 1]}},
+    {"name": "probe", "type": "sphere", "scale": [0.5, 0.5, 0.5]}
+  ]
+}
+JSON
+texrender six.json --cubemap-at 0,0,0 --size 33 --exclude probe -o cube.exr -d float
+iinfo -v cube.exr | grep -q 'textureformat: "CubeFace Environment"' || fail "no envmap attribute"
+expected=("1.000000 0.000000 0.000000" "0.000000 1.000000 0.000000" "0.000000 0.000000 1.000000"
+          "1.000000 1.000000 0.000000" "0.000000 1.000000 1.000000" "1.000000 0.000000 1.000000")
+for f in 0 1 2 3 4 5; do
+  got=$(oiiotool cube.exr --cut 1x1+16+$((f * 33 + 16)) --printstats | awk '/Avg/ {print $3, $4, $5}')
+  [ "$got" = "${expected[$f]}" ] || fail "face $f centre is $got, expected ${expected[$f]}"
+done
+oiiotool cube.exr --cut 1x1+16+8 --printstats | grep -q "Avg: 1.000000 1.000000 1.000000" ||
+  fail "the marker is not at (16, 8) of +X"
+# Without --exclude, the probe sphere around the point fills every view.
+texrender six.json --cubemap-at 0,0,0 --size 33 -o inside.exr -d float
+oiiotool inside.exr --printstats | grep -q "Stats Max: 0.800000 0.800000 0.800000" || fail "the probe was not drawn"
+# Six files, read by cubemap2sphere as the one file is.
+texrender six.json --cubemap-at 0,0,0 --size 33 --exclude probe -o 'face_%.exr' -d float
+for f in +X -X +Y -Y +Z -Z; do [ -f "face_$f.exr" ] || fail "no face_$f.exr"; done
+cubemap2sphere cube.exr -o s1.exr --size 64 -d float
+cubemap2sphere 'face_%.exr' -o s2.exr --size 64 -d float
+idiff_ok s1.exr s2.exr -fail 0
+# Mistakes.
+expect_exit 2 texrender six.json --cubemap-at 0,0,0 --exclude nosuch -o x.exr
+grep -q "nosuch" err.txt || fail "the unknown name is not named"
+expect_exit 2 texrender six.json --cubemap-at 0,0 -o x.exr
+expect_exit 2 texrender six.json -o 'y_%.exr'
+expect_no_file x.exr 'y_%.exr' y_+X.exr
