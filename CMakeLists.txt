@@ -34,6 +34,7 @@ find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(lib/texkit)

@@ -131,6 +131,7 @@ Mesh make_mesh(const SceneObject& o) {
             }
         break;
     }
+    case SceneObject::Kind::Obj:  // read into Triangles by the scene reader
     case SceneObject::Kind::Triangles:
         for (size_t k = 0; k + 2 < o.positions.size(); k += 3) {
             const V3d a = o.positions[k], b = o.positions[k + 1], c = o.positions[k + 2];
@@ -138,7 +139,7 @@ Mesh make_mesh(const SceneObject& o) {
             nn = nn.length() > 0 ? nn.normalized() : V3d(0, 0, 1);
             for (size_t i = 0; i < 3; ++i) {
                 m.p.push_back(o.positions[k + i]);
-                m.n.push_back(nn);
+                m.n.push_back(o.normals.empty() ? nn : o.normals[k + i]);
                 m.stq.push_back(o.stq.empty() ? V3d(0, 0, 1) : o.stq[k + i]);
                 m.tri.push_back(int(k + i));
             }

@@ -4,9 +4,11 @@
 #include "texkit/files.h"
 
 #include <nlohmann/json.hpp>
+#include <tiny_obj_loader.h>
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -145,13 +147,10 @@ const std::pair<SceneLight::Kind, const char*> kLights[] = {{SceneLight::Kind::P
 const std::pair<SceneObject::Kind, const char*> kObjects[] = {{SceneObject::Kind::Plane, "plane"},
                                                                {SceneObject::Kind::Cube, "cube"},
                                                                {SceneObject::Kind::Sphere, "sphere"},
-                                                               {SceneObject::Kind::Triangles, "triangles"}};
+                                                               {SceneObject::Kind::Triangles, "triangles"},
+                                                               {SceneObject::Kind::Obj, "obj"}};
 const std::pair<bool, const char*> kProjections[] = {{false, "perspective"}, {true, "orthographic"}};
 
-std::string folder_of(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
 
 SceneMaterial read_material(Node n, const std::string& dir) {
     SceneMaterial m;
@@ -208,15 +207,121 @@ Imath::M44d read_transform(Node& n) {
     return m * S * R * T;
 }
 
+std::string folder_of(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// An OBJ file (tinyobjloader) as one Triangles object per material it uses,
+// each a copy of base (transform, name) with the MTL material mapped onto
+// texkit's (Kd, Ks, Ns, map_Kd modulated, bump as a normal map), unless the
+// scene gave a material (keep_material).
+void load_obj(const SceneObject& base, const std::string& json_path, const std::string& path,
+              bool keep_material, const std::string& file, std::vector<SceneObject>& out) {
+    tinyobj::ObjReaderConfig cfg;
+    cfg.triangulate = true;
+    cfg.mtl_search_path = folder_of(path);
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, cfg)) {
+        std::string e = reader.Error();
+        while (!e.empty() && (e.back() == '\n' || e.back() == '\r'))
+            e.pop_back();
+        for (char& c : e)
+            if (c == '\n')
+                c = ' ';
+        throw Error(file, json_path + ": '" + path + "' is not a readable OBJ: " + e);
+    }
+    const tinyobj::attrib_t& a = reader.GetAttrib();
+    const auto& mats = reader.GetMaterials();
+    const std::string mdir = folder_of(path);
+    std::map<int, size_t> by_material;
+    for (const auto& shape : reader.GetShapes()) {
+        const auto& mesh = shape.mesh;
+        for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
+            if (mesh.num_face_vertices[f] != 3)
+                continue;
+            const int mid = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+            auto it = by_material.find(mid);
+            if (it == by_material.end()) {
+                SceneObject o = base;
+                o.kind = SceneObject::Kind::Triangles;
+                if (!keep_material && mid >= 0 && size_t(mid) < mats.size()) {
+                    const tinyobj::material_t& m = mats[size_t(mid)];
+                    SceneMaterial sm;
+                    sm.diffuse = {float(m.diffuse[0]), float(m.diffuse[1]), float(m.diffuse[2])};
+                    sm.specular = {float(m.specular[0]), float(m.specular[1]), float(m.specular[2])};
+                    sm.shininess = std::clamp(double(m.shininess), 0.0, 1e4);
+                    auto asset = [&](const std::string& name) {
+                        if (name.empty())
+                            return name;
+                        const std::string p = name[0] == '/' ? name : mdir + name;
+                        if (!file_exists(p))
+                            throw Error(file, json_path + ": material '" + m.name + "' of '" + path +
+                                                  "' names a missing file '" + p + "'");
+                        return p;
+                    };
+                    sm.texture = asset(m.diffuse_texname);
+                    sm.mode = TextureMode::Modulate;
+                    sm.normal_map = asset(m.bump_texname.empty() ? m.normal_texname : m.bump_texname);
+                    o.material = sm;
+                }
+                it = by_material.emplace(mid, out.size()).first;
+                out.push_back(std::move(o));
+            }
+            SceneObject& o = out[it->second];
+            for (size_t v = 0; v < 3; ++v) {
+                const tinyobj::index_t idx = mesh.indices[3 * f + v];
+                const size_t pi = size_t(idx.vertex_index);
+                if (idx.vertex_index < 0 || 3 * pi + 2 >= a.vertices.size() ||
+                    (idx.texcoord_index >= 0 && 2 * size_t(idx.texcoord_index) + 1 >= a.texcoords.size()) ||
+                    (idx.normal_index >= 0 && 3 * size_t(idx.normal_index) + 2 >= a.normals.size()))
+                    throw Error(file, json_path + ": '" + path + "' has a face (shape '" + shape.name +
+                                          "') that refers to a vertex, texture coordinate or normal it "
+                                          "does not define");
+                o.positions.emplace_back(a.vertices[3 * pi], a.vertices[3 * pi + 1], a.vertices[3 * pi + 2]);
+                if (idx.texcoord_index >= 0) {
+                    const size_t ti = size_t(idx.texcoord_index);
+                    o.stq.emplace_back(a.texcoords[2 * ti], a.texcoords[2 * ti + 1], 1.0);
+                } else {
+                    o.stq.emplace_back(0.0, 0.0, 1.0);
+                }
+                if (idx.normal_index >= 0) {
+                    const size_t ni = size_t(idx.normal_index);
+                    o.normals.emplace_back(a.normals[3 * ni], a.normals[3 * ni + 1], a.normals[3 * ni + 2]);
+                }
+            }
+        }
+    }
+    for (auto& [mid, at] : by_material) {
+        SceneObject& o = out[at];
+        if (o.normals.size() != o.positions.size())
+            o.normals.clear();  // some faces without normals: face normals for all
+    }
+    if (by_material.empty())
+        throw Error(file, json_path + ": '" + path + "' holds no triangles");
+}
+
 SceneObject read_object(Node n, const std::string& dir, const std::string& file) {
     SceneObject o;
     o.kind = n.word("type", o.kind, kObjects);
     if (!n.has("type"))
-        n.fail("missing (required): plane, cube, sphere or triangles", "type");
+        n.fail("missing (required): plane, cube, sphere, triangles or obj", "type");
     o.name = n.string("name", "");
     o.transform = read_transform(n);
     if (n.has("material"))
         o.material = read_material(Node(n.at("material"), n.path("material"), file), dir);
+    if (o.kind == SceneObject::Kind::Obj) {
+        const std::string f = n.string("file", "");
+        if (f.empty())
+            n.fail("missing (required): the OBJ file", "file");
+        const std::string path = f[0] == '/' ? f : dir + f;
+        if (!file_exists(path))
+            n.fail("no such file '" + path + "'", "file");
+        o.name = o.name.empty() ? f : o.name;
+        o.obj_file = path;
+        o.obj_json_path = n.path("file");
+        o.obj_keep_material = n.has("material");
+    }
     if (n.has("repeat")) {
         const auto v = n.numbers(n.at("repeat"), "repeat", 2);
         o.repeat = {v[0], v[1]};
@@ -360,6 +465,13 @@ Scene parse_scene(const std::string& text, const std::string& file) {
             L.intensity = l.number("intensity", L.intensity, 0, 1e12);
             L.cone = l.number("cone", L.cone, 0, 90);
             L.falloff = l.number("falloff", L.falloff, 0, 1e4);
+            const std::string sh = l.string("shadow", "");
+            if (!sh.empty()) {
+                L.shadow = sh[0] == '/' ? sh : dir + sh;
+                if (!file_exists(L.shadow))
+                    l.fail("no such file '" + L.shadow + "'", "shadow");
+            }
+            L.shadow_bias = l.number("shadow_bias", L.shadow_bias, 0, 1e12);
             l.check_done();
             sc.lights.push_back(L);
         }
@@ -368,7 +480,12 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     if (!os.is_array())
         n.fail("must be an array", "objects");
     for (size_t k = 0; k < os.size(); ++k) {
-        sc.objects.push_back(read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file));
+        SceneObject o = read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file);
+        if (o.kind == SceneObject::Kind::Obj) {
+            load_obj(o, o.obj_json_path, o.obj_file, o.obj_keep_material, file, sc.objects);
+        } else {
+            sc.objects.push_back(std::move(o));
+        }
     }
     n.check_done();
     return sc;

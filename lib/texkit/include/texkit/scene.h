@@ -60,11 +60,16 @@ struct SceneLight {
     double intensity = 1;
     double cone = 30;     // spot: half-angle, degrees
     double falloff = 0;   // spot: exponent of cos toward the edge
+    // A shadow map (textureformat "Shadow": depth along the light's view
+    // axis, worldtocamera and worldtoscreen), "" for none.
+    std::string shadow;
+    double shadow_bias = 0.02;
 };
 
 struct SceneObject {
     std::string name;
-    enum class Kind { Plane, Cube, Sphere, Triangles } kind = Kind::Plane;
+    // (An "obj" object is read into one Triangles object per MTL material.)
+    enum class Kind { Plane, Cube, Sphere, Triangles, Obj } kind = Kind::Plane;
     Imath::M44d transform;  // object -> world
     SceneMaterial material;
     Imath::V2d repeat{1, 1};  // texture coordinates scale
@@ -72,6 +77,11 @@ struct SceneObject {
     // Triangles: three positions a triangle, and optional (s, t, q) each.
     std::vector<Imath::V3d> positions;
     std::vector<Imath::V3d> stq;
+    std::vector<Imath::V3d> normals;  // optional, one per position (OBJ)
+    // While reading: an "obj" object's file, its JSON path, and whether the
+    // scene gave a material (then the MTL's are not used).
+    std::string obj_file, obj_json_path;
+    bool obj_keep_material = false;
 };
 
 struct Scene {
