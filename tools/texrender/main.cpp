@@ -118,6 +118,22 @@ int main(int argc, char** argv) {
         OIIO::ParamValueList attrs;
         attrs.attribute("texkit:tool", "texrender");
         attrs.attribute("texkit:aov", aov);
+        if (!cube) {
+            // The camera, as OpenImageIO's renderers record it (row vectors,
+            // p * M): a depth render from a light is then a shadow map.
+            const Imath::M44d v = view_matrix(scene.camera);
+            const Imath::M44d s = projection_matrix(scene.camera, double(img.width) / img.height) * v;
+            float wc[16], ws[16];
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) {
+                    wc[i * 4 + j] = float(v[j][i]);
+                    ws[i * 4 + j] = float(s[j][i]);
+                }
+            attrs.attribute("worldtocamera", OIIO::TypeMatrix44, wc);
+            attrs.attribute("worldtoscreen", OIIO::TypeMatrix44, ws);
+            if (ro.aov == Aov::Depth)
+                attrs.attribute("textureformat", "Shadow");
+        }
         if (cube) {
             write_cube(img, output, config, type, cs, attrs, "", {});
             log.info(output + ": a cube map of faces " + std::to_string(img.width) + "x" +

@@ -192,14 +192,83 @@ namespace {
 V3d to_v3d(const Imath::V3f& c) { return {c.x, c.y, c.z}; }
 
 // Blinn-Phong at a point (world space).
-V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye) {
+V3d clamp01(const V3d& c) {
+    return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
+}
+
+// A light's shadow map (DESIGN.md: depth along the light's view axis, with
+// worldtocamera and worldtoscreen), read once.
+struct ShadowMap {
+    Image depth;
+    Imath::M44d to_camera, to_screen;  // row vectors, as stored (p * M)
+    Imath::M44d from_screen;           // to_screen's inverse
+    // The fraction of p that the light sees: 2x2 percentage-closer
+    // filtering of depth(p) <= stored + bias; 1 outside the map. The bias
+    // grows with the slope (tan_theta: the receiver's angle to the light)
+    // times the size of a map texel on the receiver, since the four texels
+    // compared lie up to 1.5 texels from p.
+    double visibility(const V3d& p, double bias, double tan_theta) const {
+        const V4d ph(p.x, p.y, p.z, 1);
+        V4d sp(0, 0, 0, 0), cp(0, 0, 0, 0);
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i) {
+                sp[j] += ph[i] * to_screen[i][j];
+                cp[j] += ph[i] * to_camera[i][j];
+            }
+        if (!(sp.w > 0))
+            return 1;
+        const double x = sp.x / sp.w, y = sp.y / sp.w;
+        if (x < -1 || x > 1 || y < -1 || y > 1)
+            return 1;
+        const double d = -cp.z / cp.w;  // depth in front of the light
+        {
+            // One texel's width on the receiver: unproject a texel over.
+            const V4d q((x + 2.0 / depth.width) * sp.w, y * sp.w, sp.z, sp.w);
+            V4d w(0, 0, 0, 0);
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 4; ++i)
+                    w[j] += q[i] * from_screen[i][j];
+            const V3d pq(w.x / w.w, w.y / w.w, w.z / w.w);
+            bias += 1.5 * (pq - p).length() * std::min(tan_theta, 10.0);
+        }
+        // Memory coordinates: screen y up is row 0 at the top.
+        const double fx = (x + 1) / 2 * depth.width - 0.5, fy = (1 - y) / 2 * depth.height - 0.5;
+        const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+        const double ax = fx - x0, ay = fy - y0;
+        double lit = 0;
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i) {
+                const int xx = std::clamp(x0 + i, 0, depth.width - 1), yy = std::clamp(y0 + j, 0, depth.height - 1);
+                const double w = (i ? ax : 1 - ax) * (j ? ay : 1 - ay);
+                if (d <= depth.at(xx, yy)[0] + bias)
+                    lit += w;
+            }
+        return lit;
+    }
+};
+
+// Which lights shade() sums: all of them (with ambient), those without a
+// shadow map (with ambient: the part Gouraud and flat shading evaluate per
+// vertex or face), or those with one (per pixel, without ambient).
+enum class LightSet { All, Unshadowed, Shadowed };
+
+// Blinn-Phong at a point (world space), not clamped; shadows from
+// shadows[i] (null for a light without a map).
+V3d shade_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye, LightSet set,
+              const std::vector<const ShadowMap*>& shadows) {
     n = n.length() > 0 ? n.normalized() : n;
     const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
     if (sc.lights.empty())
-        return kd;  // no lights: unlit, as OpenGL with lighting off
-    V3d c(sc.ambient.x * kd.x, sc.ambient.y * kd.y, sc.ambient.z * kd.z);
+        return set == LightSet::Shadowed ? V3d(0, 0, 0) : kd;  // no lights: unlit, as OpenGL with lighting off
+    V3d c(0, 0, 0);
+    if (set != LightSet::Shadowed)
+        c = V3d(sc.ambient.x * kd.x, sc.ambient.y * kd.y, sc.ambient.z * kd.z);
     const V3d v = (eye - p).normalized();
-    for (const SceneLight& l : sc.lights) {
+    for (size_t li = 0; li < sc.lights.size(); ++li) {
+        const SceneLight& l = sc.lights[li];
+        const ShadowMap* sm = li < shadows.size() ? shadows[li] : nullptr;
+        if ((set == LightSet::Unshadowed && sm) || (set == LightSet::Shadowed && !sm))
+            continue;
         V3d L(0, 0, 0);
         double atten = l.intensity;
         if (l.kind == SceneLight::Kind::Directional) {
@@ -220,16 +289,27 @@ V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3
         const double ndl = n.dot(L);
         if (ndl <= 0)
             continue;
+        if (sm) {
+            const double tan_theta = std::sqrt(std::max(0.0, 1 - ndl * ndl)) / ndl;
+            atten *= sm->visibility(p, l.shadow_bias, tan_theta);
+            if (atten == 0)
+                continue;
+        }
         const V3d hv = (L + v).normalized();
         const double spec = std::pow(std::max(0.0, n.dot(hv)), m.shininess);
         const V3d lc = to_v3d(l.color) * atten;
         c += V3d(lc.x * (kd.x * ndl + ks.x * spec), lc.y * (kd.y * ndl + ks.y * spec),
                  lc.z * (kd.z * ndl + ks.z * spec));
     }
-    // Lit colours are clamped to [0, 1], as OpenGL's fixed function clamps
-    // them (the texture environments are defined on such colours); HDR comes
-    // from textures and environment maps.
-    return V3d(std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0));
+    return c;
+}
+
+// Lit colours are clamped to [0, 1], as OpenGL's fixed function clamps
+// them (the texture environments are defined on such colours); HDR comes
+// from textures and environment maps.
+V3d shade(const Scene& sc, const SceneMaterial& m, const V3d& p, const V3d& n, const V3d& eye, LightSet set,
+          const std::vector<const ShadowMap*>& shadows) {
+    return clamp01(shade_sum(sc, m, p, n, eye, set, shadows));
 }
 
 struct Environment {
@@ -247,6 +327,7 @@ struct DrawTriangle {
     bool has_frame = false;
     TangentFrame frame{V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1)};  // world: T along +s, B along +t
     V3d face_color{0, 0, 0};  // flat shading
+    V3d face_normal{0, 0, 1};
 };
 
 // Clips a polygon (in clip space) against z >= -w and z <= w.
@@ -326,6 +407,38 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         return (environments[path] = std::move(e)).get();
     };
 
+    // Shadow maps, one a light that names one.
+    std::vector<std::unique_ptr<ShadowMap>> shadow_maps;
+    std::vector<const ShadowMap*> shadows(sc.lights.size(), nullptr);
+    for (size_t li = 0; li < sc.lights.size(); ++li) {
+        const std::string& path = sc.lights[li].shadow;
+        if (path.empty())
+            continue;
+        auto m = std::make_unique<ShadowMap>();
+        ReadOptions ro;
+        ro.data = true;
+        ro.threads = opts.threads;
+        m->depth = read_image(path, config, ro);
+        const OIIO::ImageSpec spec = read_spec(path);
+        const OIIO::ParamValue* c = spec.find_attribute("worldtocamera", OIIO::TypeMatrix44);
+        const OIIO::ParamValue* s = spec.find_attribute("worldtoscreen", OIIO::TypeMatrix44);
+        if (!c || !s)
+            throw Error(sc.path, "lights[" + std::to_string(li) + "].shadow: '" + path +
+                                     "' has no worldtocamera and worldtoscreen matrices: not a shadow map "
+                                     "(make one with shadowbake, or texrender --aov depth from the light)");
+        const float* cm = static_cast<const float*>(c->data());
+        const float* smx = static_cast<const float*>(s->data());
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                m->to_camera[i][j] = cm[i * 4 + j];
+                m->to_screen[i][j] = smx[i * 4 + j];
+            }
+        m->from_screen = m->to_screen.inverse();
+        shadows[li] = m.get();
+        shadow_maps.push_back(std::move(m));
+    }
+    const bool any_shadow = !shadow_maps.empty();
+
     // Geometry: transform, light (Gouraud), clip, project, set up.
     std::vector<DrawTriangle> tris;
     for (const SceneObject& o : sc.objects) {
@@ -341,7 +454,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             v.stq = V3d(m.stq[i].x * o.repeat.x, m.stq[i].y * o.repeat.y, m.stq[i].z);
             v.clip = cam.to_clip(v.world, &v.eye_depth);
             if (o.material.shading == Shading::Gouraud)
-                v.color = shade(sc, o.material, v.world, v.normal, cam.pos);
+                v.color = shade(sc, o.material, v.world, v.normal, cam.pos, LightSet::Unshadowed, shadows);
         }
         const Texture* tex = texture(o.material.texture, false);
         const Texture* bump = texture(!o.material.normal_map.empty() ? o.material.normal_map
@@ -350,10 +463,12 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         const Environment* env = environment(o.material.environment);
         for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
             const Vertex &a = vs[size_t(m.tri[k])], &b = vs[size_t(m.tri[k + 1])], &c = vs[size_t(m.tri[k + 2])];
-            V3d face_color(0, 0, 0);
+            V3d face_color(0, 0, 0), face_normal(0, 0, 1);
             if (o.material.shading == Shading::Flat) {
                 V3d fn = (b.world - a.world).cross(c.world - a.world);
-                face_color = shade(sc, o.material, (a.world + b.world + c.world) / 3.0, fn, cam.pos);
+                face_color = shade(sc, o.material, (a.world + b.world + c.world) / 3.0, fn, cam.pos,
+                                   LightSet::Unshadowed, shadows);
+                face_normal = fn;
             }
             TangentFrame frame{V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1)};
             bool has_frame = false;
@@ -377,6 +492,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 d.frame = frame;
                 d.has_frame = has_frame;
                 d.face_color = face_color;
+                d.face_normal = face_normal;
                 ScreenVertex sv[3];
                 for (size_t j = 0; j < 3; ++j) {
                     const V4d& cp = d.v[j].clip;
@@ -486,12 +602,21 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             }
                         }
                         V3d color(0, 0, 0);
+                        const V3d P = any_shadow || mat.shading == Shading::Phong
+                                          ? attr([](const Vertex& v) { return v.world; })
+                                          : V3d(0, 0, 0);
                         if (mat.shading == Shading::Gouraud)
                             color = attr([](const Vertex& v) { return v.color; });
                         else if (mat.shading == Shading::Flat)
                             color = d.face_color;
                         else
-                            color = shade(sc, mat, attr([](const Vertex& v) { return v.world; }), normal, cam.pos);
+                            color = shade(sc, mat, P, normal, cam.pos, LightSet::All, shadows);
+                        if (any_shadow && mat.shading != Shading::Phong) {
+                            // Lights with shadow maps are evaluated per pixel
+                            // (a vertex cannot know where a shadow falls).
+                            const V3d n = mat.shading == Shading::Flat ? d.face_normal : normal;
+                            color = clamp01(color + shade_sum(sc, mat, P, n, cam.pos, LightSet::Shadowed, shadows));
+                        }
                         float lod = -1;
                         if (d.texture) {
                             SampleOptions o = so;
