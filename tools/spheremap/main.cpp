@@ -20,8 +20,7 @@ int main(int argc, char** argv) {
                "See spheremap(1) for the details.");
     app.add_option("INPUT", o.input,
                    "Environment: a lat-long, cube (W x 6W, a cross, or six files named by a % "
-                   "pattern) or sphere map")
-        ->required();
+                   "pattern) or sphere map (or --scene)");
     add_spheremap_options(app, o, layout);
 
     return run_tool("spheremap", app, argc, argv, [&] {

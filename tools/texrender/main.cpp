@@ -13,21 +13,6 @@
 #include <cmath>
 #include <sstream>
 
-namespace {
-
-// "X,Y,Z" -> a point; UsageError(option) otherwise.
-Imath::V3d parse_point(const std::string& text, const std::string& option) {
-    double v[3];
-    char c1 = 0, c2 = 0, extra = 0;
-    std::istringstream in(text);
-    in >> v[0] >> c1 >> v[1] >> c2 >> v[2];
-    if (!in || c1 != ',' || c2 != ',' || (in >> extra) || !std::isfinite(v[0]) ||
-        !std::isfinite(v[1]) || !std::isfinite(v[2]))
-        throw texkit::UsageError(option, "'" + text + "' is not X,Y,Z");
-    return {v[0], v[1], v[2]};
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -87,7 +72,7 @@ int main(int argc, char** argv) {
         refuse_overwriting_inputs(outputs, {scene_path});
         if (!cubemap_at.empty() && face_size < 0)
             throw UsageError("--size", "must be at least 2");
-        const Imath::V3d at = cubemap_at.empty() ? Imath::V3d(0, 0, 0) : parse_point(cubemap_at, "--cubemap-at");
+        const Imath::V3d at = cubemap_at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(cubemap_at, "--cubemap-at", "X,Y,Z");
         const Scene scene = load_scene(scene_path);
         ColorConfig config(common.colorconfig);
         RenderOptions ro;

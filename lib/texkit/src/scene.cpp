@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -489,6 +490,24 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     }
     n.check_done();
     return sc;
+}
+
+std::vector<std::string> scene_files(const Scene& scene) {
+    std::vector<std::string> files = {scene.path};
+    auto add = [&](const std::string& f) {
+        if (!f.empty() && std::find(files.begin(), files.end(), f) == files.end())
+            files.push_back(f);
+    };
+    for (const SceneObject& o : scene.objects) {
+        add(o.obj_file);
+        add(o.material.texture);
+        add(o.material.normal_map);
+        add(o.material.bump_slopes);
+        add(o.material.environment);
+    }
+    for (const SceneLight& l : scene.lights)
+        add(l.shadow);
+    return files;
 }
 
 Scene load_scene(const std::string& path) {

@@ -6,6 +6,8 @@
 #include "texkit/files.h"
 #include "texkit/imageio.h"
 #include "texkit/progress.h"
+#include "texkit/render.h"
+#include "texkit/scene.h"
 #include "texkit/provenance.h"
 #include "texkit/version.h"
 
@@ -22,25 +24,16 @@ std::string SpheremapOptions::canonical() const {
       << " input=" << (input_layout.empty() ? "auto" : input_layout) << " size=" << size
       << " view=" << (view.empty() ? "default" : view) << " samples=" << samples
       << " type=" << (datatype.empty() ? "auto" : datatype)
-      << " colorspace=" << (colorspace.empty() ? "auto" : colorspace)
+      << " colorspace=" << (colorspace.empty() ? "auto" : colorspace);
+    if (!scene.empty()) {
+        s << " at=" << at << " exclude=";
+        for (const auto& e : exclude)
+            s << e << ";";
+    }
+    s
       << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace);
     return s.str();
 }
-
-namespace {
-
-Imath::V3d parse_vector(const std::string& text, const std::string& whole) {
-    double v[3];
-    char comma1 = 0, comma2 = 0, extra = 0;
-    std::istringstream in(text);
-    in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2];
-    if (!in || comma1 != ',' || comma2 != ',' || (in >> extra) || !std::isfinite(v[0]) ||
-        !std::isfinite(v[1]) || !std::isfinite(v[2]))
-        throw UsageError("--view", "'" + whole + "' is not DX,DY,DZ or DX,DY,DZ:UX,UY,UZ");
-    return {v[0], v[1], v[2]};
-}
-
-}  // namespace
 
 void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layout) {
     app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png")->required();
@@ -80,6 +73,18 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
     app.add_option("--out-colorspace", o.out_colorspace,
                    "Colour space to write (default: linear for half/float, sRGB for uint8/uint16)")
         ->group("Output");
+    if (!o.cube_only) {
+        app.add_option("--scene", o.scene,
+                       "Instead of INPUT: a texrender scene (texrender(5)), seen from --at: the map "
+                       "a mirror placed there reflects")
+            ->group("Scene");
+        app.add_option("--at", o.at, "With --scene: the point X,Y,Z the environment is seen from")
+            ->group("Scene");
+        app.add_option("--exclude", o.exclude,
+                       "With --scene: leave out the object of this name, the mirror itself "
+                       "(repeatable)")
+            ->group("Scene");
+    }
     add_common_options(app, o.common);
 }
 
@@ -88,9 +93,9 @@ ViewFrame parse_view(const std::string& spec) {
     if (spec.empty())
         return f;
     const auto colon = spec.find(':');
-    f.look = parse_vector(spec.substr(0, colon), spec);
+    f.look = parse_vec3(spec.substr(0, colon), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
     if (colon != std::string::npos)
-        f.up = parse_vector(spec.substr(colon + 1), spec);
+        f.up = parse_vec3(spec.substr(colon + 1), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
     try {
         f.to_world(Imath::V3d(0, 0, 1));  // validates
     } catch (const Error& e) {
@@ -101,8 +106,15 @@ ViewFrame parse_view(const std::string& spec) {
 
 void run_spheremap(const SpheremapOptions& o, const Log& log) {
     // 1. Checks before any work.
-    if (o.input.empty())
-        throw UsageError("INPUT", "no input environment named");
+    if (o.input.empty() && o.scene.empty())
+        throw UsageError("INPUT", "no input environment named (or a --scene)");
+    if (!o.input.empty() && !o.scene.empty())
+        throw UsageError("--scene", "give INPUT or --scene, not both");
+    if (!o.scene.empty() && o.at.empty())
+        throw UsageError("--at", "--scene needs --at X,Y,Z, the point the map is seen from");
+    if (o.scene.empty() && (!o.at.empty() || !o.exclude.empty()))
+        throw UsageError(o.at.empty() ? "--exclude" : "--at", "goes with --scene");
+    const Imath::V3d at = o.at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(o.at, "--at", "X,Y,Z");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
     // Six face files when a cube goes to a % pattern, as exrenvmap writes them.
@@ -116,7 +128,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         throw UsageError("--size", "must be between 1 and 16384");
     if (o.samples < 1 || o.samples > 16)
         throw UsageError("--samples", "must be between 1 and 16");
-    const ViewFrame view = parse_view(o.view);
+    ViewFrame view = parse_view(o.view);
     const bool exr = has_extension(o.output, {"exr"}), png = has_extension(o.output, {"png"});
     OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
                           : exr                ? OIIO::TypeDesc::HALF
@@ -135,8 +147,19 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     if (out_cs.empty())
         throw UsageError("--out-colorspace", "'" + o.out_colorspace +
                                                  "' is not a colour space of the OCIO config");
-    const std::vector<std::string> inputs =
-        is_face_pattern(o.input) ? cube_face_files(o.input) : std::vector<std::string>{o.input};
+    std::unique_ptr<Scene> scene;
+    if (!o.scene.empty()) {
+        scene = std::make_unique<Scene>(load_scene(o.scene));
+        if (o.view.empty()) {
+            // The scene's own camera frame: the map is for that viewer.
+            view.look = scene->camera.look_at - scene->camera.position;
+            view.up = scene->camera.up;
+        }
+    }
+    const std::vector<std::string> inputs = scene ? scene_files(*scene)
+                                            : is_face_pattern(o.input)
+                                                ? cube_face_files(o.input)
+                                                : std::vector<std::string>{o.input};
     std::vector<std::string> targets = outputs;
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, inputs);
@@ -157,11 +180,27 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     ro.limits = o.common.limits;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
-    EnvironmentInput in = read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+    EnvironmentInput in;
+    if (scene) {
+        // The six views from the point, as a cube (texrender's pipeline).
+        RenderOptions rr;
+        rr.threads = o.common.threads;
+        std::vector<std::string> warnings;
+        const int face = o.layout == EnvLayout::Cube ? o.size : std::max(16, o.size / 2);
+        in.image = render_cube_faces(*scene, at, face, o.exclude, config, rr, &warnings);
+        for (const auto& w : warnings)
+            log.warn(w);
+        in.layout = EnvLayout::Cube;
+        in.form = EnvForm::Cube;
+        in.files = inputs;
+    } else {
+        in = read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+    }
     Image& img = in.image;
     const EnvLayout in_layout = in.layout;
     progress.update("reading", 1, 1);
-    log.info(o.input + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
+    const std::string source = scene ? o.scene + " from " + o.at : o.input;
+    log.info(source + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
              std::to_string(img.width) + "x" + std::to_string(img.height) +
              (in.layout == EnvLayout::Cube ? " as a cube" : ""));
     std::vector<std::string> deps = in.files;
@@ -190,7 +229,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     NonFinite bad = find_nonfinite(img);
     if (bad.count) {
         std::string where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")";
-        std::string file = o.input;
+        std::string file = source;
         if (in.layout == EnvLayout::Cube && (in.form != EnvForm::Cube || in.files.size() == 6)) {
             const int f = bad.y / img.width;
             where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y % img.width) +
@@ -228,7 +267,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
 
     // 4. Write it, with what a reader needs to know.
     OIIO::ParamValueList attrs;
-    attrs.attribute("DateTime", file_datetime(o.input));
+    attrs.attribute("DateTime", file_datetime(in.files[0]));
     if (o.layout == EnvLayout::LatLong)
         attrs.attribute("textureformat", "LatLong Environment");
     else if (o.layout == EnvLayout::Cube)

@@ -44,3 +44,20 @@ grep -q "nosuch" err.txt || fail "the unknown name is not named"
 expect_exit 2 texrender six.json --cubemap-at 0,0 -o x.exr
 expect_exit 2 texrender six.json -o 'y_%.exr'
 expect_no_file x.exr 'y_%.exr' y_+X.exr
+# spheremap --scene: the sphere map a mirror at the point would see, for the
+# scene camera's view (from +z here): the centre shows +z (cyan), the texel
+# at s = 1/(2 sqrt 2) + 1/2 shows +x (red); the same pixels as cubemap2sphere
+# of texrender's cube at the same face size.
+spheremap --scene six.json --at 0,0,0 --exclude probe -o probe.exr --size 128 -d float
+oiiotool probe.exr --cut 1x1+64+64 --printstats | grep -q "Avg: 0.000000 1.000000 1.000000 1.000000" ||
+  fail "the probe's centre is not +z"
+oiiotool probe.exr --cut 1x1+109+64 --printstats | grep -q "Avg: 1.000000 0.000000 0.000000 1.000000" ||
+  fail "the probe's +x texel is not red"
+texrender six.json --cubemap-at 0,0,0 --size 64 --exclude probe -o cube64.exr -d float
+cubemap2sphere cube64.exr -o probe2.exr --size 128 -d float --view 0,0,-1
+idiff_ok probe.exr probe2.exr -fail 0
+grep -q "six.json" <(spheremap --scene six.json --at 0,0,0 --exclude probe -o p3.exr --size 32 --depfile p3.d; cat p3.d) ||
+  fail "the depfile does not list the scene"
+expect_exit 2 spheremap --scene six.json -o p4.exr
+expect_exit 2 spheremap six.json --at 0,0,0 -o p4.exr
+expect_no_file p4.exr

@@ -11,11 +11,16 @@
 #include "texkit/imageio.h"
 
 #include <CLI/CLI.hpp>
+#include <Imath/ImathVec.h>
 
 #include <functional>
 #include <string>
 
 namespace texkit {
+
+// "X,Y,Z" -> a vector of finite numbers. Throws UsageError(option, ...)
+// saying that text is not what expected says (e.g. "X,Y,Z").
+Imath::V3d parse_vec3(const std::string& text, const std::string& option, const std::string& expected);
 
 struct CommonOptions {
     int threads = 0;          // 0: all cores

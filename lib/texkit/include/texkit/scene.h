@@ -93,6 +93,10 @@ struct Scene {
     std::vector<SceneObject> objects;
 };
 
+// Every file a scene reads: the scene itself, then its textures, normal
+// maps, slopes, environments, shadow maps and OBJ files (for depfiles).
+std::vector<std::string> scene_files(const Scene& scene);
+
 // Reads and checks a scene file. Throws Error(path, "JSONPATH: what").
 Scene load_scene(const std::string& path);
 // The same from text (path names it in messages and anchors assets).

@@ -23,6 +23,9 @@ struct SpheremapOptions {
     std::string tool = "spheremap";  // or cubemap2sphere
     bool cube_only = false;          // cubemap2sphere: INPUT must be a cube map
     std::string input;               // a file, or a % pattern of six cube faces
+    std::string scene;               // or a texrender scene, seen from at (spheremap)
+    std::string at;                  // "X,Y,Z"
+    std::vector<std::string> exclude;  // objects left out of the scene's views
     std::string output;
     std::string input_layout;    // "" = from the name and file (envinput.h); kEnvFormWords
     EnvLayout layout = EnvLayout::Sphere;
