@@ -110,3 +110,56 @@ TEST(Render, ClosedMeshesHaveNoCracks) {
                 ASSERT_EQ(img.at(x, y)[0], 0.5f) << "looking along " << d << ": a crack at " << x << "," << y;
     }
 }
+
+// The z-buffer keeps the nearer surface even against a large triangle whose
+// vertices lie at very different depths: a ball resting on a big floor, seen
+// from above and in front, shows the ball where it is nearer (the floor's
+// window depth is affine on the screen; interpolating it with perspective
+// weights put the floor in front of the ball's lower half).
+TEST(Render, NearerSurfacesWin) {
+    Scene s;
+    s.camera.position = {0, 1.5, 4};
+    s.camera.look_at = {0, 0.5, 0};
+    s.camera.fov = 40;
+    s.camera.near = 0.1;
+    s.camera.far = 100;
+    s.image.width = s.image.height = 64;
+    SceneObject floor;
+    floor.transform.setScale(Imath::V3d(10, 1, 10));
+    floor.material.diffuse = {0.2f, 0.2f, 0.2f};
+    SceneObject ball;
+    ball.kind = SceneObject::Kind::Sphere;
+    Imath::M44d t;
+    t.setTranslation(Imath::V3d(0, 0.5, 0));
+    ball.transform = t;
+    ball.material.diffuse = {0.9f, 0.1f, 0.1f};
+    s.objects = {floor, ball};
+    RenderOptions o;
+    const Image img = render_scene(s, ColorConfig(""), o);
+    o.aov = Aov::Depth;
+    const Image depth = render_scene(s, ColorConfig(""), o);
+    // Every pixel shows the floor's or the ball's colour, and where the
+    // ball's colour shows, its depth is the nearer one: compare with the
+    // floor alone.
+    Scene f = s;
+    f.objects = {floor};
+    const Image floor_depth = render_scene(f, ColorConfig(""), o);
+    int ball_pixels = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool red = img.at(x, y)[0] > 0.5f;
+            ball_pixels += red;
+            if (red)
+                ASSERT_LE(depth.at(x, y)[0], floor_depth.at(x, y)[0]) << x << "," << y;
+            else
+                ASSERT_FLOAT_EQ(depth.at(x, y)[0], floor_depth.at(x, y)[0]) << x << "," << y;
+        }
+    // The ball's lower half is in front of the floor too: the pixel just
+    // above the ball's bottom, in the middle column, is red.
+    EXPECT_GT(ball_pixels, 300);
+    int lowest = -1;
+    for (int y = 0; y < 64; ++y)
+        if (img.at(32, y)[0] > 0.5f)
+            lowest = y;
+    EXPECT_GT(lowest, 40);  // the ball reaches well down, not cut at its middle
+}

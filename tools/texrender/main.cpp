@@ -7,10 +7,14 @@
 #include "texkit/files.h"
 #include "texkit/imageio.h"
 #include "texkit/progress.h"
+#include "texkit/provenance.h"
+#include "texkit/version.h"
 #include "texkit/render.h"
 #include "texkit/scene.h"
 
+#include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 
@@ -70,10 +74,36 @@ int main(int argc, char** argv) {
         const std::vector<std::string> outputs =
             is_face_pattern(output) ? cube_face_files(output) : std::vector<std::string>{output};
         refuse_overwriting_inputs(outputs, {scene_path});
+        if (cubemap_at.empty() && (!exclude.empty() || face_size))
+            throw UsageError(exclude.empty() ? "--size" : "--exclude", "goes with --cubemap-at");
         if (!cubemap_at.empty() && face_size < 0)
             throw UsageError("--size", "must be at least 2");
         const Imath::V3d at = cubemap_at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(cubemap_at, "--cubemap-at", "X,Y,Z");
         const Scene scene = load_scene(scene_path);
+        // Every file the scene reads is an input: never overwritten, and
+        // what -u and the depfile look at.
+        const std::vector<std::string> deps = scene_files(scene);
+        std::vector<std::string> targets = outputs;
+        targets.push_back(common.depfile);
+        refuse_overwriting_inputs(targets, deps);
+        std::string options = "aov=" + aov + " sampling=" + sampling + " type=" +
+                              (datatype.empty() ? "auto" : datatype) + " cubemap=" + cubemap_at +
+                              " size=" + std::to_string(face_size) + " exclude=";
+        for (const auto& e : exclude)
+            options += e + ";";
+        std::string sources;
+        for (const auto& f : deps)
+            sources += f + "=" + hash_file(f) + "\n";
+        const Provenance prov{"texrender", kVersion, options, hash_string(sources)};
+        bool fresh = common.update;
+        for (const auto& f : outputs)
+            fresh = fresh && up_to_date(f, deps, prov);
+        if (fresh) {
+            log.info(output + ": up to date");
+            if (!common.depfile.empty())
+                write_depfile(common.depfile, outputs, deps);
+            return;
+        }
         ColorConfig config(common.colorconfig);
         RenderOptions ro;
         ro.aov = parse_word(kAovWords, aov, "--aov");
@@ -89,19 +119,30 @@ int main(int argc, char** argv) {
             }
         };
         std::vector<std::string> warnings;
+        RenderStats stats;
+        ro.stats = &stats;
+        const auto t0 = std::chrono::steady_clock::now();
         const bool cube = !cubemap_at.empty();
         const Image img = cube ? render_cube_faces(scene, at, face_size ? face_size : scene.image.height,
                                                    exclude, config, ro, &warnings)
                                : render_scene(scene, config, ro, &warnings);
         progress.finish();
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (const auto& w : warnings)
             log.warn(w);
+        {
+            std::ostringstream s;
+            s << stats.triangles << " triangles, " << stats.fragments << " fragments shaded ("
+              << stats.textured << " textured) in " << std::fixed << std::setprecision(3) << secs
+              << " s (assets, geometry and shading; not the write)";
+            log.info(s.str());
+        }
         // Colour: 8/16-bit files get the sRGB display encoding; float files
         // stay linear. AOVs are data.
         const bool data = ro.aov != Aov::Beauty;
         const std::string cs = data ? "" : int_type ? config.resolve("sRGB") : config.linear();
         OIIO::ParamValueList attrs;
-        attrs.attribute("texkit:tool", "texrender");
+        prov.add_to(attrs);
         attrs.attribute("texkit:aov", aov);
         if (!cube) {
             // The camera, as OpenImageIO's renderers record it (row vectors,
@@ -120,14 +161,14 @@ int main(int argc, char** argv) {
                 attrs.attribute("textureformat", "Shadow");
         }
         if (cube) {
-            write_cube(img, output, config, type, cs, attrs, "", {});
+            write_cube(img, output, config, type, cs, attrs, common.depfile, deps);
             log.info(output + ": a cube map of faces " + std::to_string(img.width) + "x" +
                      std::to_string(img.width) + " from " + cubemap_at);
             return;
         }
         AtomicFile out(output);
         write_flat(out.temp_path(), output, img, config, type, cs, data, attrs);
-        out.commit();
+        commit_with_depfile(out, common.depfile, deps);
         log.info(output + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) + " " + aov);
     });
 }

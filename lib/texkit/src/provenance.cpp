@@ -1,5 +1,8 @@
 #include "texkit/provenance.h"
 
+#include <fstream>
+#include <iterator>
+
 #include "texkit/atomic.h"
 #include "texkit/files.h"
 #include "texkit/imageio.h"
@@ -126,6 +129,14 @@ void write_depfile(const std::string& depfile, const std::vector<std::string>& t
     AtomicFile f(depfile);
     write_text_file(f.temp_path(), depfile, depfile_text(targets, deps));
     f.commit();
+}
+
+std::string hash_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, "cannot be read");
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return hash_bytes(bytes.data(), bytes.size(), "file");
 }
 
 std::string depfile_text(const std::vector<std::string>& targets,

@@ -511,6 +511,13 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                    : opts.aov == Aov::Uv                             ? 2
                                                                      : 3;
     Image fine(W, H, nc);
+    if (opts.aov == Aov::Depth)
+        fine.channelnames = {"Z"};
+    else if (opts.aov == Aov::Uv)
+        fine.channelnames = {"s", "t"};
+    else if (opts.aov == Aov::MipLevel)
+        fine.channelnames = {"Y"};
+    fine.alpha_channel = -1;
     std::vector<float> zbuf(size_t(W) * H, std::numeric_limits<float>::infinity());
     const V3d bg = to_v3d(sc.image.background);
     for (int y = 0; y < H; ++y)
@@ -520,9 +527,12 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 px[0] = float(bg.x), px[1] = float(bg.y), px[2] = float(bg.z);
             else if (opts.aov == Aov::MipLevel)
                 px[0] = -1;
+            else if (opts.aov == Aov::Depth)
+                px[0] = std::numeric_limits<float>::infinity();  // nothing: as far as can be
         }
     constexpr int kBand = 16;
     std::atomic<int> rows_done{0};
+    std::atomic<long long> fragments{0}, textured{0};
     std::mutex progress_mutex;
     SampleOptions so;
     so.mode = opts.sampling;
@@ -530,6 +540,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         0, (H + kBand - 1) / kBand, 1,
         [&](int64_t b0, int64_t b1) {
             std::vector<float> texel(16);
+            long long nfrag = 0, ntex = 0;
             for (int64_t band = b0; band < b1; ++band) {
                 const int ya = int(band) * kBand, yb = std::min(H - 1, ya + kBand - 1);
                 for (const DrawTriangle& d : tris) {
@@ -541,11 +552,14 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                     const SceneMaterial& mat = d.object->material;
                     rasterize(t, [&](int x, int y, const double* l) {
                         const PerspectiveInterpolator in(t, l);
-                        const double z = in.value(t.v[0].z, t.v[1].z, t.v[2].z);
+                        // Window depth is affine in screen space: the
+                        // screen barycentrics, not the perspective weights.
+                        const double z = l[0] * t.v[0].z + l[1] * t.v[1].z + l[2] * t.v[2].z;
                         float& zb = zbuf[size_t(y) * W + x];
                         if (!(float(z) < zb))
                             return;
                         zb = float(z);
+                        ++nfrag;
                         float* px = fine.at(x, y);
                         const auto wv = in.weights();
                         auto attr = [&](auto get) {
@@ -619,14 +633,19 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                         }
                         float lod = -1;
                         if (d.texture) {
+                            ++ntex;
                             SampleOptions o = so;
                             o.wrap = d.texture->wrap;
                             const int tc = d.texture->levels[0].nchannels;
                             if (size_t(tc) > texel.size())
                                 texel.resize(size_t(tc));
                             lod = sample(d.texture->levels, float(S), float(T), fp, o, texel.data());
-                            const V3d ct = tc >= 3 ? V3d(texel[0], texel[1], texel[2]) : V3d(texel[0], texel[0], texel[0]);
+                            const V3d cta = tc >= 3 ? V3d(texel[0], texel[1], texel[2]) : V3d(texel[0], texel[0], texel[0]);
                             const double at = tc == 4 ? texel[3] : tc == 2 ? texel[1] : 1.0;
+                            // OpenGL's environments take the texture's colour
+                            // unassociated (our texels are premultiplied);
+                            // decal weighs it by alpha itself.
+                            const V3d ct = at > 0 && at < 1 ? cta / at : at > 0 ? cta : V3d(0, 0, 0);
                             const V3d cc = to_v3d(mat.blend_color);
                             switch (mat.mode) {
                             case TextureMode::Replace: color = ct; break;
@@ -634,8 +653,8 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                                 color = V3d(color.x * ct.x, color.y * ct.y, color.z * ct.z);
                                 break;
                             case TextureMode::Decal:
-                                // ct is premultiplied by at: C = Cf (1 - At) + Ct At.
-                                color = color * (1 - at) + ct;
+                                // C = Cf (1 - At) + Ct At, Ct At being the premultiplied texel.
+                                color = color * (1 - at) + cta;
                                 break;
                             case TextureMode::Blend:
                                 color = V3d(color.x * (1 - ct.x) + cc.x * ct.x, color.y * (1 - ct.y) + cc.y * ct.y,
@@ -692,6 +711,9 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                         px[0] = float(color.x), px[1] = float(color.y), px[2] = float(color.z);
                     });
                 }
+                fragments += nfrag;
+                textured += ntex;
+                nfrag = ntex = 0;
                 const int done = rows_done += (yb - ya + 1);
                 if (opts.progress) {
                     std::lock_guard<std::mutex> lock(progress_mutex);
@@ -701,18 +723,30 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         },
         OIIO::paropt(opts.threads));
 
+    if (opts.stats) {
+        opts.stats->triangles += (long long)tris.size();
+        opts.stats->fragments += fragments;
+        opts.stats->textured += textured;
+    }
     if (ns == 1)
         return fine;
     // Resolve: the mean of each pixel's n x n samples.
+    // (Depth takes the nearest sample instead: a mean of depths across an
+    // edge is a depth where nothing is, a false shadow in a shadow map.)
     Image out(sc.image.width, sc.image.height, nc);
+    out.channelnames = fine.channelnames;
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x)
             for (int c = 0; c < nc; ++c) {
                 double sum = 0;
+                float nearest = std::numeric_limits<float>::infinity();
                 for (int j = 0; j < ns; ++j)
-                    for (int i = 0; i < ns; ++i)
-                        sum += fine.at(x * ns + i, y * ns + j)[c];
-                out.at(x, y)[c] = float(sum / (ns * ns));
+                    for (int i = 0; i < ns; ++i) {
+                        const float v = fine.at(x * ns + i, y * ns + j)[c];
+                        sum += v;
+                        nearest = std::min(nearest, v);
+                    }
+                out.at(x, y)[c] = opts.aov == Aov::Depth ? nearest : float(sum / (ns * ns));
             }
     return out;
 }
@@ -724,11 +758,13 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
         throw UsageError("--size", "a cube face needs at least 2x2 pixels");
     Scene sc = scene;
     for (const std::string& name : exclude) {
-        const auto it = std::find_if(sc.objects.begin(), sc.objects.end(),
-                                     [&](const SceneObject& o) { return o.name == name; });
-        if (it == sc.objects.end())
+        // Every object of the name (an OBJ becomes one a material).
+        const auto before = sc.objects.size();
+        sc.objects.erase(std::remove_if(sc.objects.begin(), sc.objects.end(),
+                                        [&](const SceneObject& o) { return o.name == name; }),
+                         sc.objects.end());
+        if (sc.objects.size() == before)
             throw UsageError("--exclude", "no object is named '" + name + "' in " + scene.path);
-        sc.objects.erase(it);
     }
     const int n = size;
     Image cube(n, 6 * n, opts.aov == Aov::Depth || opts.aov == Aov::MipLevel ? 1

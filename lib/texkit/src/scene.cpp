@@ -1,5 +1,6 @@
 #include "texkit/scene.h"
 
+#include "texkit/envinput.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
 
@@ -164,6 +165,12 @@ SceneMaterial read_material(Node n, const std::string& dir) {
         if (name.empty())
             return name;
         const std::string path = name[0] == '/' ? name : dir + name;
+        if (key == "environment" && is_face_pattern(path)) {
+            for (const auto& f : cube_face_files(path))  // six cube faces
+                if (!file_exists(f))
+                    n.fail("no such file '" + f + "' (a face of '" + path + "')", key);
+            return path;
+        }
         if (!file_exists(path))
             n.fail("no such file '" + path + "'", key);
         return path;
@@ -503,7 +510,11 @@ std::vector<std::string> scene_files(const Scene& scene) {
         add(o.material.texture);
         add(o.material.normal_map);
         add(o.material.bump_slopes);
-        add(o.material.environment);
+        if (is_face_pattern(o.material.environment))
+            for (const auto& f : cube_face_files(o.material.environment))
+                add(f);
+        else
+            add(o.material.environment);
     }
     for (const SceneLight& l : scene.lights)
         add(l.shadow);

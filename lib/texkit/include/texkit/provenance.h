@@ -33,6 +33,9 @@ std::string hash_pixels(const Image& img);
 std::string hash_bytes(const void* data, size_t size, const std::string& layout);
 // Hash of a string (for combining several sources), hex.
 std::string hash_string(const std::string& s);
+// A file's bytes (a scene and its assets, for texrender's -u). Throws
+// Error(path) when it cannot be read.
+std::string hash_file(const std::string& path);
 
 // True when output exists, is newer than every input, and carries exactly
 // this provenance.

@@ -29,11 +29,19 @@ inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
                                           {Aov::Uv, "uv"},
                                           {Aov::MipLevel, "miplevel"}};
 
+// What a render did, for -v and the benchmarks.
+struct RenderStats {
+    long long triangles = 0;  // drawn (after clipping), all views
+    long long fragments = 0;  // shaded (passed the depth test)
+    long long textured = 0;   // of those, with a texture lookup
+};
+
 struct RenderOptions {
     Aov aov = Aov::Beauty;
     SampleMode sampling = SampleMode::Trilinear;
     int threads = 0;
     std::function<void(int done, int total)> progress;  // rows, now and then
+    RenderStats* stats = nullptr;                       // added to when given
 };
 
 // An object's triangles in object space, as the renderer draws them (also

@@ -1,0 +1,59 @@
+# texrender's contract: usage, help, version; bad options exit 2 and leave
+# nothing; a bad scene exits 1 with one line naming the file and the JSON
+# path; no output may overwrite the scene or an asset it reads; -u and
+# --depfile as the other tools; an interrupted render leaves nothing.
+source "$TEXKIT_CLI_LIB"
+expect_exit 2 texrender
+grep -q "Usage:" err.txt || fail "no usage"
+expect_exit 0 texrender --help
+grep -q -- "--cubemap-at" out.txt || fail "--help lists no --cubemap-at"
+expect_exit 0 texrender --version
+grep -Eq "^texrender \(texkit\) [0-9.]+$" out.txt || fail "--version"
+oiiotool --pattern checker:width=4:height=4 16x16 3 -d uint8 -o tex.png
+mipgen tex.png -o tex.tx
+cat >scene.json <<'JSON'
+{"camera": {"position": [0, 0, 3]}, "image": {"width": 32, "height": 32},
+ "objects": [{"type": "plane", "rotate": [90, 0, 0], "material": {"texture": "tex.tx"}}]}
+JSON
+UNWANTED_OUTPUTS="out.png out.exr out.d"
+bad() { expect_usage_error texrender "$@"; }
+bad scene.json -o out.png --aov colour
+bad scene.json -o out.png --sampling cubic
+bad scene.json -o out.exr -d uint8
+bad scene.json -o out.png -d half
+bad scene.json -o out.jpg
+bad scene.json -o out.png --exclude x
+bad scene.json -o out.png --size 8
+bad scene.json -o out.png --cubemap-at 1,2
+bad scene.json -o scene.json
+bad scene.json -o tex.tx
+bad scene.json -o out.png --depfile tex.tx
+[ -s tex.tx ] && [ -s scene.json ] || fail "an input was touched"
+# Bad scenes: one line, the file and the JSON path.
+printf '{"objects": [{"type": "plane", "materail": {}}]}' >typo.json
+expect_exit 1 texrender typo.json -o out.png
+expect_one_line_error texrender "typo.json: objects[0].materail: unknown key"
+printf '{"objects": [' >broken.json
+expect_exit 1 texrender broken.json -o out.png
+expect_one_line_error texrender "broken.json: not JSON"
+expect_exit 1 texrender nosuch.json -o out.png
+expect_one_line_error texrender "nosuch.json"
+expect_no_file out.png
+expect_no_temporaries
+# -u skips an up-to-date render and --depfile lists the scene and assets.
+texrender scene.json -o out.png --depfile out.d
+grep -q "scene.json" out.d && grep -q "tex.tx" out.d || fail "the depfile: $(cat out.d)"
+texrender scene.json -o out.png -u -v 2>log.txt
+grep -q "up to date" log.txt || fail "-u did not skip"
+touch -d '+2 seconds' tex.tx 2>/dev/null || touch tex.tx
+texrender scene.json -o out.png -u -v 2>log.txt
+if grep -q "up to date" log.txt; then fail "-u skipped although an asset changed"; fi
+# Interrupted: nothing left behind (a big render, stopped early).
+sed 's/"width": 32, "height": 32/"width": 4000, "height": 4000, "samples": 4/' scene.json >big.json
+rm -f out.png
+rc=0
+timeout -s INT 0.5 texrender big.json -o big.png 2>/dev/null || rc=$?
+[ "$rc" -ne 0 ] || fail "the big render finished in 0.5 s: the interruption was not tested"
+expect_no_file big.png
+expect_no_temporaries
+exit 0
