@@ -58,9 +58,9 @@ TEST(Scene, ErrorsNameTheJsonPath) {
     EXPECT_EQ(error_of(R"({"camera": {"fov": 30, "fov": 40}, "objects": []})"),
               "s.json: camera.fov: duplicate key");
     EXPECT_EQ(error_of(R"({"objects": [{"type": "plane"}, {"type": "cone"}]})"),
-              "s.json: objects[1].type: 'cone' is not one of plane, cube, sphere, triangles");
+              "s.json: objects[1].type: 'cone' is not one of plane, cube, sphere, triangles, obj");
     EXPECT_EQ(error_of(R"({"objects": [{"name": "x"}]})"),
-              "s.json: objects[0].type: missing (required): plane, cube, sphere or triangles");
+              "s.json: objects[0].type: missing (required): plane, cube, sphere, triangles or obj");
     EXPECT_EQ(error_of(R"({"camera": {}})"), "s.json: objects: missing (required)");
     EXPECT_EQ(error_of(R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "objects": []})"),
               "s.json: lights[0].direction: must not be zero");
