@@ -441,6 +441,14 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 
     // Geometry: transform, light (Gouraud), clip, project, set up.
     std::vector<DrawTriangle> tris;
+    {
+        size_t n = 0;
+        for (const SceneObject& o : sc.objects)
+            n += o.kind == SceneObject::Kind::Triangles ? o.positions.size() / 3
+                 : o.kind == SceneObject::Kind::Sphere  ? size_t(o.segments) * size_t(o.segments)
+                                                        : 12;
+        tris.reserve(n + n / 8);  // clipping may split a few
+    }
     for (const SceneObject& o : sc.objects) {
         const Mesh m = make_mesh(o);
         const Imath::M44d& M = o.transform;
@@ -481,10 +489,16 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                     // degenerate texture coordinates: no bump on this triangle
                 }
             }
-            const std::vector<Vertex> poly = clip_polygon({a, b, c});
-            for (size_t i = 1; i + 1 < poly.size(); ++i) {
+            auto inside = [](const Vertex& v) { return v.clip.z >= -v.clip.w && v.clip.z <= v.clip.w; };
+            std::vector<Vertex> clipped;
+            const bool whole = inside(a) && inside(b) && inside(c);  // the common case: no copies
+            if (!whole)
+                clipped = clip_polygon({a, b, c});
+            const size_t count = whole ? 3 : clipped.size();
+            auto corner = [&](size_t i) -> const Vertex& { return whole ? (i == 0 ? a : i == 1 ? b : c) : clipped[i]; };
+            for (size_t i = 1; i + 1 < count; ++i) {
                 DrawTriangle d;
-                d.v = {poly[0], poly[i], poly[i + 1]};
+                d.v = {corner(0), corner(i), corner(i + 1)};
                 d.object = &o;
                 d.texture = tex;
                 d.bump = bump;
@@ -531,21 +545,27 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 px[0] = std::numeric_limits<float>::infinity();  // nothing: as far as can be
         }
     constexpr int kBand = 16;
+    // Each band's triangles, in scene order (so each band draws the same
+    // sequence whatever thread takes it).
+    const int nbands = (H + kBand - 1) / kBand;
+    std::vector<std::vector<uint32_t>> band_tris(static_cast<size_t>(nbands));
+    for (size_t i = 0; i < tris.size(); ++i)
+        for (int b = tris[i].setup.y0 / kBand; b <= tris[i].setup.y1 / kBand && b < nbands; ++b)
+            band_tris[size_t(b)].push_back(uint32_t(i));
     std::atomic<int> rows_done{0};
     std::atomic<long long> fragments{0}, textured{0};
     std::mutex progress_mutex;
     SampleOptions so;
     so.mode = opts.sampling;
     OIIO::parallel_for_chunked(
-        0, (H + kBand - 1) / kBand, 1,
+        0, nbands, 1,
         [&](int64_t b0, int64_t b1) {
             std::vector<float> texel(16);
             long long nfrag = 0, ntex = 0;
             for (int64_t band = b0; band < b1; ++band) {
                 const int ya = int(band) * kBand, yb = std::min(H - 1, ya + kBand - 1);
-                for (const DrawTriangle& d : tris) {
-                    if (d.setup.y1 < ya || d.setup.y0 > yb)
-                        continue;
+                for (const uint32_t ti : band_tris[size_t(band)]) {
+                    const DrawTriangle& d = tris[ti];
                     TriangleSetup t = d.setup;
                     t.y0 = std::max(t.y0, ya);
                     t.y1 = std::min(t.y1, yb);
