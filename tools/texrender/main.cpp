@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
         ro.stats = &stats;
         const auto t0 = std::chrono::steady_clock::now();
         const bool cube = !cubemap_at.empty();
-        const Image img = cube ? render_cube_faces(scene, at, face_size ? face_size : scene.image.height,
+        Image img = cube ? render_cube_faces(scene, at, face_size ? face_size : scene.image.height,
                                                    exclude, config, ro, &warnings)
                                : render_scene(scene, config, ro, &warnings);
         progress.finish();
@@ -137,9 +137,13 @@ int main(int argc, char** argv) {
               << " s (assets, geometry and shading; not the write)";
             log.info(s.str());
         }
+        // An integer file of the level AOV gets the heat map, in colour.
+        const bool heat = ro.aov == Aov::MipLevel && int_type;
+        if (heat)
+            img = miplevel_heatmap(img);
         // Colour: 8/16-bit files get the sRGB display encoding; float files
         // stay linear. AOVs are data.
-        const bool data = ro.aov != Aov::Beauty;
+        const bool data = ro.aov != Aov::Beauty && !heat;
         const std::string cs = data ? "" : int_type ? config.resolve("sRGB") : config.linear();
         OIIO::ParamValueList attrs;
         prov.add_to(attrs);

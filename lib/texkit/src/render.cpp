@@ -814,4 +814,24 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
     return cube;
 }
 
+Image miplevel_heatmap(const Image& lod) {
+    static const float kColours[8][3] = {{0, 0, 1},   {0, 1, 1},   {0, 1, 0}, {1, 1, 0},
+                                         {1, 0.5, 0}, {1, 0, 0},   {1, 0, 1}, {1, 1, 1}};
+    Image out(lod.width, lod.height, 3);
+    for (size_t i = 0; i < lod.npixels(); ++i) {
+        const float l = lod.pixels[i * size_t(lod.nchannels)];
+        float* p = &out.pixels[3 * i];
+        if (!(l >= 0)) {
+            p[0] = p[1] = p[2] = 0;
+            continue;
+        }
+        const float c = std::min(l, 7.0f);
+        const int a = int(c), b = std::min(a + 1, 7);
+        const float f = c - float(a);
+        for (int k = 0; k < 3; ++k)
+            p[k] = kColours[a][k] * (1 - f) + kColours[b][k] * f;
+    }
+    return out;
+}
+
 }  // namespace texkit

@@ -65,6 +65,12 @@ Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
 Image render_scene(const Scene& scene, const ColorConfig& config, const RenderOptions& opts,
                    std::vector<std::string>* warnings = nullptr);
 
+// The miplevel AOV as a picture (for 8- and 16-bit files): each level its
+// own colour, blended between levels (0 blue, 1 cyan, 2 green, 3 yellow,
+// 4 orange, 5 red, 6 magenta, 7 and up white), black where nothing
+// textured was drawn: the classic picture of Williams' selection.
+Image miplevel_heatmap(const Image& lod);
+
 // The six 90-degree views from a point (12.1.5) as one OpenEXR cube image of
 // faces size x size (W x 6W, +X, -X, +Y, -Y, +Z, -Z, each face oriented and
 // sampled as envmap.h's cube_direction says: pixel centres on the face
