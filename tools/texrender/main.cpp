@@ -57,18 +57,8 @@ int main(int argc, char** argv) {
     return run_tool("texrender", app, argc, argv, [&] {
         const Log log("texrender", common.quiet, common.verbose);
         check_flat_format(output);
-        const bool exr = has_extension(output, {"exr"}), png = has_extension(output, {"png"});
-        OIIO::TypeDesc type = !datatype.empty() ? parse_datatype(datatype)
-                              : exr             ? OIIO::TypeDesc::HALF
-                              : png             ? OIIO::TypeDesc::UINT8
-                                                : OIIO::TypeDesc::FLOAT;
-        const bool int_type = type.basetype == OIIO::TypeDesc::UINT8 || type.basetype == OIIO::TypeDesc::UINT16;
-        if (exr && int_type)
-            throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
-        if (png && !int_type)
-            throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
-        if (!exr && type.basetype == OIIO::TypeDesc::HALF)
-            type = OIIO::TypeDesc::FLOAT;
+        const OIIO::TypeDesc type = flat_output_type(output, datatype);
+        const bool int_type = is_integer_type(type);
         if (is_face_pattern(output) && cubemap_at.empty())
             throw UsageError("-o", "a % pattern names six cube faces; use it with --cubemap-at");
         const std::vector<std::string> outputs =

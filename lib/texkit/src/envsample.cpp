@@ -24,6 +24,16 @@ Image face_image(const Image& img, int f) {
     return out;
 }
 
+// Bilinear blend of four texels (a b on top, c d below), nc channels.
+inline void blend_corners(const float* a, const float* b, const float* c, const float* d, float ax,
+                          float ay, int nc, float* out) {
+    for (int k = 0; k < nc; ++k) {
+        const float top = a[k] + ax * (b[k] - a[k]);
+        const float bottom = c[k] + ax * (d[k] - c[k]);
+        out[k] = top + ay * (bottom - top);
+    }
+}
+
 }  // namespace
 
 EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip)
@@ -70,11 +80,7 @@ void EnvironmentMap::bilinear_latlong(int lod, const Imath::V2d& p0, float* out)
     const float* b = level.at(x1, y0);
     const float* c = level.at(x0, y1);
     const float* d = level.at(x1, y1);
-    for (int k = 0; k < nc; ++k) {
-        const float top = a[k] + ax * (b[k] - a[k]);
-        const float bottom = c[k] + ax * (d[k] - c[k]);
-        out[k] = top + ay * (bottom - top);
-    }
+    blend_corners(a, b, c, d, ax, ay, nc, out);
 }
 
 void EnvironmentMap::bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0,
@@ -101,11 +107,7 @@ void EnvironmentMap::bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos
     const float* b = level.at(x1, y0);
     const float* c = level.at(x0, y1);
     const float* d = level.at(x1, y1);
-    for (int k = 0; k < nc; ++k) {
-        const float top = a[k] + ax * (b[k] - a[k]);
-        const float bottom = c[k] + ax * (d[k] - c[k]);
-        out[k] = top + ay * (bottom - top);
-    }
+    blend_corners(a, b, c, d, ax, ay, nc, out);
 }
 
 void EnvironmentMap::bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d& p,

@@ -1,6 +1,7 @@
 #include "texkit/imageio.h"
 
 #include "texkit/error.h"
+#include "texkit/files.h"
 #include "texkit/provenance.h"
 
 #include <OpenImageIO/imageio.h>
@@ -398,6 +399,21 @@ Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const R
     if (levels.empty())
         throw Error(path, "has no image");
     return levels;
+}
+
+OIIO::TypeDesc flat_output_type(const std::string& output, const std::string& datatype) {
+    const bool exr = has_extension(output, {"exr"}), png = has_extension(output, {"png"});
+    OIIO::TypeDesc type = !datatype.empty() ? parse_datatype(datatype)
+                          : exr             ? OIIO::TypeDesc::HALF
+                          : png             ? OIIO::TypeDesc::UINT8
+                                            : OIIO::TypeDesc::FLOAT;
+    if (exr && is_integer_type(type))
+        throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
+    if (png && !is_integer_type(type))
+        throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
+    if (!exr && type.basetype == OIIO::TypeDesc::HALF)
+        type = OIIO::TypeDesc::FLOAT;  // TIFF holds no half
+    return type;
 }
 
 OIIO::TypeDesc parse_datatype(const std::string& word) {

@@ -56,10 +56,6 @@ OIIO::TypeDesc default_type(OIIO::TypeDesc in, const std::string& format) {
     }
 }
 
-bool is_integer_type(OIIO::TypeDesc t) {
-    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
-}
-
 // All levels side by side, bottom-aligned, over mid grey, for review.
 Image contact_sheet(const std::vector<const Image*>& levels) {
     const Image& level0 = *levels[0];

@@ -129,18 +129,8 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     if (o.samples < 1 || o.samples > 16)
         throw UsageError("--samples", "must be between 1 and 16");
     ViewFrame view = parse_view(o.view);
-    const bool exr = has_extension(o.output, {"exr"}), png = has_extension(o.output, {"png"});
-    OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
-                          : exr                ? OIIO::TypeDesc::HALF
-                          : png                ? OIIO::TypeDesc::UINT8
-                                               : OIIO::TypeDesc::FLOAT;
-    const bool int_type = type.basetype == OIIO::TypeDesc::UINT8 || type.basetype == OIIO::TypeDesc::UINT16;
-    if (exr && int_type)
-        throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
-    if (png && !int_type)
-        throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
-    if (!exr && type.basetype == OIIO::TypeDesc::HALF)
-        type = OIIO::TypeDesc::FLOAT;  // TIFF holds no half
+    const OIIO::TypeDesc type = flat_output_type(o.output, o.datatype);
+    const bool int_type = is_integer_type(type);
     ColorConfig config(o.common.colorconfig);
     std::string out_cs = o.out_colorspace.empty() ? (int_type ? config.resolve("sRGB") : config.linear())
                                                   : config.resolve(o.out_colorspace);

@@ -112,6 +112,14 @@ OIIO::ImageSpec read_spec(const std::string& path);
 std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& config);
 
 // Parses "uint8|uint16|half|float" (throws UsageError).
+// The pixel type for a flat output: -d's word, else half for .exr, uint8
+// for .png, float otherwise (TIFF's half becomes float). Throws UsageError
+// ("-d") for a type the format lacks.
+OIIO::TypeDesc flat_output_type(const std::string& output, const std::string& datatype);
+inline bool is_integer_type(OIIO::TypeDesc t) {
+    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+}
+
 OIIO::TypeDesc parse_datatype(const std::string& word);
 std::string to_string(OIIO::TypeDesc t);  // back to those words
 
