@@ -317,9 +317,29 @@ struct Environment {
     bool eye_space = false;  // a sphere map: looked up with eye-space directions
 };
 
+// What shading needs of a vertex once the triangle is set up: a third of a
+// Vertex's size (a million-triangle mesh keeps them all).
+struct Corner {
+    Imath::V3f world{0, 0, 0}, normal{0, 0, 1}, color{0, 0, 0};
+    V3d stq{0, 0, 1};
+    float eye_depth = 0;
+};
+
+Corner corner_of(const Vertex& v) {
+    Corner c;
+    c.world = Imath::V3f(float(v.world.x), float(v.world.y), float(v.world.z));
+    c.normal = Imath::V3f(float(v.normal.x), float(v.normal.y), float(v.normal.z));
+    c.color = Imath::V3f(float(v.color.x), float(v.color.y), float(v.color.z));
+    c.stq = v.stq;
+    c.eye_depth = float(v.eye_depth);
+    return c;
+}
+
+V3d to_d(const Imath::V3f& v) { return {v.x, v.y, v.z}; }
+
 struct DrawTriangle {
     TriangleSetup setup;
-    std::array<Vertex, 3> v;
+    std::array<Corner, 3> v;
     const SceneObject* object = nullptr;
     const Texture* texture = nullptr;
     const Texture* bump = nullptr;  // normal map or slopes
@@ -453,9 +473,11 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         const Mesh m = make_mesh(o);
         const Imath::M44d& M = o.transform;
         const Imath::M44d N = M.inverse().transposed();
-        std::vector<Vertex> vs(m.p.size());
-        for (size_t i = 0; i < m.p.size(); ++i) {
-            Vertex& v = vs[i];
+        // Vertices are made as triangles need them (a mesh of separate
+        // triangles, an OBJ's, shares none, and a million of them would
+        // otherwise sit in memory twice).
+        auto make_vertex = [&](size_t i) {
+            Vertex v;
             M.multVecMatrix(m.p[i], v.world);
             N.multDirMatrix(m.n[i], v.normal);
             v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
@@ -463,14 +485,16 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             v.clip = cam.to_clip(v.world, &v.eye_depth);
             if (o.material.shading == Shading::Gouraud)
                 v.color = shade(sc, o.material, v.world, v.normal, cam.pos, LightSet::Unshadowed, shadows);
-        }
+            return v;
+        };
         const Texture* tex = texture(o.material.texture, false);
         const Texture* bump = texture(!o.material.normal_map.empty() ? o.material.normal_map
                                                                       : o.material.bump_slopes,
                                       true);
         const Environment* env = environment(o.material.environment);
         for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
-            const Vertex &a = vs[size_t(m.tri[k])], &b = vs[size_t(m.tri[k + 1])], &c = vs[size_t(m.tri[k + 2])];
+            const Vertex a = make_vertex(size_t(m.tri[k])), b = make_vertex(size_t(m.tri[k + 1])),
+                         c = make_vertex(size_t(m.tri[k + 2]));
             V3d face_color(0, 0, 0), face_normal(0, 0, 1);
             if (o.material.shading == Shading::Flat) {
                 V3d fn = (b.world - a.world).cross(c.world - a.world);
@@ -498,7 +522,8 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             auto corner = [&](size_t i) -> const Vertex& { return whole ? (i == 0 ? a : i == 1 ? b : c) : clipped[i]; };
             for (size_t i = 1; i + 1 < count; ++i) {
                 DrawTriangle d;
-                d.v = {corner(0), corner(i), corner(i + 1)};
+                const Vertex* pv[3] = {&corner(0), &corner(i), &corner(i + 1)};
+                d.v = {corner_of(*pv[0]), corner_of(*pv[1]), corner_of(*pv[2])};
                 d.object = &o;
                 d.texture = tex;
                 d.bump = bump;
@@ -509,7 +534,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 d.face_normal = face_normal;
                 ScreenVertex sv[3];
                 for (size_t j = 0; j < 3; ++j) {
-                    const V4d& cp = d.v[j].clip;
+                    const V4d& cp = pv[j]->clip;
                     const double iw = 1.0 / cp.w;
                     sv[j] = {(cp.x * iw + 1) * 0.5 * W, (1 - cp.y * iw) * 0.5 * H, (cp.z * iw + 1) * 0.5, iw};
                 }
@@ -586,10 +611,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             return get(d.v[0]) * wv[0] + get(d.v[1]) * wv[1] + get(d.v[2]) * wv[2];
                         };
                         if (opts.aov == Aov::Depth) {
-                            px[0] = float(attr([](const Vertex& v) { return v.eye_depth; }));
+                            px[0] = float(attr([](const Corner& v) { return double(v.eye_depth); }));
                             return;
                         }
-                        V3d normal = attr([](const Vertex& v) { return v.normal; });
+                        V3d normal = attr([](const Corner& v) { return to_d(v.normal); });
                         if (opts.aov == Aov::Normal) {
                             normal = normal.length() > 0 ? normal.normalized() : normal;
                             px[0] = float(normal.x), px[1] = float(normal.y), px[2] = float(normal.z);
@@ -637,10 +662,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                         }
                         V3d color(0, 0, 0);
                         const V3d P = any_shadow || mat.shading == Shading::Phong
-                                          ? attr([](const Vertex& v) { return v.world; })
+                                          ? attr([](const Corner& v) { return to_d(v.world); })
                                           : V3d(0, 0, 0);
                         if (mat.shading == Shading::Gouraud)
-                            color = attr([](const Vertex& v) { return v.color; });
+                            color = attr([](const Corner& v) { return to_d(v.color); });
                         else if (mat.shading == Shading::Flat)
                             color = d.face_color;
                         else
@@ -694,14 +719,16 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             V3d P, Px, Py;
                             for (int k = 0; k < 3; ++k) {
                                 double dx, dy;
-                                P[k] = in.value(d.v[0].world[k], d.v[1].world[k], d.v[2].world[k], &dx, &dy);
+                                P[k] = in.value(double(d.v[0].world[k]), double(d.v[1].world[k]),
+                                                double(d.v[2].world[k]), &dx, &dy);
                                 Px[k] = dx;
                                 Py[k] = dy;
                             }
                             V3d Nx, Ny;
                             for (int k = 0; k < 3; ++k) {
                                 double dx, dy;
-                                in.value(d.v[0].normal[k], d.v[1].normal[k], d.v[2].normal[k], &dx, &dy);
+                                in.value(double(d.v[0].normal[k]), double(d.v[1].normal[k]),
+                                         double(d.v[2].normal[k]), &dx, &dy);
                                 Nx[k] = dx;
                                 Ny[k] = dy;
                             }

@@ -277,6 +277,16 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
                 out.push_back(std::move(o));
             }
             SceneObject& o = out[it->second];
+            if (o.positions.capacity() == o.positions.size()) {
+                // Grow by the whole file's triangles at once, not by doubling.
+                size_t total = 0;
+                for (const auto& sh : reader.GetShapes())
+                    total += 3 * sh.mesh.num_face_vertices.size();
+                const size_t want = std::max(o.positions.size() * 2, std::min(total, o.positions.size() + total));
+                o.positions.reserve(want);
+                o.stq.reserve(want);
+                o.normals.reserve(want);
+            }
             for (size_t v = 0; v < 3; ++v) {
                 const tinyobj::index_t idx = mesh.indices[3 * f + v];
                 const size_t pi = size_t(idx.vertex_index);
