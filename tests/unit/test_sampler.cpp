@@ -157,3 +157,25 @@ TEST(Sampler, NonFiniteCoordinatesAreSafe) {
         EXPECT_EQ(v, 0.0f) << s;
     }
 }
+
+// Non-finite coordinates and footprints (q = 0 in a renderer, a broken OBJ)
+// give some value, never a crash: NaN levels fall back to level 0.
+TEST(Sampler, NonFiniteInputsAreSafe) {
+    texkit::Image img(16, 16, 3);
+    texkit::MipOptions mo;
+    const texkit::Pyramid pyr = texkit::build_pyramid(img, mo);
+    const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                         -std::numeric_limits<float>::infinity(), 1e30f, -1e30f};
+    float out[3];
+    for (const auto mode : {texkit::SampleMode::Nearest, texkit::SampleMode::Bilinear,
+                            texkit::SampleMode::Trilinear, texkit::SampleMode::Anisotropic})
+        for (const float v : bad) {
+            texkit::SampleOptions o;
+            o.mode = mode;
+            texkit::Footprint fp{v, v, v, v};
+            texkit::sample(pyr, v, 0.5f, fp, o, out);
+            texkit::sample(pyr, 0.5f, v, texkit::Footprint{}, o, out);
+            texkit::sample(pyr, 0.5f, 0.5f, fp, o, out);
+        }
+    SUCCEED();
+}

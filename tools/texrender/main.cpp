@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     app.add_option("--exclude", exclude, "Leave out the object of this name (repeatable)")
         ->group("Cube maps");
     app.add_option("--size", face_size, "Cube faces of SIZE x SIZE (default: the scene's image height)")
+        ->check(CLI::Range(2, 65536))
         ->group("Cube maps");
     add_common_options(app, common);
     return run_tool("texrender", app, argc, argv, [&] {
@@ -70,9 +71,16 @@ int main(int argc, char** argv) {
             throw UsageError("--size", "must be at least 2");
         const Imath::V3d at = cubemap_at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(cubemap_at, "--cubemap-at", "X,Y,Z");
         const Scene scene = load_scene(scene_path);
+        const Aov aov_kind = parse_word(kAovWords, aov, "--aov");
+        if (int_type && (aov_kind == Aov::Depth || aov_kind == Aov::Normal || aov_kind == Aov::Uv))
+            throw UsageError("--aov", aov + " is data that 8- and 16-bit files would clip; write it to .exr or "
+                                           "a float .tif");
         // Every file the scene reads is an input: never overwritten, and
         // what -u and the depfile look at.
-        const std::vector<std::string> deps = scene_files(scene);
+        ColorConfig config(common.colorconfig);
+        std::vector<std::string> deps = scene_files(scene);
+        if (config.source() != "built-in")
+            deps.push_back(config.source());
         std::vector<std::string> targets = outputs;
         targets.push_back(common.depfile);
         refuse_overwriting_inputs(targets, deps);
@@ -81,6 +89,7 @@ int main(int argc, char** argv) {
                               " size=" + std::to_string(face_size) + " exclude=";
         for (const auto& e : exclude)
             options += e + ";";
+        options += " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
         std::string sources;
         for (const auto& f : deps)
             sources += f + "=" + hash_file(f) + "\n";
@@ -94,9 +103,9 @@ int main(int argc, char** argv) {
                 write_depfile(common.depfile, outputs, deps);
             return;
         }
-        ColorConfig config(common.colorconfig);
         RenderOptions ro;
-        ro.aov = parse_word(kAovWords, aov, "--aov");
+        ro.limits = common.limits;
+        ro.aov = aov_kind;
         ro.sampling = parse_word(kSampleModeWords, sampling, "--sampling");
         ro.threads = common.threads;
         Progress progress("texrender", common.progress || Progress::stderr_is_terminal());
@@ -138,6 +147,7 @@ int main(int argc, char** argv) {
         OIIO::ParamValueList attrs;
         prov.add_to(attrs);
         attrs.attribute("texkit:aov", aov);
+        attrs.attribute("DateTime", file_datetime(scene_path));  // the same bytes every run
         if (!cube) {
             // The camera, as OpenImageIO's renderers record it (row vectors,
             // p * M): a depth render from a light is then a shadow map.

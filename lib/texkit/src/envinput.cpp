@@ -124,6 +124,27 @@ void drop_alpha(Image& img, bool unpremultiply) {
             q[k++] = unpremultiply ? (alpha > 0 ? p[c] / alpha : 0.0f) : p[c];
         }
     }
+    if (unpremultiply) {
+        // Outside a sphere map's disc there is nothing, but filters and
+        // lookups near the rim reach there: fill it with the rim's mean
+        // colour (the whole rim is one direction, straight behind), so that
+        // reflections at silhouettes do not darken.
+        std::vector<double> mean(size_t(nc - 1), 0.0);
+        size_t rim = 0;
+        for (size_t i = 0; i < img.npixels(); ++i) {
+            const float alpha = img.pixels[i * size_t(nc) + size_t(a)];
+            if (alpha > 0 && alpha < 1) {
+                ++rim;
+                for (int k = 0; k < nc - 1; ++k)
+                    mean[size_t(k)] += out.pixels[i * size_t(nc - 1) + size_t(k)];
+            }
+        }
+        if (rim)
+            for (size_t i = 0; i < img.npixels(); ++i)
+                if (!(img.pixels[i * size_t(nc) + size_t(a)] > 0))
+                    for (int k = 0; k < nc - 1; ++k)
+                        out.pixels[i * size_t(nc - 1) + size_t(k)] = float(mean[size_t(k)] / double(rim));
+    }
     for (int c = 0; c < nc; ++c)
         if (c != a && c < int(img.channelnames.size()))
             out.channelnames.push_back(img.channelnames[size_t(c)]);

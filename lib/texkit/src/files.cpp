@@ -17,6 +17,11 @@ bool file_exists(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0;
 }
 
+bool is_directory(const std::string& path) {
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
     const auto slash = path.find_last_of('/');
     const auto dot = path.find_last_of('.');

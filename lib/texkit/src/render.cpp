@@ -382,8 +382,31 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                    std::vector<std::string>* warnings) {
     const int ns = sc.image.samples;
     const int W = sc.image.width * ns, H = sc.image.height * ns;
+    {
+        // The image against the limits, before any work: samples, depth and
+        // the colour (the largest AOV) in memory.
+        const int64_t bytes = int64_t(W) * H * int64_t(4 + 3 * 4);
+        if (sc.image.width > opts.limits.max_side || sc.image.height > opts.limits.max_side)
+            throw UsageError(sc.path, "image: " + std::to_string(sc.image.width) + "x" +
+                                          std::to_string(sc.image.height) + " is wider or taller than --max-side");
+        if (bytes > opts.limits.max_bytes)
+            throw UsageError(sc.path, "image: " + std::to_string(sc.image.width) + "x" +
+                                          std::to_string(sc.image.height) + " at " + std::to_string(ns) + "x" +
+                                          std::to_string(ns) + " samples needs " +
+                                          std::to_string(bytes >> 20) + " MiB, over --max-gib");
+    }
     const Camera cam = make_camera(sc.camera, W, H);
 
+    // Where the scene names an asset (for messages): the JSON path.
+    auto asset_path = [&](const std::string& file) {
+        for (const SceneObject& o : sc.objects) {
+            const SceneMaterial& m = o.material;
+            for (const std::string* f : {&m.texture, &m.normal_map, &m.bump_slopes, &m.environment})
+                if (*f == file)
+                    return m.json_path.empty() ? file : m.json_path;
+        }
+        return file;
+    };
     // Textures, each read once; normal maps and slopes as data.
     std::map<std::string, std::unique_ptr<Texture>> textures;
     auto texture = [&](const std::string& path, bool data) -> const Texture* {
@@ -397,15 +420,22 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         ReadOptions ro;
         ro.threads = opts.threads;
         ro.data = data;
-        t->levels = read_pyramid(path, config, ro);
+        ro.limits = opts.limits;
+        try {
+            t->levels = read_pyramid(path, config, ro);
+        } catch (const Error& e) {
+            throw Error(sc.path, asset_path(path) + ": " + e.message());
+        }
         const std::string wm = read_spec(path).get_string_attribute("wrapmodes", "periodic,periodic");
         try {
             t->wrap = parse_wrapmodes(wm);
         } catch (const std::exception&) {
             t->wrap = {Wrap::Periodic, Wrap::Periodic};
         }
-        if (t->levels.size() == 1 && warnings && t->levels[0].width * t->levels[0].height > 1)
-            warnings->push_back(path + ": has no MIP levels, used at level 0 (make them with mipgen)");
+        const std::string warning = path + ": has no MIP levels, used at level 0 (make them with mipgen)";
+        if (t->levels.size() == 1 && warnings && t->levels[0].width * t->levels[0].height > 1 &&
+            std::find(warnings->begin(), warnings->end(), warning) == warnings->end())
+            warnings->push_back(warning);
         return (textures[key] = std::move(t)).get();
     };
     std::map<std::string, std::unique_ptr<Environment>> environments;
@@ -417,7 +447,13 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             return it->second.get();
         ReadOptions ro;
         ro.threads = opts.threads;
-        EnvironmentInput in = read_environment(path, "", false, config, ro);
+        ro.limits = opts.limits;
+        EnvironmentInput in;
+        try {
+            in = read_environment(path, "", false, config, ro);
+        } catch (const Error& e) {
+            throw Error(sc.path, asset_path(path) + ": " + e.message());
+        }
         auto e = std::make_unique<Environment>();
         MipOptions mo;
         mo.filter = FilterKind::Box;
@@ -438,14 +474,19 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         ReadOptions ro;
         ro.data = true;
         ro.threads = opts.threads;
-        m->depth = read_image(path, config, ro);
+        ro.limits = opts.limits;
+        try {
+            m->depth = read_image(path, config, ro);
+        } catch (const Error& e) {
+            throw Error(sc.path, "lights[" + std::to_string(li) + "].shadow: " + e.message());
+        }
         const OIIO::ImageSpec spec = read_spec(path);
         const OIIO::ParamValue* c = spec.find_attribute("worldtocamera", OIIO::TypeMatrix44);
         const OIIO::ParamValue* s = spec.find_attribute("worldtoscreen", OIIO::TypeMatrix44);
         if (!c || !s)
             throw Error(sc.path, "lights[" + std::to_string(li) + "].shadow: '" + path +
                                      "' has no worldtocamera and worldtoscreen matrices: not a shadow map "
-                                     "(make one with shadowbake, or texrender --aov depth from the light)");
+                                     "(render one with texrender --aov depth to .exr from the light)");
         const float* cm = static_cast<const float*>(c->data());
         const float* smx = static_cast<const float*>(s->data());
         for (int i = 0; i < 4; ++i)
@@ -764,7 +805,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 const int done = rows_done += (yb - ya + 1);
                 if (opts.progress) {
                     std::lock_guard<std::mutex> lock(progress_mutex);
-                    opts.progress(done, H);
+                    opts.progress(done / ns, H / ns);  // image rows, not sample rows
                 }
             }
         },

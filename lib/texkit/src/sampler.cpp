@@ -82,7 +82,7 @@ void trilinear_at(const Pyramid& pyr, float s, float t, float lod, WrapModes wra
                   float* out, float* tmp) {
     const int nc = pyr[0].nchannels;
     const int last = int(pyr.size()) - 1;
-    lod = std::clamp(lod, 0.0f, float(last));
+    lod = std::clamp(std::isnan(lod) ? 0.0f : lod, 0.0f, float(last));  // NaN footprints: level 0
     const int l0 = std::min(int(std::floor(lod)), last);
     const float f = lod - float(l0);
     sample_bilinear(pyr[l0], s, t, wrap, out);
@@ -119,7 +119,8 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
         sample_bilinear(base, s, t, opts.wrap, out);
         return 0.0f;
     case SampleMode::Trilinear: {
-        float lod = std::clamp(williams_lod(fp, base.width, base.height) + opts.lod_bias, 0.0f,
+        const float raw = williams_lod(fp, base.width, base.height) + opts.lod_bias;
+        float lod = std::clamp(std::isnan(raw) ? 0.0f : raw, 0.0f,
                                float(last));
         trilinear_at(pyr, s, t, lod, opts.wrap, out, tmp);
         return lod;

@@ -173,6 +173,8 @@ SceneMaterial read_material(Node n, const std::string& dir) {
         }
         if (!file_exists(path))
             n.fail("no such file '" + path + "'", key);
+        if (is_directory(path))
+            n.fail("'" + path + "' is a folder, not a file", key);
         return path;
     };
     m.texture = asset("texture");
@@ -225,7 +227,8 @@ std::string folder_of(const std::string& path) {
 // texkit's (Kd, Ks, Ns, map_Kd modulated, bump as a normal map), unless the
 // scene gave a material (keep_material).
 void load_obj(const SceneObject& base, const std::string& json_path, const std::string& path,
-              bool keep_material, const std::string& file, std::vector<SceneObject>& out) {
+              bool keep_material, const std::string& file, std::vector<SceneObject>& out,
+              std::vector<std::string>& mtl_files) {
     tinyobj::ObjReaderConfig cfg;
     cfg.triangulate = true;
     cfg.mtl_search_path = folder_of(path);
@@ -238,6 +241,32 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
             if (c == '\n')
                 c = ' ';
         throw Error(file, json_path + ": '" + path + "' is not a readable OBJ: " + e);
+    }
+    // A material library that is named but missing is an error, not the
+    // default material in silence.
+    if (reader.Warning().find("material") != std::string::npos &&
+        (reader.Warning().find("not found") != std::string::npos ||
+         reader.Warning().find("Failed to load") != std::string::npos)) {
+        std::string w = reader.Warning();
+        std::replace(w.begin(), w.end(), '\n', ' ');
+        while (!w.empty() && w.back() == ' ')
+            w.pop_back();
+        throw Error(file, json_path + ": '" + path + "': " + w);
+    }
+    {
+        // The material libraries it names (for depfiles and -u).
+        std::ifstream obj(path);
+        std::string line;
+        while (std::getline(obj, line))
+            if (line.rfind("mtllib", 0) == 0) {
+                std::istringstream words(line.substr(6));
+                std::string lib;
+                while (words >> lib) {
+                    const std::string p = lib[0] == '/' ? lib : folder_of(path) + lib;
+                    if (std::find(mtl_files.begin(), mtl_files.end(), p) == mtl_files.end())
+                        mtl_files.push_back(p);
+                }
+            }
     }
     const tinyobj::attrib_t& a = reader.GetAttrib();
     const auto& mats = reader.GetMaterials();
@@ -271,6 +300,7 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
                     sm.texture = asset(m.diffuse_texname);
                     sm.mode = TextureMode::Modulate;
                     sm.normal_map = asset(m.bump_texname.empty() ? m.normal_texname : m.bump_texname);
+                    sm.json_path = json_path + " (material '" + m.name + "')";
                     o.material = sm;
                 }
                 it = by_material.emplace(mid, out.size()).first;
@@ -287,6 +317,8 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
                 o.stq.reserve(want);
                 o.normals.reserve(want);
             }
+            Imath::V3d tp[3], tn[3];
+            bool has_normal[3];
             for (size_t v = 0; v < 3; ++v) {
                 const tinyobj::index_t idx = mesh.indices[3 * f + v];
                 const size_t pi = size_t(idx.vertex_index);
@@ -296,24 +328,26 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
                     throw Error(file, json_path + ": '" + path + "' has a face (shape '" + shape.name +
                                           "') that refers to a vertex, texture coordinate or normal it "
                                           "does not define");
-                o.positions.emplace_back(a.vertices[3 * pi], a.vertices[3 * pi + 1], a.vertices[3 * pi + 2]);
+                tp[v] = Imath::V3d(a.vertices[3 * pi], a.vertices[3 * pi + 1], a.vertices[3 * pi + 2]);
+                o.positions.push_back(tp[v]);
                 if (idx.texcoord_index >= 0) {
                     const size_t ti = size_t(idx.texcoord_index);
                     o.stq.emplace_back(a.texcoords[2 * ti], a.texcoords[2 * ti + 1], 1.0);
                 } else {
                     o.stq.emplace_back(0.0, 0.0, 1.0);
                 }
-                if (idx.normal_index >= 0) {
+                has_normal[v] = idx.normal_index >= 0;
+                if (has_normal[v]) {
                     const size_t ni = size_t(idx.normal_index);
-                    o.normals.emplace_back(a.normals[3 * ni], a.normals[3 * ni + 1], a.normals[3 * ni + 2]);
+                    tn[v] = Imath::V3d(a.normals[3 * ni], a.normals[3 * ni + 1], a.normals[3 * ni + 2]);
                 }
             }
+            // A corner without a normal gets the face's.
+            Imath::V3d fn = (tp[1] - tp[0]).cross(tp[2] - tp[0]);
+            fn = fn.length() > 0 ? fn.normalized() : Imath::V3d(0, 0, 1);
+            for (size_t v = 0; v < 3; ++v)
+                o.normals.push_back(has_normal[v] ? tn[v] : fn);
         }
-    }
-    for (auto& [mid, at] : by_material) {
-        SceneObject& o = out[at];
-        if (o.normals.size() != o.positions.size())
-            o.normals.clear();  // some faces without normals: face normals for all
     }
     if (by_material.empty())
         throw Error(file, json_path + ": '" + path + "' holds no triangles");
@@ -328,6 +362,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file)
     o.transform = read_transform(n);
     if (n.has("material"))
         o.material = read_material(Node(n.at("material"), n.path("material"), file), dir);
+    o.material.json_path = n.path("material");
     if (o.kind == SceneObject::Kind::Obj) {
         const std::string f = n.string("file", "");
         if (f.empty())
@@ -421,10 +456,11 @@ json parse_strict(const std::string& text, const std::string& file) {
     };
     try {
         return json::parse(text, cb);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // parse errors, and numbers out of range (1e999)
         std::string what = e.what();
-        const auto colon = what.find("parse error");
-        throw Error(file, "not JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+        const auto bracket = what.find("] ");
+        throw Error(file, "not JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
 }
 
@@ -500,7 +536,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     for (size_t k = 0; k < os.size(); ++k) {
         SceneObject o = read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file);
         if (o.kind == SceneObject::Kind::Obj) {
-            load_obj(o, o.obj_json_path, o.obj_file, o.obj_keep_material, file, sc.objects);
+            load_obj(o, o.obj_json_path, o.obj_file, o.obj_keep_material, file, sc.objects, sc.mtl_files);
         } else {
             sc.objects.push_back(std::move(o));
         }
@@ -528,10 +564,14 @@ std::vector<std::string> scene_files(const Scene& scene) {
     }
     for (const SceneLight& l : scene.lights)
         add(l.shadow);
+    for (const std::string& f : scene.mtl_files)
+        add(f);
     return files;
 }
 
 Scene load_scene(const std::string& path) {
+    if (is_directory(path))
+        throw Error(path, "is a folder, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw Error(path, "cannot open the scene (no such file?)");

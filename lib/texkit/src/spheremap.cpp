@@ -114,6 +114,9 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         throw UsageError("--at", "--scene needs --at X,Y,Z, the point the map is seen from");
     if (o.scene.empty() && (!o.at.empty() || !o.exclude.empty()))
         throw UsageError(o.at.empty() ? "--exclude" : "--at", "goes with --scene");
+    if (!o.scene.empty() && (!o.input_layout.empty() || !o.colorspace.empty()))
+        throw UsageError(o.input_layout.empty() ? "--colorspace" : "--input-layout",
+                         "describes INPUT; a --scene has none");
     const Imath::V3d at = o.at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(o.at, "--at", "X,Y,Z");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
@@ -170,6 +173,30 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     ro.limits = o.common.limits;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
+    const std::string options =
+        o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
+    std::string scene_hash;
+    if (scene) {
+        // -u for a scene: the scene's files (its bytes and its assets'),
+        // checked before the six views are rendered.
+        std::string sources;
+        for (const auto& f : inputs)
+            sources += f + "=" + hash_file(f) + "\n";
+        scene_hash = hash_string(sources);
+        std::vector<std::string> scene_deps = inputs;
+        if (config.source() != "built-in")
+            scene_deps.push_back(config.source());
+        const Provenance early{o.tool, kVersion, options, scene_hash};
+        bool fresh = o.common.update;
+        for (const auto& f : outputs)
+            fresh = fresh && up_to_date(f, scene_deps, early);
+        if (fresh) {
+            log.info(o.output + ": up to date");
+            if (!o.common.depfile.empty())
+                write_depfile(o.common.depfile, outputs, scene_deps);
+            return;
+        }
+    }
     EnvironmentInput in;
     if (scene) {
         // The six views from the point, as a cube (texrender's pipeline).
@@ -204,9 +231,8 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
             throw Error(o.input, "has a texkit:view attribute that is not a view ('" + in.view + "')");
         }
     }
-    Provenance prov{o.tool, kVersion,
-                    o.canonical() + (in.view.empty() ? "" : " inview=" + in.view) + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
-                    hash_pixels(img)};
+    Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
+                    scene ? scene_hash : hash_pixels(img)};
     bool fresh = o.common.update;
     for (const auto& f : outputs)
         fresh = fresh && up_to_date(f, deps, prov);

@@ -8,6 +8,8 @@
 namespace texkit {
 
 bool file_exists(const std::string& path);
+// True when path is a folder.
+bool is_directory(const std::string& path);
 // True when path ends in ".EXT" for one of exts (case-insensitive).
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts);
 // True for formats that hold half and float pixels (exr, tif, tiff, tx, hdr, pfm).

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "texkit/color.h"
+#include "texkit/imageio.h"
 #include "texkit/image.h"
 #include "texkit/sampler.h"
 #include "texkit/scene.h"
@@ -42,6 +43,7 @@ struct RenderOptions {
     int threads = 0;
     std::function<void(int done, int total)> progress;  // rows, now and then
     RenderStats* stats = nullptr;                       // added to when given
+    Limits limits;                                      // on the image and on every asset read
 };
 
 // An object's triangles in object space, as the renderer draws them (also

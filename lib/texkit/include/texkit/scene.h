@@ -37,6 +37,7 @@ struct SceneMaterial {
     double shininess = 32;
     std::string texture;  // resolved path, "" = none
     std::string texture_path;  // the JSON path, for messages
+    std::string json_path;     // the material's ("objects[2].material", or the OBJ's file)
     TextureMode mode = TextureMode::Modulate;
     Imath::V3f blend_color{1, 1, 1};
     Shading shading = Shading::Gouraud;
@@ -91,6 +92,7 @@ struct Scene {
     Imath::V3f ambient{0.1f, 0.1f, 0.1f};
     std::vector<SceneLight> lights;
     std::vector<SceneObject> objects;
+    std::vector<std::string> mtl_files;  // the OBJs' material libraries that were read
 };
 
 // Every file a scene reads: the scene itself, then its textures, normal
