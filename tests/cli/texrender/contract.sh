@@ -57,3 +57,21 @@ timeout -s INT 0.5 texrender big.json -o big.png 2>/dev/null || rc=$?
 expect_no_file big.png
 expect_no_temporaries
 exit 0
+# The same bytes run after run (EXR and TIFF carry a DateTime: the scene's).
+texrender scene.json -o r1.exr
+sleep 1
+texrender scene.json -o r2.exr
+same_bytes r1.exr r2.exr
+# Data AOVs are refused for 8-bit files (they would clip); a folder as a
+# texture, and an out-of-range number, are one-line errors.
+expect_usage_error texrender scene.json -o d.png --aov depth
+mkdir -p sub
+sed 's/tex.tx/sub/' scene.json >folder.json
+expect_exit 1 texrender folder.json -o out.png
+expect_one_line_error texrender "objects[0].material.texture: 'sub' is a folder"
+printf '{"camera": {"fov": 1e999}, "objects": []}' >huge.json
+expect_exit 1 texrender huge.json -o out.png
+expect_one_line_error texrender "huge.json: not JSON"
+# --max-gib bounds the image before any work.
+expect_usage_error texrender big.json -o out.png --max-gib 0.01
+exit 0

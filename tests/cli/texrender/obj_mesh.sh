@@ -33,7 +33,8 @@ cat >scene.json <<'JSON'
  "image": {"width": 64, "height": 64},
  "objects": [{"type": "obj", "file": "quad.obj"}]}
 JSON
-texrender scene.json -o quad.png
+texrender scene.json -o quad.png --depfile quad.d
+grep -q "quad.mtl" quad.d || fail "the depfile does not list the MTL library: $(cat quad.d)"
 # Bottom-right corner: the red triangle; top-left: the checker.
 oiiotool quad.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 1.000000 0.000000 0.000000" ||
   fail "the red half is not red"
