@@ -590,7 +590,11 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     const int nc = opts.aov == Aov::Depth || opts.aov == Aov::MipLevel ? 1
                    : opts.aov == Aov::Uv                             ? 2
                                                                      : 3;
-    Image fine(W, H, nc);
+    // Uninitialised: each band clears its own rows, in parallel, before it
+    // draws (one pass over the memory, not three).
+    Image fine = Image::uninitialized(W, H, nc);
+    if (nc == 3)
+        fine.channelnames = {"R", "G", "B"};
     if (opts.aov == Aov::Depth)
         fine.channelnames = {"Z"};
     else if (opts.aov == Aov::Uv)
@@ -598,18 +602,15 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     else if (opts.aov == Aov::MipLevel)
         fine.channelnames = {"Y"};
     fine.alpha_channel = -1;
-    std::vector<float> zbuf(size_t(W) * H, std::numeric_limits<float>::infinity());
+    std::unique_ptr<float[]> zbuf(new float[size_t(W) * H]);
     const V3d bg = to_v3d(sc.image.background);
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            float* px = fine.at(x, y);
-            if (opts.aov == Aov::Beauty)
-                px[0] = float(bg.x), px[1] = float(bg.y), px[2] = float(bg.z);
-            else if (opts.aov == Aov::MipLevel)
-                px[0] = -1;
-            else if (opts.aov == Aov::Depth)
-                px[0] = std::numeric_limits<float>::infinity();  // nothing: as far as can be
-        }
+    float clear[3] = {0, 0, 0};
+    if (opts.aov == Aov::Beauty)
+        clear[0] = float(bg.x), clear[1] = float(bg.y), clear[2] = float(bg.z);
+    else if (opts.aov == Aov::MipLevel)
+        clear[0] = -1;
+    else if (opts.aov == Aov::Depth)
+        clear[0] = std::numeric_limits<float>::infinity();  // nothing: as far as can be
     constexpr int kBand = 16;
     // Each band's triangles, in scene order (so each band draws the same
     // sequence whatever thread takes it).
@@ -630,6 +631,11 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             long long nfrag = 0, ntex = 0;
             for (int64_t band = b0; band < b1; ++band) {
                 const int ya = int(band) * kBand, yb = std::min(H - 1, ya + kBand - 1);
+                std::fill(zbuf.get() + size_t(ya) * W, zbuf.get() + size_t(yb + 1) * W,
+                          std::numeric_limits<float>::infinity());
+                for (int y = ya; y <= yb; ++y)
+                    for (int x = 0; x < W; ++x)
+                        std::copy(clear, clear + nc, fine.at(x, y));
                 for (const uint32_t ti : band_tris[size_t(band)]) {
                     const DrawTriangle& d = tris[ti];
                     TriangleSetup t = d.setup;
@@ -655,7 +661,11 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                             px[0] = float(attr([](const Corner& v) { return double(v.eye_depth); }));
                             return;
                         }
-                        V3d normal = attr([](const Corner& v) { return to_d(v.normal); });
+                        // (The normal only where something uses it.)
+                        const bool wants_normal = opts.aov == Aov::Normal || mat.shading == Shading::Phong ||
+                                                  d.bump || d.env || any_shadow;
+                        V3d normal = wants_normal ? attr([](const Corner& v) { return to_d(v.normal); })
+                                                  : V3d(0, 0, 1);
                         if (opts.aov == Aov::Normal) {
                             normal = normal.length() > 0 ? normal.normalized() : normal;
                             px[0] = float(normal.x), px[1] = float(normal.y), px[2] = float(normal.z);

@@ -16,8 +16,11 @@ SampleMode parse_samplemode(std::string_view word) {
 const char* to_string(SampleMode m) { return word_of(kSampleModeWords, m); }
 
 float williams_rho(const Footprint& fp, int width, int height) {
-    const float a = std::hypot(fp.dsdx * float(width), fp.dtdx * float(height));
-    const float b = std::hypot(fp.dsdy * float(width), fp.dtdy * float(height));
+    // (sqrt of the sum, not hypot: texel-scale values never overflow a
+    // float's square, and hypot's care costs a third of a lookup.)
+    const float ax = fp.dsdx * float(width), ay = fp.dtdx * float(height);
+    const float bx = fp.dsdy * float(width), by = fp.dtdy * float(height);
+    const float a = std::sqrt(ax * ax + ay * ay), b = std::sqrt(bx * bx + by * by);
     return std::max(a, b);
 }
 
@@ -53,8 +56,29 @@ void sample_nearest(const Image& level, float s, float t, WrapModes wrap, float*
 
 void sample_bilinear(const Image& level, float s, float t, WrapModes wrap, float* out) {
     const int nc = level.nchannels;
+    // Periodic: bring the coordinate into [0, 1) first (exact in float), so
+    // that the taps need no integer division but at the seam.
+    if (wrap.s == Wrap::Periodic && std::isfinite(s))
+        s -= std::floor(s);
+    if (wrap.t == Wrap::Periodic && std::isfinite(t))
+        t -= std::floor(t);
     float fx, fy;
     st_to_texel(s, t, level.width, level.height, fx, fy);
+    if (fx >= 0.0f && fy >= 0.0f && fx < float(level.width - 1) && fy < float(level.height - 1)) {
+        // All four taps inside: no wrapping, no tests.
+        const int x = int(fx), y = int(fy);
+        const float ax = fx - float(x), ay = fy - float(y);
+        const float* a = level.at(x, y);
+        const float* b = a + nc;
+        const float* c = level.at(x, y + 1);
+        const float* d = c + nc;
+        for (int k = 0; k < nc; ++k) {
+            const float top = a[k] + ax * (b[k] - a[k]);
+            const float bottom = c[k] + ax * (d[k] - c[k]);
+            out[k] = top + ay * (bottom - top);
+        }
+        return;
+    }
     const int x0 = floor_to_int(fx), y0 = floor_to_int(fy);
     const float ax = std::isfinite(fx) ? fx - std::floor(fx) : 0.0f;
     const float ay = std::isfinite(fy) ? fy - std::floor(fy) : 0.0f;
