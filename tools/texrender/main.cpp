@@ -143,7 +143,13 @@ int main(int argc, char** argv) {
         // Colour: 8/16-bit files get the sRGB display encoding; float files
         // stay linear. AOVs are data.
         const bool data = ro.aov != Aov::Beauty && !heat;
-        const std::string cs = data ? "" : int_type ? config.resolve("sRGB") : config.linear();
+        // Pictures in 8/16-bit files go through the config's default display
+        // and view (the built-in config's: sRGB, Standard); float files stay
+        // linear.
+        std::string view_cs = config.default_view_colorspace();
+        if (view_cs.empty())
+            view_cs = config.resolve("sRGB");
+        const std::string cs = data ? "" : int_type ? view_cs : config.linear();
         OIIO::ParamValueList attrs;
         prov.add_to(attrs);
         attrs.attribute("texkit:aov", aov);

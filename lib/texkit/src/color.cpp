@@ -152,6 +152,20 @@ std::string ColorConfig::resolve(const std::string& name) const {
     return cs ? std::string(cs->getName()) : std::string();
 }
 
+std::string ColorConfig::default_view_colorspace() const {
+    const char* display = impl_->config->getDefaultDisplay();
+    if (!display || !*display)
+        return "";
+    const char* view = impl_->config->getDefaultView(display);
+    if (!view || !*view)
+        return "";
+    const char* vt = impl_->config->getDisplayViewTransformName(display, view);
+    if (vt && *vt)
+        return "";
+    const char* cs = impl_->config->getDisplayViewColorSpaceName(display, view);
+    return cs && *cs ? resolve(cs) : "";
+}
+
 std::string ColorConfig::linear() const {
     auto cs = impl_->config->getColorSpace(OCIO::ROLE_SCENE_LINEAR);
     return cs ? std::string(cs->getName()) : std::string("linear");

@@ -48,6 +48,11 @@ public:
     std::string resolve(const std::string& name) const;
     // The canonical name of the linear working space (role scene_linear).
     std::string linear() const;
+    // The colour space of the config's default display and view (for
+    // pictures in 8- and 16-bit files: the built-in config's sRGB display,
+    // Standard view, is sRGB), or "" when that view is not a plain colour
+    // space (a view transform).
+    std::string default_view_colorspace() const;
     // Identifies the config's content (OCIO's cache ID), for provenance.
     std::string cache_id() const;
     // True for names that mean "no conversion" (raw, data, ...).
