@@ -9,12 +9,14 @@ MIPGEN := $(TEXKIT_BIN)/mipgen
 BUMPNORMAL := $(TEXKIT_BIN)/bumpnormal
 SPHEREMAP := $(TEXKIT_BIN)/spheremap
 CUBEMAP2SPHERE := $(TEXKIT_BIN)/cubemap2sphere
+TEXRENDER := $(TEXKIT_BIN)/texrender
 OUT := out
 
 SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
 ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx \
   $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr \
-  $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr $(OUT)/sky_sphere_from_cube.png
+  $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr $(OUT)/sky_sphere_from_cube.png \
+  $(OUT)/scene.png $(OUT)/scene_levels.png
 
 .PHONY: all clean
 all: $(ASSETS)
@@ -70,6 +72,17 @@ $(OUT)/sky_cube.exr: $(OUT)/src/sky.exr
 # as six files, 'sky_%.exr', or as a cross).
 $(OUT)/sky_sphere_from_cube.png: $(OUT)/sky_cube.exr
 	$(CUBEMAP2SPHERE) $< -o $@ --size 256 --view 1,0,0 -u --depfile $@.d
+
+# A scene of them (scene.json, texrender(5)): a brick floor, a brick crate
+# with a normal map, a ball reflecting the sky's cube map, a shadow from a
+# depth render seen from the light (scene_light.json's camera is the
+# light); and the levels Williams' selection picked, as a heat map.
+$(OUT)/scene_shadow.exr: scene_light.json
+	$(TEXRENDER) $< -o $@ --aov depth -d float -u --depfile $@.d
+$(OUT)/scene.png: scene.json $(OUT)/scene_shadow.exr $(OUT)/bricks.tx $(OUT)/rock_normal.tx $(OUT)/sky_cube.exr
+	$(TEXRENDER) $< -o $@ -u --depfile $@.d
+$(OUT)/scene_levels.png: scene.json $(OUT)/scene_shadow.exr $(OUT)/bricks.tx $(OUT)/rock_normal.tx $(OUT)/sky_cube.exr
+	$(TEXRENDER) $< -o $@ --aov miplevel -u --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 
