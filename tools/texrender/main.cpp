@@ -94,13 +94,8 @@ int main(int argc, char** argv) {
         for (const auto& f : deps)
             sources += f + "=" + hash_file(f) + "\n";
         const Provenance prov{"texrender", kVersion, options, hash_string(sources)};
-        bool fresh = common.update;
-        for (const auto& f : outputs)
-            fresh = fresh && up_to_date(f, deps, prov);
-        if (fresh) {
+        if (skip_when_up_to_date(common.update, outputs, deps, prov, common.depfile)) {
             log.info(output + ": up to date");
-            if (!common.depfile.empty())
-                write_depfile(common.depfile, outputs, deps);
             return;
         }
         RenderOptions ro;

@@ -40,18 +40,8 @@ public:
             by_ = o.view.to_world({0, 1, 0});
             bz_ = o.view.to_world({0, 0, 1});
         } else if (o.layout == EnvLayout::Cube) {
-            for (int f = 0; f < 6; ++f) {
-                auto dir = [&](double px, double py) {
-                    CubeFace face;
-                    Imath::V2d pos;
-                    cube_face_of_pixel(Imath::V2d(px, py + f * w), w, face, pos);
-                    return cube_direction(face, pos, w);
-                };
-                // cube_direction(cube_face_of_pixel(.)) is affine in the pixel.
-                origin_[f] = dir(0, 0);
-                du_[f] = dir(1, 0) - origin_[f];
-                dv_[f] = dir(0, 1) - origin_[f];
-            }
+            for (int f = 0; f < 6; ++f)
+                cube_face_affine(CubeFace(f), w, origin_[f], du_[f], dv_[f]);
         } else {
             // latlong_direction(x, y) = (sin lon cos lat, sin lat, cos lon cos lat):
             // the equator row gives (sin lon, 0, cos lon), the centre column

@@ -147,4 +147,16 @@ CrossCell cross_cell(CrossLayout layout, CubeFace face) {
 int cross_columns(CrossLayout layout) { return layout == CrossLayout::Horizontal ? 4 : 3; }
 int cross_rows(CrossLayout layout) { return layout == CrossLayout::Horizontal ? 3 : 4; }
 
+void cube_face_affine(CubeFace f, int n, Imath::V3d& origin, Imath::V3d& du, Imath::V3d& dv) {
+    auto dir = [&](double mx, double my) {
+        CubeFace face;
+        Imath::V2d pos;
+        cube_face_of_pixel(Imath::V2d(mx, my + int(f) * n), n, face, pos);
+        return cube_direction(face, pos, n);
+    };
+    origin = dir(0, 0);
+    du = dir(1, 0) - origin;
+    dv = dir(0, 1) - origin;
+}
+
 }  // namespace texkit

@@ -131,6 +131,19 @@ void write_depfile(const std::string& depfile, const std::vector<std::string>& t
     f.commit();
 }
 
+bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
+                          const std::vector<std::string>& deps, const Provenance& p,
+                          const std::string& depfile) {
+    if (!update)
+        return false;
+    for (const auto& f : outputs)
+        if (!up_to_date(f, deps, p))
+            return false;
+    if (!depfile.empty())
+        write_depfile(depfile, outputs, deps);
+    return true;
+}
+
 std::string hash_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)

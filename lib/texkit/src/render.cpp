@@ -869,16 +869,11 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
                          : opts.aov == Aov::Uv                             ? 2
                                                                            : 3);
     for (int f = 0; f < 6; ++f) {
-        // The face's pixel -> direction map is affine (envmap.h): centre C,
-        // A per column to the right, B per row down.
-        auto dir = [&](double mx, double my) {
-            CubeFace face;
-            Imath::V2d pos;
-            cube_face_of_pixel(Imath::V2d(mx, my + f * n), n, face, pos);
-            return cube_direction(face, pos, n);
-        };
-        const V3d c = dir((n - 1) / 2.0, (n - 1) / 2.0);
-        const V3d b = dir(0, 1) - dir(0, 0);
+        // The face's pixel -> direction map is affine (envmap.h): the
+        // centre c, b per row down.
+        V3d origin, a, b;
+        cube_face_affine(CubeFace(f), n, origin, a, b);
+        const V3d c = origin + a * ((n - 1) / 2.0) + b * ((n - 1) / 2.0);
         sc.camera.position = at;
         sc.camera.look_at = at + c;
         sc.camera.up = -b;

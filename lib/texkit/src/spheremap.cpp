@@ -187,13 +187,8 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         if (config.source() != "built-in")
             scene_deps.push_back(config.source());
         const Provenance early{o.tool, kVersion, options, scene_hash};
-        bool fresh = o.common.update;
-        for (const auto& f : outputs)
-            fresh = fresh && up_to_date(f, scene_deps, early);
-        if (fresh) {
+        if (skip_when_up_to_date(o.common.update, outputs, scene_deps, early, o.common.depfile)) {
             log.info(o.output + ": up to date");
-            if (!o.common.depfile.empty())
-                write_depfile(o.common.depfile, outputs, scene_deps);
             return;
         }
     }
@@ -233,13 +228,8 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     }
     Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
                     scene ? scene_hash : hash_pixels(img)};
-    bool fresh = o.common.update;
-    for (const auto& f : outputs)
-        fresh = fresh && up_to_date(f, deps, prov);
-    if (fresh) {
+    if (skip_when_up_to_date(o.common.update, outputs, deps, prov, o.common.depfile)) {
         log.info(o.output + ": up to date");
-        if (!o.common.depfile.empty())
-            write_depfile(o.common.depfile, outputs, deps);
         return;
     }
     NonFinite bad = find_nonfinite(img);

@@ -87,6 +87,11 @@ Imath::V3d cube_direction(CubeFace face, const Imath::V2d& pos, int size);
 Imath::V2d cube_pixel(CubeFace face, const Imath::V2d& pos, int size);
 void cube_face_of_pixel(const Imath::V2d& pixel, int size, CubeFace& face, Imath::V2d& pos);
 
+// cube_direction(cube_face_of_pixel(.)) is affine in the pixel: the
+// (unnormalised) direction of memory pixel (mx, my) of face f's own image
+// (my from 0 at the face's top row) is origin + mx du + my dv.
+void cube_face_affine(CubeFace face, int size, Imath::V3d& origin, Imath::V3d& du, Imath::V3d& dv);
+
 enum class CrossLayout { Horizontal, Vertical };
 // Where a face sits in a cross: its cell (column, row, in faces) and
 // whether it is turned 180 degrees.

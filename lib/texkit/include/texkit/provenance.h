@@ -42,6 +42,12 @@ std::string hash_file(const std::string& path);
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p);
 
+// -u: true when update is set and every output is up to date with deps and
+// p; then the depfile (when named) is written again, and the caller stops.
+bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
+                          const std::vector<std::string>& deps, const Provenance& p,
+                          const std::string& depfile);
+
 class AtomicFile;
 // Commits a written output, with its depfile (when depfile is not empty)
 // written to a temporary first, so that either both appear or neither.
