@@ -163,3 +163,26 @@ TEST(Render, NearerSurfacesWin) {
             lowest = y;
     EXPECT_GT(lowest, 40);  // the ball reaches well down, not cut at its middle
 }
+
+// A mirroring transform turns a triangle's winding but not its normals:
+// flat shading follows the normals, so a cube mirrored in x (symmetric
+// under that mirror) renders exactly as the cube itself.
+TEST(Render, MirroredObjectsShadeAsTheirNormalsSay) {
+    Scene s;
+    s.camera.position = {0, 0, 4};
+    s.image.width = s.image.height = 48;
+    SceneLight l;
+    l.direction = {0, 0, -1};
+    s.lights.push_back(l);
+    SceneObject cube;
+    cube.kind = SceneObject::Kind::Cube;
+    cube.material.shading = Shading::Flat;
+    s.objects = {cube};
+    RenderOptions o;
+    const Image plain = render_scene(s, ColorConfig(""), o);
+    s.objects[0].transform.setScale(Imath::V3d(-1, 1, 1));
+    const Image mirrored = render_scene(s, ColorConfig(""), o);
+    EXPECT_GT(plain.at(24, 24)[0], 0.5f);  // the face toward the light is lit
+    for (size_t i = 0; i < plain.pixels.size(); ++i)
+        ASSERT_NEAR(mirrored.pixels[i], plain.pixels[i], 1e-6) << i;
+}

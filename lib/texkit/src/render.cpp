@@ -539,17 +539,19 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
             V3d face_color(0, 0, 0), face_normal(0, 0, 1);
             if (o.material.shading == Shading::Flat) {
                 V3d fn = (b.world - a.world).cross(c.world - a.world);
+                if (fn.dot(a.normal + b.normal + c.normal) < 0)
+                    fn = -fn;  // a mirroring transform turns the winding: follow the normals
                 face_color = shade(sc, o.material, (a.world + b.world + c.world) / 3.0, fn, cam.pos,
                                    LightSet::Unshadowed, shadows);
                 face_normal = fn;
             }
             TangentFrame frame{V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1)};
             bool has_frame = false;
-            if (bump) {
+            if (bump && a.stq.z > 0 && b.stq.z > 0 && c.stq.z > 0) {  // (q <= 0: no frame)
                 auto st = [](const Vertex& v) { return Imath::V2d(v.stq.x / v.stq.z, v.stq.y / v.stq.z); };
                 try {
                     frame = tangent_frame(a.world, b.world, c.world, st(a), st(b), st(c));
-                    has_frame = true;
+                    has_frame = std::isfinite(frame.tangent.length()) && std::isfinite(frame.bitangent.length());
                 } catch (const Error&) {
                     // degenerate texture coordinates: no bump on this triangle
                 }
@@ -706,8 +708,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                                 const V3d& rs = d.frame.tangent;
                                 const V3d& rt = d.frame.bitangent;
                                 const V3d nf = rs.cross(rt);
-                                const V3d D = blinn_normal(rs, rt, texel[1] * k, texel[2] * k) - nf;
+                                V3d D = blinn_normal(rs, rt, texel[1] * k, texel[2] * k) - nf;
                                 const V3d nn = normal.length() > 0 ? normal.normalized() : normal;
+                                if (nf.dot(nn) < 0)
+                                    D = -D;  // mirrored texture coordinates: r_s x r_t points inward
                                 normal = nn * nf.length() + D;
                             }
                         }
@@ -844,6 +848,19 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                         sum += v;
                         nearest = std::min(nearest, v);
                     }
+                if (opts.aov == Aov::MipLevel) {
+                    // The mean of the textured samples only (-1: none).
+                    double lsum = 0;
+                    int count = 0;
+                    for (int j = 0; j < ns; ++j)
+                        for (int i = 0; i < ns; ++i) {
+                            const float v = fine.at(x * ns + i, y * ns + j)[c];
+                            if (v >= 0)
+                                lsum += v, ++count;
+                        }
+                    out.at(x, y)[c] = count ? float(lsum / count) : -1.0f;
+                    continue;
+                }
                 out.at(x, y)[c] = opts.aov == Aov::Depth ? nearest : float(sum / (ns * ns));
             }
     return out;
@@ -865,6 +882,10 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
             throw UsageError("--exclude", "no object is named '" + name + "' in " + scene.path);
     }
     const int n = size;
+    // The six faces against the limits before any allocation.
+    if (int64_t(n) > opts.limits.max_side || int64_t(n) * n * 6 * 16 > opts.limits.max_bytes)
+        throw UsageError("--size", std::to_string(n) + "x" + std::to_string(n) +
+                                       " faces are over the --max-side or --max-gib limit");
     Image cube(n, 6 * n, opts.aov == Aov::Depth || opts.aov == Aov::MipLevel ? 1
                          : opts.aov == Aov::Uv                             ? 2
                                                                            : 3);

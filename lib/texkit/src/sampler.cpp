@@ -157,10 +157,12 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
         const float ms = lx >= ly ? fp.dsdx : fp.dsdy;  // major axis, in s,t
         const float mt = lx >= ly ? fp.dtdx : fp.dtdy;
         int n = 1;
-        if (minor > 0.0f)
-            n = int(std::ceil(major / minor - 1e-3f));
-        else if (major > 0.0f)
+        const float ratio = minor > 0.0f ? major / minor : major > 0.0f ? HUGE_VALF : 1.0f;
+        // (Compared as a float first: a huge or NaN ratio must not reach int.)
+        if (ratio >= float(opts.max_aniso))
             n = opts.max_aniso;
+        else if (ratio > 1.0f)
+            n = int(std::ceil(ratio - 1e-3f));
         n = std::clamp(n, 1, std::max(1, opts.max_aniso));
         float lod = std::log2(std::max(major / float(n), minor)) + opts.lod_bias;
         lod = std::clamp(std::isfinite(lod) ? lod : 0.0f, 0.0f, float(last));

@@ -61,3 +61,7 @@ grep -q "six.json" <(spheremap --scene six.json --at 0,0,0 --exclude probe -o p3
 expect_exit 2 spheremap --scene six.json -o p4.exr
 expect_exit 2 spheremap six.json --at 0,0,0 -o p4.exr
 expect_no_file p4.exr
+# Faces too large for --max-gib are refused before anything is allocated.
+expect_exit 2 texrender six.json --cubemap-at 0,0,0 --size 30000 -o huge.exr
+grep -q -- "--max-gib" err.txt || fail "no word of the limit: $(cat err.txt)"
+expect_no_file huge.exr
