@@ -186,3 +186,38 @@ TEST(Render, MirroredObjectsShadeAsTheirNormalsSay) {
     for (size_t i = 0; i < plain.pixels.size(); ++i)
         ASSERT_NEAR(mirrored.pixels[i], plain.pixels[i], 1e-6) << i;
 }
+
+// Extreme geometry: a huge, off-centre floor running from behind a camera
+// with a near plane of 1e-7 (near-clipped vertices land billions of pixels
+// away, where the guard planes cut them) covers exactly the rows below the
+// horizon.
+TEST(Render, GuardBandKeepsSilhouettes) {
+    Scene s;
+    s.camera.position = {0, 1, 0};
+    s.camera.look_at = {0, 1, -1};
+    s.camera.fov = 45;
+    s.camera.near = 1e-7;
+    s.camera.far = 5000;
+    s.image.width = 1000;
+    s.image.height = 100;
+    SceneObject floor;
+    Imath::M44d scale, move;
+    scale.setScale(Imath::V3d(100000, 1, 1000));
+    move.setTranslation(Imath::V3d(30000, 0, 0));  // off-centre: its far corners clamp unevenly
+    floor.transform = scale * move;
+    s.objects = {floor};
+    RenderOptions o;
+    o.aov = Aov::Depth;
+    const Image d = render_scene(s, ColorConfig(""), o);
+    // The far edge (z = -500) is 1/500 below the horizon: 0.24 rows below
+    // the middle; every row from 51 down is floor, every row to 49 is sky.
+    for (int y = 0; y < 100; ++y)
+        for (int x = 0; x < 1000; x += 37) {
+            const bool floor_here = std::isfinite(d.at(x, y)[0]);
+            if (y <= 49) {
+                ASSERT_FALSE(floor_here) << x << "," << y;
+            } else if (y >= 51) {
+                ASSERT_TRUE(floor_here) << x << "," << y;
+            }
+        }
+}

@@ -351,9 +351,23 @@ struct DrawTriangle {
 };
 
 // Clips a polygon (in clip space) against z >= -w and z <= w.
+// The guard band: x and y within kGuard times the viewport (in clip space,
+// |x|, |y| <= kGuard w), so that the rasteriser's snapped coordinates stay
+// small and a far vertex is cut, not moved.
+constexpr double kGuard = 64;
+
 std::vector<Vertex> clip_polygon(std::vector<Vertex> poly) {
-    for (int plane = 0; plane < 2; ++plane) {
-        auto dist = [&](const Vertex& v) { return plane == 0 ? v.clip.z + v.clip.w : v.clip.w - v.clip.z; };
+    for (int plane = 0; plane < 6; ++plane) {
+        auto dist = [&](const Vertex& v) {
+            switch (plane) {
+            case 0: return v.clip.z + v.clip.w;  // near
+            case 1: return v.clip.w - v.clip.z;  // far
+            case 2: return kGuard * v.clip.w + v.clip.x;
+            case 3: return kGuard * v.clip.w - v.clip.x;
+            case 4: return kGuard * v.clip.w + v.clip.y;
+            default: return kGuard * v.clip.w - v.clip.y;
+            }
+        };
         std::vector<Vertex> out;
         for (size_t i = 0; i < poly.size(); ++i) {
             const Vertex& a = poly[i];
@@ -556,7 +570,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                     // degenerate texture coordinates: no bump on this triangle
                 }
             }
-            auto inside = [](const Vertex& v) { return v.clip.z >= -v.clip.w && v.clip.z <= v.clip.w; };
+            auto inside = [](const Vertex& v) {
+                const V4d& c = v.clip;
+                return c.z >= -c.w && c.z <= c.w && std::abs(c.x) <= kGuard * c.w && std::abs(c.y) <= kGuard * c.w;
+            };
             std::vector<Vertex> clipped;
             const bool whole = inside(a) && inside(b) && inside(c);  // the common case: no copies
             if (!whole)
