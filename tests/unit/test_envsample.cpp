@@ -72,16 +72,3 @@ TEST(EnvSample, HdrValuesSurvive) {
     EXPECT_GT(v, 1.0f);
     EXPECT_LT(v, 5000.0f);
 }
-
-TEST(EnvSample, IntegrateTexelAveragesItsSamples) {
-    Image ll(64, 32, 1);
-    std::fill(ll.pixels.begin(), ll.pixels.end(), 1.0f);
-    const EnvironmentMap env(ll, EnvLayout::LatLong);
-    float v;
-    // Half the texel lies outside the map: it counts as 0.
-    integrate_texel(env, 4, 0.05, [](double u, double, V3d& d) {
-        d = V3d(0, 0, 1);
-        return u < 0.5;
-    }, &v);
-    EXPECT_NEAR(v, 0.5f, 1e-6);
-}

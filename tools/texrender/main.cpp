@@ -90,10 +90,7 @@ int main(int argc, char** argv) {
         for (const auto& e : exclude)
             options += e + ";";
         options += " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
-        std::string sources;
-        for (const auto& f : deps)
-            sources += f + "=" + hash_file(f) + "\n";
-        const Provenance prov{"texrender", kVersion, options, hash_string(sources)};
+        const Provenance prov{"texrender", kVersion, options, hash_files(deps)};
         if (skip_when_up_to_date(common.update, outputs, deps, prov, common.depfile)) {
             log.info(output + ": up to date");
             return;
@@ -150,20 +147,9 @@ int main(int argc, char** argv) {
         attrs.attribute("texkit:aov", aov);
         attrs.attribute("DateTime", file_datetime(scene_path));  // the same bytes every run
         if (!cube) {
-            // The camera, as OpenImageIO's renderers record it (row vectors,
-            // p * M): a depth render from a light is then a shadow map.
-            const Imath::M44d v = view_matrix(scene.camera);
-            const Imath::M44d s = projection_matrix(scene.camera, double(img.width) / img.height) * v;
-            float wc[16], ws[16];
-            for (int i = 0; i < 4; ++i)
-                for (int j = 0; j < 4; ++j) {
-                    wc[i * 4 + j] = float(v[j][i]);
-                    ws[i * 4 + j] = float(s[j][i]);
-                }
-            attrs.attribute("worldtocamera", OIIO::TypeMatrix44, wc);
-            attrs.attribute("worldtoscreen", OIIO::TypeMatrix44, ws);
+            add_camera_attributes(scene.camera, img.width, img.height, attrs);
             if (ro.aov == Aov::Depth)
-                attrs.attribute("textureformat", "Shadow");
+                attrs.attribute("textureformat", "Shadow");  // a depth render is a shadow map
         }
         if (cube) {
             write_cube(img, output, config, type, cs, attrs, common.depfile, deps);

@@ -24,16 +24,6 @@ Image face_image(const Image& img, int f) {
     return out;
 }
 
-// Bilinear blend of four texels (a b on top, c d below), nc channels.
-inline void blend_corners(const float* a, const float* b, const float* c, const float* d, float ax,
-                          float ay, int nc, float* out) {
-    for (int k = 0; k < nc; ++k) {
-        const float top = a[k] + ax * (b[k] - a[k]);
-        const float bottom = c[k] + ax * (d[k] - c[k]);
-        out[k] = top + ay * (bottom - top);
-    }
-}
-
 }  // namespace
 
 EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip)
@@ -197,25 +187,6 @@ void EnvironmentMap::lookup_lod(const Imath::V3d& dir, double lod, float* out) c
 
 void EnvironmentMap::lookup(const Imath::V3d& dir, double footprint, float* out) const {
     lookup_lod(dir, lod_for(footprint), out);
-}
-
-void integrate_texel(const EnvironmentMap& env, int n, double texel_footprint,
-                     const std::function<bool(double, double, Imath::V3d&)>& dir_of, float* out) {
-    const int nc = env.nchannels();
-    std::vector<double> sum(size_t(nc), 0.0);
-    std::vector<float> v(static_cast<size_t>(nc), 0.0f);
-    n = std::max(1, n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            Imath::V3d d;
-            if (!dir_of((i + 0.5) / n, (j + 0.5) / n, d))
-                continue;
-            env.lookup(d, texel_footprint / n, v.data());
-            for (int c = 0; c < nc; ++c)
-                sum[size_t(c)] += v[size_t(c)];
-        }
-    for (int c = 0; c < nc; ++c)
-        out[c] = float(sum[size_t(c)] / (double(n) * n));
 }
 
 }  // namespace texkit

@@ -152,6 +152,13 @@ std::string hash_file(const std::string& path) {
     return hash_bytes(bytes.data(), bytes.size(), "file");
 }
 
+std::string hash_files(const std::vector<std::string>& paths) {
+    std::string sources;
+    for (const auto& f : paths)
+        sources += f + "=" + hash_file(f) + "\n";
+    return hash_string(sources);
+}
+
 std::string depfile_text(const std::vector<std::string>& targets,
                          const std::vector<std::string>& deps) {
     std::string s;

@@ -166,6 +166,19 @@ Imath::M44d view_matrix(const SceneCamera& sc) {
     return m;
 }
 
+void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamValueList& attrs) {
+    const Imath::M44d v = view_matrix(camera);
+    const Imath::M44d s = projection_matrix(camera, double(w) / h) * v;
+    float wc[16], ws[16];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            wc[i * 4 + j] = float(v[j][i]);  // column vectors -> row vectors
+            ws[i * 4 + j] = float(s[j][i]);
+        }
+    attrs.attribute("worldtocamera", OIIO::TypeMatrix44, wc);
+    attrs.attribute("worldtoscreen", OIIO::TypeMatrix44, ws);
+}
+
 Imath::M44d projection_matrix(const SceneCamera& sc, double aspect) {
     const double n = sc.near, f = sc.far;
     Imath::M44d p(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);

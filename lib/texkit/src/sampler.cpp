@@ -69,14 +69,8 @@ void sample_bilinear(const Image& level, float s, float t, WrapModes wrap, float
         const int x = int(fx), y = int(fy);
         const float ax = fx - float(x), ay = fy - float(y);
         const float* a = level.at(x, y);
-        const float* b = a + nc;
         const float* c = level.at(x, y + 1);
-        const float* d = c + nc;
-        for (int k = 0; k < nc; ++k) {
-            const float top = a[k] + ax * (b[k] - a[k]);
-            const float bottom = c[k] + ax * (d[k] - c[k]);
-            out[k] = top + ay * (bottom - top);
-        }
+        blend_corners(a, a + nc, c, c + nc, ax, ay, nc, out);
         return;
     }
     const int x0 = floor_to_int(fx), y0 = floor_to_int(fy);

@@ -179,10 +179,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     if (scene) {
         // -u for a scene: the scene's files (its bytes and its assets'),
         // checked before the six views are rendered.
-        std::string sources;
-        for (const auto& f : inputs)
-            sources += f + "=" + hash_file(f) + "\n";
-        scene_hash = hash_string(sources);
+        scene_hash = hash_files(inputs);
         std::vector<std::string> scene_deps = inputs;
         if (config.source() != "built-in")
             scene_deps.push_back(config.source());

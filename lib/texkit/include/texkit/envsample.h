@@ -10,14 +10,13 @@
 //
 // A single lookup is one filtered probe; integrating over an output texel's
 // footprint is the caller's job: several lookups at stratified directions
-// inside the texel, each with the sub-footprint (see integrate_texel()).
+// inside the texel, each with the sub-footprint (envconvert.h does).
 #pragma once
 
 #include "texkit/envmap.h"
 #include "texkit/mipmap.h"
 
 #include <array>
-#include <functional>
 
 namespace texkit {
 
@@ -62,13 +61,5 @@ private:
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;
     void bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d& p, float* out) const;
 };
-
-// The mean of f over an output texel, from n x n stratified sub-texel
-// samples at their centres (a fixed pattern: the same bytes every run).
-// dir_of(u, v) gives the direction at (u, v) in [0,1]^2 of the texel, or
-// returns false for points outside the map (they count as 0, with weight).
-void integrate_texel(const EnvironmentMap& env, int n, double texel_footprint,
-                     const std::function<bool(double u, double v, Imath::V3d& dir)>& dir_of,
-                     float* out);
 
 }  // namespace texkit

@@ -36,6 +36,8 @@ std::string hash_string(const std::string& s);
 // A file's bytes (a scene and its assets, for texrender's -u). Throws
 // Error(path) when it cannot be read.
 std::string hash_file(const std::string& path);
+// Names and bytes of several files together (a scene and its assets).
+std::string hash_files(const std::vector<std::string>& paths);
 
 // True when output exists, is newer than every input, and carries exactly
 // this provenance.

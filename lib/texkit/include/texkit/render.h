@@ -17,6 +17,8 @@
 #include "texkit/sampler.h"
 #include "texkit/scene.h"
 
+#include <OpenImageIO/paramlist.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -60,6 +62,11 @@ Mesh make_mesh(const SceneObject& object);
 // OpenGL-style eye -> clip projection, both for column vectors (m[row][col]).
 Imath::M44d view_matrix(const SceneCamera& camera);
 Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
+
+// The camera as OpenImageIO's renderers record it: worldtocamera and
+// worldtoscreen, row vectors (p * M), for an image of w x h. A depth render
+// from a light with these is the shadow map ShadowMap reads.
+void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamValueList& attrs);
 
 // Linear RGB (beauty, normal), one channel (depth: distance along the view
 // axis; miplevel: the level chosen, -1 where nothing textured was drawn), or

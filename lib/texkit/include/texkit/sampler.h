@@ -46,6 +46,17 @@ struct Footprint {
 float williams_rho(const Footprint& fp, int width, int height);
 float williams_lod(const Footprint& fp, int width, int height);
 
+// Bilinear blend of four texels (a b on a row, c d on the next), nc
+// channels: the inner loop of every bilinear lookup.
+inline void blend_corners(const float* a, const float* b, const float* c, const float* d, float ax,
+                          float ay, int nc, float* out) {
+    for (int k = 0; k < nc; ++k) {
+        const float top = a[k] + ax * (b[k] - a[k]);
+        const float bottom = c[k] + ax * (d[k] - c[k]);
+        out[k] = top + ay * (bottom - top);
+    }
+}
+
 // Bilinear lookup of one level at (s, t); writes nchannels floats to out.
 void sample_bilinear(const Image& level, float s, float t, WrapModes wrap,
                      float* out);
