@@ -50,13 +50,12 @@ texrender scene.json -o out.png -u -v 2>log.txt
 if grep -q "up to date" log.txt; then fail "-u skipped although an asset changed"; fi
 # Interrupted: nothing left behind (a big render, stopped early).
 sed 's/"width": 32, "height": 32/"width": 4000, "height": 4000, "samples": 4/' scene.json >big.json
-rm -f out.png
+rm -f out.png out.exr out.d  # what the -u part made; the checks below want none
 rc=0
 timeout -s INT 0.5 texrender big.json -o big.png 2>/dev/null || rc=$?
 [ "$rc" -ne 0 ] || fail "the big render finished in 0.5 s: the interruption was not tested"
 expect_no_file big.png
 expect_no_temporaries
-exit 0
 # The same bytes run after run (EXR and TIFF carry a DateTime: the scene's).
 texrender scene.json -o r1.exr
 sleep 1
@@ -74,4 +73,36 @@ expect_exit 1 texrender huge.json -o out.png
 expect_one_line_error texrender "huge.json: not JSON"
 # --max-gib bounds the image before any work.
 expect_usage_error texrender big.json -o out.png --max-gib 0.01
+# --max-side bounds the image and every asset the scene reads (an asset's
+# error names its JSON path).
+expect_usage_error texrender scene.json -o out.png --max-side 16
+oiiotool --pattern checker:width=4:height=4 64x64 3 -d uint8 -o tex64.png
+mipgen tex64.png -o tex64.tx
+sed 's/tex.tx/tex64.tx/' scene.json >scene64.json
+expect_exit 1 texrender scene64.json -o out.png --max-side 40
+expect_one_line_error texrender "objects[0].material"
+expect_no_file out.png
+# -u notices another colour config: the run is not up to date with it.
+ocioconvert_config=alt.ocio
+cat >"$ocioconvert_config" <<'OCIO'
+ocio_profile_version: 2
+roles: {default: linear, scene_linear: linear, data: raw}
+displays:
+  sRGB:
+    - !<View> {name: Standard, colorspace: sRGB}
+active_displays: [sRGB]
+active_views: [Standard]
+colorspaces:
+  - !<ColorSpace> {name: linear, isdata: false}
+  - !<ColorSpace> {name: raw, isdata: true}
+  - !<ColorSpace>
+    name: sRGB
+    from_scene_reference: !<ExponentTransform> {value: 2.4, direction: inverse}
+OCIO
+texrender scene.json -o cfg.png
+texrender scene.json -o cfg.png -u -v --colorconfig alt.ocio 2>log.txt
+if grep -q "up to date" log.txt; then fail "-u skipped although the colour config changed"; fi
+texrender scene.json -o cfg.png -u -v --colorconfig alt.ocio --depfile cfg.d 2>log.txt
+grep -q "up to date" log.txt || fail "-u did not skip the second run with the same config: $(cat log.txt)"
+grep -q "alt.ocio" cfg.d || fail "the depfile does not list the config"
 exit 0
