@@ -1,5 +1,7 @@
 #include "texkit/raster.h"
 
+#include <OpenImageIO/parallel.h>
+
 namespace texkit {
 
 TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
@@ -51,6 +53,16 @@ TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
     t.y1 = std::min(height - 1, clamp(std::ceil(maxy - 0.5), height));
     t.empty = t.x0 > t.x1 || t.y0 > t.y1;
     return t;
+}
+
+void for_each_band(const Bins& bins, int threads, const std::function<void(int band)>& draw) {
+    OIIO::parallel_for_chunked(
+        0, bins.count(), 1,
+        [&](int64_t b0, int64_t b1) {
+            for (int64_t b = b0; b < b1; ++b)
+                draw(int(b));
+        },
+        OIIO::paropt(threads));
 }
 
 }  // namespace texkit

@@ -23,6 +23,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
 
 namespace texkit {
 
@@ -49,8 +52,6 @@ struct TriangleSetup {
 TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
                              const ScreenVertex& p2, int width, int height);
 
-// Visits every pixel the triangle covers: fragment(x, y, l) with l[3] the
-// barycentrics at the pixel centre.
 // The edge function of edge k at sub-pixel point (px, py), exact, with the
 // sign making the inside positive.
 inline __int128 edge_value(const TriangleSetup& t, int k, long long px, long long py) {
@@ -125,5 +126,45 @@ struct PerspectiveInterpolator {
         return v;
     }
 };
+
+// Binning: the image is drawn in bands of kBandRows rows, each band drawing
+// the triangles that reach it in their order (so each band draws the same
+// sequence whatever thread takes it, and the image does not depend on the
+// thread count). No band scans every triangle.
+inline constexpr int kBandRows = 16;
+
+struct Bins {
+    int height = 0;                           // rows of the image
+    std::vector<std::vector<uint32_t>> band;  // each band's triangles, in order
+    int count() const { return int(band.size()); }
+    int first_row(int b) const { return b * kBandRows; }
+    int last_row(int b) const { return std::min(height - 1, b * kBandRows + kBandRows - 1); }
+};
+
+// Bins n triangles; setup(i) gives triangle i's TriangleSetup.
+template <class GetSetup>
+Bins bin_triangles(size_t n, int height, GetSetup setup) {
+    Bins bins;
+    bins.height = height;
+    bins.band.resize(size_t((height + kBandRows - 1) / kBandRows));
+    const int nbands = bins.count();
+    for (size_t i = 0; i < n; ++i) {
+        const TriangleSetup& t = setup(i);
+        for (int b = t.y0 / kBandRows; b <= t.y1 / kBandRows && b < nbands; ++b)
+            bins.band[size_t(b)].push_back(uint32_t(i));
+    }
+    return bins;
+}
+
+// The triangle restricted to rows y0 .. y1 (a band).
+inline TriangleSetup band_part(const TriangleSetup& t, int y0, int y1) {
+    TriangleSetup r = t;
+    r.y0 = std::max(r.y0, y0);
+    r.y1 = std::min(r.y1, y1);
+    return r;
+}
+
+// Runs draw(band) for every band, in parallel on threads (0: all).
+void for_each_band(const Bins& bins, int threads, const std::function<void(int band)>& draw);
 
 }  // namespace texkit

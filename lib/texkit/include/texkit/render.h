@@ -1,36 +1,32 @@
-// texrender's pipeline (issue 5, chapter 12.2): model, view and projection
-// in homogeneous coordinates; clipping against the near and far planes (a
-// guard band for the rest: the rasteriser clips to the image); viewport;
-// edge-function rasterisation with the top-left rule (raster.h); a z-buffer;
-// perspective-correct s/w, t/w, q/w and 1/w; per-pixel derivatives of
-// (s/q, t/q) for Williams' level selection; trilinear or anisotropic lookups
-// in mipgen's files honouring their wrap modes (sampler.h); Gouraud, Phong
-// or flat Blinn-Phong shading; OpenGL's texture environments; n x n
-// supersampling. Rows are shaded in bands, in parallel, each band drawing
-// every triangle in scene order: the image is the same whatever the thread
-// count.
+// texrender's pipeline (issue 5, chapter 12.2) as a composition of stages,
+// each in a header of its own:
+//
+//   assets.h    textures, environments, shadow maps: each read once
+//   geometry.h  objects to world, then clip space, clipped and set up
+//   raster.h    binning into bands of rows, coverage (edge functions)
+//   shading.h   per vertex, per triangle and per fragment
+//   resolve.h   the sample buffer, and n x n samples to pixels
+//
+// Rows are shaded in bands, in parallel, each band drawing its triangles in
+// scene order: the image is the same whatever the thread count.
+// render_scene, render_cube_faces (texrender --cubemap-at, spheremap
+// --scene) and render_depth (shadowbake) are compositions of them.
 #pragma once
 
 #include "texkit/color.h"
-#include "texkit/imageio.h"
+#include "texkit/geometry.h"
 #include "texkit/image.h"
+#include "texkit/imageio.h"
+#include "texkit/resolve.h"
 #include "texkit/sampler.h"
 #include "texkit/scene.h"
-
-#include <OpenImageIO/paramlist.h>
+#include "texkit/shading.h"
 
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace texkit {
-
-enum class Aov { Beauty, Depth, Normal, Uv, MipLevel };
-inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
-                                          {Aov::Depth, "depth"},
-                                          {Aov::Normal, "normal"},
-                                          {Aov::Uv, "uv"},
-                                          {Aov::MipLevel, "miplevel"}};
 
 // What a render did, for -v and the benchmarks.
 struct RenderStats {
@@ -48,37 +44,11 @@ struct RenderOptions {
     Limits limits;                                      // on the image and on every asset read
 };
 
-// An object's triangles in object space, as the renderer draws them (also
-// what the OpenGL reference program in tests/reference draws).
-struct Mesh {
-    std::vector<Imath::V3d> p, n, stq;  // positions, normals, (s, t, q)
-    std::vector<int> tri;               // three indices a triangle
-    void quad(const Imath::V3d& a, const Imath::V3d& b, const Imath::V3d& c, const Imath::V3d& d,
-              const Imath::V3d& normal);
-};
-Mesh make_mesh(const SceneObject& object);
-
-// The camera's world -> eye matrix (eye looks down -z, +y up) and its
-// OpenGL-style eye -> clip projection, both for column vectors (m[row][col]).
-Imath::M44d view_matrix(const SceneCamera& camera);
-Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
-
-// The camera as OpenImageIO's renderers record it: worldtocamera and
-// worldtoscreen, row vectors (p * M), for an image of w x h. A depth render
-// from a light with these is the shadow map ShadowMap reads.
-void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamValueList& attrs);
-
 // Linear RGB (beauty, normal), one channel (depth: distance along the view
 // axis; miplevel: the level chosen, -1 where nothing textured was drawn), or
 // (s, t) for uv. warnings gets one line per texture used without levels.
 Image render_scene(const Scene& scene, const ColorConfig& config, const RenderOptions& opts,
                    std::vector<std::string>* warnings = nullptr);
-
-// The miplevel AOV as a picture (for 8- and 16-bit files): each level its
-// own colour, blended between levels (0 blue, 1 cyan, 2 green, 3 yellow,
-// 4 orange, 5 red, 6 magenta, 7 and up white), black where nothing
-// textured was drawn: the classic picture of Williams' selection.
-Image miplevel_heatmap(const Image& lod);
 
 // The six 90-degree views from a point (12.1.5) as one OpenEXR cube image of
 // faces size x size (W x 6W, +X, -X, +Y, -Y, +Z, -Z, each face oriented and
@@ -89,5 +59,13 @@ Image miplevel_heatmap(const Image& lod);
 Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
                         const std::vector<std::string>& exclude, const ColorConfig& config,
                         const RenderOptions& opts, std::vector<std::string>* warnings = nullptr);
+
+// A depth-only pass: the distance along camera's view axis of the nearest
+// surface at each pixel of a width x height image (infinite where nothing
+// is), drawing only the objects include() accepts (all when null); no
+// assets are read, nothing is shaded. This is the shadow map of a light
+// whose camera this is.
+Image render_depth(const Scene& scene, const SceneCamera& camera, int width, int height,
+                   const std::function<bool(const SceneObject&)>& include, const RenderOptions& opts);
 
 }  // namespace texkit

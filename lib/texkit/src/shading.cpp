@@ -1,0 +1,338 @@
+#include "texkit/shading.h"
+
+#include "texkit/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace texkit {
+
+using Imath::V3d;
+
+namespace {
+
+V3d to_v3d(const Imath::V3f& c) { return {c.x, c.y, c.z}; }
+
+V3d clamp01(const V3d& c) {
+    return {std::clamp(c.x, 0.0, 1.0), std::clamp(c.y, 0.0, 1.0), std::clamp(c.z, 0.0, 1.0)};
+}
+
+V3d mul(const V3d& a, const V3d& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+
+V3d to_d(const Imath::V3f& v) { return {v.x, v.y, v.z}; }
+
+// The direction toward light l from p and its attenuation (intensity,
+// spot cone); false where the light does not reach p.
+bool light_direction(const SceneLight& l, const V3d& p, V3d& L, double& atten) {
+    atten = l.intensity;
+    if (l.kind == SceneLight::Kind::Directional) {
+        L = -l.direction.normalized();
+        return true;
+    }
+    L = (l.position - p);
+    const double d = L.length();
+    if (d == 0)
+        return false;
+    L /= d;
+    if (l.kind == SceneLight::Kind::Spot) {
+        const double cosang = (-L).dot(l.direction.normalized());
+        if (cosang < std::cos(l.cone * M_PI / 180.0))
+            return false;
+        atten *= std::pow(std::max(0.0, cosang), l.falloff);
+    }
+    return true;
+}
+
+}  // namespace
+
+int aov_channels(Aov aov) {
+    return aov == Aov::Depth || aov == Aov::MipLevel ? 1 : aov == Aov::Uv ? 2 : 3;
+}
+
+V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye, LightSet set,
+              const std::vector<const ShadowMap*>& shadows) {
+    n = n.length() > 0 ? n.normalized() : n;
+    const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
+    if (sc.lights.empty())
+        return set == LightSet::Shadowed ? V3d(0, 0, 0) : kd;  // no lights: unlit, as OpenGL with lighting off
+    V3d c(0, 0, 0);
+    if (set != LightSet::Shadowed)
+        c = mul(to_v3d(sc.ambient), kd);
+    const V3d v = (eye - p).normalized();
+    for (size_t li = 0; li < sc.lights.size(); ++li) {
+        const SceneLight& l = sc.lights[li];
+        const ShadowMap* sm = li < shadows.size() ? shadows[li] : nullptr;
+        if ((set == LightSet::Unshadowed && sm) || (set == LightSet::Shadowed && !sm))
+            continue;
+        V3d L(0, 0, 0);
+        double atten = 0;
+        if (!light_direction(l, p, L, atten))
+            continue;
+        const double ndl = n.dot(L);
+        if (ndl <= 0)
+            continue;
+        if (sm) {
+            const double tan_theta = std::sqrt(std::max(0.0, 1 - ndl * ndl)) / ndl;
+            atten *= sm->visibility(p, l.shadow_bias, tan_theta);
+            if (atten == 0)
+                continue;
+        }
+        const V3d hv = (L + v).normalized();
+        const double spec = std::pow(std::max(0.0, n.dot(hv)), m.shininess);
+        const V3d lc = to_v3d(l.color) * atten;
+        c += V3d(lc.x * (kd.x * ndl + ks.x * spec), lc.y * (kd.y * ndl + ks.y * spec),
+                 lc.z * (kd.z * ndl + ks.z * spec));
+    }
+    return c;
+}
+
+V3d light(const Scene& sc, const SceneMaterial& m, const V3d& p, const V3d& n, const V3d& eye, LightSet set,
+          const std::vector<const ShadowMap*>& shadows) {
+    return clamp01(light_sum(sc, m, p, n, eye, set, shadows));
+}
+
+Corner corner_of(const Vertex& v) {
+    Corner c;
+    c.world = Imath::V3f(float(v.world.x), float(v.world.y), float(v.world.z));
+    c.normal = Imath::V3f(float(v.normal.x), float(v.normal.y), float(v.normal.z));
+    c.color = Imath::V3f(float(v.color.x), float(v.color.y), float(v.color.z));
+    c.stq = v.stq;
+    c.eye_depth = float(v.eye_depth);
+    return c;
+}
+
+FragmentShader::FragmentShader(const Scene& scene, const Camera& camera, const SceneAssets& assets, Aov aov,
+                               SampleMode sampling)
+    : scene_(scene), camera_(camera), assets_(assets), aov_(aov) {
+    sampling_.mode = sampling;
+}
+
+V3d FragmentShader::shade_vertex(const SceneObject& o, const Vertex& v) const {
+    if (o.material.shading != Shading::Gouraud)
+        return {0, 0, 0};
+    return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, assets_.shadows());
+}
+
+void FragmentShader::add_triangle(const GeometryTriangle& t, std::vector<DrawTriangle>& out) const {
+    const SceneObject& o = scene_.objects[t.object];
+    const MaterialAssets& assets = assets_.material(t.object);
+    const Vertex &a = *t.v[0], &b = *t.v[1], &c = *t.v[2];
+    DrawTriangle d;
+    d.object = &o;
+    d.assets = &assets;
+    if (o.material.shading == Shading::Flat) {
+        V3d fn = (b.world - a.world).cross(c.world - a.world);
+        if (fn.dot(a.normal + b.normal + c.normal) < 0)
+            fn = -fn;  // a mirroring transform turns the winding: follow the normals
+        d.face_color = light(scene_, o.material, (a.world + b.world + c.world) / 3.0, fn, camera_.pos,
+                             LightSet::Unshadowed, assets_.shadows());
+        d.face_normal = fn;
+    }
+    if (assets.bump && a.stq.z > 0 && b.stq.z > 0 && c.stq.z > 0) {  // (q <= 0: no frame)
+        auto st = [](const Vertex& v) { return Imath::V2d(v.stq.x / v.stq.z, v.stq.y / v.stq.z); };
+        try {
+            d.frame = tangent_frame(a.world, b.world, c.world, st(a), st(b), st(c));
+            d.has_frame = std::isfinite(d.frame.tangent.length()) && std::isfinite(d.frame.bitangent.length());
+        } catch (const Error&) {
+            // degenerate texture coordinates: no bump on this triangle
+        }
+    }
+    for (const TrianglePiece& p : *t.pieces) {
+        d.setup = p.setup;
+        d.v = {corner_of(*p.v[0]), corner_of(*p.v[1]), corner_of(*p.v[2])};
+        out.push_back(d);
+    }
+}
+
+// A fragment's interpolation: perspective-correct weights, texture
+// coordinates and their exact screen derivatives.
+struct FragmentShader::Fragment {
+    PerspectiveInterpolator in;
+    std::array<double, 3> wv;
+    double S = 0, T = 0;
+    Footprint fp;
+    V3d P{0, 0, 0};  // world position (where something needs it)
+    std::vector<float>* scratch;
+
+    Fragment(const TriangleSetup& t, const double* l, std::vector<float>* s)
+        : in(t, l), wv(in.weights()), scratch(s) {}
+    template <class Get>
+    V3d attr(const DrawTriangle& d, Get get) const {
+        return get(d.v[0]) * wv[0] + get(d.v[1]) * wv[1] + get(d.v[2]) * wv[2];
+    }
+    // s/q and t/q with exact derivatives (texture space per pixel).
+    void texcoords(const DrawTriangle& d) {
+        double sx, sy, tx, ty, qx, qy;
+        const double s = in.value(d.v[0].stq.x, d.v[1].stq.x, d.v[2].stq.x, &sx, &sy);
+        const double tt = in.value(d.v[0].stq.y, d.v[1].stq.y, d.v[2].stq.y, &tx, &ty);
+        const double q = in.value(d.v[0].stq.z, d.v[1].stq.z, d.v[2].stq.z, &qx, &qy);
+        S = s / q, T = tt / q;
+        fp.dsdx = float((sx * q - s * qx) / (q * q));
+        fp.dsdy = float((sy * q - s * qy) / (q * q));
+        fp.dtdx = float((tx * q - tt * qx) / (q * q));
+        fp.dtdy = float((ty * q - tt * qy) / (q * q));
+    }
+    float* texel(int channels) const {
+        if (size_t(channels) > scratch->size())
+            scratch->resize(size_t(channels));
+        return scratch->data();
+    }
+};
+
+void FragmentShader::shade(const DrawTriangle& d, const double* l, float* px, FragmentCounts& counts) const {
+    thread_local std::vector<float> scratch(16);
+    Fragment f(d.setup, l, &scratch);
+    ++counts.fragments;
+    if (aov_ == Aov::Depth) {
+        px[0] = float(f.attr(d, [](const Corner& v) { return V3d(double(v.eye_depth), 0, 0); }).x);
+        return;
+    }
+    const SceneMaterial& mat = d.object->material;
+    const bool any_shadow = assets_.any_shadow();
+    // (The normal only where something uses it.)
+    const bool wants_normal = aov_ == Aov::Normal || mat.shading == Shading::Phong || d.assets->bump ||
+                              d.assets->environment || any_shadow;
+    V3d normal = wants_normal ? f.attr(d, [](const Corner& v) { return to_d(v.normal); }) : V3d(0, 0, 1);
+    if (aov_ == Aov::Normal) {
+        normal = normal.length() > 0 ? normal.normalized() : normal;
+        px[0] = float(normal.x), px[1] = float(normal.y), px[2] = float(normal.z);
+        return;
+    }
+    f.texcoords(d);
+    if (aov_ == Aov::Uv) {
+        px[0] = float(f.S), px[1] = float(f.T);
+        return;
+    }
+    if (d.assets->bump && d.has_frame)
+        normal = bumped_normal(d, f, normal);
+    if (any_shadow || mat.shading == Shading::Phong)
+        f.P = f.attr(d, [](const Corner& v) { return to_d(v.world); });
+    V3d color = lit_color(d, f, normal);
+    float lod = -1;
+    if (d.assets->texture) {
+        ++counts.textured;
+        color = textured(d, f, color, &lod);
+    }
+    if (d.assets->environment && mat.reflectivity > 0)
+        color = reflected(d, f, normal, color);
+    if (aov_ == Aov::MipLevel) {
+        px[0] = lod;
+        return;
+    }
+    px[0] = float(color.x), px[1] = float(color.y), px[2] = float(color.z);
+}
+
+// Bump mapping, per pixel (12.1.3): a tangent-space normal map, or Blinn's
+// perturbation from slopes.
+V3d FragmentShader::bumped_normal(const DrawTriangle& d, const Fragment& f, V3d normal) const {
+    const SceneMaterial& mat = d.object->material;
+    SampleOptions o = sampling_;
+    o.wrap = d.assets->bump->wrap;
+    const int bc = d.assets->bump->levels[0].nchannels;
+    float* texel = f.texel(bc);
+    sample(d.assets->bump->levels, float(f.S), float(f.T), f.fp, o, texel);
+    const double k = mat.bump_scale;
+    if (!mat.normal_map.empty() && bc >= 3) {
+        const V3d nt((texel[0] * 2 - 1) * k, (texel[1] * 2 - 1) * k, texel[2] * 2 - 1);
+        TangentFrame frame = d.frame;
+        frame.normal = normal;
+        return tangent_to_surface(frame, nt);
+    }
+    if (bc >= 3) {
+        // Blinn's perturbation (bump.h) of the face's r_s x r_t, carried
+        // onto the smooth normal.
+        const V3d& rs = d.frame.tangent;
+        const V3d& rt = d.frame.bitangent;
+        const V3d nf = rs.cross(rt);
+        V3d D = blinn_normal(rs, rt, texel[1] * k, texel[2] * k) - nf;
+        const V3d nn = normal.length() > 0 ? normal.normalized() : normal;
+        if (nf.dot(nn) < 0)
+            D = -D;  // mirrored texture coordinates: r_s x r_t points inward
+        return nn * nf.length() + D;
+    }
+    return normal;
+}
+
+// The lit colour before texturing: Gouraud's interpolated vertex colours,
+// the flat face's, or Phong's per pixel; lights with shadow maps are always
+// evaluated per pixel (a vertex cannot know where a shadow falls).
+V3d FragmentShader::lit_color(const DrawTriangle& d, const Fragment& f, const V3d& normal) const {
+    const SceneMaterial& mat = d.object->material;
+    const auto& shadows = assets_.shadows();
+    if (mat.shading == Shading::Phong)
+        return light(scene_, mat, f.P, normal, camera_.pos, LightSet::All, shadows);
+    V3d color = mat.shading == Shading::Gouraud ? f.attr(d, [](const Corner& v) { return to_d(v.color); })
+                                                : d.face_color;
+    if (assets_.any_shadow()) {
+        const V3d n = mat.shading == Shading::Flat ? d.face_normal : normal;
+        color = clamp01(color + light_sum(scene_, mat, f.P, n, camera_.pos, LightSet::Shadowed, shadows));
+    }
+    return color;
+}
+
+// OpenGL's texture environments at Williams' level (the level is returned
+// for the miplevel AOV).
+V3d FragmentShader::textured(const DrawTriangle& d, const Fragment& f, const V3d& color, float* lod) const {
+    const SceneMaterial& mat = d.object->material;
+    SampleOptions o = sampling_;
+    o.wrap = d.assets->texture->wrap;
+    const int tc = d.assets->texture->levels[0].nchannels;
+    float* texel = f.texel(tc);
+    *lod = sample(d.assets->texture->levels, float(f.S), float(f.T), f.fp, o, texel);
+    const V3d cta = tc >= 3 ? V3d(texel[0], texel[1], texel[2]) : V3d(texel[0], texel[0], texel[0]);
+    const double at = tc == 4 ? texel[3] : tc == 2 ? texel[1] : 1.0;
+    // OpenGL's environments take the texture's colour unassociated (our
+    // texels are premultiplied); decal weighs it by alpha itself.
+    const V3d ct = at > 0 && at < 1 ? cta / at : at > 0 ? cta : V3d(0, 0, 0);
+    const V3d cc = to_v3d(mat.blend_color);
+    switch (mat.mode) {
+    case TextureMode::Replace: return ct;
+    case TextureMode::Modulate: return mul(color, ct);
+    case TextureMode::Decal:
+        // C = Cf (1 - At) + Ct At, Ct At being the premultiplied texel.
+        return color * (1 - at) + cta;
+    case TextureMode::Blend:
+        return V3d(color.x * (1 - ct.x) + cc.x * ct.x, color.y * (1 - ct.y) + cc.y * ct.y,
+                   color.z * (1 - ct.z) + cc.z * ct.z);
+    }
+    return color;
+}
+
+// Environment reflection: R = V - 2 N (N.V), the environment along R
+// filtered over the angle R turns from one pixel to the next, composited by
+// reflectivity.
+V3d FragmentShader::reflected(const DrawTriangle& d, const Fragment& f, const V3d& normal, const V3d& color) const {
+    const SceneMaterial& mat = d.object->material;
+    auto reflect = [&](const V3d& p, V3d n) {
+        n = n.length() > 0 ? n.normalized() : V3d(0, 0, 1);
+        const V3d v = (p - camera_.pos).normalized();
+        return v - n * (2 * n.dot(v));
+    };
+    V3d P, Px, Py, Nx, Ny;
+    for (int k = 0; k < 3; ++k) {
+        double dx, dy;
+        P[k] = f.in.value(double(d.v[0].world[k]), double(d.v[1].world[k]), double(d.v[2].world[k]), &dx, &dy);
+        Px[k] = dx;
+        Py[k] = dy;
+    }
+    for (int k = 0; k < 3; ++k) {
+        double dx, dy;
+        f.in.value(double(d.v[0].normal[k]), double(d.v[1].normal[k]), double(d.v[2].normal[k]), &dx, &dy);
+        Nx[k] = dx;
+        Ny[k] = dy;
+    }
+    const V3d R = reflect(P, normal);
+    const V3d Rx = reflect(P + Px, normal + Nx), Ry = reflect(P + Py, normal + Ny);
+    auto angle = [](const V3d& u, const V3d& w) { return std::atan2(u.cross(w).length(), u.dot(w)); };
+    const double foot = std::max(angle(R, Rx), angle(R, Ry));
+    const Environment& env = *d.assets->environment;
+    const V3d dir = env.eye_space ? camera_.to_eye(R) : R;
+    const int ec = env.map->nchannels();
+    float* ev = f.texel(ec);
+    env.map->lookup(dir, foot, ev);
+    const V3d E = ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
+    return color * (1 - mat.reflectivity) + E * mat.reflectivity;
+}
+
+}  // namespace texkit
