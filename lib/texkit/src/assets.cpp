@@ -24,6 +24,8 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
         } catch (const Error& e) {
             throw Error(scene.path, "lights[" + std::to_string(li) + "].shadow: " + e.message());
         }
+        shadow_maps_.back()->sampling = opts.sampling;
+        any_moments_ = any_moments_ || shadow_maps_.back()->moments;
         shadow_ptrs_[li] = shadow_maps_.back().get();
     }
     for (const SceneObject& o : scene.objects) {
@@ -32,6 +34,7 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
         a.texture = texture(m.texture, false);
         a.bump = texture(!m.normal_map.empty() ? m.normal_map : m.bump_slopes, true);
         a.environment = environment(m.environment);
+        a.shadow_texture = texture(m.shadow_texture, true);
         materials_.push_back(a);
     }
 }
@@ -40,7 +43,7 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
 std::string SceneAssets::json_path(const std::string& file) const {
     for (const SceneObject& o : scene_.objects) {
         const SceneMaterial& m = o.material;
-        for (const std::string* f : {&m.texture, &m.normal_map, &m.bump_slopes, &m.environment})
+        for (const std::string* f : {&m.texture, &m.normal_map, &m.bump_slopes, &m.environment, &m.shadow_texture})
             if (*f == file)
                 return m.json_path.empty() ? file : m.json_path;
     }

@@ -142,12 +142,14 @@ std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& conf
     return config.resolve("sRGB");
 }
 
-OIIO::ImageSpec read_spec(const std::string& path) {
+OIIO::ImageSpec read_spec(const std::string& path, int subimage) {
     check_input_file(path);
     QuietStderr quiet;
     auto in = OIIO::ImageInput::open(path);
     if (!in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    if (subimage > 0 && !in->seek_subimage(subimage, 0))
+        throw Error(path, "has no subimage " + std::to_string(subimage));
     OIIO::ImageSpec spec = in->spec();
     merge_description_attributes(spec);
     return spec;
@@ -173,6 +175,8 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
     r.in = OIIO::ImageInput::open(path, &hints);
     if (!r.in)
         throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    if (opts.subimage > 0 && !r.in->seek_subimage(opts.subimage, 0))
+        throw Error(path, "has no subimage " + std::to_string(opts.subimage));
     r.spec = r.in->spec();
     merge_description_attributes(r.spec);
     check_limits(path, r.spec, opts.limits);
@@ -359,15 +363,16 @@ Image SourceCodes::to_image(int threads) const {
 
 Image read_image(const std::string& path, const ColorConfig& config,
                  const ReadOptions& opts, SourceInfo* info) {
-    if (auto codes = SourceCodes::read(path, config, opts, info))
-        return codes->to_image(opts.threads);
+    if (opts.subimage == 0)
+        if (auto codes = SourceCodes::read(path, config, opts, info))
+            return codes->to_image(opts.threads);
     QuietStderr quiet;
     OpenedInput r = open_input(path, config, opts);
     const OIIO::ImageSpec& spec = r.spec;
     Image img(spec.width, spec.height, spec.nchannels);
     img.channelnames = spec.channelnames;
     img.alpha_channel = spec.alpha_channel;
-    if (!r.in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+    if (!r.in->read_image(opts.subimage, 0, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
         throw Error(path, "cannot read pixels (truncated or corrupt?): " +
                               first_line(r.in->geterror()));
     if (r.convert)
@@ -378,16 +383,28 @@ Image read_image(const std::string& path, const ColorConfig& config,
     return img;
 }
 
+int count_subimages(const std::string& path) {
+    QuietStderr quiet;
+    check_input_file(path);
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    int n = 1;
+    while (in->seek_subimage(n, 0))
+        ++n;
+    return n;
+}
+
 Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts) {
     QuietStderr quiet;
     OpenedInput r = open_input(path, config, opts);
     Pyramid levels;
-    for (int m = 0; r.in->seek_subimage(0, m); ++m) {
-        const OIIO::ImageSpec spec = r.in->spec(0, m);
+    for (int m = 0; r.in->seek_subimage(opts.subimage, m); ++m) {
+        const OIIO::ImageSpec spec = r.in->spec(opts.subimage, m);
         Image img(spec.width, spec.height, spec.nchannels);
         img.channelnames = spec.channelnames;
         img.alpha_channel = spec.alpha_channel;
-        if (!r.in->read_image(0, m, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+        if (!r.in->read_image(opts.subimage, m, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
             throw Error(path, "cannot read MIP level " + std::to_string(m) +
                                   " (truncated or corrupt?): " + first_line(r.in->geterror()));
         if (r.convert)
@@ -769,6 +786,36 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
             throw Error(final_path, "the written file does not read back (disk full?): " +
                                         first_line(in ? in->geterror() : OIIO::geterror()));
     }
+}
+
+void write_data_subimages(const std::string& path, const std::string& final_path,
+                          const std::vector<const Image*>& images,
+                          const std::vector<OIIO::ParamValueList>& attributes, OIIO::TypeDesc type) {
+    auto out = OIIO::ImageOutput::create(final_path);
+    if (!out)
+        throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
+                                         first_line(OIIO::geterror()));
+    if (images.size() > 1 && !out->supports("multiimage"))
+        throw UsageError(final_path, "a " + std::string(out->format_name()) +
+                                         " file holds one image; write .exr or .tif, or name six files with %");
+    const bool tiff = std::string(out->format_name()) == "tiff";
+    std::vector<OIIO::ImageSpec> specs;
+    for (size_t i = 0; i < images.size(); ++i) {
+        OIIO::ImageSpec spec = make_spec(ImageRows(*images[i]), type);
+        for (const auto& p : attributes[i])
+            spec.attribute(p.name().string(), p.type(), p.data());
+        if (tiff)
+            pack_description(spec, attributes[i]);
+        specs.push_back(spec);
+    }
+    bool ok = out->open(path, int(specs.size()), specs.data());
+    for (size_t i = 0; ok && i < images.size(); ++i) {
+        if (i > 0)
+            ok = out->open(path, specs[i], OIIO::ImageOutput::AppendSubimage);
+        ok = ok && out->write_image(OIIO::TypeFloat, images[i]->pixels.data());
+    }
+    if (!ok || !out->close())
+        throw Error(final_path, "cannot write: " + first_line(out->geterror()));
 }
 
 }  // namespace texkit

@@ -97,7 +97,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     const int ns = sc.image.samples;
     const int W = sc.image.width * ns, H = sc.image.height * ns;
     const Camera cam(sc.camera, W, H);
-    const SceneAssets assets(sc, config, AssetOptions{opts.threads, opts.limits});
+    const SceneAssets assets(sc, config, AssetOptions{opts.threads, opts.limits, opts.sampling});
     if (warnings)
         for (const std::string& w : assets.warnings())
             if (std::find(warnings->begin(), warnings->end(), w) == warnings->end())

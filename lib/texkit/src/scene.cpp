@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -69,6 +70,14 @@ public:
                      ", not " + std::to_string(d),
                  key);
         return int(d);
+    }
+    bool boolean(const std::string& key, bool def) {
+        if (!has(key))
+            return def;
+        const json& v = j_.at(key);
+        if (!v.is_boolean())
+            fail("must be true or false, not " + std::string(v.type_name()), key);
+        return v.get<bool>();
     }
     std::string string(const std::string& key, const std::string& def) {
         if (!has(key))
@@ -154,7 +163,19 @@ const std::pair<SceneObject::Kind, const char*> kObjects[] = {{SceneObject::Kind
 const std::pair<bool, const char*> kProjections[] = {{false, "perspective"}, {true, "orthographic"}};
 
 
-SceneMaterial read_material(Node n, const std::string& dir) {
+// A light named by its name or its index in lights (-1: no such light).
+int find_light(const std::vector<SceneLight>& lights, const std::string& name) {
+    for (size_t i = 0; i < lights.size(); ++i)
+        if (lights[i].name == name)
+            return int(i);
+    char* end = nullptr;
+    const long k = std::strtol(name.c_str(), &end, 10);
+    if (!name.empty() && *end == 0 && k >= 0 && size_t(k) < lights.size())
+        return int(k);
+    return -1;
+}
+
+SceneMaterial read_material(Node n, const std::string& dir, const std::vector<SceneLight>& lights) {
     SceneMaterial m;
     m.diffuse = n.color("diffuse", m.diffuse);
     m.specular = n.color("specular", m.specular);
@@ -190,6 +211,21 @@ SceneMaterial read_material(Node n, const std::string& dir) {
     m.mode = n.word("mode", m.mode, kModes);
     m.blend_color = n.color("blend_color", m.blend_color);
     m.shading = n.word("shading", m.shading, kShadings);
+    m.shadow_texture = asset("shadow_texture");
+    if (!m.shadow_texture.empty()) {
+        m.shadow_texture_path = n.path("shadow_texture");
+        if (!n.has("shadow_light"))
+            n.fail("missing: the light (name or index) whose shadow texture this is", "shadow_light");
+        const json& l = n.at("shadow_light");
+        const std::string name = l.is_number_integer() ? std::to_string(l.get<long long>())
+                                 : l.is_string()       ? l.get<std::string>()
+                                                       : std::string();
+        m.shadow_light = find_light(lights, name);
+        if (m.shadow_light < 0)
+            n.fail("'" + name + "' is no light of the scene (a light's name or index)", "shadow_light");
+    } else if (n.has("shadow_light")) {
+        n.fail("goes with shadow_texture", "shadow_light");
+    }
     n.check_done();
     return m;
 }
@@ -353,7 +389,8 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
         throw Error(file, json_path + ": '" + path + "' holds no triangles");
 }
 
-SceneObject read_object(Node n, const std::string& dir, const std::string& file) {
+SceneObject read_object(Node n, const std::string& dir, const std::string& file,
+                        const std::vector<SceneLight>& lights) {
     SceneObject o;
     o.kind = n.word("type", o.kind, kObjects);
     if (!n.has("type"))
@@ -361,7 +398,8 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file)
     o.name = n.string("name", "");
     o.transform = read_transform(n);
     if (n.has("material"))
-        o.material = read_material(Node(n.at("material"), n.path("material"), file), dir);
+        o.material = read_material(Node(n.at("material"), n.path("material"), file), dir, lights);
+    o.casts_shadows = n.boolean("casts_shadows", o.casts_shadows);  // (shadowbake)
     o.material.json_path = n.path("material");
     if (o.kind == SceneObject::Kind::Obj) {
         const std::string f = n.string("file", "");
@@ -526,6 +564,11 @@ Scene parse_scene(const std::string& text, const std::string& file) {
                     l.fail("no such file '" + L.shadow + "'", "shadow");
             }
             L.shadow_bias = l.number("shadow_bias", L.shadow_bias, 0, 1e12);
+            L.shadow_softness = l.number("shadow_softness", L.shadow_softness, 0, 64);
+            L.name = l.string("name", "");
+            for (const SceneLight& other : sc.lights)
+                if (!L.name.empty() && other.name == L.name)
+                    l.fail("'" + L.name + "' names another light too", "name");
             l.check_done();
             sc.lights.push_back(L);
         }
@@ -534,7 +577,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     if (!os.is_array())
         n.fail("must be an array", "objects");
     for (size_t k = 0; k < os.size(); ++k) {
-        SceneObject o = read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file);
+        SceneObject o =
+            read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file, sc.lights);
         if (o.kind == SceneObject::Kind::Obj) {
             load_obj(o, o.obj_json_path, o.obj_file, o.obj_keep_material, file, sc.objects, sc.mtl_files);
         } else {
@@ -556,6 +600,7 @@ std::vector<std::string> scene_files(const Scene& scene) {
         add(o.material.texture);
         add(o.material.normal_map);
         add(o.material.bump_slopes);
+        add(o.material.shadow_texture);
         if (is_face_pattern(o.material.environment))
             for (const auto& f : cube_face_files(o.material.environment))
                 add(f);

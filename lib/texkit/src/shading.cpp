@@ -51,7 +51,7 @@ int aov_channels(Aov aov) {
 }
 
 V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye, LightSet set,
-              const std::vector<const ShadowMap*>& shadows) {
+              const ShadowContext& shadows) {
     n = n.length() > 0 ? n.normalized() : n;
     const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
     if (sc.lights.empty())
@@ -62,8 +62,10 @@ V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, cons
     const V3d v = (eye - p).normalized();
     for (size_t li = 0; li < sc.lights.size(); ++li) {
         const SceneLight& l = sc.lights[li];
-        const ShadowMap* sm = li < shadows.size() ? shadows[li] : nullptr;
-        if ((set == LightSet::Unshadowed && sm) || (set == LightSet::Shadowed && !sm))
+        const ShadowMap* sm = shadows.maps && li < shadows.maps->size() ? (*shadows.maps)[li] : nullptr;
+        const bool baked = int(li) == shadows.texture_light;
+        const bool shadowed = sm || baked;
+        if ((set == LightSet::Unshadowed && shadowed) || (set == LightSet::Shadowed && !shadowed))
             continue;
         V3d L(0, 0, 0);
         double atten = 0;
@@ -72,12 +74,17 @@ V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, cons
         const double ndl = n.dot(L);
         if (ndl <= 0)
             continue;
-        if (sm) {
-            const double tan_theta = std::sqrt(std::max(0.0, 1 - ndl * ndl)) / ndl;
-            atten *= sm->visibility(p, l.shadow_bias, tan_theta);
-            if (atten == 0)
-                continue;
+        if (baked) {
+            atten *= shadows.texture_visibility;
+        } else if (sm) {
+            ShadowQuery q;
+            q.p = p, q.dpdx = shadows.dpdx, q.dpdy = shadows.dpdy;
+            q.bias = l.shadow_bias, q.softness = l.shadow_softness;
+            q.tan_theta = std::sqrt(std::max(0.0, 1 - ndl * ndl)) / ndl;
+            atten *= sm->visibility(q);
         }
+        if (shadowed && atten == 0)
+            continue;
         const V3d hv = (L + v).normalized();
         const double spec = std::pow(std::max(0.0, n.dot(hv)), m.shininess);
         const V3d lc = to_v3d(l.color) * atten;
@@ -88,7 +95,7 @@ V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, cons
 }
 
 V3d light(const Scene& sc, const SceneMaterial& m, const V3d& p, const V3d& n, const V3d& eye, LightSet set,
-          const std::vector<const ShadowMap*>& shadows) {
+          const ShadowContext& shadows) {
     return clamp01(light_sum(sc, m, p, n, eye, set, shadows));
 }
 
@@ -111,7 +118,10 @@ FragmentShader::FragmentShader(const Scene& scene, const Camera& camera, const S
 V3d FragmentShader::shade_vertex(const SceneObject& o, const Vertex& v) const {
     if (o.material.shading != Shading::Gouraud)
         return {0, 0, 0};
-    return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, assets_.shadows());
+    ShadowContext sh;
+    sh.maps = &assets_.shadows();
+    sh.texture_light = o.material.shadow_texture.empty() ? -1 : o.material.shadow_light;
+    return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, sh);
 }
 
 void FragmentShader::add_triangle(const GeometryTriangle& t, std::vector<DrawTriangle>& out) const {
@@ -125,8 +135,11 @@ void FragmentShader::add_triangle(const GeometryTriangle& t, std::vector<DrawTri
         V3d fn = (b.world - a.world).cross(c.world - a.world);
         if (fn.dot(a.normal + b.normal + c.normal) < 0)
             fn = -fn;  // a mirroring transform turns the winding: follow the normals
+        ShadowContext sh;
+        sh.maps = &assets_.shadows();
+        sh.texture_light = assets.shadow_texture ? o.material.shadow_light : -1;
         d.face_color = light(scene_, o.material, (a.world + b.world + c.world) / 3.0, fn, camera_.pos,
-                             LightSet::Unshadowed, assets_.shadows());
+                             LightSet::Unshadowed, sh);
         d.face_normal = fn;
     }
     if (assets.bump && a.stq.z > 0 && b.stq.z > 0 && c.stq.z > 0) {  // (q <= 0: no frame)
@@ -189,7 +202,7 @@ void FragmentShader::shade(const DrawTriangle& d, const double* l, float* px, Fr
         return;
     }
     const SceneMaterial& mat = d.object->material;
-    const bool any_shadow = assets_.any_shadow();
+    const bool any_shadow = assets_.any_shadow() || d.assets->shadow_texture;
     // (The normal only where something uses it.)
     const bool wants_normal = aov_ == Aov::Normal || mat.shading == Shading::Phong || d.assets->bump ||
                               d.assets->environment || any_shadow;
@@ -259,16 +272,45 @@ V3d FragmentShader::bumped_normal(const DrawTriangle& d, const Fragment& f, V3d 
 // evaluated per pixel (a vertex cannot know where a shadow falls).
 V3d FragmentShader::lit_color(const DrawTriangle& d, const Fragment& f, const V3d& normal) const {
     const SceneMaterial& mat = d.object->material;
-    const auto& shadows = assets_.shadows();
+    const bool per_pixel = assets_.any_shadow() || d.assets->shadow_texture;
+    const ShadowContext shadows = per_pixel ? shadow_context(d, f) : ShadowContext{};
     if (mat.shading == Shading::Phong)
         return light(scene_, mat, f.P, normal, camera_.pos, LightSet::All, shadows);
     V3d color = mat.shading == Shading::Gouraud ? f.attr(d, [](const Corner& v) { return to_d(v.color); })
                                                 : d.face_color;
-    if (assets_.any_shadow()) {
+    if (per_pixel) {
         const V3d n = mat.shading == Shading::Flat ? d.face_normal : normal;
         color = clamp01(color + light_sum(scene_, mat, f.P, n, camera_.pos, LightSet::Shadowed, shadows));
     }
     return color;
+}
+
+// The shadows at a fragment: the lights' maps (with the point's screen
+// derivatives, for moment maps) and the material's shadow texture, looked
+// up in the object's own texture space (before its repeat).
+ShadowContext FragmentShader::shadow_context(const DrawTriangle& d, const Fragment& f) const {
+    ShadowContext sh;
+    sh.maps = &assets_.shadows();
+    if (assets_.any_moments())
+        for (int k = 0; k < 3; ++k) {
+            double dx, dy;
+            f.in.value(double(d.v[0].world[k]), double(d.v[1].world[k]), double(d.v[2].world[k]), &dx, &dy);
+            sh.dpdx[k] = dx;
+            sh.dpdy[k] = dy;
+        }
+    if (const Texture* st = d.assets->shadow_texture) {
+        const Imath::V2d& r = d.object->repeat;
+        Footprint fp = f.fp;
+        fp.dsdx = float(fp.dsdx / r.x), fp.dsdy = float(fp.dsdy / r.x);
+        fp.dtdx = float(fp.dtdx / r.y), fp.dtdy = float(fp.dtdy / r.y);
+        SampleOptions o = sampling_;
+        o.wrap = st->wrap;
+        float* texel = f.texel(st->levels[0].nchannels);
+        sample(st->levels, float(f.S / r.x), float(f.T / r.y), fp, o, texel);
+        sh.texture_light = d.object->material.shadow_light;
+        sh.texture_visibility = std::clamp(double(texel[0]), 0.0, 1.0);
+    }
+    return sh;
 }
 
 // OpenGL's texture environments at Williams' level (the level is returned

@@ -1,14 +1,90 @@
 #include "texkit/shadowmap.h"
 
+#include "texkit/envinput.h"
 #include "texkit/error.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
 
 namespace texkit {
 
 using Imath::V3d;
 using Imath::V4d;
+
+std::string EvsmParams::canonical() const {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "evsm near=%.9g far=%.9g cpos=%.9g cneg=%.9g bleed=%.9g", near, far, cpos, cneg,
+                  bleed);
+    return buf;
+}
+
+EvsmParams EvsmParams::parse(const std::string& text) {
+    std::istringstream in(text);
+    std::string word;
+    if (!(in >> word) || word != "evsm")
+        throw std::invalid_argument("not an EVSM description");
+    EvsmParams p;
+    int seen = 0;
+    while (in >> word) {
+        const auto eq = word.find('=');
+        if (eq == std::string::npos)
+            throw std::invalid_argument("'" + word + "' is not name=value");
+        const std::string k = word.substr(0, eq);
+        const double v = std::stod(word.substr(eq + 1));
+        double* slot = k == "near" ? &p.near : k == "far" ? &p.far : k == "cpos" ? &p.cpos
+                     : k == "cneg" ? &p.cneg : k == "bleed" ? &p.bleed : nullptr;
+        if (!slot || !std::isfinite(v))
+            throw std::invalid_argument("'" + word + "' is not an EVSM parameter");
+        *slot = v;
+        ++seen;
+    }
+    if (seen != 5 || !(p.far > p.near) || p.cpos <= 0 || p.cneg <= 0 || p.bleed < 0 || p.bleed >= 1)
+        throw std::invalid_argument("incomplete or inconsistent EVSM parameters");
+    return p;
+}
+
+namespace {
+
+double warp_depth(double depth, const EvsmParams& p) {
+    return std::clamp(2 * (depth - p.near) / (p.far - p.near) - 1, -1.0, 1.0);
+}
+
+// Chebyshev's upper bound on the lit fraction of a receiver at t, given
+// the mean and the second moment.
+double chebyshev(double mean, double second, double t, double min_variance) {
+    if (t <= mean)
+        return 1;
+    const double variance = std::max(second - mean * mean, min_variance);
+    const double d = t - mean;
+    return variance / (variance + d * d);
+}
+
+}  // namespace
+
+void evsm_moments(double depth, const EvsmParams& p, float out[4]) {
+    const double x = warp_depth(depth, p);
+    const double pos = std::exp(p.cpos * x), neg = -std::exp(-p.cneg * x);
+    out[0] = float(pos);
+    out[1] = float(pos * pos);
+    out[2] = float(neg);
+    out[3] = float(neg * neg);
+}
+
+double evsm_visibility(const float m[4], double depth, const EvsmParams& p) {
+    const double x = warp_depth(depth, p);
+    const double pos = std::exp(p.cpos * x), neg = -std::exp(-p.cneg * x);
+    // The smallest variance a filtered depth can have, in warped units
+    // (the warp's slope times a depth resolution of 1e-4 of the range).
+    constexpr double kDepthEpsilon = 1e-4;
+    const double vpos = std::pow(p.cpos * pos * kDepthEpsilon, 2), vneg = std::pow(p.cneg * neg * kDepthEpsilon, 2);
+    const double lit = std::min(chebyshev(m[0], m[1], pos, vpos), chebyshev(m[2], m[3], neg, vneg));
+    // Lauritzen's light-bleeding reduction: the tail of the bound below
+    // `bleed` is shadow, the rest is stretched back to [0, 1].
+    return std::clamp((lit - p.bleed) / (1 - p.bleed), 0.0, 1.0);
+}
 
 namespace {
 
@@ -20,24 +96,38 @@ V4d times(const V4d& p, const Imath::M44d& m) {
     return r;
 }
 
-double view_visibility(const ShadowView& v, const V3d& p, double bias, double tan_theta) {
+// A point in one view: screen x, y in [-1, 1] when inside, and its depth.
+struct ViewPoint {
+    bool inside = false;
+    double x = 0, y = 0, depth = 0;
+    V4d screen{0, 0, 0, 0};
+};
+
+ViewPoint project(const ShadowView& v, const V3d& p) {
+    ViewPoint r;
     const V4d ph(p.x, p.y, p.z, 1);
-    const V4d sp = times(ph, v.to_screen), cp = times(ph, v.to_camera);
-    if (!(sp.w > 0))
-        return 1;
-    const double x = sp.x / sp.w, y = sp.y / sp.w;
-    if (x < -1 || x > 1 || y < -1 || y > 1)
-        return 1;
-    const double d = -cp.z / cp.w;  // depth in front of the light
-    const Image& depth = v.depth;
-    {
-        // One texel's width on the receiver: unproject a texel over.
-        const V4d w = times(V4d((x + 2.0 / depth.width) * sp.w, y * sp.w, sp.z, sp.w), v.from_screen);
-        const V3d pq(w.x / w.w, w.y / w.w, w.z / w.w);
-        bias += 1.5 * (pq - p).length() * std::min(tan_theta, 10.0);
-    }
-    // Memory coordinates: screen y up is row 0 at the top.
-    const double fx = (x + 1) / 2 * depth.width - 0.5, fy = (1 - y) / 2 * depth.height - 0.5;
+    r.screen = times(ph, v.to_screen);
+    if (!(r.screen.w > 0))
+        return r;
+    r.x = r.screen.x / r.screen.w, r.y = r.screen.y / r.screen.w;
+    if (r.x < -1 || r.x > 1 || r.y < -1 || r.y > 1)
+        return r;
+    const V4d cp = times(ph, v.to_camera);
+    r.depth = -cp.z / cp.w;  // depth in front of the light
+    r.inside = true;
+    return r;
+}
+
+// The size of one map texel on the receiver: unproject a texel over.
+double texel_on_receiver(const ShadowView& v, const ViewPoint& vp, const V3d& p, int width) {
+    const V4d& sp = vp.screen;
+    const V4d w = times(V4d((vp.x + 2.0 / width) * sp.w, vp.y * sp.w, sp.z, sp.w), v.from_screen);
+    return (V3d(w.x / w.w, w.y / w.w, w.z / w.w) - p).length();
+}
+
+// 2x2 bilinear percentage-closer filtering at memory position (fx, fy) of
+// the test d <= stored + bias.
+double pcf2x2(const Image& depth, double fx, double fy, double d, double bias) {
     const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     const double ax = fx - x0, ay = fy - y0;
     double lit = 0;
@@ -50,6 +140,74 @@ double view_visibility(const ShadowView& v, const V3d& p, double bias, double ta
         }
     return lit;
 }
+
+double depth_visibility(const ShadowView& v, const ViewPoint& vp, const ShadowQuery& q) {
+    const Image& depth = v.depth;
+    const double reach = 1.5 + q.softness;  // how far from p the compared texels lie, in texels
+    const double bias = q.bias + reach * texel_on_receiver(v, vp, q.p, depth.width) * std::min(q.tan_theta, 10.0);
+    const double d = vp.depth;
+    // Memory coordinates: screen y up is row 0 at the top.
+    const double fx = (vp.x + 1) / 2 * depth.width - 0.5, fy = (1 - vp.y) / 2 * depth.height - 0.5;
+    if (q.softness <= 0)
+        return pcf2x2(depth, fx, fy, d, bias);
+    // A square of 2 softness texels: bilinear PCF on a grid finer than a texel.
+    const int n = int(std::ceil(2 * q.softness)) + 1;
+    double lit = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double ox = -q.softness + 2 * q.softness * (i + 0.5) / n;
+            const double oy = -q.softness + 2 * q.softness * (j + 0.5) / n;
+            lit += pcf2x2(depth, fx + ox, fy + oy, d, bias);
+        }
+    return lit / (n * n);
+}
+
+double moments_visibility(const ShadowMap& m, const ShadowView& v, const ViewPoint& vp, const ShadowQuery& q) {
+    const int w = v.moments[0].width, h = v.moments[0].height;
+    auto st = [&](const V3d& p) {
+        const V4d s = times(V4d(p.x, p.y, p.z, 1), v.to_screen);
+        return Imath::V2d((s.x / s.w + 1) / 2, (s.y / s.w + 1) / 2);
+    };
+    const Imath::V2d c((vp.x + 1) / 2, (vp.y + 1) / 2);
+    Imath::V2d ex = q.dpdx.length() > 0 ? st(q.p + q.dpdx) - c : Imath::V2d(0, 0);
+    Imath::V2d ey = q.dpdy.length() > 0 ? st(q.p + q.dpdy) - c : Imath::V2d(0, 0);
+    // At least 2 softness texels wide (and one texel, the bilinear floor).
+    const double wmin = std::max(1.0, 2 * q.softness) / std::max(w, h);
+    auto widen = [&](Imath::V2d e, const Imath::V2d& dir) {
+        const double len = e.length();
+        return len >= wmin ? e : len > 0 ? e * (wmin / len) : dir * wmin;
+    };
+    ex = widen(ex, {1, 0});
+    ey = widen(ey, {0, 1});
+    Footprint fp;
+    fp.dsdx = float(ex.x), fp.dtdx = float(ex.y), fp.dsdy = float(ey.x), fp.dtdy = float(ey.y);
+    SampleOptions so;
+    so.mode = m.sampling;
+    so.wrap = {Wrap::Clamp, Wrap::Clamp};
+    float mom[4];
+    sample(v.moments, float(c.x), float(c.y), fp, so, mom);
+    const double d = vp.depth - q.bias - 1.5 * texel_on_receiver(v, vp, q.p, w) * std::min(q.tan_theta, 10.0);
+    return evsm_visibility(mom, d, m.evsm);
+}
+
+}  // namespace
+
+double ShadowMap::visibility(const ShadowQuery& q) const {
+    // The view that sees p nearest its centre (a point light's six overlap
+    // at their edges).
+    const ShadowView* best = nullptr;
+    ViewPoint at;
+    for (const ShadowView& v : views) {
+        const ViewPoint vp = project(v, q.p);
+        if (vp.inside && (!best || std::max(std::abs(vp.x), std::abs(vp.y)) < std::max(std::abs(at.x), std::abs(at.y))))
+            best = &v, at = vp;
+    }
+    if (!best)
+        return 1;
+    return moments ? moments_visibility(*this, *best, at, q) : depth_visibility(*best, at, q);
+}
+
+namespace {
 
 Imath::M44d matrix_attribute(const OIIO::ImageSpec& spec, const char* name, const std::string& path) {
     const OIIO::ParamValue* a = spec.find_attribute(name, OIIO::TypeMatrix44);
@@ -65,26 +223,52 @@ Imath::M44d matrix_attribute(const OIIO::ImageSpec& spec, const char* name, cons
     return r;
 }
 
-}  // namespace
-
-double ShadowMap::visibility(const V3d& p, double bias, double tan_theta) const {
-    double lit = 1;
-    for (const ShadowView& v : views)
-        lit = std::min(lit, view_visibility(v, p, bias, tan_theta));
-    return lit;
-}
-
-ShadowMap read_shadow_map(const std::string& path, const ColorConfig& config, const ReadOptions& ro) {
-    ReadOptions o = ro;
-    o.data = true;
-    ShadowMap m;
+// One view from a file's subimage: its matrices and its pixels, depth or
+// moments (all its MIP levels).
+ShadowView read_view(const std::string& path, int subimage, bool moments, const ColorConfig& config,
+                     ReadOptions ro) {
+    ro.data = true;
+    ro.subimage = subimage;
     ShadowView v;
-    v.depth = read_image(path, config, o);
-    const OIIO::ImageSpec spec = read_spec(path);
+    const OIIO::ImageSpec spec = read_spec(path, subimage);
     v.to_camera = matrix_attribute(spec, "worldtocamera", path);
     v.to_screen = matrix_attribute(spec, "worldtoscreen", path);
     v.from_screen = v.to_screen.inverse();
-    m.views.push_back(std::move(v));
+    if (moments) {
+        v.moments = read_pyramid(path, config, ro);
+        if (v.moments[0].nchannels != 4)
+            throw Error(path, "an EVSM moment map has 4 channels, not " + std::to_string(v.moments[0].nchannels));
+    } else {
+        v.depth = read_image(path, config, ro);
+        if (v.depth.nchannels != 1)
+            throw Error(path, "a shadow map has one channel of depth, not " + std::to_string(v.depth.nchannels) +
+                                  " (a moment map says texkit:shadow \"evsm ...\")");
+    }
+    return v;
+}
+
+}  // namespace
+
+ShadowMap read_shadow_map(const std::string& path, const ColorConfig& config, const ReadOptions& ro) {
+    const std::vector<std::string> files = is_face_pattern(path) ? cube_face_files(path) : std::vector<std::string>{path};
+    ShadowMap m;
+    const OIIO::ImageSpec first = read_spec(files[0]);
+    const std::string kind = first.get_string_attribute("texkit:shadow");
+    m.moments = !kind.empty();
+    if (m.moments) {
+        try {
+            m.evsm = EvsmParams::parse(kind);
+        } catch (const std::exception& e) {
+            throw Error(files[0], "texkit:shadow \"" + kind + "\": " + e.what());
+        }
+    }
+    for (const std::string& f : files) {
+        const int n = count_subimages(f);
+        if (n != 1 && n != 6)
+            throw Error(f, "holds " + std::to_string(n) + " subimages: a shadow map has one view, or six (a point light's)");
+        for (int s = 0; s < n; ++s)
+            m.views.push_back(read_view(f, s, m.moments, config, ro));
+    }
     return m;
 }
 

@@ -9,6 +9,7 @@
 #include "texkit/envsample.h"
 #include "texkit/imageio.h"
 #include "texkit/mipmap.h"
+#include "texkit/sampler.h"
 #include "texkit/scene.h"
 #include "texkit/shadowmap.h"
 #include "texkit/wrap.h"
@@ -38,11 +39,13 @@ struct MaterialAssets {
     const Texture* texture = nullptr;
     const Texture* bump = nullptr;  // normal map or slopes, read as data
     const Environment* environment = nullptr;
+    const Texture* shadow_texture = nullptr;  // one channel of data
 };
 
 struct AssetOptions {
     int threads = 0;
     Limits limits;
+    SampleMode sampling = SampleMode::Trilinear;  // how moment maps are filtered
 };
 
 class SceneAssets {
@@ -55,6 +58,7 @@ public:
     // The shadow map of scene.lights[i] (null: none), and whether any has one.
     const std::vector<const ShadowMap*>& shadows() const { return shadow_ptrs_; }
     bool any_shadow() const { return !shadow_maps_.empty(); }
+    bool any_moments() const { return any_moments_; }
     // One line per texture used without MIP levels.
     const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -72,6 +76,7 @@ private:
     std::vector<const ShadowMap*> shadow_ptrs_;
     std::vector<MaterialAssets> materials_;
     std::vector<std::string> warnings_;
+    bool any_moments_ = false;
 };
 
 }  // namespace texkit

@@ -44,14 +44,18 @@ struct ReadOptions {
     bool data = false;          // never colour-convert (heights, normals, masks)
     std::string colorspace;     // what the input is, overriding the file
     int threads = 0;
+    int subimage = 0;           // which subimage of a file that holds several
 };
 
-// Reads level 0 of subimage 0. Throws Error(path, ...) on any failure:
+// How many subimages the file holds (a point light's shadow map: six).
+int count_subimages(const std::string& path);
+
+// Reads level 0 of opts.subimage. Throws Error(path, ...) on any failure:
 // missing, empty, truncated, unreadable, over the limits.
 Image read_image(const std::string& path, const ColorConfig& config,
                  const ReadOptions& opts, SourceInfo* info = nullptr);
 
-// Every MIP level of subimage 0 (one level for a flat file), linear and
+// Every MIP level of opts.subimage (one level for a flat file), linear and
 // premultiplied, level 0 first.
 Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
 
@@ -104,8 +108,8 @@ private:
     const unsigned char* row_codes(int y) const;
 };
 
-// Reads only the header (and all attributes) of subimage 0, level 0. Throws.
-OIIO::ImageSpec read_spec(const std::string& path);
+// Reads only the header (and all attributes) of a subimage, level 0. Throws.
+OIIO::ImageSpec read_spec(const std::string& path, int subimage = 0);
 
 // Guesses the colour space of a file from its header: its oiio:ColorSpace,
 // else sRGB for integer pixels and linear for floating point.
@@ -182,5 +186,12 @@ void write_flat(const std::string& path, const std::string& final_path,
                 const RowSource& img, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, bool data,
                 const OIIO::ParamValueList& attributes = {});
+
+// Writes data images (no colour conversion) as the subimages of one file
+// (OpenEXR, TIFF), each with its own attributes; one image writes any
+// format. Throws UsageError for a format that holds one image only.
+void write_data_subimages(const std::string& path, const std::string& final_path,
+                          const std::vector<const Image*>& images,
+                          const std::vector<OIIO::ParamValueList>& attributes, OIIO::TypeDesc type);
 
 }  // namespace texkit

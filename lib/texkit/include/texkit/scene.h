@@ -51,9 +51,16 @@ struct SceneMaterial {
     std::string normal_map;
     std::string bump_slopes;
     double bump_scale = 1;
+    // A shadow texture (12.1.2, shadowbake --bake-object): the fraction of
+    // lights[shadow_light] that reaches each texel's surface point; it
+    // modulates that light's diffuse and specular light, not the ambient.
+    std::string shadow_texture;
+    std::string shadow_texture_path;  // the JSON path, for messages
+    int shadow_light = -1;
 };
 
 struct SceneLight {
+    std::string name;  // optional, unique (shadowbake --light, shadow_light)
     enum class Kind { Point, Directional, Spot } kind = Kind::Directional;
     Imath::V3d position{0, 10, 0};
     Imath::V3d direction{0, -1, 0};  // toward which the light shines
@@ -65,6 +72,10 @@ struct SceneLight {
     // axis, worldtocamera and worldtoscreen), "" for none.
     std::string shadow;
     double shadow_bias = 0.02;
+    // The radius of the percentage-closer filter, in shadow-map texels: 0
+    // is the 2x2 bilinear PCF; r > 0 averages it over a square of 2r
+    // texels a side (soft edges, as shadowbake --softness).
+    double shadow_softness = 0;
 };
 
 struct SceneObject {
@@ -75,6 +86,7 @@ struct SceneObject {
     SceneMaterial material;
     Imath::V2d repeat{1, 1};  // texture coordinates scale
     int segments = 32;        // sphere tessellation
+    bool casts_shadows = true;  // drawn into shadow maps (shadowbake)
     // Triangles: three positions a triangle, and optional (s, t, q) each.
     std::vector<Imath::V3d> positions;
     std::vector<Imath::V3d> stq;

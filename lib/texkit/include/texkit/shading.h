@@ -37,18 +37,27 @@ inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
 // Channels of an AOV: 3 (beauty, normal), 2 (uv) or 1 (depth, miplevel).
 int aov_channels(Aov aov);
 
-// Which lights a lighting sum takes: all of them (with ambient), those
-// without a shadow map (with ambient: the part Gouraud and flat shading
-// evaluate per vertex or face), or those with one (per pixel, no ambient).
+// Which lights a lighting sum takes: all of them (with ambient), the
+// unshadowed ones (with ambient: the part Gouraud and flat shading evaluate
+// per vertex or face), or the shadowed ones (per pixel, no ambient). A light
+// is shadowed where it has a shadow map, or where the material has a shadow
+// texture for it.
 enum class LightSet { All, Unshadowed, Shadowed };
 
-// Blinn-Phong at world point p with normal n seen from eye, not clamped;
-// shadows[i] is light i's shadow map (null: none).
+// What a lighting sum knows of shadows at its point.
+struct ShadowContext {
+    const std::vector<const ShadowMap*>* maps = nullptr;  // per light (null: none)
+    int texture_light = -1;         // the light the material's shadow texture is for
+    double texture_visibility = 1;  // its value here (it wins over the light's map)
+    Imath::V3d dpdx{0, 0, 0}, dpdy{0, 0, 0};  // the point's screen derivatives (moment maps)
+};
+
+// Blinn-Phong at world point p with normal n seen from eye, not clamped.
 Imath::V3d light_sum(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, Imath::V3d n,
-                     const Imath::V3d& eye, LightSet set, const std::vector<const ShadowMap*>& shadows);
+                     const Imath::V3d& eye, LightSet set, const ShadowContext& shadows);
 // The same clamped to [0, 1].
 Imath::V3d light(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, const Imath::V3d& n,
-                 const Imath::V3d& eye, LightSet set, const std::vector<const ShadowMap*>& shadows);
+                 const Imath::V3d& eye, LightSet set, const ShadowContext& shadows);
 
 // What shading needs of a vertex once the triangle is set up: a third of a
 // Vertex's size (a million-triangle mesh keeps them all).
@@ -102,6 +111,8 @@ private:
 
     const Scene& scene_;
     const Camera& camera_;
+    ShadowContext shadow_context(const DrawTriangle& d, const Fragment& f) const;
+
     const SceneAssets& assets_;
     Aov aov_;
     SampleOptions sampling_;
