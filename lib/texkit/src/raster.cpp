@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/parallel.h>
 
+#include <limits>
+
 namespace texkit {
 
 TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
@@ -63,6 +65,68 @@ void for_each_band(const Bins& bins, int threads, const std::function<void(int b
                 draw(int(b));
         },
         OIIO::paropt(threads));
+}
+
+namespace {
+
+// The point of segment a-b nearest p, as the parameter along it.
+double nearest_on_segment(double ax, double ay, double bx, double by, double px, double py) {
+    const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+    return len2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+}
+
+}  // namespace
+
+void rasterize_conservative(const double x[3], const double y[3], int width, int height,
+                            const std::function<void(int, int, const TexelHit&)>& texel) {
+    const double area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    if (!(std::abs(area2) > 0) || !std::isfinite(area2))
+        return;
+    const int i0 = std::max(0, int(std::floor(std::min({x[0], x[1], x[2]})))),
+              i1 = std::min(width - 1, int(std::floor(std::max({x[0], x[1], x[2]})))),
+              j0 = std::max(0, int(std::floor(std::min({y[0], y[1], y[2]})))),
+              j1 = std::min(height - 1, int(std::floor(std::max({y[0], y[1], y[2]}))));
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const double px = i + 0.5, py = j + 0.5;
+            TexelHit h;
+            bool inside = true;
+            // l_k: the signed area opposite vertex k over the whole; and
+            // whether the texel square reaches across edge k (the edge
+            // function at the centre plus half the square's extent along
+            // the edge's normal).
+            bool touches = true;
+            for (int k = 0; k < 3; ++k) {
+                const int q = (k + 1) % 3, r = (k + 2) % 3;
+                const double a = y[q] - y[r], b = x[r] - x[q];  // gradient of l_k times area2
+                const double e = (a * (px - x[q]) + b * (py - y[q])) / area2;
+                h.l[k] = e;
+                inside = inside && e >= 0;
+                touches = touches && e + 0.5 * (std::abs(a) + std::abs(b)) / std::abs(area2) >= 0;
+            }
+            if (!touches)
+                continue;
+            h.distance = 0;
+            h.interior = inside && std::min({h.l[0], h.l[1], h.l[2]}) > 1e-9;
+            if (!inside) {
+                // The nearest point of the triangle: on one of its edges.
+                double best = std::numeric_limits<double>::infinity();
+                for (int k = 0; k < 3; ++k) {
+                    const int a = (k + 1) % 3, b = (k + 2) % 3;  // edge a-b, opposite k
+                    const double t = nearest_on_segment(x[a], y[a], x[b], y[b], px, py);
+                    const double qx = x[a] + t * (x[b] - x[a]), qy = y[a] + t * (y[b] - y[a]);
+                    const double d = std::hypot(qx - px, qy - py);
+                    if (d < best) {
+                        best = d;
+                        h.l[k] = 0, h.l[a] = 1 - t, h.l[b] = t;
+                    }
+                }
+                h.distance = best;
+                if (best > 0.7072)  // beyond the square's corners: the bounds overreached
+                    continue;
+            }
+            texel(i, j, h);
+        }
 }
 
 }  // namespace texkit

@@ -167,4 +167,19 @@ inline TriangleSetup band_part(const TriangleSetup& t, int y0, int y1) {
 // Runs draw(band) for every band, in parallel on threads (0: all).
 void for_each_band(const Bins& bins, int threads, const std::function<void(int band)>& draw);
 
+// Conservative rasterisation in texel space (shadow textures): visits every
+// texel of a width x height grid whose square the triangle touches (x to
+// the right, y down, texel (i, j) covering [i, i+1) x [j, j+1)), with the
+// barycentrics of the triangle's point nearest the texel centre (the
+// centre's own when it is inside) and that point's distance from the
+// centre in texels (0 inside): texel(i, j, hit). Triangles of
+// either winding; degenerate ones visit nothing.
+struct TexelHit {
+    double l[3];
+    double distance;
+    bool interior;  // the centre is inside, off the edges by more than rounding
+};
+void rasterize_conservative(const double x[3], const double y[3], int width, int height,
+                            const std::function<void(int, int, const TexelHit&)>& texel);
+
 }  // namespace texkit

@@ -1,0 +1,628 @@
+#include "texkit/shadowbake.h"
+
+#include "texkit/envmap.h"
+#include "texkit/error.h"
+#include "texkit/atomic.h"
+#include "texkit/envinput.h"
+#include "texkit/files.h"
+#include "texkit/geometry.h"
+#include "texkit/progress.h"
+#include "texkit/provenance.h"
+#include "texkit/version.h"
+
+#include <OpenImageIO/parallel.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+
+namespace texkit {
+
+using Imath::V2d;
+using Imath::V3d;
+
+std::string ShadowbakeOptions::canonical() const {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "light=%s size=%d kind=%s box=%s bake=%s map=%d softness=%.9g radius=%.9g samples=%d "
+                  "padding=%d bias=%.9g type=%s",
+                  light.c_str(), size, word_of(kShadowKindWords, kind), box.c_str(), bake_object.c_str(),
+                  bake_object.empty() ? 0 : map_size, softness, light_radius, light_samples, padding, bias,
+                  datatype.empty() ? "auto" : datatype.c_str());
+    return buf;
+}
+
+Imath::Box3d caster_bounds(const Scene& scene) {
+    Imath::Box3d box;
+    for (const SceneObject& o : scene.objects) {
+        if (!o.casts_shadows)
+            continue;
+        const Mesh m = make_mesh(o);
+        for (const V3d& p : m.p) {
+            V3d w;
+            o.transform.multVecMatrix(p, w);
+            box.extendBy(w);
+        }
+    }
+    return box;
+}
+
+size_t find_scene_light(const Scene& scene, const std::string& name) {
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        if (scene.lights[i].name == name)
+            return i;
+    char* end = nullptr;
+    const long k = std::strtol(name.c_str(), &end, 10);
+    if (!name.empty() && *end == 0 && k >= 0 && size_t(k) < scene.lights.size())
+        return size_t(k);
+    std::string names;
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        names += (i ? ", " : "") + (scene.lights[i].name.empty() ? std::to_string(i) : scene.lights[i].name);
+    throw UsageError("--light", "'" + name + "' is no light of " + scene.path +
+                                    (names.empty() ? " (it has none)" : " (its lights: " + names + ")"));
+}
+
+namespace {
+
+std::array<V3d, 8> corners(const Imath::Box3d& b) {
+    std::array<V3d, 8> c;
+    for (int i = 0; i < 8; ++i)
+        c[size_t(i)] = V3d(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
+    return c;
+}
+
+V3d up_for(const V3d& dir) { return std::abs(dir.normalized().y) < 0.99 ? V3d(0, 1, 0) : V3d(1, 0, 0); }
+
+// Near and far of a perspective view from p over the casters: far just past
+// the farthest corner, near just before the nearest (a thousandth of far
+// when p is inside the bounds), for depth precision.
+void fit_depth(SceneCamera& cam, double nearest, double farthest) {
+    if (!(farthest > 0))
+        throw Error("", "nothing that casts shadows is in front of the light");
+    cam.far = farthest * 1.001 + 1e-9;
+    cam.near = std::max(nearest * 0.999, cam.far * 1e-3);
+}
+
+SceneCamera spot_camera(const SceneLight& l, const Imath::Box3d& casters) {
+    SceneCamera cam;
+    const V3d dir = l.direction.normalized();
+    cam.position = l.position;
+    cam.look_at = l.position + dir;
+    cam.up = up_for(dir);
+    cam.fov = std::min(179.0, 2 * l.cone);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const V3d& c : corners(casters)) {
+        const double d = (c - l.position).dot(dir);
+        lo = std::min(lo, d), hi = std::max(hi, d);
+    }
+    fit_depth(cam, casters.intersects(l.position) ? 0 : lo, hi);
+    return cam;
+}
+
+SceneCamera directional_camera(const SceneLight& l, const Imath::Box3d& casters, int size) {
+    const V3d dir = l.direction.normalized();
+    const V3d z = -dir, x = up_for(dir).cross(z).normalized(), y = z.cross(x);
+    Imath::Box3d box;  // the casters in the light's frame
+    for (const V3d& c : corners(casters))
+        box.extendBy(V3d(c.dot(x), c.dot(y), c.dot(dir)));
+    const V3d mid = (box.min + box.max) / 2.0, half = (box.max - box.min) / 2.0;
+    // One texel more on each side, so the bounds lie inside the texel centres.
+    const double h = std::max({half.x, half.y, 1e-9}) * (1 + 2.0 / size);
+    const double margin = std::max({(box.max.z - box.min.z) * 0.01, h * 1e-3, 1e-6});
+    SceneCamera cam;
+    cam.orthographic = true;
+    cam.height = 2 * h;
+    cam.position = x * mid.x + y * mid.y + dir * (box.min.z - margin);
+    cam.look_at = cam.position + dir;
+    cam.up = y;
+    cam.near = margin * 0.5;
+    cam.far = box.max.z - box.min.z + margin * 1.5;
+    return cam;
+}
+
+std::vector<SceneCamera> point_cameras(const SceneLight& l, const Imath::Box3d& casters, int n) {
+    double farthest = 0;
+    for (const V3d& c : corners(casters))
+        farthest = std::max(farthest, (c - l.position).length());
+    const V3d nearest_point(std::clamp(l.position.x, casters.min.x, casters.max.x),
+                            std::clamp(l.position.y, casters.min.y, casters.max.y),
+                            std::clamp(l.position.z, casters.min.z, casters.max.z));
+    std::vector<SceneCamera> cams;
+    for (int f = 0; f < 6; ++f) {
+        // OpenEXR's face frames (envmap.h), as texrender --cubemap-at.
+        V3d origin, a, b;
+        cube_face_affine(CubeFace(f), n, origin, a, b);
+        SceneCamera cam;
+        cam.position = l.position;
+        cam.look_at = l.position + origin + a * ((n - 1) / 2.0) + b * ((n - 1) / 2.0);
+        cam.up = -b;
+        cam.fov = 2 * std::atan(double(n) / (n - 1)) * 180.0 / M_PI;
+        fit_depth(cam, (nearest_point - l.position).length() / std::sqrt(3.0), farthest);
+        cams.push_back(cam);
+    }
+    return cams;
+}
+
+}  // namespace
+
+std::vector<SceneCamera> light_cameras(const SceneLight& light, const Imath::Box3d& casters, int size) {
+    if (casters.isEmpty())
+        throw Error("", "no object casts shadows (casts_shadows is false for all)");
+    switch (light.kind) {
+    case SceneLight::Kind::Spot: return {spot_camera(light, casters)};
+    case SceneLight::Kind::Directional: return {directional_camera(light, casters, size)};
+    case SceneLight::Kind::Point: break;
+    }
+    return point_cameras(light, casters, size);
+}
+
+ShadowMap render_shadow_map(const Scene& scene, const std::vector<SceneCamera>& cameras, int size,
+                            const RenderOptions& opts) {
+    ShadowMap map;
+    for (const SceneCamera& cam : cameras) {
+        ShadowView v;
+        v.depth = render_depth(scene, cam, size, size, [](const SceneObject& o) { return o.casts_shadows; }, opts);
+        // The matrices as the file stores them (floats), so that a baked
+        // texture and a live lookup of the file agree to the bit.
+        OIIO::ParamValueList attrs;
+        add_camera_attributes(cam, size, size, attrs);
+        for (int k = 0; k < 2; ++k) {
+            const float* m = static_cast<const float*>(attrs[k].data());
+            Imath::M44d& to = k == 0 ? v.to_camera : v.to_screen;
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j)
+                    to[i][j] = m[i * 4 + j];
+        }
+        v.from_screen = v.to_screen.inverse();
+        map.views.push_back(std::move(v));
+    }
+    return map;
+}
+
+Image depth_to_moments(const Image& depth, const EvsmParams& params) {
+    Image m(depth.width, depth.height, 4);
+    m.channelnames = {"pos", "pos2", "neg", "neg2"};
+    m.alpha_channel = -1;
+    for (size_t i = 0; i < depth.npixels(); ++i)
+        evsm_moments(double(depth.pixels[i]), params, &m.pixels[4 * i]);
+    return m;
+}
+
+std::vector<SceneLight> area_light_points(const SceneLight& light, double radius, int n, const V3d& target) {
+    if (radius <= 0 || n <= 1)
+        return {light};
+    // Vogel's spiral: n points spread evenly over the unit disc.
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    const V3d axis = light.kind == SceneLight::Kind::Point ? (target - light.position).normalized()
+                                                           : light.direction.normalized();
+    const V3d u = up_for(axis).cross(axis).normalized(), w = axis.cross(u);
+    std::vector<SceneLight> points;
+    for (int i = 0; i < n; ++i) {
+        const double r = std::sqrt((i + 0.5) / n), a = i * golden;
+        const V2d d(r * std::cos(a), r * std::sin(a));
+        SceneLight p = light;
+        if (light.kind == SceneLight::Kind::Directional) {
+            const double t = std::tan(radius * M_PI / 180.0);  // the cone's half-angle
+            p.direction = (axis + (u * d.x + w * d.y) * t).normalized();
+        } else {
+            p.position = light.position + (u * d.x + w * d.y) * radius;
+        }
+        points.push_back(p);
+    }
+    return points;
+}
+
+namespace {
+
+// An object's triangle in texture space: texel positions (memory rows, y
+// down) and world positions.
+struct BakeTriangle {
+    double x[3], y[3];
+    V3d world[3];
+    V3d normal;  // geometric, unit, on the side of the vertex normals
+};
+
+std::vector<BakeTriangle> bake_triangles(const Scene& scene, const std::vector<size_t>& objects, int w, int h) {
+    std::vector<BakeTriangle> tris;
+    for (size_t oi : objects) {
+        const SceneObject& o = scene.objects[oi];
+        const Mesh m = make_mesh(o);
+        const Imath::M44d N = o.transform.inverse().transposed();
+        for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
+            BakeTriangle t;
+            V3d nsum(0, 0, 0);
+            for (int v = 0; v < 3; ++v) {
+                const size_t i = size_t(m.tri[k + size_t(v)]);
+                const V3d& stq = m.stq[i];  // the object's own texture space: no repeat
+                t.x[v] = stq.x / stq.z * w;
+                t.y[v] = (1 - stq.y / stq.z) * h;
+                o.transform.multVecMatrix(m.p[i], t.world[v]);
+                V3d n;
+                N.multDirMatrix(m.n[i], n);
+                nsum += n;
+            }
+            V3d fn = (t.world[1] - t.world[0]).cross(t.world[2] - t.world[0]);
+            fn = fn.length() > 0 ? fn.normalized() : nsum.normalized();
+            t.normal = fn.dot(nsum) < 0 ? -fn : fn;
+            tris.push_back(t);
+        }
+    }
+    return tris;
+}
+
+// Which triangle each texel takes (the nearest; the first on ties), and
+// where on it.
+struct Coverage {
+    std::vector<int> tri;  // -1: not covered
+    std::vector<std::array<double, 3>> l;
+    std::vector<double> distance;
+    long long covered = 0, overlapping = 0;
+};
+
+Coverage cover_texels(const std::vector<BakeTriangle>& tris, int w, int h) {
+    Coverage c;
+    const size_t n = size_t(w) * size_t(h);
+    c.tri.assign(n, -1);
+    c.l.resize(n);
+    c.distance.assign(n, std::numeric_limits<double>::infinity());
+    std::vector<unsigned char> inside(n, 0);
+    for (size_t ti = 0; ti < tris.size(); ++ti)
+        rasterize_conservative(tris[ti].x, tris[ti].y, w, h, [&](int i, int j, const TexelHit& hit) {
+            const size_t k = size_t(j) * size_t(w) + size_t(i);
+            if (hit.interior && inside[k] < 2)
+                ++inside[k];
+            if (hit.distance < c.distance[k]) {
+                c.distance[k] = hit.distance;
+                c.tri[k] = int(ti);
+                c.l[k] = {hit.l[0], hit.l[1], hit.l[2]};
+            }
+        });
+    for (size_t k = 0; k < n; ++k) {
+        c.covered += c.tri[k] >= 0;
+        c.overlapping += inside[k] > 1;
+    }
+    return c;
+}
+
+// The mean visibility of a surface point over the maps of the light's points.
+double texel_visibility(const BakeTriangle& t, const std::array<double, 3>& l, const SceneLight& light,
+                        const std::vector<ShadowMap>& maps, const BakeOptions& opts) {
+    const V3d p = t.world[0] * l[0] + t.world[1] * l[1] + t.world[2] * l[2];
+    const V3d L = light.kind == SceneLight::Kind::Directional ? -light.direction.normalized()
+                                                              : (light.position - p).normalized();
+    const double ndl = std::clamp(std::abs(t.normal.dot(L)), 1e-6, 1.0);
+    ShadowQuery q;
+    q.p = p;
+    q.bias = opts.bias;
+    q.softness = opts.softness;
+    q.tan_theta = std::sqrt(std::max(0.0, 1 - ndl * ndl)) / ndl;
+    double sum = 0;
+    for (const ShadowMap& m : maps)
+        sum += m.visibility(q);
+    return sum / double(maps.size());
+}
+
+// Padding: each pass gives the uncovered texels beside covered ones the
+// mean of those neighbours; what is left gets the mean of all covered
+// texels, so that coarse MIP levels do not pull in a made-up value.
+void dilate(Image& img, std::vector<int>& covered, int passes) {
+    const int w = img.width, h = img.height;
+    for (int pass = 0; pass < passes; ++pass) {
+        std::vector<int> next = covered;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const size_t k = size_t(y) * size_t(w) + size_t(x);
+                if (covered[k] >= 0)
+                    continue;
+                double sum = 0;
+                int count = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int xx = x + dx, yy = y + dy;
+                        if (xx < 0 || yy < 0 || xx >= w || yy >= h)
+                            continue;
+                        const size_t kk = size_t(yy) * size_t(w) + size_t(xx);
+                        if (covered[kk] >= 0)
+                            sum += img.pixels[kk], ++count;
+                    }
+                if (count) {
+                    img.pixels[k] = float(sum / count);
+                    next[k] = 0;
+                }
+            }
+        covered.swap(next);
+    }
+    double sum = 0;
+    long long count = 0;
+    for (size_t k = 0; k < covered.size(); ++k)
+        if (covered[k] >= 0)
+            sum += img.pixels[k], ++count;
+    const float rest = count ? float(sum / double(count)) : 1.0f;
+    for (size_t k = 0; k < covered.size(); ++k)
+        if (covered[k] < 0)
+            img.pixels[k] = rest;
+}
+
+}  // namespace
+
+ShadowTexture bake_shadow_texture(const Scene& scene, const std::vector<size_t>& objects, const SceneLight& light,
+                                  const std::vector<ShadowMap>& maps, const BakeOptions& opts) {
+    const int w = opts.width, h = opts.height;
+    const std::vector<BakeTriangle> tris = bake_triangles(scene, objects, w, h);
+    const Coverage cov = cover_texels(tris, w, h);
+    ShadowTexture out;
+    out.visibility = Image(w, h, 1);
+    out.visibility.channelnames = {"Y"};
+    out.visibility.alpha_channel = -1;
+    std::atomic<int> rows{0};
+    std::mutex progress_mutex;
+    OIIO::parallel_for_chunked(
+        0, h, 16,
+        [&](int64_t y0, int64_t y1) {
+            for (int64_t y = y0; y < y1; ++y) {
+                for (int x = 0; x < w; ++x) {
+                    const size_t k = size_t(y) * size_t(w) + size_t(x);
+                    if (cov.tri[k] >= 0)
+                        out.visibility.pixels[k] =
+                            float(texel_visibility(tris[size_t(cov.tri[k])], cov.l[k], light, maps, opts));
+                }
+            }
+            const int done = rows += int(y1 - y0);
+            if (opts.progress) {
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                opts.progress(done, h);
+            }
+        },
+        OIIO::paropt(opts.threads));
+    std::vector<int> covered = cov.tri;
+    dilate(out.visibility, covered, opts.padding);
+    out.covered = double(cov.covered) / (double(w) * h);
+    out.overlapping = cov.covered ? double(cov.overlapping) / double(cov.covered) : 0;
+    return out;
+}
+
+namespace {
+
+// What a run works from, checked before any rendering.
+struct BakeJob {
+    const ShadowbakeOptions& o;
+    const Log& log;
+    Scene scene;
+    size_t light = 0;
+    std::vector<size_t> objects;  // --bake-object's
+    Imath::Box3d casters;
+    std::vector<std::string> outputs, deps;
+    Provenance prov;
+    OIIO::TypeDesc type = OIIO::TypeFloat;
+};
+
+Imath::Box3d parse_box(const std::string& text) {
+    double v[6];
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &tail) != 6)
+        throw UsageError("--box", "'" + text + "' is not X0,Y0,Z0,X1,Y1,Z1");
+    Imath::Box3d b(V3d(v[0], v[1], v[2]), V3d(v[3], v[4], v[5]));
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(v[k]) || !std::isfinite(v[k + 3]) || !(b.max[k] > b.min[k]))
+            throw UsageError("--box", "'" + text + "' has no volume (each max must exceed its min)");
+    return b;
+}
+
+void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
+    const bool bake = !o.bake_object.empty();
+    if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
+        throw UsageError("--box", "fits a directional light's map; this light is not directional");
+    if (bake && o.kind == ShadowKind::Moments)
+        throw UsageError("--kind", "moments make a shadow map; --bake-object makes a shadow texture");
+    if (!bake && (o.light_radius > 0 || o.padding != 4 || o.softness != 1))
+        throw UsageError(o.light_radius > 0 ? "--light-radius" : o.padding != 4 ? "--padding" : "--softness",
+                         "goes with --bake-object (a map's softness is its light's shadow_softness)");
+    const bool pattern = is_face_pattern(o.output);
+    if (pattern && (bake || light.kind != SceneLight::Kind::Point))
+        throw UsageError("-o", "a % pattern names six cube-face maps: a point light's shadow map");
+}
+
+std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
+    std::vector<size_t> found;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].name == name)
+            found.push_back(i);
+    if (found.empty())
+        throw UsageError("--bake-object", "no object is named '" + name + "' in " + scene.path);
+    for (size_t i : found) {
+        const SceneObject& ob = scene.objects[i];
+        if (ob.kind == SceneObject::Kind::Triangles && ob.stq.empty())
+            throw Error(scene.path, "object '" + name +
+                                        "' has no texture coordinates (stq, or an OBJ's vt) to bake a shadow texture in");
+    }
+    return found;
+}
+
+BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
+    BakeJob job{o, log, load_scene(o.scene), 0, {}, {}, {}, {}, {}, OIIO::TypeFloat};
+    job.light = find_scene_light(job.scene, o.light);
+    check_options(o, job.scene.lights[job.light]);
+    check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
+    // Depths and visibilities are float unless -d says otherwise (half
+    // would round depths to 11 bits).
+    job.type = flat_output_type(o.output, o.datatype.empty() && !is_face_pattern(o.output) &&
+                                                  has_extension(o.output, {"png"}) ? "uint8"
+                                              : o.datatype.empty() ? "float" : o.datatype);
+    if (o.bake_object.empty() && is_integer_type(job.type))
+        throw UsageError("-d", "a shadow map holds depths: write half or float (.exr or .tif)");
+    {
+        // The images against the limits, before any work: the maps' depths
+        // (and moments), or the texture's texels with their coverage.
+        const SceneLight& l = job.scene.lights[job.light];
+        const int64_t views = l.kind == SceneLight::Kind::Point ? 6 : 1;
+        const int side = o.bake_object.empty() ? o.size : std::max(o.size, o.map_size);
+        const int64_t bytes = o.bake_object.empty() ? int64_t(o.size) * o.size * views * 20
+                                                    : int64_t(o.map_size) * o.map_size * views * 8 +
+                                                          int64_t(o.size) * o.size * 48;
+        if (side > o.common.limits.max_side || bytes > o.common.limits.max_bytes)
+            throw UsageError(o.size == side ? "--size" : "--map-size",
+                             std::to_string(side) + " texels a side need " + std::to_string(bytes >> 20) +
+                                 " MiB: over the --max-side or --max-gib limit");
+    }
+    if (!o.bake_object.empty())
+        job.objects = objects_named(job.scene, o.bake_object);
+    job.casters = o.box.empty() ? caster_bounds(job.scene) : parse_box(o.box);
+    job.outputs = is_face_pattern(o.output) ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    job.deps = scene_files(job.scene);
+    std::vector<std::string> targets = job.outputs;
+    targets.push_back(o.common.depfile);
+    refuse_overwriting_inputs(targets, job.deps);
+    job.prov = Provenance{"shadowbake", kVersion, o.canonical(), hash_files(job.deps)};
+    return job;
+}
+
+RenderOptions render_options(const ShadowbakeOptions& o) {
+    RenderOptions ro;
+    ro.threads = o.common.threads;
+    ro.limits = o.common.limits;
+    return ro;
+}
+
+std::string light_label(const BakeJob& job) {
+    const SceneLight& l = job.scene.lights[job.light];
+    return l.name.empty() ? std::to_string(job.light) : l.name;
+}
+
+OIIO::ParamValueList base_attributes(const BakeJob& job) {
+    OIIO::ParamValueList attrs;
+    job.prov.add_to(attrs);
+    attrs.attribute("texkit:light", light_label(job));
+    attrs.attribute("wrapmodes", "clamp,clamp");
+    attrs.attribute("DateTime", file_datetime(job.o.scene));  // the same bytes every run
+    return attrs;
+}
+
+// The light's map (depth or moments), one file or six.
+void write_map(const BakeJob& job, Progress& progress) {
+    const ShadowbakeOptions& o = job.o;
+    const SceneLight& light = job.scene.lights[job.light];
+    std::vector<SceneCamera> cams;
+    try {
+        cams = light_cameras(light, job.casters, o.size);
+    } catch (const Error& e) {
+        throw Error(o.scene, "light '" + light_label(job) + "': " + e.message());
+    }
+    RenderOptions ro = render_options(o);
+    int view = 0;
+    ro.progress = [&](int done, int total) {
+        progress.update("rendering view " + std::to_string(view + 1), done, total);
+    };
+    std::vector<Image> images;
+    std::vector<OIIO::ParamValueList> attrs;
+    for (const SceneCamera& cam : cams) {
+        Image img = render_shadow_map(job.scene, {cam}, o.size, ro).views[0].depth;
+        OIIO::ParamValueList a = base_attributes(job);
+        add_camera_attributes(cam, o.size, o.size, a);
+        if (o.kind == ShadowKind::Moments) {
+            EvsmParams p;
+            p.near = cam.near, p.far = cam.far;
+            img = depth_to_moments(img, p);
+            a.attribute("texkit:shadow", p.canonical());
+            a.attribute("textureformat", "Plain Texture");
+        } else {
+            img.channelnames = {"Z"};
+            a.attribute("textureformat", "Shadow");
+        }
+        if (cams.size() == 6)
+            a.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(view)));
+        images.push_back(std::move(img));
+        attrs.push_back(std::move(a));
+        ++view;
+    }
+    progress.finish();
+    std::vector<std::unique_ptr<AtomicFile>> files;
+    std::vector<AtomicFile*> ptrs;
+    for (size_t i = 0; i < job.outputs.size(); ++i) {
+        files.push_back(std::make_unique<AtomicFile>(job.outputs[i]));
+        ptrs.push_back(files.back().get());
+        std::vector<const Image*> mine;
+        std::vector<OIIO::ParamValueList> mine_attrs;
+        for (size_t v = i; v < images.size(); v += job.outputs.size())  // six in one, or one a file
+            mine.push_back(&images[v]), mine_attrs.push_back(attrs[v]);
+        write_data_subimages(files.back()->temp_path(), job.outputs[i], mine, mine_attrs, job.type);
+    }
+    commit_with_depfile(ptrs, o.common.depfile, job.deps);
+}
+
+// The object's shadow texture: the maps of the light (or of its points),
+// then the texels.
+ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
+    const ShadowbakeOptions& o = job.o;
+    const SceneLight& light = job.scene.lights[job.light];
+    Imath::Box3d target;
+    for (size_t i : job.objects)
+        for (const V3d& p : make_mesh(job.scene.objects[i]).p) {
+            V3d w;
+            job.scene.objects[i].transform.multVecMatrix(p, w);
+            target.extendBy(w);
+        }
+    const std::vector<SceneLight> points = area_light_points(light, o.light_radius, o.light_samples, target.center());
+    std::vector<ShadowMap> maps;
+    RenderOptions ro = render_options(o);
+    for (size_t k = 0; k < points.size(); ++k) {
+        ro.progress = [&](int done, int total) {
+            progress.update("rendering map " + std::to_string(k + 1) + "/" + std::to_string(points.size()), done, total);
+        };
+        try {
+            maps.push_back(render_shadow_map(job.scene, light_cameras(points[k], job.casters, o.map_size), o.map_size, ro));
+        } catch (const Error& e) {
+            if (!e.subject().empty())
+                throw;
+            throw Error(o.scene, "light '" + light_label(job) + "': " + e.message());
+        }
+    }
+    BakeOptions bo;
+    bo.width = bo.height = o.size;
+    bo.softness = o.softness;
+    bo.bias = o.bias >= 0 ? o.bias : light.shadow_bias;
+    bo.padding = o.padding;
+    bo.threads = o.common.threads;
+    bo.progress = [&](int done, int total) { progress.update("baking texel rows", done, total); };
+    const ShadowTexture tex = bake_shadow_texture(job.scene, job.objects, light, maps, bo);
+    progress.finish();
+    if (tex.covered == 0)
+        throw Error(o.scene, "object '" + o.bake_object + "': its texture coordinates cover no texel of [0,1]^2");
+    if (tex.overlapping > 0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%.2f%% of its covered texels", 100 * tex.overlapping);
+        job.log.warn(o.scene + ": object '" + o.bake_object + "': its texture coordinates overlap (" + buf +
+                     " lie in more than one triangle): those texels hold one triangle's shadow");
+    }
+    OIIO::ParamValueList attrs = base_attributes(job);
+    attrs.attribute("textureformat", "Plain Texture");
+    attrs.attribute("texkit:object", o.bake_object);
+    AtomicFile out(o.output);
+    write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs);
+    commit_with_depfile(out, o.common.depfile, job.deps);
+    ShadowbakeResult r;
+    r.covered = tex.covered;
+    r.overlapping = tex.overlapping;
+    return r;
+}
+
+}  // namespace
+
+ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
+    const BakeJob job = prepare(o, log);
+    ShadowbakeResult r;
+    if (skip_when_up_to_date(o.common.update, job.outputs, job.deps, job.prov, o.common.depfile)) {
+        r.skipped = true;
+        return r;
+    }
+    Progress progress("shadowbake", o.common.progress || Progress::stderr_is_terminal());
+    if (!o.bake_object.empty())
+        return write_texture(job, progress);
+    write_map(job, progress);
+    r.views = job.scene.lights[job.light].kind == SceneLight::Kind::Point ? 6 : 1;
+    return r;
+}
+
+}  // namespace texkit
