@@ -1,0 +1,262 @@
+#include "texkit/shadowbake.h"
+
+#include "texkit/geometry.h"
+#include "texkit/raster.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace texkit;
+using Imath::V3d;
+using Imath::V4d;
+
+namespace {
+
+// Exercise 12.2's scene: a unit cube centred at (2, 2, 1), a sphere of
+// radius 1 at (4, 0, 1), a spot light at (0, 4, 1) aimed at the cube.
+Scene exercise_12_2() {
+    Scene s;
+    SceneObject cube;
+    cube.kind = SceneObject::Kind::Cube;
+    cube.transform.setTranslation(V3d(2, 2, 1));
+    SceneObject sphere;
+    sphere.kind = SceneObject::Kind::Sphere;
+    sphere.segments = 64;
+    sphere.transform.setScale(V3d(2, 2, 2));  // radius 0.5 -> 1
+    sphere.transform *= Imath::M44d().setTranslation(V3d(4, 0, 1));
+    s.objects = {cube, sphere};
+    SceneLight spot;
+    spot.kind = SceneLight::Kind::Spot;
+    spot.position = {0, 4, 1};
+    spot.direction = V3d(2, 2, 1) - spot.position;
+    spot.cone = 30;
+    s.lights = {spot};
+    return s;
+}
+
+V4d times(const V4d& p, const Imath::M44d& m) {
+    V4d r(0, 0, 0, 0);
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            r[j] += p[i] * m[i][j];
+    return r;
+}
+
+Imath::M44d row_matrix(const OIIO::ParamValueList& attrs, const char* name) {
+    const float* m = static_cast<const float*>(attrs.find(name)->data());
+    Imath::M44d r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            r[i][j] = m[i * 4 + j];
+    return r;
+}
+
+}  // namespace
+
+// Exercise 12.7: the viewer at (2, 2, 5) looks at the sphere's centre. The
+// composed matrix (the viewer's screen back to world, then the light's
+// worldtoscreen and worldtocamera) takes the pixel at the image centre,
+// whose ray is the viewing axis and meets the sphere at
+//   P = C + (E - C) / |E - C| = (4, 0, 1) + (-2, 2, 4) / sqrt(24)
+//     = (3.591752, 0.408248, 1.816497),
+// to the shadow map's (s, t) and depth that a hand computation gives. The
+// light looks along a = (1, -1, 0) / sqrt(2), up (0, 1, 0): its eye axes are
+// x = (0, 0, 1), y = (1, 1, 0) / sqrt(2), z = -a, so P - L = (3.591752,
+// -3.591752, 0.816497) is (0.816497, 0, -5.079504) in its eye space: depth
+// 7.183503 / sqrt(2) = 5.079504. A 60-degree map (cone 30) gives x_ndc =
+// cot(30) 0.816497 / 5.079504 = 0.278416, y_ndc = 0, and the chapter's
+// Eq. 12.2, s = (x + 1)/2, t = (y + 1)/2: (0.639208, 0.5).
+TEST(Shadowbake, Exercise12_7PixelToShadowMap) {
+    const Scene s = exercise_12_2();
+    const std::vector<SceneCamera> light = light_cameras(s.lights[0], caster_bounds(s), 512);
+    ASSERT_EQ(light.size(), 1u);
+    EXPECT_NEAR(light[0].fov, 60, 1e-12);
+    OIIO::ParamValueList la;
+    add_camera_attributes(light[0], 512, 512, la);
+    SceneCamera viewer;
+    viewer.position = {2, 2, 5};
+    viewer.look_at = {4, 0, 1};
+    viewer.fov = 40;
+    const int w = 101, h = 101;  // pixel (50, 50) is the image centre
+    OIIO::ParamValueList va;
+    add_camera_attributes(viewer, w, h, va);
+    // The pixel's centre in the viewer's NDC, at the window depth of P.
+    const double eye_depth = std::sqrt(24.0) - 1;
+    const Imath::M44d P = projection_matrix(viewer, double(w) / h);
+    const double zc = P[2][2] * -eye_depth + P[2][3], wc = eye_depth;
+    const double u = 50.5, v = 50.5;
+    const V4d ndc((u / w) * 2 - 1, 1 - (v / h) * 2, zc / wc, 1);
+    const V4d world_h = times(ndc * wc, row_matrix(va, "worldtoscreen").inverse());
+    const V3d world(world_h.x / world_h.w, world_h.y / world_h.w, world_h.z / world_h.w);
+    EXPECT_NEAR(world.x, 3.591752, 1e-5);
+    EXPECT_NEAR(world.y, 0.408248, 1e-5);
+    EXPECT_NEAR(world.z, 1.816497, 1e-5);
+    const V4d ls = times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtoscreen"));
+    const V4d lc = times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtocamera"));
+    EXPECT_NEAR((ls.x / ls.w + 1) / 2, 0.639208, 1e-5);
+    EXPECT_NEAR((ls.y / ls.w + 1) / 2, 0.5, 1e-5);
+    EXPECT_NEAR(-lc.z / lc.w, 5.079504, 1e-5);
+}
+
+// Near and far hold every caster (a perspective map over the cone) and are
+// fitted to them: far within 0.2% of the farthest corner.
+TEST(Shadowbake, NearAndFarFitTheCasters) {
+    const Scene s = exercise_12_2();
+    const Imath::Box3d b = caster_bounds(s);
+    const SceneCamera c = light_cameras(s.lights[0], b, 256)[0];
+    const V3d a = s.lights[0].direction.normalized();
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < 8; ++i) {
+        const V3d p(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
+        lo = std::min(lo, (p - s.lights[0].position).dot(a));
+        hi = std::max(hi, (p - s.lights[0].position).dot(a));
+    }
+    EXPECT_LE(c.near, lo);
+    EXPECT_GE(c.near, lo * 0.99);
+    EXPECT_GE(c.far, hi);
+    EXPECT_LE(c.far, hi * 1.002);
+}
+
+// A directional light's orthographic map holds every corner of the casters
+// inside its screen, less than a texel from its edge.
+TEST(Shadowbake, DirectionalMapFitsTheBounds) {
+    Scene s = exercise_12_2();
+    s.lights[0].kind = SceneLight::Kind::Directional;
+    s.lights[0].direction = {-1, -2, -0.5};
+    const Imath::Box3d b = caster_bounds(s);
+    const int n = 256;
+    const SceneCamera c = light_cameras(s.lights[0], b, n)[0];
+    EXPECT_TRUE(c.orthographic);
+    OIIO::ParamValueList a;
+    add_camera_attributes(c, n, n, a);
+    const Imath::M44d ws = row_matrix(a, "worldtoscreen");
+    double extent = 0;
+    for (int i = 0; i < 8; ++i) {
+        const V3d p(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
+        const V4d q = times(V4d(p.x, p.y, p.z, 1), ws);
+        EXPECT_LT(std::abs(q.x / q.w), 1.0);
+        EXPECT_LT(std::abs(q.y / q.w), 1.0);
+        EXPECT_GT(q.z / q.w, -1.0);
+        EXPECT_LT(q.z / q.w, 1.0);
+        extent = std::max({extent, std::abs(q.x / q.w), std::abs(q.y / q.w)});
+    }
+    EXPECT_GT(extent, 1 - 2.5 / n);  // fitted: within about a texel of the edge
+}
+
+// A point light gets six views that together see every direction.
+TEST(Shadowbake, PointLightSixViewsCoverTheSphere) {
+    Scene s = exercise_12_2();
+    s.lights[0].kind = SceneLight::Kind::Point;
+    s.lights[0].position = {2, 2, 3};
+    const std::vector<SceneCamera> cams = light_cameras(s.lights[0], caster_bounds(s), 64);
+    ASSERT_EQ(cams.size(), 6u);
+    std::vector<Imath::M44d> screens;
+    for (const SceneCamera& c : cams) {
+        OIIO::ParamValueList a;
+        add_camera_attributes(c, 64, 64, a);
+        screens.push_back(row_matrix(a, "worldtoscreen"));
+    }
+    for (int i = 0; i < 500; ++i) {
+        // Directions spread over the sphere (a Fibonacci lattice).
+        const double z = 1 - 2 * (i + 0.5) / 500, r = std::sqrt(1 - z * z), phi = i * 2.399963;
+        const V3d p = s.lights[0].position + V3d(r * std::cos(phi), r * std::sin(phi), z) * 2.0;
+        int seen = 0;
+        for (const Imath::M44d& m : screens) {
+            const V4d q = times(V4d(p.x, p.y, p.z, 1), m);
+            seen += q.w > 0 && std::abs(q.x / q.w) <= 1 && std::abs(q.y / q.w) <= 1;
+        }
+        EXPECT_GE(seen, 1) << "direction " << i;
+    }
+}
+
+// EVSM: a receiver in front of every caster is lit; one behind is dark.
+// Two overlapping casters at very different depths (a filtered texel that
+// is half the near caster, half the far one) do not let light through to a
+// receiver behind both: the exponential warps with Lauritzen's reduction
+// keep it dark, where plain variance shadow maps (one linear moment) leak.
+TEST(Shadowbake, EvsmOverlappingCastersDoNotLeak) {
+    EvsmParams p;
+    p.near = 1, p.far = 11;
+    float a[4], b[4], m[4];
+    evsm_moments(2, p, a);
+    evsm_moments(6, p, b);
+    EXPECT_NEAR(evsm_visibility(a, 1.5, p), 1, 1e-9);
+    EXPECT_NEAR(evsm_visibility(a, 2.5, p), 0, 1e-9);
+    for (int k = 0; k < 4; ++k)
+        m[k] = 0.5f * (a[k] + b[k]);
+    EXPECT_NEAR(evsm_visibility(m, 10, p), 0, 1e-6);
+    EXPECT_NEAR(evsm_visibility(m, 6.5, p), 0, 1e-6);
+    // A receiver between the casters is half lit in the filtered texel: the
+    // near caster covers half of it.
+    EXPECT_GT(evsm_visibility(m, 4, p), 0.2);
+    // Plain VSM on the same texel: mean 4, variance 4; Chebyshev's bound
+    // for the receiver at 6.5 is 4 / (4 + 2.5^2) = 0.39 of light through
+    // both casters.
+    const double mean = 4, var = 0.5 * (4 + 36) - 16;
+    EXPECT_GT(var / (var + (6.5 - mean) * (6.5 - mean)), 0.35);
+}
+
+TEST(Shadowbake, EvsmParamsRoundTrip) {
+    EvsmParams p;
+    p.near = 0.25, p.far = 37.5;
+    const EvsmParams q = EvsmParams::parse(p.canonical());
+    EXPECT_EQ(q.canonical(), p.canonical());
+    EXPECT_THROW(EvsmParams::parse("evsm near=1"), std::invalid_argument);
+    EXPECT_THROW(EvsmParams::parse("vsm near=1 far=2 cpos=40 cneg=5 bleed=0.25"), std::invalid_argument);
+}
+
+// Conservative coverage: a sliver thinner than a texel, between texel
+// centres, still covers the texels it crosses, each with a point inside it
+// (distance at most half a diagonal); texels it misses are not visited.
+TEST(Shadowbake, ConservativeCoverageOfASliver) {
+    const double x[3] = {0.2, 7.8, 7.8}, y[3] = {3.9, 3.9, 4.1};
+    int visited = 0;
+    rasterize_conservative(x, y, 8, 8, [&](int i, int j, const TexelHit& h) {
+        ++visited;
+        EXPECT_TRUE(j == 3 || j == 4) << i << "," << j;
+        EXPECT_LE(h.distance, 0.7072);
+        EXPECT_NEAR(h.l[0] + h.l[1] + h.l[2], 1, 1e-12);
+        for (double l : h.l)
+            EXPECT_GE(l, -1e-12);
+        EXPECT_FALSE(h.interior);  // no centre is inside
+    });
+    EXPECT_GE(visited, 8);  // every column of row 3, and some of row 4
+    int none = 0;
+    const double dx[3] = {0, 1, 2}, dy[3] = {0, 1, 2};  // degenerate
+    rasterize_conservative(dx, dy, 8, 8, [&](int, int, const TexelHit&) { ++none; });
+    EXPECT_EQ(none, 0);
+}
+
+// A texel whose centre is inside takes the centre's own barycentrics.
+TEST(Shadowbake, CoverageInsideIsTheCentre) {
+    const double x[3] = {0, 8, 0}, y[3] = {0, 0, 8};
+    bool found = false;
+    rasterize_conservative(x, y, 8, 8, [&](int i, int j, const TexelHit& h) {
+        if (i == 1 && j == 2) {
+            found = true;
+            EXPECT_EQ(h.distance, 0);
+            EXPECT_TRUE(h.interior);
+            EXPECT_NEAR(h.l[1], 1.5 / 8, 1e-12);
+            EXPECT_NEAR(h.l[2], 2.5 / 8, 1e-12);
+        }
+    });
+    EXPECT_TRUE(found);
+}
+
+TEST(Shadowbake, AreaLightPointsLieOnTheDisc) {
+    SceneLight l;
+    l.kind = SceneLight::Kind::Spot;
+    l.position = {0, 5, 0};
+    l.direction = {0, -1, 0};
+    const auto pts = area_light_points(l, 0.5, 16, V3d(0, 0, 0));
+    ASSERT_EQ(pts.size(), 16u);
+    V3d mean(0, 0, 0);
+    for (const SceneLight& p : pts) {
+        EXPECT_NEAR(p.position.y, 5, 1e-12);  // in the plane facing the axis
+        EXPECT_LE((p.position - l.position).length(), 0.5 + 1e-12);
+        mean += p.position / 16.0;
+    }
+    EXPECT_NEAR((mean - l.position).length(), 0, 0.05);
+    EXPECT_EQ(area_light_points(l, 0, 16, V3d(0, 0, 0)).size(), 1u);
+}
