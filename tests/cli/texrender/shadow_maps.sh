@@ -1,0 +1,87 @@
+# texrender reads every map shadowbake makes.
+#  - A point light's six-face map shadows every direction: a light at the
+#    centre of a room of six walls, six small blocks around it on the axes;
+#    each wall, seen from outside (the walls are planes facing the light),
+#    has the block's shadow at its centre and is lit towards its corners
+#    (directions near the faces' edges and corners).
+#  - No acne, no detached shadows: a floor under a low sun is exactly as lit
+#    as without the map wherever the caster's shadow is not, and the shadow
+#    of a box standing on the floor starts at the box.
+#  - Moment maps (EVSM), pyramided by mipgen, shadow like the depth map.
+source "$TEXKIT_CLI_LIB"
+value() { oiiotool "$1" --cut 1x1+$2+$3 --printstats | awk '/Avg/ {print $3}'; }
+walls='{"type": "plane", "scale": [4, 1, 4], "translate": [0, -2, 0]},
+ {"type": "plane", "scale": [4, 1, 4], "rotate": [180, 0, 0], "translate": [0, 2, 0]},
+ {"type": "plane", "scale": [4, 1, 4], "rotate": [0, 0, -90], "translate": [-2, 0, 0]},
+ {"type": "plane", "scale": [4, 1, 4], "rotate": [0, 0, 90], "translate": [2, 0, 0]},
+ {"type": "plane", "scale": [4, 1, 4], "rotate": [90, 0, 0], "translate": [0, 0, -2]},
+ {"type": "plane", "scale": [4, 1, 4], "rotate": [-90, 0, 0], "translate": [0, 0, 2]}'
+blocks='{"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [0.6, 0, 0]},
+ {"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [-0.6, 0, 0]},
+ {"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [0, 0.6, 0]},
+ {"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [0, -0.6, 0]},
+ {"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [0, 0, 0.6]},
+ {"type": "cube", "scale": [0.3, 0.3, 0.3], "translate": [0, 0, -0.6]}'
+cat >room.json <<JSON
+{"lights": [{"name": "bulb", "type": "point", "position": [0, 0, 0]}], "objects": [$walls, $blocks]}
+JSON
+shadowbake room.json --light bulb -o bulb.exr --size 256
+for axis in "+x 1,0,0 0,1,0" "-x -1,0,0 0,1,0" "+y 0,1,0 0,0,1" "-y 0,-1,0 0,0,1" "+z 0,0,1 0,1,0" "-z 0,0,-1 0,1,0"; do
+  read -r name dir up <<<"$axis"
+  pos=$(awk -v d="$dir" 'BEGIN {split(d, a, ","); printf "%g, %g, %g", 6 * a[1], 6 * a[2], 6 * a[3]}')
+  # The wall on this side, seen from outside; the blocks are behind it.
+  cat >"view$name.json" <<JSON
+{"camera": {"position": [$pos], "look_at": [0, 0, 0], "up": [$up], "projection": "orthographic",
+            "height": 4, "near": 0.5, "far": 7.99},
+ "image": {"width": 64, "height": 64}, "ambient": 0.1,
+ "lights": [{"name": "bulb", "type": "point", "position": [0, 0, 0], "shadow": "bulb.exr"}],
+ "objects": [$walls, $blocks]}
+JSON
+  texrender "view$name.json" -o "wall$name.exr" -d float
+  centre=$(value "wall$name.exr" 32 32)
+  corner=$(value "wall$name.exr" 4 4)
+  # ambient 0.1 x 0.8 = 0.08 in the shadow; lit, 0.08 + 0.8 cos(angle to the light).
+  awk -v v="$centre" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the $name wall's centre is $centre, not in the block's shadow (0.08)"
+  awk -v v="$corner" 'BEGIN {exit !(v > 0.3)}' || fail "the $name wall's corner is $corner, not lit"
+done
+echo "six walls: shadowed at their centres, lit at their corners"
+
+# No acne: the floor under a sun 70 degrees from the vertical is lit as it
+# is without the map, wherever the box's shadow is not; and the box's
+# shadow reaches its foot.
+cat >sun.json <<'JSON'
+{"camera": {"position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "projection": "orthographic",
+            "height": 8},
+ "image": {"width": 160, "height": 160}, "ambient": 0.1,
+ "lights": [{"name": "sun", "type": "directional", "direction": [0.9396926, -0.3420201, 0], "shadow": "sun.exr"}],
+ "objects": [{"type": "plane", "scale": [8, 1, 8]},
+             {"type": "cube", "translate": [-1.5, 0.5, 0]}]}
+JSON
+sed 's/, "shadow": "sun.exr"//' sun.json >open.json
+shadowbake open.json --light sun -o sun.exr --size 1024
+texrender sun.json -o lit.exr -d float
+texrender open.json -o open.exr -d float
+# x < -2.1 (columns 0..37) is before the box: not in any shadow.
+oiiotool lit.exr --cut 36x160+0+0 -o lit_part.exr
+oiiotool open.exr --cut 36x160+0+0 -o open_part.exr
+idiff -fail 0 -failpercent 0 lit_part.exr open_part.exr >idiff.txt 2>&1 || { cat idiff.txt; fail "shadow acne on the lit floor"; }
+# The box (x in [-2, -1]) casts a shadow 1 / tan(20) = 2.75 long: from
+# x = -1 to 1.75. One pixel (0.05) past the box's foot is in it.
+v=$(value lit.exr 101 80)
+awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the floor just past the box is $v: the shadow has detached"
+v=$(value lit.exr 113 80)
+awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the floor at x = 1.7 is $v, not in the shadow"
+v=$(value lit.exr 116 80)
+awk -v v="$v" 'BEGIN {exit !(v > 0.3)}' || fail "the floor at x = 1.85 is $v, not lit past the shadow's end"
+
+# Moments: the same shadow from an EVSM map pyramided by mipgen.
+shadowbake open.json --light sun --kind moments -o sun_m.exr --size 1024
+iinfo -v sun_m.exr | grep -q 'texkit:shadow: "evsm near=' || fail "no texkit:shadow on the moment map"
+mipgen sun_m.exr -o sun_m.tx --data --filter box
+iinfo -v sun_m.tx | grep -q 'texkit:shadow: "evsm near=' || fail "mipgen dropped texkit:shadow"
+iinfo -v sun_m.tx | grep -qi 'worldtoscreen' || fail "mipgen dropped worldtoscreen"
+sed 's/"shadow": "sun.exr"/"shadow": "sun_m.tx"/' sun.json >moments.json
+texrender moments.json -o moments.exr -d float
+psnr_at_least lit.exr moments.exr 30
+v=$(value moments.exr 108 80)
+awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.082)}' || fail "the moment map's shadow at x = 1.45 is $v"
