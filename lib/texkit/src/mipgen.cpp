@@ -125,24 +125,81 @@ std::string MipgenOptions::canonical() const {
     return s.str();
 }
 
-MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
-    // 1. Everything that can be checked before reading a pixel.
+namespace {
+
+// What the checks settle before a pixel is read. type and out_cs are the
+// options' until settle_output_type() completes them from the source.
+struct MipgenPlan {
+    std::string format;                // "openexr" or "tiff"
+    OIIO::TypeDesc type;               // -d, else unknown until settled
+    std::string out_cs;                // --out-colorspace, else "" until settled
+    bool data = false;                 // --data or --normal-map: no colour conversion
+    std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
+};
+
+// Level 0: in its file's 8/16-bit codes when nothing has to change it,
+// otherwise a float Image.
+struct MipgenSource {
+    SourceInfo info;                     // as the file says
+    std::unique_ptr<SourceCodes> codes;  // level 0 in its codes, or null
+    Image img;                           // level 0 as floats, when codes is null
+    int width() const { return codes ? codes->width() : img.width; }
+    int height() const { return codes ? codes->height() : img.height; }
+};
+
+// The run's outputs: temporaries, committed together at the end.
+class Temporaries {
+public:
+    AtomicFile& add(const std::string& path) {
+        files_.push_back(std::make_unique<AtomicFile>(path));
+        return *files_.back();
+    }
+    void commit_all() {
+        for (auto& f : files_)
+            f->commit();
+    }
+
+private:
+    std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
+// Wall-clock laps for the log: "read in 0.12 s".
+class Laps {
+public:
+    std::string lap(const char* what) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s in %.2f s", what, timer_.lap());
+        return std::string(buf);
+    }
+
+private:
+    OIIO::Timer timer_;
+};
+
+// The per-level views (--levels-out, --contact-sheet) need every level.
+bool keeps_all_levels(const MipgenOptions& o) {
+    return !o.levels_out.empty() || !o.contact_sheet.empty();
+}
+
+// 1. Everything that can be checked before reading a pixel, up to the
+// colour config.
+MipgenPlan check_options(const MipgenOptions& o) {
     if (o.input.empty())
         throw UsageError("INPUT", "no input image named");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
-    const std::string format = texture_format_for(o.output);
-    check_compression(format, o.compression);
+    MipgenPlan plan;
+    plan.format = texture_format_for(o.output);
+    check_compression(plan.format, o.compression);
     if (o.tile_w <= 0 || o.tile_h <= 0 || o.tile_w > 4096 || o.tile_h > 4096)
         throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
                                        std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
-    if (format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
+    if (plan.format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
                                        std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
-    OIIO::TypeDesc type;
     if (!o.datatype.empty()) {
-        type = parse_datatype(o.datatype);
-        if (format == "openexr" && is_integer_type(type))
+        plan.type = parse_datatype(o.datatype);
+        if (plan.format == "openexr" && is_integer_type(plan.type))
             throw UsageError("-d", "OpenEXR holds half or float, not " + o.datatype +
                                        "; use -d half|float, or write .tif/.tx");
     }
@@ -150,12 +207,16 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         check_flat_format(level_filename(o.levels_out, 0));  // validates the pattern too
     if (!o.contact_sheet.empty())
         check_flat_format(o.contact_sheet);
-    const bool data = o.data || o.mip.normal_map;
-    ColorConfig config(o.common.colorconfig);
-    std::string out_cs;
+    plan.data = o.data || o.mip.normal_map;
+    plan.outputs = {o.output, o.contact_sheet, o.common.depfile};
+    return plan;
+}
+
+// 1. (cont.) The colour spaces named on the command line, in the config.
+void check_colour_spaces(const MipgenOptions& o, const ColorConfig& config, MipgenPlan& plan) {
     if (!o.out_colorspace.empty()) {
-        out_cs = config.resolve(o.out_colorspace);
-        if (out_cs.empty())
+        plan.out_cs = config.resolve(o.out_colorspace);
+        if (plan.out_cs.empty())
             throw UsageError("--out-colorspace", "'" + o.out_colorspace +
                                                      "' is not a colour space of the OCIO config (" +
                                                      config.source() + ")");
@@ -164,72 +225,83 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         throw UsageError("--colorspace", "'" + o.colorspace +
                                              "' is not a colour space of the OCIO config (" +
                                              config.source() + ")");
-    std::vector<std::string> outputs = {o.output, o.contact_sheet, o.common.depfile};
-    refuse_overwriting_inputs(outputs, {o.input});
+}
 
-    // 2. Read, check, repair.
-    Progress progress("mipgen", o.common.progress || Progress::stderr_is_terminal());
+// 2. Read level 0: linear, premultiplied, within the limits.
+MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
+                         Progress& progress, Laps& laps, const Log& log) {
     ReadOptions ro;
     ro.limits = o.common.limits;
     ro.data = data;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
-    SourceInfo info;
+    MipgenSource src;
     progress.update("reading", 0, 1);
-    OIIO::Timer timer;
-    auto lap = [&timer](const char* what) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%s in %.2f s", what, timer.lap());
-        return std::string(buf);
-    };
     // Level 0 stays in the file's own 8/16-bit codes when nothing has to
     // change it (no resize, no renormalising): a quarter of the memory of
     // float, and its codes can be written back as they are.
-    std::unique_ptr<SourceCodes> codes;
-    Image img;
     if (o.resize == ResizeMode::None && !o.mip.normal_map)
-        codes = SourceCodes::read(o.input, config, ro, &info);
-    if (!codes)
-        img = read_image(o.input, config, ro, &info);
+        src.codes = SourceCodes::read(o.input, config, ro, &src.info);
+    if (!src.codes)
+        src.img = read_image(o.input, config, ro, &src.info);
     progress.update("reading", 1, 1);
+    const SourceInfo& info = src.info;
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              " " + std::to_string(info.nchannels) + " channels, " + to_string(info.type) + ", " +
              (data ? std::string("data") : "colour space " + info.colorspace) + ", " +
-             lap("read"));
-    if (o.mip.normal_map && img.nchannels < 3)
+             laps.lap("read"));
+    if (o.mip.normal_map && src.img.nchannels < 3)
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
-                                 std::to_string(img.nchannels) + " channel(s)");
+                                 std::to_string(src.img.nchannels) + " channel(s)");
+    return src;
+}
 
-    // The colour config shapes the pixels too: its identity joins the options.
-    Provenance prov{"mipgen", kVersion,
-                    o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
-                    codes ? codes->hash() : hash_pixels(img)};
+// The provenance the output records and -u compares: the colour config
+// shapes the pixels too, so its identity joins the options.
+Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
+                           const MipgenSource& src) {
+    return {"mipgen", kVersion,
+            o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
+            src.codes ? src.codes->hash() : hash_pixels(src.img)};
+}
+
+std::vector<std::string> dependencies(const MipgenOptions& o, const ColorConfig& config) {
     std::vector<std::string> deps = {o.input};
     if (config.source() != "built-in")
         deps.push_back(config.source());
-    // -u: up to date only when every requested output is there too.
-    auto side_outputs_exist = [&] {
-        if (!o.contact_sheet.empty() && !file_exists(o.contact_sheet))
-            return false;
-        if (!o.levels_out.empty()) {
-            LevelSize s0 = power_of_two_size(info.width, info.height, o.resize);
-            for (size_t k = 0; k < level_sizes(s0.width, s0.height).size(); ++k)
-                if (!file_exists(level_filename(o.levels_out, int(k))))
-                    return false;
-        }
-        return true;
-    };
-    if (o.common.update && side_outputs_exist() && up_to_date(o.output, deps, prov)) {
-        log.info(o.output + ": up to date");
-        if (!o.common.depfile.empty())  // the depfile is still wanted
-            write_depfile(o.common.depfile, {o.output}, deps);
-        MipgenResult r;
-        r.skipped = true;
-        return r;
-    }
+    return deps;
+}
 
+// -u: up to date only when every requested output is there too.
+bool side_outputs_exist(const MipgenOptions& o, const SourceInfo& info) {
+    if (!o.contact_sheet.empty() && !file_exists(o.contact_sheet))
+        return false;
+    if (!o.levels_out.empty()) {
+        LevelSize s0 = power_of_two_size(info.width, info.height, o.resize);
+        for (size_t k = 0; k < level_sizes(s0.width, s0.height).size(); ++k)
+            if (!file_exists(level_filename(o.levels_out, int(k))))
+                return false;
+    }
+    return true;
+}
+
+MipgenResult report_up_to_date(const MipgenOptions& o, const std::vector<std::string>& deps,
+                               const Log& log) {
+    log.info(o.output + ": up to date");
+    if (!o.common.depfile.empty())  // the depfile is still wanted
+        write_depfile(o.common.depfile, {o.output}, deps);
+    MipgenResult r;
+    r.skipped = true;
+    return r;
+}
+
+// 3. Level 0 as it will be filtered: NaN and Inf refused or repaired,
+// resized to a power of two (--resize), normals renormalised.
+void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
+    Image& img = src.img;
     // Integer pixels cannot be NaN or infinite.
-    NonFinite bad = codes || is_integer_type(info.type) ? NonFinite{} : find_nonfinite(img);
+    NonFinite bad =
+        src.codes || is_integer_type(src.info.type) ? NonFinite{} : find_nonfinite(img);
     if (bad.count) {
         if (o.fixnan == FixNan::None)
             throw Error(o.input, "has " + std::to_string(bad.count) +
@@ -253,73 +325,91 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     }
     if (o.mip.normal_map)
         renormalize_encoded_normals(img);
+}
 
-    ImageRows img_rows(img);
-    const RowSource& level0 = codes ? static_cast<const RowSource&>(*codes) : img_rows;
-    const std::vector<LevelSize> sizes = level_sizes(level0.width(), level0.height());
-    const size_t nlevels = sizes.size();
+// The --levels-out file of every level, none of them an input.
+std::vector<std::string> level_files(const MipgenOptions& o, const MipgenPlan& plan,
+                                     size_t nlevels) {
     std::vector<std::string> level_names;
     if (!o.levels_out.empty()) {
         for (size_t k = 0; k < nlevels; ++k)
             level_names.push_back(level_filename(o.levels_out, int(k)));
-        std::vector<std::string> all = outputs;
+        std::vector<std::string> all = plan.outputs;
         all.insert(all.end(), level_names.begin(), level_names.end());
         refuse_overwriting_inputs(all, {o.input});
     }
+    return level_names;
+}
 
-    // 3. Output type and colour space.
+// 4. Output type and colour space: what the options left open, from the
+// source.
+void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
+                        const SourceInfo& info, MipgenPlan& plan, const Log& log) {
     if (o.datatype.empty())
-        type = default_type(info.type, format);
-    if (out_cs.empty() && !data)
-        out_cs = is_integer_type(type) ? info.colorspace : config.linear();
-    if (data)
-        out_cs.clear();
-    if (format == "tiff" && type.basetype == OIIO::TypeDesc::HALF) {
+        plan.type = default_type(info.type, plan.format);
+    if (plan.out_cs.empty() && !plan.data)
+        plan.out_cs = is_integer_type(plan.type) ? info.colorspace : config.linear();
+    if (plan.data)
+        plan.out_cs.clear();
+    if (plan.format == "tiff" && plan.type.basetype == OIIO::TypeDesc::HALF) {
         // libtiff has no half: OpenImageIO would silently write float.
         if (!o.datatype.empty())
             log.warn(o.output + ": TIFF cannot hold half floats; writing float (use .exr for half)");
-        type = OIIO::TypeDesc::FLOAT;
+        plan.type = OIIO::TypeDesc::FLOAT;
     }
-    if (!data && type.basetype == OIIO::TypeDesc::UINT8 && out_cs == config.linear())
+    if (!plan.data && plan.type.basetype == OIIO::TypeDesc::UINT8 &&
+        plan.out_cs == config.linear())
         log.warn(o.output + ": 8-bit linear output bands in the darks; "
                             "consider --out-colorspace sRGB");
+}
 
+// The texture's layout and metadata: what a reader needs to know, and the
+// provenance.
+TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan,
+                                    const Provenance& prov) {
+    const bool data = plan.data;
     TextureWriteOptions wo;
-    wo.type = type;
-    wo.colorspace = out_cs;
+    wo.type = plan.type;
+    wo.colorspace = plan.out_cs;
     wo.data = data;
     wo.tile_w = o.tile_w;
     wo.tile_h = o.tile_h;
     wo.compression = o.compression;
-    wo.format = format;
+    wo.format = plan.format;
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
     wo.attributes.attribute("DateTime", file_datetime(o.input));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
-    wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : out_cs);
-    wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : out_cs);
+    wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
+    wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));
     wo.attributes.attribute("texkit:mipsource", to_string(o.mip.source));
     if (o.mip.normal_map)
         wo.attributes.attribute("texkit:normalmap", 1);
     prov.add_to(wo.attributes);
+    return wo;
+}
 
-    // 4. Filter the levels and write them as they come: each level is written
-    // in a second thread while the next one is filtered (writing is one
-    // stream, filtering is parallel), and a level is dropped once it is
-    // written and filtered from, unless a per-level view still needs it.
-    // Every level is computed the same way whatever the timing, so the bytes
-    // do not depend on it.
-    std::vector<std::unique_ptr<AtomicFile>> files;
-    auto temp_for = [&](const std::string& path) -> AtomicFile& {
-        files.push_back(std::make_unique<AtomicFile>(path));
-        return *files.back();
-    };
-    const bool keep_all = !o.levels_out.empty() || !o.contact_sheet.empty();
+// 5. Filter the levels and write them as they come: each level is written
+// in a second thread while the next one is filtered (writing is one
+// stream, filtering is parallel), and a level is dropped once it is
+// written and filtered from, unless a per-level view still needs it.
+// Every level is computed the same way whatever the timing, so the bytes
+// do not depend on it. Returns the levels kept (levels[0] is unused: level
+// 0 is src's).
+std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const ColorConfig& config,
+                                                 const TextureWriteOptions& wo,
+                                                 const std::vector<LevelSize>& sizes,
+                                                 MipgenSource& src, Temporaries& temps,
+                                                 Progress& progress) {
+    const size_t nlevels = sizes.size();
+    ImageRows img_rows(src.img);
+    const RowSource& level0 = src.codes ? static_cast<const RowSource&>(*src.codes) : img_rows;
+    const bool keep_all = keeps_all_levels(o);
     const bool keep_level0 = keep_all || o.mip.source == MipSource::Level0;
-    if (codes && !keep_level0)
-        codes->free_rows_when_done();  // each band, once written and filtered from
-    AtomicFile& main = temp_for(o.output);
+    if (src.codes && !keep_level0)
+        src.codes->free_rows_when_done();  // each band, once written and filtered from
+    AtomicFile& main = temps.add(o.output);
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
     const WrapModes fwrap = filter_wrap(o.mip.wrap);
@@ -338,7 +428,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
         if (!keep_all && k >= 2)
             levels[k - 1].reset();
         if (!keep_level0 && k == 1)
-            codes.reset();  // level 0 is written and level 1 made from it
+            src.codes.reset();  // level 0 is written and level 1 made from it
         levels[k] = std::move(next);
         const Image& ready = *levels[k];
         writing = std::async(std::launch::async, [&writer, &ready] { writer.add_level(ImageRows(ready)); });
@@ -346,21 +436,29 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     writing.get();
     writer.close();
     progress.update("levels", int(nlevels), int(nlevels));
-    log.info(lap("filtered and wrote the levels"));
+    return levels;
+}
 
-    if (codes && keep_all)
-        img = codes->to_image(o.common.threads);  // the per-level views want an Image
+// 6. The per-level views: --levels-out files and the --contact-sheet, with
+// the same DateTime as the texture (the source's mtime), never the clock.
+void write_level_views(const MipgenOptions& o, const ColorConfig& config, const MipgenPlan& plan,
+                       MipgenSource& src, const std::vector<std::unique_ptr<Image>>& levels,
+                       const std::vector<std::string>& level_names, Temporaries& temps) {
+    const bool data = plan.data;
+    const OIIO::TypeDesc type = plan.type;
+    Image& img = src.img;
+    if (src.codes && keeps_all_levels(o))
+        img = src.codes->to_image(o.common.threads);  // the per-level views want an Image
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
-    // The same DateTime as the texture (the source's mtime), never the clock.
     OIIO::ParamValueList flat_attrs;
     flat_attrs.attribute("DateTime", file_datetime(o.input));
     for (size_t k = 0; k < level_names.size(); ++k) {
-        AtomicFile& f = temp_for(level_names[k]);
+        AtomicFile& f = temps.add(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
         // in sRGB rather than banded linear.
         // OpenEXR holds no integers: half, linear.
         OIIO::TypeDesc lt = type;
-        std::string lcs = out_cs;
+        std::string lcs = plan.out_cs;
         const bool float_ok = holds_float(level_names[k]);
         if (!is_integer_type(type) && !float_ok) {
             lt = has_extension(level_names[k], {"png"}) ? OIIO::TypeDesc::UINT16
@@ -376,29 +474,71 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
                    flat_attrs);
     }
     if (!o.contact_sheet.empty()) {
-        AtomicFile& f = temp_for(o.contact_sheet);
+        AtomicFile& f = temps.add(o.contact_sheet);
         std::vector<const Image*> all_levels;
-        for (size_t k = 0; k < nlevels; ++k)
+        for (size_t k = 0; k < levels.size(); ++k)
             all_levels.push_back(&level_image(k));
         Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
         write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
                    sheet_cs, data, flat_attrs);
     }
+}
+
+// 7. The depfile (the texture its one target), then every temporary
+// committed.
+void commit_outputs(const MipgenOptions& o, const std::vector<std::string>& deps,
+                    Temporaries& temps) {
     if (!o.common.depfile.empty()) {
-        AtomicFile& f = temp_for(o.common.depfile);
+        AtomicFile& f = temps.add(o.common.depfile);
         write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
     }
-    for (auto& f : files)
-        f->commit();
+    temps.commit_all();
+}
+
+}  // namespace
+
+MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
+    // 1. Everything that can be checked before reading a pixel.
+    MipgenPlan plan = check_options(o);
+    ColorConfig config(o.common.colorconfig);
+    check_colour_spaces(o, config, plan);
+    refuse_overwriting_inputs(plan.outputs, {o.input});
+
+    // 2. Read; -u stops here when the output is up to date.
+    Progress progress("mipgen", o.common.progress || Progress::stderr_is_terminal());
+    Laps laps;
+    MipgenSource src = read_source(o, config, plan.data, progress, laps, log);
+    const Provenance prov = make_provenance(o, config, src);
+    const std::vector<std::string> deps = dependencies(o, config);
+    if (o.common.update && side_outputs_exist(o, src.info) && up_to_date(o.output, deps, prov))
+        return report_up_to_date(o, deps, log);
+
+    // 3. Level 0 checked and repaired, resized, renormalised.
+    prepare_level0(o, src, log);
+    const std::vector<LevelSize> sizes = level_sizes(src.width(), src.height());
+    const std::vector<std::string> level_names = level_files(o, plan, sizes.size());
+
+    // 4. Output type and colour space.
+    settle_output_type(o, config, src.info, plan, log);
+    const TextureWriteOptions wo = texture_options(o, plan, prov);
+
+    // 5. The levels, filtered and written as they come.
+    Temporaries temps;
+    const auto levels = write_levels(o, config, wo, sizes, src, temps, progress);
+    log.info(laps.lap("filtered and wrote the levels"));
+
+    // 6. The per-level views, 7. the depfile, and everything committed.
+    write_level_views(o, config, plan, src, levels, level_names, temps);
+    commit_outputs(o, deps, temps);
     progress.finish();
 
     MipgenResult r;
-    r.nlevels = int(nlevels);
+    r.nlevels = int(sizes.size());
     r.width = sizes[0].width;
     r.height = sizes[0].height;
-    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(type) +
-             ", " + (data ? std::string("data") : out_cs));
+    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
+             ", " + (plan.data ? std::string("data") : plan.out_cs));
     return r;
 }
 
