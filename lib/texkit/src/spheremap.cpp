@@ -104,8 +104,22 @@ ViewFrame parse_view(const std::string& spec) {
     return f;
 }
 
-void run_spheremap(const SpheremapOptions& o, const Log& log) {
-    // 1. Checks before any work.
+namespace {
+
+// What the checks settle before any work.
+struct SpheremapPlan {
+    Imath::V3d at;                     // --at (0,0,0 without a scene)
+    bool six = false;                  // a cube to six face files (a % pattern)
+    std::vector<std::string> outputs;  // the map, or its six faces
+    ViewFrame view;                    // the sphere map's frame
+    OIIO::TypeDesc type;
+    std::string out_cs;
+    std::unique_ptr<Scene> scene;      // --scene, loaded
+    std::vector<std::string> inputs;   // the files read: INPUT's, or the scene's
+};
+
+// 1. The options on their own, up to the output type.
+SpheremapPlan check_options(const SpheremapOptions& o) {
     if (o.input.empty() && o.scene.empty())
         throw UsageError("INPUT", "no input environment named (or a --scene)");
     if (!o.input.empty() && !o.scene.empty())
@@ -117,104 +131,116 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     if (!o.scene.empty() && (!o.input_layout.empty() || !o.colorspace.empty()))
         throw UsageError(o.input_layout.empty() ? "--colorspace" : "--input-layout",
                          "describes INPUT; a --scene has none");
-    const Imath::V3d at = o.at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(o.at, "--at", "X,Y,Z");
+    SpheremapPlan plan;
+    plan.at = o.at.empty() ? Imath::V3d(0, 0, 0) : parse_vec3(o.at, "--at", "X,Y,Z");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
     // Six face files when a cube goes to a % pattern, as exrenvmap writes them.
-    const bool six = o.layout == EnvLayout::Cube && is_face_pattern(o.output);
-    const std::vector<std::string> outputs =
-        six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
-    if (is_face_pattern(o.output) && !six)
+    plan.six = o.layout == EnvLayout::Cube && is_face_pattern(o.output);
+    plan.outputs = plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    if (is_face_pattern(o.output) && !plan.six)
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
     check_flat_format(o.output);
     if (o.size < 1 || o.size > 16384)
         throw UsageError("--size", "must be between 1 and 16384");
     if (o.samples < 1 || o.samples > 16)
         throw UsageError("--samples", "must be between 1 and 16");
-    ViewFrame view = parse_view(o.view);
-    const OIIO::TypeDesc type = flat_output_type(o.output, o.datatype);
+    plan.view = parse_view(o.view);
+    plan.type = flat_output_type(o.output, o.datatype);
+    return plan;
+}
+
+// 1. (cont.) The colour space to write, in the config.
+std::string output_colorspace(const SpheremapOptions& o, const ColorConfig& config,
+                              OIIO::TypeDesc type) {
     const bool int_type = is_integer_type(type);
-    ColorConfig config(o.common.colorconfig);
     std::string out_cs = o.out_colorspace.empty() ? (int_type ? config.resolve("sRGB") : config.linear())
                                                   : config.resolve(o.out_colorspace);
     if (out_cs.empty())
         throw UsageError("--out-colorspace", "'" + o.out_colorspace +
                                                  "' is not a colour space of the OCIO config");
-    std::unique_ptr<Scene> scene;
+    return out_cs;
+}
+
+// 1. (cont.) The scene loaded (its camera is the default view) and the
+// files to read, none of them an output.
+void find_inputs(const SpheremapOptions& o, SpheremapPlan& plan) {
     if (!o.scene.empty()) {
-        scene = std::make_unique<Scene>(load_scene(o.scene));
+        plan.scene = std::make_unique<Scene>(load_scene(o.scene));
         if (o.view.empty()) {
             // The scene's own camera frame: the map is for that viewer.
-            view.look = scene->camera.look_at - scene->camera.position;
-            view.up = scene->camera.up;
+            plan.view.look = plan.scene->camera.look_at - plan.scene->camera.position;
+            plan.view.up = plan.scene->camera.up;
         }
     }
-    const std::vector<std::string> inputs = scene ? scene_files(*scene)
-                                            : is_face_pattern(o.input)
-                                                ? cube_face_files(o.input)
-                                                : std::vector<std::string>{o.input};
-    std::vector<std::string> targets = outputs;
+    plan.inputs = plan.scene ? scene_files(*plan.scene)
+                  : is_face_pattern(o.input) ? cube_face_files(o.input)
+                                             : std::vector<std::string>{o.input};
+    std::vector<std::string> targets = plan.outputs;
     targets.push_back(o.common.depfile);
-    refuse_overwriting_inputs(targets, inputs);
-    {
-        // The output's size against --max-gib, before any work.
-        const int64_t side = o.size, w = o.layout == EnvLayout::LatLong ? 2 * side : side;
-        const int64_t h = o.layout == EnvLayout::Cube ? 6 * side : side;
-        const int64_t bytes = w * h * 5 * int64_t(sizeof(float));  // up to 4 channels + coverage
-        if (bytes > o.common.limits.max_bytes)
-            throw UsageError("--size", std::to_string(o.size) + " makes a " + std::to_string(w) + "x" +
-                                           std::to_string(h) + " map, over the --max-gib limit");
-    }
+    refuse_overwriting_inputs(targets, plan.inputs);
+}
 
-    // 2. The environment.
-    Progress progress(o.tool, o.common.progress || Progress::stderr_is_terminal());
-    progress.update("reading", 0, 1);
-    ReadOptions ro;
-    ro.limits = o.common.limits;
-    ro.colorspace = o.colorspace;
-    ro.threads = o.common.threads;
-    const std::string options =
-        o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
-    std::string scene_hash;
-    if (scene) {
-        // -u for a scene: the scene's files (its bytes and its assets'),
-        // checked before the six views are rendered.
-        scene_hash = hash_files(inputs);
-        std::vector<std::string> scene_deps = inputs;
-        if (config.source() != "built-in")
-            scene_deps.push_back(config.source());
-        const Provenance early{o.tool, kVersion, options, scene_hash};
-        if (skip_when_up_to_date(o.common.update, outputs, scene_deps, early, o.common.depfile)) {
-            log.info(o.output + ": up to date");
-            return;
-        }
-    }
-    EnvironmentInput in;
-    if (scene) {
-        // The six views from the point, as a cube (texrender's pipeline).
-        RenderOptions rr;
-        rr.threads = o.common.threads;
-        std::vector<std::string> warnings;
-        const int face = o.layout == EnvLayout::Cube ? o.size : std::max(16, o.size / 2);
-        in.image = render_cube_faces(*scene, at, face, o.exclude, config, rr, &warnings);
-        for (const auto& w : warnings)
-            log.warn(w);
-        in.layout = EnvLayout::Cube;
-        in.form = EnvForm::Cube;
-        in.files = inputs;
-    } else {
-        in = read_environment(o.input, o.input_layout, o.cube_only, config, ro);
-    }
-    Image& img = in.image;
-    const EnvLayout in_layout = in.layout;
-    progress.update("reading", 1, 1);
-    const std::string source = scene ? o.scene + " from " + o.at : o.input;
-    log.info(source + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
-             std::to_string(img.width) + "x" + std::to_string(img.height) +
-             (in.layout == EnvLayout::Cube ? " as a cube" : ""));
-    std::vector<std::string> deps = in.files;
+// 1. (cont.) The output's size against --max-gib, before any work.
+void check_output_size(const SpheremapOptions& o) {
+    const int64_t side = o.size, w = o.layout == EnvLayout::LatLong ? 2 * side : side;
+    const int64_t h = o.layout == EnvLayout::Cube ? 6 * side : side;
+    const int64_t bytes = w * h * 5 * int64_t(sizeof(float));  // up to 4 channels + coverage
+    if (bytes > o.common.limits.max_bytes)
+        throw UsageError("--size", std::to_string(o.size) + " makes a " + std::to_string(w) + "x" +
+                                       std::to_string(h) + " map, over the --max-gib limit");
+}
+
+std::vector<std::string> dependencies(const std::vector<std::string>& files,
+                                      const ColorConfig& config) {
+    std::vector<std::string> deps = files;
     if (config.source() != "built-in")
         deps.push_back(config.source());
+    return deps;
+}
+
+// -u for a scene: the scene's files (its bytes and its assets') are what it
+// is made from, checked before the six views are rendered.
+bool scene_up_to_date(const SpheremapOptions& o, const ColorConfig& config,
+                      const SpheremapPlan& plan, const std::string& options,
+                      const std::string& scene_hash) {
+    const Provenance early{o.tool, kVersion, options, scene_hash};
+    return skip_when_up_to_date(o.common.update, plan.outputs, dependencies(plan.inputs, config),
+                                early, o.common.depfile);
+}
+
+// What the log and errors call the source.
+std::string source_name(const SpheremapOptions& o) {
+    return o.scene.empty() ? o.input : o.scene + " from " + o.at;
+}
+
+// 2. The environment: INPUT read in any form, or the scene's six views from
+// the point, as a cube (texrender's pipeline).
+EnvironmentInput read_source(const SpheremapOptions& o, const ColorConfig& config,
+                             const SpheremapPlan& plan, const Log& log) {
+    if (!plan.scene) {
+        ReadOptions ro;
+        ro.limits = o.common.limits;
+        ro.colorspace = o.colorspace;
+        ro.threads = o.common.threads;
+        return read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+    }
+    EnvironmentInput in;
+    RenderOptions rr;
+    rr.threads = o.common.threads;
+    std::vector<std::string> warnings;
+    const int face = o.layout == EnvLayout::Cube ? o.size : std::max(16, o.size / 2);
+    in.image = render_cube_faces(*plan.scene, plan.at, face, o.exclude, config, rr, &warnings);
+    for (const auto& w : warnings)
+        log.warn(w);
+    in.layout = EnvLayout::Cube;
+    in.form = EnvForm::Cube;
+    in.files = plan.inputs;
+    return in;
+}
+
+// The frame a sphere-map input was made for (its texkit:view).
+ViewFrame input_view(const SpheremapOptions& o, const EnvironmentInput& in) {
     ViewFrame in_view;
     if (!in.view.empty()) {
         try {
@@ -223,16 +249,16 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
             throw Error(o.input, "has a texkit:view attribute that is not a view ('" + in.view + "')");
         }
     }
-    Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
-                    scene ? scene_hash : hash_pixels(img)};
-    if (skip_when_up_to_date(o.common.update, outputs, deps, prov, o.common.depfile)) {
-        log.info(o.output + ": up to date");
-        return;
-    }
+    return in_view;
+}
+
+// NaN and Inf are refused, at their file and face when the input has them.
+void refuse_nonfinite(const SpheremapOptions& o, const EnvironmentInput& in) {
+    const Image& img = in.image;
     NonFinite bad = find_nonfinite(img);
     if (bad.count) {
         std::string where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")";
-        std::string file = source;
+        std::string file = source_name(o);
         if (in.layout == EnvLayout::Cube && (in.form != EnvForm::Cube || in.files.size() == 6)) {
             const int f = bad.y / img.width;
             where = "pixel (" + std::to_string(bad.x) + ", " + std::to_string(bad.y % img.width) +
@@ -243,13 +269,17 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         throw Error(file, "has " + std::to_string(bad.count) +
                               " NaN or infinite value(s), the first at " + where);
     }
+}
 
-    // 3. The map.
+// 3. The map: every output texel integrating its footprint of the
+// environment.
+Image make_map(const SpheremapOptions& o, const ViewFrame& view, const EnvironmentInput& in,
+               const ViewFrame& in_view, Progress& progress) {
     MipOptions mo;
     mo.filter = FilterKind::Box;  // HDR: no negative lobes around the sun
     mo.threads = o.common.threads;
-    EnvironmentMap env(img, in_layout, mo);
-    if (in_layout == EnvLayout::Sphere)
+    EnvironmentMap env(in.image, in.layout, mo);
+    if (in.layout == EnvLayout::Sphere)
         env.set_sphere_frame(in_view.to_world({1, 0, 0}), in_view.to_world({0, 1, 0}),
                              in_view.to_world({0, 0, 1}));
     EnvConvertOptions co;
@@ -266,9 +296,14 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
             progress.update("mapping rows", done, rows);
         }
     };
-    Image out = render_environment(env, co);
+    return render_environment(env, co);
+}
 
-    // 4. Write it, with what a reader needs to know.
+// 4. What a reader needs to know: the layout, the view, the wrap modes, the
+// colour space and the provenance.
+OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPlan& plan,
+                                    const EnvironmentInput& in, const Provenance& prov) {
+    const ViewFrame& view = plan.view;
     OIIO::ParamValueList attrs;
     attrs.attribute("DateTime", file_datetime(in.files[0]));
     if (o.layout == EnvLayout::LatLong)
@@ -287,21 +322,72 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     // How a texture lookup should wrap it: longitude around, latitude and
     // faces clamped.
     attrs.attribute("wrapmodes", o.layout == EnvLayout::LatLong ? "periodic,clamp" : "clamp,clamp");
-    attrs.attribute("texkit:colorspace", out_cs);
+    attrs.attribute("texkit:colorspace", plan.out_cs);
     prov.add_to(attrs);
+    return attrs;
+}
+
+// 4. (cont.) Write the map (a cube as one file or six), committed with the
+// depfile.
+void write_map(const SpheremapOptions& o, const ColorConfig& config, const SpheremapPlan& plan,
+               const Image& out, const OIIO::ParamValueList& attrs,
+               const std::vector<std::string>& deps, const Log& log) {
     if (o.layout == EnvLayout::Cube) {
-        write_cube(out, o.output, config, type, out_cs, attrs, o.common.depfile, deps);
-        log.info(six ? o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
-                           std::to_string(out.width)
-                     : o.output + ": a cube map, " + std::to_string(out.width) + "x" +
-                           std::to_string(out.height));
+        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps);
+        log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
+                                std::to_string(out.width)
+                          : o.output + ": a cube map, " + std::to_string(out.width) + "x" +
+                                std::to_string(out.height));
         return;
     }
     AtomicFile main(o.output);
-    write_flat(main.temp_path(), o.output, out, config, type, out_cs, false, attrs);
+    write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs);
     commit_with_depfile(main, o.common.depfile, deps);
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
              std::to_string(out.width) + "x" + std::to_string(out.height));
+}
+
+}  // namespace
+
+void run_spheremap(const SpheremapOptions& o, const Log& log) {
+    // 1. Checks before any work.
+    SpheremapPlan plan = check_options(o);
+    ColorConfig config(o.common.colorconfig);
+    plan.out_cs = output_colorspace(o, config, plan.type);
+    find_inputs(o, plan);
+    check_output_size(o);
+
+    // 2. The environment (a scene's -u check comes before its views are
+    // rendered), then -u, then NaN and Inf refused.
+    Progress progress(o.tool, o.common.progress || Progress::stderr_is_terminal());
+    progress.update("reading", 0, 1);
+    const std::string options =
+        o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
+    const std::string scene_hash = plan.scene ? hash_files(plan.inputs) : std::string();
+    if (plan.scene && scene_up_to_date(o, config, plan, options, scene_hash)) {
+        log.info(o.output + ": up to date");
+        return;
+    }
+    const EnvironmentInput in = read_source(o, config, plan, log);
+    progress.update("reading", 1, 1);
+    log.info(source_name(o) + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
+             std::to_string(in.image.width) + "x" + std::to_string(in.image.height) +
+             (in.layout == EnvLayout::Cube ? " as a cube" : ""));
+    const std::vector<std::string> deps = dependencies(in.files, config);
+    const ViewFrame in_view = input_view(o, in);
+    const Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
+                          plan.scene ? scene_hash : hash_pixels(in.image)};
+    if (skip_when_up_to_date(o.common.update, plan.outputs, deps, prov, o.common.depfile)) {
+        log.info(o.output + ": up to date");
+        return;
+    }
+    refuse_nonfinite(o, in);
+
+    // 3. The map.
+    const Image out = make_map(o, plan.view, in, in_view, progress);
+
+    // 4. Write it, with what a reader needs to know.
+    write_map(o, config, plan, out, map_attributes(o, plan, in, prov), deps, log);
 }
 
 }  // namespace texkit
