@@ -81,10 +81,17 @@ bool is_int(OIIO::TypeDesc t) {
     return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
 }
 
-}  // namespace
+// What the checks settle before any work.
+struct BumpnormalPlan {
+    std::vector<std::string> inputs;  // INPUT, or none for --procedural
+    ProceduralSpec spec;              // --procedural, parsed
+    std::string format;               // "png", "openexr" or "tiff"
+    OIIO::TypeDesc type;              // the output's pixel type
+};
 
-BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
-    // 1. Everything that can be checked before any work.
+// 1. The height's source: an image or --procedural (with --size), never
+// both; the output not an input.
+BumpnormalPlan check_source(const BumpnormalOptions& o) {
     if (o.input.empty() == o.procedural.empty())
         throw UsageError("INPUT", o.input.empty() ? "name a height image, or --procedural SPEC --size WxH"
                                                   : "give a height image or --procedural, not both");
@@ -94,22 +101,26 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         throw UsageError("-o", "no output named");
     if (!o.input.empty() && (o.width > 0 || o.height > 0))
         throw UsageError("--size", "only with --procedural: the size of an image is its own");
-    std::vector<std::string> inputs;
+    BumpnormalPlan plan;
     if (!o.input.empty())
-        inputs.push_back(o.input);
-    refuse_overwriting_inputs({o.output, o.common.depfile}, inputs);
-    ProceduralSpec spec;
+        plan.inputs.push_back(o.input);
+    refuse_overwriting_inputs({o.output, o.common.depfile}, plan.inputs);
     if (!o.procedural.empty())
-        spec = parse_procedural(o.procedural);
-    std::string format;
+        plan.spec = parse_procedural(o.procedural);
+    return plan;
+}
+
+// 1. (cont.) The output: format, pixel type, tiles, scale and compression.
+void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
     if (o.mip) {
-        format = texture_format_for(o.output);
+        plan.format = texture_format_for(o.output);
     } else {
         check_flat_format(o.output);
-        format = has_extension(o.output, {"png"}) ? "png"
-                 : has_extension(o.output, {"exr"}) ? "openexr"
-                                                    : "tiff";
+        plan.format = has_extension(o.output, {"png"}) ? "png"
+                      : has_extension(o.output, {"exr"}) ? "openexr"
+                                                         : "tiff";
     }
+    const std::string& format = plan.format;
     // Defaults: 8-bit normals (half where the format holds no integers), float
     // slopes and heights.
     OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
@@ -127,6 +138,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
     if (format == "tiff" && type.basetype == OIIO::TypeDesc::HALF)
         type = OIIO::TypeDesc::FLOAT;  // libtiff has no half
+    plan.type = type;
     if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16");
     if (!std::isfinite(o.slopes.scale) || o.slopes.scale == 0.0f ||
@@ -136,49 +148,52 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         check_compression(format, o.compression);
     else if (o.compression != "zip")
         throw UsageError("--compression", "PNG takes no compression choice");
+}
 
-    // 2. The height field.
-    Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
-    progress.update("height", 0, 1);
-    Image height;
-    if (!o.input.empty()) {
-        ColorConfig config("", false);  // heights are data: no colour config is needed
-        ReadOptions ro;
-        ro.limits = o.common.limits;
-        ro.data = true;  // heights are data: never colour-converted
-        ro.threads = o.common.threads;
-        SourceInfo info;
-        Image img = read_image(o.input, config, ro, &info);
-        const bool grey = img.nchannels == 1 &&
-                          (o.channel == HeightChannel::Luminance || o.channel == HeightChannel::R);
-        height = grey ? std::move(img) : extract_height(img, o.channel, o.input);
-        // Integer pixels cannot be NaN or infinite.
-        NonFinite bad = info.type.is_floating_point() ? find_nonfinite(height) : NonFinite{};
-        if (bad.count)
-            throw Error(o.input, "has " + std::to_string(bad.count) +
-                                     " NaN or infinite height(s), the first at pixel (" +
-                                     std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
-    } else {
-        if (double(o.width) * o.height * 4.0 * 8 > double(o.common.limits.max_bytes) ||
-            o.width > o.common.limits.max_side || o.height > o.common.limits.max_side)
-            throw UsageError("--size", "over the limits (--max-side, --max-gib)");
-        height = make_height_field(spec, o.width, o.height, o.common.threads);
-    }
-    progress.update("height", 1, 1);
-    Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
-    const std::vector<std::string> deps = inputs;
-    if (o.common.update && up_to_date(o.output, deps, prov)) {
-        log.info(o.output + ": up to date");
-        if (!o.common.depfile.empty())  // the depfile is still wanted
-            write_depfile(o.common.depfile, {o.output}, deps);
-        BumpnormalResult r;
-        r.skipped = true;
-        return r;
-    }
+// 2. The height field of an image: one channel, read as data.
+Image read_height(const BumpnormalOptions& o) {
+    ColorConfig config("", false);  // heights are data: no colour config is needed
+    ReadOptions ro;
+    ro.limits = o.common.limits;
+    ro.data = true;  // heights are data: never colour-converted
+    ro.threads = o.common.threads;
+    SourceInfo info;
+    Image img = read_image(o.input, config, ro, &info);
+    const bool grey = img.nchannels == 1 &&
+                      (o.channel == HeightChannel::Luminance || o.channel == HeightChannel::R);
+    Image height = grey ? std::move(img) : extract_height(img, o.channel, o.input);
+    // Integer pixels cannot be NaN or infinite.
+    NonFinite bad = info.type.is_floating_point() ? find_nonfinite(height) : NonFinite{};
+    if (bad.count)
+        throw Error(o.input, "has " + std::to_string(bad.count) +
+                                 " NaN or infinite height(s), the first at pixel (" +
+                                 std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")");
+    return height;
+}
 
-    // 3. The asset.
-    SlopeOptions so = o.slopes;
-    so.threads = o.common.threads;
+// 2. The height field of --procedural, within the limits.
+Image procedural_height(const BumpnormalOptions& o, const ProceduralSpec& spec) {
+    if (double(o.width) * o.height * 4.0 * 8 > double(o.common.limits.max_bytes) ||
+        o.width > o.common.limits.max_side || o.height > o.common.limits.max_side)
+        throw UsageError("--size", "over the limits (--max-side, --max-gib)");
+    return make_height_field(spec, o.width, o.height, o.common.threads);
+}
+
+BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
+                                   const std::vector<std::string>& deps, const Log& log) {
+    log.info(o.output + ": up to date");
+    if (!o.common.depfile.empty())  // the depfile is still wanted
+        write_depfile(o.common.depfile, {o.output}, deps);
+    BumpnormalResult r;
+    r.skipped = true;
+    return r;
+}
+
+// 3. The asset from the height: the height itself (scaled, inverted),
+// normals when they are MIP-mapped, or slopes. Flat normals are left empty:
+// write_asset() makes them from the heights a band of rows at a time.
+Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, OIIO::TypeDesc type,
+                 const Image& height, const Log& log) {
     Image out;
     if (o.kind == BumpKind::Height) {
         out = height;
@@ -203,8 +218,13 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
         out = bump_slopes(height, height_derivatives(height, so), so);
     }
     out.alpha_channel = -1;
+    return out;
+}
 
-    // 4. Write it (a temporary, committed with the depfile).
+// 4. What a reader needs to know: data, the kind, the kernel, the normal
+// convention and the provenance.
+OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
+                                      const Provenance& prov) {
     OIIO::ParamValueList attrs;
     attrs.attribute("DateTime", o.input.empty() ? std::string("2000:01:01 00:00:00")
                                                 : file_datetime(o.input));
@@ -217,46 +237,88 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     if (o.kind == BumpKind::Normal)
         attrs.attribute("texkit:normalmap", o.directx ? "directx" : "opengl");
     prov.add_to(attrs);
+    return attrs;
+}
+
+// 4. (cont.) --mip: the asset's pyramid as one tiled texture.
+void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
+                       const SlopeOptions& so, Image out, const OIIO::ParamValueList& attrs,
+                       const AtomicFile& main, const ColorConfig& raw_config) {
+    TextureWriteOptions wo;
+    wo.type = plan.type;
+    wo.data = true;
+    wo.tile_w = o.tile_w;
+    wo.tile_h = o.tile_h;
+    wo.compression = o.compression;
+    wo.format = plan.format;
+    wo.threads = o.common.threads;
+    wo.attributes = attrs;
+    // Slopes carry moments (b3 >= b1^2 ...) that a kernel with negative
+    // lobes would break: they are box-filtered, as LEAN-style moment maps
+    // want. Normals and heights take the default filter.
+    MipOptions mo;
+    mo.filter = o.kind == BumpKind::Slopes ? FilterKind::Box : kDefaultFilter;
+    wo.attributes.attribute("texkit:filter", to_string(mo.filter));
+    mo.wrap = so.wrap;
+    mo.normal_map = o.kind == BumpKind::Normal;
+    mo.threads = o.common.threads;
+    Pyramid levels = build_pyramid(std::move(out), mo);
+    write_texture(main.temp_path(), o.output, levels, raw_config, wo);
+}
+
+// 4. (cont.) Write the asset (a temporary, committed with the depfile): a
+// MIP texture, or one flat image (normals straight from the heights).
+void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const SlopeOptions& so,
+                 const Image& height, Image out, OIIO::ParamValueList attrs,
+                 const std::vector<std::string>& deps, Progress& progress) {
     AtomicFile main(o.output);
     progress.update("writing", 0, 1);
     ColorConfig raw_config("", false);  // data only: no conversion happens
     if (o.mip) {
-        TextureWriteOptions wo;
-        wo.type = type;
-        wo.data = true;
-        wo.tile_w = o.tile_w;
-        wo.tile_h = o.tile_h;
-        wo.compression = o.compression;
-        wo.format = format;
-        wo.threads = o.common.threads;
-        wo.attributes = attrs;
-        // Slopes carry moments (b3 >= b1^2 ...) that a kernel with negative
-        // lobes would break: they are box-filtered, as LEAN-style moment maps
-        // want. Normals and heights take the default filter.
-        MipOptions mo;
-        mo.filter = o.kind == BumpKind::Slopes ? FilterKind::Box : kDefaultFilter;
-        wo.attributes.attribute("texkit:filter", to_string(mo.filter));
-        mo.wrap = so.wrap;
-        mo.normal_map = o.kind == BumpKind::Normal;
-        mo.threads = o.common.threads;
-        Pyramid levels = build_pyramid(std::move(out), mo);
-        write_texture(main.temp_path(), o.output, levels, raw_config, wo);
+        write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config);
     } else {
-        if (format == "tiff" || format == "openexr")
+        if (plan.format == "tiff" || plan.format == "openexr")
             attrs.attribute("compression", o.compression);
         if (o.kind == BumpKind::Normal)
             write_flat(main.temp_path(), o.output, NormalRows(height, so, o.directx), raw_config,
-                       type, "", true, attrs);
+                       plan.type, "", true, attrs);
         else
-            write_flat(main.temp_path(), o.output, out, raw_config, type, "", true, attrs);
+            write_flat(main.temp_path(), o.output, out, raw_config, plan.type, "", true, attrs);
     }
     commit_with_depfile(main, o.common.depfile, deps);
     progress.update("writing", 1, 1);
+}
+
+}  // namespace
+
+BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
+    // 1. Everything that can be checked before any work.
+    BumpnormalPlan plan = check_source(o);
+    check_output(o, plan);
+
+    // 2. The height field; -u stops here when the output is up to date.
+    Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
+    progress.update("height", 0, 1);
+    const Image height = o.input.empty() ? procedural_height(o, plan.spec) : read_height(o);
+    progress.update("height", 1, 1);
+    const Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
+    const std::vector<std::string>& deps = plan.inputs;
+    if (o.common.update && up_to_date(o.output, deps, prov))
+        return report_up_to_date(o, deps, log);
+
+    // 3. The asset.
+    SlopeOptions so = o.slopes;
+    so.threads = o.common.threads;
+    Image out = make_asset(o, so, plan.type, height, log);
+
+    // 4. Write it, with what a reader needs to know.
+    write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, prov), deps,
+                progress);
     BumpnormalResult r;
     r.width = height.width;
     r.height = height.height;
     log.info(o.output + ": " + std::to_string(r.width) + "x" + std::to_string(r.height) + " " +
-             word_of(kBumpKindWords, o.kind) + ", " + to_string(type));
+             word_of(kBumpKindWords, o.kind) + ", " + to_string(plan.type));
     return r;
 }
 
