@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(2, 65536));
     app.add_option("--kind", kind,
                    "depth (default): depth along the light's axis, textureformat Shadow; moments: EVSM "
-                   "moments (pos, pos2, neg, neg2) that mipgen --data can pyramid")
+                   "moments (neg, neg2, pos, pos2) that mipgen --data can pyramid")
         ->check(CLI::IsMember(words_of(kShadowKindWords)));
     app.add_option("--box", o.box,
                    "X0,Y0,Z0,X1,Y1,Z1: fit a directional light's map to this box instead of the casters' bounds");

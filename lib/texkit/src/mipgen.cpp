@@ -386,6 +386,12 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.attributes.attribute("texkit:mipsource", to_string(o.mip.source));
     if (o.mip.normal_map)
         wo.attributes.attribute("texkit:normalmap", 1);
+    // A shadow map's camera and kind travel with its pyramid: texrender
+    // looks EVSM moment maps up through it (shadowmap.h).
+    const OIIO::ImageSpec in = read_spec(o.input);
+    for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light"})
+        if (const OIIO::ParamValue* p = in.find_attribute(name))
+            wo.attributes.attribute(name, p->type(), p->data());
     prov.add_to(wo.attributes);
     return wo;
 }

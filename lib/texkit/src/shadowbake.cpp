@@ -184,7 +184,7 @@ ShadowMap render_shadow_map(const Scene& scene, const std::vector<SceneCamera>& 
 
 Image depth_to_moments(const Image& depth, const EvsmParams& params) {
     Image m(depth.width, depth.height, 4);
-    m.channelnames = {"pos", "pos2", "neg", "neg2"};
+    m.channelnames = {"neg", "neg2", "pos", "pos2"};
     m.alpha_channel = -1;
     for (size_t i = 0; i < depth.npixels(); ++i)
         evsm_moments(double(depth.pixels[i]), params, &m.pixels[4 * i]);

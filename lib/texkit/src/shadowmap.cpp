@@ -67,10 +67,10 @@ double chebyshev(double mean, double second, double t, double min_variance) {
 void evsm_moments(double depth, const EvsmParams& p, float out[4]) {
     const double x = warp_depth(depth, p);
     const double pos = std::exp(p.cpos * x), neg = -std::exp(-p.cneg * x);
-    out[0] = float(pos);
-    out[1] = float(pos * pos);
-    out[2] = float(neg);
-    out[3] = float(neg * neg);
+    out[0] = float(neg);
+    out[1] = float(neg * neg);
+    out[2] = float(pos);
+    out[3] = float(pos * pos);
 }
 
 double evsm_visibility(const float m[4], double depth, const EvsmParams& p) {
@@ -80,7 +80,7 @@ double evsm_visibility(const float m[4], double depth, const EvsmParams& p) {
     // (the warp's slope times a depth resolution of 1e-4 of the range).
     constexpr double kDepthEpsilon = 1e-4;
     const double vpos = std::pow(p.cpos * pos * kDepthEpsilon, 2), vneg = std::pow(p.cneg * neg * kDepthEpsilon, 2);
-    const double lit = std::min(chebyshev(m[0], m[1], pos, vpos), chebyshev(m[2], m[3], neg, vneg));
+    const double lit = std::min(chebyshev(m[2], m[3], pos, vpos), chebyshev(m[0], m[1], neg, vneg));
     // Lauritzen's light-bleeding reduction: the tail of the bound below
     // `bleed` is shadow, the rest is stretched back to [0, 1].
     return std::clamp((lit - p.bleed) / (1 - p.bleed), 0.0, 1.0);

@@ -78,7 +78,7 @@ awk -v v="$v" 'BEGIN {exit !(v > 0.3)}' || fail "the floor at x = 1.85 is $v, no
 shadowbake open.json --light sun --kind moments -o sun_m.exr --size 1024
 iinfo -v sun_m.exr | grep -q 'texkit:shadow: "evsm near=' || fail "no texkit:shadow on the moment map"
 mipgen sun_m.exr -o sun_m.tx --data --filter box
-iinfo -v sun_m.tx | grep -q 'texkit:shadow: "evsm near=' || fail "mipgen dropped texkit:shadow"
+iinfo -v sun_m.tx | grep -q 'texkit:shadow=evsm near=' || fail "mipgen dropped texkit:shadow (TIFF: in ImageDescription)"
 iinfo -v sun_m.tx | grep -qi 'worldtoscreen' || fail "mipgen dropped worldtoscreen"
 sed 's/"shadow": "sun.exr"/"shadow": "sun_m.tx"/' sun.json >moments.json
 texrender moments.json -o moments.exr -d float

@@ -73,7 +73,7 @@ size_t find_scene_light(const Scene& scene, const std::string& name);
 ShadowMap render_shadow_map(const Scene& scene, const std::vector<SceneCamera>& cameras, int size,
                             const RenderOptions& opts);
 
-// The EVSM moments of a depth image (four channels pos, pos2, neg, neg2).
+// The EVSM moments of a depth image (four channels neg, neg2, pos, pos2).
 Image depth_to_moments(const Image& depth, const EvsmParams& params);
 
 // A shadow texture: the object's texels covered, and the fraction of the

@@ -11,9 +11,10 @@
 //
 // A moment map (shadowbake --kind moments) stores, instead of the depth,
 // the four moments of exponential variance shadow maps (EVSM: Lauritzen,
-// Salvi, Fortes), channels pos, pos2, neg, neg2:
+// Salvi, Fortes), channels neg, neg2, pos, pos2 (OpenEXR's alphabetical
+// order, so that the order survives a TIFF pyramid, which names none):
 //     x = 2 (d - near) / (far - near) - 1          (depth d in [-1, 1])
-//     pos = exp(c+ x), pos2 = pos^2, neg = -exp(-c- x), neg2 = neg^2
+//     neg = -exp(-c- x), neg2 = neg^2, pos = exp(c+ x), pos2 = pos^2
 // Moments average linearly, so a MIP pyramid of them (mipgen --data) is the
 // map filtered over any footprint; the lookup bounds the lit fraction with
 // Chebyshev's inequality on both warps, takes the smaller, and reduces light
@@ -47,7 +48,7 @@ struct EvsmParams {
     static EvsmParams parse(const std::string& text);  // throws std::invalid_argument
 };
 
-// The four moments of one depth.
+// The four moments of one depth (neg, neg2, pos, pos2).
 void evsm_moments(double depth, const EvsmParams& p, float out[4]);
 // The lit fraction of a receiver at depth from filtered moments m.
 double evsm_visibility(const float m[4], double depth, const EvsmParams& p);
