@@ -10,13 +10,15 @@ BUMPNORMAL := $(TEXKIT_BIN)/bumpnormal
 SPHEREMAP := $(TEXKIT_BIN)/spheremap
 CUBEMAP2SPHERE := $(TEXKIT_BIN)/cubemap2sphere
 TEXRENDER := $(TEXKIT_BIN)/texrender
+SHADOWBAKE := $(TEXKIT_BIN)/shadowbake
 OUT := out
 
 SOURCES := $(OUT)/src/bricks.png $(OUT)/src/checker.png $(OUT)/src/sky.exr $(OUT)/src/odd.png
 ASSETS := $(OUT)/bricks.tx $(OUT)/checker.tx $(OUT)/sky.exr $(OUT)/odd.tx \
   $(OUT)/rock_normal.png $(OUT)/rock_normal.tx $(OUT)/marble_height.exr $(OUT)/rock_slopes.exr \
   $(OUT)/sky_sphere.png $(OUT)/sky_cube.exr $(OUT)/sky_sphere_from_cube.png \
-  $(OUT)/scene.png $(OUT)/scene_levels.png
+  $(OUT)/scene.png $(OUT)/scene_levels.png \
+  $(OUT)/ex12_2.png $(OUT)/ex12_2_baked.png
 
 .PHONY: all clean
 all: $(ASSETS)
@@ -74,15 +76,31 @@ $(OUT)/sky_sphere_from_cube.png: $(OUT)/sky_cube.exr
 	$(CUBEMAP2SPHERE) $< -o $@ --size 256 --view 1,0,0 -u --depfile $@.d
 
 # A scene of them (scene.json, texrender(5)): a brick floor, a brick crate
-# with a normal map, a ball reflecting the sky's cube map, a shadow from a
-# depth render seen from the light (scene_light.json's camera is the
-# light); and the levels Williams' selection picked, as a heat map.
-$(OUT)/scene_shadow.exr: scene_light.json
-	$(TEXRENDER) $< -o $@ --aov depth -d float -u --depfile $@.d
+# with a normal map, a ball reflecting the sky's cube map, and the sun's
+# shadow map from shadowbake (fitted to the crate and the ball: the floor
+# casts no shadow); and the levels Williams' selection picked, as a heat map.
+$(OUT)/scene_shadow.exr: scene.json
+	$(SHADOWBAKE) $< --light sun -o $@ --size 2048 -u --depfile $@.d
 $(OUT)/scene.png: scene.json $(OUT)/scene_shadow.exr $(OUT)/bricks.tx $(OUT)/rock_normal.tx $(OUT)/sky_cube.exr
 	$(TEXRENDER) $< -o $@ -u --depfile $@.d
 $(OUT)/scene_levels.png: scene.json $(OUT)/scene_shadow.exr $(OUT)/bricks.tx $(OUT)/rock_normal.tx $(OUT)/sky_cube.exr
 	$(TEXRENDER) $< -o $@ --aov miplevel -u --depfile $@.d
+
+# Exercise 12.2: a unit cube at (2, 2, 1), a sphere of radius 1 at
+# (4, 0, 1), a spot light at (0, 4, 1) aimed at the cube. Rendered with the
+# spot's shadow map, and again with the floor's baked shadow texture (a
+# percentage-of-illumination texture, 12.1.2) under the spot as an area
+# light of radius 0.15: soft shadows that widen away from the casters.
+$(OUT)/ex12_2_spot.exr: exercise_12_2.json
+	$(SHADOWBAKE) $< --light spot -o $@ --size 2048 -u --depfile $@.d
+$(OUT)/ex12_2_floor_shadow.exr: exercise_12_2.json
+	$(SHADOWBAKE) $< --light spot --bake-object floor -o $@ --size 1024 --light-radius 0.15 -u --depfile $@.d
+$(OUT)/ex12_2_floor_shadow.tx: $(OUT)/ex12_2_floor_shadow.exr
+	$(MIPGEN) $< -o $@ --data -u --depfile $@.d
+$(OUT)/ex12_2.png: exercise_12_2.json $(OUT)/ex12_2_spot.exr
+	$(TEXRENDER) $< -o $@ -u --depfile $@.d
+$(OUT)/ex12_2_baked.png: exercise_12_2_baked.json $(OUT)/ex12_2_spot.exr $(OUT)/ex12_2_floor_shadow.tx
+	$(TEXRENDER) $< -o $@ -u --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

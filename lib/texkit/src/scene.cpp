@@ -175,7 +175,8 @@ int find_light(const std::vector<SceneLight>& lights, const std::string& name) {
     return -1;
 }
 
-SceneMaterial read_material(Node n, const std::string& dir, const std::vector<SceneLight>& lights) {
+SceneMaterial read_material(Node n, const std::string& dir, const std::vector<SceneLight>& lights,
+                            bool require_assets) {
     SceneMaterial m;
     m.diffuse = n.color("diffuse", m.diffuse);
     m.specular = n.color("specular", m.specular);
@@ -188,13 +189,13 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
         const std::string path = name[0] == '/' ? name : dir + name;
         if (key == "environment" && is_face_pattern(path)) {
             for (const auto& f : cube_face_files(path))  // six cube faces
-                if (!file_exists(f))
+                if (require_assets && !file_exists(f))
                     n.fail("no such file '" + f + "' (a face of '" + path + "')", key);
             return path;
         }
-        if (!file_exists(path))
+        if (require_assets && !file_exists(path))
             n.fail("no such file '" + path + "'", key);
-        if (is_directory(path))
+        if (require_assets && is_directory(path))
             n.fail("'" + path + "' is a folder, not a file", key);
         return path;
     };
@@ -262,7 +263,7 @@ std::string folder_of(const std::string& path) {
 // each a copy of base (transform, name) with the MTL material mapped onto
 // texkit's (Kd, Ks, Ns, map_Kd modulated, bump as a normal map), unless the
 // scene gave a material (keep_material).
-void load_obj(const SceneObject& base, const std::string& json_path, const std::string& path,
+void load_obj(const SceneObject& base, const std::string& json_path, const std::string& path, bool require_assets,
               bool keep_material, const std::string& file, std::vector<SceneObject>& out,
               std::vector<std::string>& mtl_files) {
     tinyobj::ObjReaderConfig cfg;
@@ -328,7 +329,7 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
                         if (name.empty())
                             return name;
                         const std::string p = name[0] == '/' ? name : mdir + name;
-                        if (!file_exists(p))
+                        if (require_assets && !file_exists(p))
                             throw Error(file, json_path + ": material '" + m.name + "' of '" + path +
                                                   "' names a missing file '" + p + "'");
                         return p;
@@ -390,7 +391,7 @@ void load_obj(const SceneObject& base, const std::string& json_path, const std::
 }
 
 SceneObject read_object(Node n, const std::string& dir, const std::string& file,
-                        const std::vector<SceneLight>& lights) {
+                        const std::vector<SceneLight>& lights, bool require_assets) {
     SceneObject o;
     o.kind = n.word("type", o.kind, kObjects);
     if (!n.has("type"))
@@ -398,7 +399,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
     o.name = n.string("name", "");
     o.transform = read_transform(n);
     if (n.has("material"))
-        o.material = read_material(Node(n.at("material"), n.path("material"), file), dir, lights);
+        o.material = read_material(Node(n.at("material"), n.path("material"), file), dir, lights, require_assets);
     o.casts_shadows = n.boolean("casts_shadows", o.casts_shadows);  // (shadowbake)
     o.material.json_path = n.path("material");
     if (o.kind == SceneObject::Kind::Obj) {
@@ -504,7 +505,7 @@ json parse_strict(const std::string& text, const std::string& file) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& file) {
+Scene parse_scene(const std::string& text, const std::string& file, const SceneReadOptions& opts) {
     Scene sc;
     sc.path = file;
     const std::string dir = folder_of(file);
@@ -560,7 +561,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
             const std::string sh = l.string("shadow", "");
             if (!sh.empty()) {
                 L.shadow = sh[0] == '/' ? sh : dir + sh;
-                if (!file_exists(L.shadow))
+                if (opts.require_assets && !file_exists(L.shadow))
                     l.fail("no such file '" + L.shadow + "'", "shadow");
             }
             L.shadow_bias = l.number("shadow_bias", L.shadow_bias, 0, 1e12);
@@ -578,9 +579,11 @@ Scene parse_scene(const std::string& text, const std::string& file) {
         n.fail("must be an array", "objects");
     for (size_t k = 0; k < os.size(); ++k) {
         SceneObject o =
-            read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file, sc.lights);
+            read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file, sc.lights,
+                        opts.require_assets);
         if (o.kind == SceneObject::Kind::Obj) {
-            load_obj(o, o.obj_json_path, o.obj_file, o.obj_keep_material, file, sc.objects, sc.mtl_files);
+            load_obj(o, o.obj_json_path, o.obj_file, opts.require_assets, o.obj_keep_material, file, sc.objects,
+                     sc.mtl_files);
         } else {
             sc.objects.push_back(std::move(o));
         }
@@ -614,7 +617,15 @@ std::vector<std::string> scene_files(const Scene& scene) {
     return files;
 }
 
-Scene load_scene(const std::string& path) {
+std::vector<std::string> scene_geometry_files(const Scene& scene) {
+    std::vector<std::string> files = {scene.path};
+    for (const SceneObject& o : scene.objects)
+        if (!o.obj_file.empty() && std::find(files.begin(), files.end(), o.obj_file) == files.end())
+            files.push_back(o.obj_file);
+    return files;
+}
+
+Scene load_scene(const std::string& path, const SceneReadOptions& opts) {
     if (is_directory(path))
         throw Error(path, "is a folder, not a scene file");
     std::ifstream in(path, std::ios::binary);
@@ -622,7 +633,7 @@ Scene load_scene(const std::string& path) {
         throw Error(path, "cannot open the scene (no such file?)");
     std::ostringstream s;
     s << in.rdbuf();
-    return parse_scene(s.str(), path);
+    return parse_scene(s.str(), path, opts);
 }
 
 }  // namespace texkit

@@ -417,9 +417,13 @@ void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
         throw UsageError("--box", "fits a directional light's map; this light is not directional");
     if (bake && o.kind == ShadowKind::Moments)
         throw UsageError("--kind", "moments make a shadow map; --bake-object makes a shadow texture");
-    if (!bake && (o.light_radius > 0 || o.padding != 4 || o.softness != 1))
-        throw UsageError(o.light_radius > 0 ? "--light-radius" : o.padding != 4 ? "--padding" : "--softness",
-                         "goes with --bake-object (a map's softness is its light's shadow_softness)");
+    if (!bake && (o.light_radius > 0 || o.padding != 4 || o.softness != 1 || o.bias >= 0))
+        throw UsageError(o.light_radius > 0 ? "--light-radius"
+                         : o.padding != 4   ? "--padding"
+                         : o.bias >= 0      ? "--bias"
+                                            : "--softness",
+                         "goes with --bake-object (a map's softness and bias are its light's shadow_softness "
+                         "and shadow_bias)");
     const bool pattern = is_face_pattern(o.output);
     if (pattern && (bake || light.kind != SceneLight::Kind::Point))
         throw UsageError("-o", "a % pattern names six cube-face maps: a point light's shadow map");
@@ -442,7 +446,7 @@ std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
 }
 
 BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
-    BakeJob job{o, log, load_scene(o.scene), 0, {}, {}, {}, {}, {}, OIIO::TypeFloat};
+    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false}), 0, {}, {}, {}, {}, {}, OIIO::TypeFloat};
     job.light = find_scene_light(job.scene, o.light);
     check_options(o, job.scene.lights[job.light]);
     check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
@@ -471,7 +475,11 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
         job.objects = objects_named(job.scene, o.bake_object);
     job.casters = o.box.empty() ? caster_bounds(job.scene) : parse_box(o.box);
     job.outputs = is_face_pattern(o.output) ? cube_face_files(o.output) : std::vector<std::string>{o.output};
-    job.deps = scene_files(job.scene);
+    // What a shadow depends on: the scene and its meshes, not the textures
+    // or the maps it names (often this very output).
+    job.deps = scene_geometry_files(job.scene);
+    for (const std::string& f : job.scene.mtl_files)
+        job.deps.push_back(f);
     std::vector<std::string> targets = job.outputs;
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, job.deps);

@@ -32,6 +32,7 @@ grep -q "no volume" err.txt || fail "a flat box is not named"
 expect_usage_error shadowbake scene.json --light key -o out.exr --box -1,-1,-1,1,1,1
 expect_usage_error shadowbake scene.json --light sun -o out.exr --light-radius 1
 expect_usage_error shadowbake scene.json --light sun -o out.exr --softness 3
+expect_usage_error shadowbake scene.json --light sun -o out.exr --bias 0.1
 expect_usage_error shadowbake scene.json --light sun -o out.exr --bake-object floor --kind moments
 expect_usage_error shadowbake scene.json --light sun -o out.exr --bake-object wall
 grep -q "no object is named 'wall'" err.txt || fail "an unknown object is not named"
@@ -88,13 +89,11 @@ same_bytes floor_1.exr floor_2.exr
 shadowbake scene.json --light sun -o sun_again.exr --size 96 --threads 2
 same_bytes sun_1.exr sun_again.exr
 
-# SIGINT mid-run leaves no output and no temporary.
-set +e
-shadowbake scene.json --light key --bake-object floor -o big.exr --size 4096 --map-size 4096 &
-pid=$!
-sleep 0.7
-kill -INT $pid
-wait $pid
-set -e
+# SIGINT mid-run leaves no output and no temporary (timeout: a background
+# job of a script would ignore SIGINT).
+rc=0
+timeout -s INT 1 shadowbake scene.json --light key --bake-object floor -o big.exr --size 4096 --map-size 4096 \
+  2>/dev/null || rc=$?
+[ "$rc" -ne 0 ] || fail "the big bake finished in 1 s: the interruption was not tested"
 expect_no_file big.exr
 expect_no_temporaries

@@ -62,3 +62,18 @@ shadowbake room.json --light bulb --bake-object room -o walls.exr --size 128 --m
 min=$(oiiotool walls.exr --printstats | awk '/Min:/ {print $2}')
 awk -v m="$min" 'BEGIN {exit !(m >= 0.999)}' || fail "a wall texel of the closed box is shadowed (min $min)"
 echo "closed box: darkest wall texel $min"
+
+# Overlapping texture coordinates are found and reported with their
+# fraction: two triangles mapped onto the same half of texture space.
+cat >overlap.json <<'JSON'
+{"lights": [{"name": "sun", "type": "directional", "direction": [0, -1, 0]}],
+ "objects": [{"name": "card", "type": "triangles",
+              "positions": [[0, 0, 0], [1, 0, 0], [0, 0, -1], [1, 0, 0], [1, 0, -1], [0, 0, -1]],
+              "stq": [[0, 0, 1], [1, 0, 1], [0, 1, 1], [0, 0, 1], [1, 0, 1], [0, 1, 1]]}]}
+JSON
+shadowbake overlap.json --light sun --bake-object card -o card.exr --size 64 2>err.txt
+grep -q "texture coordinates overlap" err.txt || { cat err.txt; fail "no warning of overlapping texture coordinates"; }
+pct=$(grep -oE '[0-9.]+% of its covered texels' err.txt | grep -oE '^[0-9.]+')
+awk -v p="$pct" 'BEGIN {exit !(p > 90 && p <= 100)}' || fail "overlap reported as $pct%, not nearly all covered texels"
+shadowbake overlap.json --light sun --bake-object card -o card.exr --size 64 -q 2>err.txt
+[ ! -s err.txt ] || fail "-q did not silence the warning"

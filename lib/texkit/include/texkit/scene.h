@@ -111,9 +111,19 @@ struct Scene {
 // maps, slopes, environments, shadow maps and OBJ files (for depfiles).
 std::vector<std::string> scene_files(const Scene& scene);
 
+// The files a scene's geometry reads: the scene and its OBJ files (what
+// shadowbake depends on: textures and shadow maps do not change a shadow).
+std::vector<std::string> scene_geometry_files(const Scene& scene);
+
+struct SceneReadOptions {
+    // Whether every asset the scene names (textures, maps, shadow maps) must
+    // exist; shadowbake reads only geometry, and makes the maps a scene names.
+    bool require_assets = true;
+};
+
 // Reads and checks a scene file. Throws Error(path, "JSONPATH: what").
-Scene load_scene(const std::string& path);
+Scene load_scene(const std::string& path, const SceneReadOptions& opts = {});
 // The same from text (path names it in messages and anchors assets).
-Scene parse_scene(const std::string& text, const std::string& path);
+Scene parse_scene(const std::string& text, const std::string& path, const SceneReadOptions& opts = {});
 
 }  // namespace texkit

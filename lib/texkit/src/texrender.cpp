@@ -1,0 +1,157 @@
+#include "texkit/texrender.h"
+
+#include "texkit/atomic.h"
+#include "texkit/envinput.h"
+#include "texkit/error.h"
+#include "texkit/files.h"
+#include "texkit/imageio.h"
+#include "texkit/progress.h"
+#include "texkit/provenance.h"
+#include "texkit/scene.h"
+#include "texkit/version.h"
+
+#include <chrono>
+#include <iomanip>
+#include <sstream>
+
+namespace texkit {
+
+std::string TexrenderOptions::canonical(const std::string& ocio_hash) const {
+    std::string s = "aov=" + aov + " sampling=" + sampling + " type=" + (datatype.empty() ? "auto" : datatype) +
+                    " cubemap=" + cubemap_at + " size=" + std::to_string(face_size) + " exclude=";
+    for (const auto& e : exclude)
+        s += e + ";";
+    return s + " ocio=" + ocio_hash;
+}
+
+namespace {
+
+// What a run works from, checked before any rendering.
+struct RenderJob {
+    Scene scene;
+    Aov aov = Aov::Beauty;
+    OIIO::TypeDesc type;
+    bool cube = false;
+    Imath::V3d at{0, 0, 0};
+    std::vector<std::string> outputs, deps;
+    Provenance prov;
+};
+
+// The output, the options and the scene, in the order a user meets them.
+RenderJob check_inputs(const TexrenderOptions& o) {
+    RenderJob job;
+    check_flat_format(o.output);
+    job.type = flat_output_type(o.output, o.datatype);
+    if (is_face_pattern(o.output) && o.cubemap_at.empty())
+        throw UsageError("-o", "a % pattern names six cube faces; use it with --cubemap-at");
+    job.outputs = is_face_pattern(o.output) ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    refuse_overwriting_inputs(job.outputs, {o.scene});
+    if (o.cubemap_at.empty() && (!o.exclude.empty() || o.face_size))
+        throw UsageError(o.exclude.empty() ? "--size" : "--exclude", "goes with --cubemap-at");
+    if (!o.cubemap_at.empty() && o.face_size < 0)
+        throw UsageError("--size", "must be at least 2");
+    job.cube = !o.cubemap_at.empty();
+    if (job.cube)
+        job.at = parse_vec3(o.cubemap_at, "--cubemap-at", "X,Y,Z");
+    job.scene = load_scene(o.scene);
+    job.aov = parse_word(kAovWords, o.aov, "--aov");
+    if (is_integer_type(job.type) && (job.aov == Aov::Depth || job.aov == Aov::Normal || job.aov == Aov::Uv))
+        throw UsageError("--aov", o.aov + " is data that 8- and 16-bit files would clip; write it to .exr or "
+                                          "a float .tif");
+    return job;
+}
+
+// Every file the scene reads is an input: never overwritten, and what -u
+// and the depfile look at; the provenance covers them and the OCIO config.
+void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, RenderJob& job) {
+    job.deps = scene_files(job.scene);
+    if (config.source() != "built-in")
+        job.deps.push_back(config.source());
+    std::vector<std::string> targets = job.outputs;
+    targets.push_back(o.common.depfile);
+    refuse_overwriting_inputs(targets, job.deps);
+    job.prov = Provenance{"texrender", kVersion, o.canonical(hash_string(config.source() + "\n" + config.cache_id())),
+                          hash_files(job.deps)};
+}
+
+Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig& config, const Log& log) {
+    RenderOptions ro;
+    ro.limits = o.common.limits;
+    ro.aov = job.aov;
+    ro.sampling = parse_word(kSampleModeWords, o.sampling, "--sampling");
+    ro.threads = o.common.threads;
+    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
+    int shown = -1;
+    ro.progress = [&](int done, int rows) {
+        const int tenth = int(10LL * done / rows);
+        if (tenth != shown || Progress::stderr_is_terminal()) {
+            shown = tenth;
+            progress.update("rendering rows", done, rows);
+        }
+    };
+    std::vector<std::string> warnings;
+    RenderStats stats;
+    ro.stats = &stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    Image img = job.cube ? render_cube_faces(job.scene, job.at, o.face_size ? o.face_size : job.scene.image.height,
+                                             o.exclude, config, ro, &warnings)
+                         : render_scene(job.scene, config, ro, &warnings);
+    progress.finish();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& w : warnings)
+        log.warn(w);
+    std::ostringstream s;
+    s << stats.triangles << " triangles, " << stats.fragments << " fragments shaded (" << stats.textured
+      << " textured) in " << std::fixed << std::setprecision(3) << secs
+      << " s (assets, geometry and shading; not the write)";
+    log.info(s.str());
+    return img;
+}
+
+// Writes the image: a picture in 8/16-bit files through the config's
+// default display and view (the built-in config's: sRGB, Standard), linear
+// in float files; AOVs as data, the level AOV as its heat map in 8/16 bits.
+void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, const ColorConfig& config,
+                 const Log& log) {
+    const bool int_type = is_integer_type(job.type);
+    const bool heat = job.aov == Aov::MipLevel && int_type;
+    if (heat)
+        img = miplevel_heatmap(img);
+    const bool data = job.aov != Aov::Beauty && !heat;
+    std::string view_cs = config.default_view_colorspace();
+    if (view_cs.empty())
+        view_cs = config.resolve("sRGB");
+    const std::string cs = data ? "" : int_type ? view_cs : config.linear();
+    OIIO::ParamValueList attrs;
+    job.prov.add_to(attrs);
+    attrs.attribute("texkit:aov", o.aov);
+    attrs.attribute("DateTime", file_datetime(o.scene));  // the same bytes every run
+    if (job.cube) {
+        write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps);
+        log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +
+                 " from " + o.cubemap_at);
+        return;
+    }
+    add_camera_attributes(job.scene.camera, img.width, img.height, attrs);
+    if (job.aov == Aov::Depth)
+        attrs.attribute("textureformat", "Shadow");  // a depth render is a shadow map
+    AtomicFile out(o.output);
+    write_flat(out.temp_path(), o.output, img, config, job.type, cs, data, attrs);
+    commit_with_depfile(out, o.common.depfile, job.deps);
+    log.info(o.output + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) + " " + o.aov);
+}
+
+}  // namespace
+
+void run_texrender(const TexrenderOptions& o, const Log& log) {
+    RenderJob job = check_inputs(o);
+    const ColorConfig config(o.common.colorconfig);
+    add_dependencies(o, config, job);
+    if (skip_when_up_to_date(o.common.update, job.outputs, job.deps, job.prov, o.common.depfile)) {
+        log.info(o.output + ": up to date");
+        return;
+    }
+    write_image(o, job, render(o, job, config, log), config, log);
+}
+
+}  // namespace texkit
