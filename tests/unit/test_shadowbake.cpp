@@ -35,14 +35,6 @@ Scene exercise_12_2() {
     return s;
 }
 
-V4d times(const V4d& p, const Imath::M44d& m) {
-    V4d r(0, 0, 0, 0);
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i)
-            r[j] += p[i] * m[i][j];
-    return r;
-}
-
 Imath::M44d row_matrix(const OIIO::ParamValueList& attrs, const char* name) {
     const float* m = static_cast<const float*>(attrs.find(name)->data());
     Imath::M44d r;
@@ -87,13 +79,13 @@ TEST(Shadowbake, Exercise12_7PixelToShadowMap) {
     const double zc = P[2][2] * -eye_depth + P[2][3], wc = eye_depth;
     const double u = 50.5, v = 50.5;
     const V4d ndc((u / w) * 2 - 1, 1 - (v / h) * 2, zc / wc, 1);
-    const V4d world_h = times(ndc * wc, row_matrix(va, "worldtoscreen").inverse());
+    const V4d world_h = row_times(ndc * wc, row_matrix(va, "worldtoscreen").inverse());
     const V3d world(world_h.x / world_h.w, world_h.y / world_h.w, world_h.z / world_h.w);
     EXPECT_NEAR(world.x, 3.591752, 1e-5);
     EXPECT_NEAR(world.y, 0.408248, 1e-5);
     EXPECT_NEAR(world.z, 1.816497, 1e-5);
-    const V4d ls = times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtoscreen"));
-    const V4d lc = times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtocamera"));
+    const V4d ls = row_times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtoscreen"));
+    const V4d lc = row_times(V4d(world.x, world.y, world.z, 1), row_matrix(la, "worldtocamera"));
     EXPECT_NEAR((ls.x / ls.w + 1) / 2, 0.639208, 1e-5);
     EXPECT_NEAR((ls.y / ls.w + 1) / 2, 0.5, 1e-5);
     EXPECT_NEAR(-lc.z / lc.w, 5.079504, 1e-5);
@@ -134,7 +126,7 @@ TEST(Shadowbake, DirectionalMapFitsTheBounds) {
     double extent = 0;
     for (int i = 0; i < 8; ++i) {
         const V3d p(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
-        const V4d q = times(V4d(p.x, p.y, p.z, 1), ws);
+        const V4d q = row_times(V4d(p.x, p.y, p.z, 1), ws);
         EXPECT_LT(std::abs(q.x / q.w), 1.0);
         EXPECT_LT(std::abs(q.y / q.w), 1.0);
         EXPECT_GT(q.z / q.w, -1.0);
@@ -163,7 +155,7 @@ TEST(Shadowbake, PointLightSixViewsCoverTheSphere) {
         const V3d p = s.lights[0].position + V3d(r * std::cos(phi), r * std::sin(phi), z) * 2.0;
         int seen = 0;
         for (const Imath::M44d& m : screens) {
-            const V4d q = times(V4d(p.x, p.y, p.z, 1), m);
+            const V4d q = row_times(V4d(p.x, p.y, p.z, 1), m);
             seen += q.w > 0 && std::abs(q.x / q.w) <= 1 && std::abs(q.y / q.w) <= 1;
         }
         EXPECT_GE(seen, 1) << "direction " << i;

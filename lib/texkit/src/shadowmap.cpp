@@ -86,15 +86,15 @@ double evsm_visibility(const float m[4], double depth, const EvsmParams& p) {
     return std::clamp((lit - p.bleed) / (1 - p.bleed), 0.0, 1.0);
 }
 
-namespace {
-
-V4d times(const V4d& p, const Imath::M44d& m) {
+V4d row_times(const V4d& p, const Imath::M44d& m) {
     V4d r(0, 0, 0, 0);
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i)
             r[j] += p[i] * m[i][j];
     return r;
 }
+
+namespace {
 
 // A point in one view: screen x, y in [-1, 1] when inside, and its depth.
 struct ViewPoint {
@@ -106,13 +106,13 @@ struct ViewPoint {
 ViewPoint project(const ShadowView& v, const V3d& p) {
     ViewPoint r;
     const V4d ph(p.x, p.y, p.z, 1);
-    r.screen = times(ph, v.to_screen);
+    r.screen = row_times(ph, v.to_screen);
     if (!(r.screen.w > 0))
         return r;
     r.x = r.screen.x / r.screen.w, r.y = r.screen.y / r.screen.w;
     if (r.x < -1 || r.x > 1 || r.y < -1 || r.y > 1)
         return r;
-    const V4d cp = times(ph, v.to_camera);
+    const V4d cp = row_times(ph, v.to_camera);
     r.depth = -cp.z / cp.w;  // depth in front of the light
     r.inside = true;
     return r;
@@ -121,7 +121,7 @@ ViewPoint project(const ShadowView& v, const V3d& p) {
 // The size of one map texel on the receiver: unproject a texel over.
 double texel_on_receiver(const ShadowView& v, const ViewPoint& vp, const V3d& p, int width) {
     const V4d& sp = vp.screen;
-    const V4d w = times(V4d((vp.x + 2.0 / width) * sp.w, vp.y * sp.w, sp.z, sp.w), v.from_screen);
+    const V4d w = row_times(V4d((vp.x + 2.0 / width) * sp.w, vp.y * sp.w, sp.z, sp.w), v.from_screen);
     return (V3d(w.x / w.w, w.y / w.w, w.z / w.w) - p).length();
 }
 
@@ -165,7 +165,7 @@ double depth_visibility(const ShadowView& v, const ViewPoint& vp, const ShadowQu
 double moments_visibility(const ShadowMap& m, const ShadowView& v, const ViewPoint& vp, const ShadowQuery& q) {
     const int w = v.moments[0].width, h = v.moments[0].height;
     auto st = [&](const V3d& p) {
-        const V4d s = times(V4d(p.x, p.y, p.z, 1), v.to_screen);
+        const V4d s = row_times(V4d(p.x, p.y, p.z, 1), v.to_screen);
         return Imath::V2d((s.x / s.w + 1) / 2, (s.y / s.w + 1) / 2);
     };
     const Imath::V2d c((vp.x + 1) / 2, (vp.y + 1) / 2);

@@ -88,6 +88,10 @@ public:
     double visibility(const ShadowQuery& q) const;
 };
 
+// p * M for a row vector p: how the stored worldtocamera and worldtoscreen
+// apply.
+Imath::V4d row_times(const Imath::V4d& p, const Imath::M44d& m);
+
 // Reads a shadow map: a depth map, a moment map (or its MIP pyramid), with
 // one subimage or six; "%" in path names six files, one a cube face.
 // Throws Error(path, ...) for a file that is not one.
