@@ -72,3 +72,60 @@ TEST(EnvSample, HdrValuesSurvive) {
     EXPECT_GT(v, 1.0f);
     EXPECT_LT(v, 5000.0f);
 }
+
+// texel_change is the derivative of the map's own level-0 position (in
+// texels) along a change of direction: a sphere map's s, t times its size,
+// a cube face's position; a lat-long map counts the angle in latitude
+// texels. Checked against central differences of envmap.h's mappings, away
+// from cube edges and the sphere map's rim. The length is what picks the
+// level; a sphere map's rim texels span far more angle than its centre's.
+TEST(EnvSample, TexelChangeIsTheDerivativeOfTheMapPosition) {
+    const EnvironmentMap sphere(Image(256, 256, 1), EnvLayout::Sphere);
+    const EnvironmentMap cube(Image(64, 384, 1), EnvLayout::Cube);
+    const EnvironmentMap ll(Image(256, 128, 1), EnvLayout::LatLong);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> g;
+    int checked_sphere = 0, checked_cube = 0;
+    for (const V3d& dir : directions(500)) {
+        const V3d d = V3d(g(rng), g(rng), g(rng)) * 0.01;
+        const double h = 1e-4;
+        // Sphere map: (s, t) x 256, where the map is not near its rim.
+        if (dir.z > -0.9) {
+            const V2d sd = (sphere_st(dir + d * h) - sphere_st(dir - d * h)) * (256 / (2 * h));
+            const V2d got = sphere.texel_change(dir, d);
+            ASSERT_NEAR(std::hypot(got.x, got.y), std::hypot(sd.x, sd.y), 1e-5 + 1e-5 * std::hypot(sd.x, sd.y))
+                << "sphere " << dir;
+            ++checked_sphere;
+        }
+        // Cube: the face position, where both points are on dir's face.
+        CubeFace f0, f1, f2;
+        V2d p0, p1, p2;
+        cube_face_position(dir, 64, f0, p0);
+        cube_face_position(dir + d * h, 64, f1, p1);
+        cube_face_position(dir - d * h, 64, f2, p2);
+        if (f0 == f1 && f0 == f2) {
+            const V2d cd = (p1 - p2) / (2 * h);
+            const V2d got = cube.texel_change(dir, d);
+            ASSERT_NEAR(std::hypot(got.x, got.y), std::hypot(cd.x, cd.y), 1e-5 + 1e-5 * std::hypot(cd.x, cd.y))
+                << "cube " << dir;
+            ++checked_cube;
+        }
+        // Lat-long: the angle turned over the angle of one latitude texel.
+        const V3d u = dir.normalized(), w = (dir + d * h).normalized(), v = (dir - d * h).normalized();
+        const double angle = std::atan2(w.cross(v).length(), w.dot(v)) / (2 * h);
+        const V2d got = ll.texel_change(dir, d);
+        ASSERT_NEAR(std::hypot(got.x, got.y), angle / ll.texel_angle(), 1e-6) << "lat-long " << u;
+    }
+    EXPECT_GT(checked_sphere, 400);
+    EXPECT_GT(checked_cube, 400);
+    // The same small turn is about three texels at a 256 map's centre (4/256
+    // rad a texel: a turn of 0.05 rad) and fewer toward the rim, where
+    // the map's texels are wider: at 150 degrees from +z, cos 75 = 0.26 times.
+    const double turn = 0.05;
+    const V2d centre = sphere.texel_change(V3d(0, 0, 1), V3d(turn, 0, 0));
+    EXPECT_NEAR(centre.length(), turn / (4.0 / 256), 1e-9);
+    const double th = 150 * M_PI / 180;
+    const V3d rim_dir(std::sin(th), 0, std::cos(th)), radial(std::cos(th), 0, -std::sin(th));
+    EXPECT_NEAR(sphere.texel_change(rim_dir, radial * turn).length(),
+                turn / (4.0 / 256) * std::cos(th / 2), 1e-9);
+}

@@ -137,14 +137,54 @@ void EnvironmentMap::set_sphere_frame(const Imath::V3d& x, const Imath::V3d& y,
 }
 
 double EnvironmentMap::lod_for(double footprint) const {
-    const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
-    const int last = int(levels0.size()) - 1;
     // The level from the footprint in latitude texels (for lat-long maps):
     // toward the poles a footprint covers more longitude texels, but picking
     // the level from those would blur (and bias) along latitude; the
     // caller's sub-texel samples and the levels' own filtering cover the rest.
-    const double texels = footprint / texel_angle_;
+    return lod_for_texels(footprint / texel_angle_);
+}
+
+double EnvironmentMap::lod_for_texels(double texels) const {
+    const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
+    const int last = int(levels0.size()) - 1;
     return std::clamp(std::log2(std::max(texels, 1e-9)), 0.0, double(last));
+}
+
+Imath::V2d EnvironmentMap::texel_change(const Imath::V3d& dir, const Imath::V3d& d) const {
+    using Imath::V3d;
+    if (layout_ == EnvLayout::Sphere) {
+        // s = rx / m + 1/2, t = ry / m + 1/2, m = 2 |r + z| (envmap.h), r the
+        // unit direction in the map's frame.
+        const V3d r0(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_));
+        const V3d d0(d.dot(frame_x_), d.dot(frame_y_), d.dot(frame_z_));
+        const double len = r0.length();
+        const V3d r = r0 / len, dr = (d0 - r * r.dot(d0)) / len;
+        const double q = r.x * r.x + r.y * r.y + (r.z + 1) * (r.z + 1);
+        if (!(q > 0))
+            return {1e30, 1e30};  // straight behind: the whole rim
+        const double m = 2 * std::sqrt(q), dm = 4 * (r.x * dr.x + r.y * dr.y + (r.z + 1) * dr.z) / m;
+        const Image& l0 = latlong_[0];
+        return {(dr.x - r.x * dm / m) / m * l0.width, (dr.y - r.y * dm / m) / m * l0.height};
+    }
+    if (layout_ == EnvLayout::Cube) {
+        // The face's position is the direction's point on the cube, x / |x_k|
+        // (k its longest axis), scaled by (n - 1) / 2 (cube_face_position).
+        const int k = std::abs(dir.x) >= std::abs(dir.y) && std::abs(dir.x) >= std::abs(dir.z) ? 0
+                      : std::abs(dir.y) >= std::abs(dir.z)                                   ? 1
+                                                                                             : 2;
+        const double m = dir[k];
+        if (m == 0)
+            return {0, 0};
+        const V3d dx = (d * m - dir * d[k]) / (m * m);
+        const double scale = (faces_[0][0].width - 1) / 2.0;
+        return {dx[(k + 1) % 3] * scale, dx[(k + 2) % 3] * scale};
+    }
+    // Lat-long: the angle, across dir, over one texel of latitude.
+    const double len = dir.length();
+    const V3d u = dir / len, du = (d - u * u.dot(d)) / len;
+    const V3d a = std::abs(u.x) < 0.6 ? V3d(1, 0, 0) : V3d(0, 1, 0);
+    const V3d e1 = (a - u * u.dot(a)).normalized(), e2 = u.cross(e1);
+    return {du.dot(e1) / texel_angle_, du.dot(e2) / texel_angle_};
 }
 
 void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {

@@ -48,6 +48,20 @@ public:
     double lod_for(double footprint) const;
     void lookup_lod(const Imath::V3d& dir, double lod, float* out) const;
 
+    // Footprints in the map's own texels, for callers that know how a
+    // direction changes across their pixel (texrender's reflections): the
+    // change of dir's level-0 position that a change d of dir makes, to
+    // first order, in texels along two axes of the map (a sphere map's s
+    // and t, a cube face's two axes; a lat-long map counts latitude texels,
+    // as lod_for does: the angle over texel_angle(), along two axes
+    // across dir). A sphere map's texels span ever larger angles toward its
+    // rim (radially 1 / cos(theta/2) times the centre's, theta the angle
+    // from +z) and a cube face's ever smaller ones toward its corners, so an
+    // angle alone picks the wrong level. Then the level (fractional) for a
+    // footprint of that many texels.
+    Imath::V2d texel_change(const Imath::V3d& dir, const Imath::V3d& d) const;
+    double lod_for_texels(double texels) const;
+
 private:
     EnvLayout layout_;
     int nchannels_ = 0;
