@@ -1,0 +1,46 @@
+# texrender's mirror-sphere reflections against the supersampled truth
+# (tests/reference/reflection_truth.h: 16 x 16 exact reflection rays a pixel,
+# each looked up bilinearly in level 0 of the same map), beside llvmpipe's
+# (GL_SPHERE_MAP, GL_REFLECTION_MAP through tests/reference/glref.cpp):
+# texrender's RMS error is at most llvmpipe's over the disc (the pixels
+# wholly inside the silhouette) and over its rim band (the outer 10% of the
+# radius), for a sphere map and for a cube map of a soft checker environment
+# made with spheremap. (tests/unit/test_shading.cpp holds texrender to
+# llvmpipe's figures on an environment of its own, without OpenGL.)
+source "$TEXKIT_CLI_LIB"
+glref=${TEXKIT_GLREF:?}
+truth=$(dirname "$glref")/texkit_reflection_truth  # built beside it
+[ -x "$truth" ] || fail "no $truth"
+# A 32 x 16 checker in latitude and longitude, softened, in [0, 1] (GL's
+# 8-bit textures clamp).
+oiiotool --pattern checker:width=32:height=32:color1=0.9,0.65,0.2:color2=0.1,0.25,0.5 1024x512 3 \
+  --blur 9x9 -d float -o checker.exr
+spheremap checker.exr -o env_sphere.exr --size 256
+spheremap checker.exr -o env_cube.exr --layout cube --size 128
+for env in env_sphere env_cube; do
+  cat >"mirror_$env.json" <<JSON
+{
+  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+  "image": {"width": 200, "height": 200},
+  "objects": [{"type": "sphere", "scale": [2, 2, 2], "segments": 128,
+               "material": {"environment": "$env.exr", "shading": "phong"}}]
+}
+JSON
+  "$glref" "mirror_$env.json" "gl_$env.exr" || fail "glref $env"
+  texrender "mirror_$env.json" -o "tr_$env.exr" -d float
+  "$truth" "mirror_$env.json" "truth_$env.exr" "tr_$env.exr" "gl_$env.exr" >"rms_$env.txt" ||
+    fail "texkit_reflection_truth $env"
+  cat "rms_$env.txt"
+  # IMAGE disc_rms D rim_rms R disc_pixels N rim_pixels M
+  read -r _ _ tr_disc _ tr_rim _ disc_pixels _ rim_pixels < <(grep "^tr_" "rms_$env.txt")
+  read -r _ _ gl_disc _ gl_rim _ _ _ _ < <(grep "^gl_" "rms_$env.txt")
+  [ "$disc_pixels" -gt 20000 ] && [ "$rim_pixels" -gt 1000 ] ||
+    fail "$env: only $disc_pixels disc and $rim_pixels rim pixels"
+  awk -v t="$tr_disc" -v g="$gl_disc" 'BEGIN {exit !(t <= g)}' ||
+    fail "$env: texrender's disc RMS $tr_disc is above llvmpipe's $gl_disc"
+  awk -v t="$tr_rim" -v g="$gl_rim" 'BEGIN {exit !(t <= g)}' ||
+    fail "$env: texrender's rim RMS $tr_rim is above llvmpipe's $gl_rim"
+  # The truth is not texrender's own image: the comparison could fail.
+  awk -v t="$tr_disc" 'BEGIN {exit !(t > 0)}' || fail "$env: texrender's image is the truth"
+done
+exit 0
