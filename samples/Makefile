@@ -96,7 +96,7 @@ $(OUT)/ex12_2_spot.exr: exercise_12_2.json
 $(OUT)/ex12_2_floor_shadow.exr: exercise_12_2.json
 	$(SHADOWBAKE) $< --light spot --bake-object floor -o $@ --size 1024 --light-radius 0.15 -u --depfile $@.d
 $(OUT)/ex12_2_floor_shadow.tx: $(OUT)/ex12_2_floor_shadow.exr
-	$(MIPGEN) $< -o $@ --data -u --depfile $@.d
+	$(MIPGEN) $< -o $@ --data --wrap clamp --filter box -u --depfile $@.d
 $(OUT)/ex12_2.png: exercise_12_2.json $(OUT)/ex12_2_spot.exr
 	$(TEXRENDER) $< -o $@ -u --depfile $@.d
 $(OUT)/ex12_2_baked.png: exercise_12_2_baked.json $(OUT)/ex12_2_spot.exr $(OUT)/ex12_2_floor_shadow.tx

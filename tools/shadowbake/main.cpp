@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     app.add_option("--light", o.light, "The light: its name, or its index in lights (from 0)")->required();
     app.add_option("-o,--output", o.output,
                    "File to write: .exr or .tif (a shadow texture also .png); a point light's map in one "
-                   "file as six subimages, or in six files when OUTPUT has a %")
+                   ".exr as six subimages, or in six files when OUTPUT has a %")
         ->required();
     app.add_option("--size", o.size, "The map's side, or the shadow texture's, in texels (default 1024)")
         ->check(CLI::Range(2, 65536));

@@ -34,9 +34,32 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
         a.texture = texture(m.texture, false);
         a.bump = texture(!m.normal_map.empty() ? m.normal_map : m.bump_slopes, true);
         a.environment = environment(m.environment);
-        a.shadow_texture = texture(m.shadow_texture, true);
+        a.shadow_texture = shadow_texture(o);
         materials_.push_back(a);
     }
+}
+
+// A material's shadow texture: one channel of visibility, not a depth map;
+// a warning when it was baked for another light or object.
+const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
+    const SceneMaterial& m = o.material;
+    if (m.shadow_texture.empty())
+        return nullptr;
+    const Texture* t = texture(m.shadow_texture, true);
+    const OIIO::ImageSpec spec = read_spec(m.shadow_texture);
+    if (spec.get_string_attribute("textureformat") == "Shadow" || t->levels[0].nchannels != 1)
+        throw Error(scene_.path, m.shadow_texture_path + ": '" + m.shadow_texture +
+                                     "' is not a shadow texture (one channel of the light's fraction, from "
+                                     "shadowbake --bake-object): a depth map is a light's \"shadow\"");
+    const SceneLight& l = scene_.lights[size_t(m.shadow_light)];
+    const std::string made_for = spec.get_string_attribute("texkit:light");
+    const std::string label = l.name.empty() ? std::to_string(m.shadow_light) : l.name;
+    if (!made_for.empty() && made_for != label)
+        warnings_.push_back(m.shadow_texture + ": baked for light '" + made_for + "', used for '" + label + "'");
+    const std::string object = spec.get_string_attribute("texkit:object");
+    if (!object.empty() && !o.name.empty() && object != o.name)
+        warnings_.push_back(m.shadow_texture + ": baked for object '" + object + "', used on '" + o.name + "'");
+    return t;
 }
 
 // Where the scene names an asset (for messages): the JSON path.

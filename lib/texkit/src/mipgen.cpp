@@ -236,6 +236,16 @@ MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
     MipgenSource src;
+    int subimages = 1;
+    try {
+        subimages = count_subimages(o.input);
+    } catch (const Error&) {
+        // the read below says what is wrong with the file
+    }
+    if (subimages > 1)
+        log.warn(o.input + ": holds " + std::to_string(subimages) +
+                 " subimages (a point light's shadow map?); only the first is pyramided: write six % files "
+                 "and pyramid each");
     progress.update("reading", 0, 1);
     // Level 0 stays in the file's own 8/16-bit codes when nothing has to
     // change it (no resize, no renormalising): a quarter of the memory of
@@ -389,7 +399,7 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     // A shadow map's camera and kind travel with its pyramid: texrender
     // looks EVSM moment maps up through it (shadowmap.h).
     const OIIO::ImageSpec in = read_spec(o.input);
-    for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light"})
+    for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light", "texkit:object"})
         if (const OIIO::ParamValue* p = in.find_attribute(name))
             wo.attributes.attribute(name, p->type(), p->data());
     prov.add_to(wo.attributes);

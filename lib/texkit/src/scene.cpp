@@ -561,8 +561,13 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
             const std::string sh = l.string("shadow", "");
             if (!sh.empty()) {
                 L.shadow = sh[0] == '/' ? sh : dir + sh;
-                if (opts.require_assets && !file_exists(L.shadow))
-                    l.fail("no such file '" + L.shadow + "'", "shadow");
+                // A point light's map may be six files named by a %.
+                const std::vector<std::string> files =
+                    is_face_pattern(L.shadow) ? cube_face_files(L.shadow) : std::vector<std::string>{L.shadow};
+                for (const std::string& f : files)
+                    if (opts.require_assets && !file_exists(f))
+                        l.fail("no such file '" + f + "'" + (f == L.shadow ? "" : " (a face of '" + L.shadow + "')"),
+                               "shadow");
             }
             L.shadow_bias = l.number("shadow_bias", L.shadow_bias, 0, 1e12);
             L.shadow_softness = l.number("shadow_softness", L.shadow_softness, 0, 64);
@@ -611,7 +616,11 @@ std::vector<std::string> scene_files(const Scene& scene) {
             add(o.material.environment);
     }
     for (const SceneLight& l : scene.lights)
-        add(l.shadow);
+        if (is_face_pattern(l.shadow))
+            for (const auto& f : cube_face_files(l.shadow))
+                add(f);
+        else
+            add(l.shadow);
     for (const std::string& f : scene.mtl_files)
         add(f);
     return files;

@@ -150,7 +150,7 @@ std::vector<SceneCamera> point_cameras(const SceneLight& l, const Imath::Box3d& 
 
 std::vector<SceneCamera> light_cameras(const SceneLight& light, const Imath::Box3d& casters, int size) {
     if (casters.isEmpty())
-        throw Error("", "no object casts shadows (casts_shadows is false for all)");
+        throw Error("", "no object casts shadows (the scene has none, or casts_shadows is false for all)");
     switch (light.kind) {
     case SceneLight::Kind::Spot: return {spot_camera(light, casters)};
     case SceneLight::Kind::Directional: return {directional_camera(light, casters, size)};
@@ -413,20 +413,36 @@ Imath::Box3d parse_box(const std::string& text) {
 
 void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
     const bool bake = !o.bake_object.empty();
+    const char* kinds[] = {"a point", "a directional", "a spot"};
+    const std::string kind = kinds[int(light.kind)];
     if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
-        throw UsageError("--box", "fits a directional light's map; this light is not directional");
+        throw UsageError("--box", "fits a directional light's map; '" + o.light + "' is " + kind + " light");
     if (bake && o.kind == ShadowKind::Moments)
         throw UsageError("--kind", "moments make a shadow map; --bake-object makes a shadow texture");
-    if (!bake && (o.light_radius > 0 || o.padding != 4 || o.softness != 1 || o.bias >= 0))
-        throw UsageError(o.light_radius > 0 ? "--light-radius"
-                         : o.padding != 4   ? "--padding"
-                         : o.bias >= 0      ? "--bias"
-                                            : "--softness",
-                         "goes with --bake-object (a map's softness and bias are its light's shadow_softness "
-                         "and shadow_bias)");
+    const char* bake_only = o.light_radius > 0 ? "--light-radius"
+                            : o.padding != 4   ? "--padding"
+                            : o.bias >= 0      ? "--bias"
+                            : o.softness != 1  ? "--softness"
+                            : o.map_size != 2048 ? "--map-size"
+                            : o.light_samples != 16 ? "--light-samples"
+                                                    : nullptr;
+    if (!bake && bake_only)
+        throw UsageError(bake_only, "goes with --bake-object (a map's own softness and bias are its light's "
+                                    "shadow_softness and shadow_bias in the scene)");
+    if (bake && o.light_samples != 16 && o.light_radius <= 0)
+        throw UsageError("--light-samples", "goes with --light-radius (a point light needs one map)");
     const bool pattern = is_face_pattern(o.output);
     if (pattern && (bake || light.kind != SceneLight::Kind::Point))
-        throw UsageError("-o", "a % pattern names six cube-face maps: a point light's shadow map");
+        throw UsageError("-o", "a % pattern names six cube-face maps, a point light's; '" + o.light + "' is " +
+                                   kind + " light (" + (bake ? "a shadow texture" : "its map") +
+                                   " is one file: drop the %)");
+    if (!bake && !pattern && light.kind == SceneLight::Kind::Point && !has_extension(o.output, {"exr"}))
+        throw UsageError("-o", "a point light's six views go in one .exr (TIFF readers take subimages for MIP "
+                                "levels), or in six files named by a %");
+    if (!bake && light.kind == SceneLight::Kind::Spot && (light.cone < 1 || light.cone > 80))
+        throw UsageError("--light", "'" + o.light + "' is a spot light of cone " + std::to_string(int(light.cone)) +
+                                        " degrees: its map covers 2 x cone, so it takes cones of 1 to 80 "
+                                        "(a wider light wants a point light's six faces)");
 }
 
 std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
@@ -456,7 +472,8 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
                                                   has_extension(o.output, {"png"}) ? "uint8"
                                               : o.datatype.empty() ? "float" : o.datatype);
     if (o.bake_object.empty() && is_integer_type(job.type))
-        throw UsageError("-d", "a shadow map holds depths: write half or float (.exr or .tif)");
+        throw UsageError(o.datatype.empty() ? "-o" : "-d", "a shadow map holds depths: write half or float "
+                                                           "(.exr or .tif)");
     {
         // The images against the limits, before any work: the maps' depths
         // (and moments), or the texture's texels with their coverage.
@@ -466,10 +483,14 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
         const int64_t bytes = o.bake_object.empty() ? int64_t(o.size) * o.size * views * 20
                                                     : int64_t(o.map_size) * o.map_size * views * 8 +
                                                           int64_t(o.size) * o.size * 48;
-        if (side > o.common.limits.max_side || bytes > o.common.limits.max_bytes)
+        if (side > o.common.limits.max_side)
+            throw UsageError(o.size == side ? "--size" : "--map-size",
+                             std::to_string(side) + " texels a side is over --max-side " +
+                                 std::to_string(o.common.limits.max_side));
+        if (bytes > o.common.limits.max_bytes)
             throw UsageError(o.size == side ? "--size" : "--map-size",
                              std::to_string(side) + " texels a side need " + std::to_string(bytes >> 20) +
-                                 " MiB: over the --max-side or --max-gib limit");
+                                 " MiB while baking (depths, moments and coverage), over --max-gib");
     }
     if (!o.bake_object.empty())
         job.objects = objects_named(job.scene, o.bake_object);
@@ -607,6 +628,8 @@ ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
     OIIO::ParamValueList attrs = base_attributes(job);
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("texkit:object", o.bake_object);
+    const bool round = job.scene.objects[job.objects[0]].kind == SceneObject::Kind::Sphere;
+    attrs.attribute("wrapmodes", round ? "periodic,clamp" : "clamp,clamp");  // a sphere's s goes round
     AtomicFile out(o.output);
     write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs);
     commit_with_depfile(out, o.common.depfile, job.deps);

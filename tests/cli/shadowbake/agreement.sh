@@ -24,7 +24,7 @@ sed 's/"shadow": "spot.exr"//; s/, *}\]/}]/' ex.json >bake.json
 sed 's/"cone": 60,/"cone": 60/' bake.json >bake2.json && mv bake2.json bake.json
 shadowbake bake.json --light spot -o spot.exr --size 2048
 shadowbake bake.json --light spot --bake-object floor -o floor_sh.exr --size 1024 --map-size 2048 --softness 0
-mipgen floor_sh.exr -o floor_sh.tx --data
+mipgen floor_sh.exr -o floor_sh.tx --data --wrap clamp --filter box
 sed 's/"material": {"diffuse": 0.8, "shading": "phong"}/"material": {"diffuse": 0.8, "shading": "phong", "shadow_texture": "floor_sh.tx", "shadow_light": "spot"}/' ex.json >baked.json
 grep -q shadow_texture baked.json || fail "sed did not add the shadow texture"
 texrender ex.json -o live.exr -d float
@@ -50,7 +50,7 @@ JSON
 sed 's/"shadow": "sun.exr",//' seam.json >seam_bake.json
 shadowbake seam_bake.json --light sun -o sun.exr --size 2048
 shadowbake seam_bake.json --light sun --bake-object ball -o ball_sh.exr --size 1024 --map-size 2048 --softness 1.5
-mipgen ball_sh.exr -o ball_sh.tx --data --swrap periodic --twrap clamp
+mipgen ball_sh.exr -o ball_sh.tx --data --filter box --swrap periodic --twrap clamp
 sed 's/"material": {"diffuse": 0.9, "shading": "phong"}/"material": {"diffuse": 0.9, "shading": "phong", "shadow_texture": "ball_sh.tx", "shadow_light": "sun"}/' seam.json >seam_baked.json
 texrender seam.json -o seam_live.exr -d float
 texrender seam_baked.json -o seam_baked.exr -d float

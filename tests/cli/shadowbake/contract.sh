@@ -33,6 +33,13 @@ expect_usage_error shadowbake scene.json --light key -o out.exr --box -1,-1,-1,1
 expect_usage_error shadowbake scene.json --light sun -o out.exr --light-radius 1
 expect_usage_error shadowbake scene.json --light sun -o out.exr --softness 3
 expect_usage_error shadowbake scene.json --light sun -o out.exr --bias 0.1
+expect_usage_error shadowbake scene.json --light sun -o out.exr --map-size 512
+expect_usage_error shadowbake scene.json --light sun --bake-object floor -o out.exr --light-samples 4
+expect_usage_error shadowbake scene.json --light bulb -o out.tif
+grep -q "six files named by a %" err.txt || fail "a point light's .tif is not explained"
+sed 's/"cone": 40/"cone": 85/' scene.json >wide.json
+expect_usage_error shadowbake wide.json --light key -o out.exr
+grep -q "point light" err.txt || fail "a too-wide spot does not point to a point light"
 expect_usage_error shadowbake scene.json --light sun -o out.exr --bake-object floor --kind moments
 expect_usage_error shadowbake scene.json --light sun -o out.exr --bake-object wall
 grep -q "no object is named 'wall'" err.txt || fail "an unknown object is not named"

@@ -45,6 +45,17 @@ JSON
   awk -v v="$corner" 'BEGIN {exit !(v > 0.3)}' || fail "the $name wall's corner is $corner, not lit"
 done
 echo "six walls: shadowed at their centres, lit at their corners"
+# The same six faces as six % files shadow the same.
+shadowbake room.json --light bulb -o 'bulb_%.exr' --size 256
+sed 's/"shadow": "bulb.exr"/"shadow": "bulb_%.exr"/' "view+x.json" >pattern.json
+texrender pattern.json -o wall_pattern.exr -d float
+idiff -fail 0 -failpercent 0 "wall+x.exr" wall_pattern.exr >/dev/null || fail "six % files shadow differently from six subimages"
+# A depth map is a light's shadow, not a material's shadow texture.
+sed 's/"objects": \[{"type": "plane", "scale": \[4, 1, 4\], "translate": \[0, -2, 0\]}/"objects": [{"type": "plane", "scale": [4, 1, 4], "translate": [0, -2, 0], "material": {"shadow_texture": "bulb.exr", "shadow_light": "bulb"}}/' "view+x.json" >wrong.json
+grep -q shadow_texture wrong.json || fail "sed did not add the shadow texture"
+expect_exit 1 texrender wrong.json -o wrong.exr
+expect_one_line_error texrender "not a shadow texture"
+expect_no_file wrong.exr
 
 # No acne: the floor under a sun 70 degrees from the vertical is lit as it
 # is without the map, wherever the box's shadow is not; and the box's
@@ -77,7 +88,7 @@ awk -v v="$v" 'BEGIN {exit !(v > 0.3)}' || fail "the floor at x = 1.85 is $v, no
 # Moments: the same shadow from an EVSM map pyramided by mipgen.
 shadowbake open.json --light sun --kind moments -o sun_m.exr --size 1024
 iinfo -v sun_m.exr | grep -q 'texkit:shadow: "evsm near=' || fail "no texkit:shadow on the moment map"
-mipgen sun_m.exr -o sun_m.tx --data --filter box
+mipgen sun_m.exr -o sun_m.tx --data --wrap clamp --filter box
 iinfo -v sun_m.tx | grep -q 'texkit:shadow=evsm near=' || fail "mipgen dropped texkit:shadow (TIFF: in ImageDescription)"
 iinfo -v sun_m.tx | grep -qi 'worldtoscreen' || fail "mipgen dropped worldtoscreen"
 sed 's/"shadow": "sun.exr"/"shadow": "sun_m.tx"/' sun.json >moments.json

@@ -65,6 +65,7 @@ public:
 private:
     const Texture* texture(const std::string& path, bool data);
     const Environment* environment(const std::string& path);
+    const Texture* shadow_texture(const SceneObject& o);
     std::string json_path(const std::string& file) const;
 
     const Scene& scene_;
