@@ -7,3 +7,10 @@ add_executable(texkit_bench_envfloor envfloor.cpp)
 target_link_libraries(texkit_bench_envfloor PRIVATE OpenImageIO::OpenImageIO)
 texkit_target_settings(texkit_bench_envfloor)
 set_target_properties(texkit_bench_envfloor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# shadowbake's GL side: a depth-only shadow map on llvmpipe (OSMesa), as
+# tests/reference's texkit_glref finds and links it.
+pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
+add_executable(texkit_bench_gldepth gldepth.cpp)
+target_link_libraries(texkit_bench_gldepth PRIVATE texkit::texkit PkgConfig::OSMESA_BENCH)
+texkit_target_settings(texkit_bench_gldepth)
+set_target_properties(texkit_bench_gldepth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
