@@ -4,6 +4,8 @@
 #include "texkit/cli.h"
 #include "texkit/shadowbake.h"
 
+#include <cstdio>
+
 int main(int argc, char** argv) {
     using namespace texkit;
     ShadowbakeOptions o;
@@ -66,6 +68,24 @@ int main(int argc, char** argv) {
         o.kind = parse_word(kShadowKindWords, kind, "--kind");
         const Log log("shadowbake", o.common.quiet, o.common.verbose);
         const ShadowbakeResult r = run_shadowbake(o, log);
+        if (!r.skipped) {
+            // Where the time went (texrender -v prints the same kind of line).
+            char buf[512];
+            std::snprintf(buf, sizeof buf, "read %.3f s (the scene and its OBJ files), bounds and hash %.3f s",
+                          r.read_seconds, r.prepare_seconds);
+            log.info(buf);
+            std::snprintf(buf, sizeof buf,
+                          "%lld triangles, %lld fragments in %.3f s (geometry %.3f s, raster %.3f s)",
+                          r.stats.triangles, r.stats.fragments, r.render_seconds, r.stats.geometry_seconds,
+                          r.stats.raster_seconds);
+            log.info(buf);
+            if (!o.bake_object.empty()) {
+                std::snprintf(buf, sizeof buf, "texels baked in %.3f s", r.bake_seconds);
+                log.info(buf);
+            }
+            std::snprintf(buf, sizeof buf, "written in %.3f s", r.write_seconds);
+            log.info(buf);
+        }
         if (r.skipped)
             log.info(o.output + ": up to date");
         else if (!o.bake_object.empty())

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -124,6 +125,7 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,
                    const std::function<bool(const SceneObject&)>& include, const RenderOptions& opts) {
+    const auto t0 = std::chrono::steady_clock::now();
     const Camera cam(camera, width, height);
     std::vector<DepthTriangle> tris;
     const size_t n = count_triangles(sc);
@@ -135,6 +137,7 @@ Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int he
             tris.push_back({p.setup, {float(p.v[0]->eye_depth), float(p.v[1]->eye_depth), float(p.v[2]->eye_depth)}});
     });
     const Bins bins = bin_triangles(tris.size(), height, [&](size_t i) -> const TriangleSetup& { return tris[i].setup; });
+    const auto t1 = std::chrono::steady_clock::now();
     SampleBuffer buf(width, height, Aov::Depth, Imath::V3f(0, 0, 0));
     BandReport report(opts, height, 1);
     draw_bins(tris, bins, buf, report, [&](const DepthTriangle& d, int x, int y, const double* l, FragmentCounts& c) {
@@ -144,6 +147,11 @@ Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int he
         ++c.fragments;
     });
     report.add_to_stats(tris.size());
+    if (opts.stats) {
+        const auto t2 = std::chrono::steady_clock::now();
+        opts.stats->geometry_seconds += std::chrono::duration<double>(t1 - t0).count();
+        opts.stats->raster_seconds += std::chrono::duration<double>(t2 - t1).count();
+    }
     return std::move(buf.samples);
 }
 

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -441,8 +442,15 @@ std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
     return found;
 }
 
-BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r) {
+    auto t0 = std::chrono::steady_clock::now();
     BakeJob job{o, log, load_scene(o.scene), 0, {}, {}, {}, {}, {}, OIIO::TypeFloat};
+    r.read_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     job.light = find_scene_light(job.scene, o.light);
     check_options(o, job.scene.lights[job.light]);
     check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
@@ -476,6 +484,7 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log) {
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, job.deps);
     job.prov = Provenance{"shadowbake", kVersion, o.canonical(), hash_files(job.deps)};
+    r.prepare_seconds = seconds_since(t0);
     return job;
 }
 
@@ -501,7 +510,7 @@ OIIO::ParamValueList base_attributes(const BakeJob& job) {
 }
 
 // The light's map (depth or moments), one file or six.
-void write_map(const BakeJob& job, Progress& progress) {
+void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     const ShadowbakeOptions& o = job.o;
     const SceneLight& light = job.scene.lights[job.light];
     std::vector<SceneCamera> cams;
@@ -511,6 +520,8 @@ void write_map(const BakeJob& job, Progress& progress) {
         throw Error(o.scene, "light '" + light_label(job) + "': " + e.message());
     }
     RenderOptions ro = render_options(o);
+    ro.stats = &r.stats;
+    auto t0 = std::chrono::steady_clock::now();
     int view = 0;
     ro.progress = [&](int done, int total) {
         progress.update("rendering view " + std::to_string(view + 1), done, total);
@@ -538,6 +549,8 @@ void write_map(const BakeJob& job, Progress& progress) {
         ++view;
     }
     progress.finish();
+    r.render_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     std::vector<std::unique_ptr<AtomicFile>> files;
     std::vector<AtomicFile*> ptrs;
     for (size_t i = 0; i < job.outputs.size(); ++i) {
@@ -550,11 +563,12 @@ void write_map(const BakeJob& job, Progress& progress) {
         write_data_subimages(files.back()->temp_path(), job.outputs[i], mine, mine_attrs, job.type);
     }
     commit_with_depfile(ptrs, o.common.depfile, job.deps);
+    r.write_seconds = seconds_since(t0);
 }
 
 // The object's shadow texture: the maps of the light (or of its points),
 // then the texels.
-ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
+void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     const ShadowbakeOptions& o = job.o;
     const SceneLight& light = job.scene.lights[job.light];
     Imath::Box3d target;
@@ -567,6 +581,8 @@ ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
     const std::vector<SceneLight> points = area_light_points(light, o.light_radius, o.light_samples, target.center());
     std::vector<ShadowMap> maps;
     RenderOptions ro = render_options(o);
+    ro.stats = &r.stats;
+    auto t0 = std::chrono::steady_clock::now();
     for (size_t k = 0; k < points.size(); ++k) {
         ro.progress = [&](int done, int total) {
             progress.update("rendering map " + std::to_string(k + 1) + "/" + std::to_string(points.size()), done, total);
@@ -579,6 +595,8 @@ ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
             throw Error(o.scene, "light '" + light_label(job) + "': " + e.message());
         }
     }
+    r.render_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     BakeOptions bo;
     bo.width = bo.height = o.size;
     bo.softness = o.softness;
@@ -588,6 +606,7 @@ ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
     bo.progress = [&](int done, int total) { progress.update("baking texel rows", done, total); };
     const ShadowTexture tex = bake_shadow_texture(job.scene, job.objects, light, maps, bo);
     progress.finish();
+    r.bake_seconds = seconds_since(t0);
     if (tex.covered == 0)
         throw Error(o.scene, "object '" + o.bake_object + "': its texture coordinates cover no texel of [0,1]^2");
     if (tex.overlapping > 0) {
@@ -596,31 +615,33 @@ ShadowbakeResult write_texture(const BakeJob& job, Progress& progress) {
         job.log.warn(o.scene + ": object '" + o.bake_object + "': its texture coordinates overlap (" + buf +
                      " lie in more than one triangle): those texels hold one triangle's shadow");
     }
+    t0 = std::chrono::steady_clock::now();
     OIIO::ParamValueList attrs = base_attributes(job);
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("texkit:object", o.bake_object);
     AtomicFile out(o.output);
     write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs);
     commit_with_depfile(out, o.common.depfile, job.deps);
-    ShadowbakeResult r;
+    r.write_seconds = seconds_since(t0);
     r.covered = tex.covered;
     r.overlapping = tex.overlapping;
-    return r;
 }
 
 }  // namespace
 
 ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
-    const BakeJob job = prepare(o, log);
     ShadowbakeResult r;
+    const BakeJob job = prepare(o, log, r);
     if (skip_when_up_to_date(o.common.update, job.outputs, job.deps, job.prov, o.common.depfile)) {
         r.skipped = true;
         return r;
     }
     Progress progress("shadowbake", o.common.progress || Progress::stderr_is_terminal());
-    if (!o.bake_object.empty())
-        return write_texture(job, progress);
-    write_map(job, progress);
+    if (!o.bake_object.empty()) {
+        write_texture(job, progress, r);
+        return r;
+    }
+    write_map(job, progress, r);
     r.views = job.scene.lights[job.light].kind == SceneLight::Kind::Point ? 6 : 1;
     return r;
 }

@@ -33,6 +33,9 @@ struct RenderStats {
     long long triangles = 0;  // drawn (after clipping), all views
     long long fragments = 0;  // shaded (passed the depth test)
     long long textured = 0;   // of those, with a texture lookup
+    // render_depth's two phases, in seconds: geometry (meshes, transforms,
+    // clipping, set-up and binning) and rasterisation (coverage, depth).
+    double geometry_seconds = 0, raster_seconds = 0;
 };
 
 struct RenderOptions {

@@ -106,6 +106,13 @@ struct ShadowbakeResult {
     bool skipped = false;
     int views = 0;
     double covered = 0, overlapping = 0;
+    // What the run did and how long its phases took, in seconds (for -v and
+    // the benchmarks): the scene with its OBJ files, then the casters'
+    // bounds and the inputs' provenance hash, the maps (stats has their
+    // triangles, fragments, geometry and raster times), the shadow
+    // texture's texels, and the write.
+    RenderStats stats;
+    double read_seconds = 0, prepare_seconds = 0, render_seconds = 0, bake_seconds = 0, write_seconds = 0;
 };
 ShadowbakeResult run_shadowbake(const ShadowbakeOptions& opts, const Log& log);
 
