@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <utility>
+#include <vector>
 
 using namespace texkit;
 
@@ -165,4 +168,61 @@ TEST(Raster, PerspectiveInterpolationAndDerivatives) {
         ++checked;
     });
     EXPECT_GT(checked, 5);
+}
+
+// The stepped 64-bit edge functions visit exactly the pixels that the exact
+// edge_value test (128 bits, per pixel) admits, in the same order, with the
+// same barycentrics; on random triangles with vertices on the sub-pixel
+// grid and on pixel centres (ties everywhere), of both windings, and on
+// guard-band triangles too large for 64 bits. rasterize_rows of a band is
+// band_part's rasterize.
+TEST(Raster, SteppedEdgesMatchTheExactTest) {
+    const int w = 40, h = 30;
+    uint64_t state = 12345;
+    auto next = [&](double lo, double hi, double grid) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double u = double(state >> 11) / double(1ULL << 53);
+        return std::round((lo + u * (hi - lo)) / grid) * grid;
+    };
+    auto exact = [](const TriangleSetup& t) {
+        std::vector<std::pair<int, int>> p;
+        if (t.empty)
+            return p;
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x) {
+                bool in = true;
+                for (int k = 0; k < 3 && in; ++k) {
+                    const __int128 e = edge_value(t, k, (2LL * x + 1) * 128, (2LL * y + 1) * 128);
+                    in = e > 0 || (e == 0 && t.inclusive[size_t(k)]);
+                }
+                if (in)
+                    p.push_back({x, y});
+            }
+        return p;
+    };
+    int fast = 0, wide = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const double grid = i % 3 == 0 ? 0.5 : 1.0 / 256;  // i % 3 == 0: corners and centres
+        const double span = i % 20 == 0 ? 3e7 : 60;        // now and then past 64-bit reach
+        ScreenVertex v[3];
+        for (auto& p : v)
+            p = {next(-span / 4, span, grid), next(-span / 4, span, grid), 0.5, 1};
+        const TriangleSetup t = setup_triangle(v[0], v[1], v[2], w, h);
+        (fits_64bit_edges(t) ? fast : wide) += !t.empty;
+        std::vector<std::pair<int, int>> got;
+        rasterize(t, [&](int x, int y, const double* l) {
+            got.push_back({x, y});
+            for (int k = 0; k < 3; ++k)
+                ASSERT_EQ(l[k], t.a[size_t(k)] * (x + 0.5) + t.b[size_t(k)] * (y + 0.5) + t.c[size_t(k)]);
+        });
+        ASSERT_EQ(got, exact(t)) << "triangle " << i;
+        for (int y0 = 0; y0 < h; y0 += 16) {
+            std::vector<std::pair<int, int>> rows, part;
+            rasterize_rows(t, y0, y0 + 15, [&](int x, int y, const double*) { rows.push_back({x, y}); });
+            rasterize(band_part(t, y0, y0 + 15), [&](int x, int y, const double*) { part.push_back({x, y}); });
+            ASSERT_EQ(rows, part) << "triangle " << i << ", band from row " << y0;
+        }
+    }
+    EXPECT_GT(fast, 1000);
+    EXPECT_GT(wide, 20);
 }

@@ -62,7 +62,9 @@ Mesh make_mesh(const SceneObject& o) {
         break;
     }
     case SceneObject::Kind::Obj:  // read into Triangles by the scene reader
-    case SceneObject::Kind::Triangles:
+    case SceneObject::Kind::Triangles: {
+        const size_t count = o.positions.size() / 3 * 3;
+        m.p.reserve(count), m.n.reserve(count), m.stq.reserve(count), m.tri.reserve(count);
         for (size_t k = 0; k + 2 < o.positions.size(); k += 3) {
             const V3d a = o.positions[k], b = o.positions[k + 1], c = o.positions[k + 2];
             V3d nn = (b - a).cross(c - a);
@@ -76,7 +78,25 @@ Mesh make_mesh(const SceneObject& o) {
         }
         break;
     }
+    }
     return m;
+}
+
+Imath::Box3d world_bounds(const SceneObject& o) {
+    Imath::Box3d box;
+    auto add = [&](const V3d& p) {
+        V3d w;
+        o.transform.multVecMatrix(p, w);
+        box.extendBy(w);
+    };
+    if (o.kind == SceneObject::Kind::Triangles || o.kind == SceneObject::Kind::Obj) {
+        for (size_t k = 0; k < o.positions.size() / 3 * 3; ++k)  // make_mesh's positions, not copied
+            add(o.positions[k]);
+    } else {
+        for (const V3d& p : make_mesh(o).p)
+            add(p);
+    }
+    return box;
 }
 
 Imath::M44d view_matrix(const SceneCamera& sc) {
@@ -222,10 +242,42 @@ ScreenVertex to_screen(const Vertex& v, int width, int height) {
     return {(cp.x * iw + 1) * 0.5 * width, (1 - cp.y * iw) * 0.5 * height, (cp.z * iw + 1) * 0.5, iw};
 }
 
+// An object's triangles as make_mesh gives them, without copying a
+// triangle object's arrays (an OBJ's million triangles would otherwise sit
+// in memory twice): corner k of the object is vertex index(k).
+class MeshView {
+public:
+    explicit MeshView(const SceneObject& o)
+        : o_(o), direct_(o.kind == SceneObject::Kind::Triangles || o.kind == SceneObject::Kind::Obj) {
+        if (!direct_)
+            m_ = make_mesh(o);
+    }
+    size_t corners() const { return direct_ ? o_.positions.size() / 3 * 3 : m_.tri.size() / 3 * 3; }
+    size_t index(size_t k) const { return direct_ ? k : size_t(m_.tri[k]); }
+    const V3d& p(size_t i) const { return direct_ ? o_.positions[i] : m_.p[i]; }
+    V3d n(size_t i) const {
+        if (!direct_)
+            return m_.n[i];
+        if (!o_.normals.empty())
+            return o_.normals[i];
+        // make_mesh's face normal.
+        const size_t k = i - i % 3;
+        const V3d &a = o_.positions[k], &b = o_.positions[k + 1], &c = o_.positions[k + 2];
+        const V3d nn = (b - a).cross(c - a);
+        return nn.length() > 0 ? nn.normalized() : V3d(0, 0, 1);
+    }
+    V3d stq(size_t i) const { return direct_ ? (o_.stq.empty() ? V3d(0, 0, 1) : o_.stq[i]) : m_.stq[i]; }
+
+private:
+    const SceneObject& o_;
+    bool direct_;
+    Mesh m_;
+};
+
 // One object's triangles through the stage.
 void object_geometry(const SceneObject& o, size_t index, const Camera& cam, int width, int height,
                      const GeometryOptions& opts, const std::function<void(const GeometryTriangle&)>& emit) {
-    const Mesh m = make_mesh(o);
+    const MeshView m(o);
     const Imath::M44d& M = o.transform;
     const Imath::M44d N = M.inverse().transposed();
     // Vertices are made as triangles need them (a mesh of separate
@@ -233,20 +285,23 @@ void object_geometry(const SceneObject& o, size_t index, const Camera& cam, int 
     // otherwise sit in memory twice).
     auto make_vertex = [&](size_t i) {
         Vertex v;
-        M.multVecMatrix(m.p[i], v.world);
-        N.multDirMatrix(m.n[i], v.normal);
-        v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
-        v.stq = V3d(m.stq[i].x * o.repeat.x, m.stq[i].y * o.repeat.y, m.stq[i].z);
+        M.multVecMatrix(m.p(i), v.world);
         v.clip = cam.to_clip(v.world, &v.eye_depth);
+        if (opts.positions_only)
+            return v;
+        N.multDirMatrix(m.n(i), v.normal);
+        v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
+        const V3d stq = m.stq(i);
+        v.stq = V3d(stq.x * o.repeat.x, stq.y * o.repeat.y, stq.z);
         if (opts.shade_vertex)
             v.color = opts.shade_vertex(o, v);
         return v;
     };
     std::vector<TrianglePiece> pieces;
     std::vector<Vertex> clipped;
-    for (size_t k = 0; k + 2 < m.tri.size(); k += 3) {
-        const Vertex a = make_vertex(size_t(m.tri[k])), b = make_vertex(size_t(m.tri[k + 1])),
-                     c = make_vertex(size_t(m.tri[k + 2]));
+    const size_t corners = m.corners();
+    for (size_t k = 0; k < corners; k += 3) {
+        const Vertex a = make_vertex(m.index(k)), b = make_vertex(m.index(k + 1)), c = make_vertex(m.index(k + 2));
         const bool whole = inside_clip_volume(a) && inside_clip_volume(b) && inside_clip_volume(c);
         if (!whole)  // (the common case, whole, makes no copies)
             clipped = clip_polygon({a, b, c});
@@ -256,12 +311,12 @@ void object_geometry(const SceneObject& o, size_t index, const Camera& cam, int 
         };
         pieces.clear();
         for (size_t i = 1; i + 1 < count; ++i) {
-            TrianglePiece p;
+            TrianglePiece& p = pieces.emplace_back();  // (set up in place: no copy)
             p.v = {corner(0), corner(i), corner(i + 1)};
             p.setup = setup_triangle(to_screen(*p.v[0], width, height), to_screen(*p.v[1], width, height),
                                      to_screen(*p.v[2], width, height), width, height);
-            if (!p.setup.empty)
-                pieces.push_back(p);
+            if (p.setup.empty)
+                pieces.pop_back();
         }
         GeometryTriangle t;
         t.object = index;

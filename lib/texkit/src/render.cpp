@@ -90,6 +90,13 @@ struct DepthTriangle {
     std::array<float, 3> eye_depth{};
 };
 
+// The depth pass draws the triangles a chunk at a time, as the geometry
+// stage makes them: each chunk is binned and its bands drawn in parallel,
+// then the chunk's storage is reused (a million set-up triangles would
+// otherwise take 300 MB, and their page faults most of the time). Each
+// band still draws its triangles in scene order.
+constexpr size_t kDepthChunk = size_t(1) << 14;
+
 }  // namespace
 
 Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptions& opts,
@@ -125,32 +132,76 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,
                    const std::function<bool(const SceneObject&)>& include, const RenderOptions& opts) {
-    const auto t0 = std::chrono::steady_clock::now();
+    using clock = std::chrono::steady_clock;
+    auto t0 = clock::now();
+    double raster_seconds = 0;
     const Camera cam(camera, width, height);
+    SampleBuffer buf(width, height, Aov::Depth, Imath::V3f(0, 0, 0));
+    Bins bins;
+    bins.height = height;
+    bins.band.resize(size_t((height + kBandRows - 1) / kBandRows));
+    for_each_band(bins, opts.threads, [&](int band) { buf.clear_rows(bins.first_row(band), bins.last_row(band)); });
+    const size_t expected = std::max<size_t>(1, count_triangles(sc));
     std::vector<DepthTriangle> tris;
-    const size_t n = count_triangles(sc);
-    tris.reserve(n + n / 8);
+    tris.reserve(kDepthChunk);
+    std::atomic<long long> fragments{0};
+    size_t drawn = 0, seen = 0;
+    auto draw_chunk = [&] {
+        const auto r0 = clock::now();
+        for (auto& b : bins.band)
+            b.clear();
+        for (size_t i = 0; i < tris.size(); ++i) {
+            const TriangleSetup& t = tris[i].setup;
+            for (int b = t.y0 / kBandRows; b <= t.y1 / kBandRows && b < bins.count(); ++b)
+                bins.band[size_t(b)].push_back(uint32_t(i));
+        }
+        for_each_band(bins, opts.threads, [&](int band) {
+            const int y0 = bins.first_row(band), y1 = bins.last_row(band);
+            long long count = 0;
+            for (const uint32_t ti : bins.band[size_t(band)]) {
+                const DepthTriangle& d = tris[ti];
+                const TriangleSetup& t = d.setup;
+                rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
+                    const double z = l[0] * t.v[0].z + l[1] * t.v[1].z + l[2] * t.v[2].z;
+                    float& zb = buf.depth(x, y);
+                    if (!(float(z) < zb))
+                        return;
+                    zb = float(z);
+                    const auto w = PerspectiveInterpolator(t, l).weights();
+                    buf.samples.at(x, y)[0] = float(double(d.eye_depth[0]) * w[0] + double(d.eye_depth[1]) * w[1] +
+                                                    double(d.eye_depth[2]) * w[2]);
+                    ++count;
+                });
+            }
+            fragments += count;
+        });
+        drawn += tris.size();
+        tris.clear();
+        if (opts.progress)
+            opts.progress(int(std::min<size_t>(size_t(height) - 1, size_t(height) * seen / expected)), height);
+        raster_seconds += std::chrono::duration<double>(clock::now() - r0).count();
+    };
     GeometryOptions go;
     go.include = include;
+    go.positions_only = true;
     build_geometry(sc, cam, width, height, go, [&](const GeometryTriangle& t) {
-        for (const TrianglePiece& p : *t.pieces)
+        ++seen;
+        for (const TrianglePiece& p : *t.pieces) {
             tris.push_back({p.setup, {float(p.v[0]->eye_depth), float(p.v[1]->eye_depth), float(p.v[2]->eye_depth)}});
+            if (tris.size() == kDepthChunk)
+                draw_chunk();
+        }
     });
-    const Bins bins = bin_triangles(tris.size(), height, [&](size_t i) -> const TriangleSetup& { return tris[i].setup; });
-    const auto t1 = std::chrono::steady_clock::now();
-    SampleBuffer buf(width, height, Aov::Depth, Imath::V3f(0, 0, 0));
-    BandReport report(opts, height, 1);
-    draw_bins(tris, bins, buf, report, [&](const DepthTriangle& d, int x, int y, const double* l, FragmentCounts& c) {
-        const auto w = PerspectiveInterpolator(d.setup, l).weights();
-        buf.samples.at(x, y)[0] =
-            float(double(d.eye_depth[0]) * w[0] + double(d.eye_depth[1]) * w[1] + double(d.eye_depth[2]) * w[2]);
-        ++c.fragments;
-    });
-    report.add_to_stats(tris.size());
+    if (!tris.empty())
+        draw_chunk();
+    if (opts.progress)
+        opts.progress(height, height);
     if (opts.stats) {
-        const auto t2 = std::chrono::steady_clock::now();
-        opts.stats->geometry_seconds += std::chrono::duration<double>(t1 - t0).count();
-        opts.stats->raster_seconds += std::chrono::duration<double>(t2 - t1).count();
+        opts.stats->triangles += (long long)drawn;
+        opts.stats->fragments += fragments;
+        const double total = std::chrono::duration<double>(clock::now() - t0).count();
+        opts.stats->geometry_seconds += total - raster_seconds;
+        opts.stats->raster_seconds += raster_seconds;
     }
     return std::move(buf.samples);
 }

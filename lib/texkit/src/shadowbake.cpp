@@ -39,14 +39,8 @@ std::string ShadowbakeOptions::canonical() const {
 Imath::Box3d caster_bounds(const Scene& scene) {
     Imath::Box3d box;
     for (const SceneObject& o : scene.objects) {
-        if (!o.casts_shadows)
-            continue;
-        const Mesh m = make_mesh(o);
-        for (const V3d& p : m.p) {
-            V3d w;
-            o.transform.multVecMatrix(p, w);
-            box.extendBy(w);
-        }
+        if (o.casts_shadows)
+            box.extendBy(world_bounds(o));
     }
     return box;
 }
@@ -573,11 +567,7 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
     const SceneLight& light = job.scene.lights[job.light];
     Imath::Box3d target;
     for (size_t i : job.objects)
-        for (const V3d& p : make_mesh(job.scene.objects[i]).p) {
-            V3d w;
-            job.scene.objects[i].transform.multVecMatrix(p, w);
-            target.extendBy(w);
-        }
+        target.extendBy(world_bounds(job.scene.objects[i]));
     const std::vector<SceneLight> points = area_light_points(light, o.light_radius, o.light_samples, target.center());
     std::vector<ShadowMap> maps;
     RenderOptions ro = render_options(o);

@@ -20,6 +20,7 @@
 
 #include <OpenImageIO/paramlist.h>
 
+#include <Imath/ImathBox.h>
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathVec.h>
 
@@ -38,6 +39,9 @@ struct Mesh {
               const Imath::V3d& normal);
 };
 Mesh make_mesh(const SceneObject& object);
+// The world bounds of make_mesh's positions under the object's transform
+// (without copying a triangle object's positions).
+Imath::Box3d world_bounds(const SceneObject& object);
 
 // The camera's world -> eye matrix (eye looks down -z, +y up) and its
 // OpenGL-style eye -> clip projection, both for column vectors (m[row][col]).
@@ -103,6 +107,10 @@ struct GeometryOptions {
     // The vertex shader: Vertex::color from the world position and normal
     // (null: black). Gouraud shading lights vertices here.
     std::function<Imath::V3d(const SceneObject&, const Vertex&)> shade_vertex;
+    // Make only the vertices' positions (world, clip, eye depth), leaving
+    // normals, texture coordinates and colours at their defaults: what a
+    // depth-only pass needs.
+    bool positions_only = false;
 };
 
 // Objects to world to clip space, clipped, projected to a width x height

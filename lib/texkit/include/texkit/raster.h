@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace texkit {
@@ -60,30 +61,85 @@ inline __int128 edge_value(const TriangleSetup& t, int k, long long px, long lon
     return t.positive ? e : -e;
 }
 
+// Whether the triangle's snapped coordinates are small enough for 64-bit
+// edge functions: every |X|, |Y| and pixel centre under 2^29 sub-pixels
+// (2^21 pixels; the guard band of a 32768-pixel image), so that products
+// of differences stay under 2^61.
+inline bool fits_64bit_edges(const TriangleSetup& t) {
+    constexpr long long kMax = 1LL << 29;
+    for (size_t k = 0; k < 3; ++k)
+        if (t.X[k] <= -kMax || t.X[k] >= kMax || t.Y[k] <= -kMax || t.Y[k] >= kMax)
+            return false;
+    return 256LL * (t.x1 + 1) < kMax && 256LL * (t.y1 + 1) < kMax;
+}
+
 // Visits every pixel the triangle covers: fragment(x, y, l) with l[3] the
 // barycentrics at the pixel centre.
+// The edge functions are stepped from pixel to pixel (one 64-bit add per
+// edge), each row started from its exact value: the same integers as
+// edge_value, so the same pixels; triangles too large for 64 bits are
+// evaluated per pixel in 128 bits.
+template <class Fragment>
+void rasterize_rows(const TriangleSetup& t, int row0, int row1, Fragment&& fragment);
 template <class Fragment>
 void rasterize(const TriangleSetup& t, Fragment&& fragment) {
-    if (t.empty)
+    rasterize_rows(t, t.y0, t.y1, std::forward<Fragment>(fragment));
+}
+
+// The same, restricted to rows row0 .. row1 (a band; band_part without the
+// copy).
+template <class Fragment>
+void rasterize_rows(const TriangleSetup& t, int row0, int row1, Fragment&& fragment) {
+    const int y0 = std::max(t.y0, row0), y1 = std::min(t.y1, row1);
+    if (t.empty || y0 > y1)
         return;
-    for (int y = t.y0; y <= t.y1; ++y) {
-        const double py = y + 0.5;
-        const long long sy = (2LL * y + 1) * 128;
-        for (int x = t.x0; x <= t.x1; ++x) {
-            const long long sx = (2LL * x + 1) * 128;
-            bool in = true;
-            for (int k = 0; k < 3 && in; ++k) {
-                const __int128 e = edge_value(t, k, sx, sy);
-                in = e > 0 || (e == 0 && t.inclusive[size_t(k)]);
+    auto visit = [&](int x, int y, double py) {
+        const double px = x + 0.5;
+        double l[3];
+        for (int k = 0; k < 3; ++k)
+            l[k] = t.a[size_t(k)] * px + t.b[size_t(k)] * py + t.c[size_t(k)];
+        fragment(x, y, static_cast<const double*>(l));
+    };
+    if (!fits_64bit_edges(t)) {
+        for (int y = y0; y <= y1; ++y) {
+            const double py = y + 0.5;
+            const long long sy = (2LL * y + 1) * 128;
+            for (int x = t.x0; x <= t.x1; ++x) {
+                const long long sx = (2LL * x + 1) * 128;
+                bool in = true;
+                for (int k = 0; k < 3 && in; ++k) {
+                    const __int128 e = edge_value(t, k, sx, sy);
+                    in = e > 0 || (e == 0 && t.inclusive[size_t(k)]);
+                }
+                if (in)
+                    visit(x, y, py);
             }
-            if (!in)
-                continue;
-            const double px = x + 0.5;
-            double l[3];
-            for (int k = 0; k < 3; ++k)
-                l[k] = t.a[size_t(k)] * px + t.b[size_t(k)] * py + t.c[size_t(k)];
-            fragment(x, y, static_cast<const double*>(l));
         }
+        return;
+    }
+    // e_k(sx, sy) = A_k sx + B_k sy + C_k with the inside positive; an edge
+    // that does not own its pixels is lowered by one, so that a pixel is
+    // in exactly when all three are >= 0.
+    long long A[3], B[3], C[3];
+    for (size_t k = 0; k < 3; ++k) {
+        const size_t q = (k + 1) % 3, r = (k + 2) % 3;
+        const long long dx = t.X[r] - t.X[q], dy = t.Y[r] - t.Y[q];
+        A[k] = -dy, B[k] = dx, C[k] = dy * t.X[q] - dx * t.Y[q];
+        if (!t.positive)
+            A[k] = -A[k], B[k] = -B[k], C[k] = -C[k];
+        if (!t.inclusive[k])
+            C[k] -= 1;
+    }
+    const long long sx0 = (2LL * t.x0 + 1) * 128;
+    for (int y = y0; y <= y1; ++y) {
+        const long long sy = (2LL * y + 1) * 128;
+        long long e0 = A[0] * sx0 + B[0] * sy + C[0], e1 = A[1] * sx0 + B[1] * sy + C[1],
+                  e2 = A[2] * sx0 + B[2] * sy + C[2];
+        const long long s0 = 256 * A[0], s1 = 256 * A[1], s2 = 256 * A[2];
+        const double py = y + 0.5;
+        for (int x = t.x0; x <= t.x1; ++x, e0 += s0, e1 += s1, e2 += s2)
+            if ((e0 | e1 | e2) >= 0)
+                visit(x, y, py);
     }
 }
 
