@@ -45,6 +45,7 @@ bench: build
 	bash bench/bumpnormal_vs_peers.sh
 	bash bench/spheremap_vs_exrenvmap.sh
 	bash bench/texrender_vs_llvmpipe.sh
+	bash bench/shadowbake_vs_llvmpipe.sh
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)

@@ -11,7 +11,10 @@
 // nothing was drawn), and a one-channel float EXR (zip, as shadowbake's)
 // written through OpenImageIO with the same worldtocamera and worldtoscreen.
 // Spot and directional lights (one view). It prints its phases' times on
-// stderr: "gldepth: read R s, draw D s (T triangles), readback B s, write W s".
+// stderr: "gldepth: read R s, arrays A s, draw D s (T triangles, B-bit
+// depth), readback B s, write W s": read is load_scene (the OBJ parse) and
+// the light's camera, arrays make_mesh and the float positions, draw the GL
+// context, the draws and glFinish. Mesa 22.3's OSMesa gives at most 24 bits.
 #include "texkit/error.h"
 #include "texkit/geometry.h"
 #include "texkit/scene.h"
@@ -75,6 +78,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "texkit_bench_gldepth: cannot make an OSMesa context\n");
             return 1;
         }
+        GLint depth_bits = 0;
+        glGetIntegerv(GL_DEPTH_BITS, &depth_bits);
         glViewport(0, 0, size, size);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glClearDepth(1.0);
@@ -89,21 +94,24 @@ int main(int argc, char** argv) {
         const Imath::M44d view = view_matrix(cam);
         glEnableClientState(GL_VERTEX_ARRAY);
         long long triangles = 0;
+        double t_arrays = 0;
         for (const SceneObject& o : sc.objects) {
             if (!o.casts_shadows)
                 continue;
+            const auto ta = std::chrono::steady_clock::now();
             const Mesh m = make_mesh(o);
             std::vector<float> p(m.p.size() * 3);
             for (size_t i = 0; i < m.p.size(); ++i)
                 for (size_t k = 0; k < 3; ++k)
                     p[3 * i + k] = float(m.p[i][int(k)]);
+            t_arrays += since(ta);
             load_matrix(view * o.transform.transposed());  // o.transform is for row vectors
             glVertexPointer(3, GL_FLOAT, 0, p.data());
             glDrawElements(GL_TRIANGLES, GLsizei(m.tri.size()), GL_UNSIGNED_INT, m.tri.data());
             triangles += (long long)(m.tri.size() / 3);
         }
         glFinish();
-        const double t_draw = since(t0);
+        const double t_draw = since(t0) - t_arrays;
 
         t0 = std::chrono::steady_clock::now();
         std::vector<float> d(size_t(size) * size);
@@ -135,8 +143,10 @@ int main(int argc, char** argv) {
         }
         const double t_write = since(t0);
         OSMesaDestroyContext(ctx);
-        std::fprintf(stderr, "gldepth: read %.3f s, draw %.3f s (%lld triangles), readback %.3f s, write %.3f s\n",
-                     t_read, t_draw, triangles, t_readback, t_write);
+        std::fprintf(stderr,
+                     "gldepth: read %.3f s, arrays %.3f s, draw %.3f s (%lld triangles, %d-bit depth), readback %.3f s, "
+                     "write %.3f s\n",
+                     t_read, t_arrays, t_draw, triangles, int(depth_bits), t_readback, t_write);
     } catch (const Error& e) {
         std::fprintf(stderr, "texkit_bench_gldepth: %s\n", e.message().c_str());
         return 1;

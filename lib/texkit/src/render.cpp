@@ -133,14 +133,14 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,
                    const std::function<bool(const SceneObject&)>& include, const RenderOptions& opts) {
     using clock = std::chrono::steady_clock;
-    auto t0 = clock::now();
-    double raster_seconds = 0;
+    const auto t0 = clock::now();
     const Camera cam(camera, width, height);
     SampleBuffer buf(width, height, Aov::Depth, Imath::V3f(0, 0, 0));
     Bins bins;
     bins.height = height;
     bins.band.resize(size_t((height + kBandRows - 1) / kBandRows));
     for_each_band(bins, opts.threads, [&](int band) { buf.clear_rows(bins.first_row(band), bins.last_row(band)); });
+    double raster_seconds = std::chrono::duration<double>(clock::now() - t0).count();  // (the clear)
     const size_t expected = std::max<size_t>(1, count_triangles(sc));
     std::vector<DepthTriangle> tris;
     tris.reserve(kDepthChunk);
