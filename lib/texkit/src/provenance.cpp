@@ -148,7 +148,21 @@ std::string hash_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw Error(path, "cannot be read");
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // One read of the whole file where its size is known (a byte at a time
+    // through a stream iterator took 0.8 s for a 100 MB OBJ); the same bytes,
+    // so the same hash.
+    std::vector<char> bytes;
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size >= 0 && in) {
+        bytes.resize(size_t(size));
+        if (!in.read(bytes.data(), size))
+            throw Error(path, "cannot be read");
+    } else {
+        in.clear();
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
     return hash_bytes(bytes.data(), bytes.size(), "file");
 }
 
