@@ -163,18 +163,6 @@ const std::pair<SceneObject::Kind, const char*> kObjects[] = {{SceneObject::Kind
 const std::pair<bool, const char*> kProjections[] = {{false, "perspective"}, {true, "orthographic"}};
 
 
-// A light named by its name or its index in lights (-1: no such light).
-int find_light(const std::vector<SceneLight>& lights, const std::string& name) {
-    for (size_t i = 0; i < lights.size(); ++i)
-        if (lights[i].name == name)
-            return int(i);
-    char* end = nullptr;
-    const long k = std::strtol(name.c_str(), &end, 10);
-    if (!name.empty() && *end == 0 && k >= 0 && size_t(k) < lights.size())
-        return int(k);
-    return -1;
-}
-
 SceneMaterial read_material(Node n, const std::string& dir, const std::vector<SceneLight>& lights,
                             bool require_assets) {
     SceneMaterial m;
@@ -624,6 +612,17 @@ std::vector<std::string> scene_files(const Scene& scene) {
     for (const std::string& f : scene.mtl_files)
         add(f);
     return files;
+}
+
+int find_light(const std::vector<SceneLight>& lights, const std::string& name) {
+    for (size_t i = 0; i < lights.size(); ++i)
+        if (lights[i].name == name)
+            return int(i);
+    char* end = nullptr;
+    const long k = std::strtol(name.c_str(), &end, 10);
+    if (!name.empty() && *end == 0 && k >= 0 && size_t(k) < lights.size())
+        return int(k);
+    return -1;
 }
 
 std::vector<std::string> scene_geometry_files(const Scene& scene) {

@@ -46,12 +46,7 @@ Imath::Box3d caster_bounds(const Scene& scene) {
 }
 
 size_t find_scene_light(const Scene& scene, const std::string& name) {
-    for (size_t i = 0; i < scene.lights.size(); ++i)
-        if (scene.lights[i].name == name)
-            return i;
-    char* end = nullptr;
-    const long k = std::strtol(name.c_str(), &end, 10);
-    if (!name.empty() && *end == 0 && k >= 0 && size_t(k) < scene.lights.size())
+    if (const int k = find_light(scene.lights, name); k >= 0)
         return size_t(k);
     std::string names;
     for (size_t i = 0; i < scene.lights.size(); ++i)

@@ -111,6 +111,9 @@ struct Scene {
 // maps, slopes, environments, shadow maps and OBJ files (for depfiles).
 std::vector<std::string> scene_files(const Scene& scene);
 
+// The light that name names, by its name or its index in lights (-1: none).
+int find_light(const std::vector<SceneLight>& lights, const std::string& name);
+
 // The files a scene's geometry reads: the scene and its OBJ files (what
 // shadowbake depends on: textures and shadow maps do not change a shadow).
 std::vector<std::string> scene_geometry_files(const Scene& scene);
