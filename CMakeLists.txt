@@ -30,6 +30,11 @@ endforeach()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 add_library(OpenColorIO::OpenColorIO ALIAS PkgConfig::OCIO)
+# The parallel encoders (issue 10): tiles and bands are compressed on texkit's
+# threads and written through the format libraries themselves.
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
