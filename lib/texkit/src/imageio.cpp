@@ -1,5 +1,7 @@
 #include "texkit/imageio.h"
 
+#include "texkit/tiffwrite.h"
+
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/provenance.h"
@@ -7,7 +9,10 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/parallel.h>
 
+#include <condition_variable>
 #include <fcntl.h>
+#include <map>
+#include <thread>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -155,8 +160,6 @@ OIIO::ImageSpec read_spec(const std::string& path, int subimage) {
     return spec;
 }
 
-namespace {
-
 // What read_image() and SourceCodes::read() decide from the header.
 struct OpenedInput {
     std::unique_ptr<OIIO::ImageInput> in;
@@ -165,6 +168,8 @@ struct OpenedInput {
     bool convert = false;    // from != linear
     bool unassociated = false;
 };
+
+namespace {
 
 OpenedInput open_input(const std::string& path, const ColorConfig& config,
                        const ReadOptions& opts) {
@@ -223,10 +228,9 @@ void fill_info(OpenedInput& r, SourceInfo* info) {
 
 }  // namespace
 
-std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const ColorConfig& config,
-                                               const ReadOptions& opts, SourceInfo* info) {
-    QuietStderr quiet;
-    OpenedInput r = open_input(path, config, opts);
+// What read() and stream() share: the layout and the code -> linear tables.
+std::unique_ptr<SourceCodes> SourceCodes::from_input(const OpenedInput& r, const ColorConfig& config,
+                                                    int band_rows) {
     const OIIO::ImageSpec& spec = r.spec;
     const int a = spec.alpha_channel;
     if (!is_unsigned_int(spec.format) || spec.tile_width != 0 ||
@@ -242,30 +246,142 @@ std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const Co
                                                                  : OIIO::TypeDesc::UINT8;
     src->colorspace_ = r.from;
     src->unassociated_ = r.unassociated && a >= 0;
+    src->band_rows_ = band_rows;
     const int n = src->type_ == OIIO::TypeDesc::UINT16 ? 65536 : 256;
     std::vector<float> ident = config.table(config.linear(), config.linear(), n);
     std::vector<float> colour = r.convert ? config.table(r.from, config.linear(), n) : ident;
     for (int c = 0; c < spec.nchannels; ++c)
         src->tables_.push_back(is_colour_channel(c, spec.nchannels, a) ? colour : ident);
+    const size_t nbands = size_t((spec.height + band_rows - 1) / band_rows);
+    src->bands_.resize(nbands);
+    src->band_hashes_.resize(nbands);
+    return src;
+}
+
+// Decodes band b from the file (and hashes it for the provenance).
+void SourceCodes::decode_band(OIIO::ImageInput& in, const std::string& path, size_t b) {
+    const OIIO::ImageSpec& spec = in.spec();
+    const int y0 = int(b) * band_rows_, y1 = std::min(height_, y0 + band_rows_);
+    std::vector<unsigned char> band(row_bytes() * size_t(y1 - y0));
+    if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nchannels_, type_, band.data()))
+        throw Error(path, "cannot read pixels (truncated or corrupt?): " + first_line(in.geterror()));
+    band_hashes_[b] = hash_bytes(band.data(), band.size(), "");
+    bands_[b].swap(band);
+}
+
+std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const ColorConfig& config,
+                                               const ReadOptions& opts, SourceInfo* info) {
+    QuietStderr quiet;
+    OpenedInput r = open_input(path, config, opts);
+    std::unique_ptr<SourceCodes> src = from_input(r, config, kBandRows);
+    if (!src)
+        return nullptr;
     // In bands of scanlines: a whole-image read makes some readers (PNG)
     // hold a second copy of the image; and bands can be freed one by one.
-    for (int y0 = 0; y0 < spec.height; y0 += kBandRows) {
-        const int y1 = std::min(spec.height, y0 + kBandRows);
-        src->bands_.emplace_back(src->row_bytes() * size_t(y1 - y0));
-        if (!r.in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels,
-                                  src->type_, src->bands_.back().data()))
-            throw Error(path, "cannot read pixels (truncated or corrupt?): " +
-                                  first_line(r.in->geterror()));
-    }
+    for (size_t b = 0; b < src->bands_.size(); ++b)
+        src->decode_band(*r.in, path, b);
     fill_info(r, info);
     return src;
 }
 
+// The decoding thread of a stream, a few bands ahead of its consumer.
+struct SourceCodes::Stream {
+    static constexpr size_t kAhead = 2;  // bands decoded but not yet taken
+    std::string path;
+    std::unique_ptr<OIIO::ImageInput> in;
+    std::thread thread;
+    std::mutex mutex;
+    std::condition_variable changed;
+    size_t decoded = 0, taken = 0;
+    bool stop = false;
+    std::string error;  // the decoder's Error, as "subject\nmessage"
+    std::string error_subject;
+};
+
+std::unique_ptr<SourceCodes> SourceCodes::stream(const std::string& path, const ColorConfig& config,
+                                                 const ReadOptions& opts, SourceInfo* info,
+                                                 int band_rows) {
+    std::unique_ptr<SourceCodes> src;
+    auto st = std::make_unique<Stream>();
+    {
+        QuietStderr quiet;
+        OpenedInput r = open_input(path, config, opts);
+        src = from_input(r, config, band_rows);
+        if (!src)
+            return nullptr;
+        fill_info(r, info);
+        r.in->seek_subimage(opts.subimage, 0);
+        st->in = std::move(r.in);
+    }
+    st->path = path;
+    src->stream_ = std::move(st);
+    SourceCodes* self = src.get();
+    self->stream_->thread = std::thread([self] { self->decode_ahead(); });
+    return src;
+}
+
+void SourceCodes::decode_ahead() {
+    Stream& st = *stream_;
+    for (size_t b = 0; b < bands_.size(); ++b) {
+        {
+            std::unique_lock<std::mutex> lock(st.mutex);
+            st.changed.wait(lock, [&] { return st.stop || b < st.taken + Stream::kAhead; });
+            if (st.stop)
+                return;
+        }
+        try {
+            // libpng complains on stderr before OpenImageIO tells us.
+            QuietStderr quiet;
+            decode_band(*st.in, st.path, b);
+        } catch (const Error& e) {
+            std::lock_guard<std::mutex> lock(st.mutex);
+            st.error = e.what();
+            st.error_subject = e.subject();
+            st.changed.notify_all();
+            return;
+        }
+        std::lock_guard<std::mutex> lock(st.mutex);
+        st.decoded = b + 1;
+        st.changed.notify_all();
+    }
+}
+
+bool SourceCodes::next_band(int& y0, int& y1) {
+    TEXKIT_CHECK(stream_ != nullptr);
+    Stream& st = *stream_;
+    std::unique_lock<std::mutex> lock(st.mutex);
+    if (st.taken == bands_.size())
+        return false;
+    st.changed.wait(lock, [&] { return st.decoded > st.taken || !st.error.empty(); });
+    if (st.decoded <= st.taken)
+        throw Error(st.error_subject, st.error);
+    y0 = int(st.taken) * band_rows_;
+    y1 = std::min(height_, y0 + band_rows_);
+    ++st.taken;
+    st.changed.notify_all();
+    return true;
+}
+
+void SourceCodes::release_band(int y0) {
+    std::vector<unsigned char>().swap(bands_[size_t(y0 / band_rows_)]);
+}
+
+SourceCodes::~SourceCodes() {
+    if (!stream_ || !stream_->thread.joinable())
+        return;
+    {
+        std::lock_guard<std::mutex> lock(stream_->mutex);
+        stream_->stop = true;
+        stream_->changed.notify_all();
+    }
+    stream_->thread.join();
+}
+
 const unsigned char* SourceCodes::row_codes(int y) const {
-    const auto& band = bands_[size_t(y / kBandRows)];
+    const auto& band = bands_[size_t(y / band_rows_)];
     if (band.empty())
         throw Error("", "internal error: row " + std::to_string(y) + " read after it was freed");
-    return band.data() + row_bytes() * size_t(y % kBandRows);
+    return band.data() + row_bytes() * size_t(y % band_rows_);
 }
 
 void SourceCodes::done_before(int y, Consumer who) const {
@@ -274,7 +390,7 @@ void SourceCodes::done_before(int y, Consumer who) const {
     std::lock_guard<std::mutex> lock(mutex_);
     done_[who] = std::max(done_[who], y);
     const int safe = std::min(done_[0], done_[1]);
-    for (int b = 0; (b + 1) * kBandRows <= safe && size_t(b) < bands_.size(); ++b)
+    for (int b = 0; (b + 1) * band_rows_ <= safe && size_t(b) < bands_.size(); ++b)
         std::vector<unsigned char>().swap(bands_[size_t(b)]);
 }
 
@@ -339,8 +455,10 @@ std::string SourceCodes::hash() const {
     for (const auto& n : names_)
         layout += ":" + n;
     std::string parts;
-    for (const auto& band : bands_)
-        parts += hash_bytes(band.data(), band.size(), "");
+    for (const auto& h : band_hashes_) {
+        TEXKIT_CHECK(!h.empty());  // a stream hashes its bands as they are decoded
+        parts += h;
+    }
     return hash_string(parts + layout);
 }
 
@@ -637,15 +755,60 @@ void write_texture(const std::string& path, const std::string& final_path,
     write_texture(path, final_path, ptrs, config, opts);
 }
 
+namespace {
+
+// The spec of one level of a tiled texture, as OpenImageIO's writers want it.
+OIIO::ImageSpec texture_level_spec(const RowSource& img, const TextureWriteOptions& opts,
+                                   const std::string& format, bool first_level) {
+    OIIO::ImageSpec spec = make_spec(img, opts.type);
+    spec.tile_width = opts.tile_w;
+    spec.tile_height = opts.tile_h;
+    spec.tile_depth = 1;
+    spec.attribute("compression", opts.compression);
+    // OpenImageIO's writers store levels only for a texture.
+    spec.attribute("textureformat", "Plain Texture");
+    if (format == "openexr") {
+        spec.attribute("openexr:levelmode", 1);     // MIPMAP_LEVELS
+        spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN
+    }
+    for (const auto& p : opts.attributes)
+        spec.attribute(p.name().string(), p.type(), p.data());
+    if (format == "tiff") {
+        pack_description(spec, opts.attributes);
+        // Classic TIFF ends at 4 GiB; the pyramid is 4/3 of level 0.
+        if (first_level && double(spec.image_bytes()) * 4.0 / 3.0 > 3.5 * double(1u << 30))
+            spec.attribute("tiff:bigtiff", 1);
+    }
+    return spec;
+}
+
+}  // namespace
+
 struct TextureWriter::Impl {
     std::string path, final_path, format;
     const ColorConfig& config;
     TextureWriteOptions opts;
     std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<TiledTiffWriter> tiff;  // TIFF with tiles deflated in parallel
     std::unique_ptr<BandConverter> conv;
     int nlevels = 0;
     bool closed = false;
     Impl(const ColorConfig& c) : config(c) {}
+
+    // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages
+    // that readers treat as the levels of a "textureformat" file (as maketx
+    // does).
+    void open_oiio_level(const OIIO::ImageSpec& spec) {
+        if (!out)
+            out = OIIO::ImageOutput::create(format);
+        if (!out)
+            throw Error(final_path, "no OpenImageIO writer for '" + format + "'");
+        auto mode = nlevels == 0 ? OIIO::ImageOutput::Create
+                                 : (out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
+                                                            : OIIO::ImageOutput::AppendSubimage);
+        if (!out->open(path, spec, mode))
+            throw Error(final_path, "cannot write: " + first_line(out->geterror()));
+    }
 };
 
 TextureWriter::TextureWriter(const std::string& path, const std::string& final_path,
@@ -665,14 +828,22 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     if (m.format == "tiff" && (opts.tile_w % 16 || opts.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
                                        std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
-    m.out = OIIO::ImageOutput::create(m.format);
-    if (!m.out)
-        throw Error(final_path, "no OpenImageIO writer for '" + m.format + "'");
     const bool convert = !opts.data && !opts.colorspace.empty() &&
                          !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
     m.conv = std::make_unique<BandConverter>(config, opts.colorspace, convert, opts.type, false,
                                              opts.threads);
 }
+
+namespace {
+
+// TEXKIT_TIFF_WRITER=oiio writes tiled TIFF through OpenImageIO's own writer,
+// one tile at a time: the reference the parallel writer is tested against.
+bool oiio_tiff_forced() {
+    const char* v = std::getenv("TEXKIT_TIFF_WRITER");
+    return v && std::string(v) == "oiio";
+}
+
+}  // namespace
 
 TextureWriter::~TextureWriter() {
     if (impl_ && impl_->out && !impl_->closed)
@@ -682,43 +853,30 @@ TextureWriter::~TextureWriter() {
 void TextureWriter::add_level(const RowSource& img) {
     Impl& m = *impl_;
     const TextureWriteOptions& opts = m.opts;
-    OIIO::ImageSpec spec = make_spec(img, opts.type);
-    spec.tile_width = opts.tile_w;
-    spec.tile_height = opts.tile_h;
-    spec.tile_depth = 1;
-    spec.attribute("compression", opts.compression);
-    // OpenImageIO's writers store levels only for a texture.
-    spec.attribute("textureformat", "Plain Texture");
-    if (m.format == "openexr") {
-        spec.attribute("openexr:levelmode", 1);     // MIPMAP_LEVELS
-        spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN
-    }
-    for (const auto& p : opts.attributes)
-        spec.attribute(p.name().string(), p.type(), p.data());
-    if (m.format == "tiff") {
-        pack_description(spec, opts.attributes);
-        // Classic TIFF ends at 4 GiB; the pyramid is 4/3 of level 0.
-        if (m.nlevels == 0 && double(spec.image_bytes()) * 4.0 / 3.0 > 3.5 * double(1u << 30))
-            spec.attribute("tiff:bigtiff", 1);
-    }
-    // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages that
-    // readers treat as the levels of a "textureformat" file (as maketx does).
-    auto mode = m.nlevels == 0 ? OIIO::ImageOutput::Create
-                               : (m.out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
-                                                            : OIIO::ImageOutput::AppendSubimage);
-    if (!m.out->open(m.path, spec, mode))
-        throw Error(m.final_path, "cannot write: " + first_line(m.out->geterror()));
+    OIIO::ImageSpec spec = texture_level_spec(img, opts, m.format, m.nlevels == 0);
+    if (m.nlevels == 0 && m.format == "tiff" && tiled_tiff_supports(spec) && !oiio_tiff_forced())
+        m.tiff = std::make_unique<TiledTiffWriter>(m.path, m.final_path, opts.threads);
+    if (m.tiff)
+        m.tiff->begin_level(spec);
+    else
+        m.open_oiio_level(spec);
     // A band of whole tile rows at a time keeps memory small.
     const int band = std::max(opts.tile_h, 256 / opts.tile_h * opts.tile_h);
     for (int y0 = 0; y0 < img.height(); y0 += band) {
         int y1 = std::min(img.height(), y0 + band);
         const void* buf = m.conv->band(img, y0, y1);
+        if (m.tiff) {
+            m.tiff->write_band(y0, y1, buf);
+            continue;
+        }
         bool ok = m.format == "tiff"
                       ? write_padded_tiles(*m.out, img.width(), y0, y1, buf, m.conv->buffer_type())
                       : m.out->write_tiles(0, img.width(), y0, y1, 0, 1, m.conv->buffer_type(), buf);
         if (!ok)
             throw Error(m.final_path, "cannot write: " + first_line(m.out->geterror()));
     }
+    if (m.tiff)
+        m.tiff->end_level();
     ++m.nlevels;
 }
 
@@ -727,8 +885,193 @@ void TextureWriter::close() {
     if (m.nlevels == 0)
         throw Error(m.final_path, "nothing to write");
     m.closed = true;
+    if (m.tiff) {
+        m.tiff->close();
+        return;
+    }
     if (!m.out->close())
         throw Error(m.final_path, "cannot finish writing: " + first_line(m.out->geterror()));
+}
+
+namespace {
+
+// The shape of a level, for its spec: no rows.
+class LevelShape final : public RowSource {
+public:
+    LevelShape(const RowSource& like, LevelSize size) : like_(like), size_(size) {}
+    int width() const override { return size_.width; }
+    int height() const override { return size_.height; }
+    int nchannels() const override { return like_.nchannels(); }
+    int alpha_channel() const override { return like_.alpha_channel(); }
+    const std::vector<std::string>& channelnames() const override { return like_.channelnames(); }
+    const float* row(int, std::vector<float>&) const override {
+        throw Error("", "internal error: a level's shape has no rows");
+    }
+
+private:
+    const RowSource& like_;
+    LevelSize size_;
+};
+
+// The compressed tiles of the levels after the first, kept until their
+// directory is written: in an unnamed file in the output's folder
+// (O_TMPFILE: it goes with the process, however it ends), else in memory.
+class HeldTiles {
+public:
+    HeldTiles(const std::string& folder, std::string final_path) : final_(std::move(final_path)) {
+        fd_ = ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    }
+    ~HeldTiles() {
+        if (fd_ >= 0)
+            ::close(fd_);
+    }
+    HeldTiles(const HeldTiles&) = delete;
+    HeldTiles& operator=(const HeldTiles&) = delete;
+
+    size_t add(std::vector<unsigned char>&& tile) {
+        if (fd_ < 0) {
+            memory_.push_back(std::move(tile));
+            return memory_.size() - 1;
+        }
+        if (::pwrite(fd_, tile.data(), tile.size(), off_t(end_)) != ssize_t(tile.size()))
+            throw Error(final_, std::string("cannot hold the tiles of the smaller levels: ") +
+                                    std::strerror(errno ? errno : ENOSPC));
+        where_.push_back({end_, tile.size()});
+        end_ += tile.size();
+        return where_.size() - 1;
+    }
+    std::vector<unsigned char> take(size_t handle) {
+        if (fd_ < 0)
+            return std::move(memory_[handle]);
+        std::vector<unsigned char> tile(where_[handle].second);
+        if (::pread(fd_, tile.data(), tile.size(), off_t(where_[handle].first)) != ssize_t(tile.size()))
+            throw Error(final_, std::string("cannot read back a held tile: ") + std::strerror(errno));
+        return tile;
+    }
+
+private:
+    std::string final_;
+    int fd_ = -1;
+    uint64_t end_ = 0;
+    std::vector<std::pair<uint64_t, size_t>> where_;
+    std::vector<std::vector<unsigned char>> memory_;
+};
+
+std::string folder_of(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    return slash == std::string::npos ? std::string(".") : slash == 0 ? std::string("/") : path.substr(0, slash);
+}
+
+}  // namespace
+
+struct CascadeTiffWriter::Impl {
+    std::string final_path;
+    TextureWriteOptions opts;
+    std::vector<LevelSize> sizes;
+    std::vector<OIIO::ImageSpec> specs;
+    std::vector<std::unique_ptr<LevelShape>> shapes;
+    TiledTiffWriter tiff;
+    BandConverter conv;
+    HeldTiles held;
+    std::vector<std::map<int, Image>> pending;          // level -> tile row -> its rows so far
+    std::vector<std::map<int, int>> pending_rows;       // level -> tile row -> rows in
+    std::vector<std::map<int, std::vector<size_t>>> tiles;  // level -> tile row -> held tiles
+
+    Impl(const std::string& path, const std::string& fp, const ColorConfig& config,
+         const TextureWriteOptions& o, bool convert)
+        : final_path(fp), opts(o), tiff(path, fp, o.threads),
+          conv(config, o.colorspace, convert, o.type, false, o.threads), held(folder_of(path), fp) {}
+
+    int tile_rows(int level, int tr) const {
+        return std::min(opts.tile_h, sizes[size_t(level)].height - tr * opts.tile_h);
+    }
+    void flush_tile_row(int level, int tr, const Image& band) {
+        const int y0 = tr * opts.tile_h;
+        const void* px = conv.convert_band(ImageRows(band), 0, band.height);
+        TiledTiffWriter::Tiles t = tiff.compress_band(specs[size_t(level)], y0, y0 + band.height, px);
+        std::vector<size_t>& handles = tiles[size_t(level)][tr];
+        for (auto& tile : t)
+            handles.push_back(held.add(std::move(tile)));
+    }
+};
+
+bool CascadeTiffWriter::supports(const TextureWriteOptions& opts, const std::string& final_path,
+                                 const RowSource& shape) {
+    const std::string format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
+    return format == "tiff" && !oiio_tiff_forced() &&
+           tiled_tiff_supports(texture_level_spec(shape, opts, format, true));
+}
+
+CascadeTiffWriter::CascadeTiffWriter(const std::string& path, const std::string& final_path,
+                                     const ColorConfig& config, const TextureWriteOptions& opts,
+                                     const std::vector<LevelSize>& sizes, const RowSource& shape) {
+    TEXKIT_CHECK(supports(opts, final_path, shape));
+    const bool convert = !opts.data && !opts.colorspace.empty() &&
+                         !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
+    impl_ = std::make_unique<Impl>(path, final_path, config, opts, convert);
+    Impl& m = *impl_;
+    m.sizes = sizes;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+        m.shapes.push_back(std::make_unique<LevelShape>(shape, sizes[k]));
+        m.specs.push_back(texture_level_spec(*m.shapes.back(), opts, "tiff", k == 0));
+    }
+    m.pending.resize(sizes.size());
+    m.pending_rows.resize(sizes.size());
+    m.tiles.resize(sizes.size());
+    m.tiff.begin_level(m.specs[0]);
+}
+
+CascadeTiffWriter::~CascadeTiffWriter() = default;
+
+void CascadeTiffWriter::put_level0(int y0, int y1, const RowSource& src) {
+    impl_->tiff.write_band(y0, y1, impl_->conv.band(src, y0, y1));
+}
+
+void CascadeTiffWriter::put_rows(const LevelRows& rows) {
+    Impl& m = *impl_;
+    const int level = rows.level, th = m.opts.tile_h;
+    TEXKIT_CHECK(level >= 1 && size_t(level) < m.sizes.size());
+    const size_t row_values = size_t(rows.width) * size_t(rows.nchannels);
+    for (size_t i = 0; i < rows.ys.size(); ++i) {
+        const int y = rows.ys[i], tr = y / th;
+        auto it = m.pending[size_t(level)].find(tr);
+        if (it == m.pending[size_t(level)].end()) {
+            Image band = Image::uninitialized(rows.width, m.tile_rows(level, tr), rows.nchannels);
+            band.alpha_channel = m.shapes[0]->alpha_channel();
+            band.channelnames = m.shapes[0]->channelnames();
+            it = m.pending[size_t(level)].emplace(tr, std::move(band)).first;
+        }
+        std::copy(rows.rows[i].begin(), rows.rows[i].begin() + ptrdiff_t(row_values),
+                  it->second.row(y - tr * th));
+        if (++m.pending_rows[size_t(level)][tr] == it->second.height) {
+            m.flush_tile_row(level, tr, it->second);
+            m.pending[size_t(level)].erase(it);
+            m.pending_rows[size_t(level)].erase(tr);
+        }
+    }
+}
+
+void CascadeTiffWriter::close(const OIIO::ParamValueList& late_attributes) {
+    Impl& m = *impl_;
+    TextureWriteOptions opts = m.opts;
+    for (const auto& p : late_attributes)
+        opts.attributes.attribute(p.name().string(), p.type(), p.data());
+    m.tiff.update_tags(texture_level_spec(*m.shapes[0], opts, "tiff", true));
+    m.tiff.end_level();
+    const int th = opts.tile_h;
+    for (size_t k = 1; k < m.sizes.size(); ++k) {
+        m.tiff.begin_level(texture_level_spec(*m.shapes[k], opts, "tiff", false));
+        const int nty = (m.sizes[k].height + th - 1) / th;
+        TEXKIT_CHECK_EQ(int(m.tiles[k].size()), nty);
+        for (int tr = 0; tr < nty; ++tr) {
+            TiledTiffWriter::Tiles t;
+            for (size_t h : m.tiles[k][tr])
+                t.push_back(m.held.take(h));
+            m.tiff.write_tiles(tr * th, tr * th + m.tile_rows(int(k), tr), t);
+        }
+        m.tiff.end_level();
+    }
+    m.tiff.close();
 }
 
 void write_texture(const std::string& path, const std::string& final_path,

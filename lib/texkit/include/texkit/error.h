@@ -44,4 +44,11 @@ public:
                                           std::to_string(b) + ")");            \
     } while (0)
 
+// Invariant check of a condition.
+#define TEXKIT_CHECK(cond)                                                      \
+    do {                                                                        \
+        if (!(cond))                                                            \
+            throw ::texkit::Error("", std::string("internal check failed: " #cond)); \
+    } while (0)
+
 }  // namespace texkit

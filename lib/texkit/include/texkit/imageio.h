@@ -9,6 +9,7 @@
 // (atomic.h) and rename it into place.
 #pragma once
 
+#include "texkit/cascade.h"
 #include "texkit/color.h"
 #include "texkit/image.h"
 #include "texkit/mipmap.h"
@@ -59,6 +60,8 @@ Image read_image(const std::string& path, const ColorConfig& config,
 // premultiplied, level 0 first.
 Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
 
+struct OpenedInput;  // a file opened for reading, its colour decided (imageio.cpp)
+
 // An 8- or 16-bit scanline image kept in its own codes: a quarter (or half)
 // of the memory of a float image. Rows come out linear and premultiplied,
 // converted through OCIO-built tables as they are asked for. A writer that
@@ -70,6 +73,18 @@ public:
     // read_image()). Throws Error like read_image().
     static std::unique_ptr<SourceCodes> read(const std::string& path, const ColorConfig& config,
                                              const ReadOptions& opts, SourceInfo* info);
+    // The same source decoded as it is consumed, for memory that does not
+    // grow with the image: a thread decodes bands of band_rows rows a few
+    // bands ahead of next_band(), and release_band() frees one. Reading a
+    // row before its band is out of next_band() is an error.
+    static std::unique_ptr<SourceCodes> stream(const std::string& path, const ColorConfig& config,
+                                               const ReadOptions& opts, SourceInfo* info,
+                                               int band_rows);
+    ~SourceCodes() override;
+    // Waits for the next band and gives its rows [y0, y1); false after the
+    // last. Throws Error(path, ...) when the file cannot be decoded.
+    bool next_band(int& y0, int& y1);
+    void release_band(int y0);
 
     int width() const override { return width_; }
     int height() const override { return height_; }
@@ -86,7 +101,8 @@ public:
     // past (done_before()); reading a freed row is an error.
     void free_rows_when_done() { frees_ = true; }
 
-    // Hash of the codes and layout (provenance.h).
+    // Hash of the codes and layout (provenance.h); for a stream, once every
+    // band is out of next_band().
     std::string hash() const;
     // The whole image as linear premultiplied floats.
     Image to_image(int threads = 0) const;
@@ -99,13 +115,21 @@ private:
     std::string colorspace_;   // "" for data
     bool unassociated_ = false;
     static constexpr int kBandRows = 256;
-    mutable std::vector<std::vector<unsigned char>> bands_;  // kBandRows rows each
+    int band_rows_ = kBandRows;
+    mutable std::vector<std::vector<unsigned char>> bands_;  // band_rows_ rows each
+    std::vector<std::string> band_hashes_;
+    struct Stream;
+    std::unique_ptr<Stream> stream_;
     std::vector<std::vector<float>> tables_;  // per channel: code -> linear
     bool frees_ = false;
     mutable std::mutex mutex_;
     mutable int done_[2] = {0, 0};
     size_t row_bytes() const { return size_t(width_) * nchannels_ * type_.size(); }
     const unsigned char* row_codes(int y) const;
+    static std::unique_ptr<SourceCodes> from_input(const OpenedInput& r,
+                                                   const ColorConfig& config, int band_rows);
+    void decode_band(OIIO::ImageInput& in, const std::string& path, size_t b);
+    void decode_ahead();
 };
 
 // Reads only the header (and all attributes) of a subimage, level 0. Throws.
@@ -159,6 +183,36 @@ public:
     // Level 0 first, then each the ROUND_DOWN half of the one before.
     void add_level(const RowSource& level);
     void close();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// A tiled TIFF pyramid written as a MipCascade (cascade.h) makes it, for
+// memory that does not grow with the image. Level 0's tiles go to the file as
+// their rows come (put_level0, top to bottom); the tiles of the other levels
+// are compressed as soon as their tile row is complete and held, in an
+// unnamed temporary file beside the output (memory if the file system has
+// none), until their directory comes at close().
+class CascadeTiffWriter final : public CascadeSink {
+public:
+    // sizes: every level, level 0 first; shape: level 0's channels (its rows
+    // are not read here). opts.format must be "tiff" or empty with a TIFF
+    // name.
+    CascadeTiffWriter(const std::string& path, const std::string& final_path,
+                      const ColorConfig& config, const TextureWriteOptions& opts,
+                      const std::vector<LevelSize>& sizes, const RowSource& shape);
+    ~CascadeTiffWriter() override;
+    // Whether the cascade can write these options (else use TextureWriter).
+    static bool supports(const TextureWriteOptions& opts, const std::string& final_path,
+                         const RowSource& shape);
+    // Rows [y0, y1) of level 0 from src: whole tile rows, after the ones before.
+    void put_level0(int y0, int y1, const RowSource& src);
+    void put_rows(const LevelRows& rows) override;  // levels >= 1, from the cascade
+    // Writes every directory, with late_attributes added to each level's
+    // (what is known only once every row is in: the source's hash).
+    void close(const OIIO::ParamValueList& late_attributes);
 
 private:
     struct Impl;
