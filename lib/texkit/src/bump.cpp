@@ -1,4 +1,5 @@
 #include "texkit/bump.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 
@@ -102,7 +103,7 @@ void for_each_derivative(const Image& height, const SlopeOptions& opts, Fn fn) {
                 row_derivatives(height, opts, left, right, int(y),
                                 [&](int x, float ds, float dt) { fn(x, int(y), ds, dt); });
         },
-        OIIO::paropt(opts.threads));
+        parallel_options(opts.threads));
 }
 
 }  // namespace

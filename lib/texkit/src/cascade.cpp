@@ -1,4 +1,5 @@
 #include "texkit/cascade.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 
@@ -137,7 +138,7 @@ void MipCascade::push(size_t s, LevelRows&& input) {
             for (int64_t i = i0; i < i1; ++i)
                 st.compute(ready[size_t(i)], out.rows[size_t(i)], tmp);
         },
-        OIIO::paropt(threads_));
+        parallel_options(threads_));
     st.release(ready);
     sink_.put_rows(out);
     if (s + 1 < stages_.size())

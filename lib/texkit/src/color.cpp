@@ -1,4 +1,5 @@
 #include "texkit/color.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 
@@ -228,7 +229,7 @@ void ColorConfig::convert(Image& img, const std::string& from, const std::string
                     }
             }
         },
-        OIIO::paropt(threads));
+        parallel_options(threads));
 }
 
 std::vector<float> ColorConfig::table(const std::string& from, const std::string& to,

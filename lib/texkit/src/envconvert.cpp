@@ -1,4 +1,5 @@
 #include "texkit/envconvert.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 
@@ -187,7 +188,7 @@ Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) 
                 o.progress(done, h);
             }
         },
-        OIIO::paropt(o.threads));
+        parallel_options(o.threads));
     return out;
 }
 

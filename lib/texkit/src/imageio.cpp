@@ -1,4 +1,5 @@
 #include "texkit/imageio.h"
+#include "texkit/parallel.h"
 
 #include "texkit/tiffwrite.h"
 
@@ -475,7 +476,7 @@ Image SourceCodes::to_image(int threads) const {
                 std::copy(r, r + size_t(width_) * nchannels_, img.row(int(y)));
             }
         },
-        OIIO::paropt(threads));
+        parallel_options(threads));
     return img;
 }
 
@@ -659,7 +660,7 @@ public:
                                               unassociated_, 255.0f);
                     }
                 },
-                OIIO::paropt(threads_));
+                parallel_options(threads_));
             return codes_.data();
         }
         const bool plain = !convert_ && !(unassociated_ && a >= 0);

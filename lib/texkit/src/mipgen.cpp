@@ -1,6 +1,8 @@
 #include "texkit/mipgen.h"
+#include "texkit/parallel.h"
 
 #include "texkit/atomic.h"
+#include "texkit/cascade.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/imageio.h"
@@ -9,6 +11,7 @@
 #include "texkit/version.h"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/parallel.h>
 #include <OpenImageIO/timer.h>
 
 #include <sys/stat.h>
@@ -19,6 +22,7 @@
 #include <cstdio>
 #include <fstream>
 #include <future>
+#include <optional>
 #include <sstream>
 
 namespace texkit {
@@ -228,13 +232,18 @@ void check_colour_spaces(const MipgenOptions& o, const ColorConfig& config, Mipg
 }
 
 // 2. Read level 0: linear, premultiplied, within the limits.
-MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
-                         Progress& progress, Laps& laps, const Log& log) {
+ReadOptions read_options(const MipgenOptions& o, bool data) {
     ReadOptions ro;
     ro.limits = o.common.limits;
     ro.data = data;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
+    return ro;
+}
+
+MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
+                         Progress& progress, Laps& laps, const Log& log) {
+    const ReadOptions ro = read_options(o, data);
     MipgenSource src;
     int subimages = 1;
     try {
@@ -269,10 +278,14 @@ MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool
 // The provenance the output records and -u compares: the colour config
 // shapes the pixels too, so its identity joins the options.
 Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
-                           const MipgenSource& src) {
+                           const std::string& source_hash) {
     return {"mipgen", kVersion,
             o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id()),
-            src.codes ? src.codes->hash() : hash_pixels(src.img)};
+            source_hash};
+}
+Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
+                           const MipgenSource& src) {
+    return make_provenance(o, config, src.codes ? src.codes->hash() : hash_pixels(src.img));
 }
 
 std::vector<std::string> dependencies(const MipgenOptions& o, const ColorConfig& config) {
@@ -375,8 +388,7 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
 
 // The texture's layout and metadata: what a reader needs to know, and the
 // provenance.
-TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan,
-                                    const Provenance& prov) {
+TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan) {
     const bool data = plan.data;
     TextureWriteOptions wo;
     wo.type = plan.type;
@@ -402,7 +414,6 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light", "texkit:object"})
         if (const OIIO::ParamValue* p = in.find_attribute(name))
             wo.attributes.attribute(name, p->type(), p->data());
-    prov.add_to(wo.attributes);
     return wo;
 }
 
@@ -512,6 +523,103 @@ void commit_outputs(const MipgenOptions& o, const std::vector<std::string>& deps
     temps.commit_all();
 }
 
+// The cascade (cascade.h): level 0 decoded band by band in a thread of its
+// own while the bands before are compressed into the file and filtered into
+// the smaller levels, whose tiles are compressed as they complete. Memory
+// stays a few bands, whatever the image's size. It takes the common case:
+// an 8/16-bit scanline source kept in its codes (no resize, no normal map),
+// levels each from the one before, no per-level views, a TIFF output that
+// the parallel writer covers. Everything else is made in memory
+// (write_levels), with the same pixels.
+bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
+    return plan.format == "tiff" && o.resize == ResizeMode::None && !o.mip.normal_map &&
+           o.mip.source == MipSource::Previous && !keeps_all_levels(o);
+}
+
+// The source's hash, for -u, from a first pass over the stream.
+std::string stream_hash(SourceCodes& src) {
+    int y0 = 0, y1 = 0;
+    while (src.next_band(y0, y1))
+        src.release_band(y0);
+    return src.hash();
+}
+
+// Hands each band of the stream to the writer (level 0) and, as linear
+// floats in small chunks, to the cascade (the other levels).
+void pump_bands(SourceCodes& src, CascadeTiffWriter& writer, MipCascade& cascade, int threads,
+                Progress& progress) {
+    constexpr int kChunk = 32;
+    const size_t row_values = size_t(src.width()) * size_t(src.nchannels());
+    std::vector<float> floats(size_t(kChunk) * row_values);
+    int y0 = 0, y1 = 0;
+    while (src.next_band(y0, y1)) {
+        progress.update("rows", y0, src.height());
+        writer.put_level0(y0, y1, src);
+        for (int c0 = y0; c0 < y1; c0 += kChunk) {
+            const int c1 = std::min(y1, c0 + kChunk);
+            OIIO::parallel_for(
+                int64_t(c0), int64_t(c1),
+                [&](int64_t y) {
+                    std::vector<float> scratch;
+                    const float* r = src.row(int(y), scratch);
+                    std::copy(r, r + row_values, floats.data() + size_t(y - c0) * row_values);
+                },
+                parallel_options(threads));
+            cascade.push_level0(c0, c1, floats.data());
+        }
+        src.release_band(y0);
+    }
+    progress.update("rows", src.height(), src.height());
+}
+
+std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfig& config,
+                                        MipgenPlan plan, Progress& progress, Laps& laps,
+                                        const Log& log) {
+    if (!cascade_applies(o, plan))
+        return std::nullopt;
+    const ReadOptions ro = read_options(o, plan.data);
+    const int band_rows = o.tile_h * std::max(1, 256 / o.tile_h);
+    SourceInfo info;
+    progress.update("reading", 0, 1);
+    std::unique_ptr<SourceCodes> src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
+    if (!src || count_subimages(o.input) > 1)
+        return std::nullopt;
+    settle_output_type(o, config, info, plan, log);
+    TextureWriteOptions wo = texture_options(o, plan);
+    if (!CascadeTiffWriter::supports(wo, o.output, *src))
+        return std::nullopt;
+    const std::vector<std::string> deps = dependencies(o, config);
+    if (o.common.update && file_exists(o.output)) {
+        if (up_to_date(o.output, deps, make_provenance(o, config, stream_hash(*src))))
+            return report_up_to_date(o, deps, log);
+        src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
+    }
+    progress.update("reading", 1, 1);
+    const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);
+    Temporaries temps;
+    AtomicFile& main = temps.add(o.output);
+    CascadeTiffWriter writer(main.temp_path(), o.output, config, wo, sizes, *src);
+    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), writer,
+                       o.common.threads);
+    pump_bands(*src, writer, cascade, o.common.threads, progress);
+    cascade.finish();
+    OIIO::ParamValueList late;
+    make_provenance(o, config, src->hash()).add_to(late);
+    writer.close(late);
+    log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
+             ", read, filtered and written band by band, " + laps.lap("all levels"));
+    commit_outputs(o, deps, temps);
+    progress.update("levels", int(sizes.size()), int(sizes.size()));
+    progress.finish();
+    MipgenResult r;
+    r.nlevels = int(sizes.size());
+    r.width = sizes[0].width;
+    r.height = sizes[0].height;
+    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
+             ", " + (plan.data ? std::string("data") : plan.out_cs));
+    return r;
+}
+
 }  // namespace
 
 MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
@@ -524,6 +632,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     // 2. Read; -u stops here when the output is up to date.
     Progress progress("mipgen", o.common.progress || Progress::stderr_is_terminal());
     Laps laps;
+    if (auto r = run_cascade(o, config, plan, progress, laps, log))
+        return *r;
     MipgenSource src = read_source(o, config, plan.data, progress, laps, log);
     const Provenance prov = make_provenance(o, config, src);
     const std::vector<std::string> deps = dependencies(o, config);
@@ -537,7 +647,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
 
     // 4. Output type and colour space.
     settle_output_type(o, config, src.info, plan, log);
-    const TextureWriteOptions wo = texture_options(o, plan, prov);
+    TextureWriteOptions wo = texture_options(o, plan);
+    prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.
     Temporaries temps;

@@ -1,4 +1,5 @@
 #include "texkit/noise.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 #include "texkit/texspace.h"
@@ -491,7 +492,7 @@ Image make_height_field(const ProceduralSpec& spec, int width, int height, int t
                 row[x] = source.height(s, t);
             }
         },
-        OIIO::paropt(threads));
+        parallel_options(threads));
     return img;
 }
 

@@ -1,4 +1,5 @@
 #include "texkit/provenance.h"
+#include "texkit/parallel.h"
 
 #include <fstream>
 #include <iterator>
@@ -45,7 +46,7 @@ std::string hash_bytes(const void* data, size_t total, const std::string& layout
         size_t begin = size_t(i) * chunk;
         size_t len = std::min(chunk, total - begin);
         parts[size_t(i)] = OIIO::farmhash::Fingerprint64(bytes + begin, len);
-    });
+    }, parallel_options(0));
     parts[nchunks] = OIIO::farmhash::Fingerprint64(layout.data(), layout.size());
     return hex64(OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(parts.data()),
                                                parts.size() * sizeof(uint64_t)));

@@ -1,4 +1,5 @@
 #include "texkit/raster.h"
+#include "texkit/parallel.h"
 
 #include <OpenImageIO/parallel.h>
 
@@ -64,7 +65,7 @@ void for_each_band(const Bins& bins, int threads, const std::function<void(int b
             for (int64_t b = b0; b < b1; ++b)
                 draw(int(b));
         },
-        OIIO::paropt(threads));
+        parallel_options(threads));
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "texkit/shadowbake.h"
+#include "texkit/parallel.h"
 
 #include "texkit/envmap.h"
 #include "texkit/error.h"
@@ -366,7 +367,7 @@ ShadowTexture bake_shadow_texture(const Scene& scene, const std::vector<size_t>&
                 opts.progress(done, h);
             }
         },
-        OIIO::paropt(opts.threads));
+        parallel_options(opts.threads));
     std::vector<int> covered = cov.tri;
     dilate(out.visibility, covered, opts.padding);
     out.covered = double(cov.covered) / (double(w) * h);

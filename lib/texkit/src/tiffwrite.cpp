@@ -1,4 +1,5 @@
 #include "texkit/tiffwrite.h"
+#include "texkit/parallel.h"
 
 #include "texkit/error.h"
 
@@ -262,7 +263,7 @@ TiledTiffWriter::Tiles TiledTiffWriter::compress_band(const OIIO::ImageSpec& spe
             const int tx = int(i % ntx) * tw, ty = y0 + int(i / ntx) * th;
             tiles[size_t(i)] = tile_bytes(spec, tx, ty, y0, y1, band);
         },
-        OIIO::paropt(impl_->threads));
+        parallel_options(impl_->threads));
     return tiles;
 }
 

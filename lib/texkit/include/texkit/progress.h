@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdio>
 #include <mutex>
 #include <string>
 
@@ -25,6 +26,7 @@ private:
     bool enabled_;
     bool tty_;
     bool dirty_ = false;
+    std::FILE* out_ = nullptr;
     std::mutex mutex_;
 };
 
