@@ -53,29 +53,47 @@ void check_input_file(const std::string& path) {
 
 // Some codecs (libpng) print their own complaints on stderr before
 // OpenImageIO reports the same error to us; texkit says it in one line.
-// This keeps stderr closed while a file is opened and decoded.
+// This keeps stderr closed while a file is opened and decoded. Descriptor 2
+// belongs to the process, and a stream decodes in a thread of its own: the
+// first of overlapping QuietStderrs saves it, the last one restores it.
 class QuietStderr {
 public:
     QuietStderr() {
+        std::lock_guard<std::mutex> lock(mutex());
+        if (depth()++ > 0)
+            return;
         std::fflush(stderr);
-        saved_ = ::dup(2);
+        saved() = ::dup(2);
         int devnull = ::open("/dev/null", O_WRONLY);
-        if (saved_ >= 0 && devnull >= 0)
+        if (saved() >= 0 && devnull >= 0)
             ::dup2(devnull, 2);
         if (devnull >= 0)
             ::close(devnull);
     }
     ~QuietStderr() {
-        if (saved_ >= 0) {
-            ::dup2(saved_, 2);
-            ::close(saved_);
-        }
+        std::lock_guard<std::mutex> lock(mutex());
+        if (--depth() > 0 || saved() < 0)
+            return;
+        ::dup2(saved(), 2);
+        ::close(saved());
+        saved() = -1;
     }
     QuietStderr(const QuietStderr&) = delete;
     QuietStderr& operator=(const QuietStderr&) = delete;
 
 private:
-    int saved_ = -1;
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static int& depth() {
+        static int d = 0;
+        return d;
+    }
+    static int& saved() {
+        static int fd = -1;
+        return fd;
+    }
 };
 
 bool starts_with(const std::string& s, const char* prefix) {
