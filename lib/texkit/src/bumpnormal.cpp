@@ -281,9 +281,10 @@ void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const S
             attrs.attribute("compression", o.compression);
         if (o.kind == BumpKind::Normal)
             write_flat(main.temp_path(), o.output, NormalRows(height, so, o.directx), raw_config,
-                       plan.type, "", true, attrs);
+                       plan.type, "", true, attrs, o.common.threads);
         else
-            write_flat(main.temp_path(), o.output, out, raw_config, plan.type, "", true, attrs);
+            write_flat(main.temp_path(), o.output, out, raw_config, plan.type, "", true, attrs,
+                       o.common.threads);
     }
     commit_with_depfile(main, o.common.depfile, deps);
     progress.update("writing", 1, 1);

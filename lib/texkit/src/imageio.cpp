@@ -2,6 +2,7 @@
 
 #include "texkit/error.h"
 #include "texkit/files.h"
+#include "texkit/pngwrite.h"
 #include "texkit/provenance.h"
 
 #include <OpenImageIO/imageio.h>
@@ -745,14 +746,15 @@ void write_texture(const std::string& path, const std::string& final_path,
 void write_flat(const std::string& path, const std::string& final_path, const Image& img,
                 const ColorConfig& config, OIIO::TypeDesc type,
                 const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes) {
-    write_flat(path, final_path, ImageRows(img), config, type, colorspace, data, attributes);
+                const OIIO::ParamValueList& attributes, int threads) {
+    write_flat(path, final_path, ImageRows(img), config, type, colorspace, data, attributes,
+               threads);
 }
 
 void write_flat(const std::string& path, const std::string& final_path, const RowSource& img,
                 const ColorConfig& config, OIIO::TypeDesc type,
                 const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes) {
+                const OIIO::ParamValueList& attributes, int threads) {
     auto out = OIIO::ImageOutput::create(final_path);
     if (!out)
         throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
@@ -772,7 +774,21 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
         pack_description(spec, attributes);
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
-    BandConverter conv(config, colorspace, convert, type, unassociated, 0);
+    BandConverter conv(config, colorspace, convert, type, unassociated, threads);
+    // PNG: texkit's parallel encoder (pngwrite.h), band by band as the rows
+    // are converted, every write checked. A 2- or 4-channel image without
+    // alpha stays with OpenImageIO, which divides it by its last channel.
+    if (fmt == "png" && png_spec_supported(spec) && (spec.nchannels % 2 == 1 || unassociated)) {
+        PngWriteOptions po;
+        po.threads = threads;
+        PngWriter png(path, final_path, spec, po);
+        for (int y = 0; y < img.height(); y += png.rows_per_call()) {
+            const int y1 = std::min(img.height(), y + png.rows_per_call());
+            png.write_rows(y1 - y, conv.band(img, y, y1));
+        }
+        png.finish();
+        return;
+    }
     const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));

@@ -177,15 +177,18 @@ void write_texture(const std::string& path, const std::string& final_path,
 
 // Writes one flat (scanline) image, format from the extension of final_path
 // (path may be a temporary name). Converts linear -> colorspace unless data.
+// PNG is encoded by texkit's parallel encoder (pngwrite.h) on up to threads
+// threads (0: all), the same bytes whatever the count; other formats by
+// OpenImageIO.
 void write_flat(const std::string& path, const std::string& final_path,
                 const Image& img, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes = {});
+                const OIIO::ParamValueList& attributes = {}, int threads = 0);
 // The same from rows, which may be computed as they are asked for.
 void write_flat(const std::string& path, const std::string& final_path,
                 const RowSource& img, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes = {});
+                const OIIO::ParamValueList& attributes = {}, int threads = 0);
 
 // Writes data images (no colour conversion) as the subimages of one file
 // (OpenEXR, TIFF), each with its own attributes; one image writes any
