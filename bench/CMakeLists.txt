@@ -14,3 +14,9 @@ add_executable(texkit_bench_gldepth gldepth.cpp)
 target_link_libraries(texkit_bench_gldepth PRIVATE texkit::texkit PkgConfig::OSMESA_BENCH)
 texkit_target_settings(texkit_bench_gldepth)
 set_target_properties(texkit_bench_gldepth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# The PNG encoding floor: OpenImageIO's writer against texkit's parallel one,
+# and what zlib and libdeflate cost on the bands.
+add_executable(texkit_bench_pngfloor pngfloor.cpp)
+target_link_libraries(texkit_bench_pngfloor PRIVATE texkit::texkit PkgConfig::ZLIB PkgConfig::DEFLATE)
+texkit_target_settings(texkit_bench_pngfloor)
+set_target_properties(texkit_bench_pngfloor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -204,31 +204,52 @@ inline unsigned char paeth(int a, int b, int c) {
     return (unsigned char)((pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c));
 }
 
-// Filters one row with filter type t into dst (n bytes, no type byte);
+// The byte that filter T stores for x, from a (left), b (up), c (up-left).
+template <int T>
+inline unsigned char filtered(int x, int a, int b, int c) {
+    if (T == 1)
+        return (unsigned char)(x - a);
+    if (T == 2)
+        return (unsigned char)(x - b);
+    if (T == 3)
+        return (unsigned char)(x - ((a + b) >> 1));
+    if (T == 4)
+        return (unsigned char)(x - paeth(a, b, c));
+    return (unsigned char)x;
+}
+
+// Filters one row with filter type T into dst (n bytes, no type byte);
 // prev is the row above (zeros above the first). Returns the heuristic's
 // sum, stopping early once it passes limit (the row is then not chosen).
-size_t apply_filter(int t, const unsigned char* cur, const unsigned char* prev, size_t n,
-                    size_t bpp, unsigned char* dst, size_t limit) {
+// The limit is checked a block at a time so that the loops vectorise.
+template <int T>
+size_t apply_filter(const unsigned char* cur, const unsigned char* prev, size_t n, size_t bpp,
+                    unsigned char* dst, size_t limit) {
     size_t sum = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const int a = i >= bpp ? cur[i - bpp] : 0;
-        const int b = prev[i];
-        const int c = i >= bpp ? prev[i - bpp] : 0;
-        unsigned char v = cur[i];
-        switch (t) {
-        case 1: v = (unsigned char)(v - a); break;
-        case 2: v = (unsigned char)(v - b); break;
-        case 3: v = (unsigned char)(v - ((a + b) >> 1)); break;
-        case 4: v = (unsigned char)(v - paeth(a, b, c)); break;
-        default: break;
+    const size_t head = std::min(bpp, n);
+    for (size_t i = 0; i < head; ++i) {  // no pixel on the left
+        dst[i] = filtered<T>(cur[i], 0, prev[i], 0);
+        sum += cost(dst[i]);
+    }
+    constexpr size_t kBlock = 512;
+    for (size_t i0 = head; i0 < n; i0 += kBlock) {
+        const size_t i1 = std::min(n, i0 + kBlock);
+        unsigned block = 0;
+        for (size_t i = i0; i < i1; ++i) {
+            dst[i] = filtered<T>(cur[i], cur[i - bpp], prev[i], prev[i - bpp]);
+            block += cost(dst[i]);
         }
-        dst[i] = v;
-        sum += cost(v);
+        sum += block;
         if (sum > limit)
             return sum;
     }
     return sum;
 }
+
+using FilterFn = size_t (*)(const unsigned char*, const unsigned char*, size_t, size_t,
+                            unsigned char*, size_t);
+constexpr FilterFn kFilters[5] = {apply_filter<0>, apply_filter<1>, apply_filter<2>,
+                                  apply_filter<3>, apply_filter<4>};
 
 // Which filters libpng tries: all of them, except those that a one-row or
 // one-column image cannot use (png_write_start_row).
@@ -245,12 +266,12 @@ unsigned allowed_filters(int width, int height) {
 // and n filtered bytes; try_ is scratch of n bytes.
 void filter_row(const unsigned char* cur, const unsigned char* prev, size_t n, size_t bpp,
                 unsigned filters, unsigned char* out, Bytes& try_) {
-    size_t best = apply_filter(0, cur, prev, n, bpp, out + 1, SIZE_MAX);
+    size_t best = kFilters[0](cur, prev, n, bpp, out + 1, SIZE_MAX);
     out[0] = 0;
     for (int t = 1; t <= 4; ++t) {
         if (!(filters & (1u << t)))
             continue;
-        const size_t sum = apply_filter(t, cur, prev, n, bpp, try_.data(), best);
+        const size_t sum = kFilters[t](cur, prev, n, bpp, try_.data(), best);
         if (sum < best) {
             best = sum;
             out[0] = (unsigned char)t;
