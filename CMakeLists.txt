@@ -35,6 +35,9 @@ add_library(OpenColorIO::OpenColorIO ALIAS PkgConfig::OCIO)
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+# PNG decoding through libspng where it beats libpng through OpenImageIO
+# (bench/pngdecode.cpp; pngread.h).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

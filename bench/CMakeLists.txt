@@ -20,3 +20,8 @@ add_executable(texkit_bench_pngfloor pngfloor.cpp)
 target_link_libraries(texkit_bench_pngfloor PRIVATE texkit::texkit PkgConfig::ZLIB PkgConfig::DEFLATE)
 texkit_target_settings(texkit_bench_pngfloor)
 set_target_properties(texkit_bench_pngfloor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# PNG decoding: OpenImageIO's reader (libpng) against libspng.
+add_executable(texkit_bench_pngdecode pngdecode.cpp)
+target_link_libraries(texkit_bench_pngdecode PRIVATE OpenImageIO::OpenImageIO PkgConfig::SPNG)
+texkit_target_settings(texkit_bench_pngdecode)
+set_target_properties(texkit_bench_pngdecode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -11,7 +11,7 @@ target_link_libraries(texkit PUBLIC
   OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
   OpenEXR::OpenEXR Imath::Imath CLI11::CLI11 Threads::Threads)
 target_link_libraries(texkit PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
-  PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB)
+  PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG)
 texkit_target_settings(texkit)
 install(TARGETS texkit ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/texkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
