@@ -1,6 +1,7 @@
 #include "texkit/imageio.h"
 #include "texkit/parallel.h"
 
+#include "texkit/pngread.h"
 #include "texkit/tiffwrite.h"
 
 #include "texkit/error.h"
@@ -289,6 +290,14 @@ void SourceCodes::decode_band(OIIO::ImageInput& in, const std::string& path, siz
     bands_[b].swap(band);
 }
 
+void SourceCodes::decode_png_band(PngRowReader& png, size_t b) {
+    const int y0 = int(b) * band_rows_, y1 = std::min(height_, y0 + band_rows_);
+    std::vector<unsigned char> band(row_bytes() * size_t(y1 - y0));
+    png.read_rows(y0, y1, band.data());
+    band_hashes_[b] = hash_bytes(band.data(), band.size(), "");
+    bands_[b].swap(band);
+}
+
 std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const ColorConfig& config,
                                                const ReadOptions& opts, SourceInfo* info) {
     QuietStderr quiet;
@@ -309,6 +318,7 @@ struct SourceCodes::Stream {
     static constexpr size_t kAhead = 2;  // bands decoded but not yet taken
     std::string path;
     std::unique_ptr<OIIO::ImageInput> in;
+    std::unique_ptr<PngRowReader> png;  // libspng: a quarter faster than OpenImageIO's PNG reader
     std::thread thread;
     std::mutex mutex;
     std::condition_variable changed;
@@ -317,6 +327,19 @@ struct SourceCodes::Stream {
     std::string error;  // the decoder's Error, as "subject\nmessage"
     std::string error_subject;
 };
+
+// libspng's rows for a PNG whose pixels it gives as OpenImageIO would
+// (pngread.h): not interlaced (that one is decoded whole), same layout.
+static std::unique_ptr<PngRowReader> png_rows_for(const std::string& path, const OpenedInput& r) {
+    if (std::string(r.in->format_name()) != "png")
+        return nullptr;
+    std::unique_ptr<PngRowReader> png = PngRowReader::open(path);
+    const OIIO::ImageSpec& spec = r.spec;
+    if (png->header().interlaced || png->width() != spec.width || png->height() != spec.height ||
+        png->nchannels() != spec.nchannels || png->type() != spec.format || spec.x != 0 || spec.y != 0)
+        return nullptr;
+    return png;
+}
 
 std::unique_ptr<SourceCodes> SourceCodes::stream(const std::string& path, const ColorConfig& config,
                                                  const ReadOptions& opts, SourceInfo* info,
@@ -331,6 +354,7 @@ std::unique_ptr<SourceCodes> SourceCodes::stream(const std::string& path, const 
             return nullptr;
         fill_info(r, info);
         r.in->seek_subimage(opts.subimage, 0);
+        st->png = png_rows_for(path, r);
         st->in = std::move(r.in);
     }
     st->path = path;
@@ -352,7 +376,10 @@ void SourceCodes::decode_ahead() {
         try {
             // libpng complains on stderr before OpenImageIO tells us.
             QuietStderr quiet;
-            decode_band(*st.in, st.path, b);
+            if (st.png)
+                decode_png_band(*st.png, b);
+            else
+                decode_band(*st.in, st.path, b);
         } catch (const Error& e) {
             std::lock_guard<std::mutex> lock(st.mutex);
             st.error = e.what();
