@@ -17,3 +17,5 @@ install(TARGETS texkit ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/texkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/texkit/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texkit)
+# exrwrite.cpp writes OpenEXR chunks through OpenEXR's C core.
+target_link_libraries(texkit PRIVATE OpenEXR::OpenEXRCore)

@@ -1,6 +1,7 @@
 #include "texkit/imageio.h"
 
 #include "texkit/error.h"
+#include "texkit/exrwrite.h"
 #include "texkit/files.h"
 #include "texkit/provenance.h"
 
@@ -622,6 +623,27 @@ OIIO::ImageSpec make_spec(const RowSource& img, OIIO::TypeDesc type) {
     return spec;
 }
 
+// One level of an OpenEXR part in bands of whole chunks (about 256 rows),
+// so that only a band is converted at a time; ExrChunkWriter compresses a
+// band while the next one is made.
+// band(y0, y1) gives the rows as floats.
+template <class Band>
+void write_exr_bands(ExrChunkWriter& exr, int part, int level, int height, Band band) {
+    const int chunk = exr.chunk_rows(part);
+    const int rows = std::max(chunk, 256 / chunk * chunk);
+    for (int y0 = 0; y0 < height; y0 += rows) {
+        const int y1 = std::min(height, y0 + rows);
+        exr.add_rows(part, level, y0, y1, band(y0, y1));
+    }
+}
+
+void write_exr_bands(ExrChunkWriter& exr, int part, int level, const RowSource& img,
+                     BandConverter& conv) {
+    write_exr_bands(exr, part, level, img.height(), [&](int y0, int y1) {
+        return static_cast<const float*>(conv.band(img, y0, y1));
+    });
+}
+
 }  // namespace
 
 void write_texture(const std::string& path, const std::string& final_path,
@@ -643,10 +665,24 @@ struct TextureWriter::Impl {
     TextureWriteOptions opts;
     std::unique_ptr<OIIO::ImageOutput> out;
     std::unique_ptr<BandConverter> conv;
+    std::unique_ptr<ExrChunkWriter> exr;  // OpenEXR's parallel path (exrwrite.h)
     int nlevels = 0;
     bool closed = false;
     Impl(const ColorConfig& c) : config(c) {}
+    bool write_exr_level(const OIIO::ImageSpec& spec, const RowSource& img);
 };
+
+// OpenEXR through ExrChunkWriter, when it covers the spec (false: use
+// OpenImageIO). The writer is made with level 0 and takes every level.
+bool TextureWriter::Impl::write_exr_level(const OIIO::ImageSpec& spec, const RowSource& img) {
+    if (nlevels == 0)
+        exr = ExrChunkWriter::create(path, final_path, {spec}, opts.threads);
+    if (!exr)
+        return false;
+    write_exr_bands(*exr, 0, nlevels, img, *conv);
+    ++nlevels;
+    return true;
+}
 
 TextureWriter::TextureWriter(const std::string& path, const std::string& final_path,
                              const ColorConfig& config, const TextureWriteOptions& opts)
@@ -703,6 +739,8 @@ void TextureWriter::add_level(const RowSource& img) {
     }
     // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages that
     // readers treat as the levels of a "textureformat" file (as maketx does).
+    if (m.format == "openexr" && m.write_exr_level(spec, img))
+        return;
     auto mode = m.nlevels == 0 ? OIIO::ImageOutput::Create
                                : (m.out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
                                                             : OIIO::ImageOutput::AppendSubimage);
@@ -727,6 +765,10 @@ void TextureWriter::close() {
     if (m.nlevels == 0)
         throw Error(m.final_path, "nothing to write");
     m.closed = true;
+    if (m.exr) {
+        m.exr->finish();
+        return;
+    }
     if (!m.out->close())
         throw Error(m.final_path, "cannot finish writing: " + first_line(m.out->geterror()));
 }
@@ -773,6 +815,12 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
                          colorspace != config.linear();
     BandConverter conv(config, colorspace, convert, type, unassociated, 0);
+    if (fmt == "openexr")
+        if (auto exr = ExrChunkWriter::create(path, final_path, {spec}, 0)) {
+            write_exr_bands(*exr, 0, 0, img, conv);
+            exr->finish();
+            return;
+        }
     const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
@@ -808,6 +856,15 @@ void write_data_subimages(const std::string& path, const std::string& final_path
             pack_description(spec, attributes[i]);
         specs.push_back(spec);
     }
+    if (std::string(out->format_name()) == "openexr")
+        if (auto exr = ExrChunkWriter::create(path, final_path, specs, 0)) {
+            for (size_t i = 0; i < images.size(); ++i)
+                write_exr_bands(*exr, int(i), 0, images[i]->height, [&](int y0, int) {
+                    return images[i]->row(y0);
+                });
+            exr->finish();
+            return;
+        }
     bool ok = out->open(path, int(specs.size()), specs.data());
     for (size_t i = 0; ok && i < images.size(); ++i) {
         if (i > 0)

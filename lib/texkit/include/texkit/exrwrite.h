@@ -1,0 +1,66 @@
+// Writing OpenEXR files with their chunks compressed in parallel (issue 10).
+//
+// OpenImageIO 2.4 compresses an OpenEXR file one chunk after another, in
+// bands of the caller's size. ExrChunkWriter keeps OpenImageIO for what it
+// does well, the header: OpenImageIO writes the header of the same specs
+// into memory (so every attribute is exactly what it writes today: envmap,
+// wrapmodes, worldtocamera, texkit:*, the tile description, the part names),
+// OpenEXR's C core (openexr.h) reads it back and starts the file with a copy
+// of it. The pixels are packed, predicted and deflated (libdeflate, zlib
+// format, as OpenEXR's ZIP) on the tool's threads, and the chunks are
+// written in the file's own order (level by level, tile rows top to bottom,
+// tiles left to right), so the bytes do not depend on the thread count.
+//
+// Covered: scanline and tiled parts (ONE_LEVEL or MIPMAP_LEVELS), half and
+// float channels, compression none, zip and zips, data windows at (0,0).
+// Anything else (rle, piz, pxr24, b44, dwa, ripmaps, uint channels, deep
+// data) makes create() return null, and the caller writes through
+// OpenImageIO.
+#pragma once
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+class ExrChunkWriter {
+public:
+    // parts: the specs as OpenImageIO would be given them, one per part (a
+    // MIP file is one part: give level 0's spec). Creates path (a temporary;
+    // errors name final_path), or returns null when the fast path does not
+    // cover the specs. threads: 0 = every core, 1 = compress in the caller.
+    static std::unique_ptr<ExrChunkWriter> create(const std::string& path,
+                                                  const std::string& final_path,
+                                                  const std::vector<OIIO::ImageSpec>& parts,
+                                                  int threads);
+    ~ExrChunkWriter();
+    ExrChunkWriter(const ExrChunkWriter&) = delete;
+    ExrChunkWriter& operator=(const ExrChunkWriter&) = delete;
+
+    // Rows [y0, y1) of one level of one part, as floats, the spec's channels
+    // interleaved, row after row. Parts, levels and rows must come in file
+    // order; y0 and y1 fall on chunk boundaries (multiples of the tile
+    // height or of the rows a chunk holds: 16 for zip, 1 for zips and none),
+    // except that y1 may be the level's height. The rows are copied before
+    // the call returns; their chunks are compressed meanwhile (overlapping
+    // the caller's next band) and written in order.
+    void add_rows(int part, int level, int y0, int y1, const float* rows);
+    // Rows a band should be a multiple of: the chunk or tile height.
+    int chunk_rows(int part) const;
+    // Writes what is left and the chunk tables. Throws Error(final_path, ...).
+    void finish();
+
+private:
+    struct Impl;
+    explicit ExrChunkWriter(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+// The header OpenImageIO writes for these parts, as bytes (the start of the
+// file it would write). Exposed for the tests.
+std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts);
+
+}  // namespace texkit
