@@ -9,6 +9,7 @@
 #include <libdeflate.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <future>
@@ -19,10 +20,10 @@ namespace {
 
 // OpenEXR's C++ library (which OpenImageIO writes through) deflates at zlib
 // level 4 by default (Imf::Header::zipCompressionLevel). libdeflate's level
-// 2 makes files a little smaller than that (-0.7% on bumpnormal's slopes,
-// -0.04% on spheremap's half cube; level 1 is +1.6% and +1.1%), in less
-// time (bench/README.md).
-constexpr int kDeflateLevel = 2;
+// 3 keeps every texkit output within +0.7% of that size (19 kinds of output
+// compared, bench/README.md; level 2 made a small render 4.2% larger, level
+// 4 a shadow texture 1.2% larger), at 2-3 times zlib's speed.
+constexpr int kDeflateLevel = 3;
 
 // Chunks may wait, compressed or not, up to this many bytes of raw pixels
 // before the caller waits for the oldest: memory stays bounded whatever the
@@ -182,24 +183,37 @@ struct Chunk {
 
 }  // namespace
 
-std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts) {
+std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts,
+                                           const std::string& scratch_path) {
     // OpenEXR writes the header (and a zeroed chunk table) when the file is
-    // opened; the pixels never come, and the buffer is dropped.
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
+    // opened; the pixels never come. One part goes to memory; OpenImageIO
+    // 2.4 writes several parts to their file whatever the proxy says, so
+    // they go to scratch_path (the caller's own temporary), read back here.
     auto out = OIIO::ImageOutput::create("openexr");
     if (!out)
         return {};
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput proxy(bytes);
     std::vector<OIIO::ImageSpec> specs = parts;
-    void* proxy_ptr = &proxy;  // the attribute holds the pointer itself
-    for (auto& s : specs)
-        s.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
-    const bool ok = specs.size() == 1 ? out->open("header.exr", specs[0])
-                                      : out->open("header.exr", int(specs.size()), specs.data());
-    if (!ok)
+    if (specs.size() == 1) {
+        void* proxy_ptr = &proxy;  // the attribute holds the pointer itself
+        specs[0].attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
+        if (!out->open(scratch_path, specs[0]))
+            return {};
+        std::vector<unsigned char> header = bytes;
+        out.reset();  // closes; what it adds to the proxy is not used
+        return header;
+    }
+    if (!out->open(scratch_path, int(specs.size()), specs.data()))
         return {};
-    std::vector<unsigned char> header = bytes;
-    out.reset();  // closes; what it adds to the proxy is not used
+    out.reset();
+    std::vector<unsigned char> header;
+    if (FILE* f = std::fopen(scratch_path.c_str(), "rb")) {
+        unsigned char buf[1 << 16];
+        for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;)
+            header.insert(header.end(), buf, buf + n);
+        std::fclose(f);
+    }
     return header;
 }
 
@@ -210,6 +224,7 @@ struct ExrChunkWriter::Impl {
     int threads = 0;
     std::deque<std::unique_ptr<Chunk>> pending;
     size_t pending_bytes = 0;
+    int next_part = 0, next_level = 0, next_y = 0;  // what add_rows() takes next
 
     void pack_scanlines(const PartLayout& L, int width, int y0, int y1, const float* rows,
                         std::vector<unsigned char>& raw) const;
@@ -337,7 +352,7 @@ std::unique_ptr<ExrChunkWriter> ExrChunkWriter::create(const std::string& path,
                                                        const std::string& final_path,
                                                        const std::vector<OIIO::ImageSpec>& specs,
                                                        int threads) {
-    const std::vector<unsigned char> header = oiio_exr_header(specs);
+    const std::vector<unsigned char> header = oiio_exr_header(specs, path);
     MemoryStream stream;
     Context src = header.empty() ? nullptr : read_header(header, stream);
     int count = 0;
@@ -379,8 +394,15 @@ void ExrChunkWriter::add_rows(int part, int level, int y0, int y1, const float* 
     Impl& m = *impl_;
     const PartLayout& L = m.parts[size_t(part)];
     const auto [width, height] = L.levels[size_t(level)];
-    if (y0 % L.chunk_rows || (y1 % L.chunk_rows && y1 != height) || y1 > height)
-        throw std::logic_error("ExrChunkWriter: rows off the chunk boundaries");
+    if (y0 % L.chunk_rows || (y1 % L.chunk_rows && y1 != height) || y1 > height || y0 >= y1 ||
+        part != m.next_part || level != m.next_level || y0 != m.next_y)
+        throw std::logic_error("ExrChunkWriter: rows out of order or off the chunk boundaries");
+    m.next_y = y1;
+    if (y1 == height) {  // on to the next level, or the next part
+        m.next_y = 0;
+        if (++m.next_level == int(L.levels.size()))
+            m.next_level = 0, ++m.next_part;
+    }
     for (int cy = y0; cy < y1; cy += L.chunk_rows) {
         const int cy1 = std::min(y1, cy + L.chunk_rows);
         const int ntiles = L.storage == EXR_STORAGE_TILED ? (width + L.tile_w - 1) / L.tile_w : 1;
@@ -405,6 +427,17 @@ void ExrChunkWriter::add_rows(int part, int level, int y0, int y1, const float* 
 
 void ExrChunkWriter::finish() {
     Impl& m = *impl_;
+    // A MIP file given fewer levels than it has (a caller that writes level
+    // 0 only) gets zeros for the rest, so that the file is whole: OpenEXR's
+    // C core deletes an incomplete file in exr_finish(), and reports no
+    // error.
+    while (m.next_part < int(m.parts.size())) {
+        const PartLayout& L = m.parts[size_t(m.next_part)];
+        const auto [w, h] = L.levels[size_t(m.next_level)];
+        const int y1 = std::min(h, m.next_y + L.chunk_rows);
+        const std::vector<float> zeros(size_t(w) * size_t(y1 - m.next_y) * size_t(L.nchannels));
+        add_rows(m.next_part, m.next_level, m.next_y, y1, zeros.data());
+    }
     m.drain(0);
     exr_context_t c = m.ctx.release();
     const exr_result_t rv = exr_finish(&c);

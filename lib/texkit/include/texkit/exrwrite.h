@@ -60,7 +60,9 @@ private:
 };
 
 // The header OpenImageIO writes for these parts, as bytes (the start of the
-// file it would write). Exposed for the tests.
-std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts);
+// file it would write). A file of several parts is made at scratch_path (and
+// left there), one part in memory. Empty when OpenImageIO fails.
+std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts,
+                                           const std::string& scratch_path);
 
 }  // namespace texkit
