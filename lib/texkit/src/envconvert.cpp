@@ -97,14 +97,76 @@ double angle_between(const Imath::V3d& a, const Imath::V3d& b) {
 
 }  // namespace
 
-Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) {
+namespace {
+
+// One output texel (x, y) into dst: n x n lookups over its footprint, and
+// for a sphere map its covered fraction as alpha.
+void render_texel(const EnvironmentMap& env, const TexelDirections& dirs, int x, int y, int n,
+                  bool alpha, int nc, float* dst, std::vector<float>& v, std::vector<double>& sum) {
+    const int ne = env.nchannels();
+    // The texel's angular size, from the mapping itself.
+    Imath::V3d c, cx, cy;
+    double fp = 0;
+    if (dirs.at(x, y, 0.5, 0.5, c)) {
+        if (dirs.at(x, y, 1.0, 0.5, cx))
+            fp = std::max(fp, 2 * angle_between(c, cx));
+        if (dirs.at(x, y, 0.5, 1.0, cy))
+            fp = std::max(fp, 2 * angle_between(c, cy));
+    }
+    const double lod = env.lod_for(fp / n);
+    std::fill(sum.begin(), sum.end(), 0.0);
+    int inside = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            Imath::V3d d;
+            if (!dirs.at(x, y, (i + 0.5) / n, (j + 0.5) / n, d))
+                continue;
+            ++inside;
+            env.lookup_lod(d, lod, v.data());
+            for (int k = 0; k < ne; ++k)
+                sum[size_t(k)] += v[size_t(k)];
+        }
+    const double total = double(n) * n;
+    double coverage = inside / total;
+    // (The disc is convex: a texel whose corners are all
+    // inside is wholly inside.)
+    Imath::V3d corner;
+    if (alpha && (inside < n * n || !dirs.at(x, y, 0, 0, corner) || !dirs.at(x, y, 1, 0, corner) ||
+                  !dirs.at(x, y, 0, 1, corner) || !dirs.at(x, y, 1, 1, corner))) {
+        // A texel the rim crosses: its covered fraction from a
+        // finer grid of point tests (no lookups), and its
+        // colour the mean of the samples inside the disc.
+        constexpr int kFine = 16;
+        int in = 0;
+        Imath::V3d d, first;
+        for (int j = 0; j < kFine; ++j)
+            for (int i = 0; i < kFine; ++i)
+                if (dirs.at(x, y, (i + 0.5) / kFine, (j + 0.5) / kFine, d) && in++ == 0)
+                    first = d;
+        coverage = in / double(kFine * kFine);
+        if (inside == 0 && in > 0) {
+            env.lookup_lod(first, lod, v.data());
+            for (int k = 0; k < ne; ++k)
+                sum[size_t(k)] = v[size_t(k)];
+            inside = 1;
+        }
+    }
+    for (int k = 0; k < ne; ++k)  // premultiplied by coverage
+        dst[k] = inside ? float(sum[size_t(k)] / inside * coverage) : 0.0f;
+    if (alpha)
+        dst[nc - 1] = float(coverage);
+}
+
+// The output's shape for the options: sizes, channels and names.
+Image output_shape(const EnvironmentMap& env, const EnvConvertOptions& o, bool allocate) {
     if (o.size < 1)
         throw UsageError("--size", "must be at least 1");
     const int w = o.layout == EnvLayout::LatLong ? 2 * o.size : o.size;
     const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
     const bool alpha = o.layout == EnvLayout::Sphere;
     const int nc = env.nchannels() + (alpha ? 1 : 0);
-    Image out = Image::uninitialized(w, h, nc);
+    Image out = allocate ? Image::uninitialized(w, h, nc) : Image();
+    out.width = w, out.height = h, out.nchannels = nc;
     if (alpha) {
         out.alpha_channel = nc - 1;
         if (nc == 2)
@@ -115,80 +177,74 @@ Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) 
         out.alpha_channel = -1;
         out.channelnames = default_channel_names(nc);
     }
+    return out;
+}
+
+}  // namespace
+
+Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) {
+    Image out = output_shape(env, o, true);
+    std::atomic<int> rows_done{0};
+    render_environment_rows(env, o, 0, out.height, out.pixels.data(), &rows_done);
+    return out;
+}
+
+void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions& o, int ybegin,
+                             int yend, float* pixels, std::atomic<int>* rows_done) {
+    const int w = o.layout == EnvLayout::LatLong ? 2 * o.size : o.size;
+    const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
+    const bool alpha = o.layout == EnvLayout::Sphere;
+    const int nc = env.nchannels() + (alpha ? 1 : 0);
     const int n = std::max(1, o.samples);
     const int ne = env.nchannels();
     const TexelDirections dirs(o, w, h);
-    std::atomic<int> rows_done{0};
-    std::mutex progress_mutex;
+    std::mutex progress_mutex;  // o.progress is called one call at a time
     OIIO::parallel_for_chunked(
-        0, h, 16,
+        ybegin, yend, 16,
         [&](int64_t y0, int64_t y1) {
             std::vector<float> v(static_cast<size_t>(ne));
             std::vector<double> sum(static_cast<size_t>(ne));
             for (int64_t yy = y0; yy < y1; ++yy)
                 for (int x = 0; x < w; ++x) {
-                    const int y = int(yy);
-                    // The texel's angular size, from the mapping itself.
-                    Imath::V3d c, cx, cy;
-                    double fp = 0;
-                    if (dirs.at(x, y, 0.5, 0.5, c)) {
-                        if (dirs.at(x, y, 1.0, 0.5, cx))
-                            fp = std::max(fp, 2 * angle_between(c, cx));
-                        if (dirs.at(x, y, 0.5, 1.0, cy))
-                            fp = std::max(fp, 2 * angle_between(c, cy));
-                    }
-                    const double lod = env.lod_for(fp / n);
-                    float* dst = out.at(x, y);
-                    std::fill(sum.begin(), sum.end(), 0.0);
-                    int inside = 0;
-                    for (int j = 0; j < n; ++j)
-                        for (int i = 0; i < n; ++i) {
-                            Imath::V3d d;
-                            if (!dirs.at(x, y, (i + 0.5) / n, (j + 0.5) / n, d))
-                                continue;
-                            ++inside;
-                            env.lookup_lod(d, lod, v.data());
-                            for (int k = 0; k < ne; ++k)
-                                sum[size_t(k)] += v[size_t(k)];
-                        }
-                    const double total = double(n) * n;
-                    double coverage = inside / total;
-                    // (The disc is convex: a texel whose corners are all
-                    // inside is wholly inside.)
-                    Imath::V3d corner;
-                    if (alpha && (inside < n * n || !dirs.at(x, y, 0, 0, corner) || !dirs.at(x, y, 1, 0, corner) ||
-                                  !dirs.at(x, y, 0, 1, corner) || !dirs.at(x, y, 1, 1, corner))) {
-                        // A texel the rim crosses: its covered fraction from a
-                        // finer grid of point tests (no lookups), and its
-                        // colour the mean of the samples inside the disc.
-                        constexpr int kFine = 16;
-                        int in = 0;
-                        Imath::V3d d, first;
-                        for (int j = 0; j < kFine; ++j)
-                            for (int i = 0; i < kFine; ++i)
-                                if (dirs.at(x, y, (i + 0.5) / kFine, (j + 0.5) / kFine, d) && in++ == 0)
-                                    first = d;
-                        coverage = in / double(kFine * kFine);
-                        if (inside == 0 && in > 0) {
-                            env.lookup_lod(first, lod, v.data());
-                            for (int k = 0; k < ne; ++k)
-                                sum[size_t(k)] = v[size_t(k)];
-                            inside = 1;
-                        }
-                    }
-                    for (int k = 0; k < ne; ++k)  // premultiplied by coverage
-                        dst[k] = inside ? float(sum[size_t(k)] / inside * coverage) : 0.0f;
-                    if (alpha)
-                        dst[nc - 1] = float(coverage);
+                    render_texel(env, dirs, x, int(yy), n, alpha, nc,
+                                 pixels + (size_t(yy - ybegin) * w + size_t(x)) * size_t(nc), v,
+                                 sum);
                 }
-            const int done = rows_done += int(y1 - y0);
+            const int done = *rows_done += int(y1 - y0);
             if (o.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);
                 o.progress(done, h);
             }
         },
         OIIO::paropt(o.threads));
-    return out;
+}
+
+EnvironmentRows::EnvironmentRows(const EnvironmentMap& env, const EnvConvertOptions& opts,
+                                 int band_rows)
+    : env_(env), opts_(opts), shape_(output_shape(env, opts, false)),
+      band_rows_(std::max(1, band_rows)) {}
+
+const float* EnvironmentRows::row(int y, std::vector<float>&) const {
+    const int b = y / band_rows_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = bands_.find(b);
+    if (it == bands_.end()) {
+        // Rendered once, when a row of it is first asked for (the writer
+        // compresses the band before meanwhile).
+        const int y0 = b * band_rows_, y1 = std::min(shape_.height, y0 + band_rows_);
+        std::vector<float> band(size_t(y1 - y0) * shape_.width * shape_.nchannels);
+        render_environment_rows(env_, opts_, y0, y1, band.data(), &rows_done_);
+        it = bands_.emplace(b, std::move(band)).first;
+    }
+    return it->second.data() + size_t(y - b * band_rows_) * shape_.width * shape_.nchannels;
+}
+
+void EnvironmentRows::done_before(int y, Consumer who) const {
+    if (who != kWriter)
+        return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (!bands_.empty() && (bands_.begin()->first + 1) * band_rows_ <= y)
+        bands_.erase(bands_.begin());
 }
 
 }  // namespace texkit

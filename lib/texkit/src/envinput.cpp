@@ -180,10 +180,39 @@ Image cross_from_cube(const Image& cube, CrossLayout layout) {
     return cross;
 }
 
+namespace {
+
+// Rows [y0, y0 + height) of another source: one cube face of the N x 6N rows.
+class RowsWindow final : public RowSource {
+public:
+    RowsWindow(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
+    int width() const override { return src_.width(); }
+    int height() const override { return height_; }
+    int nchannels() const override { return src_.nchannels(); }
+    int alpha_channel() const override { return src_.alpha_channel(); }
+    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
+    const float* row(int y, std::vector<float>& scratch) const override {
+        return src_.row(y0_ + y, scratch);
+    }
+    void done_before(int y, Consumer who) const override { src_.done_before(y0_ + y, who); }
+
+private:
+    const RowSource& src_;
+    int y0_, height_;
+};
+
+}  // namespace
+
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps) {
-    const int n = cube.width;
+    write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps);
+}
+
+void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
+                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                const std::string& depfile, const std::vector<std::string>& deps) {
+    const int n = cube.width();
     attrs.attribute("wrapmodes", "clamp,clamp");
     attrs.attribute("texkit:envmap", "cube");
     if (!is_face_pattern(output)) {
@@ -199,12 +228,10 @@ void write_cube(const Image& cube, const std::string& output, const ColorConfig&
     std::vector<AtomicFile*> ptrs;
     attrs.attribute("textureformat", "Plain Texture");
     for (size_t f = 0; f < 6; ++f) {
-        Image face = shaped_like(cube, n, n);
-        std::copy(cube.row(int(f) * n), cube.row(int(f) * n) + size_t(n) * n * cube.nchannels,
-                  face.pixels.begin());
         attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
         files.push_back(std::make_unique<AtomicFile>(names[f]));
-        write_flat(files.back()->temp_path(), names[f], face, config, type, colorspace, false, attrs);
+        write_flat(files.back()->temp_path(), names[f], RowsWindow(cube, int(f) * n, n), config,
+                   type, colorspace, false, attrs);
         ptrs.push_back(files.back().get());
     }
     commit_with_depfile(ptrs, depfile, deps);

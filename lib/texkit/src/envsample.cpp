@@ -28,28 +28,45 @@ Image face_image(const Image& img, int f) {
 
 EnvironmentMap::EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip)
     : layout_(layout), nchannels_(img.nchannels) {
+    build(img, nullptr, mip);
+}
+
+EnvironmentMap::EnvironmentMap(Image&& img, EnvLayout layout, const MipOptions& mip)
+    : layout_(layout), nchannels_(img.nchannels) {
+    build(img, &img, mip);
+}
+
+// owned: img itself when the map may take its memory (then level 0 of a
+// lat-long or sphere map is img, not a copy of it).
+void EnvironmentMap::build(const Image& img, Image* owned, const MipOptions& mip) {
     MipOptions o = mip;
-    if (layout == EnvLayout::LatLong) {
+    const int w = img.width, h = img.height;
+    auto level0 = [&]() -> Image {
+        if (owned)
+            return std::move(*owned);
+        return img;
+    };
+    if (layout_ == EnvLayout::LatLong) {
         o.wrap = {Wrap::Periodic, Wrap::Clamp};
-        latlong_ = build_pyramid(img, o);
-        texel_angle_ = kPi / std::max(1, img.height - 1);  // one texel of latitude
+        latlong_ = build_pyramid(level0(), o);
+        texel_angle_ = kPi / std::max(1, h - 1);  // one texel of latitude
         for (const Image& l : latlong_)
-            scale_.emplace_back(img.width > 1 ? double(l.width - 1) / (img.width - 1) : 0.0,
-                                img.height > 1 ? double(l.height - 1) / (img.height - 1) : 0.0);
-    } else if (layout == EnvLayout::Cube) {
-        if (img.height != 6 * img.width)
+            scale_.emplace_back(w > 1 ? double(l.width - 1) / (w - 1) : 0.0,
+                                h > 1 ? double(l.height - 1) / (h - 1) : 0.0);
+    } else if (layout_ == EnvLayout::Cube) {
+        if (h != 6 * w)
             throw Error("", "a cube map is one image of width W and height 6W, this one is " +
-                                std::to_string(img.width) + "x" + std::to_string(img.height));
+                                std::to_string(w) + "x" + std::to_string(h));
         o.wrap = {Wrap::Clamp, Wrap::Clamp};
         for (int f = 0; f < 6; ++f)
             faces_[size_t(f)] = build_pyramid(face_image(img, f), o);
-        texel_angle_ = 2.0 / std::max(1, img.width - 1);  // at a face's centre, tan ~ angle
+        texel_angle_ = 2.0 / std::max(1, w - 1);  // at a face's centre, tan ~ angle
     } else {
         o.wrap = {Wrap::Clamp, Wrap::Clamp};
-        latlong_ = build_pyramid(img, o);
+        latlong_ = build_pyramid(level0(), o);
         // Near the centre one texel turns the normal by 2/w and the
         // reflection by twice that.
-        texel_angle_ = 4.0 / std::max(1, img.width);
+        texel_angle_ = 4.0 / std::max(1, w);
     }
 }
 

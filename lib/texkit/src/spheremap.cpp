@@ -271,32 +271,40 @@ void refuse_nonfinite(const SpheremapOptions& o, const EnvironmentInput& in) {
     }
 }
 
-// 3. The map: every output texel integrating its footprint of the
-// environment.
-Image make_map(const SpheremapOptions& o, const ViewFrame& view, const EnvironmentInput& in,
-               const ViewFrame& in_view, Progress& progress) {
+// 3. The environment as its pyramid (taking the input's memory: level 0 is
+// the input image itself).
+EnvironmentMap make_environment(const SpheremapOptions& o, EnvironmentInput& in,
+                                const ViewFrame& in_view) {
     MipOptions mo;
     mo.filter = FilterKind::Box;  // HDR: no negative lobes around the sun
     mo.threads = o.common.threads;
-    EnvironmentMap env(in.image, in.layout, mo);
+    EnvironmentMap env(std::move(in.image), in.layout, mo);
     if (in.layout == EnvLayout::Sphere)
         env.set_sphere_frame(in_view.to_world({1, 0, 0}), in_view.to_world({0, 1, 0}),
                              in_view.to_world({0, 0, 1}));
+    return env;
+}
+
+// 3. (cont.) The map: every output texel integrating its footprint of the
+// environment, rendered a band at a time as the writer takes the rows, so
+// that a band is rendered while the one before is compressed.
+EnvConvertOptions map_options(const SpheremapOptions& o, const ViewFrame& view,
+                              Progress& progress) {
     EnvConvertOptions co;
     co.layout = o.layout;
     co.size = o.size;
     co.view = view;
     co.samples = o.samples;
     co.threads = o.common.threads;
-    int shown = -1;
-    co.progress = [&](int done, int rows) {
+    auto shown = std::make_shared<int>(-1);
+    co.progress = [&progress, shown](int done, int rows) {
         const int tenth = int(10LL * done / rows);  // a line a tenth, in logs
-        if (tenth != shown || Progress::stderr_is_terminal()) {
-            shown = tenth;
+        if (tenth != *shown || Progress::stderr_is_terminal()) {
+            *shown = tenth;
             progress.update("mapping rows", done, rows);
         }
     };
-    return render_environment(env, co);
+    return co;
 }
 
 // 4. What a reader needs to know: the layout, the view, the wrap modes, the
@@ -330,21 +338,21 @@ OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPl
 // 4. (cont.) Write the map (a cube as one file or six), committed with the
 // depfile.
 void write_map(const SpheremapOptions& o, const ColorConfig& config, const SpheremapPlan& plan,
-               const Image& out, const OIIO::ParamValueList& attrs,
+               const RowSource& out, const OIIO::ParamValueList& attrs,
                const std::vector<std::string>& deps, const Log& log) {
     if (o.layout == EnvLayout::Cube) {
         write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps);
-        log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width) + "x" +
-                                std::to_string(out.width)
-                          : o.output + ": a cube map, " + std::to_string(out.width) + "x" +
-                                std::to_string(out.height));
+        log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width()) + "x" +
+                                std::to_string(out.width())
+                          : o.output + ": a cube map, " + std::to_string(out.width()) + "x" +
+                                std::to_string(out.height()));
         return;
     }
     AtomicFile main(o.output);
     write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs);
     commit_with_depfile(main, o.common.depfile, deps);
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
-             std::to_string(out.width) + "x" + std::to_string(out.height));
+             std::to_string(out.width()) + "x" + std::to_string(out.height()));
 }
 
 }  // namespace
@@ -368,7 +376,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         log.info(o.output + ": up to date");
         return;
     }
-    const EnvironmentInput in = read_source(o, config, plan, log);
+    EnvironmentInput in = read_source(o, config, plan, log);
     progress.update("reading", 1, 1);
     log.info(source_name(o) + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
              std::to_string(in.image.width) + "x" + std::to_string(in.image.height) +
@@ -383,11 +391,12 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     }
     refuse_nonfinite(o, in);
 
-    // 3. The map.
-    const Image out = make_map(o, plan.view, in, in_view, progress);
-
-    // 4. Write it, with what a reader needs to know.
-    write_map(o, config, plan, out, map_attributes(o, plan, in, prov), deps, log);
+    // 3. The map, rendered as it is written (4), with what a reader needs
+    // to know.
+    const OIIO::ParamValueList attrs = map_attributes(o, plan, in, prov);
+    const EnvironmentMap env = make_environment(o, in, in_view);
+    const EnvironmentRows out(env, map_options(o, plan.view, progress));
+    write_map(o, config, plan, out, attrs, deps, log);
 }
 
 }  // namespace texkit

@@ -12,10 +12,14 @@
 #pragma once
 
 #include "texkit/envsample.h"
+#include "texkit/rows.h"
 
 #include <Imath/ImathVec.h>
 
+#include <atomic>
 #include <functional>
+#include <map>
+#include <mutex>
 
 namespace texkit {
 
@@ -44,5 +48,35 @@ struct EnvConvertOptions {
 // The output image: the environment's channels, plus alpha for sphere maps.
 // Deterministic: every texel is a pure function of its position.
 Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& opts);
+
+// Rows [y0, y1) of that image into pixels (y1 - y0 rows); rows_done counts
+// the rows rendered, for opts.progress.
+void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions& opts, int y0,
+                             int y1, float* pixels, std::atomic<int>* rows_done);
+
+// The same image as rows (rows.h) rendered a band at a time when a writer
+// first asks for one of them, and dropped once the writer is past the band
+// (done_before): a streamed output holds a band or two, never the image.
+// The same texels as render_environment().
+class EnvironmentRows final : public RowSource {
+public:
+    EnvironmentRows(const EnvironmentMap& env, const EnvConvertOptions& opts, int band_rows = 64);
+    int width() const override { return shape_.width; }
+    int height() const override { return shape_.height; }
+    int nchannels() const override { return shape_.nchannels; }
+    int alpha_channel() const override { return shape_.alpha_channel; }
+    const std::vector<std::string>& channelnames() const override { return shape_.channelnames; }
+    const float* row(int y, std::vector<float>& scratch) const override;
+    void done_before(int y, Consumer who) const override;
+
+private:
+    const EnvironmentMap& env_;
+    EnvConvertOptions opts_;
+    Image shape_;  // no pixels: the size and channels
+    int band_rows_;
+    mutable std::mutex mutex_;
+    mutable std::map<int, std::vector<float>> bands_;
+    mutable std::atomic<int> rows_done_{0};
+};
 
 }  // namespace texkit

@@ -49,6 +49,10 @@ Image cross_from_cube(const Image& cube, CrossLayout layout);
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps);
+// The same from rows that may be rendered as the writer asks for them.
+void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
+                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                const std::string& depfile, const std::vector<std::string>& deps);
 
 struct EnvironmentInput {
     Image image;                     // linear; a cube is N x 6N whatever the form

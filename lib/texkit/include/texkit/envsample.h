@@ -26,6 +26,9 @@ public:
     // or a sphere map (w x w, for the identity view frame), linear; mip says
     // how to build the levels (filter, threads).
     EnvironmentMap(const Image& img, EnvLayout layout, const MipOptions& mip = {});
+    // The same, taking img's memory: a lat-long or sphere map's level 0 is
+    // img itself, not a copy (spheremap's peak memory).
+    EnvironmentMap(Image&& img, EnvLayout layout, const MipOptions& mip = {});
 
     // A sphere map made for another view (spheremap --view): the world
     // directions of its eye-space axes (default: the identity frame).
@@ -70,6 +73,7 @@ private:
     std::array<Pyramid, 6> faces_;
     std::vector<Imath::V2d> scale_;
     Imath::V3d frame_x_{1, 0, 0}, frame_y_{0, 1, 0}, frame_z_{0, 0, 1};  // level-0 pixel position -> level l's
+    void build(const Image& img, Image* owned, const MipOptions& mip);
     void probe(int lod, const Imath::V3d& dir, float* out) const;
     void bilinear_latlong(int lod, const Imath::V2d& pixel0, float* out) const;
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;
