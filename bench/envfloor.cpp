@@ -2,12 +2,17 @@
 // decode the input and encode an output of the given size, with no mapping.
 // Decodes INPUT to float (as spheremap and exrenvmap do), then writes a W x H
 // scanline zip OpenEXR in half of the first W*H texels (repeated), through
-// OpenImageIO.
+// the parallel writer spheremap uses (exrwrite.h: OpenImageIO's header, the
+// chunks deflated on every core), in bands of 256 rows.
 //   texkit_bench_envfloor INPUT OUTPUT.exr W H
+#include "texkit/error.h"
+#include "texkit/exrwrite.h"
+
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/timer.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -35,10 +40,17 @@ int main(int argc, char** argv) {
         dst[i] = src[i % src.size()];
     OIIO::ImageSpec os(w, h, nc, OIIO::TypeDesc::HALF);
     os.attribute("compression", "zip");
-    auto out = OIIO::ImageOutput::create(argv[2]);
-    if (!out || !out->open(argv[2], os) || !out->write_image(OIIO::TypeDesc::FLOAT, dst.data()) ||
-        !out->close())
+    try {
+        auto out = texkit::ExrChunkWriter::create(argv[2], argv[2], {os}, 0);
+        if (!out)
+            return 1;
+        for (int y0 = 0; y0 < h; y0 += 256)
+            out->add_rows(0, 0, y0, std::min(h, y0 + 256), dst.data() + size_t(y0) * w * nc);
+        out->finish();
+    } catch (const texkit::Error& e) {
+        std::fprintf(stderr, "texkit_bench_envfloor: %s\n", e.message().c_str());
         return 1;
+    }
     std::printf("decode %.2f s, encode %.2f s\n", decode, timer.lap());
     return 0;
 }
