@@ -395,8 +395,16 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     // to know.
     const OIIO::ParamValueList attrs = map_attributes(o, plan, in, prov);
     const EnvironmentMap env = make_environment(o, in, in_view);
-    const EnvironmentRows out(env, map_options(o, plan.view, progress));
-    write_map(o, config, plan, out, attrs, deps, log);
+    const EnvConvertOptions co = map_options(o, plan.view, progress);
+    if (is_integer_type(plan.type)) {
+        // Integer codes are made on several threads that each ask for rows,
+        // which EnvironmentRows must not be asked from (it renders on the
+        // pool itself): the whole map first, as before.
+        const Image out = render_environment(env, co);
+        write_map(o, config, plan, ImageRows(out), attrs, deps, log);
+        return;
+    }
+    write_map(o, config, plan, EnvironmentRows(env, co), attrs, deps, log);
 }
 
 }  // namespace texkit

@@ -57,7 +57,10 @@ void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions&
 // The same image as rows (rows.h) rendered a band at a time when a writer
 // first asks for one of them, and dropped once the writer is past the band
 // (done_before): a streamed output holds a band or two, never the image.
-// The same texels as render_environment().
+// The same texels as render_environment(). row() renders on OpenImageIO's
+// pool while it holds the band cache: ask it from one thread at a time,
+// never from inside a parallel loop (a float writer's band copy is fine;
+// integer codes made in parallel are not).
 class EnvironmentRows final : public RowSource {
 public:
     EnvironmentRows(const EnvironmentMap& env, const EnvConvertOptions& opts, int band_rows = 64);
