@@ -136,6 +136,7 @@ TEST(ExrWrite, ScanlineSameBytesWhateverTheThreads) {
     const Image img = texkit_test::noise_image(300, 333, 3, 7);  // 333: a short last chunk
     OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::HALF);
     spec.attribute("compression", "zip");
+    spec.attribute("DateTime", "2026:12:16 00:00:00");  // else the clock's (texkit always gives one)
     std::vector<std::string> bytes;
     for (int threads : {1, 2, 3}) {
         const std::string path = dir + "/s" + std::to_string(threads) + ".exr";
