@@ -36,3 +36,19 @@ exrheader cube1.exr | grep -q 'texkit:tool (type string): "spheremap"' || fail "
 exrenvmap -l -w 64 cube1.exr ll_ours.exr >/dev/null
 exrenvmap -l -w 64 oiio_cube.exr ll_oiio.exr >/dev/null
 idiff -fail 0 ll_ours.exr ll_oiio.exr >idiff.txt || { cat idiff.txt; fail "exrenvmap reads our cube differently"; }
+# A full disk (here a file-size limit, with SIGXFSZ ignored so that write()
+# fails with EFBIG) during the parallel write: one line naming the output,
+# exit 1, nothing at the output path and no temporary left.
+(trap '' XFSZ; ulimit -f 20; exec spheremap sky.exr -o full.exr --layout cube --size 128) \
+  >out.txt 2>err.txt && fail "a write past the size limit succeeded"
+expect_one_line_error spheremap full.exr
+expect_no_file full.exr
+expect_no_temporaries
+# SIGKILL in the middle of the write: nothing at the output path.
+oiiotool --pattern noise:type=gaussian:mean=0.5:stddev=0.2:seed=4 2048x1024 3 -d half -o big.exr
+spheremap big.exr -o killed.exr --layout cube --size 1024 --samples 4 &
+pid=$!
+sleep 1
+kill -9 $pid 2>/dev/null || true
+wait $pid 2>/dev/null || true
+expect_no_file killed.exr
