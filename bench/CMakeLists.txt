@@ -1,12 +1,8 @@
 # Benchmark helpers (the comparisons themselves are shell scripts beside this).
 add_executable(texkit_bench_floor floor.cpp)
-target_link_libraries(texkit_bench_floor PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(texkit_bench_floor PRIVATE texkit::texkit)
 texkit_target_settings(texkit_bench_floor)
 set_target_properties(texkit_bench_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
-add_executable(texkit_bench_parfloor parfloor.cpp)
-target_link_libraries(texkit_bench_parfloor PRIVATE texkit::texkit)
-texkit_target_settings(texkit_bench_parfloor)
-set_target_properties(texkit_bench_parfloor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_executable(texkit_bench_makebig makebig.cpp)
 target_link_libraries(texkit_bench_makebig PRIVATE OpenImageIO::OpenImageIO)
 texkit_target_settings(texkit_bench_makebig)

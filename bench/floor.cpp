@@ -2,21 +2,62 @@
 // the input and encode the output, with no filtering and no colour work.
 // Decodes INPUT in its own pixel type, then writes a tiled zip TIFF of it
 // plus every ROUND_DOWN level made by plain decimation (every other texel),
-// all in the input's type, through OpenImageIO, as mipgen and maketx do.
-//   texkit_bench_floor INPUT OUTPUT.tx
+// all in the input's type, through OpenImageIO (as maketx does), or with
+// WRITER "texkit" through texkit's TiledTiffWriter (tiles deflated in
+// parallel by libdeflate: the floor after issue 10). No overlap of the two.
+//   texkit_bench_floor INPUT OUTPUT.tx [oiio|texkit]
+#include "texkit/error.h"
+#include "texkit/tiffwrite.h"
+
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/timer.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
-int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: texkit_bench_floor INPUT OUTPUT.tx\n");
+namespace {
+
+// One level through either writer.
+class LevelWriter {
+public:
+    LevelWriter(const char* path, bool texkit)
+        : path_(path), texkit_(texkit), oiio_(OIIO::ImageOutput::create("tiff")),
+          ours_(path, path, 0) {}
+    bool write(const OIIO::ImageSpec& spec, const unsigned char* px, bool first) {
+        if (!texkit_)
+            return oiio_->open(path_, spec, first ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage) &&
+                   oiio_->write_image(spec.format, px);
+        ours_.begin_level(spec);
+        for (int y = 0; y < spec.height; y += 256)
+            ours_.write_band(y, std::min(spec.height, y + 256), px + size_t(y) * spec.scanline_bytes());
+        ours_.end_level();
+        return true;
+    }
+    bool close() {
+        if (!texkit_)
+            return oiio_->close();
+        ours_.close();
+        return true;
+    }
+
+private:
+    std::string path_;
+    bool texkit_;
+    std::unique_ptr<OIIO::ImageOutput> oiio_;
+    texkit::TiledTiffWriter ours_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+    if (argc < 3 || argc > 4) {
+        std::fprintf(stderr, "usage: texkit_bench_floor INPUT OUTPUT.tx [oiio|texkit]\n");
         return 2;
     }
+    const bool texkit = argc == 4 && std::string(argv[3]) == "texkit";
     OIIO::Timer timer;
     auto in = OIIO::ImageInput::open(argv[1]);
     if (!in) {
@@ -33,15 +74,14 @@ int main(int argc, char** argv) {
             return 1;
     in.reset();
     const double decode = timer.lap();
-    auto out = OIIO::ImageOutput::create("tiff");
+    LevelWriter out(argv[2], texkit);
     int w = spec.width, h = spec.height;
     for (int k = 0;; ++k) {
         OIIO::ImageSpec os(w, h, spec.nchannels, type);
         os.tile_width = os.tile_height = 64;
         os.attribute("compression", "zip");
         os.attribute("textureformat", "Plain Texture");
-        if (!out->open(argv[2], os, k ? OIIO::ImageOutput::AppendSubimage : OIIO::ImageOutput::Create) ||
-            !out->write_image(type, level.data()))
+        if (!out.write(os, level.data(), k == 0))
             return 1;
         if (w == 1 && h == 1)
             break;
@@ -55,7 +95,11 @@ int main(int argc, char** argv) {
         w = nw;
         h = nh;
     }
-    out->close();
+    if (!out.close())
+        return 1;
     std::printf("decode %.2f s, encode %.2f s\n", decode, timer.lap());
     return 0;
+} catch (const texkit::Error& e) {
+    std::fprintf(stderr, "texkit_bench_floor: %s\n", e.message().c_str());
+    return 1;
 }

@@ -13,7 +13,6 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
 bin=${TEXKIT_BIN:-$root/build/tools}
 floor_bin=${TEXKIT_FLOOR:-$root/build/bench/texkit_bench_floor}
-parfloor_bin=${TEXKIT_PARFLOOR:-$root/build/bench/texkit_bench_parfloor}
 out=${BENCH_OUT:-$here/out}
 rounds=${1:-3}
 mkdir -p "$out"
@@ -34,7 +33,7 @@ for r in $(seq "$rounds"); do
   measure mipgen "$bin/mipgen" "$src" -o "$out/mipgen.tx" --filter box --tile 64 64 --compression zip
   measure maketx maketx "$src" -o "$out/maketx.tx" --filter box --tile 64 64 --compression zip
   measure floor "$floor_bin" "$src" "$out/floor.tx"
-  measure parfloor "$parfloor_bin" "$src" "$out/parfloor.tx"
+  measure parfloor "$floor_bin" "$src" "$out/parfloor.tx" texkit
 done
 mt=$(col mipgen 2); mm=$(col mipgen 3); xt=$(col maketx 2); xm=$(col maketx 3); ft=$(col floor 2)
 pt=$(col parfloor 2); pm=$(col parfloor 3)
@@ -45,7 +44,7 @@ echo "input: 8192x4096 RGBA uint8 PNG ($(du -h "$src" | cut -f1)); $rounds round
 printf '%-8s %8s %10s\n' tool "wall s" "peak MiB"
 printf '%-8s %8.2f %10d\n' mipgen "$mt" $((mm / 1024)) maketx "$xt" $((xm / 1024))
 printf '%-8s %8.2f %10s\n' floor "$ft" "(decode + encode all levels through OpenImageIO, no filtering: bench/floor.cpp)"
-printf '%-8s %8.2f %10d %s\n' parfloor "$pt" $((pm / 1024)) "(decode, then the parallel TIFF writer: bench/parfloor.cpp)"
+printf '%-8s %8.2f %10d %s\n' parfloor "$pt" $((pm / 1024)) "(decode, then the parallel TIFF writer: bench/floor.cpp ... texkit)"
 awk -v a="$mt" -v b="$xt" -v c="$mm" -v d="$xm" -v f="$ft" -v p="$pt" 'BEGIN {
   printf "time ratio mipgen/maketx: %.2f (goal <= 0.20)\n", a / b
   printf "peak memory ratio mipgen/maketx: %.2f (goal <= 0.50)\n", c / d

@@ -523,6 +523,18 @@ void commit_outputs(const MipgenOptions& o, const std::vector<std::string>& deps
     temps.commit_all();
 }
 
+// What was made, for the caller and the log.
+MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vector<LevelSize>& sizes,
+                  const Log& log) {
+    MipgenResult r;
+    r.nlevels = int(sizes.size());
+    r.width = sizes[0].width;
+    r.height = sizes[0].height;
+    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
+             ", " + (plan.data ? std::string("data") : plan.out_cs));
+    return r;
+}
+
 // The cascade (cascade.h): level 0 decoded band by band in a thread of its
 // own while the bands before are compressed into the file and filtered into
 // the smaller levels, whose tiles are compressed as they complete. Memory
@@ -611,13 +623,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     commit_outputs(o, deps, temps);
     progress.update("levels", int(sizes.size()), int(sizes.size()));
     progress.finish();
-    MipgenResult r;
-    r.nlevels = int(sizes.size());
-    r.width = sizes[0].width;
-    r.height = sizes[0].height;
-    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
-             ", " + (plan.data ? std::string("data") : plan.out_cs));
-    return r;
+    return made(o, plan, sizes, log);
 }
 
 }  // namespace
@@ -660,13 +666,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     commit_outputs(o, deps, temps);
     progress.finish();
 
-    MipgenResult r;
-    r.nlevels = int(sizes.size());
-    r.width = sizes[0].width;
-    r.height = sizes[0].height;
-    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
-             ", " + (plan.data ? std::string("data") : plan.out_cs));
-    return r;
+    return made(o, plan, sizes, log);
 }
 
 }  // namespace texkit
