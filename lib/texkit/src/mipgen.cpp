@@ -498,7 +498,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
                 lcs = config.linear();
         }
         write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data,
-                   flat_attrs);
+                   flat_attrs, o.common.threads);
     }
     if (!o.contact_sheet.empty()) {
         AtomicFile& f = temps.add(o.contact_sheet);
@@ -508,7 +508,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
         Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
         write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
-                   sheet_cs, data, flat_attrs);
+                   sheet_cs, data, flat_attrs, o.common.threads);
     }
 }
 

@@ -637,7 +637,8 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
     const bool round = job.scene.objects[job.objects[0]].kind == SceneObject::Kind::Sphere;
     attrs.attribute("wrapmodes", round ? "periodic,clamp" : "clamp,clamp");  // a sphere's s goes round
     AtomicFile out(o.output);
-    write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs);
+    write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs,
+               o.common.threads);
     commit_with_depfile(out, o.common.depfile, job.deps);
     r.write_seconds = seconds_since(t0);
     r.covered = tex.covered;

@@ -349,7 +349,8 @@ void write_map(const SpheremapOptions& o, const ColorConfig& config, const Spher
         return;
     }
     AtomicFile main(o.output);
-    write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs);
+    write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs,
+               o.common.threads);
     commit_with_depfile(main, o.common.depfile, deps);
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
              std::to_string(out.width()) + "x" + std::to_string(out.height()));

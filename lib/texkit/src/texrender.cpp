@@ -136,7 +136,7 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     if (job.aov == Aov::Depth)
         attrs.attribute("textureformat", "Shadow");  // a depth render is a shadow map
     AtomicFile out(o.output);
-    write_flat(out.temp_path(), o.output, img, config, job.type, cs, data, attrs);
+    write_flat(out.temp_path(), o.output, img, config, job.type, cs, data, attrs, o.common.threads);
     commit_with_depfile(out, o.common.depfile, job.deps);
     log.info(o.output + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) + " " + o.aov);
 }
