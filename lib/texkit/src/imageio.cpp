@@ -280,23 +280,23 @@ std::unique_ptr<SourceCodes> SourceCodes::from_input(const OpenedInput& r, const
     return src;
 }
 
-// Decodes band b from the file (and hashes it for the provenance).
-void SourceCodes::decode_band(OIIO::ImageInput& in, const std::string& path, size_t b) {
-    const OIIO::ImageSpec& spec = in.spec();
+// Decodes band b with read(y0, y1, dst) and hashes it for the provenance.
+template <class Read>
+void SourceCodes::decode_band(size_t b, Read&& read) {
     const int y0 = int(b) * band_rows_, y1 = std::min(height_, y0 + band_rows_);
     std::vector<unsigned char> band(row_bytes() * size_t(y1 - y0));
-    if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nchannels_, type_, band.data()))
-        throw Error(path, "cannot read pixels (truncated or corrupt?): " + first_line(in.geterror()));
+    read(y0, y1, band.data());
     band_hashes_[b] = hash_bytes(band.data(), band.size(), "");
     bands_[b].swap(band);
 }
 
-void SourceCodes::decode_png_band(PngRowReader& png, size_t b) {
-    const int y0 = int(b) * band_rows_, y1 = std::min(height_, y0 + band_rows_);
-    std::vector<unsigned char> band(row_bytes() * size_t(y1 - y0));
-    png.read_rows(y0, y1, band.data());
-    band_hashes_[b] = hash_bytes(band.data(), band.size(), "");
-    bands_[b].swap(band);
+// Band b through OpenImageIO.
+void SourceCodes::decode_band(OIIO::ImageInput& in, const std::string& path, size_t b) {
+    decode_band(b, [&](int y0, int y1, unsigned char* dst) {
+        const OIIO::ImageSpec& spec = in.spec();
+        if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nchannels_, type_, dst))
+            throw Error(path, "cannot read pixels (truncated or corrupt?): " + first_line(in.geterror()));
+    });
 }
 
 std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const ColorConfig& config,
@@ -378,7 +378,7 @@ void SourceCodes::decode_ahead() {
             // libpng complains on stderr before OpenImageIO tells us.
             QuietStderr quiet;
             if (st.png)
-                decode_png_band(*st.png, b);
+                decode_band(b, [&](int y0, int y1, unsigned char* dst) { st.png->read_rows(y0, y1, dst); });
             else
                 decode_band(*st.in, st.path, b);
         } catch (const Error& e) {
@@ -1062,8 +1062,11 @@ struct CascadeTiffWriter::Impl {
     TiledTiffWriter tiff;
     BandConverter conv;
     HeldTiles held;
-    std::vector<std::map<int, Image>> pending;          // level -> tile row -> its rows so far
-    std::vector<std::map<int, int>> pending_rows;       // level -> tile row -> rows in
+    struct TileRow {
+        Image rows;   // the tile row's rows so far
+        int have = 0;
+    };
+    std::vector<std::map<int, TileRow>> pending;            // level -> tile row being filled
     std::vector<std::map<int, std::vector<size_t>>> tiles;  // level -> tile row -> held tiles
 
     Impl(const std::string& path, const std::string& fp, const ColorConfig& config,
@@ -1105,7 +1108,6 @@ CascadeTiffWriter::CascadeTiffWriter(const std::string& path, const std::string&
         m.specs.push_back(texture_level_spec(*m.shapes.back(), opts, "tiff", k == 0));
     }
     m.pending.resize(sizes.size());
-    m.pending_rows.resize(sizes.size());
     m.tiles.resize(sizes.size());
     m.tiff.begin_level(m.specs[0]);
 }
@@ -1125,17 +1127,18 @@ void CascadeTiffWriter::put_rows(const LevelRows& rows) {
         const int y = rows.ys[i], tr = y / th;
         auto it = m.pending[size_t(level)].find(tr);
         if (it == m.pending[size_t(level)].end()) {
-            Image band = Image::uninitialized(rows.width, m.tile_rows(level, tr), rows.nchannels);
-            band.alpha_channel = m.shapes[0]->alpha_channel();
-            band.channelnames = m.shapes[0]->channelnames();
-            it = m.pending[size_t(level)].emplace(tr, std::move(band)).first;
+            Impl::TileRow fresh;
+            fresh.rows = Image::uninitialized(rows.width, m.tile_rows(level, tr), rows.nchannels);
+            fresh.rows.alpha_channel = m.shapes[0]->alpha_channel();
+            fresh.rows.channelnames = m.shapes[0]->channelnames();
+            it = m.pending[size_t(level)].emplace(tr, std::move(fresh)).first;
         }
+        Impl::TileRow& t = it->second;
         std::copy(rows.rows[i].begin(), rows.rows[i].begin() + ptrdiff_t(row_values),
-                  it->second.row(y - tr * th));
-        if (++m.pending_rows[size_t(level)][tr] == it->second.height) {
-            m.flush_tile_row(level, tr, it->second);
+                  t.rows.row(y - tr * th));
+        if (++t.have == t.rows.height) {
+            m.flush_tile_row(level, tr, t.rows);
             m.pending[size_t(level)].erase(it);
-            m.pending_rows[size_t(level)].erase(tr);
         }
     }
 }

@@ -593,8 +593,15 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     const int band_rows = o.tile_h * std::max(1, 256 / o.tile_h);
     SourceInfo info;
     progress.update("reading", 0, 1);
+    // A file of several subimages gets read_source()'s warning; a file that
+    // cannot be read, the stream's error below.
+    try {
+        if (count_subimages(o.input) > 1)
+            return std::nullopt;
+    } catch (const Error&) {
+    }
     std::unique_ptr<SourceCodes> src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
-    if (!src || count_subimages(o.input) > 1)
+    if (!src)
         return std::nullopt;
     settle_output_type(o, config, info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);

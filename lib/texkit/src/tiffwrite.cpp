@@ -229,8 +229,8 @@ void TiledTiffWriter::begin_level(const OIIO::ImageSpec& spec) {
 
 // One tile of the band, zero-padded past the image's edge (so the file is
 // the same bytes from run to run), predicted and deflated.
-static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, int tx, int ty, int y0, int y1,
-                                      const unsigned char* band) {
+static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, bool zip, int tx, int ty,
+                                             int y0, int y1, const unsigned char* band) {
     const int tw = spec.tile_width, th = spec.tile_height, nc = spec.nchannels;
     const size_t px = spec.format.size() * size_t(nc);
     const size_t band_row = px * size_t(spec.width);
@@ -239,7 +239,7 @@ static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, int tx
     for (int y = 0; y < h; ++y)
         std::memcpy(tile.data() + size_t(y) * tw * px,
                     band + size_t(ty - y0 + y) * band_row + size_t(tx) * px, size_t(w) * px);
-    if (!is_zip(spec.get_string_attribute("compression", "none")))
+    if (!zip)
         return tile;
     apply_predictor(tile.data(), tw, th, nc, spec.format);
     libdeflate_compressor* c = thread_compressor();
@@ -256,12 +256,13 @@ TiledTiffWriter::Tiles TiledTiffWriter::compress_band(const OIIO::ImageSpec& spe
     const int ntx = (spec.width + tw - 1) / tw;
     const int nty = (y1 - y0 + th - 1) / th;
     const auto* band = static_cast<const unsigned char*>(pixels);
+    const bool zip = is_zip(spec.get_string_attribute("compression", "none"));
     Tiles tiles(size_t(ntx) * size_t(nty));
     OIIO::parallel_for(
         int64_t(0), int64_t(tiles.size()),
         [&](int64_t i) {
             const int tx = int(i % ntx) * tw, ty = y0 + int(i / ntx) * th;
-            tiles[size_t(i)] = tile_bytes(spec, tx, ty, y0, y1, band);
+            tiles[size_t(i)] = tile_bytes(spec, zip, tx, ty, y0, y1, band);
         },
         parallel_options(impl_->threads));
     return tiles;

@@ -60,7 +60,6 @@ Image read_image(const std::string& path, const ColorConfig& config,
 // premultiplied, level 0 first.
 Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
 
-class PngRowReader;  // pngread.h
 struct OpenedInput;  // a file opened for reading, its colour decided (imageio.cpp)
 
 // An 8- or 16-bit scanline image kept in its own codes: a quarter (or half)
@@ -130,7 +129,8 @@ private:
     static std::unique_ptr<SourceCodes> from_input(const OpenedInput& r,
                                                    const ColorConfig& config, int band_rows);
     void decode_band(OIIO::ImageInput& in, const std::string& path, size_t b);
-    void decode_png_band(PngRowReader& png, size_t b);
+    template <class Read>
+    void decode_band(size_t b, Read&& read);
     void decode_ahead();
 };
 
