@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(texkit VERSION 0.1.0 LANGUAGES CXX)
 
 option(TEXKIT_BUILD_TESTS "Build the unit and CLI tests" ON)
+option(TEXKIT_SIMD "Shade fragments with the compiler's vector extensions (OFF: simd.h's scalar path)" ON)
 option(TEXKIT_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 set(TEXKIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 

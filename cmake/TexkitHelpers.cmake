@@ -1,9 +1,14 @@
 # Shared compile settings and the one-line tool helper.
 
 # Warnings, optional -Werror, optional sanitizers. Never -ffast-math: it breaks
-# the NaN checks and the bit-for-bit determinism the tools promise.
+# the NaN checks and the bit-for-bit determinism the tools promise. No
+# contraction into fused multiply-adds either (GCC's default where the target
+# has FMA): simd.h's lanes and their scalar path must round alike.
 function(texkit_target_settings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -ffp-contract=off)
+  if(NOT TEXKIT_SIMD)
+    target_compile_definitions(${target} PRIVATE TEXKIT_SIMD=0)
+  endif()
   if(TEXKIT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

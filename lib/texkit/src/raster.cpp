@@ -10,14 +10,16 @@ namespace texkit {
 TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
                              const ScreenVertex& p2, int width, int height) {
     TriangleSetup t;
-    t.v = {p0, p1, p2};
+    const ScreenVertex* v[3] = {&p0, &p1, &p2};
+    t.z = {p0.z, p1.z, p2.z};
+    t.inv_w = {p0.inv_w, p1.inv_w, p2.inv_w};
     // Snap to 1/256 pixel (clamped far outside any image: the guard band).
     constexpr double kLimit = double(1LL << 40);
     for (size_t k = 0; k < 3; ++k) {
-        if (!std::isfinite(t.v[k].x) || !std::isfinite(t.v[k].y))
+        if (!std::isfinite(v[k]->x) || !std::isfinite(v[k]->y))
             return t;
-        t.X[k] = std::llround(std::clamp(t.v[k].x * 256.0, -kLimit, kLimit));
-        t.Y[k] = std::llround(std::clamp(t.v[k].y * 256.0, -kLimit, kLimit));
+        t.X[k] = std::llround(std::clamp(v[k]->x * 256.0, -kLimit, kLimit));
+        t.Y[k] = std::llround(std::clamp(v[k]->y * 256.0, -kLimit, kLimit));
     }
     const __int128 area2 = __int128(t.X[1] - t.X[0]) * (t.Y[2] - t.Y[0]) -
                            __int128(t.X[2] - t.X[0]) * (t.Y[1] - t.Y[0]);
@@ -33,7 +35,7 @@ TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
         return t;
     for (int k = 0; k < 3; ++k) {
         const size_t q = size_t((k + 1) % 3), r = size_t((k + 2) % 3);
-        const double qx = t.v[q].x, qy = t.v[q].y, rx = t.v[r].x, ry = t.v[r].y;
+        const double qx = v[q]->x, qy = v[q]->y, rx = v[r]->x, ry = v[r]->y;
         const double a = (qy - ry) / area, b = (rx - qx) / area;
         t.a[size_t(k)] = a;
         t.b[size_t(k)] = b;

@@ -60,25 +60,32 @@ struct BandReport {
 
 // Draws every band: coverage, the depth test (window depth is affine in
 // screen space: the screen barycentrics, not the perspective weights), then
-// fragment(triangle, x, y, l) for the samples that pass.
-template <class Tri, class Fragment>
-void draw_bins(const std::vector<Tri>& tris, const Bins& bins, SampleBuffer& buf, BandReport& report,
-               Fragment&& fragment) {
+// shade(triangle, batch) for the samples that pass, simd::kLanes at a time
+// (the pixels of one triangle are distinct, so batching changes no value).
+template <class Shade>
+void draw_bins(const DrawList& list, const Bins& bins, SampleBuffer& buf, BandReport& report, Shade&& shade) {
     for_each_band(bins, report.opts.threads, [&](int band) {
         const int y0 = bins.first_row(band), y1 = bins.last_row(band);
         buf.clear_rows(y0, y1);
         FragmentCounts counts;
         for (const uint32_t ti : bins.band[size_t(band)]) {
-            const Tri& d = tris[ti];
-            const TriangleSetup t = band_part(d.setup, y0, y1);
-            rasterize(t, [&](int x, int y, const double* l) {
-                const double z = l[0] * t.v[0].z + l[1] * t.v[1].z + l[2] * t.v[2].z;
+            const DrawTriangle& d = list.triangles[ti];
+            const TriangleSetup& t = d.setup;
+            FragmentBatch batch;
+            rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
+                const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];
                 float& zb = buf.depth(x, y);
                 if (!(float(z) < zb))
                     return;
                 zb = float(z);
-                fragment(d, x, y, l, counts);
+                batch.add(l, buf.samples.at(x, y));
+                if (batch.full()) {
+                    shade(d, batch, counts);
+                    batch.n = 0;
+                }
             });
+            if (batch.n > 0)
+                shade(d, batch, counts);
         }
         report.band_done(y0, y1, counts);
     });
@@ -112,20 +119,20 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
                 warnings->push_back(w);
     const FragmentShader shader(sc, cam, assets, opts.aov, opts.sampling);
 
-    std::vector<DrawTriangle> tris;
+    DrawList list;
     const size_t n = count_triangles(sc);
-    tris.reserve(n + n / 8);  // clipping may split a few
+    list.triangles.reserve(n + n / 8);  // clipping may split a few
     GeometryOptions go;
     go.shade_vertex = [&](const SceneObject& o, const Vertex& v) { return shader.shade_vertex(o, v); };
-    build_geometry(sc, cam, W, H, go, [&](const GeometryTriangle& t) { shader.add_triangle(t, tris); });
+    build_geometry(sc, cam, W, H, go, [&](const GeometryTriangle& t) { shader.add_triangle(t, list); });
 
+    const std::vector<DrawTriangle>& tris = list.triangles;
     const Bins bins = bin_triangles(tris.size(), H, [&](size_t i) -> const TriangleSetup& { return tris[i].setup; });
     SampleBuffer buf(W, H, opts.aov, sc.image.background);
     BandReport report(opts, H, ns);
-    draw_bins(tris, bins, buf, report,
-              [&](const DrawTriangle& d, int x, int y, const double* l, FragmentCounts& counts) {
-                  shader.shade(d, l, buf.samples.at(x, y), counts);
-              });
+    draw_bins(list, bins, buf, report, [&](const DrawTriangle& d, const FragmentBatch& batch, FragmentCounts& counts) {
+        shader.shade(list, d, batch, counts);
+    });
     report.add_to_stats(tris.size());
     return resolve(std::move(buf.samples), ns, opts.aov);
 }
@@ -162,7 +169,7 @@ Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int he
                 const DepthTriangle& d = tris[ti];
                 const TriangleSetup& t = d.setup;
                 rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
-                    const double z = l[0] * t.v[0].z + l[1] * t.v[1].z + l[2] * t.v[2].z;
+                    const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];
                     float& zb = buf.depth(x, y);
                     if (!(float(z) < zb))
                         return;

@@ -124,42 +124,61 @@ V3d FragmentShader::shade_vertex(const SceneObject& o, const Vertex& v) const {
     return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, sh);
 }
 
-void FragmentShader::add_triangle(const GeometryTriangle& t, std::vector<DrawTriangle>& out) const {
+void FragmentShader::add_triangle(const GeometryTriangle& t, DrawList& out) const {
     const SceneObject& o = scene_.objects[t.object];
     const MaterialAssets& assets = assets_.material(t.object);
     const Vertex &a = *t.v[0], &b = *t.v[1], &c = *t.v[2];
     DrawTriangle d;
-    d.object = &o;
-    d.assets = &assets;
-    if (o.material.shading == Shading::Flat) {
-        V3d fn = (b.world - a.world).cross(c.world - a.world);
-        if (fn.dot(a.normal + b.normal + c.normal) < 0)
-            fn = -fn;  // a mirroring transform turns the winding: follow the normals
-        ShadowContext sh;
-        sh.maps = &assets_.shadows();
-        sh.texture_light = assets.shadow_texture ? o.material.shadow_light : -1;
-        d.face_color = light(scene_, o.material, (a.world + b.world + c.world) / 3.0, fn, camera_.pos,
-                             LightSet::Unshadowed, sh);
-        d.face_normal = fn;
-    }
-    if (assets.bump && a.stq.z > 0 && b.stq.z > 0 && c.stq.z > 0) {  // (q <= 0: no frame)
-        auto st = [](const Vertex& v) { return Imath::V2d(v.stq.x / v.stq.z, v.stq.y / v.stq.z); };
-        try {
-            d.frame = tangent_frame(a.world, b.world, c.world, st(a), st(b), st(c));
-            d.has_frame = std::isfinite(d.frame.tangent.length()) && std::isfinite(d.frame.bitangent.length());
-        } catch (const Error&) {
-            // degenerate texture coordinates: no bump on this triangle
+    d.object = uint32_t(t.object);
+    const bool flat = o.material.shading == Shading::Flat;
+    const bool bump = assets.bump && a.stq.z > 0 && b.stq.z > 0 && c.stq.z > 0;  // (q <= 0: no frame)
+    if (flat || bump) {
+        FaceShading face;
+        if (flat) {
+            V3d fn = (b.world - a.world).cross(c.world - a.world);
+            if (fn.dot(a.normal + b.normal + c.normal) < 0)
+                fn = -fn;  // a mirroring transform turns the winding: follow the normals
+            ShadowContext sh;
+            sh.maps = &assets_.shadows();
+            sh.texture_light = assets.shadow_texture ? o.material.shadow_light : -1;
+            face.color = light(scene_, o.material, (a.world + b.world + c.world) / 3.0, fn, camera_.pos,
+                               LightSet::Unshadowed, sh);
+            face.normal = fn;
         }
+        if (bump) {
+            auto st = [](const Vertex& v) { return Imath::V2d(v.stq.x / v.stq.z, v.stq.y / v.stq.z); };
+            try {
+                face.frame = tangent_frame(a.world, b.world, c.world, st(a), st(b), st(c));
+                face.has_frame =
+                    std::isfinite(face.frame.tangent.length()) && std::isfinite(face.frame.bitangent.length());
+            } catch (const Error&) {
+                // degenerate texture coordinates: no bump on this triangle
+            }
+        }
+        d.face = uint32_t(out.faces.size());
+        out.faces.push_back(face);
     }
     for (const TrianglePiece& p : *t.pieces) {
         d.setup = p.setup;
         d.v = {corner_of(*p.v[0]), corner_of(*p.v[1]), corner_of(*p.v[2])};
-        out.push_back(d);
+        out.triangles.push_back(d);
     }
 }
 
+// (A million are kept until the bands are drawn: keep them small.)
+static_assert(sizeof(DrawTriangle) <= 392, "DrawTriangle grew: see shading.h");
+
+// A triangle as its fragments see it: the draw list's indices resolved.
+struct FragmentShader::Triangle {
+    const TriangleSetup& setup;
+    const std::array<Corner, 3>& v;
+    const SceneObject* object;
+    const MaterialAssets* assets;
+    const FaceShading& face;
+};
+
 // A fragment's interpolation: perspective-correct weights, texture
-// coordinates and their exact screen derivatives.
+// coordinates and their exact screen derivatives (lane i of a batch's).
 struct FragmentShader::Fragment {
     PerspectiveInterpolator in;
     std::array<double, 3> wv;
@@ -168,23 +187,14 @@ struct FragmentShader::Fragment {
     V3d P{0, 0, 0};  // world position (where something needs it)
     std::vector<float>* scratch;
 
-    Fragment(const TriangleSetup& t, const double* l, std::vector<float>* s)
-        : in(t, l), wv(in.weights()), scratch(s) {}
-    template <class Get>
-    V3d attr(const DrawTriangle& d, Get get) const {
-        return get(d.v[0]) * wv[0] + get(d.v[1]) * wv[1] + get(d.v[2]) * wv[2];
+    Fragment(const TriangleSetup& t, const double* l, const std::array<simd::D4, 3>& w,
+             const LaneTexcoords& tc, int i, std::vector<float>* s)
+        : in(t, l), wv{w[0][i], w[1][i], w[2][i]}, S(tc.s[i]), T(tc.t[i]), scratch(s) {
+        fp.dsdx = tc.dsdx[i], fp.dsdy = tc.dsdy[i], fp.dtdx = tc.dtdx[i], fp.dtdy = tc.dtdy[i];
     }
-    // s/q and t/q with exact derivatives (texture space per pixel).
-    void texcoords(const DrawTriangle& d) {
-        double sx, sy, tx, ty, qx, qy;
-        const double s = in.value(d.v[0].stq.x, d.v[1].stq.x, d.v[2].stq.x, &sx, &sy);
-        const double tt = in.value(d.v[0].stq.y, d.v[1].stq.y, d.v[2].stq.y, &tx, &ty);
-        const double q = in.value(d.v[0].stq.z, d.v[1].stq.z, d.v[2].stq.z, &qx, &qy);
-        S = s / q, T = tt / q;
-        fp.dsdx = float((sx * q - s * qx) / (q * q));
-        fp.dsdy = float((sy * q - s * qy) / (q * q));
-        fp.dtdx = float((tx * q - tt * qx) / (q * q));
-        fp.dtdy = float((ty * q - tt * qy) / (q * q));
+    template <class Get>
+    V3d attr(const Triangle& d, Get get) const {
+        return get(d.v[0]) * wv[0] + get(d.v[1]) * wv[1] + get(d.v[2]) * wv[2];
     }
     float* texel(int channels) const {
         if (size_t(channels) > scratch->size())
@@ -193,9 +203,22 @@ struct FragmentShader::Fragment {
     }
 };
 
-void FragmentShader::shade(const DrawTriangle& d, const double* l, float* px, FragmentCounts& counts) const {
+void FragmentShader::shade(const DrawList& list, const DrawTriangle& t, const FragmentBatch& batch,
+                           FragmentCounts& counts) const {
+    static const FaceShading kNoFace;
     thread_local std::vector<float> scratch(16);
-    Fragment f(d.setup, l, &scratch);
+    const Triangle d{t.setup, t.v, &scene_.objects[t.object], &assets_.material(t.object),
+                     t.face == DrawTriangle::kNoFace ? kNoFace : list.faces[t.face]};
+    const PerspectiveLanes<simd::D4> lanes(t.setup, batch.l, batch.n);
+    const std::array<simd::D4, 3> w = lanes.weights();
+    const LaneTexcoords tc = lane_texcoords(lanes, t.v);
+    for (int i = 0; i < batch.n; ++i) {
+        Fragment f(t.setup, batch.l[i], w, tc, i, &scratch);
+        shade_one(d, f, batch.px[i], counts);
+    }
+}
+
+void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, FragmentCounts& counts) const {
     ++counts.fragments;
     if (aov_ == Aov::Depth) {
         px[0] = float(f.attr(d, [](const Corner& v) { return V3d(double(v.eye_depth), 0, 0); }).x);
@@ -212,12 +235,11 @@ void FragmentShader::shade(const DrawTriangle& d, const double* l, float* px, Fr
         px[0] = float(normal.x), px[1] = float(normal.y), px[2] = float(normal.z);
         return;
     }
-    f.texcoords(d);
     if (aov_ == Aov::Uv) {
         px[0] = float(f.S), px[1] = float(f.T);
         return;
     }
-    if (d.assets->bump && d.has_frame)
+    if (d.assets->bump && d.face.has_frame)
         normal = bumped_normal(d, f, normal);
     if (any_shadow || mat.shading == Shading::Phong)
         f.P = f.attr(d, [](const Corner& v) { return to_d(v.world); });
@@ -238,7 +260,7 @@ void FragmentShader::shade(const DrawTriangle& d, const double* l, float* px, Fr
 
 // Bump mapping, per pixel (12.1.3): a tangent-space normal map, or Blinn's
 // perturbation from slopes.
-V3d FragmentShader::bumped_normal(const DrawTriangle& d, const Fragment& f, V3d normal) const {
+V3d FragmentShader::bumped_normal(const Triangle& d, const Fragment& f, V3d normal) const {
     const SceneMaterial& mat = d.object->material;
     SampleOptions o = sampling_;
     o.wrap = d.assets->bump->wrap;
@@ -248,15 +270,15 @@ V3d FragmentShader::bumped_normal(const DrawTriangle& d, const Fragment& f, V3d 
     const double k = mat.bump_scale;
     if (!mat.normal_map.empty() && bc >= 3) {
         const V3d nt((texel[0] * 2 - 1) * k, (texel[1] * 2 - 1) * k, texel[2] * 2 - 1);
-        TangentFrame frame = d.frame;
+        TangentFrame frame = d.face.frame;
         frame.normal = normal;
         return tangent_to_surface(frame, nt);
     }
     if (bc >= 3) {
         // Blinn's perturbation (bump.h) of the face's r_s x r_t, carried
         // onto the smooth normal.
-        const V3d& rs = d.frame.tangent;
-        const V3d& rt = d.frame.bitangent;
+        const V3d& rs = d.face.frame.tangent;
+        const V3d& rt = d.face.frame.bitangent;
         const V3d nf = rs.cross(rt);
         V3d D = blinn_normal(rs, rt, texel[1] * k, texel[2] * k) - nf;
         const V3d nn = normal.length() > 0 ? normal.normalized() : normal;
@@ -270,16 +292,16 @@ V3d FragmentShader::bumped_normal(const DrawTriangle& d, const Fragment& f, V3d 
 // The lit colour before texturing: Gouraud's interpolated vertex colours,
 // the flat face's, or Phong's per pixel; lights with shadow maps are always
 // evaluated per pixel (a vertex cannot know where a shadow falls).
-V3d FragmentShader::lit_color(const DrawTriangle& d, const Fragment& f, const V3d& normal) const {
+V3d FragmentShader::lit_color(const Triangle& d, const Fragment& f, const V3d& normal) const {
     const SceneMaterial& mat = d.object->material;
     const bool per_pixel = assets_.any_shadow() || d.assets->shadow_texture;
     const ShadowContext shadows = per_pixel ? shadow_context(d, f) : ShadowContext{};
     if (mat.shading == Shading::Phong)
         return light(scene_, mat, f.P, normal, camera_.pos, LightSet::All, shadows);
     V3d color = mat.shading == Shading::Gouraud ? f.attr(d, [](const Corner& v) { return to_d(v.color); })
-                                                : d.face_color;
+                                                : d.face.color;
     if (per_pixel) {
-        const V3d n = mat.shading == Shading::Flat ? d.face_normal : normal;
+        const V3d n = mat.shading == Shading::Flat ? d.face.normal : normal;
         color = clamp01(color + light_sum(scene_, mat, f.P, n, camera_.pos, LightSet::Shadowed, shadows));
     }
     return color;
@@ -288,7 +310,7 @@ V3d FragmentShader::lit_color(const DrawTriangle& d, const Fragment& f, const V3
 // The shadows at a fragment: the lights' maps (with the point's screen
 // derivatives, for moment maps) and the material's shadow texture, looked
 // up in the object's own texture space (before its repeat).
-ShadowContext FragmentShader::shadow_context(const DrawTriangle& d, const Fragment& f) const {
+ShadowContext FragmentShader::shadow_context(const Triangle& d, const Fragment& f) const {
     ShadowContext sh;
     sh.maps = &assets_.shadows();
     if (assets_.any_moments())
@@ -315,7 +337,7 @@ ShadowContext FragmentShader::shadow_context(const DrawTriangle& d, const Fragme
 
 // OpenGL's texture environments at Williams' level (the level is returned
 // for the miplevel AOV).
-V3d FragmentShader::textured(const DrawTriangle& d, const Fragment& f, const V3d& color, float* lod) const {
+V3d FragmentShader::textured(const Triangle& d, const Fragment& f, const V3d& color, float* lod) const {
     const SceneMaterial& mat = d.object->material;
     SampleOptions o = sampling_;
     o.wrap = d.assets->texture->wrap;
@@ -384,7 +406,7 @@ constexpr int kMinorLookups = 2, kLookups = 32;
 // is the reflection at its point of the pixel, not R plus a step along dR:
 // near a silhouette R turns ever faster, and the pixel's average is a band of
 // the environment that a linear step overshoots. Composited by reflectivity.
-V3d FragmentShader::reflected(const DrawTriangle& d, const Fragment& f, const V3d& normal, const V3d& color) const {
+V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& normal, const V3d& color) const {
     const SceneMaterial& mat = d.object->material;
     V3d P, Px, Py, Nx, Ny;
     for (int k = 0; k < 3; ++k) {

@@ -28,6 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "texkit/simd.h"
+
 namespace texkit {
 
 struct ScreenVertex {
@@ -37,16 +39,18 @@ struct ScreenVertex {
 };
 
 struct TriangleSetup {
-    std::array<ScreenVertex, 3> v;
-    // Snapped vertices (1/256 pixel) and, per edge k (opposite vertex k),
-    // whether pixels exactly on it are in.
-    std::array<long long, 3> X{}, Y{};
-    std::array<bool, 3> inclusive{};
-    bool positive = true;  // orientation of the snapped triangle
+    // Per vertex: depth and 1 / w (what fragments interpolate; the
+    // positions live on as the edges below).
+    std::array<double, 3> z{}, inv_w{1, 1, 1};
     // l_k(x, y) = a[k] x + b[k] y + c[k].
     std::array<double, 3> a{}, b{}, c{};
-    bool empty = true;
+    // Snapped vertices (1/256 pixel).
+    std::array<long long, 3> X{}, Y{};
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel bounds (inclusive), clipped to the image
+    // Per edge k (opposite vertex k): whether pixels exactly on it are in.
+    std::array<bool, 3> inclusive{};
+    bool positive = true;  // orientation of the snapped triangle
+    bool empty = true;
 };
 
 // Edge setup; empty when the triangle has no area or misses the image.
@@ -155,21 +159,21 @@ struct PerspectiveInterpolator {
     PerspectiveInterpolator(const TriangleSetup& setup, const double* lambda) : t(&setup), l(lambda) {
         W = dWdx = dWdy = 0;
         for (size_t k = 0; k < 3; ++k) {
-            W += l[k] * t->v[k].inv_w;
-            dWdx += t->a[k] * t->v[k].inv_w;
-            dWdy += t->b[k] * t->v[k].inv_w;
+            W += l[k] * t->inv_w[k];
+            dWdx += t->a[k] * t->inv_w[k];
+            dWdy += t->b[k] * t->inv_w[k];
         }
     }
     // Perspective-correct weights of the three vertices (summing to 1).
     std::array<double, 3> weights() const {
-        return {l[0] * t->v[0].inv_w / W, l[1] * t->v[1].inv_w / W, l[2] * t->v[2].inv_w / W};
+        return {l[0] * t->inv_w[0] / W, l[1] * t->inv_w[1] / W, l[2] * t->inv_w[2] / W};
     }
     // The attribute with vertex values a0, a1, a2, and its derivatives.
     double value(double a0, double a1, double a2, double* ddx = nullptr, double* ddy = nullptr) const {
         const double av[3] = {a0, a1, a2};
         double A = 0, Ax = 0, Ay = 0;
         for (size_t k = 0; k < 3; ++k) {
-            const double aw = av[k] * t->v[k].inv_w;
+            const double aw = av[k] * t->inv_w[k];
             A += l[k] * aw;
             Ax += t->a[k] * aw;
             Ay += t->b[k] * aw;
@@ -179,6 +183,54 @@ struct PerspectiveInterpolator {
             *ddx = (Ax - v * dWdx) / W;
         if (ddy)
             *ddy = (Ay - v * dWdy) / W;
+        return v;
+    }
+};
+
+// PerspectiveInterpolator for simd::kLanes fragments of one triangle at
+// once (D: simd::D4 or simd::Scalar4), lane i at barycentrics l[i]: the
+// same operations in the same order, so each lane's results are the bits
+// PerspectiveInterpolator gives it.
+template <class D>
+struct PerspectiveLanes {
+    D W, dWdx, dWdy;
+    D l[3];
+    const TriangleSetup* t;
+
+    PerspectiveLanes(const TriangleSetup& setup, const double (*lambda)[3], int n) : t(&setup) {
+        for (size_t k = 0; k < 3; ++k) {
+            double lk[simd::kLanes] = {};
+            for (int i = 0; i < simd::kLanes; ++i)
+                lk[i] = lambda[i < n ? i : 0][k];  // (unused lanes repeat lane 0)
+            l[k] = D::load(lk);
+        }
+        W = D(0.0);
+        double wx = 0, wy = 0;
+        for (size_t k = 0; k < 3; ++k) {
+            W += l[k] * D(t->inv_w[k]);
+            wx += t->a[k] * t->inv_w[k];
+            wy += t->b[k] * t->inv_w[k];
+        }
+        dWdx = D(wx), dWdy = D(wy);
+    }
+    std::array<D, 3> weights() const {
+        return {l[0] * D(t->inv_w[0]) / W, l[1] * D(t->inv_w[1]) / W, l[2] * D(t->inv_w[2]) / W};
+    }
+    D value(double a0, double a1, double a2, D* ddx = nullptr, D* ddy = nullptr) const {
+        const double av[3] = {a0, a1, a2};
+        D A(0.0);
+        double Ax = 0, Ay = 0;
+        for (size_t k = 0; k < 3; ++k) {
+            const double aw = av[k] * t->inv_w[k];
+            A += l[k] * D(aw);
+            Ax += t->a[k] * aw;
+            Ay += t->b[k] * aw;
+        }
+        const D v = A / W;
+        if (ddx)
+            *ddx = (D(Ax) - v * dWdx) / W;
+        if (ddy)
+            *ddy = (D(Ay) - v * dWdy) / W;
         return v;
     }
 };

@@ -2,8 +2,9 @@
 // its fragments, and what a fragment becomes.
 //
 //   per vertex    shade_vertex: Gouraud's Blinn-Phong of the unshadowed lights
-//   per triangle  DrawTriangle: corners, the material's assets, flat colour,
-//                 tangent frame (Lengyel) for bump mapping
+//   per triangle  DrawTriangle: set-up, corners, the object; FaceShading:
+//                 flat colour, tangent frame (Lengyel) for bump mapping
+//   per batch     four fragments' interpolation at once (simd.h)
 //   per fragment  FragmentShader: perspective-correct attributes -> normal ->
 //                 s/q, t/q with exact derivatives -> bump (12.1.3) -> lit
 //                 colour (shadowed lights per pixel) -> OpenGL's texture
@@ -21,9 +22,11 @@
 #include "texkit/raster.h"
 #include "texkit/sampler.h"
 #include "texkit/scene.h"
+#include "texkit/simd.h"
 #include "texkit/words.h"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace texkit {
@@ -62,23 +65,74 @@ Imath::V3d light(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p
 // What shading needs of a vertex once the triangle is set up: a third of a
 // Vertex's size (a million-triangle mesh keeps them all).
 struct Corner {
-    Imath::V3f world{0, 0, 0}, normal{0, 0, 1}, color{0, 0, 0};
     Imath::V3d stq{0, 0, 1};
+    Imath::V3f world{0, 0, 0}, normal{0, 0, 1}, color{0, 0, 0};
     float eye_depth = 0;
 };
 Corner corner_of(const Vertex& v);
 
-// One set-up triangle as the fragment shader draws it.
-struct DrawTriangle {
-    TriangleSetup setup;
-    std::array<Corner, 3> v;
-    const SceneObject* object = nullptr;
-    const MaterialAssets* assets = nullptr;
+// What the pieces of one scene triangle share, kept only for triangles that
+// use it (flat shading, bump mapping).
+struct FaceShading {
     bool has_frame = false;
     TangentFrame frame{Imath::V3d(1, 0, 0), Imath::V3d(0, 1, 0), Imath::V3d(0, 0, 1)};  // world: T along +s
-    Imath::V3d face_color{0, 0, 0};  // flat shading
-    Imath::V3d face_normal{0, 0, 1};
+    Imath::V3d color{0, 0, 0};  // flat shading
+    Imath::V3d normal{0, 0, 1};
 };
+
+// One set-up triangle as the fragment shader draws it: 392 bytes (a
+// million of them stay in memory until the bands are drawn).
+struct DrawTriangle {
+    static constexpr uint32_t kNoFace = ~uint32_t(0);
+    TriangleSetup setup;
+    std::array<Corner, 3> v;
+    uint32_t object = 0;      // index into the scene's objects
+    uint32_t face = kNoFace;  // index into DrawList::faces
+};
+
+// The triangles of a frame in scene order, and their shared face data.
+struct DrawList {
+    std::vector<DrawTriangle> triangles;
+    std::vector<FaceShading> faces;
+};
+
+// Up to simd::kLanes fragments of one triangle that passed the depth test:
+// their screen barycentrics and where each one's value goes.
+struct FragmentBatch {
+    int n = 0;
+    double l[simd::kLanes][3];
+    float* px[simd::kLanes];
+    bool full() const { return n == simd::kLanes; }
+    void add(const double* lambda, float* out) {
+        l[n][0] = lambda[0], l[n][1] = lambda[1], l[n][2] = lambda[2];
+        px[n++] = out;
+    }
+};
+
+// s/q and t/q of a batch's lanes and their exact screen derivatives (D:
+// simd::D4, or simd::Scalar4 for the tests), lane by lane the bits of the
+// scalar formulas: s/q, and d(s/q)/dx = (ds/dx q - s dq/dx) / q^2.
+struct LaneTexcoords {
+    double s[simd::kLanes], t[simd::kLanes];
+    float dsdx[simd::kLanes], dsdy[simd::kLanes], dtdx[simd::kLanes], dtdy[simd::kLanes];
+};
+template <class D>
+LaneTexcoords lane_texcoords(const PerspectiveLanes<D>& in, const std::array<Corner, 3>& v) {
+    D sx, sy, tx, ty, qx, qy;
+    const D s = in.value(v[0].stq.x, v[1].stq.x, v[2].stq.x, &sx, &sy);
+    const D t = in.value(v[0].stq.y, v[1].stq.y, v[2].stq.y, &tx, &ty);
+    const D q = in.value(v[0].stq.z, v[1].stq.z, v[2].stq.z, &qx, &qy);
+    const D S = s / q, T = t / q, q2 = q * q;
+    const D dsdx = (sx * q - s * qx) / q2, dsdy = (sy * q - s * qy) / q2;
+    const D dtdx = (tx * q - t * qx) / q2, dtdy = (ty * q - t * qy) / q2;
+    LaneTexcoords r;
+    for (int i = 0; i < simd::kLanes; ++i) {
+        r.s[i] = S[i], r.t[i] = T[i];
+        r.dsdx[i] = float(dsdx[i]), r.dsdy[i] = float(dsdy[i]);
+        r.dtdx[i] = float(dtdx[i]), r.dtdy[i] = float(dtdy[i]);
+    }
+    return r;
+}
 
 // Counts for RenderStats.
 struct FragmentCounts {
@@ -93,26 +147,29 @@ public:
     // Vertex::color for geometry.h (Gouraud: the unshadowed lights).
     Imath::V3d shade_vertex(const SceneObject& o, const Vertex& v) const;
 
-    // The DrawTriangles of one scene triangle: per-face data once, then
-    // one per set-up piece, appended to out.
-    void add_triangle(const GeometryTriangle& t, std::vector<DrawTriangle>& out) const;
+    // The DrawTriangles of one scene triangle: per-face data once (where
+    // the material uses it), then one per set-up piece, appended to out.
+    void add_triangle(const GeometryTriangle& t, DrawList& out) const;
 
-    // The AOV's value of the fragment of d at screen barycentrics l (after
-    // the depth test), written to px.
-    void shade(const DrawTriangle& d, const double* l, float* px, FragmentCounts& counts) const;
+    // The AOV's values of a batch of fragments of one triangle of list:
+    // their interpolation (perspective weights, texture coordinates and
+    // their derivatives) for all lanes at once, then the rest one by one.
+    void shade(const DrawList& list, const DrawTriangle& d, const FragmentBatch& batch,
+               FragmentCounts& counts) const;
 
 private:
     struct Fragment;
-    Imath::V3d bumped_normal(const DrawTriangle& d, const Fragment& f, Imath::V3d normal) const;
-    Imath::V3d lit_color(const DrawTriangle& d, const Fragment& f, const Imath::V3d& normal) const;
-    Imath::V3d textured(const DrawTriangle& d, const Fragment& f, const Imath::V3d& color, float* lod) const;
-    Imath::V3d reflected(const DrawTriangle& d, const Fragment& f, const Imath::V3d& normal,
+    struct Triangle;
+    void shade_one(const Triangle& d, Fragment& f, float* px, FragmentCounts& counts) const;
+    Imath::V3d bumped_normal(const Triangle& d, const Fragment& f, Imath::V3d normal) const;
+    Imath::V3d lit_color(const Triangle& d, const Fragment& f, const Imath::V3d& normal) const;
+    Imath::V3d textured(const Triangle& d, const Fragment& f, const Imath::V3d& color, float* lod) const;
+    Imath::V3d reflected(const Triangle& d, const Fragment& f, const Imath::V3d& normal,
                          const Imath::V3d& color) const;
+    ShadowContext shadow_context(const Triangle& d, const Fragment& f) const;
 
     const Scene& scene_;
     const Camera& camera_;
-    ShadowContext shadow_context(const DrawTriangle& d, const Fragment& f) const;
-
     const SceneAssets& assets_;
     Aov aov_;
     SampleOptions sampling_;
