@@ -67,3 +67,26 @@ TEST(Scene, ErrorsNameTheJsonPath) {
     EXPECT_NE(error_of("{\"objects\": [}").find("s.json: not JSON"), std::string::npos);
     EXPECT_EQ(error_of(R"({"objects": [], "extra": 1})"), "s.json: extra: unknown key (a typo?)");
 }
+
+// JSON has one number type: a number without a fractional part is an
+// integer wherever one is wanted (issue 11).
+TEST(Scene, IntegersMayBeWrittenAsWholeNumbers) {
+    const Scene s = parse_scene(R"({"image": {"width": 800.0, "height": 6e2, "samples": 2.0},
+      "lights": [{"type": "point"}, {"type": "point"}],
+      "objects": [{"type": "sphere", "segments": 12.0}]})",
+                                "s.json");
+    EXPECT_EQ(s.image.width, 800);
+    EXPECT_EQ(s.image.height, 600);
+    EXPECT_EQ(s.image.samples, 2);
+    EXPECT_EQ(s.objects[0].segments, 12);
+    EXPECT_EQ(error_of(R"({"image": {"width": 800.5}, "objects": []})"),
+              "s.json: image.width: must be an integer, not 800.5");
+    EXPECT_EQ(error_of(R"({"image": {"height": 800.0000001}, "objects": []})"),
+              "s.json: image.height: must be an integer, not 800.0000001");
+    EXPECT_EQ(error_of(R"({"image": {"samples": 17.0}, "objects": []})"),
+              "s.json: image.samples: must be between 1 and 16, not 17");
+    EXPECT_EQ(error_of(R"({"image": {"width": 1e300}, "objects": []})"),
+              "s.json: image.width: must be between 1 and 65536, not 1e+300");
+    EXPECT_EQ(error_of(R"({"image": {"width": true}, "objects": []})"),
+              "s.json: image.width: must be an integer, not boolean");
+}

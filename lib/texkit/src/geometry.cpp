@@ -267,6 +267,9 @@ public:
         return nn.length() > 0 ? nn.normalized() : V3d(0, 0, 1);
     }
     V3d stq(size_t i) const { return direct_ ? (o_.stq.empty() ? V3d(0, 0, 1) : o_.stq[i]) : m_.stq[i]; }
+    // The corner's own diffuse colour (an OBJ's vertex colours), where it has one.
+    bool has_colors() const { return direct_ && !o_.colors.empty(); }
+    V3d color(size_t i) const { return {o_.colors[i].x, o_.colors[i].y, o_.colors[i].z}; }
 
 private:
     const SceneObject& o_;
@@ -293,6 +296,8 @@ void object_geometry(const SceneObject& o, size_t index, const Camera& cam, int 
         v.normal = v.normal.length() > 0 ? v.normal.normalized() : v.normal;
         const V3d stq = m.stq(i);
         v.stq = V3d(stq.x * o.repeat.x, stq.y * o.repeat.y, stq.z);
+        if (m.has_colors())
+            v.color = m.color(i);  // (the vertex shader's diffuse colour)
         if (opts.shade_vertex)
             v.color = opts.shade_vertex(o, v);
         return v;

@@ -114,9 +114,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     const Camera cam(sc.camera, W, H);
     const SceneAssets assets(sc, config, AssetOptions{opts.threads, opts.limits, opts.sampling});
     if (warnings)
-        for (const std::string& w : assets.warnings())
-            if (std::find(warnings->begin(), warnings->end(), w) == warnings->end())
-                warnings->push_back(w);
+        for (const auto* list : {&sc.warnings, &assets.warnings()})
+            for (const std::string& w : *list)
+                if (std::find(warnings->begin(), warnings->end(), w) == warnings->end())
+                    warnings->push_back(w);
     const FragmentShader shader(sc, cam, assets, opts.aov, opts.sampling);
 
     DrawList list;

@@ -3,15 +3,15 @@
 #include "texkit/envinput.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
+#include "texkit/obj.h"
 
 #include <nlohmann/json.hpp>
-#include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -61,15 +61,21 @@ public:
     int integer(const std::string& key, int def, int lo, int hi) {
         if (!has(key))
             return def;
-        const json& v = j_.at(key);
-        if (!v.is_number_integer())
-            fail("must be an integer, not " + std::string(v.type_name()), key);
-        const long long d = v.get<long long>();
+        const double d = integral(j_.at(key), key);
         if (d < lo || d > hi)
-            fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
-                     ", not " + std::to_string(d),
+            fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + shortest(d),
                  key);
         return int(d);
+    }
+    // JSON has one number type: 800 and 800.0 are the same integer, 800.5
+    // is none. (As a double: exact for every integer a scene can use.)
+    double integral(const json& v, const std::string& key) const {
+        if (!v.is_number())
+            fail("must be an integer, not " + std::string(v.type_name()), key);
+        const double d = v.get<double>();
+        if (!v.is_number_integer() && d != std::trunc(d))
+            fail("must be an integer, not " + shortest(d), key);
+        return d;
     }
     bool boolean(const std::string& key, bool def) {
         if (!has(key))
@@ -140,6 +146,12 @@ private:
         s << d;
         return s.str();
     }
+    // The shortest text that reads back as d (800.0000001, not 800).
+    static std::string shortest(double d) {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, d);
+        return std::string(buf, r.ptr);
+    }
     const json& j_;
     std::string path_;
     const std::string& file_;
@@ -206,9 +218,10 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
         if (!n.has("shadow_light"))
             n.fail("missing: the light (name or index) whose shadow texture this is", "shadow_light");
         const json& l = n.at("shadow_light");
-        const std::string name = l.is_number_integer() ? std::to_string(l.get<long long>())
-                                 : l.is_string()       ? l.get<std::string>()
-                                                       : std::string();
+        const std::string name = l.is_number() ? std::to_string(static_cast<long long>(
+                                                   std::clamp(n.integral(l, "shadow_light"), -1e15, 1e15)))
+                                 : l.is_string() ? l.get<std::string>()
+                                                 : std::string();
         m.shadow_light = find_light(lights, name);
         if (m.shadow_light < 0)
             n.fail("'" + name + "' is no light of the scene (a light's name or index)", "shadow_light");
@@ -247,135 +260,30 @@ std::string folder_of(const std::string& path) {
     return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
-// An OBJ file (tinyobjloader) as one Triangles object per material it uses,
-// each a copy of base (transform, name) with the MTL material mapped onto
-// texkit's (Kd, Ks, Ns, map_Kd modulated, bump as a normal map), unless the
-// scene gave a material (keep_material).
-void load_obj(const SceneObject& base, const std::string& json_path, const std::string& path, bool require_assets,
-              bool keep_material, const std::string& file, std::vector<SceneObject>& out,
-              std::vector<std::string>& mtl_files) {
-    tinyobj::ObjReaderConfig cfg;
-    cfg.triangulate = true;
-    cfg.mtl_search_path = folder_of(path);
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, cfg)) {
-        std::string e = reader.Error();
-        while (!e.empty() && (e.back() == '\n' || e.back() == '\r'))
-            e.pop_back();
-        for (char& c : e)
-            if (c == '\n')
-                c = ' ';
-        throw Error(file, json_path + ": '" + path + "' is not a readable OBJ: " + e);
+// An "obj" object as the Triangles objects of its file (obj.h), its
+// errors named by the scene and the object's JSON path.
+void add_obj(const SceneObject& o, const std::string& file, const SceneReadOptions& opts, Scene& sc) {
+    ObjOptions oo;
+    oo.require_assets = opts.require_assets;
+    oo.keep_material = o.obj_keep_material;
+    oo.keep_diffuse = o.obj_keep_diffuse;
+    oo.progress = opts.progress;
+    ObjMesh mesh;
+    try {
+        mesh = read_obj(o.obj_file, o, oo);
+    } catch (const Error& e) {
+        throw Error(file, o.obj_json_path + ": '" + o.obj_file + "' " + e.what());
     }
-    // A material library that is named but missing is an error, not the
-    // default material in silence.
-    if (reader.Warning().find("material") != std::string::npos &&
-        (reader.Warning().find("not found") != std::string::npos ||
-         reader.Warning().find("Failed to load") != std::string::npos)) {
-        std::string w = reader.Warning();
-        std::replace(w.begin(), w.end(), '\n', ' ');
-        while (!w.empty() && w.back() == ' ')
-            w.pop_back();
-        throw Error(file, json_path + ": '" + path + "': " + w);
-    }
-    {
-        // The material libraries it names (for depfiles and -u).
-        std::ifstream obj(path);
-        std::string line;
-        while (std::getline(obj, line))
-            if (line.rfind("mtllib", 0) == 0) {
-                std::istringstream words(line.substr(6));
-                std::string lib;
-                while (words >> lib) {
-                    const std::string p = lib[0] == '/' ? lib : folder_of(path) + lib;
-                    if (std::find(mtl_files.begin(), mtl_files.end(), p) == mtl_files.end())
-                        mtl_files.push_back(p);
-                }
-            }
-    }
-    const tinyobj::attrib_t& a = reader.GetAttrib();
-    const auto& mats = reader.GetMaterials();
-    const std::string mdir = folder_of(path);
-    std::map<int, size_t> by_material;
-    for (const auto& shape : reader.GetShapes()) {
-        const auto& mesh = shape.mesh;
-        for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
-            if (mesh.num_face_vertices[f] != 3)
-                continue;
-            const int mid = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
-            auto it = by_material.find(mid);
-            if (it == by_material.end()) {
-                SceneObject o = base;
-                o.kind = SceneObject::Kind::Triangles;
-                if (!keep_material && mid >= 0 && size_t(mid) < mats.size()) {
-                    const tinyobj::material_t& m = mats[size_t(mid)];
-                    SceneMaterial sm;
-                    sm.diffuse = {float(m.diffuse[0]), float(m.diffuse[1]), float(m.diffuse[2])};
-                    sm.specular = {float(m.specular[0]), float(m.specular[1]), float(m.specular[2])};
-                    sm.shininess = std::clamp(double(m.shininess), 0.0, 1e4);
-                    auto asset = [&](const std::string& name) {
-                        if (name.empty())
-                            return name;
-                        const std::string p = name[0] == '/' ? name : mdir + name;
-                        if (require_assets && !file_exists(p))
-                            throw Error(file, json_path + ": material '" + m.name + "' of '" + path +
-                                                  "' names a missing file '" + p + "'");
-                        return p;
-                    };
-                    sm.texture = asset(m.diffuse_texname);
-                    sm.mode = TextureMode::Modulate;
-                    sm.normal_map = asset(m.bump_texname.empty() ? m.normal_texname : m.bump_texname);
-                    sm.json_path = json_path + " (material '" + m.name + "')";
-                    o.material = sm;
-                }
-                it = by_material.emplace(mid, out.size()).first;
-                out.push_back(std::move(o));
-            }
-            SceneObject& o = out[it->second];
-            if (o.positions.capacity() == o.positions.size()) {
-                // Grow by the whole file's triangles at once, not by doubling.
-                size_t total = 0;
-                for (const auto& sh : reader.GetShapes())
-                    total += 3 * sh.mesh.num_face_vertices.size();
-                const size_t want = std::max(o.positions.size() * 2, std::min(total, o.positions.size() + total));
-                o.positions.reserve(want);
-                o.stq.reserve(want);
-                o.normals.reserve(want);
-            }
-            Imath::V3d tp[3], tn[3];
-            bool has_normal[3];
-            for (size_t v = 0; v < 3; ++v) {
-                const tinyobj::index_t idx = mesh.indices[3 * f + v];
-                const size_t pi = size_t(idx.vertex_index);
-                if (idx.vertex_index < 0 || 3 * pi + 2 >= a.vertices.size() ||
-                    (idx.texcoord_index >= 0 && 2 * size_t(idx.texcoord_index) + 1 >= a.texcoords.size()) ||
-                    (idx.normal_index >= 0 && 3 * size_t(idx.normal_index) + 2 >= a.normals.size()))
-                    throw Error(file, json_path + ": '" + path + "' has a face (shape '" + shape.name +
-                                          "') that refers to a vertex, texture coordinate or normal it "
-                                          "does not define");
-                tp[v] = Imath::V3d(a.vertices[3 * pi], a.vertices[3 * pi + 1], a.vertices[3 * pi + 2]);
-                o.positions.push_back(tp[v]);
-                if (idx.texcoord_index >= 0) {
-                    const size_t ti = size_t(idx.texcoord_index);
-                    o.stq.emplace_back(a.texcoords[2 * ti], a.texcoords[2 * ti + 1], 1.0);
-                } else {
-                    o.stq.emplace_back(0.0, 0.0, 1.0);
-                }
-                has_normal[v] = idx.normal_index >= 0;
-                if (has_normal[v]) {
-                    const size_t ni = size_t(idx.normal_index);
-                    tn[v] = Imath::V3d(a.normals[3 * ni], a.normals[3 * ni + 1], a.normals[3 * ni + 2]);
-                }
-            }
-            // A corner without a normal gets the face's.
-            Imath::V3d fn = (tp[1] - tp[0]).cross(tp[2] - tp[0]);
-            fn = fn.length() > 0 ? fn.normalized() : Imath::V3d(0, 0, 1);
-            for (size_t v = 0; v < 3; ++v)
-                o.normals.push_back(has_normal[v] ? tn[v] : fn);
-        }
-    }
-    if (by_material.empty())
-        throw Error(file, json_path + ": '" + path + "' holds no triangles");
+    for (SceneObject& t : mesh.objects)
+        sc.objects.push_back(std::move(t));
+    auto add = [](std::vector<std::string>& to, const std::string& s) {
+        if (std::find(to.begin(), to.end(), s) == to.end())
+            to.push_back(s);
+    };
+    for (const std::string& f : mesh.mtl_files)
+        add(sc.mtl_files, f);
+    for (const std::string& w : mesh.warnings)
+        add(sc.warnings, w);
 }
 
 SceneObject read_object(Node n, const std::string& dir, const std::string& file,
@@ -401,6 +309,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
         o.obj_file = path;
         o.obj_json_path = n.path("file");
         o.obj_keep_material = n.has("material");
+        o.obj_keep_diffuse = o.obj_keep_material && n.at("material").contains("diffuse");
     }
     if (n.has("repeat")) {
         const auto v = n.numbers(n.at("repeat"), "repeat", 2);
@@ -575,8 +484,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
             read_object(Node(os[k], "objects[" + std::to_string(k) + "]", file), dir, file, sc.lights,
                         opts.require_assets);
         if (o.kind == SceneObject::Kind::Obj) {
-            load_obj(o, o.obj_json_path, o.obj_file, opts.require_assets, o.obj_keep_material, file, sc.objects,
-                     sc.mtl_files);
+            add_obj(o, file, opts, sc);
         } else {
             sc.objects.push_back(std::move(o));
         }

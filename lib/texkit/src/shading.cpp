@@ -51,9 +51,9 @@ int aov_channels(Aov aov) {
 }
 
 V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, const V3d& eye, LightSet set,
-              const ShadowContext& shadows) {
+              const ShadowContext& shadows, const V3d* diffuse) {
     n = n.length() > 0 ? n.normalized() : n;
-    const V3d kd = to_v3d(m.diffuse), ks = to_v3d(m.specular);
+    const V3d kd = diffuse ? *diffuse : to_v3d(m.diffuse), ks = to_v3d(m.specular);
     if (sc.lights.empty())
         return set == LightSet::Shadowed ? V3d(0, 0, 0) : kd;  // no lights: unlit, as OpenGL with lighting off
     V3d c(0, 0, 0);
@@ -95,8 +95,8 @@ V3d light_sum(const Scene& sc, const SceneMaterial& m, const V3d& p, V3d n, cons
 }
 
 V3d light(const Scene& sc, const SceneMaterial& m, const V3d& p, const V3d& n, const V3d& eye, LightSet set,
-          const ShadowContext& shadows) {
-    return clamp01(light_sum(sc, m, p, n, eye, set, shadows));
+          const ShadowContext& shadows, const V3d* diffuse) {
+    return clamp01(light_sum(sc, m, p, n, eye, set, shadows, diffuse));
 }
 
 Corner corner_of(const Vertex& v) {
@@ -115,13 +115,21 @@ FragmentShader::FragmentShader(const Scene& scene, const Camera& camera, const S
     sampling_.mode = sampling;
 }
 
+bool FragmentShader::carries_diffuse(const SceneObject& o) const {
+    return !o.colors.empty() && (o.material.shading != Shading::Gouraud || assets_.any_shadow() ||
+                                 !o.material.shadow_texture.empty());
+}
+
 V3d FragmentShader::shade_vertex(const SceneObject& o, const Vertex& v) const {
+    if (carries_diffuse(o))
+        return v.color;
     if (o.material.shading != Shading::Gouraud)
         return {0, 0, 0};
     ShadowContext sh;
     sh.maps = &assets_.shadows();
     sh.texture_light = o.material.shadow_texture.empty() ? -1 : o.material.shadow_light;
-    return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, sh);
+    return light(scene_, o.material, v.world, v.normal, camera_.pos, LightSet::Unshadowed, sh,
+                 o.colors.empty() ? nullptr : &v.color);
 }
 
 void FragmentShader::add_triangle(const GeometryTriangle& t, DrawList& out) const {
@@ -141,8 +149,9 @@ void FragmentShader::add_triangle(const GeometryTriangle& t, DrawList& out) cons
             ShadowContext sh;
             sh.maps = &assets_.shadows();
             sh.texture_light = assets.shadow_texture ? o.material.shadow_light : -1;
+            const V3d kd = (a.color + b.color + c.color) / 3.0;  // (vertex colours)
             face.color = light(scene_, o.material, (a.world + b.world + c.world) / 3.0, fn, camera_.pos,
-                               LightSet::Unshadowed, sh);
+                               LightSet::Unshadowed, sh, carries_diffuse(o) ? &kd : nullptr);
             face.normal = fn;
         }
         if (bump) {
@@ -296,13 +305,16 @@ V3d FragmentShader::lit_color(const Triangle& d, const Fragment& f, const V3d& n
     const SceneMaterial& mat = d.object->material;
     const bool per_pixel = assets_.any_shadow() || d.assets->shadow_texture;
     const ShadowContext shadows = per_pixel ? shadow_context(d, f) : ShadowContext{};
-    if (mat.shading == Shading::Phong)
-        return light(scene_, mat, f.P, normal, camera_.pos, LightSet::All, shadows);
+    const bool carried = carries_diffuse(*d.object);  // (vertex colours)
+    const V3d kd = carried ? f.attr(d, [](const Corner& v) { return to_d(v.color); }) : V3d(0, 0, 0);
+    const V3d* diffuse = carried ? &kd : nullptr;
+    if (mat.shading == Shading::Phong || (carried && mat.shading == Shading::Gouraud))
+        return light(scene_, mat, f.P, normal, camera_.pos, LightSet::All, shadows, diffuse);
     V3d color = mat.shading == Shading::Gouraud ? f.attr(d, [](const Corner& v) { return to_d(v.color); })
                                                 : d.face.color;
     if (per_pixel) {
         const V3d n = mat.shading == Shading::Flat ? d.face.normal : normal;
-        color = clamp01(color + light_sum(scene_, mat, f.P, n, camera_.pos, LightSet::Shadowed, shadows));
+        color = clamp01(color + light_sum(scene_, mat, f.P, n, camera_.pos, LightSet::Shadowed, shadows, diffuse));
     }
     return color;
 }

@@ -53,7 +53,10 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     job.cube = !o.cubemap_at.empty();
     if (job.cube)
         job.at = parse_vec3(o.cubemap_at, "--cubemap-at", "X,Y,Z");
-    job.scene = load_scene(o.scene);
+    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
+    SceneReadOptions read;
+    read.progress = &progress;  // (big OBJ files)
+    job.scene = load_scene(o.scene, read);
     job.aov = parse_word(kAovWords, o.aov, "--aov");
     if (is_integer_type(job.type) && (job.aov == Aov::Depth || job.aov == Aov::Normal || job.aov == Aov::Uv))
         throw UsageError("--aov", o.aov + " is data that 8- and 16-bit files would clip; write it to .exr or "

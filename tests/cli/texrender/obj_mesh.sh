@@ -46,7 +46,7 @@ sed 's/"file": "quad.obj"}/"file": "quad.obj", "material": {"diffuse": [0, 0, 1]
 texrender blue.json -o blue.png
 oiiotool blue.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 0.000000 0.000000 1.000000" ||
   fail "the scene's material did not override the MTL's"
-# A missing OBJ, an unreadable one, and a missing map_Kd: one line, the JSON path.
+# A missing OBJ and an unreadable one: one line, the JSON path.
 sed 's/quad.obj/nosuch.obj/' scene.json >missing.json
 expect_exit 1 texrender missing.json -o out.png
 expect_one_line_error texrender "objects[0].file"
@@ -54,7 +54,14 @@ echo "f 1 2 3" >broken.obj
 sed 's/quad.obj/broken.obj/' scene.json >broken.json
 expect_exit 1 texrender broken.json -o out.png
 grep -q "objects\[0\].file" err.txt || fail "no JSON path: $(cat err.txt)"
-rm checker.tx
-expect_exit 1 texrender scene.json -o out.png
-grep -q "checker.tx" err.txt || fail "the missing map_Kd is not named: $(cat err.txt)"
 expect_no_file out.png
+# A missing map_Kd is no error (issue 11): one warning naming it, and the
+# material without it (Kd 1: white), as viewers show it; -q silences it.
+rm checker.tx
+expect_exit 0 texrender scene.json -o nomap.png
+[ "$(wc -l <err.txt)" -eq 1 ] && grep -q "^texrender: warning: quad.mtl: map_Kd 'checker.tx' of material 'tex' not found" err.txt ||
+  { cat err.txt; fail "no one-line warning naming the missing map_Kd"; }
+oiiotool nomap.png --cut 16x16+2+2 --printstats | grep -q "Constant Color: 1.000000 1.000000 1.000000" ||
+  fail "the material without its map is not its Kd"
+expect_exit 0 texrender scene.json -o nomap.png -q
+[ ! -s err.txt ] || { cat err.txt; fail "-q did not silence the warning"; }

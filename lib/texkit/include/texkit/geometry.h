@@ -71,7 +71,8 @@ struct Vertex {
     Imath::V3d world{0, 0, 0};    // world position
     Imath::V3d normal{0, 0, 1};   // world normal (unit, or zero)
     Imath::V3d stq{0, 0, 1};      // texture coordinates, times the object's repeat
-    Imath::V3d color{0, 0, 0};    // what the vertex shader gave (Gouraud's lit colour)
+    Imath::V3d color{0, 0, 0};    // what the vertex shader gave (Gouraud's lit colour);
+                                  // before it, the object's vertex colour (SceneObject::colors)
     double eye_depth = 0;         // distance along the view axis
 };
 

@@ -49,7 +49,8 @@ struct RenderOptions {
 
 // Linear RGB (beauty, normal), one channel (depth: distance along the view
 // axis; miplevel: the level chosen, -1 where nothing textured was drawn), or
-// (s, t) for uv. warnings gets one line per texture used without levels.
+// (s, t) for uv. warnings gets the scene's own (Scene::warnings: what its
+// OBJ files forgave) and one line per texture used without levels.
 Image render_scene(const Scene& scene, const ColorConfig& config, const RenderOptions& opts,
                    std::vector<std::string>* warnings = nullptr);
 

@@ -4,6 +4,8 @@
 // for a missing key, a wrong type, an unknown key (probably a typo), a
 // duplicate key or a missing asset. Asset paths are relative to the scene
 // file. man/texrender.5 documents the format with a complete example.
+// OBJ files are read by obj.h, leniently: what it forgives is in
+// Scene::warnings.
 #pragma once
 
 #include <Imath/ImathMatrix.h>
@@ -13,6 +15,8 @@
 #include <vector>
 
 namespace texkit {
+
+class Progress;
 
 struct SceneCamera {
     Imath::V3d position{0, 0, 5}, look_at{0, 0, 0}, up{0, 1, 0};
@@ -91,10 +95,14 @@ struct SceneObject {
     std::vector<Imath::V3d> positions;
     std::vector<Imath::V3d> stq;
     std::vector<Imath::V3d> normals;  // optional, one per position (OBJ)
+    // Optional, one per position: the diffuse colour at each corner, in
+    // place of the material's (an OBJ's vertex colours).
+    std::vector<Imath::V3f> colors;
     // While reading: an "obj" object's file, its JSON path, and whether the
-    // scene gave a material (then the MTL's are not used).
+    // scene gave a material (then the MTL's are not used) with a diffuse
+    // colour (then neither are vertex colours).
     std::string obj_file, obj_json_path;
-    bool obj_keep_material = false;
+    bool obj_keep_material = false, obj_keep_diffuse = false;
 };
 
 struct Scene {
@@ -105,6 +113,10 @@ struct Scene {
     std::vector<SceneLight> lights;
     std::vector<SceneObject> objects;
     std::vector<std::string> mtl_files;  // the OBJs' material libraries that were read
+    // What was read leniently, one line each ("FILE: what"): an OBJ's
+    // missing MTL or material, maps found elsewhere or nowhere, skipped lines
+    // and points (obj.h). The renderer passes them on as warnings.
+    std::vector<std::string> warnings;
 };
 
 // Every file a scene reads: the scene itself, then its textures, normal
@@ -122,6 +134,8 @@ struct SceneReadOptions {
     // Whether every asset the scene names (textures, maps, shadow maps) must
     // exist; shadowbake reads only geometry, and makes the maps a scene names.
     bool require_assets = true;
+    // Reports the reading of big OBJ files (null: nothing).
+    Progress* progress = nullptr;
 };
 
 // Reads and checks a scene file. Throws Error(path, "JSONPATH: what").

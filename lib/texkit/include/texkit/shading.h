@@ -55,12 +55,15 @@ struct ShadowContext {
     Imath::V3d dpdx{0, 0, 0}, dpdy{0, 0, 0};  // the point's screen derivatives (moment maps)
 };
 
-// Blinn-Phong at world point p with normal n seen from eye, not clamped.
+// Blinn-Phong at world point p with normal n seen from eye, not clamped;
+// diffuse, where given, in place of the material's (a vertex colour).
 Imath::V3d light_sum(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, Imath::V3d n,
-                     const Imath::V3d& eye, LightSet set, const ShadowContext& shadows);
+                     const Imath::V3d& eye, LightSet set, const ShadowContext& shadows,
+                     const Imath::V3d* diffuse = nullptr);
 // The same clamped to [0, 1].
 Imath::V3d light(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, const Imath::V3d& n,
-                 const Imath::V3d& eye, LightSet set, const ShadowContext& shadows);
+                 const Imath::V3d& eye, LightSet set, const ShadowContext& shadows,
+                 const Imath::V3d* diffuse = nullptr);
 
 // What shading needs of a vertex once the triangle is set up: a third of a
 // Vertex's size (a million-triangle mesh keeps them all).
@@ -144,8 +147,14 @@ public:
     FragmentShader(const Scene& scene, const Camera& camera, const SceneAssets& assets, Aov aov,
                    SampleMode sampling);
 
-    // Vertex::color for geometry.h (Gouraud: the unshadowed lights).
+    // Vertex::color for geometry.h (Gouraud: the unshadowed lights). Of an
+    // object with vertex colours, v.color comes in as the vertex's diffuse
+    // colour, and goes on as it is where carries_diffuse().
     Imath::V3d shade_vertex(const SceneObject& o, const Vertex& v) const;
+    // Whether o's corners carry their diffuse colour to its faces and
+    // fragments rather than a lit colour: vertex colours, shaded flat, Phong,
+    // or Gouraud with shadows per pixel (then lit per pixel, as Phong).
+    bool carries_diffuse(const SceneObject& o) const;
 
     // The DrawTriangles of one scene triangle: per-face data once (where
     // the material uses it), then one per set-up piece, appended to out.

@@ -1,0 +1,67 @@
+// OBJ meshes and their MTL materials (issue 11), read through tinyobjloader
+// the way a modelling tool or viewer reads them: leniently where a reader
+// can make sense of the file, with one warning line a problem, and an error
+// only where the file is broken.
+//
+//   - A face whose `usemtl` names a material no MTL defines, or whose
+//     `mtllib` is missing or unreadable, has the default material (the
+//     scene object's).
+//   - File names as other systems write them (`mtllib`, `map_Kd`, ...) are
+//     looked for next to the OBJ or MTL: as written, then with `\` as `/`,
+//     then by their base name, each exactly and then ignoring case (find_file).
+//     A map that is nowhere is left out (the material keeps its colours).
+//   - `l` and `p` lines are skipped; a file of nothing else holds no
+//     triangles, which is an error.
+//   - Vertex colours (`v x y z r g b`, all vertices or none) are the diffuse
+//     colour of faces that have no MTL material, unless the scene's material
+//     gives one; 0-255 values are scaled.
+//   - MTL keys: Kd, Ks, Ns, map_Kd (modulated), norm, map_Bump and bump
+//     (a tangent-space normal map; -bm is its bump_scale), illum 0 and 1 (no
+//     highlight). Ka, Ke, d, Tr, map_Ks, map_d, map_Ka, disp, refl and the
+//     PBR keys have no counterpart in texrender and are ignored.
+//
+// tinyobjloader's own warnings and errors never reach the user: what
+// matters of them is turned into our messages.
+#pragma once
+
+#include "texkit/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace texkit {
+
+class Progress;
+
+struct ObjOptions {
+    // Whether the maps an MTL names are looked for (and their absence
+    // reported); shadowbake's geometry does not need them.
+    bool require_assets = true;
+    // The scene gave the object's material: no MTL is read; and one with a
+    // diffuse colour: no vertex colour is used.
+    bool keep_material = false, keep_diffuse = false;
+    // Reports the parse (bytes) and the making of triangles; may be null.
+    Progress* progress = nullptr;
+};
+
+struct ObjMesh {
+    // One Triangles object per material the faces use (faces without one
+    // share the default), in the order of first use; each a copy of the base.
+    std::vector<SceneObject> objects;
+    std::vector<std::string> mtl_files;  // the material libraries read
+    std::vector<std::string> warnings;   // one line each, "FILE: what"
+};
+
+// Reads the OBJ at path. base gives each object its transform, name and the
+// default material; base.obj_json_path names where the scene asked for it.
+// Throws Error(path, what), what a predicate ("holds no triangles").
+ObjMesh read_obj(const std::string& path, const SceneObject& base, const ObjOptions& opts = {});
+
+// Where a file that another system named is, relative to dir (a folder
+// ending in '/', or ""): name as written (absolute or relative to dir), then
+// with '\' read as '/', then its base name in dir; each exactly, then
+// ignoring case. Surrounding double quotes are dropped. "" when none is a
+// regular file.
+std::string find_file(const std::string& name, const std::string& dir);
+
+}  // namespace texkit

@@ -1,0 +1,228 @@
+#include "helpers.h"
+
+#include "texkit/error.h"
+#include "texkit/obj.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace texkit;
+
+namespace {
+
+void write(const std::string& path, const std::string& text) {
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// A quad of two triangles, the given lines before its faces.
+std::string quad(const std::string& before_faces) {
+    return "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n" + before_faces +
+           "f 1/1 2/2 3/3 4/4\n";
+}
+
+std::string error_of(const std::string& path) {
+    try {
+        read_obj(path, SceneObject());
+    } catch (const Error& e) {
+        return e.message();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(Obj, FindsFilesAsOtherSystemsNameThem) {
+    const std::string d = texkit_test::scratch("obj_find") + "/";
+    write(d + "wood.png", "x");
+    write(d + "Maps/Bricks Old.PNG", "x");
+    write(d + "textures/rock.jpg", "x");
+    EXPECT_EQ(find_file("wood.png", d), d + "wood.png");
+    EXPECT_EQ(find_file(d + "wood.png", "elsewhere/"), d + "wood.png");  // absolute, as written
+    EXPECT_EQ(find_file(".\\wood.png", d), d + "./wood.png");
+    EXPECT_EQ(find_file("\"wood.png\"", d), d + "wood.png");
+    EXPECT_EQ(find_file("WOOD.png", d), d + "wood.png");
+    EXPECT_EQ(find_file("maps\\bricks old.png", d), d + "Maps/Bricks Old.PNG");
+    EXPECT_EQ(find_file("C:\\Users\\bob\\tex\\wood.png", d), d + "wood.png");
+    EXPECT_EQ(find_file("/home/bob/assets/textures/Rock.jpg", d), d + "textures/rock.jpg");
+    EXPECT_EQ(find_file("D:\\scans\\maps\\Bricks Old.png", d), d + "Maps/Bricks Old.PNG");
+    EXPECT_EQ(find_file("nosuch.png", d), "");
+    EXPECT_EQ(find_file("Maps", d), "");  // a folder is no file
+    EXPECT_EQ(find_file("", d), "");
+}
+
+TEST(Obj, MapsMtlKeysOntoTexrendersMaterial) {
+    const std::string d = texkit_test::scratch("obj_keys") + "/";
+    for (const char* f : {"kd.png", "n.png", "b.png", "ks.png", "alpha.png"})
+        write(d + f, "x");
+    write(d + "m.mtl", "newmtl shiny\nKa 0.1 0.1 0.1\nKd 0.2 0.3 0.4\nKs 0.5 0.6 0.7\nNs 90\nd 0.5\nTr 0.5\n"
+                       "illum 2\nmap_Kd kd.png\nmap_Ks ks.png\nmap_d alpha.png\nmap_Bump -bm 0.5 b.png\n"
+                       "newmtl matte\nKd 1 0 0\nKs 1 1 1\nillum 1\nbump b.png\nnorm -bm 2 n.png\n"
+                       "newmtl maya\nKd 0 0 0\nmap_Kd kd.png\n");
+    write(d + "m.obj", "mtllib m.mtl\n" + quad("usemtl shiny\n") + "usemtl matte\nf 1 2 3\nusemtl maya\nf 1 3 4\n");
+    SceneObject base;
+    base.obj_json_path = "objects[0].file";
+    const ObjMesh m = read_obj(d + "m.obj", base);
+    EXPECT_TRUE(m.warnings.empty()) << m.warnings[0];  // Ka, d, Tr, map_Ks, map_d: silently ignored
+    ASSERT_EQ(m.objects.size(), 3u);
+    const SceneMaterial& shiny = m.objects[0].material;
+    EXPECT_EQ(shiny.diffuse, Imath::V3f(0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(shiny.specular, Imath::V3f(0.5f, 0.6f, 0.7f));
+    EXPECT_DOUBLE_EQ(shiny.shininess, 90);
+    EXPECT_EQ(shiny.texture, d + "kd.png");
+    EXPECT_EQ(shiny.mode, TextureMode::Modulate);
+    EXPECT_EQ(shiny.normal_map, d + "b.png");
+    EXPECT_DOUBLE_EQ(shiny.bump_scale, 0.5);
+    EXPECT_EQ(shiny.json_path, "objects[0].file (material 'shiny')");
+    const SceneMaterial& matte = m.objects[1].material;
+    EXPECT_EQ(matte.specular, Imath::V3f(0, 0, 0));  // illum 1: no highlight
+    EXPECT_EQ(matte.normal_map, d + "n.png");        // norm wins over bump
+    EXPECT_DOUBLE_EQ(matte.bump_scale, 2);
+    EXPECT_EQ(m.objects[2].material.diffuse, Imath::V3f(1, 1, 1));  // Kd 0 beside a map: the map's colour
+    EXPECT_EQ(m.objects[0].positions.size(), 6u);
+    EXPECT_EQ(m.objects[0].kind, SceneObject::Kind::Triangles);
+    EXPECT_EQ(m.mtl_files, std::vector<std::string>{d + "m.mtl"});
+}
+
+TEST(Obj, ForgivesMissingLibrariesMaterialsAndMaps) {
+    const std::string d = texkit_test::scratch("obj_forgive") + "/";
+    write(d + "nolib.obj", "mtllib gone.mtl\n" + quad("usemtl red\n"));
+    SceneObject base;
+    base.material.diffuse = {0.1f, 0.2f, 0.3f};
+    ObjMesh m = read_obj(d + "nolib.obj", base);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "nolib.obj: material library 'gone.mtl' not found: faces of its materials have "
+                                 "the default material");
+    ASSERT_EQ(m.objects.size(), 1u);
+    EXPECT_EQ(m.objects[0].material.diffuse, base.material.diffuse);
+    EXPECT_TRUE(m.mtl_files.empty());  // (not a dependency)
+
+    write(d + "lib.mtl", "newmtl red\nKd 1 0 0\nmap_Kd tex\\gone.png\n");
+    write(d + "unknown.obj", "mtllib lib.mtl\n" + quad("usemtl Steel\n") + "usemtl Chrome\nf 1 2 3\n");
+    m = read_obj(d + "unknown.obj", base);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "unknown.obj: materials 'Chrome' and 'Steel' are in no MTL it names: those faces "
+                                 "have the default material");
+    ASSERT_EQ(m.objects.size(), 1u);  // (both default)
+
+    write(d + "nomap.obj", "mtllib lib.mtl\n" + quad("usemtl red\n"));
+    m = read_obj(d + "nomap.obj", base);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0],
+              d + "lib.mtl: map_Kd 'tex\\gone.png' of material 'red' not found: rendered without it");
+    EXPECT_EQ(m.objects[0].material.texture, "");
+    EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(1, 0, 0));
+
+    // The scene's own material: no MTL is read, nothing is said.
+    ObjOptions keep;
+    keep.keep_material = true;
+    m = read_obj(d + "nolib.obj", base, keep);
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_EQ(m.objects[0].material.diffuse, base.material.diffuse);
+    // Without require_assets (shadowbake) maps are taken as written, unchecked.
+    ObjOptions geometry;
+    geometry.require_assets = false;
+    m = read_obj(d + "nomap.obj", base, geometry);
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_EQ(m.objects[0].material.texture, d + "tex\\gone.png");
+}
+
+TEST(Obj, ReadsLibraryNamesAsWritten) {
+    const std::string d = texkit_test::scratch("obj_mtllib") + "/";
+    write(d + "my model.mtl", "newmtl a\nKd 1 0 0\n");
+    write(d + "two.mtl", "newmtl b\nKd 0 1 0\n");
+    write(d + "Mats/Windows.MTL", "newmtl c\nKd 0 0 1\n");
+    write(d + "spaces.obj", "mtllib my model.mtl\n" + quad("usemtl a\n"));
+    ObjMesh m = read_obj(d + "spaces.obj", SceneObject());
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(1, 0, 0));
+    // Several libraries on one line (all read), a Windows path in another case.
+    write(d + "several.obj", "mtllib my\\ model.mtl two.mtl\nmtllib .\\mats\\windows.mtl\n" +
+                                 quad("usemtl b\n") + "usemtl c\nf 1 2 3\n");
+    m = read_obj(d + "several.obj", SceneObject());
+    ASSERT_EQ(m.objects.size(), 2u);
+    EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(0, 1, 0));
+    EXPECT_EQ(m.objects[1].material.diffuse, Imath::V3f(0, 0, 1));
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "several.obj: material library '.\\mats\\windows.mtl' is not where it says; using '" +
+                                 d + "Mats/Windows.MTL'");
+    EXPECT_EQ(m.mtl_files.size(), 3u);
+    write(d + "missing.obj", "mtllib two.mtl gone.mtl\n" + quad("usemtl b\n"));
+    m = read_obj(d + "missing.obj", SceneObject());
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "missing.obj: material library 'gone.mtl' not found: faces of its materials have "
+                                 "the default material");
+    EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(0, 1, 0));
+}
+
+TEST(Obj, ReadsLinesThatCrossChunksAndOldLineEnds) {
+    const std::string d = texkit_test::scratch("obj_chunks") + "/";
+    write(d + "m.mtl", "newmtl red\nKd 1 0 0\n");
+    // The mtllib line starts 3 bytes before the stream's 1 MiB chunk ends.
+    const size_t chunk = size_t(1) << 20;
+    std::string text = "#" + std::string(chunk - 5, 'x') + "\n";
+    text += "mtllib m.mtl\n" + quad("usemtl red\n");
+    write(d + "big.obj", text);
+    ObjMesh m = read_obj(d + "big.obj", SceneObject());
+    EXPECT_TRUE(m.warnings.empty());
+    EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(1, 0, 0));
+    // Classic Mac OS line ends (CR only) and DOS ones.
+    for (const char* end : {"\r", "\r\n"}) {
+        std::string t = "mtllib m.mtl\n" + quad("usemtl red\nl 1 2\n");
+        std::string out;
+        for (char c : t)
+            out += c == '\n' ? std::string(end) : std::string(1, c);
+        write(d + "cr.obj", out);
+        m = read_obj(d + "cr.obj", SceneObject());
+        EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(1, 0, 0));
+        ASSERT_EQ(m.warnings.size(), 1u);
+        EXPECT_NE(m.warnings[0].find("1 line element (l) skipped"), std::string::npos) << m.warnings[0];
+    }
+}
+
+TEST(Obj, VertexColoursAreTheDefaultMaterialsDiffuse) {
+    const std::string d = texkit_test::scratch("obj_colours") + "/";
+    write(d + "m.mtl", "newmtl blue\nKd 0 0 1\n");
+    write(d + "c.obj", "mtllib m.mtl\nv 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 1 1 0 0 0 1\nv 0 1 0 1 1 1\n"
+                       "f 1 2 3\nusemtl blue\nf 1 3 4\n");
+    ObjMesh m = read_obj(d + "c.obj", SceneObject());
+    ASSERT_EQ(m.objects.size(), 2u);
+    const std::vector<Imath::V3f> want = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    EXPECT_EQ(m.objects[0].colors, want);
+    EXPECT_TRUE(m.objects[1].colors.empty());  // the material says otherwise
+    // 0-255 values are scaled, with a warning; some vertices without: none.
+    write(d + "bytes.obj", "v 0 0 0 255 0 51\nv 1 0 0 255 0 51\nv 1 1 0 255 0 51\nf 1 2 3\n");
+    m = read_obj(d + "bytes.obj", SceneObject());
+    EXPECT_EQ(m.objects[0].colors[0], Imath::V3f(1, 0, 0.2f));
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "bytes.obj: vertex colours above 1 read as 0-255");
+    write(d + "some.obj", "v 0 0 0 1 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
+    EXPECT_TRUE(read_obj(d + "some.obj", SceneObject()).objects[0].colors.empty());
+    // The scene's material: its diffuse colour wins; without one, the
+    // vertex colours are every face's.
+    ObjOptions keep;
+    keep.keep_material = true;
+    m = read_obj(d + "c.obj", SceneObject(), keep);
+    ASSERT_EQ(m.objects.size(), 1u);
+    EXPECT_EQ(m.objects[0].colors.size(), 6u);
+    keep.keep_diffuse = true;
+    EXPECT_TRUE(read_obj(d + "c.obj", SceneObject(), keep).objects[0].colors.empty());
+}
+
+TEST(Obj, RefusesWhatIsBroken) {
+    const std::string d = texkit_test::scratch("obj_broken") + "/";
+    write(d + "wire.obj", "v 0 0 0\nv 1 0 0\nl 1 2\np 1\n");
+    EXPECT_EQ(error_of(d + "wire.obj"),
+              d + "wire.obj: holds no triangles (only lines and points, which texrender does not draw)");
+    write(d + "empty.obj", "# nothing\n");
+    EXPECT_EQ(error_of(d + "empty.obj"), d + "empty.obj: holds no triangles");
+    write(d + "zero.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n");
+    EXPECT_EQ(error_of(d + "zero.obj"),
+              d + "zero.obj: is not a readable OBJ: line 4: an 'f' element with an index of 0 (OBJ counts from 1)");
+    write(d + "far.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\no thing\nf 1 2 9\n");
+    EXPECT_EQ(error_of(d + "far.obj"), d + "far.obj: has a face (in 'thing') that refers to a vertex, texture "
+                                           "coordinate or normal it does not define");
+    EXPECT_EQ(error_of(d + "nosuch.obj"), d + "nosuch.obj: cannot be opened");
+}
