@@ -337,7 +337,7 @@ public:
         const int step = int(std::min<uint64_t>(done, total_) * per_ / total_);
         if (p_ && step != shown_) {
             shown_ = step;
-            p_->update(what_, int(std::min(done, total_) / unit_), int((total_ + unit_ - 1) / unit_));
+            p_->update(what_, int((std::min(done, total_) + unit_ - 1) / unit_), int((total_ + unit_ - 1) / unit_));
         }
     }
 
