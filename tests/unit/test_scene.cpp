@@ -66,6 +66,8 @@ TEST(Scene, ErrorsNameTheJsonPath) {
               "s.json: lights[0].direction: must not be zero");
     EXPECT_NE(error_of("{\"objects\": [}").find("s.json: not JSON"), std::string::npos);
     EXPECT_EQ(error_of(R"({"objects": [], "extra": 1})"), "s.json: extra: unknown key (a typo?)");
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "obj", "file": "/"}]})"),
+              "s.json: objects[0].file: '/' is a folder, not a file");
 }
 
 // JSON has one number type: a number without a fractional part is an

@@ -305,6 +305,8 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
         const std::string path = f[0] == '/' ? f : dir + f;
         if (!file_exists(path))
             n.fail("no such file '" + path + "'", "file");
+        if (is_directory(path))
+            n.fail("'" + path + "' is a folder, not a file", "file");
         o.name = o.name.empty() ? f : o.name;
         o.obj_file = path;
         o.obj_json_path = n.path("file");
