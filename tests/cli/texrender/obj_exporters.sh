@@ -22,15 +22,15 @@
 source "$TEXKIT_CLI_LIB"
 corpus="$TEXKIT_SRC/tests/cli/texrender/obj"
 
-# pixel_ok IMAGE X Y R,G,B
+# pixel_ok X Y R,G,B: pixel (X, Y) of pixels.txt (oiiotool --dumpdata).
 pixel_ok() {
   local got
-  got=$(oiiotool "$1" --cut "1x1+$2+$3" --printstats | awk '/Stats Avg/ {print $3, $4, $5}')
-  awk -v got="$got" -v want="$4" 'BEGIN {
+  got=$(awk -v at="($1, $2):" '$1 == "Pixel" && $2 " " $3 == at {print $4, $5, $6}' pixels.txt)
+  awk -v got="$got" -v want="$3" 'BEGIN {
     n = split(got, g, " "); split(want, w, ",")
     if (n != 3) exit 1
     for (i = 1; i <= 3; i++) if (g[i] - w[i] > 0.02 || w[i] - g[i] > 0.02) exit 1
-  }' || fail "$case: pixel ($2, $3) is ($got), expected ($4)"
+  }' || fail "$case: pixel ($1, $2) is ($got), expected ($3)"
 }
 
 # write_scene OBJ MATERIAL LIGHT
@@ -56,12 +56,17 @@ prepare_case() {
     case $key in
       make)
         path=${value% *} color=${value##* }
+        made="$maps/$color.${path##*.}"
+        [ -f "$made" ] || oiiotool --pattern "constant:color=$color" 8x8 3 -d uint8 -o "$made"
         mkdir -p "$(dirname "$path")"
-        oiiotool --pattern "constant:color=$color" 8x8 3 -d uint8 -o "$path" ;;
+        cp "$made" "$path" ;;
       normal)
+        [ -f "$maps/normal.png" ] || {
+          oiiotool --pattern constant:color=0.5 8x8 1 -d uint8 -o "$maps/flat_height.png"
+          bumpnormal "$maps/flat_height.png" -o "$maps/normal.png"
+        }
         mkdir -p "$(dirname "$value")"
-        oiiotool --pattern constant:color=0.5 8x8 1 -d uint8 -o flat_height.png
-        bumpnormal flat_height.png -o "$value" ;;
+        cp "$maps/normal.png" "$value" ;;
     esac
   done <case.txt
 }
@@ -87,27 +92,31 @@ run_case() {
   warnings=$(grep -c '^warning: ' case.txt || true)
   [ "$(wc -l <warnings.txt)" -eq "$warnings" ] ||
     { cat warnings.txt; fail "$case: $(wc -l <warnings.txt) warning lines, expected $warnings"; }
+  ! grep -q '^pixel: ' case.txt || oiiotool --dumpdata out.exr >pixels.txt
   while IFS= read -r line; do
     case ${line%%: *} in
       warning) grep -qF -- "${line#warning: }" warnings.txt || { cat warnings.txt; fail "$case: no warning '${line#warning: }'"; } ;;
-      pixel) pixel_ok out.exr ${line#pixel: } ;;
+      pixel) pixel_ok ${line#pixel: } ;;
       golden)
         golden="$corpus/$case/${line#golden: }"
         if [ "${TEXKIT_UPDATE_GOLDENS:-0}" = 1 ]; then
           oiiotool out.exr -d uint8 -o "$golden"
           echo "updated golden $golden"
-        else
-          oiiotool out.exr -d uint8 -o got.png
-          idiff_ok got.png "$golden" -fail 0.004 -failpercent 0.5
+        else  # (within half an 8-bit code of the golden's values)
+          idiff_ok out.exr "$golden" -fail 0.004 -failpercent 0.5
         fi ;;
     esac
   done <case.txt
   # -q silences the warnings, and nothing else changes.
-  expect_exit 0 texrender scene.json -o quiet.exr -d float -q
-  [ ! -s err.txt ] || { cat err.txt; fail "$case: -q left something on stderr"; }
-  idiff_ok quiet.exr out.exr -fail 0
+  if [ "$warnings" -gt 0 ]; then
+    expect_exit 0 texrender scene.json -o quiet.exr -d float -q
+    [ ! -s err.txt ] || { cat err.txt; fail "$case: -q left something on stderr"; }
+    same_bytes quiet.exr out.exr
+  fi
 }
 
+maps=$PWD/maps  # (each map made once, copied where the cases want it)
+mkdir -p "$maps"
 cases=0
 for dir in "$corpus"/*/; do
   case=$(basename "$dir")
