@@ -1,9 +1,14 @@
 #include "texkit/assets.h"
 
+#include "texkit/assetkind.h"
+#include "texkit/envconvert.h"
+
 #include "texkit/envinput.h"
 #include "texkit/error.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace texkit {
 
@@ -31,8 +36,9 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
     for (const SceneObject& o : scene.objects) {
         const SceneMaterial& m = o.material;
         MaterialAssets a;
-        a.texture = texture(m.texture, false);
-        a.bump = texture(!m.normal_map.empty() ? m.normal_map : m.bump_slopes, true);
+        a.texture = texture(m.texture, AssetKind::Colour);
+        a.bump = !m.normal_map.empty() ? texture(m.normal_map, AssetKind::NormalMap)
+                                       : texture(m.bump_slopes, AssetKind::BumpSlopes);
         a.environment = environment(m.environment);
         a.shadow_texture = shadow_texture(o);
         materials_.push_back(a);
@@ -45,7 +51,7 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
     const SceneMaterial& m = o.material;
     if (m.shadow_texture.empty())
         return nullptr;
-    const Texture* t = texture(m.shadow_texture, true);
+    const Texture* t = texture(m.shadow_texture, AssetKind::ShadowTexture);
     const OIIO::ImageSpec spec = read_spec(m.shadow_texture);
     if (spec.get_string_attribute("textureformat") == "Shadow" || t->levels[0].nchannels != 1)
         throw Error(scene_.path, m.shadow_texture_path + ": '" + m.shadow_texture +
@@ -55,10 +61,10 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
     const std::string made_for = spec.get_string_attribute("texkit:light");
     const std::string label = l.name.empty() ? std::to_string(m.shadow_light) : l.name;
     if (!made_for.empty() && made_for != label)
-        warnings_.push_back(m.shadow_texture + ": baked for light '" + made_for + "', used for '" + label + "'");
+        warn(m.shadow_texture + ": baked for light '" + made_for + "', used for '" + label + "'");
     const std::string object = spec.get_string_attribute("texkit:object");
     if (!object.empty() && !o.name.empty() && object != o.name)
-        warnings_.push_back(m.shadow_texture + ": baked for object '" + object + "', used on '" + o.name + "'");
+        warn(m.shadow_texture + ": baked for object '" + object + "', used on '" + o.name + "'");
     return t;
 }
 
@@ -73,13 +79,21 @@ std::string SceneAssets::json_path(const std::string& file) const {
     return file;
 }
 
-const Texture* SceneAssets::texture(const std::string& path, bool data) {
+void SceneAssets::warn(const std::string& line) {
+    if (std::find(warnings_.begin(), warnings_.end(), line) == warnings_.end())
+        warnings_.push_back(line);
+}
+
+const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
     if (path.empty())
         return nullptr;
+    const bool data = use != AssetKind::Colour;
     const std::string key = (data ? "data:" : "colour:") + path;
     auto it = textures_.find(key);
-    if (it != textures_.end())
+    if (it != textures_.end()) {
+        check_kind(path, use, *it->second);
         return it->second.get();
+    }
     auto t = std::make_unique<Texture>();
     ReadOptions ro;
     ro.threads = opts_.threads;
@@ -96,11 +110,27 @@ const Texture* SceneAssets::texture(const std::string& path, bool data) {
     } catch (const std::exception&) {
         t->wrap = {Wrap::Periodic, Wrap::Periodic};
     }
-    const std::string warning = path + ": has no MIP levels, used at level 0 (make them with mipgen)";
-    if (t->levels.size() == 1 && t->levels[0].width * t->levels[0].height > 1 &&
-        std::find(warnings_.begin(), warnings_.end(), warning) == warnings_.end())
-        warnings_.push_back(warning);
+    if (t->levels.size() == 1 && t->levels[0].width * t->levels[0].height > 1)
+        warn(path + ": has no MIP levels, used at level 0 (make them with mipgen)");
+    check_kind(path, use, *t);
     return (textures_[key] = std::move(t)).get();
+}
+
+// A warning where the file records another kind than its use, or, for a
+// normal map that records nothing, where its texels are not normals.
+void SceneAssets::check_kind(const std::string& path, AssetKind use, const Texture& t) {
+    const OIIO::ImageSpec spec = read_spec(path);
+    const std::string contradiction = kind_contradiction(path, spec, use);
+    if (!contradiction.empty()) {
+        warn(contradiction);
+        return;
+    }
+    if (use == AssetKind::NormalMap && recorded_kind(spec).kind == AssetKind::Unknown) {
+        const double score = normal_map_score(t.levels[0]);
+        if (score < 0.75)
+            warn(path + ": does not look like a normal map (" + std::to_string(int(score * 100 + 0.5)) +
+                 "% of its texels are unit normals facing out): a colour texture? (bumpnormal makes normal maps)");
+    }
 }
 
 const Environment* SceneAssets::environment(const std::string& path) {
@@ -114,10 +144,15 @@ const Environment* SceneAssets::environment(const std::string& path) {
     ro.limits = opts_.limits;
     EnvironmentInput in;
     try {
-        in = read_environment(path, "", false, config_, ro);
+        in = read_environment(path, "", false, config_, ro,
+                              "spheremap --input-layout FORM makes a map of it that says");
     } catch (const Error& e) {
         throw Error(scene_.path, json_path(path) + ": " + e.message());
     }
+    for (const std::string& w : in.warnings)
+        warn(w);
+    if (in.layout == EnvLayout::Sphere && in.warnings.empty())  // (one warning a file)
+        check_sphere_view(path, in.view);
     auto e = std::make_unique<Environment>();
     MipOptions mo;
     mo.filter = FilterKind::Box;
@@ -125,6 +160,41 @@ const Environment* SceneAssets::environment(const std::string& path) {
     e->map = std::make_unique<EnvironmentMap>(in.image, in.layout, mo);  // alpha dropped
     e->eye_space = in.layout == EnvLayout::Sphere;
     return (environments_[path] = std::move(e)).get();
+}
+
+// A sphere map holds the environment as seen along one view (its
+// texkit:view): used by a camera looking another way, its reflections are
+// those of the wrong directions.
+void SceneAssets::check_sphere_view(const std::string& path, const std::string& view) {
+    ViewFrame made;
+    try {
+        made = parse_view(view);
+    } catch (const Error&) {
+        throw Error(scene_.path, json_path(path) + ": '" + path + "' has a texkit:view that is not a view ('" +
+                                     view + "')");
+    }
+    const SceneCamera& c = scene_.camera;
+    ViewFrame cam;
+    cam.look = c.look_at - c.position;
+    cam.up = c.up;
+    const double close = std::cos(M_PI / 180);  // a degree
+    try {
+        const Imath::V3d z0 = made.to_world({0, 0, 1}), z1 = cam.to_world({0, 0, 1});
+        const Imath::V3d y0 = made.to_world({0, 1, 0}), y1 = cam.to_world({0, 1, 0});
+        if (z0.dot(z1) >= close && y0.dot(y1) >= close)
+            return;
+    } catch (const Error&) {
+        return;  // a degenerate camera is the scene reader's to report
+    }
+    auto words = [](const Imath::V3d& v) {
+        char b[96];
+        std::snprintf(b, sizeof b, "%.3g,%.3g,%.3g", v.x, v.y, v.z);
+        return std::string(b);
+    };
+    const Imath::V3d look = cam.look.normalized();
+    warn(path + ": a sphere map made for the view " + (view.empty() ? "0,0,-1:0,1,0" : view) +
+         ", seen by a camera looking along " + words(look) + ": its reflections will be wrong (make one for "
+         "this camera with spheremap --view " + words(look) + ":" + words(cam.up) + ", or --scene)");
 }
 
 }  // namespace texkit

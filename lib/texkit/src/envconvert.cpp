@@ -1,4 +1,6 @@
 #include "texkit/envconvert.h"
+
+#include "texkit/cli.h"
 #include "texkit/parallel.h"
 
 #include "texkit/error.h"
@@ -24,6 +26,22 @@ Imath::V3d ViewFrame::to_world(const Imath::V3d& eye) const {
     x.normalize();
     const Imath::V3d y = z.cross(x);
     return x * eye.x + y * eye.y + z * eye.z;
+}
+
+ViewFrame parse_view(const std::string& spec) {
+    ViewFrame f;
+    if (spec.empty())
+        return f;
+    const auto colon = spec.find(':');
+    f.look = parse_vec3(spec.substr(0, colon), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
+    if (colon != std::string::npos)
+        f.up = parse_vec3(spec.substr(colon + 1), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
+    try {
+        f.to_world(Imath::V3d(0, 0, 1));  // validates
+    } catch (const Error& e) {
+        throw UsageError("--view", std::string(e.what()) + " in '" + spec + "'");
+    }
+    return f;
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "texkit/envinput.h"
 
+#include "texkit/assetkind.h"
+
 #include "texkit/atomic.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
@@ -10,6 +12,7 @@
 #include <OpenEXR/ImfMultiPartInputFile.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace texkit {
@@ -48,33 +51,116 @@ bool exr_envmap(const std::string& path, EnvForm& form) {
 
 }  // namespace
 
-EnvForm detect_form(const OIIO::ImageSpec& spec, const std::string& path) {
+DetectedForm detect_form(const OIIO::ImageSpec& spec, const std::string& path) {
     EnvForm form;
     if (exr_envmap(path, form))
-        return form;
+        return {form, ""};
     const std::string tf = spec.get_string_attribute("textureformat");
     if (tf == "LatLong Environment")
-        return EnvForm::LatLong;
+        return {EnvForm::LatLong, ""};
     if (tf == "CubeFace Environment")
-        return EnvForm::Cube;
+        return {EnvForm::Cube, ""};
     const std::string k = spec.get_string_attribute("texkit:envmap");
     if (k == "sphere")
-        return EnvForm::Sphere;
+        return {EnvForm::Sphere, ""};
     const int64_t w = spec.width, h = spec.height;
     if (w == 2 * h)
-        return EnvForm::LatLong;
+        return {EnvForm::LatLong, "2:1"};
     if (h == 6 * w)
-        return EnvForm::Cube;
+        return {EnvForm::Cube, "1:6"};
     if (3 * w == 4 * h && w % 4 == 0)
-        return EnvForm::HorizontalCross;
+        return {EnvForm::HorizontalCross, "4:3"};
     if (4 * w == 3 * h && w % 3 == 0)
-        return EnvForm::VerticalCross;
+        return {EnvForm::VerticalCross, "3:4"};
     if (w == h)
-        return EnvForm::Sphere;
+        return {EnvForm::Sphere, "1:1"};
     throw Error(path, "is " + std::to_string(w) + "x" + std::to_string(h) +
                           ": not 2:1 (lat-long), 1:6 (cube), 4:3 or 3:4 (cross) or 1:1 "
                           "(sphere), and no envmap attribute says; name it with --input-layout");
 }
+
+namespace {
+
+std::string form_words(EnvForm form) {
+    switch (form) {
+    case EnvForm::LatLong: return "a lat-long map";
+    case EnvForm::Sphere: return "a sphere map";
+    case EnvForm::Cube: return "a cube map";
+    case EnvForm::HorizontalCross: return "a horizontal cross";
+    case EnvForm::VerticalCross: return "a vertical cross";
+    }
+    return "";
+}
+
+// Whether every texel that passes inside(x, y) has the same value (within
+// 1/255): the empty parts of a cross or a sphere map are one colour.
+template <class Inside>
+bool uniform_where(const Image& img, Inside inside) {
+    const float* first = nullptr;
+    const int nc = img.nchannels;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            if (!inside(x, y))
+                continue;
+            const float* p = img.at(x, y);
+            if (!first)
+                first = p;
+            for (int c = 0; c < nc; ++c)
+                if (!(std::abs(p[c] - first[c]) <= 1.0f / 255))
+                    return false;
+        }
+    return true;
+}
+
+// Whether the parts a form leaves empty are empty: a cross's cells that
+// hold no face, a sphere map's corners outside the disc (with a margin of
+// two texels for the rim's filtering).
+bool empty_parts_are_empty(const Image& img, EnvForm form) {
+    if (form == EnvForm::HorizontalCross || form == EnvForm::VerticalCross) {
+        const CrossLayout layout = form == EnvForm::HorizontalCross ? CrossLayout::Horizontal : CrossLayout::Vertical;
+        const int n = img.width / cross_columns(layout);
+        bool used[4][4] = {};
+        for (const auto& f : kCubeFaceWords) {
+            const CrossCell c = cross_cell(layout, f.value);
+            used[c.row][c.column] = true;
+        }
+        return uniform_where(img, [&](int x, int y) { return n > 0 && !used[y / n][x / n]; });
+    }
+    if (form == EnvForm::Sphere) {
+        const double r = img.width / 2.0, margin = r + 2;
+        return uniform_where(img, [&](int x, int y) { return std::hypot(x + 0.5 - r, y + 0.5 - r) > margin; });
+    }
+    return true;
+}
+
+// The one warning of a guessed form, or of a recorded kind or layout that
+// is not what the file is read as.
+void warn_about_form(const std::string& input, const OIIO::ImageSpec& spec, const std::string& form_word,
+                     const DetectedForm& detected, const std::string& hint, EnvironmentInput& env) {
+    const std::string kind = kind_contradiction(input, spec, AssetKind::Environment);
+    const std::string words = form_words(env.form);
+    if (!kind.empty()) {
+        env.warnings.push_back(kind + " (read as " + words + ")");
+        return;
+    }
+    const std::string recorded = spec.get_string_attribute("texkit:envmap");
+    if (!form_word.empty() && !recorded.empty() && recorded != (env.form == EnvForm::LatLong ? "latlong"
+                                                                : env.form == EnvForm::Sphere ? "sphere"
+                                                                                               : "cube")) {
+        env.warnings.push_back(input + ": records texkit:envmap=" + recorded + ", read as " + words +
+                               " (--input-layout)");
+        return;
+    }
+    if (detected.guessed_from.empty())
+        return;
+    std::string w = input + ": taken as " + words + " from its " + detected.guessed_from + " shape";
+    if (!empty_parts_are_empty(env.image, env.form))
+        w += env.form == EnvForm::Sphere ? ", but its corners outside the disc are not empty: a texture?"
+                                         : ", but its cells outside the cross are not empty: a picture?";
+    env.warnings.push_back(w + " (no attribute says; " + hint + ")");
+}
+
+}  // namespace
 
 namespace {
 
@@ -239,7 +325,7 @@ void write_cube(const RowSource& cube, const std::string& output, const ColorCon
 
 EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
                                   bool cube_only, const ColorConfig& config,
-                                  const ReadOptions& ro) {
+                                  const ReadOptions& ro, const std::string& layout_hint) {
     EnvironmentInput env;
     if (is_face_pattern(input)) {
         if (!form_word.empty() && form_word != "cube")
@@ -288,8 +374,10 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     env.files = {input};
     env.image = read_image(input, config, ro);
     const OIIO::ImageSpec spec = read_spec(input);
-    env.form = form_word.empty() ? detect_form(spec, input)
-                                 : parse_word(kEnvFormWords, form_word, "--input-layout");
+    const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
+                                                    : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
+    env.form = detected.form;
+    warn_about_form(input, spec, form_word, detected, layout_hint, env);
     if (env.form == EnvForm::Sphere)
         env.view = spec.get_string_attribute("texkit:view");
     if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere)) {
@@ -302,8 +390,13 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
                 throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
             }
         }
-        throw Error(input, "is a " + std::string(word_of(kEnvFormWords, env.form)) +
-                               " map, not a cube map (spheremap takes it; or name the form "
+        if (!detected.guessed_from.empty())
+            throw Error(input, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
+                                   detected.guessed_from + ", " + form_words(env.form) +
+                                   "'s shape), and no attribute says it is a cube map (spheremap takes it; if it is "
+                                   "a cube map, name the form with --input-layout)");
+        throw Error(input, "is " + form_words(env.form) +
+                               ", not a cube map (spheremap takes it; or name the form "
                                "with --input-layout)");
     }
     try {

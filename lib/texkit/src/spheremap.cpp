@@ -88,22 +88,6 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
     add_common_options(app, o.common);
 }
 
-ViewFrame parse_view(const std::string& spec) {
-    ViewFrame f;
-    if (spec.empty())
-        return f;
-    const auto colon = spec.find(':');
-    f.look = parse_vec3(spec.substr(0, colon), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
-    if (colon != std::string::npos)
-        f.up = parse_vec3(spec.substr(colon + 1), "--view", "DX,DY,DZ or DX,DY,DZ:UX,UY,UZ (in '" + spec + "')");
-    try {
-        f.to_world(Imath::V3d(0, 0, 1));  // validates
-    } catch (const Error& e) {
-        throw UsageError("--view", std::string(e.what()) + " in '" + spec + "'");
-    }
-    return f;
-}
-
 namespace {
 
 // What the checks settle before any work.
@@ -223,7 +207,10 @@ EnvironmentInput read_source(const SpheremapOptions& o, const ColorConfig& confi
         ro.limits = o.common.limits;
         ro.colorspace = o.colorspace;
         ro.threads = o.common.threads;
-        return read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+        EnvironmentInput in = read_environment(o.input, o.input_layout, o.cube_only, config, ro);
+        for (const std::string& w : in.warnings)
+            log.warn(w);
+        return in;
     }
     EnvironmentInput in;
     RenderOptions rr;

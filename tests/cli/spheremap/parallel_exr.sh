@@ -39,7 +39,7 @@ idiff -fail 0 ll_ours.exr ll_oiio.exr >idiff.txt || { cat idiff.txt; fail "exren
 # A full disk (here a file-size limit, with SIGXFSZ ignored so that write()
 # fails with EFBIG) during the parallel write: one line naming the output,
 # exit 1, nothing at the output path and no temporary left.
-(trap '' XFSZ; ulimit -f 20; exec spheremap sky.exr -o full.exr --layout cube --size 128) \
+(trap '' XFSZ; ulimit -f 20; exec spheremap sky.exr -o full.exr --layout cube --size 128 --input-layout latlong) \
   >out.txt 2>err.txt && fail "a write past the size limit succeeded"
 expect_one_line_error spheremap full.exr
 expect_no_file full.exr

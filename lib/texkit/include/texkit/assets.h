@@ -5,6 +5,8 @@
 //   scene.json: objects[1].material: bricks.tx: not a MIP texture ...
 #pragma once
 
+#include "texkit/assetkind.h"
+
 #include "texkit/color.h"
 #include "texkit/envsample.h"
 #include "texkit/imageio.h"
@@ -59,11 +61,17 @@ public:
     const std::vector<const ShadowMap*>& shadows() const { return shadow_ptrs_; }
     bool any_shadow() const { return !shadow_maps_.empty(); }
     bool any_moments() const { return any_moments_; }
-    // One line per texture used without MIP levels.
+    // One line each: a texture used without MIP levels, a file whose
+    // recorded kind is not its use (assetkind.h), a guessed environment
+    // form, a sphere map made for another view, a shadow texture baked for
+    // another light or object.
     const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
-    const Texture* texture(const std::string& path, bool data);
+    const Texture* texture(const std::string& path, AssetKind use);
+    void check_kind(const std::string& path, AssetKind use, const Texture& t);
+    void check_sphere_view(const std::string& path, const std::string& view);
+    void warn(const std::string& line);
     const Environment* environment(const std::string& path);
     const Texture* shadow_texture(const SceneObject& o);
     std::string json_path(const std::string& file) const;

@@ -34,6 +34,10 @@ struct ViewFrame {
     Imath::V3d to_world(const Imath::V3d& eye) const;
 };
 
+// "0,0,-1" or "0,0,-1:0,1,0" (spheremap --view, a sphere map's texkit:view)
+// -> a ViewFrame. Throws UsageError("--view").
+ViewFrame parse_view(const std::string& spec);
+
 struct EnvConvertOptions {
     EnvLayout layout = EnvLayout::Sphere;
     int size = 512;      // sphere: size x size; lat-long: 2 size x size; cube: size x 6 size

@@ -6,7 +6,8 @@
 // The form comes from --input-layout, else the name (a % is six files), else
 // the file's envmap attribute (OpenImageIO's textureformat), else the aspect
 // ratio: 2:1 lat-long, 1:6 cube, 4:3 horizontal cross, 3:4 vertical cross,
-// 1:1 sphere map.
+// 1:1 sphere map; a guess is warned about (EnvironmentInput::warnings), and
+// louder when the parts the form leaves empty are not.
 #pragma once
 
 #include "texkit/envmap.h"
@@ -33,9 +34,14 @@ inline bool is_face_pattern(const std::string& name) {
     return name.find('%') != std::string::npos;
 }
 
-// The form one file holds, from its attributes, else its aspect ratio.
-// Throws Error(path, ...) when neither says.
-EnvForm detect_form(const OIIO::ImageSpec& spec, const std::string& path);
+// The form one file holds, from its attributes, else its aspect ratio
+// (guessed_from: "4:3", ...; "" when an attribute says). Throws
+// Error(path, ...) when neither says.
+struct DetectedForm {
+    EnvForm form = EnvForm::LatLong;
+    std::string guessed_from;
+};
+DetectedForm detect_form(const OIIO::ImageSpec& spec, const std::string& path);
 
 // A cross (w, h = 4N x 3N or 3N x 4N) as a cube image N x 6N, and back:
 // the same texels, moved (and turned where envmap.h says).
@@ -60,14 +66,19 @@ struct EnvironmentInput {
     EnvForm form = EnvForm::LatLong;
     std::vector<std::string> files;  // what was read
     std::string view;                // a sphere map's texkit:view ("" = the default)
+    // One line each (no tool prefix): a form guessed from the shape, a
+    // recorded kind or layout that is not what the file is read as.
+    std::vector<std::string> warnings;
 };
 
 // Reads INPUT (a file or a % pattern). form_word: "" to detect, or one of
 // kEnvFormWords. cube_only refuses lat-long and sphere maps (cubemap2sphere).
 // Throws Error(file, ...) naming the file at fault, UsageError for a bad
 // form_word.
+// layout_hint ends a guessed form's warning: what the user can do.
 EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
                                   bool cube_only, const ColorConfig& config,
-                                  const ReadOptions& ro);
+                                  const ReadOptions& ro,
+                                  const std::string& layout_hint = "name the form with --input-layout");
 
 }  // namespace texkit

@@ -39,9 +39,6 @@ struct SpheremapOptions {
     std::string canonical() const;
 };
 
-// "0,0,-1" or "0,0,-1:0,1,0" -> a ViewFrame. Throws UsageError("--view").
-ViewFrame parse_view(const std::string& spec);
-
 // The options the two tools share, into app (Mapping, Output and Common
 // groups); layout receives --layout's word.
 void add_spheremap_options(CLI::App& app, SpheremapOptions& opts, std::string& layout);
