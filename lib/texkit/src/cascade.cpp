@@ -20,6 +20,7 @@ struct MipCascade::Stage {
     std::vector<int> users;                 // input row -> output rows not yet done
     std::vector<std::vector<float>> held;   // input rows that are here and still needed
     int done = 0;                           // output rows computed
+    bool clamp = false;                     // values below zero made zero (mipmap.h's nonnegative)
 
     Stage(int lvl, LevelSize in, LevelSize out, int nchannels, FilterKind f, WrapModes wrap)
         : level(lvl), in_w(in.width), in_h(in.height), out_w(out.width), out_h(out.height),
@@ -81,6 +82,9 @@ struct MipCascade::Stage {
                     d[c] += wgt * s[c];
             }
         }
+        if (clamp)
+            for (float& v : out)
+                v = v < 0.0f ? 0.0f : v;
     }
 
     // Drops the input rows that no output row still needs.
@@ -94,10 +98,12 @@ struct MipCascade::Stage {
 };
 
 MipCascade::MipCascade(const std::vector<LevelSize>& sizes, int nchannels, FilterKind f,
-                       WrapModes wrap, CascadeSink& sink, int threads)
+                       WrapModes wrap, bool clamp_at_zero, CascadeSink& sink, int threads)
     : sink_(sink), threads_(threads) {
-    for (size_t k = 1; k < sizes.size(); ++k)
+    for (size_t k = 1; k < sizes.size(); ++k) {
         stages_.push_back(std::make_unique<Stage>(int(k), sizes[k - 1], sizes[k], nchannels, f, wrap));
+        stages_.back()->clamp = clamp_at_zero;
+    }
 }
 
 MipCascade::~MipCascade() = default;

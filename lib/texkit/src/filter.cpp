@@ -46,6 +46,10 @@ double bessel_i0(double x) {
 
 }  // namespace
 
+bool has_negative_lobes(FilterKind f) {
+    return f != FilterKind::Box && f != FilterKind::Triangle && f != FilterKind::Gaussian;
+}
+
 FilterKind parse_filter(std::string_view word) { return parse_word(kFilterWords, word, "filter"); }
 
 const char* to_string(FilterKind f) { return word_of(kFilterWords, f); }

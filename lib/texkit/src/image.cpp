@@ -2,6 +2,7 @@
 
 #include "texkit/error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace texkit {
@@ -127,6 +128,18 @@ size_t fix_nonfinite(Image& img, FixNan how) {
                 v = n ? float(sum / n) : 0.0f;
             }
     return fixed;
+}
+
+bool any_negative(const Image& img) {
+    return std::any_of(img.pixels.begin(), img.pixels.end(), [](float v) { return v < 0.0f; });
+}
+
+size_t clamp_at_zero(Image& img) {
+    size_t n = 0;
+    for (float& v : img.pixels)
+        if (v < 0.0f)
+            v = 0.0f, ++n;
+    return n;
 }
 
 }  // namespace texkit

@@ -147,6 +147,7 @@ struct MipgenSource {
     SourceInfo info;                     // as the file says
     std::unique_ptr<SourceCodes> codes;  // level 0 in its codes, or null
     Image img;                           // level 0 as floats, when codes is null
+    bool clamp = false;                  // levels clamped at zero (clamps_at_zero)
     int width() const { return codes ? codes->width() : img.width; }
     int height() const { return codes ? codes->height() : img.height; }
 };
@@ -241,6 +242,14 @@ ReadOptions read_options(const MipgenOptions& o, bool data) {
     return ro;
 }
 
+// Whether levels (and a resized level 0) are clamped at zero: where the
+// source has no value below zero (integer sources have none) and the filter
+// has negative lobes, which ring below zero next to bright texels (an HDR
+// sun); normal maps are renormalised instead. Recorded as texkit:clamp.
+bool clamps_at_zero(const MipgenOptions& o, bool source_nonnegative) {
+    return source_nonnegative && has_negative_lobes(o.mip.filter) && !o.mip.normal_map;
+}
+
 MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
                          Progress& progress, Laps& laps, const Log& log) {
     const ReadOptions ro = read_options(o, data);
@@ -272,6 +281,7 @@ MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool
     if (o.mip.normal_map && src.img.nchannels < 3)
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(src.img.nchannels) + " channel(s)");
+    src.clamp = clamps_at_zero(o, src.codes || is_integer_type(info.type) || !any_negative(src.img));
     return src;
 }
 
@@ -344,6 +354,8 @@ void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
                      " to " + std::to_string(s.width) + "x" + std::to_string(s.height));
             img = resample(img, s.width, s.height, o.mip.filter, filter_wrap(o.mip.wrap),
                            o.common.threads);
+            if (src.clamp)
+                clamp_at_zero(img);
         }
     }
     if (o.mip.normal_map)
@@ -451,6 +463,8 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
                                      fwrap, o.common.threads));
         if (o.mip.normal_map)
             renormalize_encoded_normals(*next);
+        else if (src.clamp)
+            clamp_at_zero(*next);
         writing.get();  // level k-1 is in the file
         if (!keep_all && k >= 2)
             levels[k - 1].reset();
@@ -605,6 +619,9 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
         return std::nullopt;
     settle_output_type(o, config, info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);
+    const bool clamp = clamps_at_zero(o, true);  // (integer codes: no value below zero)
+    if (clamp)
+        wo.attributes.attribute("texkit:clamp", "zero");
     if (!CascadeTiffWriter::supports(wo, o.output, *src))
         return std::nullopt;
     const std::vector<std::string> deps = dependencies(o, config);
@@ -618,7 +635,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     Temporaries temps;
     AtomicFile& main = temps.add(o.output);
     CascadeTiffWriter writer(main.temp_path(), o.output, config, wo, sizes, *src);
-    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), writer,
+    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), clamp, writer,
                        o.common.threads);
     pump_bands(*src, writer, cascade, o.common.threads, progress);
     cascade.finish();
@@ -661,6 +678,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     // 4. Output type and colour space.
     settle_output_type(o, config, src.info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);
+    if (src.clamp)
+        wo.attributes.attribute("texkit:clamp", "zero");
     prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.

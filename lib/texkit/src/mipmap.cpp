@@ -91,6 +91,8 @@ std::vector<Image> build_levels(const RowSource& level0, const MipOptions& opts,
         // only the renormalisation has to decode.
         if (opts.normal_map)
             renormalize_encoded_normals(next);
+        else if (opts.nonnegative && has_negative_lobes(opts.filter))
+            clamp_at_zero(next);
         levels.push_back(std::move(next));
         if (progress)
             progress(k + 1, n);

@@ -41,6 +41,9 @@ inline constexpr Word<FilterKind> kFilterWords[] = {
 constexpr FilterKind kDefaultFilter = FilterKind::Mitchell;
 
 FilterKind parse_filter(std::string_view word);  // throws UsageError
+// Whether the kernel has negative lobes (mitchell, catmull-rom, lanczos3,
+// kaiser): it rings, and below zero next to bright texels.
+bool has_negative_lobes(FilterKind f);
 const char* to_string(FilterKind f);
 const char* filter_words();  // "box, triangle, ..." for --help
 

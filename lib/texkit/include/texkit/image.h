@@ -99,6 +99,11 @@ struct NonFinite {
 };
 NonFinite find_nonfinite(const Image& img);
 
+// Whether any value is below zero; every value below zero made zero (the
+// count of them returned).
+bool any_negative(const Image& img);
+size_t clamp_at_zero(Image& img);
+
 enum class FixNan { None, Black, Box3 };
 inline constexpr Word<FixNan> kFixNanWords[] = {
     {FixNan::None, "none"}, {FixNan::Black, "black"}, {FixNan::Box3, "box3"}};

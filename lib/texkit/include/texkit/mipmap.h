@@ -59,6 +59,10 @@ struct MipOptions {
     MipSource source = MipSource::Previous;
     WrapModes wrap;
     bool normal_map = false;
+    // Clamp every level at zero (levels >= 1; normal maps are renormalised
+    // instead): for sources with no negative value, whose levels a kernel
+    // with negative lobes would ring below zero (an HDR sun's black halo).
+    bool nonnegative = false;
     int threads = 0;
     std::string to_string() const;  // "filter=mitchell source=previous ..."
     bool operator==(const MipOptions& o) const;
