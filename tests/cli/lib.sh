@@ -70,14 +70,21 @@ make_checker() {
 
 # psnr_at_least A B DB: the PSNR of B against A (oiiotool --diff, peak 1)
 # is at least DB decibels.
+# (texrender's beauty images carry a coverage alpha; the colour is compared.)
 psnr_at_least() {
   local diff psnr
-  diff=$(oiiotool "$1" "$2" --diff 2>&1 || true)
+  diff=$(oiiotool "$1" $(colour_only "$1") "$2" $(colour_only "$2") --diff 2>&1 || true)
   psnr=$(awk '/Peak SNR/ {print $4}' <<<"$diff")
   [ -n "$psnr" ] || { [ "$(awk '/RMS error/ {print $4}' <<<"$diff")" = 0 ] && return 0; fail "no PSNR for $1 vs $2: $diff"; }
   awk -v p="$psnr" -v m="$3" 'BEGIN {exit !(p >= m)}' ||
     fail "$2 vs $1: PSNR $psnr dB, below $3 dB"
   echo "$2 vs $1: PSNR $psnr dB (at least $3)"
+}
+
+# colour_only FILE: the oiiotool option that keeps FILE's R, G, B when it
+# also has an alpha (R, G, B, A), else nothing.
+colour_only() {
+  iinfo -v "$1" | grep -q "channel list: R, G, B, A$" && echo "--ch R,G,B" || true
 }
 
 # make_sky FILE W: a smooth W x W/2 float lat-long environment with no seam:

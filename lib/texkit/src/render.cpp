@@ -134,7 +134,10 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
         shader.shade(list, d, batch, counts);
     });
     report.add_to_stats(tris.size());
-    return resolve(std::move(buf.samples), ns, opts.aov);
+    if (!opts.alpha || opts.aov != Aov::Beauty)
+        return resolve(std::move(buf.samples), ns, opts.aov);
+    Image coverage = sample_coverage(buf, sc.image.has_background);
+    return with_alpha(resolve(std::move(buf.samples), ns, opts.aov), resolve(std::move(coverage), ns, Aov::Beauty));
 }
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,

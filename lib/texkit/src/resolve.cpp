@@ -1,6 +1,7 @@
 #include "texkit/resolve.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 namespace texkit {
@@ -22,7 +23,7 @@ SampleBuffer::SampleBuffer(int width, int height, Aov aov, const Imath::V3f& bac
     if (aov == Aov::Beauty)
         clear[0] = background.x, clear[1] = background.y, clear[2] = background.z;
     else if (aov == Aov::MipLevel)
-        clear[0] = -1;
+        clear[0] = kLodNothing;
     else if (aov == Aov::Depth)
         clear[0] = std::numeric_limits<float>::infinity();  // nothing: as far as can be
 }
@@ -50,8 +51,8 @@ float resolve_pixel(const Image& fine, int x, int y, int c, int ns, Aov aov) {
             if (v >= 0)
                 lsum += v, ++count;
         }
-    if (aov == Aov::MipLevel)
-        return count ? float(lsum / count) : -1.0f;
+    if (aov == Aov::MipLevel)  // (the textured samples' mean; else a surface, else nothing)
+        return count ? float(lsum / count) : nearest <= kLodUntextured ? kLodUntextured : kLodNothing;
     return aov == Aov::Depth ? nearest : float(sum / (ns * ns));
 }
 
@@ -69,23 +70,102 @@ Image resolve(Image fine, int ns, Aov aov) {
     return out;
 }
 
-Image miplevel_heatmap(const Image& lod) {
-    static const float kColours[8][3] = {{0, 0, 1},   {0, 1, 1},   {0, 1, 0}, {1, 1, 0},
-                                         {1, 0.5, 0}, {1, 0, 0},   {1, 0, 1}, {1, 1, 1}};
+Image sample_coverage(const SampleBuffer& buf, bool opaque) {
+    const Image& s = buf.samples;
+    Image out(s.width, s.height, 1);
+    out.channelnames = {"A"};
+    for (size_t i = 0; i < s.npixels(); ++i)
+        out.pixels[i] = opaque || buf.z[i] < std::numeric_limits<float>::infinity() ? 1.0f : 0.0f;
+    return out;
+}
+
+Image with_alpha(const Image& rgb, const Image& coverage) {
+    const int nc = rgb.nchannels;
+    Image out(rgb.width, rgb.height, nc + 1);
+    for (size_t i = 0; i < rgb.npixels(); ++i) {
+        std::copy_n(&rgb.pixels[i * size_t(nc)], nc, &out.pixels[i * size_t(nc + 1)]);
+        out.pixels[i * size_t(nc + 1) + size_t(nc)] = coverage.pixels[i];
+    }
+    out.channelnames = rgb.channelnames;
+    out.channelnames.push_back("A");
+    out.alpha_channel = nc;
+    return out;
+}
+
+namespace {
+
+constexpr float kLevelColours[8][3] = {{0, 0, 1},   {0, 1, 1}, {0, 1, 0}, {1, 1, 0},
+                                       {1, 0.5f, 0}, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}};
+constexpr float kUntexturedGrey = 0.3f;
+
+// Glyphs of 3 x 5 pixels (rows top down, bit 2 the left column): the
+// digits, '+' and 'x'.
+constexpr uint8_t kGlyphs[12][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7},
+                                    {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1},
+                                    {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}, {0, 2, 7, 2, 0}, {0, 5, 2, 5, 0}};
+
+void fill_box(Image& img, int x0, int y0, int w, int h, const float* rgb) {
+    for (int y = std::max(0, y0); y < std::min(img.height, y0 + h); ++y)
+        for (int x = std::max(0, x0); x < std::min(img.width, x0 + w); ++x)
+            std::copy(rgb, rgb + 3, img.at(x, y));
+}
+
+// Glyph g at (x0, y0), each of its pixels a square of `scale` pixels.
+void draw_glyph(Image& img, int g, int x0, int y0, int scale, const float* rgb) {
+    for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 3; ++c)
+            if (kGlyphs[g][r] & (4 >> c))
+                fill_box(img, x0 + c * scale, y0 + r * scale, scale, scale, rgb);
+}
+
+// The legend along the bottom left: a swatch per level, 0 to 7+, each with
+// its number, and a grey one marked x for surfaces without a colour
+// texture; on a black band, so that it reads on any picture.
+void draw_legend(Image& img) {
+    const int scale = std::max(1, img.height / 120), cell = 7 * scale, pad = scale;
+    const int band_w = 9 * (cell + pad) + pad, band_h = cell + 2 * pad;
+    if (img.width < band_w || img.height < 4 * band_h)
+        return;  // (too small a picture for one)
+    const float black[3] = {0, 0, 0}, white[3] = {1, 1, 1};
+    const int y0 = img.height - band_h;
+    fill_box(img, 0, y0, band_w, band_h, black);
+    for (int k = 0; k < 9; ++k) {
+        const float grey[3] = {kUntexturedGrey, kUntexturedGrey, kUntexturedGrey};
+        const float* colour = k < 8 ? kLevelColours[k] : grey;
+        const int x = pad + k * (cell + pad);
+        fill_box(img, x, y0 + pad, cell, cell, colour);
+        // The number in black on light swatches, white on dark ones.
+        const float luma = 0.2126f * colour[0] + 0.7152f * colour[1] + 0.0722f * colour[2];
+        const float* ink = luma > 0.4f ? black : white;
+        const int gx = x + 2 * scale, gy = y0 + pad + scale;
+        if (k == 7) {  // "7+" in the width of one: 7 and a small plus
+            draw_glyph(img, 7, gx - scale, gy, scale, ink);
+            fill_box(img, gx + 2 * scale + scale / 2, gy + 2 * scale, std::max(1, scale), std::max(1, scale), ink);
+        } else {
+            draw_glyph(img, k < 7 ? k : 11, gx, gy, scale, ink);
+        }
+    }
+}
+
+}  // namespace
+
+Image miplevel_heatmap(const Image& lod, bool legend) {
     Image out(lod.width, lod.height, 3);
     for (size_t i = 0; i < lod.npixels(); ++i) {
         const float l = lod.pixels[i * size_t(lod.nchannels)];
         float* p = &out.pixels[3 * i];
         if (!(l >= 0)) {
-            p[0] = p[1] = p[2] = 0;
+            p[0] = p[1] = p[2] = l <= kLodUntextured ? kUntexturedGrey : 0.0f;
             continue;
         }
         const float c = std::min(l, 7.0f);
         const int a = int(c), b = std::min(a + 1, 7);
         const float f = c - float(a);
         for (int k = 0; k < 3; ++k)
-            p[k] = kColours[a][k] * (1 - f) + kColours[b][k] * f;
+            p[k] = kLevelColours[a][k] * (1 - f) + kLevelColours[b][k] * f;
     }
+    if (legend)
+        draw_legend(out);
     return out;
 }
 

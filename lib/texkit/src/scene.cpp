@@ -523,6 +523,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
         Node i(n.at("image"), "image", file);
         sc.image.width = i.integer("width", sc.image.width, 1, 65536);
         sc.image.height = i.integer("height", sc.image.height, 1, 65536);
+        sc.image.has_background = i.has("background");
         sc.image.background = i.color("background", sc.image.background);
         sc.image.samples = i.integer("samples", sc.image.samples, 1, 16);
         i.check_done();

@@ -244,7 +244,7 @@ void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, Fragme
     if (any_shadow || mat.shading == Shading::Phong)
         f.P = f.attr(d, [](const Corner& v) { return to_d(v.world); });
     V3d color = lit_color(d, f, normal);
-    float lod = -1;
+    float lod = kLodUntextured;  // (the miplevel AOV of a surface without a colour texture)
     if (d.assets->texture) {
         ++counts.textured;
         color = textured(d, f, color, &lod);

@@ -89,6 +89,7 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
             progress.update("rendering rows", done, rows);
         }
     };
+    ro.alpha = !job.cube;  // (a cube map is an environment: no alpha)
     std::vector<std::string> warnings;
     RenderStats stats;
     ro.stats = &stats;
@@ -116,7 +117,7 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     const bool int_type = is_integer_type(job.type);
     const bool heat = job.aov == Aov::MipLevel && int_type;
     if (heat)
-        img = miplevel_heatmap(img);
+        img = miplevel_heatmap(img, !job.cube);
     const bool data = job.aov != Aov::Beauty && !heat;
     std::string view_cs = config.default_view_colorspace();
     if (view_cs.empty())

@@ -28,7 +28,8 @@ oiiotool l2.exr --printstats | grep -q "Stats Min: 2.000000" || fail "4 texels/p
 oiiotool l2.exr --printstats | grep -q "Stats Max: 2.000000" || fail "4 texels/pixel is not level 2"
 oiiotool ex1211.exr --printstats | grep -q "Stats Avg: 2.000000" || fail "exercise 12.11: not level 2"
 texrender l0.json -o face.png
-idiff_ok face.png checker.png -fail 0
+oiiotool face.png --ch R,G,B -o face_rgb.png  # (the render's coverage alpha is 1 here)
+idiff_ok face_rgb.png checker.png -fail 0
 texrender l0.json -o t1.png --threads 1
 texrender l0.json -o t2.png --threads 2
 same_bytes t1.png t2.png

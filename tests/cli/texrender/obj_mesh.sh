@@ -36,15 +36,15 @@ JSON
 texrender scene.json -o quad.png --depfile quad.d
 grep -q "quad.mtl" quad.d || fail "the depfile does not list the MTL library: $(cat quad.d)"
 # Bottom-right corner: the red triangle; top-left: the checker.
-oiiotool quad.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 1.000000 0.000000 0.000000" ||
+oiiotool quad.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 1.000000 0.000000 0.000000 1.000000" ||
   fail "the red half is not red"
 oiiotool checker.png --cut 16x16+2+2 -o want.png
-oiiotool quad.png --cut 16x16+2+2 -o got.png
+oiiotool quad.png --cut 16x16+2+2 --ch R,G,B -o got.png
 idiff_ok got.png want.png -fail 0
 # A scene material overrides the MTL's.
 sed 's/"file": "quad.obj"}/"file": "quad.obj", "material": {"diffuse": [0, 0, 1]}}/' scene.json >blue.json
 texrender blue.json -o blue.png
-oiiotool blue.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 0.000000 0.000000 1.000000" ||
+oiiotool blue.png --cut 8x8+52+52 --printstats | grep -q "Constant Color: 0.000000 0.000000 1.000000 1.000000" ||
   fail "the scene's material did not override the MTL's"
 # A missing OBJ, an unreadable one, and a missing map_Kd: one line, the JSON path.
 sed 's/quad.obj/nosuch.obj/' scene.json >missing.json

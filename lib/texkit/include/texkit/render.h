@@ -45,6 +45,10 @@ struct RenderOptions {
     std::function<void(int done, int total)> progress;  // rows, now and then
     RenderStats* stats = nullptr;                       // added to when given
     Limits limits;                                      // on the image and on every asset read
+    // Beauty: a fourth channel A, the pixel's coverage (1 everywhere where
+    // the scene gives a background, an opaque plate), so that with no
+    // background RGB is premultiplied by A, as OpenEXR and compositing want.
+    bool alpha = false;
 };
 
 // Linear RGB (beauty, normal), one channel (depth: distance along the view

@@ -34,10 +34,18 @@ struct SampleBuffer {
 // The pixels of n x n samples each, for the AOV.
 Image resolve(Image samples, int n, Aov aov);
 
+// One channel per sample: 1 where something was drawn (or everywhere, for
+// an opaque background), else 0; resolved, a pixel's coverage.
+Image sample_coverage(const SampleBuffer& buf, bool opaque);
+// RGB and a coverage of the same size as one RGBA image (A its alpha).
+Image with_alpha(const Image& rgb, const Image& coverage);
+
 // The miplevel AOV as a picture (for 8- and 16-bit files): each level its
 // own colour, blended between levels (0 blue, 1 cyan, 2 green, 3 yellow,
-// 4 orange, 5 red, 6 magenta, 7 and up white), black where nothing
-// textured was drawn: the classic picture of Williams' selection.
-Image miplevel_heatmap(const Image& lod);
+// 4 orange, 5 red, 6 magenta, 7 and up white), grey on surfaces drawn
+// without a colour texture, black where nothing was drawn: the classic
+// picture of Williams' selection. With legend, a band along the bottom
+// left shows each level's colour and number (and the grey, marked x).
+Image miplevel_heatmap(const Image& lod, bool legend = false);
 
 }  // namespace texkit

@@ -25,7 +25,8 @@ struct SceneCamera {
 struct SceneImage {
     int width = 640, height = 480;
     Imath::V3f background{0, 0, 0};
-    int samples = 1;  // n: n x n samples per pixel
+    bool has_background = false;  // given: an opaque plate (alpha 1); else nothing (alpha 0)
+    int samples = 1;              // n: n x n samples per pixel
 };
 
 enum class TextureMode { Modulate, Decal, Replace, Blend };

@@ -37,6 +37,10 @@ inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
                                           {Aov::Normal, "normal"},
                                           {Aov::Uv, "uv"},
                                           {Aov::MipLevel, "miplevel"}};
+// The miplevel AOV where nothing is drawn, and on a surface drawn without a
+// colour texture.
+inline constexpr float kLodNothing = -1.0f, kLodUntextured = -2.0f;
+
 // Channels of an AOV: 3 (beauty, normal), 2 (uv) or 1 (depth, miplevel).
 int aov_channels(Aov aov);
 
