@@ -24,11 +24,12 @@ int main(int argc, char** argv) {
     app.add_option("--procedural", o.procedural,
                    "Compute the height instead of reading it: KIND[:key=value...], KIND one of " +
                        std::string(procedural_kind_words()) + " (see bumpnormal(1))")
+        ->check(one_of(words_of(kProceduralWords), ':'))
         ->group("Height");
     app.add_option("--size", size, "Size of a procedural height field, WIDTHxHEIGHT")->group("Height");
     app.add_option("--channel", channel,
                    "Channel of INPUT that holds the height: R, G, B, A, luminance (default)")
-        ->check(CLI::IsMember(words_of(kHeightChannelWords)))
+        ->check(one_of(words_of(kHeightChannelWords)))
         ->group("Height");
     app.add_option("--scale", o.slopes.scale,
                    "Height units per texture unit: a height rising by 1 across the image is a "
@@ -39,40 +40,41 @@ int main(int argc, char** argv) {
     app.add_option("--kind", kind,
                    "What to write: normal (RGB = N/2+1/2, default), slopes (maketx --bumpslopes "
                    "channels), height")
-        ->check(CLI::IsMember(words_of(kBumpKindWords)))
+        ->check(one_of(words_of(kBumpKindWords)))
         ->group("Output");
     app.add_option("--kernel", kernel,
                    "Derivative kernel: forward (the chapter's), central (default: centred and "
                    "sharp), sobel, scharr (smoother)")
-        ->check(CLI::IsMember(words_of(kKernelWords)))
+        ->check(one_of(words_of(kKernelWords)))
         ->group("Output");
     app.add_option("--wrap", wrap,
                    "What lies past the edges for the derivatives: clamp (default), periodic "
                    "(tiling), mirror")
-        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
         ->group("Output");
     app.add_option("--swrap", swrap, "Wrap of s (horizontal), overriding --wrap")
-        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
         ->group("Output");
     app.add_option("--twrap", twrap, "Wrap of t (vertical), overriding --wrap")
-        ->check(CLI::IsMember({"clamp", "periodic", "mirror"}))
+        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
         ->group("Output");
     app.add_flag("--directx", o.directx, "Flip green (+Y down), as DirectX engines want")
         ->group("Output");
     app.add_option("-d,--datatype", o.datatype,
                    "Pixel type: uint8, uint16, half, float (default: uint8 for normal, half for a "
                    "normal map in .exr, float for slopes and height)")
-        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->check(one_of(datatype_words()))
         ->group("Output");
     app.add_flag("--mip", o.mip,
                  "Write a tiled MIP texture (.exr, .tif, .tx), normals renormalised per level")
         ->group("Output");
     app.add_option("--tile", tile, "With --mip: tile width and height (default 64 64)")
         ->expected(2)
-        ->check(CLI::Range(16, 4096))
+        ->check(whole_number(16, 4096))
         ->group("Output");
     app.add_option("--compression", o.compression,
                    "Compression of a TIFF or OpenEXR output, e.g. none, zip (default), piz")
+        ->check(one_of(compression_words()))
         ->group("Output");
     add_common_options(app, o.common, /*colour=*/false);  // heights are data
 

@@ -24,22 +24,22 @@ int main(int argc, char** argv) {
     app.add_option("--filter", filter,
                    std::string("Filter for the levels: ") + filter_words() + " (default " +
                        to_string(kDefaultFilter) + ")")
-        ->check(CLI::IsMember(words_of(kFilterWords)))
+        ->check(one_of(words_of(kFilterWords)))
         ->group("Filtering");
     app.add_option("--mip-source", source,
                    "previous: each level from the one above (Williams' pyramid, default); "
                    "level0: each level from level 0 (sharper, slower)")
-        ->check(CLI::IsMember(words_of(kMipSourceWords)))
+        ->check(one_of(words_of(kMipSourceWords)))
         ->group("Filtering");
     app.add_option("--wrap", wrap, "Wrap mode of both axes: black, clamp, periodic, mirror "
                                    "(default black)")
-        ->check(CLI::IsMember(words_of(kWrapWords)))
+        ->check(wrap_mode(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_option("--swrap", swrap, "Wrap mode of s (horizontal), overriding --wrap")
-        ->check(CLI::IsMember(words_of(kWrapWords)))
+        ->check(wrap_mode(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_option("--twrap", twrap, "Wrap mode of t (vertical), overriding --wrap")
-        ->check(CLI::IsMember(words_of(kWrapWords)))
+        ->check(wrap_mode(words_of(kWrapWords)))
         ->group("Filtering");
     app.add_flag("--normal-map", o.mip.normal_map,
                  "INPUT is a tangent-space normal map (RGB = N/2 + 1/2): filter the vectors "
@@ -47,19 +47,21 @@ int main(int argc, char** argv) {
         ->group("Filtering");
     app.add_option("--resize", resize,
                    "Resample to a power of two first: none (default), up, down, nearest")
-        ->check(CLI::IsMember(words_of(kResizeWords)))
+        ->check(one_of(words_of(kResizeWords)))
         ->group("Filtering");
     app.add_option("--fixnan", fixnan,
                    "Repair NaN and Inf instead of refusing them: none (default), black, box3")
-        ->check(CLI::IsMember(words_of(kFixNanWords)))
+        ->check(one_of(words_of(kFixNanWords)))
         ->group("Filtering");
 
     app.add_option("--colorspace", o.colorspace,
                    "Colour space of INPUT, overriding what its file says (e.g. sRGB, linear)")
+        ->check(colour_space())
         ->group("Colour");
     app.add_option("--out-colorspace", o.out_colorspace,
                    "Colour space to write (default: the input's when the output type is "
                    "uint8/uint16, linear when it is half/float)")
+        ->check(colour_space())
         ->group("Colour");
     app.add_flag("--data", o.data,
                  "INPUT is data (heights, normals, masks): no colour conversion at all")
@@ -68,15 +70,16 @@ int main(int argc, char** argv) {
     app.add_option("-d,--datatype", o.datatype,
                    "Output pixel type: uint8, uint16, half, float (default: the input's; half "
                    "for an 8/16-bit input written as .exr)")
-        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->check(one_of(datatype_words()))
         ->group("Output");
     app.add_option("--tile", tile, "Tile width and height (default 64 64; multiples of 16 for TIFF)")
         ->expected(2)
-        ->check(CLI::Range(1, 4096))
+        ->check(whole_number(1, 4096))
         ->group("Output");
     app.add_option("--compression", o.compression,
                    "TIFF: none, zip, lzw, packbits; OpenEXR: none, rle, zip, zips, piz, pxr24, "
                    "b44, b44a, dwaa, dwab (default zip)")
+        ->check(one_of(compression_words()))
         ->group("Output");
     app.add_option("--levels-out", o.levels_out,
                    "Also write each level as a file of its own; %d (or %0Nd) in the pattern is "

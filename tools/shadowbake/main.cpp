@@ -29,39 +29,39 @@ int main(int argc, char** argv) {
                    ".exr as six subimages, or in six files when OUTPUT has a %")
         ->required();
     app.add_option("--size", o.size, "The map's side, or the shadow texture's, in texels (default 1024)")
-        ->check(CLI::Range(2, 65536));
+        ->check(whole_number(2, 65536));
     app.add_option("--kind", kind,
                    "depth (default): depth along the light's axis, textureformat Shadow; moments: EVSM "
                    "moments (neg, neg2, pos, pos2) that mipgen --data can pyramid")
-        ->check(CLI::IsMember(words_of(kShadowKindWords)));
+        ->check(one_of(words_of(kShadowKindWords)));
     app.add_option("--box", o.box,
                    "X0,Y0,Z0,X1,Y1,Z1: fit a directional light's map to this box instead of the casters' bounds");
     app.add_option("--bias", o.bias, "Depth bias in world units (default: the light's shadow_bias)")
-        ->check(CLI::Range(0.0, 1e12));
+        ->check(number(0.0, 1e12));
     app.add_option("-d,--datatype", o.datatype,
                    "Pixel type: half or float (default float); a shadow texture also uint8, uint16")
-        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+        ->check(one_of(datatype_words()));
     app.add_option("--bake-object", o.bake_object,
                    "Bake the shadow texture of the object of this name, in its own texture space")
         ->group("Shadow textures");
     app.add_option("--map-size", o.map_size, "With --bake-object: the side of the light's maps (default 2048)")
-        ->check(CLI::Range(2, 65536))
+        ->check(whole_number(2, 65536))
         ->group("Shadow textures");
     app.add_option("--softness", o.softness,
                    "Radius of the percentage-closer filter, in texels of the light's map (default 1)")
-        ->check(CLI::Range(0.0, 64.0))
+        ->check(number(0.0, 64.0))
         ->group("Shadow textures");
     app.add_option("--light-radius", o.light_radius,
                    "An area light: a disc of this radius (spot and point: world units; directional: degrees "
                    "of its angular radius), imaged from --light-samples points")
-        ->check(CLI::Range(0.0, 1e12))
+        ->check(number(0.0, 1e12))
         ->group("Shadow textures");
     app.add_option("--light-samples", o.light_samples, "Points of an area light (default 16)")
-        ->check(CLI::Range(1, 1024))
+        ->check(whole_number(1, 1024))
         ->group("Shadow textures");
     app.add_option("--padding", o.padding,
                    "Texels to dilate the covered texels by, so lookups never pull in uncovered ones (default 4)")
-        ->check(CLI::Range(0, 1024))
+        ->check(whole_number(0, 1024))
         ->group("Shadow textures");
     add_common_options(app, o.common, /*colour=*/false);  // depths and visibilities are data
     return run_tool("shadowbake", app, argc, argv, [&] {

@@ -23,13 +23,13 @@ int main(int argc, char** argv) {
     app.add_option("--aov", o.aov,
                    "What to write: beauty (default), depth, normal, uv or miplevel (the level "
                    "Williams' selection chose)")
-        ->check(CLI::IsMember(words_of(kAovWords)));
+        ->check(one_of(words_of(kAovWords)));
     app.add_option("--sampling", o.sampling, "Texture filter: nearest, bilinear, trilinear (default), anisotropic")
-        ->check(CLI::IsMember(words_of(kSampleModeWords)));
+        ->check(one_of(words_of(kSampleModeWords)));
     app.add_option("-d,--datatype", o.datatype,
                    "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "
                    "float for .tif)")
-        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+        ->check(one_of(datatype_words()));
     app.add_option("--cubemap-at", o.cubemap_at,
                    "Render the six 90-degree views from the point X,Y,Z as a cube map (OpenEXR's "
                    "faces): one W x 6W file, or six files when OUTPUT has a %")
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     app.add_option("--exclude", o.exclude, "Leave out the object of this name (repeatable)")
         ->group("Cube maps");
     app.add_option("--size", o.face_size, "Cube faces of SIZE x SIZE (default: the scene's image height)")
-        ->check(CLI::Range(2, 65536))
+        ->check(whole_number(2, 65536))
         ->group("Cube maps");
     add_common_options(app, o.common);
     return run_tool("texrender", app, argc, argv,

@@ -172,11 +172,12 @@ Image read_height(const BumpnormalOptions& o) {
 }
 
 // 2. The height field of --procedural, within the limits.
-Image procedural_height(const BumpnormalOptions& o, const ProceduralSpec& spec) {
+Image procedural_height(const BumpnormalOptions& o, const ProceduralSpec& spec, Progress& progress) {
     if (double(o.width) * o.height * 4.0 * 8 > double(o.common.limits.max_bytes) ||
         o.width > o.common.limits.max_side || o.height > o.common.limits.max_side)
         throw UsageError("--size", "over the limits (--max-side, --max-gib)");
-    return make_height_field(spec, o.width, o.height, o.common.threads);
+    return make_height_field(spec, o.width, o.height, o.common.threads,
+                             [&](int done, int rows) { progress.update("height rows", done, rows); });
 }
 
 BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
@@ -243,7 +244,7 @@ OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOpt
 // 4. (cont.) --mip: the asset's pyramid as one tiled texture.
 void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
                        const SlopeOptions& so, Image out, const OIIO::ParamValueList& attrs,
-                       const AtomicFile& main, const ColorConfig& raw_config) {
+                       const AtomicFile& main, const ColorConfig& raw_config, Progress& progress) {
     TextureWriteOptions wo;
     wo.type = plan.type;
     wo.data = true;
@@ -262,7 +263,8 @@ void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
     mo.wrap = so.wrap;
     mo.normal_map = o.kind == BumpKind::Normal;
     mo.threads = o.common.threads;
-    Pyramid levels = build_pyramid(std::move(out), mo);
+    Pyramid levels = build_pyramid(std::move(out), mo, [&](int k, int n) { progress.update("levels", k, n); });
+    progress.update("writing", 0, 1);
     write_texture(main.temp_path(), o.output, levels, raw_config, wo);
 }
 
@@ -272,22 +274,20 @@ void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const S
                  const Image& height, Image out, OIIO::ParamValueList attrs,
                  const std::vector<std::string>& deps, Progress& progress) {
     AtomicFile main(o.output);
-    progress.update("writing", 0, 1);
     ColorConfig raw_config("", false);  // data only: no conversion happens
     if (o.mip) {
-        write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config);
+        write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config, progress);
+        progress.update("writing", 1, 1);
     } else {
         if (plan.format == "tiff" || plan.format == "openexr")
             attrs.attribute("compression", o.compression);
-        if (o.kind == BumpKind::Normal)
-            write_flat(main.temp_path(), o.output, NormalRows(height, so, o.directx), raw_config,
-                       plan.type, "", true, attrs, o.common.threads);
-        else
-            write_flat(main.temp_path(), o.output, out, raw_config, plan.type, "", true, attrs,
-                       o.common.threads);
+        const NormalRows normals(height, so, o.directx);
+        const ImageRows image(out);
+        const RowSource& rows = o.kind == BumpKind::Normal ? static_cast<const RowSource&>(normals) : image;
+        write_flat(main.temp_path(), o.output, ProgressRows(rows, progress, "writing rows"), raw_config,
+                   plan.type, "", true, attrs, o.common.threads);
     }
     commit_with_depfile(main, o.common.depfile, deps);
-    progress.update("writing", 1, 1);
 }
 
 }  // namespace
@@ -298,10 +298,11 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     check_output(o, plan);
 
     // 2. The height field; -u stops here when the output is up to date.
-    Progress progress("bumpnormal", o.common.progress || Progress::stderr_is_terminal());
-    progress.update("height", 0, 1);
-    const Image height = o.input.empty() ? procedural_height(o, plan.spec) : read_height(o);
-    progress.update("height", 1, 1);
+    Progress progress("bumpnormal", o.common);
+    progress.update(o.input.empty() ? "height rows" : "reading", 0, 1);
+    const Image height = o.input.empty() ? procedural_height(o, plan.spec, progress) : read_height(o);
+    if (!o.input.empty())
+        progress.update("reading", 1, 1);
     const Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
     const std::vector<std::string>& deps = plan.inputs;
     if (o.common.update && up_to_date(o.output, deps, prov))

@@ -153,6 +153,19 @@ std::string ColorConfig::resolve(const std::string& name) const {
     return cs ? std::string(cs->getName()) : std::string();
 }
 
+std::vector<std::string> ColorConfig::names(bool aliases) const {
+    std::vector<std::string> out;
+    const auto& config = impl_->config;
+    for (int i = 0; i < config->getNumColorSpaces(); ++i) {
+        const char* name = config->getColorSpaceNameByIndex(i);
+        out.push_back(name);
+        if (auto cs = aliases ? config->getColorSpace(name) : nullptr)
+            for (size_t k = 0; k < cs->getNumAliases(); ++k)
+                out.push_back(cs->getAlias(k));
+    }
+    return out;
+}
+
 std::string ColorConfig::default_view_colorspace() const {
     const char* display = impl_->config->getDefaultDisplay();
     if (!display || !*display)

@@ -629,6 +629,14 @@ const char* const kExrCompressions[] = {"none", "rle", "zip", "zips", "piz",
 
 }  // namespace
 
+std::vector<std::string> compression_words() {
+    std::vector<std::string> words(std::begin(kTiffCompressions), std::end(kTiffCompressions));
+    for (const char* w : kExrCompressions)
+        if (std::find(words.begin(), words.end(), w) == words.end())
+            words.push_back(w);
+    return words;
+}
+
 void check_compression(const std::string& format, const std::string& c) {
     bool ok = false;
     std::string words;

@@ -643,7 +643,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     refuse_overwriting_inputs(plan.outputs, {o.input});
 
     // 2. Read; -u stops here when the output is up to date.
-    Progress progress("mipgen", o.common.progress || Progress::stderr_is_terminal());
+    Progress progress("mipgen", o.common);
     Laps laps;
     if (auto r = run_cascade(o, config, plan, progress, laps, log))
         return *r;

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -475,13 +476,16 @@ float procedural_height(const ProceduralSpec& spec, float s, float t) {
     return ProceduralHeight(spec).height(s, t);
 }
 
-Image make_height_field(const ProceduralSpec& spec, int width, int height, int threads) {
+Image make_height_field(const ProceduralSpec& spec, int width, int height, int threads,
+                        const std::function<void(int, int)>& progress) {
     if (width < 1 || height < 1)
         throw Error("", "a height field needs at least 1x1 texels (got " +
                             std::to_string(width) + "x" + std::to_string(height) + ")");
     const ProceduralHeight source(spec);
     Image img = Image::uninitialized(width, height, 1);
     img.channelnames = {"Y"};
+    std::mutex mutex;
+    int rows = 0;
     OIIO::parallel_for(
         int64_t(0), int64_t(height),
         [&](int64_t y) {
@@ -490,6 +494,10 @@ Image make_height_field(const ProceduralSpec& spec, int width, int height, int t
                 float s, t;
                 texel_to_st(x, int(y), width, height, s, t);
                 row[x] = source.height(s, t);
+            }
+            if (progress) {
+                std::lock_guard<std::mutex> lock(mutex);
+                progress(++rows, height);
             }
         },
         parallel_options(threads));

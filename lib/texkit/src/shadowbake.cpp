@@ -654,7 +654,7 @@ ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
         r.skipped = true;
         return r;
     }
-    Progress progress("shadowbake", o.common.progress || Progress::stderr_is_terminal());
+    Progress progress("shadowbake", o.common);
     if (!o.bake_object.empty()) {
         write_texture(job, progress, r);
         return r;

@@ -38,7 +38,7 @@ std::string SpheremapOptions::canonical() const {
 void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layout) {
     app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png")->required();
     app.add_option("--layout", layout, "What to write: sphere (default), latlong, cube")
-        ->check(CLI::IsMember(words_of(kEnvLayoutWords)))
+        ->check(one_of(words_of(kEnvLayoutWords)))
         ->group("Mapping");
     const std::vector<std::string> forms =
         o.cube_only ? std::vector<std::string>{"cube", "hcross", "vcross"} : words_of(kEnvFormWords);
@@ -48,7 +48,7 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
     app.add_option("--input-layout", o.input_layout,
                    "What INPUT is, when its name, envmap attribute and aspect ratio do not say: " +
                        form_list)
-        ->check(CLI::IsMember(forms))
+        ->check(one_of(forms))
         ->group("Mapping");
     app.add_option("--size", o.size,
                    "Sphere: SIZE x SIZE; lat-long: 2 SIZE x SIZE; cube: faces of SIZE x SIZE "
@@ -65,13 +65,15 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
     app.add_option("-d,--datatype", o.datatype,
                    "Pixel type: uint8, uint16, half, float (default half for .exr, uint8 for "
                    ".png, float for .tif)")
-        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}))
+        ->check(one_of(datatype_words()))
         ->group("Output");
     app.add_option("--colorspace", o.colorspace,
                    "Colour space of INPUT, overriding what its file says")
+        ->check(colour_space())
         ->group("Output");
     app.add_option("--out-colorspace", o.out_colorspace,
                    "Colour space to write (default: linear for half/float, sRGB for uint8/uint16)")
+        ->check(colour_space())
         ->group("Output");
     if (!o.cube_only) {
         app.add_option("--scene", o.scene,
@@ -368,7 +370,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
 
     // 2. The environment (a scene's -u check comes before its views are
     // rendered), then -u, then NaN and Inf refused.
-    Progress progress(o.tool, o.common.progress || Progress::stderr_is_terminal());
+    Progress progress(o.tool, o.common);
     progress.update("reading", 0, 1);
     const std::string options =
         o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id());

@@ -80,7 +80,7 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
     ro.aov = job.aov;
     ro.sampling = parse_word(kSampleModeWords, o.sampling, "--sampling");
     ro.threads = o.common.threads;
-    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
+    Progress progress("texrender", o.common);
     int shown = -1;
     ro.progress = [&](int done, int rows) {
         const int tenth = int(10LL * done / rows);

@@ -3,9 +3,16 @@
 // add_common_options(), and hands a body to run_tool(), which
 //   - prints usage and exits 2 when there are no arguments,
 //   - exits 0 after --help or --version,
+//   - prints a bash completion script for --completion bash (and exits 0),
 //   - exits 2 on a bad option or value (UsageError, CLI11 errors),
 //   - exits 1 on a runtime Error,
-// each error as one line on stderr: "TOOL: error: FILE: what went wrong".
+// each error as one line on stderr: "TOOL: error: FILE: what went wrong",
+// and for a usage error "TOOL: error: --option: what is wrong", with the
+// nearest option or word suggested ("did you mean --wrap?").
+//
+// Options are declared with the validators below rather than CLI11's own
+// (IsMember, Range, ExistingFile): their messages are in the house style, and
+// the words they accept are what --completion offers.
 #pragma once
 
 #include "texkit/imageio.h"
@@ -15,6 +22,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace texkit {
 
@@ -24,8 +32,8 @@ Imath::V3d parse_vec3(const std::string& text, const std::string& option, const 
 
 struct CommonOptions {
     int threads = 0;          // 0: all cores
-    bool quiet = false;       // -q: no warnings
-    bool verbose = false;     // -v: explain
+    bool quiet = false;       // -q: no warnings, no progress
+    bool verbose = false;     // -v: explain, and log every stage with its time
     bool progress = false;    // --progress: even when stderr is no terminal
     bool update = false;      // -u: skip when up to date
     std::string colorconfig;  // --colorconfig
@@ -36,7 +44,8 @@ struct CommonOptions {
 // colour: offer --colorconfig (tools that only read data do not).
 void add_common_options(CLI::App& app, CommonOptions& opts, bool colour = true);
 
-// Messages on stderr, prefixed with the tool's name.
+// Messages on stderr, prefixed with the tool's name. They clear a progress
+// line drawn on the terminal first (progress.h).
 class Log {
 public:
     Log(std::string tool, bool quiet, bool verbose)
@@ -49,6 +58,40 @@ private:
     std::string tool_;
     bool quiet_, verbose_;
 };
+
+// --- Validators for option definitions --------------------------------------
+
+// One of words (help shows them as TEXT:{a,b,c}); with stop, only the text
+// before the first stop character is checked ("fbm:freq=8" against "fbm").
+CLI::Validator one_of(std::vector<std::string> words, char stop = '\0');
+// A wrap mode of words; "periodic,clamp" is pointed to --swrap/--twrap.
+CLI::Validator wrap_mode(std::vector<std::string> words);
+// A whole number, or any finite number, in [lo, hi].
+CLI::Validator whole_number(long long lo, long long hi);
+CLI::Validator number(double lo, double hi);
+// A file that exists (not a folder).
+CLI::Validator existing_file();
+// The name of a colour space; checked against the OCIO config (--colorconfig,
+// $OCIO or the built-in one) by run_tool once the options are parsed.
+CLI::Validator colour_space();
+// The pixel types every tool's -d takes: uint8, uint16, half, float.
+const std::vector<std::string>& datatype_words();
+
+// " (did you mean 'periodic'?)" when some candidate is near word (edit
+// distance, ignoring case, or a unique prefix), else "". quote goes around
+// the suggestion ("" for options: "did you mean --wrap?").
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
+                         const std::string& quote = "'");
+
+// What --completion and the messages know of an option: the words its
+// one_of() or wrap_mode() accepts (none for other options), and whether it
+// names a colour space.
+std::vector<std::string> option_words(CLI::Option* opt);
+bool takes_colour_space(CLI::Option* opt);
+
+// The bash completion script of a tool: its options and the words they take
+// (colour spaces from `TOOL --completion colorspaces [CONFIG]`).
+std::string bash_completion(CLI::App& app, const std::string& tool);
 
 int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
              const std::function<void()>& body);

@@ -46,6 +46,9 @@ public:
     const std::string& source() const;
     // The canonical name of a colour space, or "" when the config lacks it.
     std::string resolve(const std::string& name) const;
+    // The names of the config's colour spaces, in its order; with aliases,
+    // their aliases too (for suggestions: "sRBG" -> "sRGB").
+    std::vector<std::string> names(bool aliases) const;
     // The canonical name of the linear working space (role scene_linear).
     std::string linear() const;
     // The colour space of the config's default display and view (for

@@ -164,6 +164,9 @@ struct TextureWriteOptions {
     int threads = 0;
 };
 
+// Every compression either texture format takes (TIFF's and OpenEXR's), for
+// the command line; check_compression() then checks it against the format.
+std::vector<std::string> compression_words();
 // Throws UsageError("--compression", ...) unless c is a compression of the
 // format ("openexr": none rle zip zips piz pxr24 b44 b44a dwaa dwab; "tiff":
 // none zip lzw packbits; other formats take no compression option).

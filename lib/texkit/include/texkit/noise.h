@@ -76,6 +76,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -199,8 +200,9 @@ float procedural_height(const ProceduralSpec& spec, float s, float t);
 // (x, y) is b(texel_to_st(x, y)), row 0 at the top (t near 1). Filled in
 // parallel (threads <= 0: all cores); every texel is a pure function of its
 // position, so the pixels are identical whatever the thread count. Throws
-// UsageError for an invalid spec, Error for a size below 1x1.
+// UsageError for an invalid spec, Error for a size below 1x1. progress, if
+// set, is called (from any thread, one at a time) with the rows done.
 Image make_height_field(const ProceduralSpec& spec, int width, int height,
-                        int threads = 0);
+                        int threads = 0, const std::function<void(int, int)>& progress = {});
 
 }  // namespace texkit
