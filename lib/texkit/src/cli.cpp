@@ -161,6 +161,8 @@ std::string parse_number(const std::string& text, bool whole, double& out) {
 }
 
 std::string number_text(double v) {
+    if (v == std::floor(v) && std::fabs(v) < 1e15)
+        return std::to_string((long long)v);
     std::ostringstream s;
     s << v;
     return s.str();
@@ -272,6 +274,7 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
         ->check(number(0.0001, 1.0e6))
         ->group("Common");
     app.add_option("--completion", "Print the bash completion script of the tool (bash) and exit")
+        ->type_name("SHELL")
         ->check(one_of({"bash"}))
         ->group("Common");
 }
