@@ -49,6 +49,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(lib/texkit)
 add_subdirectory(tools)
 add_subdirectory(man)
+add_subdirectory(completion)
 add_subdirectory(bench)
 
 if(TEXKIT_BUILD_TESTS)

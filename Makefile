@@ -1,7 +1,7 @@
 # texkit: the two commands that do all the set-up on a fresh Debian 12 machine.
 #   make demo   install what is missing, build, bake the samples
 #   make test   install what is missing, build, run the whole test suite
-# Other targets: build, install (PREFIX=/usr/local), bench, clean, deps.
+# Other targets: build, install (PREFIX=/usr/local, DESTDIR), bench, clean, deps.
 
 BUILD   ?= build
 PREFIX  ?= /usr/local
@@ -48,8 +48,16 @@ bench: build
 	bash bench/texrender_vs_llvmpipe.sh
 	bash bench/shadowbake_vs_llvmpipe.sh
 
+# The tools into $(PREFIX)/bin, their man pages (section 1 and texrender.5)
+# into $(PREFIX)/share/man, their bash completion into
+# $(PREFIX)/share/bash-completion/completions, the library and headers;
+# DESTDIR stages it all under another root (for packages).
 install: build
-	cmake --install $(BUILD) --prefix $(PREFIX)
+	DESTDIR="$(DESTDIR)" cmake --install $(BUILD) --prefix $(PREFIX)
+	@if [ -z "$(DESTDIR)" ]; then case ":$$PATH:" in \
+	  *":$(PREFIX)/bin:"*) echo "install: the tools are in $(PREFIX)/bin, on your PATH" ;; \
+	  *) echo "install: the tools are in $(PREFIX)/bin, which is not on your PATH:" \
+	       "add it with  export PATH=\"$(PREFIX)/bin:\$$PATH\"" ;; esac; fi
 
 clean:
 	rm -rf $(BUILD)
