@@ -48,3 +48,90 @@ base_args() {
     texrender) echo "scene.json -o out.png" ;;
   esac
 }
+
+# --- The EXAMPLES of the man pages ---------------------------------------------
+
+# The programs an example may run.
+EXAMPLE_PROGRAMS="$TEXKIT_TOOLS oiiotool iinfo idiff testtex maketx exrenvmap mkdir"
+
+# man_example_blocks PAGE: the text of the .nf/.fi blocks of PAGE's EXAMPLES
+# section, as the reader sees it (roff escapes decoded), lines ending in a
+# backslash joined to the next.
+man_example_blocks() {
+  awk '/^\.SH /{p = ($2 == "EXAMPLES")} p' "$1" |
+    awk '/^\.nf/{nf = 1; next} /^\.fi/{nf = 0; next} nf' |
+    sed -e 's/\\-/-/g' -e "s/\\\\(aq/'/g" -e 's/\\(dq/"/g' -e 's/\\f[BIRP]//g' -e 's/\\&//g' -e 's/\\e/\\/g' |
+    awk '{ if (held != "") { sub(/^[ \t]+/, ""); $0 = held " " $0 }
+           if (sub(/[ \t]*\\$/, "")) { held = $0; next }
+           held = ""; print }'
+}
+
+# man_example_commands PAGE: the command lines of PAGE's EXAMPLES, in order.
+man_example_commands() {
+  local line first
+  man_example_blocks "$1" | while IFS= read -r line; do
+    first=${line%% *}
+    case " $EXAMPLE_PROGRAMS " in *" $first "*) printf '%s\n' "$line" ;; esac
+  done
+}
+
+# example_outputs COMMAND: the files COMMAND says it writes: after -o (six
+# faces for a % pattern), --levels-out (level 0), --contact-sheet and
+# --depfile; the folder of mkdir -p.
+example_outputs() {
+  local -a w
+  eval "w=($1)"
+  local i f face
+  for ((i = 1; i < ${#w[@]}; i++)); do
+    case ${w[i - 1]} in
+      -o | --contact-sheet | --depfile)
+        f=${w[i]}
+        if [[ $f == *%* && ${w[0]} != mipgen ]]; then
+          for face in +X -X +Y -Y +Z -Z; do echo "${f//%/$face}"; done
+        else
+          echo "$f"
+        fi ;;
+      --levels-out) printf "${w[i]}\n" 0 ;;
+    esac
+  done
+  [ "${w[0]}" = mkdir ] && echo "${w[${#w[@]} - 1]}/"
+  return 0
+}
+
+# run_man_examples PAGE: runs every command of PAGE's EXAMPLES in the current
+# folder, in order; each must exit 0 and write (anew) every file it names.
+run_man_examples() {
+  local page=$1 n=0 cmd f
+  man_example_commands "$page" >commands.txt
+  [ -s commands.txt ] || fail "$page: no EXAMPLES commands found"
+  while IFS= read -r cmd; do
+    example_outputs "$cmd" >outputs.txt
+    while IFS= read -r f; do rm -rf "$f"; done <outputs.txt
+    echo "\$ $cmd"
+    bash -c "$cmd" >example_out.txt 2>example_err.txt </dev/null ||
+      { cat example_out.txt example_err.txt; fail "$(basename "$page") EXAMPLES: '$cmd' failed"; }
+    while IFS= read -r f; do
+      if [[ $f == */ ]]; then [ -d "$f" ] || fail "'$cmd' made no folder $f"
+      else [ -s "$f" ] || fail "'$cmd' did not write $f"; fi
+    done <outputs.txt
+    n=$((n + 1))
+  done <commands.txt
+  echo "$(basename "$page"): $n EXAMPLES commands ran"
+}
+
+# make_cross CUBE OUT: the horizontal cross (4N x 3N) of the W x 6W cube map
+# CUBE (faces +X -X +Y -Y +Z -Z from the top), as cubemap2sphere(1) draws it:
+# +Y above -Z; -X, -Z, +X, +Z across; -Y below -Z.
+make_cross() {
+  local n; n=$(iinfo "$1" | sed -E 's/.*: +([0-9]+) x.*/\1/')
+  local f args=()
+  for f in 0 1 2 3 4 5; do
+    oiiotool "$1" --crop "${n}x${n}+0+$((n * f))" --origin +0+0 --fullpixels -o "$1.face$f.exr"
+  done
+  oiiotool "$1.face2.exr" --create "$((4 * n))x$((3 * n))" 3 --paste "+$n+0" \
+    "$1.face1.exr" --swap --paste "+0+$n" "$1.face5.exr" --swap --paste "+$n+$n" \
+    "$1.face0.exr" --swap --paste "+$((2 * n))+$n" "$1.face4.exr" --swap --paste "+$((3 * n))+$n" \
+    "$1.face3.exr" --swap --paste "+$n+$((2 * n))" -d float -o "$2"
+  rm -f "$1".face?.exr
+  iinfo "$2" | grep -q ": *$((4 * n)) x *$((3 * n))," || fail "the cross $2 is not $((4 * n))x$((3 * n)): $(iinfo "$2")"
+}
