@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
@@ -116,9 +117,9 @@ void Progress::update(const std::string& what, int done, int total) {
         }
     } else if (shown_) {
         const int tenth = total > 0 ? int(10LL * done / total) : 0;
-        if (new_stage || end || tenth != last_tenth_)
+        if (new_stage || end || tenth > last_tenth_)  // reports from several threads may cross
             std::fprintf(e.out, "%s: %s %d/%d\n", tool_.c_str(), what.c_str(), done, total);
-        last_tenth_ = tenth;
+        last_tenth_ = std::max(last_tenth_, tenth);
     }
     if (end && verbose_) {
         e.clear_line();

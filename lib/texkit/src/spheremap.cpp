@@ -298,14 +298,7 @@ EnvConvertOptions map_options(const SpheremapOptions& o, const ViewFrame& view,
     co.view = view;
     co.samples = o.samples;
     co.threads = o.common.threads;
-    auto shown = std::make_shared<int>(-1);
-    co.progress = [&progress, shown](int done, int rows) {
-        const int tenth = int(10LL * done / rows);  // a line a tenth, in logs
-        if (tenth != *shown || Progress::stderr_is_terminal()) {
-            *shown = tenth;
-            progress.update("mapping rows", done, rows);
-        }
-    };
+    co.progress = [&progress](int done, int rows) { progress.update("mapping rows", done, rows); };
     return co;
 }
 

@@ -81,14 +81,7 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
     ro.sampling = parse_word(kSampleModeWords, o.sampling, "--sampling");
     ro.threads = o.common.threads;
     Progress progress("texrender", o.common);
-    int shown = -1;
-    ro.progress = [&](int done, int rows) {
-        const int tenth = int(10LL * done / rows);
-        if (tenth != shown || Progress::stderr_is_terminal()) {
-            shown = tenth;
-            progress.update("rendering rows", done, rows);
-        }
-    };
+    ro.progress = [&](int done, int rows) { progress.update("rendering rows", done, rows); };
     std::vector<std::string> warnings;
     RenderStats stats;
     ro.stats = &stats;
