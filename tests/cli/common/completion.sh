@@ -57,19 +57,7 @@ expect_completion shadowbake "" scene.json --size 10
 # Colour spaces: the built-in config's, $OCIO's, or that of --colorconfig.
 expect_completion mipgen "linear sRGB Rec709 Gamma2.2 raw" in.png --colorspace ""
 expect_completion spheremap "sRGB" in.exr --out-colorspace s
-cat >two.ocio <<'OCIO'
-ocio_profile_version: 2
-roles:
-  default: scene_lin
-  scene_linear: scene_lin
-  data: plain
-colorspaces:
-  - !<ColorSpace>
-    name: scene_lin
-  - !<ColorSpace>
-    name: plain
-    isdata: true
-OCIO
+make_two_space_config two.ocio
 expect_completion mipgen "scene_lin plain" in.png --colorconfig two.ocio --colorspace ""
 OCIO=two.ocio expect_completion cubemap2sphere "scene_lin" c.exr --colorspace s
 echo "bash completion: every option and word of every tool"

@@ -135,3 +135,43 @@ make_cross() {
   rm -f "$1".face?.exr
   iinfo "$2" | grep -q ": *$((4 * n)) x *$((3 * n))," || fail "the cross $2 is not $((4 * n))x$((3 * n)): $(iinfo "$2")"
 }
+
+# make_two_space_config FILE: an OpenColorIO config of two colour spaces,
+# scene_lin (the scene_linear role) and plain (data).
+make_two_space_config() {
+  cat >"$1" <<'OCIO'
+ocio_profile_version: 2
+roles:
+  default: scene_lin
+  scene_linear: scene_lin
+  data: plain
+colorspaces:
+  - !<ColorSpace>
+    name: scene_lin
+  - !<ColorSpace>
+    name: plain
+    isdata: true
+OCIO
+}
+
+# make_cube_forms LATLONG PREFIX: the environment LATLONG as a cube map in
+# every form the tools read: PREFIX_+X.exr ... PREFIX_-Z.exr,
+# PREFIX_cube.exr (16 x 96), PREFIX_cross.exr and PREFIX_cross.hdr (64 x 48).
+make_cube_forms() {
+  spheremap "$1" -o "$2_%.exr" --layout cube --size 16 -q
+  spheremap "$1" -o "$2_cube.exr" --layout cube --size 16 -q
+  make_cross "$2_cube.exr" "$2_cross.exr"
+  oiiotool "$2_cross.exr" -o "$2_cross.hdr"
+}
+
+# make_room_scene FILE: a texrender(5) scene of a floor and an object named
+# "ball" at (0, 1, 0), under a directional light, seen by a 32x24 camera.
+make_room_scene() {
+  cat >"$1" <<'JSON'
+{"camera": {"position": [0, 1.5, 4], "look_at": [0, 1, 0]}, "image": {"width": 32, "height": 24},
+ "lights": [{"type": "directional", "direction": [-1, -2, -1]}],
+ "objects": [{"name": "floor", "type": "plane", "scale": [6, 1, 6]},
+             {"name": "ball", "type": "sphere", "translate": [0, 1, 0], "scale": [0.5, 0.5, 0.5], "segments": 16},
+             {"name": "box", "type": "cube", "translate": [1.5, 0.5, -1]}]}
+JSON
+}

@@ -22,19 +22,7 @@ usage_says mipgen "mipgen: error: --colorspace: 'sRBG' is not a colour space of 
   in.png -o out.tx --colorspace sRBG
 usage_says spheremap "--out-colorspace: 'Rec790' is not a colour space" sky.exr -o out.exr --out-colorspace Rec790
 grep -qF "(did you mean 'Rec709'?)" err.txt || { cat err.txt; fail "a transposed colour space is not suggested"; }
-cat >two.ocio <<'OCIO'
-ocio_profile_version: 2
-roles:
-  default: scene_lin
-  scene_linear: scene_lin
-  data: plain
-colorspaces:
-  - !<ColorSpace>
-    name: scene_lin
-  - !<ColorSpace>
-    name: plain
-    isdata: true
-OCIO
+make_two_space_config two.ocio
 usage_says mipgen "which has scene_lin, plain (did you mean 'scene_lin'?)" in.png -o out.tx --colorconfig two.ocio --colorspace scene_lni
 OCIO=two.ocio usage_says cubemap2sphere "two.ocio), which has scene_lin, plain" cube.exr -o out.exr --colorspace sRGB
 # Other messages of the same kind.
