@@ -83,15 +83,8 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
     ro.aov = job.aov;
     ro.sampling = parse_word(kSampleModeWords, o.sampling, "--sampling");
     ro.threads = o.common.threads;
-    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
-    int shown = -1;
-    ro.progress = [&](int done, int rows) {
-        const int tenth = int(10LL * done / rows);
-        if (tenth != shown || Progress::stderr_is_terminal()) {
-            shown = tenth;
-            progress.update("rendering rows", done, rows);
-        }
-    };
+    Progress progress("texrender", o.common);
+    ro.progress = [&](int done, int rows) { progress.update("rendering rows", done, rows); };
     ro.alpha = !job.cube;  // (a cube map is an environment: no alpha)
     std::vector<std::string> warnings;
     RenderStats stats;
