@@ -53,7 +53,7 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     job.cube = !o.cubemap_at.empty();
     if (job.cube)
         job.at = parse_vec3(o.cubemap_at, "--cubemap-at", "X,Y,Z");
-    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
+    Progress progress("texrender", o.common);
     SceneReadOptions read;
     read.progress = &progress;  // (big OBJ files)
     job.scene = load_scene(o.scene, read);
