@@ -183,8 +183,7 @@ Image procedural_height(const BumpnormalOptions& o, const ProceduralSpec& spec, 
 BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
                                    const std::vector<std::string>& deps, const Log& log) {
     log.info(o.output + ": up to date");
-    if (!o.common.depfile.empty())  // the depfile is still wanted
-        write_depfile(o.common.depfile, {o.output}, deps);
+    mark_up_to_date({o.output}, o.common.depfile, deps);
     BumpnormalResult r;
     r.skipped = true;
     return r;
@@ -227,8 +226,7 @@ Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, OIIO::TypeD
 OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
                                       const Provenance& prov) {
     OIIO::ParamValueList attrs;
-    attrs.attribute("DateTime", o.input.empty() ? std::string("2000:01:01 00:00:00")
-                                                : file_datetime(o.input));
+    attrs.attribute("DateTime", output_datetime(recorded_datetime(o.input)));
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("wrapmodes", to_string(so.wrap));
     attrs.attribute("oiio:ColorSpace", "raw");

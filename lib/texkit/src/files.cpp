@@ -7,7 +7,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 
 namespace texkit {
@@ -44,17 +43,6 @@ void check_flat_format(const std::string& path) {
     if (!has_extension(path, {"png", "tif", "tiff", "exr"}))
         throw UsageError(path, "write images as .png, .tif, .tiff or .exr (formats that keep "
                                "the values and the metadata)");
-}
-
-std::string file_datetime(const std::string& path) {
-    struct stat st;
-    if (::stat(path.c_str(), &st) != 0)
-        return "";
-    std::tm tm{};
-    gmtime_r(&st.st_mtime, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
-    return buf;
 }
 
 void write_text_file(const std::string& path, const std::string& final_path,

@@ -305,24 +305,32 @@ std::vector<std::string> dependencies(const MipgenOptions& o, const ColorConfig&
     return deps;
 }
 
-// -u: up to date only when every requested output is there too.
-bool side_outputs_exist(const MipgenOptions& o, const SourceInfo& info) {
-    if (!o.contact_sheet.empty() && !file_exists(o.contact_sheet))
-        return false;
+// Every file a run writes besides the depfile: the texture, then the
+// contact sheet and the per-level files when asked for.
+std::vector<std::string> all_outputs(const MipgenOptions& o, const SourceInfo& info) {
+    std::vector<std::string> files = {o.output};
+    if (!o.contact_sheet.empty())
+        files.push_back(o.contact_sheet);
     if (!o.levels_out.empty()) {
         LevelSize s0 = power_of_two_size(info.width, info.height, o.resize);
         for (size_t k = 0; k < level_sizes(s0.width, s0.height).size(); ++k)
-            if (!file_exists(level_filename(o.levels_out, int(k))))
-                return false;
+            files.push_back(level_filename(o.levels_out, int(k)));
     }
+    return files;
+}
+
+// -u: up to date only when every requested output is there too.
+bool side_outputs_exist(const MipgenOptions& o, const SourceInfo& info) {
+    for (const std::string& f : all_outputs(o, info))
+        if (f != o.output && !file_exists(f))
+            return false;
     return true;
 }
 
-MipgenResult report_up_to_date(const MipgenOptions& o, const std::vector<std::string>& deps,
-                               const Log& log) {
+MipgenResult report_up_to_date(const MipgenOptions& o, const SourceInfo& info,
+                               const std::vector<std::string>& deps, const Log& log) {
     log.info(o.output + ": up to date");
-    if (!o.common.depfile.empty())  // the depfile is still wanted
-        write_depfile(o.common.depfile, {o.output}, deps);
+    mark_up_to_date(all_outputs(o, info), o.common.depfile, deps);
     MipgenResult r;
     r.skipped = true;
     return r;
@@ -412,7 +420,8 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.format = plan.format;
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
-    wo.attributes.attribute("DateTime", file_datetime(o.input));
+    const OIIO::ImageSpec in = read_spec(o.input);
+    wo.attributes.attribute("DateTime", output_datetime(in.get_string_attribute("DateTime")));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
@@ -422,7 +431,6 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
         wo.attributes.attribute("texkit:normalmap", 1);
     // A shadow map's camera and kind travel with its pyramid: texrender
     // looks EVSM moment maps up through it (shadowmap.h).
-    const OIIO::ImageSpec in = read_spec(o.input);
     for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light", "texkit:object"})
         if (const OIIO::ParamValue* p = in.find_attribute(name))
             wo.attributes.attribute(name, p->type(), p->data());
@@ -481,10 +489,11 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
 }
 
 // 6. The per-level views: --levels-out files and the --contact-sheet, with
-// the same DateTime as the texture (the source's mtime), never the clock.
+// the same DateTime as the texture (output_datetime()), never the clock.
 void write_level_views(const MipgenOptions& o, const ColorConfig& config, const MipgenPlan& plan,
                        MipgenSource& src, const std::vector<std::unique_ptr<Image>>& levels,
-                       const std::vector<std::string>& level_names, Temporaries& temps) {
+                       const std::vector<std::string>& level_names, const std::string& datetime,
+                       Temporaries& temps) {
     const bool data = plan.data;
     const OIIO::TypeDesc type = plan.type;
     Image& img = src.img;
@@ -492,7 +501,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
         img = src.codes->to_image(o.common.threads);  // the per-level views want an Image
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
     OIIO::ParamValueList flat_attrs;
-    flat_attrs.attribute("DateTime", file_datetime(o.input));
+    flat_attrs.attribute("DateTime", datetime);
     for (size_t k = 0; k < level_names.size(); ++k) {
         AtomicFile& f = temps.add(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
@@ -526,13 +535,13 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
     }
 }
 
-// 7. The depfile (the texture its one target), then every temporary
+// 7. The depfile (every output its target), then every temporary
 // committed.
-void commit_outputs(const MipgenOptions& o, const std::vector<std::string>& deps,
-                    Temporaries& temps) {
+void commit_outputs(const MipgenOptions& o, const std::vector<std::string>& outputs,
+                    const std::vector<std::string>& deps, Temporaries& temps) {
     if (!o.common.depfile.empty()) {
         AtomicFile& f = temps.add(o.common.depfile);
-        write_text_file(f.temp_path(), o.common.depfile, depfile_text({o.output}, deps));
+        write_text_file(f.temp_path(), o.common.depfile, depfile_text(outputs, deps));
     }
     temps.commit_all();
 }
@@ -627,7 +636,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     const std::vector<std::string> deps = dependencies(o, config);
     if (o.common.update && file_exists(o.output)) {
         if (up_to_date(o.output, deps, make_provenance(o, config, stream_hash(*src))))
-            return report_up_to_date(o, deps, log);
+            return report_up_to_date(o, info, deps, log);
         src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
     }
     progress.update("reading", 1, 1);
@@ -644,7 +653,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     writer.close(late);
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              ", read, filtered and written band by band, " + laps.lap("all levels"));
-    commit_outputs(o, deps, temps);
+    commit_outputs(o, {o.output}, deps, temps);
     progress.update("levels", int(sizes.size()), int(sizes.size()));
     progress.finish();
     return made(o, plan, sizes, log);
@@ -668,7 +677,7 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     const Provenance prov = make_provenance(o, config, src);
     const std::vector<std::string> deps = dependencies(o, config);
     if (o.common.update && side_outputs_exist(o, src.info) && up_to_date(o.output, deps, prov))
-        return report_up_to_date(o, deps, log);
+        return report_up_to_date(o, src.info, deps, log);
 
     // 3. Level 0 checked and repaired, resized, renormalised.
     prepare_level0(o, src, log);
@@ -688,8 +697,9 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     log.info(laps.lap("filtered and wrote the levels"));
 
     // 6. The per-level views, 7. the depfile, and everything committed.
-    write_level_views(o, config, plan, src, levels, level_names, temps);
-    commit_outputs(o, deps, temps);
+    write_level_views(o, config, plan, src, levels, level_names,
+                      wo.attributes.get_string("DateTime"), temps);
+    commit_outputs(o, all_outputs(o, src.info), deps, temps);
     progress.finish();
 
     return made(o, plan, sizes, log);

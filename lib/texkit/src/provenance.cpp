@@ -11,9 +11,14 @@
 #include <OpenImageIO/hash.h>
 #include <OpenImageIO/parallel.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <memory>
 
 namespace texkit {
@@ -140,9 +145,50 @@ bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
     for (const auto& f : outputs)
         if (!up_to_date(f, deps, p))
             return false;
+    mark_up_to_date(outputs, depfile, deps);
+    return true;
+}
+
+void mark_up_to_date(const std::vector<std::string>& outputs, const std::string& depfile,
+                     const std::vector<std::string>& deps) {
+    for (const auto& f : outputs)
+        if (::utimensat(AT_FDCWD, f.c_str(), nullptr, 0) != 0)
+            throw Error(f, std::string("cannot set its time (up to date): ") + std::strerror(errno));
     if (!depfile.empty())
         write_depfile(depfile, outputs, deps);
-    return true;
+}
+
+std::string output_datetime(const std::string& recorded) {
+    long long seconds = 0;
+    if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
+        char* end = nullptr;
+        errno = 0;
+        seconds = std::strtoll(sde, &end, 10);
+        const bool digits = *sde && std::strspn(sde, "0123456789") == std::strlen(sde);
+        if (!digits || errno || *end || seconds > 253402300799LL)
+            throw UsageError("SOURCE_DATE_EPOCH",
+                             std::string("'") + sde +
+                                 "' is not a number of seconds since 1970-01-01 00:00:00 UTC "
+                                 "(0 to 253402300799)");
+    } else if (!recorded.empty()) {
+        return recorded;
+    }
+    const std::time_t t = std::time_t(seconds);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+    return buf;
+}
+
+std::string recorded_datetime(const std::string& image) {
+    if (image.empty() || image == "-")
+        return "";  // standard input is read once, by the run itself
+    try {
+        return read_spec(image).get_string_attribute("DateTime");
+    } catch (const std::exception&) {
+        return "";
+    }
 }
 
 std::string hash_file(const std::string& path) {

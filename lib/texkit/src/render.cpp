@@ -222,16 +222,7 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
                         const RenderOptions& opts, std::vector<std::string>* warnings) {
     if (size < 2)
         throw UsageError("--size", "a cube face needs at least 2x2 pixels");
-    Scene sc = scene;
-    for (const std::string& name : exclude) {
-        // Every object of the name (an OBJ becomes one a material).
-        const auto before = sc.objects.size();
-        sc.objects.erase(std::remove_if(sc.objects.begin(), sc.objects.end(),
-                                        [&](const SceneObject& o) { return o.name == name; }),
-                         sc.objects.end());
-        if (sc.objects.size() == before)
-            throw UsageError("--exclude", "no object is named '" + name + "' in " + scene.path);
-    }
+    Scene sc = scene_for_render(scene, opts.aov, exclude);
     const int n = size;
     // The six faces against the limits before any allocation.
     if (int64_t(n) > opts.limits.max_side || int64_t(n) * n * 6 * 16 > opts.limits.max_bytes)

@@ -494,11 +494,10 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r)
         job.objects = objects_named(job.scene, o.bake_object);
     job.casters = o.box.empty() ? caster_bounds(job.scene) : parse_box(o.box);
     job.outputs = is_face_pattern(o.output) ? cube_face_files(o.output) : std::vector<std::string>{o.output};
-    // What a shadow depends on: the scene and its meshes, not the textures
-    // or the maps it names (often this very output).
-    job.deps = scene_geometry_files(job.scene);
-    for (const std::string& f : job.scene.mtl_files)
-        job.deps.push_back(f);
+    // What a shadow depends on: what a depth render reads, the scene and its
+    // meshes; not the materials, textures or maps it names (often this
+    // very output).
+    job.deps = scene_files(scene_for_render(job.scene, Aov::Depth, {}));
     std::vector<std::string> targets = job.outputs;
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, job.deps);
@@ -524,7 +523,7 @@ OIIO::ParamValueList base_attributes(const BakeJob& job) {
     job.prov.add_to(attrs);
     attrs.attribute("texkit:light", light_label(job));
     attrs.attribute("wrapmodes", "clamp,clamp");
-    attrs.attribute("DateTime", file_datetime(job.o.scene));  // the same bytes every run
+    attrs.attribute("DateTime", output_datetime());  // SOURCE_DATE_EPOCH's: a scene records no date
     return attrs;
 }
 

@@ -152,7 +152,9 @@ std::string output_colorspace(const SpheremapOptions& o, const ColorConfig& conf
 // files to read, none of them an output.
 void find_inputs(const SpheremapOptions& o, SpheremapPlan& plan) {
     if (!o.scene.empty()) {
-        plan.scene = std::make_unique<Scene>(load_scene(o.scene));
+        // What the six views read: without the excluded objects (the
+        // mirror, whose map this run makes).
+        plan.scene = std::make_unique<Scene>(load_scene_for_render(o.scene, Aov::Beauty, o.exclude));
         if (o.view.empty()) {
             // The scene's own camera frame: the map is for that viewer.
             plan.view.look = plan.scene->camera.look_at - plan.scene->camera.position;
@@ -219,7 +221,7 @@ EnvironmentInput read_source(const SpheremapOptions& o, const ColorConfig& confi
     rr.threads = o.common.threads;
     std::vector<std::string> warnings;
     const int face = o.layout == EnvLayout::Cube ? o.size : std::max(16, o.size / 2);
-    in.image = render_cube_faces(*plan.scene, plan.at, face, o.exclude, config, rr, &warnings);
+    in.image = render_cube_faces(*plan.scene, plan.at, face, {}, config, rr, &warnings);  // (excluded already)
     for (const auto& w : warnings)
         log.warn(w);
     in.layout = EnvLayout::Cube;
@@ -295,7 +297,8 @@ OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPl
                                     const EnvironmentInput& in, const Provenance& prov) {
     const ViewFrame& view = plan.view;
     OIIO::ParamValueList attrs;
-    attrs.attribute("DateTime", file_datetime(in.files[0]));
+    // A scene records no date; an image may (a cube's first face speaks for it).
+    attrs.attribute("DateTime", output_datetime(plan.scene ? "" : recorded_datetime(in.files[0])));
     if (o.layout == EnvLayout::LatLong)
         attrs.attribute("textureformat", "LatLong Environment");
     else if (o.layout == EnvLayout::Cube)

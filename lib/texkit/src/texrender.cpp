@@ -53,18 +53,20 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     job.cube = !o.cubemap_at.empty();
     if (job.cube)
         job.at = parse_vec3(o.cubemap_at, "--cubemap-at", "X,Y,Z");
-    Progress progress("texrender", o.common.progress || Progress::stderr_is_terminal());
-    SceneReadOptions read;
-    read.progress = &progress;  // (big OBJ files)
-    job.scene = load_scene(o.scene, read);
     job.aov = parse_word(kAovWords, o.aov, "--aov");
     if (is_integer_type(job.type) && (job.aov == Aov::Depth || job.aov == Aov::Normal || job.aov == Aov::Uv))
         throw UsageError("--aov", o.aov + " is data that 8- and 16-bit files would clip; write it to .exr or "
                                           "a float .tif");
+    // Only what the render reads: without the excluded objects, and
+    // without the assets that the AOV does not look at.
+    Progress progress("texrender", o.common);
+    SceneReadOptions read;
+    read.progress = &progress;  // (big OBJ files)
+    job.scene = load_scene_for_render(o.scene, job.aov, o.exclude, read);
     return job;
 }
 
-// Every file the scene reads is an input: never overwritten, and what -u
+// Every file the render reads is an input: never overwritten, and what -u
 // and the depfile look at; the provenance covers them and the OCIO config.
 void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, RenderJob& job) {
     job.deps = scene_files(job.scene);
@@ -91,7 +93,7 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
     ro.stats = &stats;
     const auto t0 = std::chrono::steady_clock::now();
     Image img = job.cube ? render_cube_faces(job.scene, job.at, o.face_size ? o.face_size : job.scene.image.height,
-                                             o.exclude, config, ro, &warnings)
+                                             {}, config, ro, &warnings)  // (job.scene is without the excluded)
                          : render_scene(job.scene, config, ro, &warnings);
     progress.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -122,7 +124,7 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     OIIO::ParamValueList attrs;
     job.prov.add_to(attrs);
     attrs.attribute("texkit:aov", o.aov);
-    attrs.attribute("DateTime", file_datetime(o.scene));  // the same bytes every run
+    attrs.attribute("DateTime", output_datetime());  // SOURCE_DATE_EPOCH's: a scene records no date
     if (job.cube) {
         write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps);
         log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +

@@ -1,5 +1,5 @@
-// Small file helpers every tool shares: existence, extensions, the DateTime
-// that keeps outputs reproducible, and text outputs written atomically.
+// Small file helpers every tool shares: existence, extensions, and text
+// outputs written atomically. (An output's DateTime: provenance.h.)
 #pragma once
 
 #include <initializer_list>
@@ -19,10 +19,6 @@ bool holds_float(const std::string& path);
 // errors reported).
 void check_flat_format(const std::string& path);
 
-// The file's modification time as "YYYY:MM:DD HH:MM:SS" in UTC, for the
-// DateTime tag: like maketx, and unlike "now", it keeps the bytes the same
-// from run to run. "" when the file does not exist.
-std::string file_datetime(const std::string& path);
 // Writes text to path (a temporary); errors name final_path.
 void write_text_file(const std::string& path, const std::string& final_path,
                      const std::string& text);

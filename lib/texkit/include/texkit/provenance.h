@@ -6,7 +6,12 @@
 //     texkit:options     the canonical string of the options that shape pixels
 //     texkit:sourcehash  a 64-bit hash of the source pixels, as hex
 // and -u/--update skips the work when an existing output carries the same
-// four values and is newer than every input.
+// four values and is newer than every input; it then sets the outputs' times
+// to now, so that make, which ran the rule because some prerequisite is
+// newer, sees them made.
+//
+// Dates: an output carries the DateTime of output_datetime(), never the
+// clock nor a file's time, so that the same inputs give the same bytes.
 #pragma once
 
 #include "texkit/image.h"
@@ -45,10 +50,28 @@ bool up_to_date(const std::string& output, const std::vector<std::string>& input
                 const Provenance& p);
 
 // -u: true when update is set and every output is up to date with deps and
-// p; then the depfile (when named) is written again, and the caller stops.
+// p; then mark_up_to_date(), and the caller stops.
 bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
                           const std::vector<std::string>& deps, const Provenance& p,
                           const std::string& depfile);
+
+// -u found the outputs up to date: their times are set to now (a rule that
+// make ran because a prerequisite is newer than them is then done, and is
+// not run again at the next make), and the depfile (when named) is written
+// again, with the outputs as its targets.
+void mark_up_to_date(const std::vector<std::string>& outputs, const std::string& depfile,
+                     const std::vector<std::string>& deps);
+
+// The DateTime an output carries, "YYYY:MM:DD hh:mm:ss" in UTC: the time of
+// SOURCE_DATE_EPOCH when it is set (reproducible-builds.org), else recorded
+// (the source image's own DateTime), else the epoch, 1970:01:01 00:00:00
+// (without one, OpenImageIO would write the clock's into OpenEXR and TIFF
+// files). Throws UsageError("SOURCE_DATE_EPOCH", ...) when the variable is
+// not a whole number of seconds from 0 to 253402300799 (the end of 9999).
+std::string output_datetime(const std::string& recorded = "");
+// The DateTime an image file records, "" when it has none (or cannot be
+// read: the run's own read reports that).
+std::string recorded_datetime(const std::string& image);
 
 class AtomicFile;
 // Commits a written output, with its depfile (when depfile is not empty)

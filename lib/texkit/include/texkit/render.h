@@ -68,6 +68,22 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
                         const std::vector<std::string>& exclude, const ColorConfig& config,
                         const RenderOptions& opts, std::vector<std::string>* warnings = nullptr);
 
+// The scene as a render of aov sees it: without the objects named in
+// exclude (an unknown name is a UsageError("--exclude")), and without the
+// files that aov does not read. A depth, normal or uv render reads only
+// the geometry (the scene, its OBJ files), a miplevel render the colour
+// textures too, a beauty render everything. So scene_files() of it is what
+// the render reads: its depfile, its -u inputs, its provenance.
+Scene scene_for_render(const Scene& scene, Aov aov, const std::vector<std::string>& exclude);
+
+// load_scene() for a render of aov without exclude: the files the render
+// does not read need not exist (the cube map that the excluded mirror
+// reflects, which this very run makes; the textures of a depth render).
+// A file it reads that does not exist is an Error naming its JSON path.
+// (opts.require_assets is this function's to set.)
+Scene load_scene_for_render(const std::string& path, Aov aov, const std::vector<std::string>& exclude,
+                            SceneReadOptions opts = {});
+
 // A depth-only pass: the distance along camera's view axis of the nearest
 // surface at each pixel of a width x height image (infinite where nothing
 // is), drawing only the objects include() accepts (all when null); no
