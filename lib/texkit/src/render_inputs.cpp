@@ -42,10 +42,13 @@ std::vector<std::string> files_of(const std::string& name) {
 // is an Error naming the JSON path that names it.
 void require_assets(const Scene& sc) {
     auto require = [&](const std::string& name, const std::string& json_path) {
-        for (const std::string& f : files_of(name))
+        for (const std::string& f : files_of(name)) {
             if (!file_exists(f))
                 throw Error(sc.path, json_path + ": no such file '" + f + "'" +
                                          (f == name ? "" : " (a face of '" + name + "')"));
+            if (is_directory(f))
+                throw Error(sc.path, json_path + ": '" + f + "' is a folder, not a file");
+        }
     };
     for (size_t i = 0; i < sc.lights.size(); ++i)
         require(sc.lights[i].shadow, "lights[" + std::to_string(i) + "].shadow");
