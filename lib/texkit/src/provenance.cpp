@@ -160,11 +160,12 @@ void mark_up_to_date(const std::vector<std::string>& outputs, const std::string&
 
 std::string output_datetime(const std::string& recorded) {
     long long seconds = 0;
-    if (const char* sde = std::getenv("SOURCE_DATE_EPOCH")) {
+    const char* sde = std::getenv("SOURCE_DATE_EPOCH");
+    if (sde && *sde) {  // (empty is unset)
         char* end = nullptr;
         errno = 0;
         seconds = std::strtoll(sde, &end, 10);
-        const bool digits = *sde && std::strspn(sde, "0123456789") == std::strlen(sde);
+        const bool digits = std::strspn(sde, "0123456789") == std::strlen(sde);
         if (!digits || errno || *end || seconds > 253402300799LL)
             throw UsageError("SOURCE_DATE_EPOCH",
                              std::string("'") + sde +

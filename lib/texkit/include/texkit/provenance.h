@@ -67,7 +67,8 @@ void mark_up_to_date(const std::vector<std::string>& outputs, const std::string&
 // (the source image's own DateTime), else the epoch, 1970:01:01 00:00:00
 // (without one, OpenImageIO would write the clock's into OpenEXR and TIFF
 // files). Throws UsageError("SOURCE_DATE_EPOCH", ...) when the variable is
-// not a whole number of seconds from 0 to 253402300799 (the end of 9999).
+// set but not a whole number of seconds from 0 to 253402300799 (the end of
+// 9999); set but empty is unset.
 std::string output_datetime(const std::string& recorded = "");
 // The DateTime an image file records, "" when it has none (or cannot be
 // read: the run's own read reports that).
