@@ -1,5 +1,6 @@
 # texkit: the two commands that do all the set-up on a fresh Debian 12 machine.
-#   make demo   install what is missing, build, bake the samples
+#   make demo   install what is missing, build, bake and render the samples,
+#               and make docs/gallery/ from them
 #   make test   install what is missing, build, run the whole test suite
 # Other targets: build, install (PREFIX=/usr/local, DESTDIR), bench, clean, deps.
 
@@ -37,9 +38,9 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	$(MAKE) -C samples TEXKIT_BIN=$(abspath $(BUILD))/tools
+	$(MAKE) -C samples -j $(JOBS) TEXKIT_BIN=$(abspath $(BUILD))/tools all gallery
 	@echo
-	@echo "demo: the baked assets are in samples/out/ (open samples/out/*_sheet.png to see every MIP level)"
+	@echo "demo: the assets and renders are in samples/out/; docs/gallery.md shows what each tool made"
 
 bench: build
 	bash bench/mipgen_vs_maketx.sh

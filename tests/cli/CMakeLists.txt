@@ -12,3 +12,8 @@ foreach(script ${TEXKIT_CLI_CASES})
     TIMEOUT 300
     SKIP_RETURN_CODE 77)
 endforeach()
+# The samples build runs make -j2 itself, twice from clean: two processors,
+# and the time of two builds on a loaded machine.
+if(TEST cli.samples.build)
+  set_tests_properties(cli.samples.build PROPERTIES PROCESSORS 2 TIMEOUT 900)
+endif()
