@@ -187,8 +187,10 @@ Bytes header_bytes(const OIIO::ImageSpec& spec) {
     append_ihdr(out, spec);
     append_colour_chunks(out, spec);
     append_offs(out, spec);
+    // (The epoch is output_datetime()'s "no date known": PNG needs no
+    // stand-in against a clock, and pngcheck refuses a tIME of 1970.)
     const std::string dt = spec.get_string_attribute("DateTime");
-    if (!dt.empty())
+    if (!dt.empty() && dt != "1970:01:01 00:00:00")
         append_time(out, dt);
     append_texts(out, spec);
     return out;
