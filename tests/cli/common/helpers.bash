@@ -42,7 +42,7 @@ base_args() {
   case $1 in
     mipgen) echo "in.png -o out.tx" ;;
     bumpnormal) echo "in.png -o out.png" ;;
-    spheremap) echo "sky.exr -o out.exr --size 8" ;;
+    spheremap) echo "sky.exr -o out.exr --size 8 --input-layout latlong" ;;
     cubemap2sphere) echo "cube.exr -o out.exr --size 8" ;;
     shadowbake) echo "scene.json --light sun -o out.exr --size 16" ;;
     texrender) echo "scene.json -o out.png" ;;
