@@ -19,7 +19,7 @@
 # - -u skips a run whose output is up to date and sets its time, so make
 #   sees it done.
 # - No date from the clock: sources and assets carry SOURCE_DATE_EPOCH's
-#   (else the epoch), so two builds from the same commit are the same bytes.
+#   (else none), so two builds from the same commit are the same bytes.
 # Sources: see README.md.
 
 TEXKIT_BIN ?= ../build/tools
@@ -30,9 +30,12 @@ export PATH := $(abspath $(TEXKIT_BIN)):$(PATH)
 ifdef SOURCE_DATE_EPOCH
 export SOURCE_DATE_EPOCH
 endif
-# The DateTime that oiiotool writes into the sources (it would take the
-# clock's): the one texkit's tools write.
+# The date oiiotool writes into the sources and the gallery (it would take
+# the clock's), by texkit's rule: SOURCE_DATE_EPOCH's when it is set, else
+# none in a PNG and the epoch in OpenEXR (where none would be the clock's).
 DATETIME := $(shell date -u -d @$(or $(SOURCE_DATE_EPOCH),0) '+%Y:%m:%d %H:%M:%S')
+PNG_DATE := $(if $(SOURCE_DATE_EPOCH),--attrib DateTime "$(DATETIME)",--eraseattrib DateTime)
+EXR_DATE := --attrib DateTime "$(DATETIME)"
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
@@ -69,16 +72,16 @@ $(SRC):
 $(SRC)/bricks.png: | $(SRC)
 	oiiotool --pattern checker:width=64:height=32:color1=0.55,0.22,0.15:color2=0.62,0.3,0.2 512x512 3 \
 	  --pattern noise:type=gaussian:mean=0:stddev=0.04:seed=7 512x512 3 --add -d uint8 \
-	  --attrib DateTime "$(DATETIME)" -o $@
+	  $(PNG_DATE) -o $@
 $(SRC)/checker.png: | $(SRC)
 	oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 256x256 3 -d uint8 \
-	  --attrib DateTime "$(DATETIME)" -o $@
+	  $(PNG_DATE) -o $@
 $(SRC)/checkerboard.png: | $(SRC)
 	oiiotool --pattern checker:width=32:height=32:color1=0.9,0.9,0.85:color2=0.1,0.15,0.35 256x256 3 -d uint8 \
-	  --attrib DateTime "$(DATETIME)" -o $@
+	  $(PNG_DATE) -o $@
 $(SRC)/odd.png: | $(SRC)
 	oiiotool --pattern fill:topleft=1,0.5,0,1:topright=0,0.6,1,1:bottomleft=0.2,1,0.2,0.3:bottomright=1,1,1,1 \
-	  300x170 4 -d uint8 --attrib DateTime "$(DATETIME)" -o $@
+	  300x170 4 -d uint8 $(PNG_DATE) -o $@
 $(SRC)/sky.exr: | $(SRC)
 	oiiotool --pattern constant:color=40,38,30 12x12 3 \
 	  --pattern fill:top=0.15,0.3,0.8:bottom=0.75,0.82,0.95 512x128 3 \
@@ -87,10 +90,10 @@ $(SRC)/sky.exr: | $(SRC)
 	  --pattern constant:color=0.8,0.1,0.05 24x40 3 --swap --paste +60+88 \
 	  --pattern constant:color=0.9,0.75,0.1 16x56 3 --swap --paste +200+72 \
 	  --pattern constant:color=0.9,0.9,0.9 30x24 3 --swap --paste +440+104 \
-	  -d half --attrib DateTime "$(DATETIME)" -o $@
+	  -d half $(EXR_DATE) -o $@
 $(SRC)/st.exr: | $(SRC)
 	oiiotool --pattern fill:topleft=0,1,0:topright=1,1,0:bottomleft=0,0,0:bottomright=1,0,0 256x256 3 -d float \
-	  --attrib DateTime "$(DATETIME)" -o $@
+	  $(EXR_DATE) -o $@
 # The Utah teapot, tessellated from Newell's Bezier patches.
 $(SRC)/teapot.obj: teapot.bpt teapot.awk | $(SRC)
 	awk -v n=8 -f teapot.awk teapot.bpt >$@
@@ -233,7 +236,7 @@ GALLERY_MADE := ex12_2 ex12_2_baked bricks_sheet checker_sheet odd_sheet rock_no
   rock_slopes marble_height marble_normal sky sky_sphere_view sky_cross room_cross st_sphere \
   scene_shadow ex12_2_spot room_lamp_cross ex12_2_floor_shadow ex12_6_uv ex12_6_depth ex12_9 ex12_11_levels
 GALLERY_FILES := $(patsubst %,$(GALLERY)/%.png,$(GALLERY_COPIES) $(GALLERY_MADE))
-OIIO_OUT = --attrib DateTime "$(DATETIME)" --nosoftwareattrib -d uint8 -o $@
+OIIO_OUT = $(PNG_DATE) --nosoftwareattrib -d uint8 -o $@
 
 gallery: $(GALLERY_FILES)
 $(GALLERY):

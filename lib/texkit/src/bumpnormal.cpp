@@ -226,7 +226,7 @@ Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, OIIO::TypeD
 OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
                                       const Provenance& prov) {
     OIIO::ParamValueList attrs;
-    attrs.attribute("DateTime", output_datetime(recorded_datetime(o.input)));
+    add_datetime(attrs, o.output, recorded_datetime(o.input));
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("wrapmodes", to_string(so.wrap));
     attrs.attribute("oiio:ColorSpace", "raw");

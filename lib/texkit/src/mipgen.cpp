@@ -421,7 +421,7 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
     const OIIO::ImageSpec in = read_spec(o.input);
-    wo.attributes.attribute("DateTime", output_datetime(in.get_string_attribute("DateTime")));
+    add_datetime(wo.attributes, o.output, in.get_string_attribute("DateTime"));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
@@ -488,11 +488,12 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
     return levels;
 }
 
-// 6. The per-level views: --levels-out files and the --contact-sheet, with
-// the same DateTime as the texture (output_datetime()), never the clock.
+// 6. The per-level views: --levels-out files and the --contact-sheet, dated
+// as the texture (add_datetime() of the date the source records), never
+// by the clock.
 void write_level_views(const MipgenOptions& o, const ColorConfig& config, const MipgenPlan& plan,
                        MipgenSource& src, const std::vector<std::unique_ptr<Image>>& levels,
-                       const std::vector<std::string>& level_names, const std::string& datetime,
+                       const std::vector<std::string>& level_names, const std::string& recorded,
                        Temporaries& temps) {
     const bool data = plan.data;
     const OIIO::TypeDesc type = plan.type;
@@ -500,8 +501,11 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
     if (src.codes && keeps_all_levels(o))
         img = src.codes->to_image(o.common.threads);  // the per-level views want an Image
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
-    OIIO::ParamValueList flat_attrs;
-    flat_attrs.attribute("DateTime", datetime);
+    auto dated = [&](const std::string& file) {
+        OIIO::ParamValueList attrs;
+        add_datetime(attrs, file, recorded);
+        return attrs;
+    };
     for (size_t k = 0; k < level_names.size(); ++k) {
         AtomicFile& f = temps.add(level_names[k]);
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
@@ -521,7 +525,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
                 lcs = config.linear();
         }
         write_flat(f.temp_path(), level_names[k], level_image(k), config, lt, lcs, data,
-                   flat_attrs, o.common.threads);
+                   dated(level_names[k]), o.common.threads);
     }
     if (!o.contact_sheet.empty()) {
         AtomicFile& f = temps.add(o.contact_sheet);
@@ -531,7 +535,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
         Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
         write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
-                   sheet_cs, data, flat_attrs, o.common.threads);
+                   sheet_cs, data, dated(o.contact_sheet), o.common.threads);
     }
 }
 
@@ -697,8 +701,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     log.info(laps.lap("filtered and wrote the levels"));
 
     // 6. The per-level views, 7. the depfile, and everything committed.
-    write_level_views(o, config, plan, src, levels, level_names,
-                      wo.attributes.get_string("DateTime"), temps);
+    write_level_views(o, config, plan, src, levels, level_names, recorded_datetime(o.input),
+                      temps);
     commit_outputs(o, all_outputs(o, src.info), deps, temps);
     progress.finish();
 

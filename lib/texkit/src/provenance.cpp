@@ -158,28 +158,40 @@ void mark_up_to_date(const std::vector<std::string>& outputs, const std::string&
         write_depfile(depfile, outputs, deps);
 }
 
+namespace {
+
+// What add_datetime() writes into OpenEXR and TIFF when no date is known.
+constexpr const char* kNoDate = "1970:01:01 00:00:00";
+
+}  // namespace
+
 std::string output_datetime(const std::string& recorded) {
-    long long seconds = 0;
     const char* sde = std::getenv("SOURCE_DATE_EPOCH");
-    if (sde && *sde) {  // (empty is unset)
-        char* end = nullptr;
-        errno = 0;
-        seconds = std::strtoll(sde, &end, 10);
-        const bool digits = std::strspn(sde, "0123456789") == std::strlen(sde);
-        if (!digits || errno || *end || seconds > 253402300799LL)
-            throw UsageError("SOURCE_DATE_EPOCH",
-                             std::string("'") + sde +
-                                 "' is not a number of seconds since 1970-01-01 00:00:00 UTC "
-                                 "(0 to 253402300799)");
-    } else if (!recorded.empty()) {
-        return recorded;
-    }
+    if (!sde || !*sde)  // (empty is unset)
+        return recorded == kNoDate ? std::string() : recorded;
+    char* end = nullptr;
+    errno = 0;
+    const long long seconds = std::strtoll(sde, &end, 10);
+    const bool digits = std::strspn(sde, "0123456789") == std::strlen(sde);
+    if (!digits || errno || *end || seconds > 253402300799LL)
+        throw UsageError("SOURCE_DATE_EPOCH", std::string("'") + sde +
+                                                  "' is not a number of seconds since 1970-01-01 "
+                                                  "00:00:00 UTC (0 to 253402300799)");
     const std::time_t t = std::time_t(seconds);
     std::tm tm{};
     gmtime_r(&t, &tm);
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
     return buf;
+}
+
+void add_datetime(OIIO::ParamValueList& attrs, const std::string& output,
+                  const std::string& recorded) {
+    std::string date = output_datetime(recorded);
+    if (date.empty() && !has_extension(output, {"png"}))
+        date = kNoDate;
+    if (!date.empty())
+        attrs.attribute("DateTime", date);
 }
 
 std::string recorded_datetime(const std::string& image) {

@@ -523,7 +523,7 @@ OIIO::ParamValueList base_attributes(const BakeJob& job) {
     job.prov.add_to(attrs);
     attrs.attribute("texkit:light", light_label(job));
     attrs.attribute("wrapmodes", "clamp,clamp");
-    attrs.attribute("DateTime", output_datetime());  // SOURCE_DATE_EPOCH's: a scene records no date
+    add_datetime(attrs, job.o.output);  // a scene records no date
     return attrs;
 }
 

@@ -298,7 +298,7 @@ OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPl
     const ViewFrame& view = plan.view;
     OIIO::ParamValueList attrs;
     // A scene records no date; an image may (a cube's first face speaks for it).
-    attrs.attribute("DateTime", output_datetime(plan.scene ? "" : recorded_datetime(in.files[0])));
+    add_datetime(attrs, o.output, plan.scene ? "" : recorded_datetime(in.files[0]));
     if (o.layout == EnvLayout::LatLong)
         attrs.attribute("textureformat", "LatLong Environment");
     else if (o.layout == EnvLayout::Cube)

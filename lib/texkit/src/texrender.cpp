@@ -124,7 +124,7 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     OIIO::ParamValueList attrs;
     job.prov.add_to(attrs);
     attrs.attribute("texkit:aov", o.aov);
-    attrs.attribute("DateTime", output_datetime());  // SOURCE_DATE_EPOCH's: a scene records no date
+    add_datetime(attrs, o.output);  // a scene records no date
     if (job.cube) {
         write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps);
         log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +

@@ -1,8 +1,9 @@
 # No build dates in the bytes: every output's DateTime is SOURCE_DATE_EPOCH's
-# when it is set, else the date the source image records, else the epoch;
-# never the clock, never a file's time. So runs at other times, from inputs
-# with other times, give the same bytes; a malformed SOURCE_DATE_EPOCH is a
-# one-line usage error that leaves nothing.
+# when it is set, else the date the source image records, else none (a PNG
+# without tIME, OpenEXR and TIFF with the epoch, as OpenImageIO would write
+# the clock's there); never the clock, never a file's time. So runs at other
+# times, from inputs with other times, give the same bytes; a malformed
+# SOURCE_DATE_EPOCH is a one-line usage error that leaves nothing.
 source "$TEXKIT_CLI_LIB"
 unset SOURCE_DATE_EPOCH
 oiiotool --pattern checker:width=4:height=4 32x32 3 -d uint8 --attrib DateTime "2001:02:03 04:05:06" -o dated.png
@@ -20,11 +21,11 @@ run() {
   mipgen dated.png -o $1_dated.tx --contact-sheet $1_sheet.png
   bumpnormal undated.png -o $1_n.png
   spheremap undated_sky.png --input-layout latlong -o $1_s.exr --size 16
-  cubemap2sphere cube.exr -o $1_c.tif --size 16
+  cubemap2sphere cube.exr -o $1_c.png --size 16  # (cube.exr records the epoch: no date)
   texrender scene.json -o $1_r.exr
   shadowbake scene.json --light sun -o $1_sun.tif --size 16
 }
-outputs="dated.tx sheet.png n.png s.exr c.tif r.exr sun.tif"
+outputs="dated.tx sheet.png n.png s.exr c.png r.exr sun.tif"
 # dates TAG: "file=DateTime" for each output of run TAG (one iinfo for all).
 dates() {
   iinfo -v $(for f in $outputs; do echo $1_$f; done) |
@@ -32,8 +33,14 @@ dates() {
 }
 want() { for f in $outputs; do echo "$1_$f=$2"; done; }
 run a
-[ "$(dates a)" = "$(want a "1970:01:01 00:00:00" | sed 's/^\(a_\(dated.tx\|sheet.png\)\)=.*/\1=2001:02:03 04:05:06/')" ] ||
-  fail "DateTime: not the source's (mipgen of dated.png), else the epoch: $(dates a)"
+want_a=$(printf '%s\n' "a_dated.tx=2001:02:03 04:05:06" "a_sheet.png=2001:02:03 04:05:06" \
+  "a_s.exr=1970:01:01 00:00:00" "a_r.exr=1970:01:01 00:00:00" \
+  "a_sun.tif=1970:01:01 00:00:00")
+[ "$(dates a)" = "$want_a" ] ||
+  fail "DateTime: not the source's (mipgen of dated.png), else none (PNG) or the epoch: $(dates a)"
+if command -v pngcheck >/dev/null; then
+  pngcheck -q a_n.png a_sheet.png a_c.png >pngcheck.txt 2>&1 || { cat pngcheck.txt; fail "pngcheck refuses a PNG's date"; }
+fi
 # Later, and from inputs with other file times: the same bytes.
 sleep 1.1
 touch dated.png undated.png undated_sky.png cube.exr scene.json

@@ -10,8 +10,8 @@
 // to now, so that make, which ran the rule because some prerequisite is
 // newer, sees them made.
 //
-// Dates: an output carries the DateTime of output_datetime(), never the
-// clock nor a file's time, so that the same inputs give the same bytes.
+// Dates: an output carries the DateTime of add_datetime(), never the clock
+// nor a file's time, so that the same inputs give the same bytes.
 #pragma once
 
 #include "texkit/image.h"
@@ -62,14 +62,20 @@ bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
 void mark_up_to_date(const std::vector<std::string>& outputs, const std::string& depfile,
                      const std::vector<std::string>& deps);
 
-// The DateTime an output carries, "YYYY:MM:DD hh:mm:ss" in UTC: the time of
+// The date an output records, "YYYY:MM:DD hh:mm:ss" in UTC: the time of
 // SOURCE_DATE_EPOCH when it is set (reproducible-builds.org), else recorded
-// (the source image's own DateTime), else the epoch, 1970:01:01 00:00:00
-// (without one, OpenImageIO would write the clock's into OpenEXR and TIFF
-// files). Throws UsageError("SOURCE_DATE_EPOCH", ...) when the variable is
-// set but not a whole number of seconds from 0 to 253402300799 (the end of
-// 9999); set but empty is unset.
+// (the source image's own DateTime), else "" (no date is known; so is a
+// recorded 1970:01:01 00:00:00, what add_datetime writes for none). Never
+// the clock nor a file's time. Throws UsageError("SOURCE_DATE_EPOCH", ...) when
+// the variable is set but not a whole number of seconds from 0 to
+// 253402300799 (the end of 9999); set but empty is unset.
 std::string output_datetime(const std::string& recorded = "");
+// Sets the DateTime of attrs, the attributes of the file output, to
+// output_datetime(recorded). With no date known, a PNG gets none (no tIME
+// chunk), and OpenEXR and TIFF files 1970:01:01 00:00:00: without one,
+// OpenImageIO would write the clock's into them.
+void add_datetime(OIIO::ParamValueList& attrs, const std::string& output,
+                  const std::string& recorded = "");
 // The DateTime an image file records, "" when it has none (or cannot be
 // read: the run's own read reports that).
 std::string recorded_datetime(const std::string& image);
