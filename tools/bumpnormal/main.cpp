@@ -3,6 +3,7 @@
 // (texkit/bumpnormal.h); this file only parses the command line.
 #include "texkit/bumpnormal.h"
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -19,8 +20,8 @@ int main(int argc, char** argv) {
                "  bumpnormal --procedural fbm:freq=8:periodic=1 --size 1024x1024 -o n.png --wrap periodic --scale 0.02\n"
                "  bumpnormal h.exr -o h_slopes.exr --kind slopes --mip\n"
                "See bumpnormal(1) for the details.\n\n" + procedural_help());
-    app.add_option("INPUT", o.input, "Height image (any format OpenImageIO reads), read as data");
-    app.add_option("-o,--output", o.output, "Output image; a tiled MIP texture with --mip")->required();
+    app.add_option("INPUT", o.input, "Height image (any format OpenImageIO reads), read as data; - for standard input");
+    app.add_option("-o,--output", o.output, "Output image; a tiled MIP texture with --mip; - for standard output")->required();
     app.add_option("--procedural", o.procedural,
                    "Compute the height instead of reading it: KIND[:key=value...], KIND one of " +
                        std::string(procedural_kind_words()) + " (see bumpnormal(1))")
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
             o.width = s.width;
             o.height = s.height;
         }
+        read_stdin_if_dash(o.input);
+        write_stdout_if_dash(o.output, o.common,
+                             o.mip ? "tx" : extension_among(o.input, {"png", "tif", "tiff", "exr"}));
         run_bumpnormal(o, Log("bumpnormal", o.common.quiet, o.common.verbose));
     });
 }

@@ -2,6 +2,7 @@
 // six files, one OpenEXR cube-face image, or a cross. All the work is in the
 // library (texkit/spheremap.h); this file only parses the command line.
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 #include "texkit/spheremap.h"
 
 int main(int argc, char** argv) {
@@ -24,12 +25,14 @@ int main(int argc, char** argv) {
                "See cubemap2sphere(1) for the details.");
     app.add_option("INPUT", o.input,
                    "Cube map: a pattern with % for the six faces, a W x 6W cube-face image, or a "
-                   "4:3 / 3:4 cross")
+                   "4:3 / 3:4 cross; - for standard input")
         ->required();
     add_spheremap_options(app, o, layout);
 
     return run_tool("cubemap2sphere", app, argc, argv, [&] {
         o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
+        read_stdin_if_dash(o.input);
+        write_stdout_if_dash(o.output, o.common, extension_among(o.input, {"png", "tif", "tiff", "exr"}));
         run_spheremap(o, Log("cubemap2sphere", o.common.quiet, o.common.verbose));
     });
 }

@@ -3,6 +3,7 @@
 // (texkit/mipgen.h); this file only parses the command line.
 #include "texkit/cli.h"
 #include "texkit/mipgen.h"
+#include "texkit/pipes.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -17,9 +18,9 @@ int main(int argc, char** argv) {
         "mipgen"};
     app.footer("Example:\n  mipgen brick.png -o brick.tx --wrap periodic\n"
                "See mipgen(1) for the details.");
-    app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads)")
+    app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads); - for standard input")
         ->required();
-    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif, .tiff or .tx")->required();
+    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif, .tiff or .tx; - for standard output")->required();
 
     app.add_option("--filter", filter,
                    std::string("Filter for the levels: ") + filter_words() + " (default " +
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
     add_common_options(app, o.common);
 
     return run_tool("mipgen", app, argc, argv, [&] {
+        read_stdin_if_dash(o.input);
+        write_stdout_if_dash(o.output, o.common, extension_of(o.input) == "exr" ? "exr" : "tx");
         o.mip.filter = parse_filter(filter);
         o.mip.source = parse_mipsource(source);
         o.mip.wrap = parse_wrapmodes(wrap);

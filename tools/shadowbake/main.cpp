@@ -2,6 +2,7 @@
 // 12.1.2), by imaging the scene from a light (texkit/shadowbake.h). This
 // file only parses the command line.
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 #include "texkit/shadowbake.h"
 
 #include <cstdio>
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
     app.add_option("--light", o.light, "The light: its name, or its index in lights (from 0)")->required();
     app.add_option("-o,--output", o.output,
                    "File to write: .exr or .tif (a shadow texture also .png); a point light's map in one "
-                   ".exr as six subimages, or in six files when OUTPUT has a %")
+                   ".exr as six subimages, or in six files when OUTPUT has a %; - for standard output")
         ->required();
     app.add_option("--size", o.size, "The map's side, or the shadow texture's, in texels (default 1024)")
         ->check(whole_number(2, 65536));
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
     add_common_options(app, o.common, /*colour=*/false);  // depths and visibilities are data
     return run_tool("shadowbake", app, argc, argv, [&] {
         o.kind = parse_word(kShadowKindWords, kind, "--kind");
+        refuse_stdin_scene(o.scene);
+        write_stdout_if_dash(o.output, o.common, "");
         const Log log("shadowbake", o.common.quiet, o.common.verbose);
         const ShadowbakeResult r = run_shadowbake(o, log);
         if (!r.skipped) {

@@ -2,6 +2,7 @@
 // All the work is in the library (texkit/spheremap.h); this file only
 // parses the command line.
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 #include "texkit/spheremap.h"
 
 int main(int argc, char** argv) {
@@ -20,11 +21,13 @@ int main(int argc, char** argv) {
                "See spheremap(1) for the details.");
     app.add_option("INPUT", o.input,
                    "Environment: a lat-long, cube (W x 6W, a cross, or six files named by a % "
-                   "pattern) or sphere map (or --scene)");
+                   "pattern) or sphere map (or --scene); - for standard input");
     add_spheremap_options(app, o, layout);
 
     return run_tool("spheremap", app, argc, argv, [&] {
         o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
+        read_stdin_if_dash(o.input);
+        write_stdout_if_dash(o.output, o.common, extension_among(o.input, {"png", "tif", "tiff", "exr"}));
         run_spheremap(o, Log("spheremap", o.common.quiet, o.common.verbose));
     });
 }

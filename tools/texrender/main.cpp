@@ -2,6 +2,7 @@
 // pipeline of texkit/render.h. All the work is in the library
 // (texkit/texrender.h); this file only parses the command line.
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 #include "texkit/render.h"
 #include "texkit/sampler.h"
 #include "texkit/texrender.h"
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
                "  texrender scene.json -o levels.exr --aov miplevel\n"
                "See texrender(1) and texrender(5).");
     app.add_option("SCENE", o.scene, "The scene: a JSON file (texrender(5))")->required();
-    app.add_option("-o,--output", o.output, "Image to write: .png, .tif, .tiff or .exr")->required();
+    app.add_option("-o,--output", o.output, "Image to write: .png, .tif, .tiff or .exr; - for standard output")->required();
     app.add_option("--aov", o.aov,
                    "What to write: beauty (default), depth, normal, uv or miplevel (the level "
                    "Williams' selection chose)")
@@ -41,5 +42,9 @@ int main(int argc, char** argv) {
         ->group("Cube maps");
     add_common_options(app, o.common);
     return run_tool("texrender", app, argc, argv,
-                    [&] { run_texrender(o, Log("texrender", o.common.quiet, o.common.verbose)); });
+                    [&] {
+                        refuse_stdin_scene(o.scene);
+                        write_stdout_if_dash(o.output, o.common, "");
+                        run_texrender(o, Log("texrender", o.common.quiet, o.common.verbose));
+                    });
 }

@@ -1,6 +1,7 @@
 #include "texkit/atomic.h"
 
 #include "texkit/error.h"
+#include "texkit/pipes.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -90,6 +91,12 @@ void fsync_path(const std::string& path, bool directory) {
 AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
     if (final_.empty())
         throw UsageError("-o", "the output path is empty");
+    if (is_stdout(final_)) {
+        temp_ = temp_folder() + "/texkit-stdout-" + std::to_string(::getpid()) + "-" +
+                std::to_string(g_counter.fetch_add(1)) + "." + extension_of(final_);
+        slot_ = register_temp(temp_);
+        return;
+    }
     const std::string dir = dirname_of(final_);
     struct stat st;
     if (::stat(dir.c_str(), &st) != 0)
@@ -120,6 +127,11 @@ void AtomicFile::discard() {
 void AtomicFile::commit() {
     if (done_)
         throw Error(final_, "internal error: committed twice");
+    if (is_stdout(final_)) {
+        copy_to_stdout(temp_);
+        discard();
+        return;
+    }
     fsync_path(temp_, false);
     if (::rename(temp_.c_str(), final_.c_str()) != 0)
         throw Error(final_, std::string("cannot move the finished file into place: ") +
@@ -128,6 +140,15 @@ void AtomicFile::commit() {
     slot_ = -1;
     done_ = true;
     fsync_path(dirname_of(final_), true);
+}
+
+ScratchFile::ScratchFile(std::string path) : path_(std::move(path)) {
+    slot_ = register_temp(path_);
+}
+
+ScratchFile::~ScratchFile() {
+    ::unlink(path_.c_str());
+    unregister_temp(slot_);
 }
 
 void commit_all(const std::vector<AtomicFile*>& files) {
@@ -143,7 +164,7 @@ void install_signal_cleanup() {
     std::memset(&sa, 0, sizeof sa);
     sa.sa_handler = cleanup_handler;
     sigemptyset(&sa.sa_mask);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE})
         ::sigaction(sig, &sa, nullptr);
     // Some codecs call exit() on an error of their own (libjpeg's default);
     // their temporaries go too.

@@ -1,5 +1,7 @@
 #include "texkit/cli.h"
 
+#include "texkit/pipes.h"
+
 #include "texkit/atomic.h"
 #include "texkit/color.h"
 #include "texkit/error.h"
@@ -260,6 +262,11 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
     app.add_option("--depfile", o.depfile,
                    "Also write a Make dependency file listing what the run read")
         ->check([](const std::string& s) { return s.empty() ? std::string("must name a file") : std::string(); })
+        ->group("Common");
+    app.add_option("--format", o.format,
+                   "Format of -o - (standard output): png, tif, tiff, exr or tx (default: the "
+                   "input's, when the tool writes it)")
+        ->check(one_of(stream_format_words()))
         ->group("Common");
     app.add_option("--max-side", o.limits.max_side,
                    "Refuse inputs wider or taller than this many pixels")

@@ -1,6 +1,7 @@
 #include "texkit/files.h"
 
 #include "texkit/error.h"
+#include "texkit/pipes.h"
 
 #include <sys/stat.h>
 
@@ -40,6 +41,9 @@ bool holds_float(const std::string& path) {
 }
 
 void check_flat_format(const std::string& path) {
+    if (is_stdout(path) && !has_extension(path, {"png", "tif", "tiff", "exr"}))
+        throw UsageError("--format", "write images as png, tif, tiff or exr (formats that keep "
+                                     "the values and the metadata)");
     if (!has_extension(path, {"png", "tif", "tiff", "exr"}))
         throw UsageError(path, "write images as .png, .tif, .tiff or .exr (formats that keep "
                                "the values and the metadata)");

@@ -1,4 +1,5 @@
 #include "texkit/imageio.h"
+#include "texkit/pipes.h"
 #include "texkit/parallel.h"
 
 #include "texkit/pngread.h"
@@ -663,6 +664,8 @@ std::string texture_format_for(const std::string& path) {
         return "openexr";
     if (ext == "tif" || ext == "tiff" || ext == "tx")
         return "tiff";
+    if (is_stdout(path))
+        throw UsageError("--format", ext + " is not a texture format; use --format exr, tif or tx");
     throw UsageError(path, "cannot tell the texture format from the name; use .exr, .tif or .tx");
 }
 

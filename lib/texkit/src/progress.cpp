@@ -1,6 +1,7 @@
 #include "texkit/progress.h"
 
 #include "texkit/cli.h"
+#include "texkit/pipes.h"
 
 #include <unistd.h>
 
@@ -58,7 +59,7 @@ void write_stderr_line(const std::string& line) {
     Stderr& e = stderr_state();
     std::lock_guard<std::mutex> lock(e.mutex);
     e.clear_line();
-    std::fputs(line.c_str(), e.out);
+    std::fputs(name_streams(line).c_str(), e.out);
     std::fputc('\n', e.out);
     std::fflush(e.out);
 }

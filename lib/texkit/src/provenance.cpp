@@ -1,4 +1,6 @@
 #include "texkit/provenance.h"
+
+#include "texkit/pipes.h"
 #include "texkit/parallel.h"
 
 #include <fstream>
@@ -239,12 +241,17 @@ std::string depfile_text(const std::vector<std::string>& targets,
     for (size_t i = 0; i < targets.size(); ++i)
         s += (i ? " " : "") + make_escape(targets[i]);
     s += ":";
+    // Standard input is no file make can name (pipes.h).
+    std::vector<std::string> files;
     for (const auto& d : deps)
+        if (!is_spooled_stdin(d))
+            files.push_back(d);
+    for (const auto& d : files)
         s += " " + make_escape(d);
     s += "\n";
     // Empty rules for the dependencies, so a deleted input does not break
     // make; not for names with '%', which would make them pattern rules.
-    for (const auto& d : deps)
+    for (const auto& d : files)
         if (d.find('%') == std::string::npos)
             s += make_escape(d) + ":\n";
     return s;

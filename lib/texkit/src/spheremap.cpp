@@ -36,7 +36,7 @@ std::string SpheremapOptions::canonical() const {
 }
 
 void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layout) {
-    app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png")->required();
+    app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png; - for standard output")->required();
     app.add_option("--layout", layout, "What to write: sphere (default), latlong, cube")
         ->check(one_of(words_of(kEnvLayoutWords)))
         ->group("Mapping");

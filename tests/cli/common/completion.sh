@@ -44,7 +44,7 @@ for tool in $TEXKIT_TOOLS; do
   expect_completion "$tool" "" --threads 1
 done
 # Some by hand: a prefix, --option=value, a file, nothing after a number.
-expect_completion mipgen "--filter --fixnan" --f
+expect_completion mipgen "--filter --fixnan --format" --f
 expect_completion mipgen "periodic" in.png --wrap = per
 expect_completion mipgen "periodic" in.png --swrap per
 expect_completion bumpnormal "slopes" --kind sl

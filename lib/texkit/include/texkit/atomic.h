@@ -7,6 +7,9 @@
 // so do the SIGINT/SIGTERM handlers that install_signal_cleanup() sets up,
 // before the signal's default action ends the process.
 //
+// An output named stdout_name() (pipes.h) is standard output: its temporary
+// is in $TMPDIR, and commit() copies it to standard output and removes it.
+//
 // refuse_overwriting_inputs() compares device and inode, so an output that is
 // an input under another name (a hard or symbolic link) is refused too.
 #pragma once
@@ -37,10 +40,26 @@ private:
     bool done_ = false;
 };
 
+// A temporary that is never committed (standard input kept in a file,
+// pipes.h): removed by the destructor, at exit and on the signals that
+// install_signal_cleanup() handles. The caller creates the file.
+class ScratchFile {
+public:
+    explicit ScratchFile(std::string path);
+    ~ScratchFile();
+    ScratchFile(const ScratchFile&) = delete;
+    ScratchFile& operator=(const ScratchFile&) = delete;
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    int slot_ = -1;
+};
+
 // Commits several files together: call after every one of them is written.
 void commit_all(const std::vector<AtomicFile*>& files);
 
-// Installs SIGINT, SIGTERM and SIGHUP handlers that remove every uncommitted
+// Installs SIGINT, SIGTERM, SIGHUP and SIGPIPE handlers that remove every uncommitted
 // temporary, then re-raise the signal. Idempotent.
 void install_signal_cleanup();
 

@@ -38,6 +38,7 @@ struct CommonOptions {
     bool update = false;      // -u: skip when up to date
     std::string colorconfig;  // --colorconfig
     std::string depfile;      // --depfile
+    std::string format;       // --format: of -o - (standard output; pipes.h)
     Limits limits;
 };
 

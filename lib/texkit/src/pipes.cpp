@@ -1,0 +1,259 @@
+#include "texkit/pipes.h"
+
+#include "texkit/atomic.h"
+#include "texkit/cli.h"
+#include "texkit/error.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace texkit {
+
+namespace {
+
+constexpr const char* kStdoutPrefix = "<stdout>.";
+
+// The temporary holding standard input, for the whole run.
+struct Spool {
+    std::mutex mutex;
+    std::unique_ptr<ScratchFile> file;
+    bool taken = false;
+};
+
+Spool& spool() {
+    static Spool* s = new Spool;  // its file goes at exit (atomic.h's registry)
+    return *s;
+}
+
+bool starts_with(const std::string& s, const char* prefix) {
+    return s.compare(0, std::strlen(prefix), prefix) == 0;
+}
+
+std::string lower_extension(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return "";
+    std::string e = path.substr(dot + 1);
+    for (auto& c : e)
+        c = char(std::tolower((unsigned char)c));
+    return e;
+}
+
+// Reads up to n bytes (fewer only at the end of the stream).
+size_t read_fully(int fd, unsigned char* buf, size_t n, const char* subject) {
+    size_t got = 0;
+    while (got < n) {
+        const ssize_t r = ::read(fd, buf + got, n - got);
+        if (r == 0)
+            break;
+        if (r < 0) {
+            if (errno == EINTR)
+                continue;
+            throw Error(subject, std::string("cannot be read: ") + std::strerror(errno));
+        }
+        got += size_t(r);
+    }
+    return got;
+}
+
+void write_fully(int fd, const unsigned char* buf, size_t n, const std::string& subject,
+                 const char* doing) {
+    while (n > 0) {
+        const ssize_t w = ::write(fd, buf, n);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            if (errno == EPIPE)
+                throw Error(subject, "the reading end of the pipe closed before the output was "
+                                     "written");
+            throw Error(subject, std::string(doing) + std::strerror(errno));
+        }
+        buf += w;
+        n -= size_t(w);
+    }
+}
+
+}  // namespace
+
+const std::vector<std::string>& stream_format_words() {
+    static const std::vector<std::string> words = {"png", "tif", "tiff", "exr", "tx"};
+    return words;
+}
+
+bool is_stdout(const std::string& path) { return starts_with(path, kStdoutPrefix); }
+
+std::string stdout_name(const std::string& ext) { return kStdoutPrefix + ext; }
+
+std::string temp_folder() {
+    const char* t = std::getenv("TMPDIR");
+    struct stat st;
+    if (t && *t && ::stat(t, &st) == 0 && S_ISDIR(st.st_mode))
+        return t;
+    return "/tmp";
+}
+
+std::string format_by_magic(const unsigned char* b, size_t n) {
+    auto is = [&](const char* magic, size_t len, size_t at = 0) {
+        return n >= at + len && std::memcmp(b + at, magic, len) == 0;
+    };
+    if (is("\x89PNG\r\n\x1a\n", 8))
+        return "png";
+    if (is("\x76\x2f\x31\x01", 4))
+        return "exr";
+    if (is("II*\0", 4) || is("MM\0*", 4) || is("II+\0", 4) || is("MM\0+", 4))
+        return "tif";
+    if (is("\xff\xd8\xff", 3))
+        return "jpg";
+    if (is("#?RADIANCE", 10) || is("#?RGBE", 6))
+        return "hdr";
+    if ((is("PF", 2) || is("Pf", 2)) && n > 2 && std::isspace(b[2]))
+        return "pfm";
+    if (is("GIF87a", 6) || is("GIF89a", 6))
+        return "gif";
+    if (is("8BPS", 4))
+        return "psd";
+    if (is("DDS ", 4))
+        return "dds";
+    if (is("RIFF", 4) && is("WEBP", 4, 8))
+        return "webp";
+    if (n > 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6' && std::isspace(b[2]))
+        return "pnm";
+    if (is("BM", 2) && n >= 14)
+        return "bmp";
+    return "";
+}
+
+bool is_spooled_stdin(const std::string& path) {
+    Spool& s = spool();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    return s.file && s.file->path() == path;
+}
+
+void read_stdin_if_dash(std::string& input, const std::string& what) {
+    if (input != "-")
+        return;
+    Spool& s = spool();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (s.taken)
+        throw UsageError(what, "'-' (standard input) is named twice; a run reads it once");
+    s.taken = true;
+    if (::isatty(0) == 1)
+        throw UsageError(what, "'-' reads standard input, which is a terminal; pipe an image "
+                               "into it (... | TOOL - ...) or name a file");
+    unsigned char head[64];
+    const size_t n = read_fully(0, head, sizeof head, "standard input");
+    if (n == 0)
+        throw Error("standard input", "is empty (did the command before the pipe fail?)");
+    const std::string ext = format_by_magic(head, n);
+    if (ext.empty())
+        throw Error("standard input", "is not an image that its first bytes name (PNG, OpenEXR, "
+                                      "TIFF, JPEG, Radiance HDR, PFM, BMP, GIF, PNM, PSD, DDS, "
+                                      "WebP); name the file instead of piping it");
+    install_signal_cleanup();
+    const std::string path = temp_folder() + "/texkit-stdin-" + std::to_string(::getpid()) + "." + ext;
+    s.file = std::make_unique<ScratchFile>(path);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0)
+        throw Error("standard input", "cannot be kept in " + temp_folder() + ": " +
+                                          std::strerror(errno) + " (set TMPDIR to a folder "
+                                          "with room)");
+    try {
+        const char* doing = "cannot be kept in TMPDIR: ";
+        write_fully(fd, head, n, "standard input", doing);
+        std::vector<unsigned char> buf(size_t(1) << 20);
+        while (size_t got = read_fully(0, buf.data(), buf.size(), "standard input"))
+            write_fully(fd, buf.data(), got, "standard input", doing);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (::close(fd) != 0)
+        throw Error("standard input", std::string("cannot be kept in TMPDIR: ") + std::strerror(errno));
+    input = path;
+}
+
+void write_stdout_if_dash(std::string& output, const CommonOptions& common,
+                          const std::string& default_ext) {
+    if (output != "-") {
+        if (!common.format.empty())
+            throw UsageError("--format", "says the format of -o - (standard output); a file's "
+                                         "name says its own (drop --format)");
+        return;
+    }
+    if (::isatty(1) == 1)
+        throw UsageError("-o", "'-' writes standard output, which is a terminal; redirect it "
+                               "(> FILE, | TOOL) or name a file");
+    if (common.update)
+        throw UsageError("-u", "standard output has no time to compare with the inputs; drop "
+                               "-u or name an output file");
+    if (!common.depfile.empty())
+        throw UsageError("--depfile", "standard output is no file that make can name; name an "
+                                      "output file");
+    const std::string ext = common.format.empty() ? default_ext : common.format;
+    if (ext.empty())
+        throw UsageError("--format", "-o - needs the format to write: --format png, tif, exr "
+                                     "or tx");
+    output = stdout_name(ext);
+}
+
+std::string extension_of(const std::string& path) { return lower_extension(path); }
+
+std::string extension_among(const std::string& path, std::initializer_list<const char*> exts) {
+    const std::string e = lower_extension(path);
+    for (const char* x : exts)
+        if (e == x)
+            return e;
+    return "";
+}
+
+void refuse_stdin_scene(const std::string& path, const std::string& what) {
+    if (path == "-")
+        throw UsageError(what, "'-': a scene cannot come from standard input, since the paths "
+                               "in it are relative to its file; name the scene's file");
+}
+
+void copy_to_stdout(const std::string& temp) {
+    const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw Error("standard output", std::string("cannot read back what was written: ") +
+                                           std::strerror(errno));
+    std::vector<unsigned char> buf(size_t(1) << 20);
+    try {
+        while (size_t got = read_fully(fd, buf.data(), buf.size(), "standard output"))
+            write_fully(1, buf.data(), got, "standard output", "cannot be written: ");
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
+}
+
+std::string name_streams(const std::string& line) {
+    std::string r = line;
+    {
+        Spool& s = spool();
+        std::lock_guard<std::mutex> lock(s.mutex);
+        if (s.file)
+            for (size_t at; (at = r.find(s.file->path())) != std::string::npos;)
+                r.replace(at, s.file->path().size(), "standard input");
+    }
+    for (size_t at; (at = r.find(kStdoutPrefix)) != std::string::npos;) {
+        size_t end = at + std::strlen(kStdoutPrefix);
+        while (end < r.size() && std::isalnum((unsigned char)r[end]))
+            ++end;
+        r.replace(at, end - at, "standard output");
+    }
+    return r;
+}
+
+}  // namespace texkit
