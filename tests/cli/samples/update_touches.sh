@@ -64,4 +64,8 @@ done
 for d in a n sphere cube r rc bulb; do [ -s $d.d ] || fail "$d.d: -u did not write the depfile again"; done
 grep -q '^a.tx a_sheet.png a_0.png' a.d || { cat a.d; fail "a.d does not name every output of mipgen"; }
 make -q || fail "make -q after -u touched the outputs: not up to date"
-[ -z "$(make 2>&1 | grep -v 'Nothing to be done')" ] || fail "a third make ran something"
+# (A recipe that runs echoes its command, and every one has " -u "; make's
+# own notes, such as a clock-skew warning on a loaded machine, are not runs.)
+make >make3.txt 2>&1 || { cat make3.txt; fail "the third make failed"; }
+if grep -q -- ' -u ' make3.txt; then cat make3.txt; fail "a third make ran something"; fi
+grep -q 'Nothing to be done' make3.txt || { cat make3.txt; fail "the third make did not say it had nothing to do"; }
