@@ -91,6 +91,7 @@ void fsync_path(const std::string& path, bool directory) {
 AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
     if (final_.empty())
         throw UsageError("-o", "the output path is empty");
+    refuse_dash_output(final_);
     if (is_stdout(final_)) {
         temp_ = temp_folder() + "/texkit-stdout-" + std::to_string(::getpid()) + "-" +
                 std::to_string(g_counter.fetch_add(1)) + "." + extension_of(final_);

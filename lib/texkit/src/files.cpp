@@ -41,6 +41,7 @@ bool holds_float(const std::string& path) {
 }
 
 void check_flat_format(const std::string& path) {
+    refuse_dash_output(path);
     if (is_stdout(path) && !has_extension(path, {"png", "tif", "tiff", "exr"}))
         throw UsageError("--format", "write images as png, tif, tiff or exr (formats that keep "
                                      "the values and the metadata)");

@@ -182,6 +182,12 @@ void read_stdin_if_dash(std::string& input, const std::string& what) {
     input = path;
 }
 
+void refuse_dash_output(const std::string& path) {
+    if (path == "-")
+        throw UsageError("-", "only -o can write standard output; name a file for the other "
+                              "outputs");
+}
+
 void write_stdout_if_dash(std::string& output, const CommonOptions& common,
                           const std::string& default_ext) {
     if (output != "-") {

@@ -80,6 +80,8 @@ usage_says shadowbake "a scene cannot come from standard input" - --light sun -o
 usage_says mipgen "--format" in.png -o - --format jpg
 usage_says texrender "--format: write images as png" scene.json -o - --format tx
 usage_says mipgen "--format: png is not a texture format" in.png -o - --format png
+usage_says mipgen "only -o can write standard output" in.png -o x.tx --contact-sheet -
+expect_no_file x.tx -
 # Standard output or input that is a terminal (script(1) gives it one).
 if command -v script >/dev/null; then
   script -qec "mipgen $PWD/in.png -o -" /dev/null >tty.txt 2>&1 </dev/null || true

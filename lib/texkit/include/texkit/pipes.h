@@ -40,6 +40,10 @@ std::string stdout_name(const std::string& ext);
 // in one run is a UsageError.
 void read_stdin_if_dash(std::string& input, const std::string& what = "INPUT");
 
+// Throws UsageError for an output named "-" that is not -o's (-o - is
+// stdout_name() by the time any output is checked or opened).
+void refuse_dash_output(const std::string& path);
+
 // When output is "-": sets it to stdout_name() of --format, else of
 // default_ext (empty: --format is required). Throws UsageError when standard
 // output is a terminal, with -u or --depfile (standard output has no time
