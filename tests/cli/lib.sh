@@ -42,18 +42,38 @@ expect_no_temporaries() {
 # same_bytes A B
 same_bytes() { cmp -s "$1" "$2" || fail "'$1' and '$2' differ"; }
 
-# idiff_ok A B [idiff options]: OpenImageIO's idiff says they match.
+# idiff_ok A B [idiff options]: OpenImageIO's idiff says they match: exit 0,
+# so no pixel differs by more than -fail (idiff raises -warn to -fail).
+# -failpercent and -warnpercent are refused: with idiff 2.4 the pixels that
+# -failpercent lets pass are a warning (exit 1) unless -warn and -warnpercent
+# say the same, so a percentage there never allowed anything; a case says
+# what it allows with -fail (and -hardfail, -allowfailures).
 idiff_ok() {
   local a=$1 b=$2; shift 2
+  case " $* " in
+    *" -failpercent "* | *" -warnpercent "*) fail "idiff_ok: -failpercent and -warnpercent are inert with idiff 2.4; say what the case allows with -fail" ;;
+  esac
   idiff "$@" "$a" "$b" >idiff.txt 2>&1 || { cat idiff.txt; fail "idiff: '$a' and '$b' differ beyond the thresholds"; }
 }
 
+# updating_goldens: true when TEXKIT_UPDATE_GOLDENS=1 asks the golden tests
+# to rewrite their goldens in the source tree. Under CI (CI set, and not
+# "false" or "0") that would make every golden test pass: it is refused, and
+# the case fails.
+updating_goldens() {
+  [ "${TEXKIT_UPDATE_GOLDENS:-0}" = 1 ] || return 1
+  case "${CI:-}" in
+    "" | false | 0) return 0 ;;
+    *) fail "TEXKIT_UPDATE_GOLDENS=1 is refused under CI (CI=$CI): it would rewrite the goldens instead of testing them" ;;
+  esac
+}
+
 # Golden images: compare with tests/cli/golden/NAME, or (re)write the golden
-# when TEXKIT_UPDATE_GOLDENS=1.
+# when TEXKIT_UPDATE_GOLDENS=1 (never under CI: updating_goldens).
 golden_ok() {
   local file=$1 name=$2; shift 2
   local golden="$TEXKIT_SRC/tests/cli/golden/$name"
-  if [ "${TEXKIT_UPDATE_GOLDENS:-0}" = 1 ]; then
+  if updating_goldens; then
     mkdir -p "$(dirname "$golden")"
     cp "$file" "$golden"
     echo "updated golden $golden"
@@ -183,5 +203,35 @@ expect_usage_error() {
   grep -q "^$tool: error: " err.txt || { cat err.txt; fail "'$tool $*': no '$tool: error:'"; }
   # shellcheck disable=SC2086
   expect_no_file ${UNWANTED_OUTPUTS:-}
+  expect_no_temporaries
+}
+
+# wait_for_temporary PID [DIR]: waits until a texkit temporary exists in DIR
+# (default .) while PID runs; fails if PID ends, or 60 s pass, first (the
+# signal would then test nothing).
+wait_for_temporary() {
+  local pid=$1 dir=${2:-.} i
+  for ((i = 0; i < 6000; i++)); do
+    compgen -G "$dir/.*.tmp-*" >/dev/null && return 0
+    kill -0 "$pid" 2>/dev/null || fail "the run ended before a temporary appeared in $dir: no signal was tested"
+    sleep 0.01
+  done
+  fail "no temporary appeared in $dir within 60 s"
+}
+
+# interrupt_while_writing SIG CMD...: starts CMD, sends SIG once a temporary
+# of it exists, and checks that CMD ends with status 128 + SIG's number (the
+# default action, as the shell reports it) and leaves no temporary. (What it
+# leaves at its outputs is for the caller to check.)
+interrupt_while_writing() {
+  local sig=$1; shift
+  "$@" >/dev/null 2>signal_err.txt &
+  local pid=$!
+  wait_for_temporary "$pid"
+  kill -s "$sig" "$pid"
+  local rc=0
+  wait "$pid" || rc=$?
+  local want=$((128 + $(kill -l "$sig")))
+  [ "$rc" -eq "$want" ] || { cat signal_err.txt; fail "SIG$sig while writing: '$*' exited $rc, expected $want (128 + $(kill -l "$sig"))"; }
   expect_no_temporaries
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -67,4 +69,37 @@ TEST(Atomic, TwoNamesOfOneOutputAreRefused) {
     std::string dir = texkit_test::scratch("atomic_two_names");
     EXPECT_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/./a.tx"}, {}), UsageError);
     EXPECT_NO_THROW(refuse_overwriting_inputs({dir + "/a.tx", dir + "/b.tx"}, {}));
+}
+
+// The temporary exists, locked, from construction until the rename: a sweep
+// (or flock(1)) cannot take the lock while it is written, and can after.
+TEST(Atomic, TheTemporaryIsLockedWhileItIsWritten) {
+    std::string dir = texkit_test::scratch("atomic_lock");
+    std::string temp;
+    auto can_lock = [&] {
+        const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+        EXPECT_GE(fd, 0) << temp;
+        const bool ok = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+        ::close(fd);
+        return ok;
+    };
+    {
+        AtomicFile f(dir + "/out.tx");
+        temp = f.temp_path();
+        ASSERT_TRUE(fs::exists(temp)) << "the temporary is created at once";
+        std::ofstream(temp) << "data";  // a writer opens it again by name
+        EXPECT_FALSE(can_lock());
+        ::link(temp.c_str(), (dir + "/keep").c_str());
+        f.commit();
+    }
+    temp = dir + "/keep";
+    EXPECT_TRUE(can_lock()) << "the lock outlived the commit";
+}
+
+// Two files of one output never share a temporary name.
+TEST(Atomic, TemporariesOfOneOutputDiffer) {
+    std::string dir = texkit_test::scratch("atomic_names");
+    AtomicFile a(dir + "/out.tx"), b(dir + "/out.tx");
+    EXPECT_NE(a.temp_path(), b.temp_path());
+    EXPECT_TRUE(fs::exists(a.temp_path()) && fs::exists(b.temp_path()));
 }

@@ -96,7 +96,7 @@ template <typename Fn>
 void for_each_derivative(const Image& height, const SlopeOptions& opts, Fn fn) {
     std::vector<int> left, right;
     neighbour_columns(height, opts, left, right);
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, height.height, 0,
         [&](int64_t y0, int64_t y1) {
             for (int64_t y = y0; y < y1; ++y)

@@ -137,7 +137,7 @@ void MipCascade::push(size_t s, LevelRows&& input) {
     out.nchannels = st.nc;
     out.ys = ready;
     out.rows.resize(ready.size());
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         int64_t(0), int64_t(ready.size()), 0,
         [&](int64_t i0, int64_t i1) {
             std::vector<float> tmp;

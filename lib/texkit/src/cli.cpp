@@ -599,7 +599,8 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
         write_stderr_line(name + ": error: " + e.message());
         return 2;
     } catch (const Error& e) {
-        write_stderr_line(name + ": error: " + e.message());
+        const std::string why = write_failure_note();
+        write_stderr_line(name + ": error: " + e.message() + (why.empty() ? "" : " (" + why + ")"));
         return 1;
     } catch (const std::bad_alloc&) {
         write_stderr_line(name + ": error: out of memory (ask for a smaller output, or check the "

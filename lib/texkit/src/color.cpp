@@ -204,7 +204,7 @@ void ColorConfig::convert(Image& img, const std::string& from, const std::string
     const int nc = img.nchannels;
     const int a = unpremult ? img.alpha_channel : -1;
     const int w = img.width;
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, img.height, 0,
         [&](int64_t y0, int64_t y1) {
             std::vector<float> rgb;

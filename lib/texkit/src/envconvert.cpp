@@ -218,7 +218,7 @@ void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions&
     const int ne = env.nchannels();
     const TexelDirections dirs(o, w, h);
     std::mutex progress_mutex;  // o.progress is called one call at a time
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         ybegin, yend, 16,
         [&](int64_t y0, int64_t y1) {
             std::vector<float> v(static_cast<size_t>(ne));

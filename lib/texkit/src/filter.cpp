@@ -194,7 +194,7 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
         }
     };
     if (!src.frees_rows()) {
-        OIIO::parallel_for_chunked(0, h, 0, rows, parallel_options(threads));
+        texkit::parallel_for_chunked(0, h, 0, rows, parallel_options(threads));
         return out;
     }
     // A source that frees rows is read in bands, top to bottom, telling it
@@ -208,7 +208,7 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
     const int band = 64;
     for (int y0 = 0; y0 < h; y0 += band) {
         const int y1 = std::min(h, y0 + band);
-        OIIO::parallel_for_chunked(y0, y1, 0, rows, parallel_options(threads));
+        texkit::parallel_for_chunked(y0, y1, 0, rows, parallel_options(threads));
         src.done_before(need[size_t(y1)], RowSource::kFilter);
     }
     return out;

@@ -515,7 +515,7 @@ Image SourceCodes::to_image(int threads) const {
     Image img(width_, height_, nchannels_);
     img.channelnames = names_;
     img.alpha_channel = alpha_;
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, height_, 0,
         [&](int64_t y0, int64_t y1) {
             std::vector<float> scratch;
@@ -703,7 +703,7 @@ public:
             if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
                           codes_.data()))
                 return codes_.data();
-            OIIO::parallel_for_chunked(
+            texkit::parallel_for_chunked(
                 y0, y1, 0,
                 [&](int64_t b0, int64_t b1) {
                     std::vector<float> scratch;

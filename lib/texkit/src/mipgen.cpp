@@ -596,7 +596,7 @@ void pump_bands(SourceCodes& src, CascadeTiffWriter& writer, MipCascade& cascade
         writer.put_level0(y0, y1, src);
         for (int c0 = y0; c0 < y1; c0 += kChunk) {
             const int c1 = std::min(y1, c0 + kChunk);
-            OIIO::parallel_for(
+            texkit::parallel_for(
                 int64_t(c0), int64_t(c1),
                 [&](int64_t y) {
                     std::vector<float> scratch;

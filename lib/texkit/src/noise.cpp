@@ -486,7 +486,7 @@ Image make_height_field(const ProceduralSpec& spec, int width, int height, int t
     img.channelnames = {"Y"};
     std::mutex mutex;
     int rows = 0;
-    OIIO::parallel_for(
+    texkit::parallel_for(
         int64_t(0), int64_t(height),
         [&](int64_t y) {
             float* row = img.row(int(y));

@@ -1,8 +1,8 @@
 #include "texkit/pngwrite.h"
 
 #include "texkit/error.h"
+#include "texkit/parallel.h"
 
-#include <OpenImageIO/parallel.h>
 #include <OpenImageIO/strutil.h>
 
 #include <zlib.h>
@@ -451,7 +451,7 @@ void PngWriter::Impl::compress(int nbands) {
     std::vector<Band> bands(static_cast<size_t>(nbands));
     std::vector<std::string> errors(static_cast<size_t>(nbands));  // no exception crosses the pool
     const int y_start = band_y;
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, nbands, 1,
         [&](int64_t b0, int64_t b1) {
             for (int64_t i = b0; i < b1; ++i) {

@@ -49,7 +49,7 @@ std::string hash_bytes(const void* data, size_t total, const std::string& layout
     const size_t chunk = size_t(4) << 20;
     const size_t nchunks = (total + chunk - 1) / chunk;
     std::vector<uint64_t> parts(nchunks + 1);
-    OIIO::parallel_for(int64_t(0), int64_t(nchunks), [&](int64_t i) {
+    texkit::parallel_for(int64_t(0), int64_t(nchunks), [&](int64_t i) {
         size_t begin = size_t(i) * chunk;
         size_t len = std::min(chunk, total - begin);
         parts[size_t(i)] = OIIO::farmhash::Fingerprint64(bytes + begin, len);

@@ -61,7 +61,7 @@ TriangleSetup setup_triangle(const ScreenVertex& p0, const ScreenVertex& p1,
 }
 
 void for_each_band(const Bins& bins, int threads, const std::function<void(int band)>& draw) {
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, bins.count(), 1,
         [&](int64_t b0, int64_t b1) {
             for (int64_t b = b0; b < b1; ++b)

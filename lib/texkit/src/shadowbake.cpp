@@ -350,7 +350,7 @@ ShadowTexture bake_shadow_texture(const Scene& scene, const std::vector<size_t>&
     out.visibility.alpha_channel = -1;
     std::atomic<int> rows{0};
     std::mutex progress_mutex;
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, h, 16,
         [&](int64_t y0, int64_t y1) {
             for (int64_t y = y0; y < y1; ++y) {

@@ -258,7 +258,7 @@ TiledTiffWriter::Tiles TiledTiffWriter::compress_band(const OIIO::ImageSpec& spe
     const auto* band = static_cast<const unsigned char*>(pixels);
     const bool zip = is_zip(spec.get_string_attribute("compression", "none"));
     Tiles tiles(size_t(ntx) * size_t(nty));
-    OIIO::parallel_for(
+    texkit::parallel_for(
         int64_t(0), int64_t(tiles.size()),
         [&](int64_t i) {
             const int tx = int(i % ntx) * tw, ty = y0 + int(i / ntx) * th;

@@ -45,7 +45,7 @@ idiff_ok cube_mid.exr ll_mid.exr -fail 0.01
 cubemap2sphere cube.exr -o back_ll.exr --layout latlong --size 128 -d float
 oiiotool back_ll.exr --cut 256x96+0+16 -o back_mid.exr
 oiiotool ll.exr --cut 256x96+0+16 -o orig_mid.exr
-idiff_ok back_mid.exr orig_mid.exr -fail 0.01 -failpercent 1
+idiff_ok back_mid.exr orig_mid.exr -fail 0.01
 # Provenance names the tool; -u skips; same bytes whatever --threads is.
 iinfo -v from_faces.exr | grep -q 'texkit:tool: "cubemap2sphere"' || fail "no texkit:tool"
 cubemap2sphere 'face_%.exr' -o t1.exr --threads 1
@@ -66,7 +66,7 @@ exrenvmap -l -w 64 'out_%.exr' exr_from_faces.exr >/dev/null 2>&1 || fail "exren
 cubemap2sphere cube.exr -o our_ll32.exr --layout latlong --size 32 -d float
 oiiotool exr_from_faces.exr --cut 64x24+0+4 -o a_mid.exr
 oiiotool our_ll32.exr --cut 64x24+0+4 -o b_mid.exr
-idiff_ok a_mid.exr b_mid.exr -fail 0.03 -failpercent 2
+idiff_ok a_mid.exr b_mid.exr -fail 0.03
 # A pattern with another layout is a usage error.
 expect_exit 2 cubemap2sphere cube.exr -o 'x_%.exr'
 expect_no_file 'x_%.exr' 'x_+X.exr'

@@ -23,7 +23,7 @@ same_whatever_threads() {
     same_bytes "$name.png" "$name.t$t.png"
   done
   "$@" -o "$name.tif" --compression none
-  idiff_ok "$name.tif" "$name.png" -fail 0 -failpercent 0
+  idiff_ok "$name.tif" "$name.png" -fail 0
 }
 
 # Heights (grey), 8 and 16 bits; many bands (300x200) and one band.
@@ -49,14 +49,14 @@ png_ok sph.png
 pngcheck -v sph.png | grep -q "32-bit RGB+alpha" || fail "sph.png is not RGBA"
 # OpenImageIO's own PNG of the same (unassociated) codes reads the same.
 oiiotool --nosoftwareattrib --iconfig oiio:UnassociatedAlpha 1 sph.png -o sph_oiio.png
-idiff_ok sph_oiio.png sph.png -fail 0 -failpercent 0
+idiff_ok sph_oiio.png sph.png -fail 0
 
 # Size: a 1024^2 normal map of fBm heights (a photo-like texture) against
 # OpenImageIO's PNG of the same pixels, at the same zlib level (6).
 bumpnormal $fbm --size 1024x1024 --kind normal -d uint8 -o big.png
 bumpnormal $fbm --size 1024x1024 --kind normal -d uint8 -o big.tif --compression none
 oiiotool --nosoftwareattrib big.tif -o big_oiio.png
-idiff_ok big_oiio.png big.png -fail 0 -failpercent 0
+idiff_ok big_oiio.png big.png -fail 0
 ours=$(stat -c %s big.png) theirs=$(stat -c %s big_oiio.png)
 echo "size: ours $ours bytes, OpenImageIO's $theirs bytes"
 awk -v a="$ours" -v b="$theirs" 'BEGIN {exit !(a <= 1.02 * b)}' ||

@@ -59,5 +59,5 @@ psnr_at_least seam_live.exr seam_baked.exr 35
 # it is off by more than a shadow edge's worth elsewhere.
 oiiotool seam_live.exr --cut 6x160+97+20 -o live_col.exr
 oiiotool seam_baked.exr --cut 6x160+97+20 -o baked_col.exr
-idiff -fail 0.05 -failpercent 0 live_col.exr baked_col.exr >idiff.txt 2>&1 ||
+idiff -fail 0.05 live_col.exr baked_col.exr >idiff.txt 2>&1 ||
   { cat idiff.txt; fail "the seam column of the baked ball differs from the live one by more than 0.05"; }

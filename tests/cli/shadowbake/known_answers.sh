@@ -53,7 +53,7 @@ for f in +X -X +Y -Y +Z -Z; do [ -f "bulb_$f.exr" ] || fail "no bulb_$f.exr"; do
 i=0
 for f in +X -X +Y -Y +Z -Z; do
   oiiotool bulb.exr --subimage $i -o sub.exr
-  idiff -fail 0 -failpercent 0 sub.exr "bulb_$f.exr" >/dev/null || fail "subimage $i differs from bulb_$f.exr"
+  idiff -fail 0 sub.exr "bulb_$f.exr" >/dev/null || fail "subimage $i differs from bulb_$f.exr"
   i=$((i + 1))
 done
 # ... and inside the closed box nothing is shadowed: its walls' shadow

@@ -33,8 +33,8 @@ exrenvmap -c -w 32 env_ll.exr exr_cube.exr >/dev/null 2>&1
 spheremap exr_cube.exr -o our_ll.exr --layout latlong --size 64 -d float
 # Away from the poles (where lat-long rows are a point) they agree.
 for f in env_ll exr_ll our_ll; do oiiotool $f.exr --cut 128x48+0+8 -o ${f}_mid.exr; done
-idiff_ok exr_ll_mid.exr env_ll_mid.exr -fail 0.05 -failpercent 1
-idiff_ok our_ll_mid.exr env_ll_mid.exr -fail 0.05 -failpercent 1
+idiff_ok exr_ll_mid.exr env_ll_mid.exr -fail 0.05
+idiff_ok our_ll_mid.exr env_ll_mid.exr -fail 0.05
 # Same bytes whatever --threads is.
 spheremap env_ll.exr -o t1.exr --threads 1
 spheremap env_ll.exr -o t2.exr --threads 2

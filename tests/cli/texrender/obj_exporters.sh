@@ -100,11 +100,11 @@ run_case() {
       golden)
         golden="$corpus/$case/${line#golden: }"
         oiiotool out.exr $(colour_only out.exr) -o out_rgb.exr  # (the colour; the alpha is alpha.sh's)
-        if [ "${TEXKIT_UPDATE_GOLDENS:-0}" = 1 ]; then
+        if updating_goldens; then
           oiiotool out_rgb.exr -d uint8 -o "$golden"
           echo "updated golden $golden"
         else  # (within half an 8-bit code of the golden's values)
-          idiff_ok out_rgb.exr "$golden" -fail 0.004 -failpercent 0.5
+          idiff_ok out_rgb.exr "$golden" -fail 0.004
         fi ;;
     esac
   done <case.txt

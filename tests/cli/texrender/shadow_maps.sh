@@ -49,7 +49,7 @@ echo "six walls: shadowed at their centres, lit at their corners"
 shadowbake room.json --light bulb -o 'bulb_%.exr' --size 256
 sed 's/"shadow": "bulb.exr"/"shadow": "bulb_%.exr"/' "view+x.json" >pattern.json
 texrender pattern.json -o wall_pattern.exr -d float
-idiff -fail 0 -failpercent 0 "wall+x.exr" wall_pattern.exr >/dev/null || fail "six % files shadow differently from six subimages"
+idiff -fail 0 "wall+x.exr" wall_pattern.exr >/dev/null || fail "six % files shadow differently from six subimages"
 # A depth map is a light's shadow, not a material's shadow texture.
 sed 's/"objects": \[{"type": "plane", "scale": \[4, 1, 4\], "translate": \[0, -2, 0\]}/"objects": [{"type": "plane", "scale": [4, 1, 4], "translate": [0, -2, 0], "material": {"shadow_texture": "bulb.exr", "shadow_light": "bulb"}}/' "view+x.json" >wrong.json
 grep -q shadow_texture wrong.json || fail "sed did not add the shadow texture"
@@ -75,7 +75,7 @@ texrender open.json -o open.exr -d float
 # x < -2.1 (columns 0..37) is before the box: not in any shadow.
 oiiotool lit.exr --cut 36x160+0+0 -o lit_part.exr
 oiiotool open.exr --cut 36x160+0+0 -o open_part.exr
-idiff -fail 0 -failpercent 0 lit_part.exr open_part.exr >idiff.txt 2>&1 || { cat idiff.txt; fail "shadow acne on the lit floor"; }
+idiff -fail 0 lit_part.exr open_part.exr >idiff.txt 2>&1 || { cat idiff.txt; fail "shadow acne on the lit floor"; }
 # The box (x in [-2, -1]) casts a shadow 1 / tan(20) = 2.75 long: from
 # x = -1 to 1.75. One pixel (0.05) past the box's foot is in it.
 v=$(value lit.exr 101 80)

@@ -1,11 +1,17 @@
 // Atomic output: an asset appears at its final path whole, or not at all.
 //
-// AtomicFile picks a temporary name in the output's folder
-// (".NAME.tmp-PID-N"), the caller writes there, and commit() fsyncs the file,
-// renames it into place and fsyncs the folder. Until commit() the temporary is
-// registered for removal: the destructor removes it (errors, exceptions), and
-// so do the SIGINT/SIGTERM handlers that install_signal_cleanup() sets up,
-// before the signal's default action ends the process.
+// AtomicFile creates a temporary in the output's folder (".NAME.tmp-PID-N",
+// O_EXCL) and holds an flock on it, the caller writes there (by name), and
+// commit() fsyncs the file, renames it into place, fsyncs the folder and lets
+// the lock go. Until commit() the temporary is registered for removal: the
+// destructor removes it (errors, exceptions), and so do the SIGINT/SIGTERM
+// handlers that install_signal_cleanup() sets up, before the signal's default
+// action ends the process (exit status 128 + N).
+//
+// A SIGKILL leaves the temporary behind. The next AtomicFile for the same
+// output sweeps such stale temporaries away: a ".NAME.tmp-PID-N" whose PID is
+// no live process and whose lock no one holds (so a live writer's file, or
+// one whose PID was reused, is never removed).
 //
 // An output named stdout_name() (pipes.h) is standard output: its temporary
 // is in $TMPDIR, and commit() copies it to standard output and removes it.
@@ -37,7 +43,10 @@ private:
     std::string final_;
     std::string temp_;
     int slot_ = -1;
+    int fd_ = -1;  // holds the temporary's lock until it is renamed or removed
     bool done_ = false;
+
+    void release();
 };
 
 // A temporary that is never committed (standard input kept in a file,
@@ -56,11 +65,18 @@ private:
     int slot_ = -1;
 };
 
+// When an AtomicFile was discarded by an exception and its temporary had
+// reached the file size limit (ulimit -f) or filled its disk, says so
+// ("the disk is full ..."); else "". run_tool adds it to the error line,
+// since a codec's own message rarely says why its write failed.
+std::string write_failure_note();
+
 // Commits several files together: call after every one of them is written.
 void commit_all(const std::vector<AtomicFile*>& files);
 
 // Installs SIGINT, SIGTERM, SIGHUP and SIGPIPE handlers that remove every uncommitted
-// temporary, then re-raise the signal. Idempotent.
+// temporary, then re-raise the signal, and ignores SIGXFSZ (a write past
+// `ulimit -f` then fails with EFBIG and is reported). Idempotent.
 void install_signal_cleanup();
 
 // Throws Error(output, "is also an input ...") when output is the same file
