@@ -17,3 +17,11 @@ endforeach()
 if(TEST cli.samples.build)
   set_tests_properties(cli.samples.build PROPERTIES PROCESSORS 2 TIMEOUT 900)
 endif()
+# The fault cases run a tool a hundred times or more (concurrent writers,
+# kills at random moments): two processors, and time for a loaded machine,
+# where starting a tool alone can take seconds.
+foreach(case concurrent_writers sigkill_random)
+  if(TEST cli.faults.${case})
+    set_tests_properties(cli.faults.${case} PROPERTIES PROCESSORS 2 TIMEOUT 900)
+  endif()
+endforeach()

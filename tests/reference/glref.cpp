@@ -1,7 +1,9 @@
 // The OpenGL side of texrender's reference comparisons (issue 5): renders a
 // texrender scene with the fixed-function pipeline of Mesa's llvmpipe,
 // through OSMesa, and writes a linear float image.
-//   texkit_glref SCENE.json OUTPUT.exr
+//   texkit_glref SCENE.json OUTPUT.exr [LATLONG.exr]
+// (LATLONG: the lat-long that the scene's cube maps were made from, to fill
+// GL's cube faces from; see upload_environment.)
 // It shares only the scene reader and the object meshes (texkit/render.h:
 // make_mesh, view_matrix, projection_matrix) with texrender; transforms,
 // clipping, rasterisation, lighting, level selection, filtering and texture
@@ -41,6 +43,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <OpenEXR/ImfEnvmap.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -115,16 +118,83 @@ GLuint upload_texture(const std::string& path, const ColorConfig& config) {
     return id;
 }
 
-// An environment for GL: a sphere map as a 2D texture with box levels (for
-// GL_SPHERE_MAP), or a cube or lat-long map resampled onto GL's six cube
-// faces (GL's face orientations, spec table 3.21) for GL_REFLECTION_MAP.
-GLuint upload_environment(const std::string& path, const ColorConfig& config, bool& sphere) {
-    ReadOptions ro;
-    EnvironmentInput in = read_environment(path, "", false, config, ro);
-    Image rgb(in.image.width, in.image.height, 3);
+// The environment's colour at a direction, without texkit's EnvironmentMap
+// (the code under test): OpenEXR's own direction-to-pixel mappings
+// (ImfEnvmap.h: LatLongMap, CubeMap), then a plain bilinear lookup between
+// the four pixels around that position, clamped to the image (lat-long) or
+// to the face (cube).
+class PlainEnvironment {
+public:
+    PlainEnvironment(const Image& rgb, EnvLayout layout) : img_(rgb), layout_(layout) {}
+
+    void lookup(const Imath::V3f& dir, float* rgb) const {
+        if (layout_ == EnvLayout::LatLong) {
+            const Imath::Box2i dw({0, 0}, {img_.width - 1, img_.height - 1});
+            bilinear(Imf::LatLongMap::pixelPosition(dw, dir), dw, rgb);
+            return;
+        }
+        const int n = img_.width;
+        const Imath::Box2i dw({0, 0}, {n - 1, 6 * n - 1});
+        Imf::CubeMapFace face;
+        Imath::V2f pos;
+        Imf::CubeMap::faceAndPixelPosition(dir, dw, face, pos);
+        const Imath::V2f lo = Imf::CubeMap::pixelPosition(face, dw, {0, 0});
+        const Imath::V2f hi = Imf::CubeMap::pixelPosition(face, dw, {float(n - 1), float(n - 1)});
+        const Imath::Box2i fw({int(std::min(lo.x, hi.x)), int(std::min(lo.y, hi.y))},
+                              {int(std::max(lo.x, hi.x)), int(std::max(lo.y, hi.y))});
+        bilinear(Imf::CubeMap::pixelPosition(face, dw, pos), fw, rgb);
+    }
+
+private:
+    // Pixel centres at whole numbers (OpenEXR's pixel positions), rows from
+    // the top (file order, as Image keeps them).
+    void bilinear(const Imath::V2f& p, const Imath::Box2i& box, float* rgb) const {
+        const float x = std::clamp(p.x, float(box.min.x), float(box.max.x));
+        const float y = std::clamp(p.y, float(box.min.y), float(box.max.y));
+        const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+        const int x1 = std::min(x0 + 1, box.max.x), y1 = std::min(y0 + 1, box.max.y);
+        const float fx = x - float(x0), fy = y - float(y0);
+        for (int c = 0; c < 3; ++c)
+            rgb[c] = (1 - fy) * ((1 - fx) * img_.at(x0, y0)[c] + fx * img_.at(x1, y0)[c]) +
+                     fy * ((1 - fx) * img_.at(x0, y1)[c] + fx * img_.at(x1, y1)[c]);
+    }
+
+    const Image& img_;
+    EnvLayout layout_;
+};
+
+// The direction of texel (i, j) of GL's cube face f (n x n texels, j along
+// t): the OpenGL specification's cube-map face table (2.1, table 3.21) read
+// backwards. A face's major axis picks it, and
+//   +X: sc = -rz, tc = -ry     -X: sc = +rz, tc = -ry
+//   +Y: sc = +rx, tc = +rz     -Y: sc = +rx, tc = -rz
+//   +Z: sc = +rx, tc = -ry     -Z: sc = -rx, tc = -ry
+// with s = (sc/|ma| + 1)/2 and t = (tc/|ma| + 1)/2.
+Imath::V3f gl_face_direction(int f, int i, int j, int n) {
+    const float sc = 2 * (float(i) + 0.5f) / float(n) - 1, tc = 2 * (float(j) + 0.5f) / float(n) - 1;
+    const Imath::V3f dirs[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+    return dirs[f];
+}
+
+Image rgb_of(const Image& in) {
+    Image rgb(in.width, in.height, 3);
     for (size_t i = 0; i < rgb.npixels(); ++i)
         for (size_t k = 0; k < 3; ++k)
-            rgb.pixels[3 * i + k] = in.image.pixels[size_t(in.image.nchannels) * i + (in.image.nchannels >= 3 ? k : 0)];
+            rgb.pixels[3 * i + k] = in.pixels[size_t(in.nchannels) * i + (in.nchannels >= 3 ? k : 0)];
+    return rgb;
+}
+
+// An environment for GL: a sphere map as a 2D texture with box levels (for
+// GL_SPHERE_MAP), or GL's six cube faces for GL_REFLECTION_MAP, filled from
+// a lat-long or cube map by PlainEnvironment. latlong, when not empty, is
+// the lat-long that the scene's cube map was made from: the faces are filled
+// from it, so that the comparison also checks the conversion.
+GLuint upload_environment(const std::string& path, const std::string& latlong, const ColorConfig& config,
+                          bool& sphere) {
+    ReadOptions ro;
+    EnvironmentInput in = read_environment(path, "", false, config, ro);
+    Image rgb = rgb_of(in.image);
     GLuint id = 0;
     glGenTextures(1, &id);
     auto bytes = [](const Image& l, bool flip) {
@@ -154,18 +224,18 @@ GLuint upload_environment(const std::string& path, const ColorConfig& config, bo
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         return id;
     }
-    const EnvironmentMap env(rgb, in.layout);
     const int n = in.layout == EnvLayout::Cube ? in.image.width : in.image.height / 2;
+    if (!latlong.empty()) {
+        in = read_environment(latlong, "latlong", false, config, ro);
+        rgb = rgb_of(in.image);
+    }
+    const PlainEnvironment env(rgb, in.layout);
     glBindTexture(GL_TEXTURE_CUBE_MAP, id);
     for (int f = 0; f < 6; ++f) {
         Image face(n, n, 3);
         for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-                const double sc = 2 * (i + 0.5) / n - 1, tc = 2 * (j + 0.5) / n - 1;
-                const Imath::V3d dirs[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
-                                            {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
-                env.lookup(dirs[f], 1e-6, face.at(i, j));  // row j is GL's t
-            }
+            for (int i = 0; i < n; ++i)
+                env.lookup(gl_face_direction(f, i, j, n), face.at(i, j));  // row j is GL's t
         const auto b = bytes(face, false);
         glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGB8, n, n, 0, GL_RGB,
                      GL_UNSIGNED_BYTE, b.data());
@@ -383,7 +453,7 @@ void draw_mesh(const Mesh& mesh, const SceneObject& o, const GlShadow* shadow, c
 // The GL state of one object: its transform, material, texture and
 // environment.
 void object_state(const SceneObject& o, bool lit, const Imath::M44d& view, std::map<std::string, GLuint>& textures,
-                  const ColorConfig& config) {
+                  const ColorConfig& config, const std::string& latlong) {
     const SceneMaterial& m = o.material;
     glMatrixMode(GL_TEXTURE);
     glLoadIdentity();  // (a cube map's rotation is the object's own)
@@ -421,7 +491,7 @@ void object_state(const SceneObject& o, bool lit, const Imath::M44d& view, std::
     if (!m.environment.empty()) {
         // A mirror (reflectivity 1 only: the comparisons use no mix).
         bool sphere = false;
-        const GLuint id = upload_environment(m.environment, config, sphere);
+        const GLuint id = upload_environment(m.environment, latlong, config, sphere);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
         if (sphere) {
             glEnable(GL_TEXTURE_2D);
@@ -451,10 +521,11 @@ void object_state(const SceneObject& o, bool lit, const Imath::M44d& view, std::
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: texkit_glref SCENE.json OUTPUT.exr\n");
+    if (argc != 3 && argc != 4) {
+        std::fprintf(stderr, "usage: texkit_glref SCENE.json OUTPUT.exr [LATLONG.exr]\n");
         return 2;
     }
+    const std::string latlong = argc == 4 ? argv[3] : "";
     try {
         const Scene sc = load_scene(argv[1]);
         const int w = sc.image.width, h = sc.image.height;
@@ -532,7 +603,7 @@ int main(int argc, char** argv) {
         std::map<std::string, GLuint> textures;
         // Pass 0: ambient and the unshadowed lights.
         for (size_t k = 0; k < sc.objects.size(); ++k) {
-            object_state(sc.objects[k], lit, view, textures, config);
+            object_state(sc.objects[k], lit, view, textures, config, latlong);
             draw_mesh(meshes[k], sc.objects[k], nullptr, nullptr);
         }
         // A pass per shadowed light, added onto the same surfaces.
@@ -562,7 +633,7 @@ int main(int argc, char** argv) {
                 if (!m.texture.empty() && m.mode != TextureMode::Modulate)
                     throw Error(sc.path, "objects[" + std::to_string(k) +
                                              "]: glref adds shadowed lights only to modulate textures");
-                object_state(sc.objects[k], lit, view, textures, config);
+                object_state(sc.objects[k], lit, view, textures, config, latlong);
                 draw_mesh(meshes[k], sc.objects[k], shadow_of[i], &sc.lights[i]);
             }
             glActiveTexture(GL_TEXTURE1);

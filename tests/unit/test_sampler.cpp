@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace texkit;
 
@@ -159,23 +161,51 @@ TEST(Sampler, NonFiniteCoordinatesAreSafe) {
 }
 
 // Non-finite coordinates and footprints (q = 0 in a renderer, a broken OBJ)
-// give some value, never a crash: NaN levels fall back to level 0.
+// give some value, never a crash: a value of the texture (a constant texture
+// gives its constant under every wrap mode that has texels everywhere, and
+// black or part of it under black), never NaN; NaN levels fall back to
+// level 0, other bad footprints stay inside the pyramid.
 TEST(Sampler, NonFiniteInputsAreSafe) {
+    const float c[3] = {0.25f, 0.5f, 0.75f};
     texkit::Image img(16, 16, 3);
+    for (size_t i = 0; i < img.npixels(); ++i)
+        std::copy(c, c + 3, img.pixels.begin() + std::ptrdiff_t(3 * i));
     texkit::MipOptions mo;
     const texkit::Pyramid pyr = texkit::build_pyramid(img, mo);
-    const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                         -std::numeric_limits<float>::infinity(), 1e30f, -1e30f};
-    float out[3];
-    for (const auto mode : {texkit::SampleMode::Nearest, texkit::SampleMode::Bilinear,
-                            texkit::SampleMode::Trilinear, texkit::SampleMode::Anisotropic})
-        for (const float v : bad) {
-            texkit::SampleOptions o;
-            o.mode = mode;
-            texkit::Footprint fp{v, v, v, v};
-            texkit::sample(pyr, v, 0.5f, fp, o, out);
-            texkit::sample(pyr, 0.5f, v, texkit::Footprint{}, o, out);
-            texkit::sample(pyr, 0.5f, 0.5f, fp, o, out);
-        }
-    SUCCEED();
+    const float last = float(pyr.size() - 1);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float bad[] = {nan, inf, -inf, 1e30f, -1e30f};
+    for (const auto wrap : {texkit::Wrap::Clamp, texkit::Wrap::Periodic, texkit::Wrap::Mirror, texkit::Wrap::Black})
+        for (const auto mode : {texkit::SampleMode::Nearest, texkit::SampleMode::Bilinear,
+                                texkit::SampleMode::Trilinear, texkit::SampleMode::Anisotropic})
+            for (const float v : bad) {
+                texkit::SampleOptions o;
+                o.mode = mode;
+                o.wrap = {wrap, wrap};
+                const texkit::Footprint fp{v, v, v, v};
+                const struct {
+                    float s, t;
+                    texkit::Footprint fp;
+                } cases[] = {{v, 0.5f, fp}, {0.5f, v, texkit::Footprint{}}, {0.5f, 0.5f, fp}};
+                for (const auto& k : cases) {
+                    float out[3] = {-1, -1, -1};
+                    const float lod = texkit::sample(pyr, k.s, k.t, k.fp, o, out);
+                    SCOPED_TRACE(::testing::Message() << "wrap " << int(wrap) << " mode " << int(mode) << " v " << v
+                                                      << " at (" << k.s << ", " << k.t << ")");
+                    EXPECT_GE(lod, 0.0f);
+                    EXPECT_LE(lod, last);
+                    if (std::isnan(v) && std::isnan(k.fp.dsdx)) {
+                        EXPECT_EQ(lod, 0.0f) << "a NaN footprint must fall back to level 0";
+                    }
+                    for (int ch = 0; ch < 3; ++ch) {
+                        ASSERT_TRUE(std::isfinite(out[ch])) << "channel " << ch;
+                        if (wrap == texkit::Wrap::Black) {
+                            EXPECT_GE(out[ch], 0.0f);
+                            EXPECT_LE(out[ch], c[ch] + 1e-6f);
+                        } else {
+                            EXPECT_NEAR(out[ch], c[ch], 1e-6f) << "channel " << ch;
+                        }
+                    }
+                }
+            }
 }

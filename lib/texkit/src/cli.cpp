@@ -20,6 +20,7 @@
 #include <iostream>
 #include <new>
 #include <sstream>
+#include <system_error>
 
 namespace texkit {
 
@@ -605,6 +606,13 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
     } catch (const std::bad_alloc&) {
         write_stderr_line(name + ": error: out of memory (ask for a smaller output, or check the "
                                  "input's size)");
+        return 1;
+    } catch (const std::system_error& e) {  // a thread that cannot start: memory, or ulimit -u
+        const bool resources = e.code() == std::errc::resource_unavailable_try_again;
+        write_stderr_line(name + ": error: " +
+                          (resources ? std::string("out of memory or threads (cannot start a thread: ") +
+                                           e.what() + ")"
+                                     : std::string(e.what())));
         return 1;
     } catch (const std::exception& e) {
         write_stderr_line(name + ": error: " + e.what());

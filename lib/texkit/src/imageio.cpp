@@ -388,6 +388,12 @@ void SourceCodes::decode_ahead() {
             st.error_subject = e.subject();
             st.changed.notify_all();
             return;
+        } catch (const std::bad_alloc&) {  // (escaping this thread, it would end the process)
+            std::lock_guard<std::mutex> lock(st.mutex);
+            st.error = "out of memory (ask for a smaller output, or check the input's size)";
+            st.error_subject = st.path;
+            st.changed.notify_all();
+            return;
         }
         std::lock_guard<std::mutex> lock(st.mutex);
         st.decoded = b + 1;

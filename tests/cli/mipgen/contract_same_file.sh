@@ -12,4 +12,14 @@ for out in tex.tx ./tex.tx sym.tx hard.tx "$PWD/tex.tx"; do
   same_bytes tex.tx backup.tx
   expect_no_temporaries
 done
-expect_exit 2 mipgen tex.tx -o new.tx --levels-out 'tex.t%d'
+# A level file that would be the input: the input is named as level 0 of
+# the --levels-out pattern (the pattern's extension is a good one, so it is
+# the overwrite check that refuses it, not the extension check).
+cp src.png lvl_0.png
+cp lvl_0.png lvl_0.keep
+expect_exit 2 mipgen lvl_0.png -o new.tx --levels-out 'lvl_%d.png'
+expect_one_line_error mipgen "lvl_0.png"
+grep -q "refusing to overwrite" err.txt || { cat err.txt; fail "the level file that is the input was not refused as an overwrite"; }
+same_bytes lvl_0.png lvl_0.keep
+expect_no_file new.tx lvl_1.png
+expect_no_temporaries

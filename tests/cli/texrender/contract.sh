@@ -27,8 +27,11 @@ bad scene.json -o out.png --size 8
 bad scene.json -o out.png --cubemap-at 1,2
 bad scene.json -o scene.json
 bad scene.json -o tex.tx
+cp tex.tx tex.keep
+cp scene.json scene.keep
 bad scene.json -o out.png --depfile tex.tx
-[ -s tex.tx ] && [ -s scene.json ] || fail "an input was touched"
+same_bytes tex.tx tex.keep
+same_bytes scene.json scene.keep
 # Bad scenes: one line, the file and the JSON path.
 printf '{"objects": [{"type": "plane", "materail": {}}]}' >typo.json
 expect_exit 1 texrender typo.json -o out.png
@@ -48,14 +51,15 @@ grep -q "up to date" log.txt || fail "-u did not skip"
 touch -d '+2 seconds' tex.tx 2>/dev/null || touch tex.tx
 texrender scene.json -o out.png -u -v 2>log.txt
 if grep -q "up to date" log.txt; then fail "-u skipped although an asset changed"; fi
-# Interrupted: nothing left behind (a big render, stopped early).
-sed 's/"width": 32, "height": 32/"width": 4000, "height": 4000, "samples": 4/' scene.json >big.json
+# Interrupted while it writes (a temporary exists): status 128 + N, nothing
+# left behind. (texrender opens its output only after rendering: the render
+# is small, the file is large and slow to write.)
+sed 's/"width": 32, "height": 32/"width": 2500, "height": 2500/' scene.json >big.json
 rm -f out.png out.exr out.d  # what the -u part made; the checks below want none
-rc=0
-timeout -s INT 0.5 texrender big.json -o big.png 2>/dev/null || rc=$?
-[ "$rc" -ne 0 ] || fail "the big render finished in 0.5 s: the interruption was not tested"
-expect_no_file big.png
-expect_no_temporaries
+for sig in INT TERM; do
+  interrupt_while_writing $sig texrender big.json -o big.tif -d float
+  expect_no_file big.tif
+done
 # The same bytes run after run (EXR and TIFF carry a DateTime: the scene's).
 texrender scene.json -o r1.exr
 sleep 1

@@ -62,6 +62,11 @@ JSON
   texrender "mirror_$env.json" -o "tr_$env.exr" -d float
   psnr_at_least "gl_$env.exr" "tr_$env.exr" 35
 done
+# GL's cube faces filled from the lat-long that spheremap made the cube map
+# from (OpenEXR's LatLongMap and GL's face table, no texkit lookup): checks
+# spheremap's faces and texrender's cube lookup together.
+"$glref" mirror_sky_cube.json gl_sky_cube_ll.exr sky.exr || fail "glref sky_cube from sky.exr"
+psnr_at_least gl_sky_cube_ll.exr tr_sky_cube.exr 35
 # The modes differ from each other (the comparison could not pass by
 # drawing the same thing every time).
 oiiotool tr_modulate.exr tr_blend.exr --diff >/dev/null 2>&1 && fail "modulate and blend are the same image"
