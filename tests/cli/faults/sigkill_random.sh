@@ -21,7 +21,9 @@ killed_writing=0
 for i in $(seq 50); do
   src=a.exr; [ $((i % 2)) -eq 0 ] && src=b.exr
   delay=$((RANDOM % (ms * 11 / 10 + 1)))
-  bake $src 2>/dev/null &
+  # (mipgen itself in the background, not the function: $! must be mipgen's
+  # PID, or the kill would end a subshell and leave mipgen running.)
+  mipgen $src -o out.exr --filter lanczos3 -d half 2>/dev/null &
   pid=$!
   sleep "$(awk -v d="$delay" 'BEGIN {printf "%.3f", d / 1000}')"
   compgen -G '.out.exr.tmp-*' >/dev/null && killed_writing=$((killed_writing + 1))
