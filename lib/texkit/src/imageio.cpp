@@ -388,6 +388,12 @@ void SourceCodes::decode_ahead() {
             st.error_subject = e.subject();
             st.changed.notify_all();
             return;
+        } catch (const std::bad_alloc&) {  // (escaping this thread, it would end the process)
+            std::lock_guard<std::mutex> lock(st.mutex);
+            st.error = "out of memory (ask for a smaller output, or check the input's size)";
+            st.error_subject = st.path;
+            st.changed.notify_all();
+            return;
         }
         std::lock_guard<std::mutex> lock(st.mutex);
         st.decoded = b + 1;
@@ -515,7 +521,7 @@ Image SourceCodes::to_image(int threads) const {
     Image img(width_, height_, nchannels_);
     img.channelnames = names_;
     img.alpha_channel = alpha_;
-    OIIO::parallel_for_chunked(
+    texkit::parallel_for_chunked(
         0, height_, 0,
         [&](int64_t y0, int64_t y1) {
             std::vector<float> scratch;
@@ -703,7 +709,7 @@ public:
             if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
                           codes_.data()))
                 return codes_.data();
-            OIIO::parallel_for_chunked(
+            texkit::parallel_for_chunked(
                 y0, y1, 0,
                 [&](int64_t b0, int64_t b1) {
                     std::vector<float> scratch;
