@@ -13,8 +13,21 @@ function(texkit_target_settings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(TEXKIT_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=${TEXKIT_SANITIZE} -fno-omit-frame-pointer)
+    # A report stops the program (UBSan would go on), so no test passes over one.
+    target_compile_options(${target} PRIVATE -fsanitize=${TEXKIT_SANITIZE} -fno-omit-frame-pointer
+      -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${TEXKIT_SANITIZE})
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      # The sanitizers' defaults and leak suppressions, built in (so that
+      # gtest's discovery at build time and every tool a test runs have them).
+      target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+    endif()
+  endif()
+  if(TEXKIT_FUZZ)
+    # libFuzzer's coverage instrumentation everywhere; the fuzz targets link
+    # its runtime (fuzz/CMakeLists.txt).
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 

@@ -11,6 +11,15 @@ foreach(script ${TEXKIT_CLI_CASES})
     ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_GLREF=${CMAKE_BINARY_DIR}/tests/reference/texkit_glref;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case}"
     TIMEOUT 300
     SKIP_RETURN_CODE 77)
+  # Labels for ctest -L (make test-sanitize runs unit|contract|corpus):
+  # contract*.sh hold every tool to the command-line contract, corrupt/*.sh
+  # run the bad-file corpus.
+  if(case MATCHES "^contract")
+    set_property(TEST cli.${tool}.${case} APPEND PROPERTY LABELS contract)
+  endif()
+  if(tool STREQUAL "corrupt")
+    set_property(TEST cli.${tool}.${case} APPEND PROPERTY LABELS corpus)
+  endif()
 endforeach()
 # The samples build runs make -j2 itself, twice from clean: two processors,
 # and the time of two builds on a loaded machine.

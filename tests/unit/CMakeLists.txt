@@ -6,4 +6,4 @@ target_link_libraries(texkit_unit_tests PRIVATE texkit::texkit GTest::gtest GTes
   PkgConfig::ZLIB)  # test_pngwrite inflates the IDAT streams itself
 texkit_target_settings(texkit_unit_tests)
 gtest_discover_tests(texkit_unit_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "TEXKIT_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  PROPERTIES ENVIRONMENT "TEXKIT_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp" LABELS unit)

@@ -1,0 +1,28 @@
+// Built into every executable of a TEXKIT_SANITIZE build
+// (cmake/TexkitHelpers.cmake): the sanitizers' defaults, which ASAN_OPTIONS,
+// UBSAN_OPTIONS and LSAN_OPTIONS in the environment still override.
+//
+// Leaks: texkit's own are reported. What the libraries below keep for the
+// life of the process (OpenImageIO's plugin and attribute caches, its thread
+// pool, OpenColorIO's processor cache, OpenEXR's and libtiff's globals) is
+// allocated once, never freed by design, and is no leak of texkit's: it is
+// suppressed by library, not by turning leak detection off.
+
+extern "C" {
+
+__attribute__((used, visibility("default"))) const char* __ubsan_default_options() {
+    return "halt_on_error=1:print_stacktrace=1";
+}
+
+__attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
+    return "leak:libOpenImageIO\n"
+           "leak:libOpenImageIO_Util\n"
+           "leak:libOpenColorIO\n"
+           "leak:libOpenEXR\n"
+           "leak:libIex\n"
+           "leak:libtiff\n"
+           "leak:libyaml-cpp\n"
+           "leak:libfontconfig\n";
+}
+
+}  // extern "C"
