@@ -75,6 +75,7 @@ fuzz: deps $(FUZZ_BUILD)/CMakeCache.txt
 	mkdir -p $(FUZZ_BUILD)/corpus/$(FUZZ)
 	cd $(FUZZ_BUILD) && ./fuzz/texkit_fuzz_$(FUZZ) -max_total_time=$(FUZZ_SECONDS) \
 	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  $(addprefix -dict=,$(abspath $(wildcard fuzz/$(FUZZ).dict))) \
 	  corpus/$(FUZZ) $(abspath fuzz/corpus/$(FUZZ))
 
 demo: build
