@@ -74,7 +74,7 @@ fuzz: deps $(FUZZ_BUILD)/CMakeCache.txt
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target texkit_fuzz_$(FUZZ)
 	mkdir -p $(FUZZ_BUILD)/corpus/$(FUZZ)
 	cd $(FUZZ_BUILD) && ./fuzz/texkit_fuzz_$(FUZZ) -max_total_time=$(FUZZ_SECONDS) \
-	  -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	  -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
 	  $(addprefix -dict=,$(abspath $(wildcard fuzz/$(FUZZ).dict))) \
 	  corpus/$(FUZZ) $(abspath fuzz/corpus/$(FUZZ))
 

@@ -3,8 +3,8 @@
 // read_image() (8/16-bit scanline files through SourceCodes::read, the
 // others through OpenImageIO), then read_pyramid() of what it accepted.
 // The file is named by its magic bytes as texkit names a piped input
-// (pipes.h); bytes of no known format keep a neutral name, and OpenImageIO
-// tries its readers in turn, as it does for a user's file.
+// (pipes.h). Bytes of no known format are skipped: OpenImageIO would try
+// every reader it has on them (0.2 s a run), none of them texkit's code.
 #include "fuzz_common.h"
 
 #include "texkit/imageio.h"
@@ -15,7 +15,7 @@ namespace {
 texkit::ReadOptions lowered_limits(bool data) {
     texkit::ReadOptions opts;
     opts.limits.max_side = 512;
-    opts.limits.max_bytes = int64_t(4) << 20;
+    opts.limits.max_bytes = int64_t(256) << 10;  // 128x128 RGBA floats: no big buffers to clear
     opts.data = data;
     opts.threads = 1;
     return opts;
@@ -26,8 +26,10 @@ texkit::ReadOptions lowered_limits(bool data) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace texkit_fuzz;
     static const texkit::ColorConfig config("", false);
-    std::string ext = texkit::format_by_magic(data, size);
-    const std::string path = write_scratch("input." + (ext.empty() ? std::string("bin") : ext), data, size);
+    const std::string ext = texkit::format_by_magic(data, size);
+    if (ext.empty())
+        return 0;
+    const std::string path = write_scratch("input." + ext, data, size);
     // The last byte picks data or colour, so both paths are reached.
     const texkit::ReadOptions opts = lowered_limits(size > 0 && (data[size - 1] & 1));
     texkit::SourceInfo info;
