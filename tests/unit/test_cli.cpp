@@ -166,7 +166,7 @@ TEST(Completion, EveryOptionAndItsWords) {
               std::string::npos);
     EXPECT_NE(s.find("--colorspace)\n            local IFS"), std::string::npos);
     // Numbers take no completion; files do.
-    EXPECT_NE(s.find("--size|--threads|--max-side|--max-gib)\n            COMPREPLY=()"), std::string::npos);
+    EXPECT_NE(s.find("--size|--threads|--max-side|--max-gib|--limit)\n            COMPREPLY=()"), std::string::npos);
     EXPECT_NE(s.find("-o|--output|--colorconfig|--depfile)\n            COMPREPLY=($(compgen -f"), std::string::npos);
     for (const char* opt : {"--output", "--wrap", "--size", "--flag", "-q", "--quiet", "--progress", "--completion"})
         EXPECT_NE(s.find(std::string(" ") + opt + " "), std::string::npos) << opt;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -220,9 +222,115 @@ TEST(Obj, RefusesWhatIsBroken) {
     EXPECT_EQ(error_of(d + "empty.obj"), d + "empty.obj: holds no triangles");
     write(d + "zero.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n");
     EXPECT_EQ(error_of(d + "zero.obj"),
-              d + "zero.obj: is not a readable OBJ: line 4: an 'f' element with an index of 0 (OBJ counts from 1)");
+              d + "zero.obj: line 4: a vertex index of 0 (OBJ counts from 1)");
     write(d + "far.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\no thing\nf 1 2 9\n");
-    EXPECT_EQ(error_of(d + "far.obj"), d + "far.obj: has a face (in 'thing') that refers to a vertex, texture "
-                                           "coordinate or normal it does not define");
-    EXPECT_EQ(error_of(d + "nosuch.obj"), d + "nosuch.obj: cannot be opened");
+    EXPECT_EQ(error_of(d + "far.obj"), d + "far.obj: line 5: the vertex index 9 refers to nothing: the file defines 3");
+    EXPECT_EQ(error_of(d + "nosuch.obj"), d + "nosuch.obj: cannot open: No such file or directory");
+    EXPECT_EQ(error_of(d), d + ": is a folder, not a file");
+}
+
+namespace {
+
+// Twice the area of the triangles, and whether each is wound like the polygon.
+double split_area(const std::vector<Imath::V3d>& p, const std::vector<std::array<uint32_t, 3>>& tris,
+                  bool& all_ccw) {
+    double sum = 0;
+    all_ccw = true;
+    for (const auto& t : tris) {
+        const double a = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).z;
+        all_ccw = all_ccw && a > 0;
+        sum += a;
+    }
+    return sum;
+}
+
+}  // namespace
+
+TEST(Obj, SplitsConvexPolygonsInLinearTime) {
+    const uint32_t n = 100000;
+    std::vector<Imath::V3d> ring;
+    for (uint32_t k = 0; k < n; ++k)
+        ring.emplace_back(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n), 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto tris = triangulate_polygon(ring);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_EQ(tris.size(), n - 2);
+    bool ccw = false;
+    // The polygon's area: n/2 sin(2 pi/n), twice that from the cross products.
+    EXPECT_NEAR(split_area(ring, tris, ccw), n * std::sin(2 * M_PI / n), 1e-6);
+    EXPECT_TRUE(ccw);
+    EXPECT_LT(seconds, 1.0) << "tinyobjloader's ear clipping took 20 s for this face";
+}
+
+TEST(Obj, SplitsConcavePolygonsInsideThemselves) {
+    // An L of six corners and a comb of 40, clockwise in the file: every
+    // triangle inside (wound as the polygon), the areas summing to its own.
+    std::vector<Imath::V3d> ell = {{0, 0, 0}, {0, 2, 0}, {1, 2, 0}, {1, 1, 0}, {2, 1, 0}, {2, 0, 0}};
+    bool ccw = false;
+    auto tris = triangulate_polygon(ell);
+    ASSERT_EQ(tris.size(), 4u);
+    EXPECT_DOUBLE_EQ(split_area(ell, tris, ccw), -6.0);  // clockwise: twice -3
+    // A comb, counter-clockwise: a spine along y = -1 .. 0, ten teeth up to y = 3.
+    std::vector<Imath::V3d> comb = {{0, -1, 0}, {20, -1, 0}};
+    for (int k = 9; k >= 0; --k) {
+        comb.emplace_back(2 * k + 2, 3, 0);
+        comb.emplace_back(2 * k + 1, 3, 0);
+        comb.emplace_back(2 * k + 1, 0, 0);
+        comb.emplace_back(2 * k, 0, 0);
+    }
+    tris = triangulate_polygon(comb);
+    ASSERT_EQ(tris.size(), comb.size() - 2);
+    double shoelace = 0;
+    for (size_t k = 0; k < comb.size(); ++k) {
+        const auto& a = comb[k];
+        const auto& b = comb[(k + 1) % comb.size()];
+        shoelace += a.x * b.y - a.y * b.x;
+    }
+    bool all_same = false;
+    const double area = split_area(comb, tris, all_same);
+    EXPECT_NEAR(area, shoelace, 1e-9);
+    for (const auto& t : tris) {  // none wound against the polygon (none outside it)
+        const double a = (comb[t[1]] - comb[t[0]]).cross(comb[t[2]] - comb[t[0]]).z;
+        EXPECT_GT(a * shoelace, 0) << t[0] << " " << t[1] << " " << t[2];
+    }
+}
+
+TEST(Obj, FacesOverTheLimitAreRefusedUnlessRaised) {
+    const std::string d = texkit_test::scratch("obj_big_face") + "/";
+    std::string text;
+    const int n = 300;  // over the default 256, and over the byte tinyobjloader counts corners in
+    for (int k = 0; k < n; ++k)
+        text += "v " + std::to_string(std::cos(2 * M_PI * k / n)) + " " + std::to_string(std::sin(2 * M_PI * k / n)) +
+                " 0\n";
+    text += "f";
+    for (int k = 1; k <= n; ++k)
+        text += " " + std::to_string(k);
+    write(d + "big.obj", text + "\n");
+    EXPECT_EQ(error_of(d + "big.obj"), d + "big.obj: line " + std::to_string(n + 1) +
+                                           ": a face of 300 vertices, over the limit of 256 (raise it with --limit "
+                                           "face-vertices=N)");
+    ObjOptions opts;
+    opts.limits.max_face_vertices = 1000;
+    const ObjMesh mesh = read_obj(d + "big.obj", SceneObject(), opts);
+    ASSERT_EQ(mesh.objects.size(), 1u);
+    EXPECT_EQ(mesh.objects[0].positions.size(), size_t(3 * (n - 2)));
+}
+
+TEST(Obj, LinesAreChecked) {
+    Limits lim;
+    ObjLineCheck c(lim);
+    auto check = [&](const std::string& line) { return c.check(line.data(), line.data() + line.size(), 7); };
+    EXPECT_EQ(check("v 1 2 3"), "");
+    EXPECT_EQ(check("v 1 -inf 3"), "line 7: a vertex with '-inf', not a finite number");
+    EXPECT_EQ(check("vn 0 0 0"), "line 7: a zero normal (vn 0 0 0): it has no direction");
+    EXPECT_EQ(check("f 1 1 -1"), "");
+    // (two vertex lines so far: the refused one counts)
+    EXPECT_EQ(check("f 1 1 -2"), "");
+    EXPECT_EQ(check("f 1 1 -3"), "line 7: the vertex index -3 refers back before the first (2 defined so far)");
+    EXPECT_EQ(check("f 1 1 4294967297"), "line 7: the vertex index 4294967297 is out of range (2 defined so far)");
+    EXPECT_EQ(check("f 1/x 1 1"), "line 7: 'x' is not a texture coordinate index");
+    EXPECT_EQ(check(std::string("f 1 1\0 1", 9)), "line 7: holds a NUL byte (is it an OBJ file?)");
+    EXPECT_EQ(c.at_end(), "");
+    EXPECT_EQ(check("f 1 2 3"), "");
+    EXPECT_EQ(c.at_end(), "line 7: the vertex index 3 refers to nothing: the file defines 2");
 }

@@ -5,6 +5,7 @@
 #include "texkit/atomic.h"
 #include "texkit/color.h"
 #include "texkit/error.h"
+#include "texkit/files.h"
 #include "texkit/progress.h"
 #include "texkit/version.h"
 
@@ -192,12 +193,10 @@ CLI::Validator number(double lo, double hi) { return range_check(lo, hi, false);
 CLI::Validator existing_file() {
     return CLI::Validator(
         [](std::string& path) -> std::string {
-            struct stat st;
-            if (::stat(path.c_str(), &st) != 0)
+            if (!file_exists(path))
                 return "'" + path + "' does not exist";
-            if (S_ISDIR(st.st_mode))
-                return "'" + path + "' is a folder, not a file";
-            return "";
+            const std::string problem = input_file_problem(path);
+            return problem.empty() ? problem : "'" + path + "' " + problem;
         },
         "FILE", "file");
 }
@@ -279,6 +278,21 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
            "Refuse inputs whose float pixels need more than this many GiB")
         ->default_str("16")
         ->check(number(0.0001, 1.0e6))
+        ->group("Common");
+    app.add_option_function<std::vector<std::string>>(
+           "--limit",
+           [&o](const std::vector<std::string>& v) {
+               for (const std::string& kv : v)
+                   parse_limit(kv, o.limits);
+           },
+           std::string("Raise (or lower) another limit on what inputs may hold, KEY=N: ") + limit_keys())
+        ->type_name("KEY=N")
+        ->check(CLI::Validator(
+            [](std::string& kv) {
+                Limits scratch;
+                return parse_limit(kv, scratch);
+            },
+            "KEY=N", "limit"))
         ->group("Common");
     app.add_option("--completion", "Print the bash completion script of the tool (bash) and exit")
         ->type_name("SHELL")

@@ -24,7 +24,7 @@ Complete what_follows(CLI::Option* opt) {
     if (!option_words(opt).empty())
         return Complete::Words;
     const std::string t = base_type_of(opt);
-    return t == "INT" || t == "UINT" || t == "FLOAT" ? Complete::Nothing : Complete::Files;
+    return t == "INT" || t == "UINT" || t == "FLOAT" || t == "KEY=N" ? Complete::Nothing : Complete::Files;
 }
 
 std::string join_words(const std::vector<std::string>& words, const std::string& sep) {

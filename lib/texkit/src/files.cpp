@@ -22,6 +22,52 @@ bool is_directory(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+std::string input_file_problem(const std::string& path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0)
+        return std::string("cannot open: ") + std::strerror(errno);
+    const mode_t m = st.st_mode;
+    const char* kind = S_ISREG(m)    ? nullptr
+                       : S_ISDIR(m)  ? "a folder"
+                       : S_ISFIFO(m) ? "a FIFO"
+                       : S_ISCHR(m)  ? "a character device"
+                       : S_ISBLK(m)  ? "a block device"
+                       : S_ISSOCK(m) ? "a socket"
+                                     : "no regular file";
+    return kind ? std::string("is ") + kind + ", not a file" : std::string();
+}
+
+std::string named_file_problem(const std::string& path) {
+    const std::string problem = input_file_problem(path);
+    if (problem.empty())
+        return problem;
+    return !file_exists(path) ? "no such file '" + path + "'" : "'" + path + "' " + problem;
+}
+
+void check_regular_file(const std::string& path) {
+    const std::string problem = input_file_problem(path);
+    if (!problem.empty())
+        throw Error(path, problem);
+}
+
+std::string read_bounded(const std::string& path, uint64_t max_bytes, const std::string& limit_key) {
+    check_regular_file(path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, std::string("cannot open: ") + std::strerror(errno));
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, size_t(in.gcount()));
+        if (text.size() > max_bytes)
+            throw Error(path, "is over the limit of " + std::to_string(max_bytes >> 20) + " MiB (raise it with --limit " +
+                                  limit_key + "=N)");
+    }
+    if (in.bad())
+        throw Error(path, "could not be read (an I/O error)");
+    return text;
+}
+
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
     const auto slash = path.find_last_of('/');
     const auto dot = path.find_last_of('.');

@@ -44,15 +44,32 @@ std::string extension(const std::string& path) {
     return lower(path.substr(dot + 1));
 }
 
-// Stat-level checks first, so the messages are plain.
+// TIFF's magic bytes (classic or BigTIFF, either byte order).
+bool starts_as_tiff(const std::string& path) {
+    unsigned char m[4] = {0, 0, 0, 0};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f)
+        return false;
+    const size_t n = std::fread(m, 1, 4, f);
+    std::fclose(f);
+    return n == 4 && ((m[0] == 'I' && m[1] == 'I' && (m[2] == 42 || m[2] == 43) && m[3] == 0) ||
+                      (m[0] == 'M' && m[1] == 'M' && m[2] == 0 && (m[3] == 42 || m[3] == 43)));
+}
+
+// Stat-level checks first, so the messages are plain: a FIFO or a device
+// is refused before anything opens it (it would block, or never end).
 void check_input_file(const std::string& path) {
+    check_regular_file(path);
     struct stat st;
-    if (::stat(path.c_str(), &st) != 0)
-        throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-    if (S_ISDIR(st.st_mode))
-        throw Error(path, "is a folder, not an image");
-    if (st.st_size == 0)
+    if (::stat(path.c_str(), &st) == 0 && st.st_size == 0)
         throw Error(path, "is empty (0 bytes)");
+    if (starts_as_tiff(path))
+        check_tiff_structure(path);
+}
+
+int64_t file_size(const std::string& path) {
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0 ? int64_t(st.st_size) : 0;
 }
 
 // Some codecs (libpng) print their own complaints on stderr before
@@ -113,7 +130,11 @@ std::string first_line(std::string s) {
 
 void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Limits& lim) {
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw Error(path, "has no pixels");
+        throw Error(path, "has no pixels (its header says " + std::to_string(spec.width) + "x" +
+                              std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+    if (spec.nchannels > lim.max_channels)
+        throw Error(path, "has " + std::to_string(spec.nchannels) + " channels, over the limit of " +
+                              std::to_string(lim.max_channels) + " (raise it with --limit channels=N)");
     if (spec.width > lim.max_side || spec.height > lim.max_side)
         throw Error(path, "is " + std::to_string(spec.width) + "x" +
                               std::to_string(spec.height) + ", over the limit of " +
@@ -125,10 +146,31 @@ void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Li
                               " MiB as float pixels, over the limit of " +
                               std::to_string(lim.max_bytes >> 20) +
                               " MiB (raise it with --max-gib)");
+    // A header that claims far more pixels than its file could hold is a
+    // damaged (or hostile) file; a real image compresses 10000:1 rarely.
+    const double pixels = double(spec.width) * double(spec.height);
+    const int64_t size = file_size(path);
+    if (size > 0 && pixels > double(size) * double(lim.max_pixels_per_byte))
+        throw Error(path, "claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                              " pixels in a file of " + std::to_string(size) + " bytes, over " +
+                              std::to_string(lim.max_pixels_per_byte) +
+                              " pixels a byte (damaged? raise it with --limit pixels-per-byte=N)");
     if (spec.depth > 1)
         throw Error(path, "is a volume (depth > 1); only 2-D images are textures");
     if (spec.deep)
         throw Error(path, "holds deep pixels; only flat images are textures");
+}
+
+// NaN and Inf pixels, unless the caller takes them (ReadOptions::allow_nonfinite).
+void refuse_nonfinite(const std::string& path, const Image& img, const ReadOptions& opts, int level = 0) {
+    if (opts.allow_nonfinite)
+        return;
+    const NonFinite bad = find_nonfinite(img);
+    if (bad.count)
+        throw Error(path, "has " + std::to_string(bad.count) + " NaN or infinite value(s), the first at pixel (" +
+                              std::to_string(bad.x) + ", " + std::to_string(bad.y) + ") channel " +
+                              std::to_string(bad.c) + (level ? " of MIP level " + std::to_string(level) : "") +
+                              "; repair them first (mipgen --fixnan black|box3, oiiotool --fixnan)");
 }
 
 bool is_unsigned_int(OIIO::TypeDesc t) {
@@ -542,6 +584,7 @@ Image read_image(const std::string& path, const ColorConfig& config,
     if (!r.in->read_image(opts.subimage, 0, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
         throw Error(path, "cannot read pixels (truncated or corrupt?): " +
                               first_line(r.in->geterror()));
+    refuse_nonfinite(path, img, opts);
     if (r.convert)
         config.convert(img, r.from, config.linear(), !r.unassociated, opts.threads);
     if (r.unassociated && img.alpha_channel >= 0)
@@ -574,6 +617,7 @@ Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const R
         if (!r.in->read_image(opts.subimage, m, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
             throw Error(path, "cannot read MIP level " + std::to_string(m) +
                                   " (truncated or corrupt?): " + first_line(r.in->geterror()));
+        refuse_nonfinite(path, img, opts, m);
         if (r.convert)
             config.convert(img, r.from, config.linear(), !r.unassociated, opts.threads);
         if (r.unassociated && img.alpha_channel >= 0)

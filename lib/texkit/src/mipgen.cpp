@@ -239,6 +239,7 @@ ReadOptions read_options(const MipgenOptions& o, bool data) {
     ro.data = data;
     ro.colorspace = o.colorspace;
     ro.threads = o.common.threads;
+    ro.allow_nonfinite = true;  // (refused or repaired by --fixnan, with its own message)
     return ro;
 }
 

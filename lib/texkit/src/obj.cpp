@@ -1,11 +1,13 @@
 #include "texkit/obj.h"
 
 #include "texkit/error.h"
+#include "texkit/files.h"
 #include "texkit/progress.h"
 
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdlib>
 #include <cstdint>
@@ -115,7 +117,8 @@ namespace {
 // tinyobjloader would split a name at its spaces and drop its backslashes.
 class ObjStream : public std::streambuf {
 public:
-    explicit ObjStream(const std::string& path) : in_(std::fopen(path.c_str(), "rb")) {}
+    ObjStream(const std::string& path, const Limits& limits)
+        : in_(std::fopen(path.c_str(), "rb")), check_(limits), max_line_(uint64_t(limits.max_line_bytes)) {}
     ~ObjStream() override {
         if (in_)
             std::fclose(in_);
@@ -124,6 +127,9 @@ public:
     ObjStream& operator=(const ObjStream&) = delete;
     bool is_open() const { return in_ != nullptr; }
     bool failed() const { return failed_; }  // a read error
+    // The first problem ObjLineCheck found ("line N: what"), or "".
+    const std::string& problem() const { return problem_; }
+    const ObjLineCheck& checks() const { return check_; }
 
     std::function<void(uint64_t)> on_read;  // bytes read so far
     std::vector<std::string> mtllibs;       // each mtllib line's names, as written
@@ -133,7 +139,7 @@ public:
 protected:
     int_type underflow() override {
         while (gptr() == egptr()) {
-            if (eof_ && raw_.empty())
+            if (!problem_.empty() || (eof_ && raw_.empty()))
                 return traits_type::eof();
             refill();
         }
@@ -145,8 +151,8 @@ private:
     static bool line_end(char c) { return c == '\n' || c == '\r'; }
 
     // Reads a chunk after the partial line kept from the last one, and
-    // passes on its complete lines (all of it at the end of the file, or
-    // when one line is longer than a chunk: such a line is passed on unread).
+    // passes on its complete lines (all of it at the end of the file). A
+    // line longer than the limit stops the stream with its problem.
     void refill() {
         if (!eof_) {
             const size_t kept = raw_.size();
@@ -165,35 +171,64 @@ private:
         if (!eof_) {
             while (end > 0 && !line_end(raw_[end - 1]))
                 --end;
-            if (end == 0 && raw_.size() < 16 * kChunk)
+            if (end == 0) {
+                if (raw_.size() > max_line_)
+                    stop(check_.check(raw_.data(), raw_.data() + raw_.size(), line_ + 1));
                 return;  // (read on: the line goes on)
+            }
         }
-        const bool whole_lines = end > 0;
-        end = whole_lines ? end : raw_.size();
         pass_on(raw_.data(), raw_.data() + end);
-        raw_.erase(raw_.begin(), raw_.begin() + std::ptrdiff_t(end));
-        inside_line_ = !whole_lines;
-        setg(out_.data(), out_.data(), out_.data() + out_.size());
+        if (problem_.empty())
+            raw_.erase(raw_.begin(), raw_.begin() + std::ptrdiff_t(end));
+        if (eof_ && problem_.empty() && raw_.empty())
+            stop(check_.at_end());
+        setg(out_.data(), out_.data(), out_.data() + (problem_.empty() ? out_.size() : 0));
+    }
+
+    void stop(const std::string& problem) {
+        if (problem.empty())
+            return;
+        problem_ = problem;
+        raw_.clear();
+        eof_ = true;
+    }
+
+    // The line ends of [p, q): "\n", "\r\n" and a lone "\r" each end a line.
+    void count_line_ends(const char* p, const char* q) {
+        for (; p < q; ++p) {
+            if (*p == '\n' && !after_cr_)
+                ++line_;
+            else if (*p == '\r')
+                ++line_;
+            after_cr_ = *p == '\r';
+        }
     }
 
     void pass_on(const char* begin, const char* end) {
         out_.clear();
         const char* copied = begin;
-        bool at_start = !inside_line_;
         for (const char* p = begin; p < end;) {
             const char* q = p;
             while (q < end && !line_end(*q))
                 ++q;
-            if (at_start && look_at(p, q)) {  // an mtllib line: "mtllib #K"
+            if (q > p)
+                after_cr_ = false;
+            if (q > p) {
+                const std::string problem = check_.check(p, q, line_ + 1);
+                if (!problem.empty())
+                    return stop(problem);
+            }
+            if (look_at(p, q)) {  // an mtllib line: "mtllib #K"
                 out_.insert(out_.end(), copied, p);
                 const std::string line = "mtllib #" + std::to_string(mtllibs.size() - 1);
                 out_.insert(out_.end(), line.begin(), line.end());
                 copied = q;
             }
-            while (q < end && line_end(*q))
-                ++q;
-            p = q;
-            at_start = true;
+            const char* r = q;
+            while (r < end && line_end(*r))
+                ++r;
+            count_line_ends(q, r);
+            p = r;
         }
         out_.insert(out_.end(), copied, end);
     }
@@ -230,9 +265,12 @@ private:
     }
 
     std::FILE* in_;
+    ObjLineCheck check_;
+    uint64_t max_line_;
     std::vector<char> raw_, out_;
-    bool eof_ = false, failed_ = false, inside_line_ = false;
-    uint64_t read_ = 0;
+    bool eof_ = false, failed_ = false, after_cr_ = false;
+    uint64_t read_ = 0, line_ = 0;  // bytes read; lines passed on
+    std::string problem_;
 };
 
 // The material libraries an OBJ names (ObjStream's "mtllib #K"): found as
@@ -324,6 +362,7 @@ struct ObjData {
     size_t mtllib_lines = 0;
     std::set<std::string> materials_used;
     uint64_t polylines = 0, points = 0;
+    std::vector<std::pair<uint64_t, uint32_t>> big_faces;  // ObjLineCheck::big_faces
 };
 
 // Progress in steps: a report when the hundredth changes (a terminal) or
@@ -362,7 +401,8 @@ std::string parse_error(const std::string& err) {
 // The parse: tinyobjloader through ObjStream and MtlReader (triangulated;
 // vertex colours only where every vertex has them).
 ObjData parse_obj(const std::string& path, const ObjOptions& opts) {
-    ObjStream stream(path);
+    check_regular_file(path);
+    ObjStream stream(path, opts.limits);
     if (!stream.is_open())
         throw Error(path, "cannot be opened");
     std::error_code ec;
@@ -373,9 +413,11 @@ ObjData parse_obj(const std::string& path, const ObjOptions& opts) {
     std::istream in(&stream);
     std::string warnings, errors;  // (tinyobjloader's, for nobody's eyes)
     ObjData d;
-    const bool ok = tinyobj::LoadObj(&d.attrib, &d.shapes, &d.materials, &warnings, &errors, &in, &mtl, true, false);
+    const bool ok = tinyobj::LoadObj(&d.attrib, &d.shapes, &d.materials, &warnings, &errors, &in, &mtl, false, false);
     if (stream.failed())
         throw Error(path, "could not be read (an I/O error)");
+    if (!stream.problem().empty())
+        throw Error(path, stream.problem());
     if (!ok)
         throw Error(path, parse_error(errors));
     d.material_file = std::move(mtl.material_file);
@@ -386,7 +428,63 @@ ObjData parse_obj(const std::string& path, const ObjOptions& opts) {
     d.materials_used = std::move(stream.materials_used);
     d.polylines = stream.polylines;
     d.points = stream.points;
+    d.big_faces = stream.checks().big_faces();
     return d;
+}
+
+// A quad split along its shorter diagonal, as tinyobjloader splits it.
+std::array<std::array<uint32_t, 3>, 2> split_quad(const tinyobj::attrib_t& a, const tinyobj::index_t* q) {
+    auto at = [&](int k) {
+        const size_t i = 3 * size_t(q[k].vertex_index);
+        return Imath::V3f(a.vertices[i], a.vertices[i + 1], a.vertices[i + 2]);
+    };
+    if ((at(2) - at(0)).length2() < (at(3) - at(1)).length2())
+        return {{{0, 1, 2}, {0, 2, 3}}};
+    return {{{0, 1, 3}, {1, 2, 3}}};
+}
+
+// Every face as triangles: quads as tinyobjloader splits them, larger
+// polygons by triangulate_polygon (linear for convex ones; tinyobjloader's
+// ear clipping is quadratic: 20 s for a face of 100,000 corners).
+void triangulate(ObjData& d) {
+    uint64_t face = 0;
+    size_t big = 0;
+    for (auto& shape : d.shapes) {
+        tinyobj::mesh_t& m = shape.mesh;
+        tinyobj::mesh_t t;
+        t.indices.reserve(m.indices.size());
+        size_t first = 0;
+        for (size_t f = 0; f < m.num_face_vertices.size(); ++f, ++face) {
+            uint32_t n = m.num_face_vertices[f];
+            if (big < d.big_faces.size() && d.big_faces[big].first == face)
+                n = d.big_faces[big++].second;
+            const int mid = f < m.material_ids.size() ? m.material_ids[f] : -1;
+            auto emit = [&](const std::array<uint32_t, 3>& tri) {
+                for (uint32_t k : tri)
+                    t.indices.push_back(m.indices[first + k]);
+                t.num_face_vertices.push_back(3);
+                t.material_ids.push_back(mid);
+            };
+            if (n == 3) {
+                emit({0, 1, 2});
+            } else if (n == 4) {
+                for (const auto& tri : split_quad(d.attrib, &m.indices[first]))
+                    emit(tri);
+            } else {
+                std::vector<Imath::V3d> points(n);
+                for (uint32_t k = 0; k < n; ++k) {
+                    const size_t i = 3 * size_t(m.indices[first + k].vertex_index);
+                    points[k] = Imath::V3d(d.attrib.vertices[i], d.attrib.vertices[i + 1], d.attrib.vertices[i + 2]);
+                }
+                for (const auto& tri : triangulate_polygon(points))
+                    emit(tri);
+            }
+            first += n;
+        }
+        m.indices.swap(t.indices);
+        m.num_face_vertices.swap(t.num_face_vertices);
+        m.material_ids.swap(t.material_ids);
+    }
 }
 
 // "a, b and 3 more" (at most three named), each item quoted or as it is.
@@ -660,6 +758,7 @@ bool prepare_colours(const std::string& path, ObjData& d, std::vector<std::strin
 
 ObjMesh read_obj(const std::string& path, const SceneObject& base, const ObjOptions& opts) {
     ObjData d = parse_obj(path, opts);
+    triangulate(d);
     ObjMesh mesh;
     const Groups g = group_faces(d, opts.keep_material);
     if (g.material.empty())

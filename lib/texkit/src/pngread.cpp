@@ -1,6 +1,7 @@
 #include "texkit/pngread.h"
 
 #include "texkit/error.h"
+#include "texkit/files.h"
 
 #include <OpenImageIO/strutil.h>
 
@@ -145,6 +146,7 @@ std::unique_ptr<PngRowReader> PngRowReader::open(const std::string& path) {
     std::unique_ptr<PngRowReader> r(new PngRowReader);
     Impl& m = *r->impl_;
     m.path = path;
+    check_regular_file(path);
     m.file = std::fopen(path.c_str(), "rb");
     if (!m.file)
         throw Error(path, std::string("cannot open: ") + std::strerror(errno));
@@ -202,6 +204,11 @@ void PngRowReader::read_rows(int y0, int y1, void* dst) {
             m.fail("truncated or corrupt", rc);
     }
     m.next_row = y1;
+    // The rest of the file after the last row: the image data's CRC
+    // (unchecked until the stream ends) and the chunks up to IEND.
+    if (y1 == m.spec.height && y1 > y0)
+        if (const int rc = spng_decode_chunks(m.ctx))
+            m.fail("truncated or corrupt", rc);
 }
 
 int PngRowReader::width() const { return impl_->spec.width; }

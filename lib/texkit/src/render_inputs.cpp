@@ -43,11 +43,9 @@ std::vector<std::string> files_of(const std::string& name) {
 void require_assets(const Scene& sc) {
     auto require = [&](const std::string& name, const std::string& json_path) {
         for (const std::string& f : files_of(name)) {
-            if (!file_exists(f))
-                throw Error(sc.path, json_path + ": no such file '" + f + "'" +
-                                         (f == name ? "" : " (a face of '" + name + "')"));
-            if (is_directory(f))
-                throw Error(sc.path, json_path + ": '" + f + "' is a folder, not a file");
+            const std::string problem = named_file_problem(f);
+            if (!problem.empty())
+                throw Error(sc.path, json_path + ": " + problem + (f == name ? "" : " (a face of '" + name + "')"));
         }
     };
     for (size_t i = 0; i < sc.lights.size(); ++i)

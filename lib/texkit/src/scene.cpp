@@ -189,14 +189,12 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
         const std::string path = name[0] == '/' ? name : dir + name;
         if (key == "environment" && is_face_pattern(path)) {
             for (const auto& f : cube_face_files(path))  // six cube faces
-                if (require_assets && !file_exists(f))
-                    n.fail("no such file '" + f + "' (a face of '" + path + "')", key);
+                if (require_assets && !named_file_problem(f).empty())
+                    n.fail(named_file_problem(f) + " (a face of '" + path + "')", key);
             return path;
         }
-        if (require_assets && !file_exists(path))
-            n.fail("no such file '" + path + "'", key);
-        if (require_assets && is_directory(path))
-            n.fail("'" + path + "' is a folder, not a file", key);
+        if (require_assets && !named_file_problem(path).empty())
+            n.fail(named_file_problem(path), key);
         return path;
     };
     m.texture = asset("texture");
@@ -268,6 +266,7 @@ void add_obj(const SceneObject& o, const std::string& file, const SceneReadOptio
     oo.keep_material = o.obj_keep_material;
     oo.keep_diffuse = o.obj_keep_diffuse;
     oo.progress = opts.progress;
+    oo.limits = opts.limits;
     ObjMesh mesh;
     try {
         mesh = read_obj(o.obj_file, o, oo);
@@ -294,6 +293,9 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
         n.fail("missing (required): plane, cube, sphere, triangles or obj", "type");
     o.name = n.string("name", "");
     o.transform = read_transform(n);
+    for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(o.transform[i / 4][i % 4]))
+            n.fail("its transform (matrix, scale, rotate, translate) is not finite: its numbers overflow");
     if (n.has("material"))
         o.material = read_material(Node(n.at("material"), n.path("material"), file), dir, lights, require_assets);
     o.casts_shadows = n.boolean("casts_shadows", o.casts_shadows);  // (shadowbake)
@@ -303,10 +305,8 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
         if (f.empty())
             n.fail("missing (required): the OBJ file", "file");
         const std::string path = f[0] == '/' ? f : dir + f;
-        if (!file_exists(path))
-            n.fail("no such file '" + path + "'", "file");
-        if (is_directory(path))
-            n.fail("'" + path + "' is a folder, not a file", "file");
+        if (!named_file_problem(path).empty())
+            n.fail(named_file_problem(path), "file");
         o.name = o.name.empty() ? f : o.name;
         o.obj_file = path;
         o.obj_json_path = n.path("file");
@@ -342,7 +342,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
 
 // Rejects duplicate keys while parsing (nlohmann keeps the last silently),
 // naming their JSON path.
-json parse_strict(const std::string& text, const std::string& file) {
+json parse_strict(const std::string& text, const std::string& file, int64_t max_depth) {
     struct Level {
         bool object;
         std::string key;
@@ -360,19 +360,26 @@ json parse_strict(const std::string& text, const std::string& file) {
         }
         return p;
     };
+    // Checked as it parses: nlohmann-json has no depth limit of its own,
+    // and its copies and dumps recurse.
     auto element = [&]() {
         if (!stack.empty() && !stack.back().object)
             ++stack.back().index;
     };
+    auto open = [&](bool object) {
+        element();
+        if (int64_t(stack.size()) >= max_depth)
+            throw Error(file, path().substr(0, 40) + "...: nested more than " + std::to_string(max_depth) +
+                                  " levels deep (raise it with --limit json-depth=N)");
+        stack.push_back({object, "", -1, {}});
+    };
     json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
         switch (ev) {
         case json::parse_event_t::object_start:
-            element();
-            stack.push_back({true, "", -1, {}});
+            open(true);
             break;
         case json::parse_event_t::array_start:
-            element();
-            stack.push_back({false, "", -1, {}});
+            open(false);
             break;
         case json::parse_event_t::object_end:
         case json::parse_event_t::array_end:
@@ -405,10 +412,13 @@ json parse_strict(const std::string& text, const std::string& file) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& file, const SceneReadOptions& opts) {
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        throw Error(file, "starts with a byte-order mark, which JSON (RFC 8259) does not allow: save it as UTF-8 "
+                          "without a BOM");
     Scene sc;
     sc.path = file;
     const std::string dir = folder_of(file);
-    const json root = parse_strict(text, file);
+    const json root = parse_strict(text, file, opts.limits.max_json_depth);
     if (!root.is_object())
         throw Error(file, "the scene must be a JSON object");
     Node n(root, "", file);
@@ -424,7 +434,10 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
         sc.camera.far = c.number("far", sc.camera.far, 1e-9, 1e15);
         if (sc.camera.far <= sc.camera.near)
             c.fail("must be greater than near", "far");
-        if ((sc.camera.look_at - sc.camera.position).length() == 0)
+        const Imath::V3d view = sc.camera.look_at - sc.camera.position;
+        if (!std::isfinite(view.length()) || !std::isfinite(view.cross(sc.camera.up).length()))
+            c.fail("is too far from the camera's position (the view direction overflows)", "look_at");
+        if (view.length() == 0)
             c.fail("is the camera's position", "look_at");
         if ((sc.camera.look_at - sc.camera.position).cross(sc.camera.up).length() < 1e-12)
             c.fail("is parallel to the viewing direction", "up");
@@ -465,8 +478,8 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
                 const std::vector<std::string> files =
                     is_face_pattern(L.shadow) ? cube_face_files(L.shadow) : std::vector<std::string>{L.shadow};
                 for (const std::string& f : files)
-                    if (opts.require_assets && !file_exists(f))
-                        l.fail("no such file '" + f + "'" + (f == L.shadow ? "" : " (a face of '" + L.shadow + "')"),
+                    if (opts.require_assets && !named_file_problem(f).empty())
+                        l.fail(named_file_problem(f) + (f == L.shadow ? "" : " (a face of '" + L.shadow + "')"),
                                "shadow");
             }
             L.shadow_bias = l.number("shadow_bias", L.shadow_bias, 0, 1e12);
@@ -545,14 +558,7 @@ std::vector<std::string> scene_geometry_files(const Scene& scene) {
 }
 
 Scene load_scene(const std::string& path, const SceneReadOptions& opts) {
-    if (is_directory(path))
-        throw Error(path, "is a folder, not a scene file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path, "cannot open the scene (no such file?)");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return parse_scene(s.str(), path, opts);
+    return parse_scene(read_bounded(path, uint64_t(opts.limits.max_scene_bytes), "scene-mib"), path, opts);
 }
 
 }  // namespace texkit

@@ -229,6 +229,7 @@ ShadowView read_view(const std::string& path, int subimage, bool moments, const 
                      ReadOptions ro) {
     ro.data = true;
     ro.subimage = subimage;
+    ro.allow_nonfinite = true;  // +Inf: nothing seen there
     ShadowView v;
     const OIIO::ImageSpec spec = read_spec(path, subimage);
     v.to_camera = matrix_attribute(spec, "worldtocamera", path);

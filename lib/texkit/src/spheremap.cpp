@@ -154,7 +154,9 @@ void find_inputs(const SpheremapOptions& o, SpheremapPlan& plan) {
     if (!o.scene.empty()) {
         // What the six views read: without the excluded objects (the
         // mirror, whose map this run makes).
-        plan.scene = std::make_unique<Scene>(load_scene_for_render(o.scene, Aov::Beauty, o.exclude));
+        SceneReadOptions read;
+        read.limits = o.common.limits;
+        plan.scene = std::make_unique<Scene>(load_scene_for_render(o.scene, Aov::Beauty, o.exclude, read));
         if (o.view.empty()) {
             // The scene's own camera frame: the map is for that viewer.
             plan.view.look = plan.scene->camera.look_at - plan.scene->camera.position;

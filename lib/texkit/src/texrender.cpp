@@ -62,6 +62,7 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     Progress progress("texrender", o.common);
     SceneReadOptions read;
     read.progress = &progress;  // (big OBJ files)
+    read.limits = o.common.limits;
     job.scene = load_scene_for_render(o.scene, job.aov, o.exclude, read);
     return job;
 }

@@ -2,6 +2,7 @@
 // outputs written atomically. (An output's DateTime: provenance.h.)
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 
@@ -10,6 +11,21 @@ namespace texkit {
 bool file_exists(const std::string& path);
 // True when path is a folder.
 bool is_directory(const std::string& path);
+// What keeps path from being read as an input file, "" when nothing does:
+// "cannot open: No such file or directory", "is a folder, not a file", "is a FIFO, not a file", "is
+// a character device, not a file", "is a block device, not a file", "is a
+// socket, not a file". Every reader asks this before it opens an input (a
+// FIFO would block it, /dev/zero would stream forever).
+std::string input_file_problem(const std::string& path);
+// The same for a file another file names (a scene's asset): "" or "no such
+// file 'PATH'", "'PATH' is a FIFO, not a file", ...
+std::string named_file_problem(const std::string& path);
+// Throws Error(path, input_file_problem(path)) unless path is a regular file.
+void check_regular_file(const std::string& path);
+// The whole of a regular file, refused (Error naming the limit and how to
+// raise it: "raise it with --limit KEY=N") when it holds more than max_bytes.
+std::string read_bounded(const std::string& path, uint64_t max_bytes, const std::string& limit_key);
+
 // True when path ends in ".EXT" for one of exts (case-insensitive).
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts);
 // True for formats that hold half and float pixels (exr, tif, tiff, tx, hdr, pfm).

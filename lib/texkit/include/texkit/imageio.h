@@ -12,6 +12,7 @@
 #include "texkit/cascade.h"
 #include "texkit/color.h"
 #include "texkit/image.h"
+#include "texkit/limits.h"
 #include "texkit/mipmap.h"
 #include "texkit/rows.h"
 
@@ -26,10 +27,6 @@
 
 namespace texkit {
 
-struct Limits {
-    int64_t max_side = 65536;                  // pixels, per side
-    int64_t max_bytes = int64_t(16) << 30;     // float pixels in memory
-};
 
 // What the file said about itself.
 struct SourceInfo {
@@ -46,7 +43,18 @@ struct ReadOptions {
     std::string colorspace;     // what the input is, overriding the file
     int threads = 0;
     int subimage = 0;           // which subimage of a file that holds several
+    // NaN and Inf pixels are refused (Error naming the first) unless the
+    // caller repairs them itself (mipgen --fixnan) or they mean something
+    // (+Inf: no surface, in a shadow map's depths).
+    bool allow_nonfinite = false;
 };
+
+// Throws Error(path, "is truncated: strip 12 ends past the end of the file
+// (at byte N of M)") and the like unless every strip and tile of every
+// image of the TIFF lies inside the file and libtiff reads its directories
+// without an error. OpenImageIO 2.4 would give zeros for what is missing;
+// every TIFF read goes through this first (tiffcheck.cpp).
+void check_tiff_structure(const std::string& path);
 
 // How many subimages the file holds (a point light's shadow map: six).
 int count_subimages(const std::string& path);

@@ -26,12 +26,52 @@
 
 #include "texkit/scene.h"
 
+#include <array>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace texkit {
 
 class Progress;
+
+// The checks texkit makes of each OBJ line itself, as the file streams by
+// (tinyobjloader wraps indices, warns instead of failing, reads "nan"):
+// lines of at most Limits::max_line_bytes and without NUL bytes; finite
+// numbers in v, vt and vn lines and no zero normal; faces of 3 to
+// Limits::max_face_vertices corners whose indices are 64-bit numbers, not
+// 0, negative ones not before the first element. Each problem is "line N:
+// what" (with how to raise a limit); "" when there is none.
+class ObjLineCheck {
+public:
+    explicit ObjLineCheck(const Limits& limits);
+    // Line number `line` of the file, [p, q) without its line end.
+    std::string check(const char* p, const char* q, uint64_t line);
+    // Positive indices beyond what the whole file defines (they may refer
+    // forward).
+    std::string at_end() const;
+    // The faces of 256 corners or more (tinyobjloader counts corners in a
+    // byte): (the face's number in the file, from 0; its corners).
+    const std::vector<std::pair<uint64_t, uint32_t>>& big_faces() const { return big_faces_; }
+
+private:
+    std::string numbers(const char* p, const char* q, int kind);
+    std::string face(const char* p, const char* q, uint64_t line);
+    std::string index(std::string_view part, int kind, uint64_t line);
+    Limits limits_;
+    int64_t count_[3] = {0, 0, 0};  // v, vt, vn lines so far
+    int64_t max_[3] = {0, 0, 0};    // the largest positive index of each
+    uint64_t max_line_[3] = {0, 0, 0};
+    uint64_t faces_ = 0;
+    std::vector<std::pair<uint64_t, uint32_t>> big_faces_;
+};
+
+// A polygon of n >= 3 corners as n - 2 triangles (indices into points),
+// by ear clipping in the plane of its Newell normal, testing each ear
+// against the reflex corners only: O(n) for a convex polygon. What a
+// self-crossing or degenerate polygon leaves is split as a fan.
+std::vector<std::array<uint32_t, 3>> triangulate_polygon(const std::vector<Imath::V3d>& points);
 
 struct ObjOptions {
     // Whether the maps an MTL names are looked for (and their absence
@@ -42,6 +82,8 @@ struct ObjOptions {
     bool keep_material = false, keep_diffuse = false;
     // Reports the parse (bytes) and the making of triangles; may be null.
     Progress* progress = nullptr;
+    // Faces and lines (max_face_vertices, max_line_bytes).
+    Limits limits;
 };
 
 struct ObjMesh {

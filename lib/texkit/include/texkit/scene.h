@@ -8,6 +8,8 @@
 // Scene::warnings.
 #pragma once
 
+#include "texkit/limits.h"
+
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathVec.h>
 
@@ -137,6 +139,9 @@ struct SceneReadOptions {
     bool require_assets = true;
     // Reports the reading of big OBJ files (null: nothing).
     Progress* progress = nullptr;
+    // Scene size and depth, OBJ faces and lines (the image limits are the
+    // asset readers').
+    Limits limits;
 };
 
 // Reads and checks a scene file. Throws Error(path, "JSONPATH: what").

@@ -1,0 +1,42 @@
+# The bad-file corpus (issue 12), OBJ meshes: indices 0, 2^31 - 1, 2^31,
+# 2^32 + 1, 2^64 + 1 and negative beyond the start, faces of no or two
+# vertices, nan, inf and 1e400 in vertices, a zero normal, a face of 100k
+# indices, a 10 MB line, CR-only line ends, NUL bytes; each through the
+# scene readers (corpus.bash), the error naming the OBJ.
+source "$TEXKIT_CLI_LIB"
+source "$TEXKIT_SRC/tests/cli/corrupt/corpus.bash"
+make_corpus
+RUNS=0
+for f in $(cd corpus && ls obj_*.obj); do
+  scene_tools "${f%.obj}.json" "$f"
+done
+# The errors say where: the line, and for a limit how to raise it.
+expect_exit 1 texrender corpus/obj_index_2p32p1.json -o out/r.png
+grep -qF "obj_index_2p32p1.obj' line 10: the vertex index 4294967297 is out of range" err.txt || { cat err.txt; fail "no line"; }
+expect_exit 1 texrender corpus/obj_face_100k.json -o out/r.png
+grep -qF "line 100001: a face of 100000 vertices, over the limit of 256 (raise it with --limit face-vertices=N)" err.txt ||
+  { cat err.txt; fail "the limit is not named"; }
+expect_exit 1 texrender corpus/obj_cr_only.json -o out/r.png
+grep -qF "obj_cr_only.obj' line 11:" err.txt || { cat err.txt; fail "CR-only lines are not counted"; }
+# Raised, the face of 100,000 corners (a convex ring) renders, in seconds
+# (tinyobjloader's ear clipping took 18-26 s), and as the fan of its ring.
+start=$(date +%s%N)
+expect_exit 0 texrender corpus/obj_face_100k.json -o out/ring.png --limit face-vertices=100000
+ms=$((($(date +%s%N) - start) / 1000000))
+echo "the face of 100k corners rendered in $ms ms"
+[ "$ms" -lt 8000 ] || fail "the face of 100k corners took $ms ms"
+# The same ring as the fan of triangles it is: the same picture.
+python3 - corpus/obj_face_100k.obj corpus/fan.obj <<'PY'
+import sys
+src, dst = sys.argv[1], sys.argv[2]
+lines = [l for l in open(src) if l.startswith("v ")]
+with open(dst, "w") as f:
+    f.writelines(lines)
+    f.writelines("f 1 %d %d\n" % (k, k + 1) for k in range(2, len(lines)))
+PY
+sed 's/obj_face_100k.obj/fan.obj/' corpus/obj_face_100k.json >corpus/fan.json
+expect_exit 0 texrender corpus/fan.json -o out/fan.png
+idiff_ok out/ring.png out/fan.png
+rm corpus/fan.obj corpus/fan.json
+corpus_unchanged
+echo "$RUNS runs refused their input"
