@@ -216,7 +216,7 @@ private:
 
 // Ear clipping on a ring: only reflex corners can lie inside an ear, so an
 // ear is tested against them alone, and only those of the grid cells under
-// it; a convex polygon costs O(n). When no ear is left (a self-crossing or
+// it; a convex polygon costs O(n log n) at most. When no ear is left (a self-crossing or
 // degenerate polygon) the rest is a fan.
 std::vector<std::array<uint32_t, 3>> triangulate_polygon(const std::vector<Imath::V3d>& points) {
     const uint32_t n = uint32_t(points.size());
@@ -262,7 +262,11 @@ std::vector<std::array<uint32_t, 3>> triangulate_polygon(const std::vector<Imath
         --left;
         classify(a);
         classify(c);
-        i = a;
+        // On past the next corner: ears around the ring in rounds, each
+        // round halving it, stay as local (and their grid boxes small) as
+        // the polygon allows; going back to a would make a fan of c, whose
+        // triangles grow to the whole polygon.
+        i = next[c];
         misses = 0;
     }
     for (uint32_t k = next[i]; left >= 3 && next[k] != i; k = next[k], --left)

@@ -18,14 +18,10 @@ grep -qF "line 100001: a face of 100000 vertices, over the limit of 256 (raise i
   { cat err.txt; fail "the limit is not named"; }
 expect_exit 1 texrender corpus/obj_cr_only.json -o out/r.png
 grep -qF "obj_cr_only.obj' line 11:" err.txt || { cat err.txt; fail "CR-only lines are not counted"; }
-# Raised, the face of 100,000 corners (a convex ring) renders, in seconds
-# (tinyobjloader's ear clipping took 18-26 s), and as the fan of its ring.
-start=$(date +%s%N)
-expect_exit 0 texrender corpus/obj_face_100k.json -o out/ring.png --limit face-vertices=100000
-ms=$((($(date +%s%N) - start) / 1000000))
-echo "the face of 100k corners rendered in $ms ms"
-[ "$ms" -lt 8000 ] || fail "the face of 100k corners took $ms ms"
-# The same ring as the fan of triangles it is: the same picture.
+# Raised, the face of 100,000 corners (a convex ring, rounded to 6
+# decimals: many corners slightly reflex) renders in about the time of the
+# same ring already split as a fan (tinyobjloader's ear clipping took
+# 18-26 s), and gives the same picture.
 python3 - corpus/obj_face_100k.obj corpus/fan.obj <<'PY'
 import sys
 src, dst = sys.argv[1], sys.argv[2]
@@ -35,7 +31,15 @@ with open(dst, "w") as f:
     f.writelines("f 1 %d %d\n" % (k, k + 1) for k in range(2, len(lines)))
 PY
 sed 's/obj_face_100k.obj/fan.obj/' corpus/obj_face_100k.json >corpus/fan.json
-expect_exit 0 texrender corpus/fan.json -o out/fan.png
+ms_of() {
+  local start=$(date +%s%N)
+  expect_exit 0 "$@"
+  echo $((($(date +%s%N) - start) / 1000000))
+}
+fan_ms=$(ms_of texrender corpus/fan.json -o out/fan.png)
+ring_ms=$(ms_of texrender corpus/obj_face_100k.json -o out/ring.png --limit face-vertices=100000)
+echo "the face of 100k corners: $ring_ms ms; as 99,998 triangles: $fan_ms ms"
+[ "$ring_ms" -le $((2 * fan_ms + 2000)) ] || fail "the face of 100k corners took $ring_ms ms, the fan $fan_ms ms"
 idiff_ok out/ring.png out/fan.png
 rm corpus/fan.obj corpus/fan.json
 corpus_unchanged

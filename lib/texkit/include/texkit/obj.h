@@ -69,7 +69,8 @@ private:
 
 // A polygon of n >= 3 corners as n - 2 triangles (indices into points),
 // by ear clipping in the plane of its Newell normal, testing each ear
-// against the reflex corners only: O(n) for a convex polygon. What a
+// against the reflex corners near it only (a grid): O(n log n) at most
+// for a convex polygon, in rounds around the ring. What a
 // self-crossing or degenerate polygon leaves is split as a fan.
 std::vector<std::array<uint32_t, 3>> triangulate_polygon(const std::vector<Imath::V3d>& points);
 
