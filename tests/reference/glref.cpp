@@ -326,6 +326,7 @@ M44d matrix_attribute(const OIIO::ImageSpec& spec, const char* name, const std::
 GlShadow upload_shadow(const std::string& path, double bias, const ColorConfig& config) {
     ReadOptions ro;
     ro.data = true;
+    ro.allow_nonfinite = true;  // +Inf: no surface seen there
     const Image depth = read_image(path, config, ro);
     const OIIO::ImageSpec spec = read_spec(path);
     GlShadow s;

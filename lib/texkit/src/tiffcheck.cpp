@@ -10,6 +10,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <vector>
 
 namespace texkit {
 
@@ -71,6 +72,57 @@ void check_striles(TIFF* tif, const std::string& path, int dir, uint64_t size) {
     }
 }
 
+// Bytes of one value of a TIFF field type (0: a type this check skips).
+uint64_t type_size(uint64_t type) {
+    static const uint64_t sizes[] = {0, 1, 1, 2, 4, 8, 1, 1, 2, 4, 8, 4, 8, 4, 0, 0, 8, 8, 8};
+    return type < sizeof sizes / sizeof sizes[0] ? sizes[type] : 0;
+}
+
+// The directory at the current offset, its entries, the values they keep
+// out of line and the offset of the next directory, all inside the file:
+// libtiff takes a short last directory as the end of the list and a value
+// past the end as a warning, so a file cut by one byte would read as whole.
+void check_directory_extent(TIFF* tif, const std::string& path, int dir, uint64_t size) {
+    const uint64_t at = TIFFCurrentDirOffset(tif);
+    const bool big = TIFFIsBigTIFF(tif), msb = TIFFIsBigEndian(tif);
+    const uint64_t count_bytes = big ? 8 : 2, entry = big ? 20 : 12, word = big ? 8 : 4;
+    auto fail = [&](uint64_t end) {
+        throw Error(path, "is truncated: the directory of image " + std::to_string(dir) +
+                              " ends past the end of the file (at byte " + std::to_string(end) +
+                              " of " + std::to_string(size) + ")");
+    };
+    std::vector<unsigned char> d;
+    auto read_at = [&](uint64_t off, uint64_t n) {
+        if (off > size || n > size - off)
+            fail(off + n);
+        d.resize(n);
+        std::FILE* f = std::fopen(path.c_str(), "rb");
+        const bool ok = f && std::fseek(f, long(off), SEEK_SET) == 0 && std::fread(d.data(), 1, n, f) == n;
+        if (f)
+            std::fclose(f);
+        if (!ok)
+            fail(off + n);
+    };
+    auto number = [&](size_t at_byte, uint64_t n) {
+        uint64_t v = 0;
+        for (uint64_t i = 0; i < n; ++i)  // in the file's byte order
+            v |= uint64_t(d[at_byte + i]) << (8 * (msb ? n - 1 - i : i));
+        return v;
+    };
+    read_at(at, count_bytes);
+    const uint64_t n = number(0, count_bytes);
+    read_at(at, count_bytes + n * entry + word);
+    for (uint64_t e = 0; e < n; ++e) {
+        const size_t p = size_t(count_bytes + e * entry);
+        const uint64_t count = number(p + 4, word), off = number(p + 4 + word, word);
+        if (count > size)  // (more values than the file has bytes; and no overflow below)
+            fail(off);
+        const uint64_t bytes = type_size(number(p + 2, 2)) * count;
+        if (bytes > word && (off > size || bytes > size - off))
+            fail(off + bytes);
+    }
+}
+
 }  // namespace
 
 void check_tiff_structure(const std::string& path) {
@@ -86,6 +138,7 @@ void check_tiff_structure(const std::string& path) {
     do {
         if (!errors.first.empty())
             break;
+        check_directory_extent(tif.get(), path, dir, size);
         check_striles(tif.get(), path, dir++, size);
     } while (TIFFReadDirectory(tif.get()));
     if (!errors.first.empty())

@@ -1,8 +1,9 @@
 # texrender refuses an asset that a killed writer or a broken copy left
 # partial, instead of rendering its missing tiles black: a tiled TIFF (.tx)
-# and a tiled OpenEXR pyramid cut short, and an OpenEXR whose offset table is
-# all zeros (what a writer killed before it wrote the table leaves). Exit 1,
-# one line naming the asset, no output, no temporary. (The checks that find
+# and a tiled OpenEXR pyramid cut short (by one byte, too), and an OpenEXR
+# whose offset table is all zeros and whose data is cut (what a writer killed
+# mid-file leaves). Exit 1, one line naming the asset, no output, no
+# temporary. (The checks that find
 # the damage are imageio's; see tests/cli/corrupt/ for every image tool.)
 source "$TEXKIT_CLI_LIB"
 oiiotool --pattern noise:seed=4 256x256 3 -d uint8 -o src.png
@@ -43,10 +44,26 @@ data[p:first] = bytes(first - p)
 open(sys.argv[2], "wb").write(data)
 PY
 cmp -s zeros.exr tex.exr && fail "zeros.exr is tex.exr"
-for bad in cut.tx short.tx cut.exr short.exr zeros.exr; do
+# What a writer killed mid-file leaves: the table of zeros and the data cut.
+head -c $(($(stat -c %s zeros.exr) * 2 / 3)) zeros.exr >zeros_cut.exr
+for bad in cut.tx short.tx cut.exr short.exr zeros_cut.exr; do
   scene $bad
   expect_exit 1 texrender "scene_$bad.json" -o out.png
   expect_one_line_error texrender "$bad"
   expect_no_file out.png
   expect_no_temporaries
 done
+# The table of zeros with every chunk whole: OpenEXR rebuilds the table from
+# the chunks, so the pixels are all there. texrender must refuse it or
+# render exactly the intact file's picture, never black tiles.
+scene zeros.exr
+set +e
+texrender scene_zeros.exr.json -o zeros.png -q 2>err.txt
+status=$?
+set -e
+if [ "$status" -eq 0 ]; then
+  idiff_ok zeros.png ok_tex.exr.png
+else
+  [ "$status" -eq 1 ] || fail "zeros.exr: exit $status"
+  expect_no_file zeros.png
+fi
