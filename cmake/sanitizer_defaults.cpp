@@ -10,8 +10,21 @@
 
 extern "C" {
 
+// Full stacks for every allocation: libstdc++ has no frame pointers, so the
+// fast unwinder stops there, and a leak inside OpenImageIO (a std::string
+// that libpng's longjmp skips on a truncated PNG) would match no
+// suppression below.
+__attribute__((used, visibility("default"))) const char* __asan_default_options() {
+    return "fast_unwind_on_malloc=0";
+}
+
 __attribute__((used, visibility("default"))) const char* __ubsan_default_options() {
     return "halt_on_error=1:print_stacktrace=1";
+}
+
+// Quiet about the suppressions it used: a tool's stderr stays its one line.
+__attribute__((used, visibility("default"))) const char* __lsan_default_options() {
+    return "print_suppressions=0";
 }
 
 __attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
