@@ -50,13 +50,16 @@ build: deps $(BUILD)/CMakeCache.txt
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The sanitizer build: a report stops the program (cmake/TexkitHelpers.cmake),
+# The sanitizer build, with clang (a third of GCC's time with the sanitizers:
+# 14 s against 43 s for scene.cpp) and line tables only (-g1: enough for a
+# report's stack): a report stops the program (cmake/TexkitHelpers.cmake),
 # so any report fails its test. Leaks are detected; what OpenImageIO,
 # OpenColorIO, OpenEXR and libtiff keep for the process's life is suppressed
 # by library in cmake/sanitizer_defaults.cpp, built into every executable.
 $(ASAN_BUILD)/CMakeCache.txt:
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DTEXKIT_SANITIZE=address,undefined $(LAUNCHER) $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG' \
+	  -DTEXKIT_SANITIZE=address,undefined -DTEXKIT_BUILD_BENCH=OFF $(LAUNCHER) $(CMAKE_FLAGS)
 
 test-sanitize: deps $(ASAN_BUILD)/CMakeCache.txt
 	cmake --build $(ASAN_BUILD) -j $(JOBS)

@@ -240,9 +240,11 @@ bool takes_colour_space(CLI::Option* opt) { return has_validator(opt, "colorspac
 
 void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
     app.add_option("--threads", o.threads,
-                   "Worker threads; 0 uses every core. The output is the same bytes whatever N is")
+                   "Worker threads; 0 uses every core. The output is the same bytes whatever N is. "
+                   "Under Slurm (srun -c N) the default is the job's CPU share")
         ->check(whole_number(0, 1024))
         ->default_val(0)
+        ->envname("SLURM_CPUS_PER_TASK")
         ->group("Common");
     app.add_flag("-q,--quiet", o.quiet, "Print no warnings and no progress")->group("Common");
     app.add_flag("-v,--verbose", o.verbose, "Explain what is done, and log each stage with its time")
@@ -251,8 +253,8 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
                  "Show progress even when stderr is not a terminal (and with -q)")
         ->group("Common");
     app.add_flag("-u,--update", o.update,
-                 "Skip the work when the output is newer than the input and was made "
-                 "from the same pixels, options and version")
+                 "Skip the work when the output was made from the same pixels, options "
+                 "and version (content, not file times)")
         ->group("Common");
     if (colour)
         app.add_option("--colorconfig", o.colorconfig,

@@ -73,16 +73,17 @@ std::string hash_string(const std::string& s) {
 
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p) {
+    // Content, not file times: on a cluster the nodes' clocks differ, and a
+    // file's time is the clock of whichever node wrote it (or of the file
+    // server). The provenance holds the hash of what the output was made
+    // from, so a time can only ever say "maybe changed", which the hash
+    // answers anyway.
     struct stat out_st;
     if (::stat(output.c_str(), &out_st) != 0)
         return false;
     for (const auto& in : inputs) {
         struct stat in_st;
         if (::stat(in.c_str(), &in_st) != 0)
-            return false;
-        if (in_st.st_mtim.tv_sec > out_st.st_mtim.tv_sec ||
-            (in_st.st_mtim.tv_sec == out_st.st_mtim.tv_sec &&
-             in_st.st_mtim.tv_nsec > out_st.st_mtim.tv_nsec))
             return false;
     }
     try {

@@ -48,9 +48,18 @@ texrender scene.json -o out.png --depfile out.d
 grep -q "scene.json" out.d && grep -q "tex.tx" out.d || fail "the depfile: $(cat out.d)"
 texrender scene.json -o out.png -u -v 2>log.txt
 grep -q "up to date" log.txt || fail "-u did not skip"
-touch -d '+2 seconds' tex.tx 2>/dev/null || touch tex.tx
+# An asset with new bytes but an older time (another node's slow clock):
+# content, not times, decides.
+mv tex.tx tex.old
+mipgen tex.png -o tex.tx --filter box
+touch -d '2001-01-01' tex.tx
 texrender scene.json -o out.png -u -v 2>log.txt
 if grep -q "up to date" log.txt; then fail "-u skipped although an asset changed"; fi
+# The same bytes with a time in the future: up to date.
+touch -d '+1 day' tex.tx
+texrender scene.json -o out.png -u -v 2>log.txt
+grep -q "up to date" log.txt || fail "-u redid a render whose asset was only touched"
+mv tex.old tex.tx
 # Interrupted while it writes (a temporary exists): status 128 + N, nothing
 # left behind. (texrender opens its output only after rendering: the render
 # is small, the file is large and slow to write.)

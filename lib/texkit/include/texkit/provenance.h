@@ -6,9 +6,9 @@
 //     texkit:options     the canonical string of the options that shape pixels
 //     texkit:sourcehash  a 64-bit hash of the source pixels, as hex
 // and -u/--update skips the work when an existing output carries the same
-// four values and is newer than every input; it then sets the outputs' times
-// to now, so that make, which ran the rule because some prerequisite is
-// newer, sees them made.
+// four values, whatever the files' times say (nodes of a cluster disagree on
+// the clock); it then sets the outputs' times to now, so that make, which ran
+// the rule because some prerequisite is newer, sees them made.
 //
 // Dates: an output carries the DateTime of add_datetime(), never the clock
 // nor a file's time, so that the same inputs give the same bytes.
@@ -44,8 +44,8 @@ std::string hash_file(const std::string& path);
 // Names and bytes of several files together (a scene and its assets).
 std::string hash_files(const std::vector<std::string>& paths);
 
-// True when output exists, is newer than every input, and carries exactly
-// this provenance.
+// True when output and every input exist, and output carries exactly this
+// provenance (file times are not compared).
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p);
 

@@ -1,0 +1,90 @@
+# A real one-node Slurm cluster for a test case (sourced after lib.sh):
+# munged with a key made here, slurmctld and slurmd on this machine, all
+# state, sockets and logs in ./slurm, ports picked at random. The case
+# exits 77 with the reason when Slurm cannot start here (not installed, not
+# root, a daemon that does not come up), and the cluster is stopped when the
+# case ends, however it ends.
+#   start_slurm [CPUS]   starts it; exports SLURM_CONF
+#   stop_slurm           stops it (the EXIT trap does too)
+#   slurm_logs           the daemons' logs, for a failure's message
+
+skip() { echo "SKIP: $*"; exit 77; }
+
+SLURM_DIR=$PWD/slurm
+
+slurm_logs() {
+  local f
+  for f in "$SLURM_DIR"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
+}
+
+stop_slurm() {
+  [ -n "${SLURM_CONF:-}" ] && [ -f "$SLURM_CONF" ] || return 0
+  scancel --quiet --user=root >/dev/null 2>&1 || true
+  scontrol shutdown >/dev/null 2>&1 || true
+  local f pid i
+  for f in slurmctld slurmd munged; do
+    pid=$(cat "$SLURM_DIR/$f.pid" 2>/dev/null) || continue
+    for i in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; [ $i -gt 20 ] && kill "$pid" 2>/dev/null; sleep 0.2; done
+    kill -9 "$pid" 2>/dev/null || true
+  done
+  rm -f "$SLURM_CONF"
+}
+
+start_slurm() {
+  local cpus=${1:-$(nproc)} b host port
+  for b in munged slurmctld slurmd srun sbatch scontrol scancel sinfo squeue; do
+    command -v $b >/dev/null || skip "no $b: Slurm is not installed (make deps installs slurm-wlm and munge)"
+  done
+  [ "$(id -u)" = 0 ] || skip "slurmd must run as root to start jobs here (run the tests as root)"
+  host=$(hostname -s)
+  port=$((20000 + RANDOM % 20000))
+  mkdir -p "$SLURM_DIR"/{munge,state,spool}
+  chmod 700 "$SLURM_DIR" "$SLURM_DIR/munge"
+  head -c 1024 /dev/urandom >"$SLURM_DIR/munge/munge.key"
+  chmod 400 "$SLURM_DIR/munge/munge.key"
+  munged --key-file="$SLURM_DIR/munge/munge.key" --socket="$SLURM_DIR/munge/munge.socket" \
+    --pid-file="$SLURM_DIR/munged.pid" --log-file="$SLURM_DIR/munged.log" \
+    --seed-file="$SLURM_DIR/munge/munge.seed" --force 2>"$SLURM_DIR/munged.err" ||
+    skip "munged does not start: $(tr '\n' ' ' <"$SLURM_DIR/munged.err")"
+  cat >"$SLURM_DIR/slurm.conf" <<CONF
+ClusterName=texkit-test
+SlurmctldHost=$host
+AuthType=auth/munge
+CryptoType=crypto/munge
+AuthInfo=socket=$SLURM_DIR/munge/munge.socket
+SlurmUser=root
+SlurmdUser=root
+SlurmctldPort=$port
+SlurmdPort=$((port + 1))
+StateSaveLocation=$SLURM_DIR/state
+SlurmdSpoolDir=$SLURM_DIR/spool
+SlurmctldPidFile=$SLURM_DIR/slurmctld.pid
+SlurmdPidFile=$SLURM_DIR/slurmd.pid
+SlurmctldLogFile=$SLURM_DIR/slurmctld.log
+SlurmdLogFile=$SLURM_DIR/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+SchedulerType=sched/builtin
+ReturnToService=2
+MpiDefault=none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+MaxArraySize=100001
+MaxJobCount=200000
+MinJobAge=300
+NodeName=$host CPUs=$cpus RealMemory=4000 State=UNKNOWN
+PartitionName=main Nodes=ALL Default=YES MaxTime=INFINITE State=UP
+CONF
+  export SLURM_CONF=$SLURM_DIR/slurm.conf
+  trap stop_slurm EXIT
+  slurmctld -f "$SLURM_CONF" 2>"$SLURM_DIR/slurmctld.err" || skip "slurmctld does not start: $(slurm_logs | tail -3 | tr '\n' ' ')"
+  slurmd -f "$SLURM_CONF" 2>"$SLURM_DIR/slurmd.err" || skip "slurmd does not start: $(slurm_logs | tail -3 | tr '\n' ' ')"
+  local i
+  for i in $(seq 60); do
+    [ "$(sinfo -h -o %t 2>/dev/null)" = idle ] && return 0
+    sleep 0.5
+  done
+  skip "the one-node cluster did not come up in 30 s: $(slurm_logs | tail -5 | tr '\n' ' ')"
+}
