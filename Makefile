@@ -26,13 +26,14 @@ ifeq ($(CI),true)
 endif
 
 # Debian packages: libraries to build against, and the peer tools that the
-# tests and benchmarks compare with; clang for libFuzzer (make fuzz).
+# tests and benchmarks compare with; clang for libFuzzer (make fuzz) and the
+# sanitizer build; Slurm and munge for the one-node cluster of the cluster tests.
 DEB_PACKAGES = build-essential cmake pkg-config \
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools \
   libopenexr-dev openexr libimath-dev libcli11-dev libgtest-dev \
   nlohmann-json3-dev libtinyobjloader-dev \
   libtiff-dev libdeflate-dev zlib1g-dev libspng-dev libtiff-tools pngcheck \
-  libnvtt-bin libosmesa6-dev time clang
+  libnvtt-bin libosmesa6-dev time clang slurm-wlm munge
 
 .PHONY: all deps build test test-sanitize fuzz demo bench install clean
 
