@@ -23,3 +23,6 @@ texkit_bench(pngfloor pngfloor.cpp texkit::texkit PkgConfig::ZLIB PkgConfig::DEF
 texkit_bench(pngdecode pngdecode.cpp OpenImageIO::OpenImageIO PkgConfig::SPNG)
 # OpenEXR written through OpenImageIO (bands, whole levels) or exrwrite.h.
 texkit_bench(exrwrite exrwrite_options.cpp texkit::texkit)
+# Many textures in one process against one process a texture (batch mode;
+# bench/cluster_scaling.sh, docs/scaling.md).
+texkit_bench(batch batch.cpp texkit::texkit)

@@ -14,8 +14,13 @@ extern "C" {
 // fast unwinder stops there, and a leak inside OpenImageIO (a std::string
 // that libpng's longjmp skips on a truncated PNG) would match no
 // suppression below.
+// No new-delete-type-mismatch: OpenImageIO 2.4's TextureSystem::destroy()
+// deletes its TextureSystemImpl through the base class with the base's size
+// (a sized delete of the wrong size, inside libOpenImageIO; clang's runtime,
+// linked statically, sees every operator delete). ASan cannot suppress that
+// report by library, so the check is off.
 __attribute__((used, visibility("default"))) const char* __asan_default_options() {
-    return "fast_unwind_on_malloc=0";
+    return "fast_unwind_on_malloc=0:new_delete_type_mismatch=0";
 }
 
 __attribute__((used, visibility("default"))) const char* __ubsan_default_options() {

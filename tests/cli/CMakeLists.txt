@@ -1,5 +1,14 @@
 # End-to-end and contract tests: one shell script per case, each registered
 # with CTest on its own. Scripts get the tool folder and a scratch folder.
+# Under the sanitizers every process starts in about 1.2 s instead of 0.4 s
+# (the shadow memory, and a full stack for each allocation so that the leak
+# suppressions match), and the corpus cases start hundreds: three times the
+# time before a case counts as hung.
+if(TEXKIT_SANITIZE)
+  set(TEXKIT_CLI_TIMEOUT 900)
+else()
+  set(TEXKIT_CLI_TIMEOUT 300)
+endif()
 file(GLOB TEXKIT_CLI_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.sh)
 foreach(script ${TEXKIT_CLI_CASES})
   get_filename_component(case ${script} NAME_WE)
@@ -8,8 +17,8 @@ foreach(script ${TEXKIT_CLI_CASES})
   add_test(NAME cli.${tool}.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${script})
   set_tests_properties(cli.${tool}.${case} PROPERTIES
-    ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_GLREF=${CMAKE_BINARY_DIR}/tests/reference/texkit_glref;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case}"
-    TIMEOUT 300
+    ENVIRONMENT "TEXKIT_BIN=${CMAKE_BINARY_DIR}/tools;TEXKIT_GLREF=${CMAKE_BINARY_DIR}/tests/reference/texkit_glref;TEXKIT_SRC=${CMAKE_SOURCE_DIR};TEXKIT_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch/${tool}.${case};TEXKIT_SANITIZED=${TEXKIT_SANITIZE}"
+    TIMEOUT ${TEXKIT_CLI_TIMEOUT}
     SKIP_RETURN_CODE 77)
   # Labels for ctest -L (make test-sanitize runs unit|contract|corpus):
   # contract*.sh hold every tool to the command-line contract, corrupt/*.sh

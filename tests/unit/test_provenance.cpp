@@ -26,7 +26,7 @@ TEST(Provenance, DepfileEscapesForMake) {
               "o.tx: a\\:b.png p%q.png\na\\:b.png:\n");
 }
 
-TEST(Provenance, UpToDateNeedsTheSameProvenanceAndANewerOutput) {
+TEST(Provenance, UpToDateNeedsTheSameProvenanceNotTimes) {
     std::string dir = texkit_test::scratch("provenance_update");
     ColorConfig cfg;
     std::string in = dir + "/in.exr", out = dir + "/out.exr";
@@ -45,8 +45,15 @@ TEST(Provenance, UpToDateNeedsTheSameProvenanceAndANewerOutput) {
     q = p;
     q.source_hash = "abd";
     EXPECT_FALSE(up_to_date(out, {in}, q));
-    // An input touched after the output.
+    // Times do not count, either way (a cluster's nodes have clocks of their
+    // own): an input dated after the output, or the output dated long ago.
     std::filesystem::last_write_time(
-        in, std::filesystem::last_write_time(out) + std::chrono::seconds(5));
-    EXPECT_FALSE(up_to_date(out, {in}, p));
+        in, std::filesystem::last_write_time(out) + std::chrono::hours(24));
+    EXPECT_TRUE(up_to_date(out, {in}, p));
+    std::filesystem::last_write_time(
+        out, std::filesystem::last_write_time(in) - std::chrono::hours(24 * 365 * 20));
+    EXPECT_TRUE(up_to_date(out, {in}, p));
+    EXPECT_FALSE(up_to_date(out, {in}, q));
+    // A missing input is never up to date.
+    EXPECT_FALSE(up_to_date(out, {in + ".gone"}, p));
 }

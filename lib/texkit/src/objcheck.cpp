@@ -172,7 +172,7 @@ bool inside(const std::pair<double, double>& a, const std::pair<double, double>&
 class ReflexGrid {
 public:
     using Point = std::pair<double, double>;
-    ReflexGrid(const std::vector<Point>& pt, const std::vector<uint32_t>& reflexes) : pt_(pt) {
+    ReflexGrid(const std::vector<Point>& pt, const std::vector<uint32_t>& reflexes) {
         x0_ = y0_ = HUGE_VAL;
         double x1 = -HUGE_VAL, y1 = -HUGE_VAL;
         for (const Point& p : pt) {
@@ -206,7 +206,6 @@ private:
     }
     int cx(double x) const { return cell(x, x0_, sx_); }
     int cy(double y) const { return cell(y, y0_, sy_); }
-    const std::vector<Point>& pt_;
     double x0_, y0_, sx_, sy_;
     int side_;
     std::vector<std::vector<uint32_t>> cells_;

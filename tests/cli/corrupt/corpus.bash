@@ -9,6 +9,19 @@ make_corpus() {
   mkdir -p out
 }
 
+# The 4 GiB bound of a run: ulimit -v; under AddressSanitizer (a
+# TEXKIT_SANITIZE build, which maps terabytes of shadow memory and cannot
+# start under ulimit -v) its allocator's own limits instead: no allocation
+# over 4 GiB (it fails as std::bad_alloc does), and the process killed past
+# 8 GiB resident (the sanitizer's shadow and quarantine on top of the 4).
+limit_memory() {
+  if [ -n "${TEXKIT_SANITIZED:-}" ]; then
+    export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=4096:allocator_may_return_null=1:hard_rss_limit_mb=8192"
+  else
+    ulimit -v 4194304
+  fi
+}
+
 # refuses SUBJECT TOOL ARGS...: TOOL (run in ./corpus, on the inputs it is
 # given) exits 1 or 2 within 60 s and under 4 GiB of memory, never by a
 # signal; stderr is one line "TOOL: error: ..." naming SUBJECT; stdout is
@@ -18,7 +31,7 @@ refuses() {
   local subject=$1 tool=$2; shift 2
   local got
   set +e
-  (cd corpus && ulimit -v 4194304 && exec timeout -s KILL 60 "$tool" "$@") >out.txt 2>err.txt
+  (cd corpus && limit_memory && exec timeout -s KILL 60 "$tool" "$@") >out.txt 2>err.txt
   got=$?
   set -e
   if [ "$got" -ne 1 ] && [ "$got" -ne 2 ]; then

@@ -49,7 +49,14 @@ struct Scalar4 {
 
 #if defined(__GNUC__)
 #define TEXKIT_HAS_VECTOR4 1
-// The compiler's vector extension.
+// The compiler's vector extension. Clang warns that passing a 32-byte vector
+// by value changes the ABI without AVX (-Wpsabi): every function here is
+// inline, compiled with the same flags as its caller, so no call crosses an
+// ABI boundary.
+#if defined(__clang__)
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
 struct Vector4 {
     typedef double Raw __attribute__((vector_size(kLanes * sizeof(double))));
     Raw v;
@@ -66,6 +73,9 @@ struct Vector4 {
     friend Vector4 operator/(const Vector4& a, const Vector4& b) { return a.v / b.v; }
     Vector4& operator+=(const Vector4& b) { return *this = *this + b; }
 };
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 #else
 #define TEXKIT_HAS_VECTOR4 0
 #endif
