@@ -68,14 +68,19 @@ std::string read_bounded(const std::string& path, uint64_t max_bytes, const std:
     return text;
 }
 
-bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+std::string extension_of(const std::string& path) {
     const auto slash = path.find_last_of('/');
     const auto dot = path.find_last_of('.');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return false;
+        return "";
     std::string e = path.substr(dot + 1);
     for (auto& ch : e)
         ch = char(std::tolower((unsigned char)ch));
+    return e;
+}
+
+bool has_extension(const std::string& path, std::initializer_list<const char*> exts) {
+    const std::string e = extension_of(path);
     for (const char* x : exts)
         if (e == x)
             return true;

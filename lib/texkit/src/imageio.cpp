@@ -30,20 +30,6 @@ namespace texkit {
 
 namespace {
 
-std::string lower(std::string s) {
-    for (auto& ch : s)
-        ch = char(std::tolower((unsigned char)ch));
-    return s;
-}
-
-std::string extension(const std::string& path) {
-    auto slash = path.find_last_of('/');
-    auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    return lower(path.substr(dot + 1));
-}
-
 // TIFF's magic bytes (classic or BigTIFF, either byte order).
 bool starts_as_tiff(const std::string& path) {
     unsigned char m[4] = {0, 0, 0, 0};
@@ -709,7 +695,7 @@ void check_compression(const std::string& format, const std::string& c) {
 
 
 std::string texture_format_for(const std::string& path) {
-    std::string ext = extension(path);
+    std::string ext = extension_of(path);
     if (ext == "exr")
         return "openexr";
     if (ext == "tif" || ext == "tiff" || ext == "tx")

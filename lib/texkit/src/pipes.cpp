@@ -38,17 +38,6 @@ bool starts_with(const std::string& s, const char* prefix) {
     return s.compare(0, std::strlen(prefix), prefix) == 0;
 }
 
-std::string lower_extension(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    std::string e = path.substr(dot + 1);
-    for (auto& c : e)
-        c = char(std::tolower((unsigned char)c));
-    return e;
-}
-
 // Reads up to n bytes (fewer only at the end of the stream).
 size_t read_fully(int fd, unsigned char* buf, size_t n, const char* subject) {
     size_t got = 0;
@@ -212,10 +201,8 @@ void write_stdout_if_dash(std::string& output, const CommonOptions& common,
     output = stdout_name(ext);
 }
 
-std::string extension_of(const std::string& path) { return lower_extension(path); }
-
 std::string extension_among(const std::string& path, std::initializer_list<const char*> exts) {
-    const std::string e = lower_extension(path);
+    const std::string e = extension_of(path);
     for (const char* x : exts)
         if (e == x)
             return e;

@@ -52,12 +52,16 @@ mipgen in.png -o - -q | head -c 4 | od -An -tx1 | grep -q "49 49 2a 00" ||
   fail "mipgen in.png -o - did not write TIFF"
 
 # 3. --depfile and -u with standard input: the depfile lists no temporary,
-# and -u always runs (a pipe is new every time).
+# and -u compares what the pipe holds, as a file's pixels: the same bytes
+# again are up to date, other bytes are not.
 mipgen - -o d.tx --depfile d.d <in.png
 grep -q '^d.tx:' d.d || { cat d.d; fail "the depfile's target is not d.tx"; }
 if grep -q 'texkit-stdin\|standard' d.d; then cat d.d; fail "the depfile names standard input"; fi
 mipgen - -o d.tx -u -v <in.png 2>log.txt
-if grep -q "up to date" log.txt; then cat log.txt; fail "-u skipped a run that read standard input"; fi
+grep -q "up to date" log.txt || { cat log.txt; fail "-u redid a run whose standard input held the same pixels"; }
+oiiotool in.png --mulc 0.5 -o other.png
+mipgen - -o d.tx -u -v <other.png 2>log.txt
+if grep -q "up to date" log.txt; then cat log.txt; fail "-u skipped a run whose standard input held other pixels"; fi
 
 # 4. Errors: one line, exit 1 (the data) or 2 (the command), nothing left.
 expect_exit 1 mipgen - -o e.tx </dev/null

@@ -26,6 +26,8 @@ void check_regular_file(const std::string& path);
 // raise it: "raise it with --limit KEY=N") when it holds more than max_bytes.
 std::string read_bounded(const std::string& path, uint64_t max_bytes, const std::string& limit_key);
 
+// The extension of path, lower case ("" when it has none).
+std::string extension_of(const std::string& path);
 // True when path ends in ".EXT" for one of exts (case-insensitive).
 bool has_extension(const std::string& path, std::initializer_list<const char*> exts);
 // True for formats that hold half and float pixels (exr, tif, tiff, tx, hdr, pfm).

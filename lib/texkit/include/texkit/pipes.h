@@ -18,6 +18,8 @@
 // (name_streams(), applied to every line on stderr).
 #pragma once
 
+#include "texkit/files.h"
+
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -64,8 +66,6 @@ void refuse_stdin_scene(const std::string& path, const std::string& what = "SCEN
 // format of -o - for a tool that writes exts.
 std::string extension_among(const std::string& path, std::initializer_list<const char*> exts);
 
-// The extension of path, lower case ("" when it has none).
-std::string extension_of(const std::string& path);
 
 // Copies the file temp to standard output (AtomicFile::commit()). Throws
 // Error("standard output", ...) when the pipe is closed or cannot be written.
