@@ -34,11 +34,12 @@ foreach(case concurrent_writers sigkill_random)
     set_tests_properties(cli.faults.${case} PROPERTIES PROCESSORS 2 TIMEOUT 900)
   endif()
 endforeach()
-# The cluster cases start a one-node Slurm cluster of two CPUs (one at a
-# time: RESOURCE_LOCK slurm) and wait for its job arrays, on a loaded machine.
+# The cluster cases (and texkit-batch(1)'s examples) start a one-node Slurm
+# cluster of two CPUs (one at a time: RESOURCE_LOCK slurm) and wait for its
+# job arrays, on a loaded machine.
 get_property(texkit_tests DIRECTORY PROPERTY TESTS)
 foreach(test ${texkit_tests})
-  if(test MATCHES "^cli\\.cluster\\.")
+  if(test MATCHES "^cli\\.cluster\\." OR test STREQUAL "cli.common.man_examples_texkit-batch")
     set_tests_properties(${test} PROPERTIES RESOURCE_LOCK slurm PROCESSORS 2 TIMEOUT 900)
   endif()
 endforeach()

@@ -52,7 +52,7 @@ base_args() {
 # --- The EXAMPLES of the man pages ---------------------------------------------
 
 # The programs an example may run.
-EXAMPLE_PROGRAMS="$TEXKIT_TOOLS oiiotool iinfo idiff testtex maketx exrenvmap mkdir"
+EXAMPLE_PROGRAMS="$TEXKIT_TOOLS texkit-batch oiiotool iinfo idiff testtex maketx exrenvmap mkdir"
 
 # man_example_blocks PAGE: the text of the .nf/.fi blocks of PAGE's EXAMPLES
 # section, as the reader sees it (roff escapes decoded), lines ending in a

@@ -9,7 +9,7 @@ for page in "$TEXKIT_SRC"/man/*.[1-9]; do
   [ -f "$TEXKIT_SRC/tests/cli/common/man_examples_$name.sh" ] || fail "no man_examples_$name.sh for $(basename "$page")"
   # A line of a block that looks like a command (a word, a space, a dash
   # or a file) but is not one the cases run.
-  man_example_blocks "$page" | grep -E '^[a-z][a-z0-9]+ [-a-z0-9_.'"'"']' | grep -vE '^(#|")' >lines.txt || true
+  man_example_blocks "$page" | grep -E '^[a-z][a-z0-9-]+ [-a-z0-9_.'"'"']' | grep -vE '^(#|")' >lines.txt || true
   man_example_commands "$page" >commands.txt
   if grep -vxFf commands.txt lines.txt; then fail "$(basename "$page"): EXAMPLES lines that no case runs (above)"; fi
 done
