@@ -1,5 +1,5 @@
-# Installing: `cmake --install` (here staged with DESTDIR) puts every tool in
-# bin, every man page in share/man (section 1, and texrender.5) and every
+# Installing: `cmake --install` (here staged with DESTDIR) puts every tool
+# and texkit-batch in bin, every man page in share/man (section 1, and texrender.5) and every
 # bash completion in share/bash-completion/completions; `make install
 # PREFIX=...` does the same, and the tools then run from the PATH.
 source "$TEXKIT_CLI_LIB"
@@ -19,6 +19,9 @@ installed_ok() {
     same_bytes "$root/share/man/man1/$(basename "$page")" "$page"
   done
   same_bytes "$root/share/man/man5/texrender.5" "$TEXKIT_SRC/man/texrender.5"
+  # texkit-batch, a script: with its version configured in.
+  "$root/bin/texkit-batch" --version >version.txt || fail "the installed texkit-batch does not run"
+  grep -qx "texkit-batch (texkit) [0-9.]*" version.txt || fail "the installed texkit-batch --version: $(cat version.txt)"
   # Nothing of the tools' is left out: a tool of tools/ is installed with its page.
   for dir in "$TEXKIT_SRC"/tools/*/; do
     tool=$(basename "$dir")
