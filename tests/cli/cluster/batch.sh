@@ -102,6 +102,7 @@ refused 3 "-o -" "$ok1" "$ok2" 'mipgen in/c2.png -o -'
 refused 3 "-o -" "$ok1" "$ok2" 'mipgen in/c2.png --output=-'
 refused 4 "also the output of line 1" "$ok1" "$ok2" '' 'mipgen in/c2.png -o out/../out/r1.tx'
 refused 3 "not closed" "$ok1" "$ok2" "mipgen 'in/c2.png -o out/r2.tx"
+refused 3 "a backslash at the end" "$ok1" "$ok2" 'mipgen in/c2.png -o out/r2.tx \' "$ok1"
 printf '# nothing\n\n   \n' >jobs/bad.batch
 expect_exit 2 texkit-batch submit jobs/bad.batch
 expect_one_line_error texkit-batch "jobs/bad.batch: no jobs"
