@@ -30,12 +30,13 @@ wait_done() {
   fail "fewer than $1 tasks done after 300 s: $(squeue -h -r)"
 }
 # cancel_while_writing JOB: scancels a running task of JOB while its output's
-# temporary exists (so mid-write); prints the task's number.
+# temporary exists and holds less than a quarter of the file (so mid-write,
+# not about to be renamed); prints the task's number.
 cancel_while_writing() {
   local i t
   for ((i = 0; i < 3000; i++)); do
     for t in $(squeue -h -r -j "$1" -t R -o %i | sed 's/.*_//'); do
-      if compgen -G "jobs/out/.n$t.tx.tmp-*" >/dev/null; then scancel "$1_$t"; echo "$t"; return 0; fi
+      if [ -n "$(find jobs/out -name ".n$t.tx.tmp-*" -size -1000k)" ]; then scancel "$1_$t"; echo "$t"; return 0; fi
     done
     sleep 0.01
   done
@@ -73,7 +74,10 @@ done
 # The one that was writing: no status, or the signal's (if its shell lived on).
 grep -qE "^texkit-batch: task $writing \(out/n$writing.tx\): (cancelled / no status|killed by SIGTERM).*: re-submit$" err.txt ||
   { cat err.txt; fail "task $writing, cancelled while it wrote, is not reported as not run"; }
-for t in $writing $waiting; do expect_no_file "jobs/out/n$t.tx"; done
+# Their outputs are not there. (Should the one that was writing have
+# finished between the look and the signal, its output is whole: below.)
+for t in $waiting; do expect_no_file "jobs/out/n$t.tx"; done
+[ ! -e "jobs/out/n$writing.tx" ] || echo "task $writing ended before the signal came"
 done=$(done_count)
 report_says "$done of 30 done, 0 failed, $((30 - done)) not run"
 [ "$done" -lt 27 ] || fail "the whole-job scancel left nothing to cancel ($done done)"
