@@ -85,6 +85,7 @@ expect_no_temporaries
 # Refused, each with one line that names the manifest's line, and nothing
 # submitted or cleared: the log dir of the last submission stays.
 ls -l "$logs" >logs_before.txt
+scontrol -o show job | wc -l >jobs_before.txt
 refused() {  # refused LINE_NUMBER TEXT MANIFEST_LINE...
   local n=$1 text=$2; shift 2
   printf '%s\n' "$@" >jobs/bad.batch
@@ -107,6 +108,7 @@ printf '# nothing\n\n   \n' >jobs/bad.batch
 expect_exit 2 texkit-batch submit jobs/bad.batch
 expect_one_line_error texkit-batch "jobs/bad.batch: no jobs"
 ls -l "$logs" | diff logs_before.txt - || fail "a refused submit changed the log dir of the last one"
+scontrol -o show job | wc -l | diff jobs_before.txt - || fail "Slurm knows of more jobs after the refusals"
 # Words are never run by a shell: $(...) stays a word.
 printf '%s\n' 'mipgen "$(touch pwned)" -o out/p.tx' >jobs/bad.batch
 expect_exit 1 texkit-batch run jobs/bad.batch
