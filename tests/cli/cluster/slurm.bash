@@ -17,16 +17,49 @@ slurm_logs() {
   for f in "$SLURM_DIR"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
 }
 
+# cluster_stepds: the PIDs of this cluster's slurmstepd processes (their
+# environment names our SLURM_CONF), which slurmd may leave behind.
+cluster_stepds() {
+  local p
+  for p in /proc/[0-9]*; do
+    [ "$(cat "$p/comm" 2>/dev/null)" = slurmstepd ] || continue
+    tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$SLURM_CONF" && echo "${p#/proc/}"
+  done
+  return 0
+}
+
+# kill_tree PID: SIGKILL to PID and every process under it (stopped first,
+# so that none forks meanwhile).
+kill_tree() {
+  local child
+  kill -STOP "$1" 2>/dev/null || return 0
+  for child in $(ps -o pid= --ppid "$1"); do kill_tree "$child"; done
+  kill -9 "$1" 2>/dev/null || true
+}
+
+# end_process PID: waits up to 10 s for PID to end, with SIGTERM after 4 s,
+# then SIGKILL.
+end_process() {
+  local pid=$1 i
+  for i in $(seq 50); do kill -0 "$pid" 2>/dev/null || return 0; [ $i -gt 20 ] && kill "$pid" 2>/dev/null; sleep 0.2; done
+  kill -9 "$pid" 2>/dev/null || true
+}
+
+# The daemons are ended by the PIDs they had once up (start_slurm keeps them
+# in pids): slurmd removes its pid file when told to shut down, and one that
+# was launching a job then was left running, with its job's slurmstepd; then
+# any slurmstepd of this cluster, and its job's processes.
 stop_slurm() {
   [ -n "${SLURM_CONF:-}" ] && [ -f "$SLURM_CONF" ] || return 0
   scancel --quiet --user=root >/dev/null 2>&1 || true
+  local i pid
+  for i in $(seq 50); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
   scontrol shutdown >/dev/null 2>&1 || true
-  local f pid i
-  for f in slurmctld slurmd munged; do
-    pid=$(cat "$SLURM_DIR/$f.pid" 2>/dev/null) || continue
-    for i in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; [ $i -gt 20 ] && kill "$pid" 2>/dev/null; sleep 0.2; done
-    kill -9 "$pid" 2>/dev/null || true
+  for pid in $(cat "$SLURM_DIR/pids" "$SLURM_DIR/slurmctld.pid" "$SLURM_DIR/slurmd.pid" 2>/dev/null | sort -u); do
+    end_process "$pid"
   done
+  for pid in $(cluster_stepds); do kill_tree "$pid"; done
+  pid=$(cat "$SLURM_DIR/munged.pid" 2>/dev/null) && end_process "$pid"
   rm -f "$SLURM_CONF"
 }
 
@@ -83,7 +116,10 @@ CONF
   slurmd -f "$SLURM_CONF" 2>"$SLURM_DIR/slurmd.err" || skip "slurmd does not start: $(slurm_logs | tail -3 | tr '\n' ' ')"
   local i
   for i in $(seq 60); do
-    [ "$(sinfo -h -o %t 2>/dev/null)" = idle ] && return 0
+    if [ "$(sinfo -h -o %t 2>/dev/null)" = idle ]; then
+      cat "$SLURM_DIR/slurmctld.pid" "$SLURM_DIR/slurmd.pid" >"$SLURM_DIR/pids"
+      return 0
+    fi
     sleep 0.5
   done
   skip "the one-node cluster did not come up in 30 s: $(slurm_logs | tail -5 | tr '\n' ' ')"
