@@ -24,23 +24,36 @@ build local
 # output sweeps it). Nothing partial may appear at an output path, and the
 # re-run completes the build.
 copy cluster
-cancel_mid_run() {  # SIGNAL
+cancel_mid_run() {  # SIGNAL MIN_TX: cancel the running jobs once MIN_TX pyramids exist
   make -C cluster -j2 TEXKIT_BIN="$TEXKIT_BIN" RUN="$RUN" >>cancelled.log 2>&1 &
-  local make_pid=$! i running=""
-  for i in $(seq 600); do
-    running=$(squeue -h -t R -o %i | head -2)
-    [ -n "$running" ] && [ "$(find cluster/out -name '*.tx' 2>/dev/null | wc -l)" -ge "$2" ] && break
-    running=""
+  local make_pid=$! running="" sent=""
+  # Until make ends: a job can end between squeue and scancel (scancel then
+  # fails), so try again on the next running one.
+  while kill -0 $make_pid 2>/dev/null; do
+    if [ -z "$sent" ] && [ "$(find cluster/out -name '*.tx' 2>/dev/null | wc -l)" -ge "$2" ]; then
+      running=$(squeue -h -t R -o %i | head -2)
+      if [ -n "$running" ]; then
+        if [ "$1" = KILL ]; then
+          scancel --signal=KILL --full $running 2>/dev/null && sent=$running
+        else
+          scancel $running 2>/dev/null && sent=$running
+        fi
+      fi
+    fi
     sleep 0.1
   done
-  [ -n "$running" ] || { wait $make_pid || true; cat cancelled.log; fail "no running job to cancel"; }
-  if [ "$1" = KILL ]; then scancel --signal=KILL --full $running; else scancel $running; fi
-  local left; left=$(find cluster/out -name '.*.tmp-*' | wc -l)
-  [ "$left" = 0 ] || echo "(after $1: $left temporaries of killed runs, to be swept)"
   if wait $make_pid; then
-    echo "(make finished before the cancel reached a job: $running)"
+    echo "(make finished before a cancel reached a job)"
   else
     cancelled=$((cancelled + 1))
+  fi
+  # A job ended by SIGTERM removed its temporary; one killed may leave it
+  # (the next run that writes that output sweeps it).
+  local left; left=$(find cluster/out -name '.*.tmp-*' | wc -l)
+  if [ "$1" = TERM ]; then
+    expect_no_temporaries cluster/out
+  elif [ "$left" != 0 ]; then
+    echo "(after KILL: $left temporaries of killed runs, to be swept)"
   fi
   # Whatever exists at an output path is whole: OpenImageIO reads every
   # image the interrupted build left.
