@@ -104,4 +104,14 @@ EOF
   [ "$made" = "$tasks" ] || fail "the array made $made of $tasks textures"
   awk -v a="$t0" -v b="$t1" -v n="$tasks" -v c="$(nproc)" 'BEGIN {
     s = b - a; printf "slurm: a job array of %d 64^2 bakes on one node of %d CPUs: %.1f s, %.2f tasks/s, %.0f tasks/hour\n", n, c, s, n / s, 3600 * n / s }'
+  # The same 100 bakes through texkit-batch, one line a task and ten.
+  for i in $(seq $tasks); do echo "mipgen src64/t$(( (i % 40) + 1 )).png -o batch/b$i.tx --wrap periodic"; done >"$out/all.batch"
+  for l in 1 10; do
+    rm -rf "$out/batch" && mkdir -p "$out/batch"
+    t0=$(date +%s.%N)
+    "$bin/texkit-batch" submit "$out/all.batch" --lines-per-task $l 2>/dev/null || fail "texkit-batch submit --lines-per-task $l"
+    t1=$(date +%s.%N)
+    awk -v a="$t0" -v b="$t1" -v n="$tasks" -v l="$l" 'BEGIN {
+      s = b - a; printf "slurm: texkit-batch submit of the %d bakes, --lines-per-task %d: %.1f s, %.0f textures/hour\n", n, l, s, 3600 * n / s }'
+  done
 )

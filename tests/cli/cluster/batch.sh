@@ -3,8 +3,8 @@
 # (texkit-batch run) and as one job array (submit) gives the same bytes; the
 # failed line is reported with the tool's error, exit 1; with the input made,
 # a re-submit redoes only that task (the others are up to date, their files
-# untouched), exit 0. Every bad manifest is refused before anything is
-# submitted.
+# untouched), exit 0; with --lines-per-task, fewer array tasks run the same
+# lines. Every bad manifest is refused before anything is submitted.
 source "$TEXKIT_CLI_LIB"
 source "$TEXKIT_SRC/tests/cli/cluster/slurm.bash"
 source "$TEXKIT_SRC/tests/cli/cluster/batch.bash"
@@ -81,6 +81,19 @@ mipgen jobs/in/late.png -o late.tx
 same_bytes jobs/out/late.tx late.tx
 expect_exit 0 texkit-batch report jobs/all.batch
 expect_no_temporaries
+
+# --lines-per-task: 13 lines in 3 array tasks (5, 5, 3), each line still
+# reported on its own; what was removed is made again, the same bytes.
+rm "jobs/out/c3.tx" "jobs/out/cube.exr"
+expect_exit 0 texkit-batch submit jobs/all.batch --lines-per-task 5 --max-running 2
+report_says "13 of 13 done, 0 failed, 0 not run"
+job=$(cat "$logs/job")
+array_tasks "$job" >tasks.txt
+[ "$(wc -l <tasks.txt)" -eq 3 ] || { cat tasks.txt; fail "--lines-per-task 5: job $job is not an array of 3 tasks"; }
+for f in "${outputs[@]}"; do same_bytes "jobs/out/$f" "local/$f"; done
+for i in $(seq 13); do [ -f "$logs/task-$i.status" ] || fail "--lines-per-task 5: line $i has no status"; done
+expect_exit 2 texkit-batch submit jobs/all.batch --lines-per-task 0
+expect_one_line_error texkit-batch "--lines-per-task"
 
 # Refused, each with one line that names the manifest's line, and nothing
 # submitted or cleared: the log dir of the last submission stays.
