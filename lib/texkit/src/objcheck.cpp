@@ -201,8 +201,14 @@ public:
     }
 
 private:
+    // The cell of coordinate v; NaN (a projection that overflowed: 1e308 and
+    // -1e308 on one face) and values past the grid go to its edge cells,
+    // before any conversion to int (which would be undefined).
     int cell(double v, double v0, double s) const {
-        return std::clamp(int((v - v0) * s), 0, side_ - 1);
+        const double c = (v - v0) * s;
+        if (!(c > 0))
+            return 0;
+        return c < double(side_ - 1) ? int(c) : side_ - 1;
     }
     int cx(double x) const { return cell(x, x0_, sx_); }
     int cy(double y) const { return cell(y, y0_, sy_); }
