@@ -42,15 +42,36 @@ bool starts_as_tiff(const std::string& path) {
                       (m[0] == 'M' && m[1] == 'M' && m[2] == 0 && (m[3] == 42 || m[3] == 43)));
 }
 
+void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Limits& lim);
+
+// A GIF's logical screen (its canvas), 0 x 0 when path is no GIF.
+std::pair<int, int> gif_screen(const std::string& path) {
+    unsigned char m[10] = {0};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f)
+        return {0, 0};
+    const size_t n = std::fread(m, 1, sizeof m, f);
+    std::fclose(f);
+    if (n < sizeof m || std::memcmp(m, "GIF8", 4) != 0)
+        return {0, 0};
+    return {m[6] | (m[7] << 8), m[8] | (m[9] << 8)};
+}
+
 // Stat-level checks first, so the messages are plain: a FIFO or a device
-// is refused before anything opens it (it would block, or never end).
-void check_input_file(const std::string& path) {
+// is refused before anything opens it (it would block, or never end). A
+// GIF's canvas is checked against the limits before OpenImageIO 2.4 opens
+// it: its reader allocates the canvas first, and a hostile screen size ends
+// in an uncaught std::length_error inside it (found by fuzzing).
+void check_input_file(const std::string& path, const Limits& lim = Limits{}) {
     check_regular_file(path);
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && st.st_size == 0)
         throw Error(path, "is empty (0 bytes)");
     if (starts_as_tiff(path))
         check_tiff_structure(path);
+    const auto [w, h] = gif_screen(path);
+    if (w > 0 || h > 0)
+        check_limits(path, OIIO::ImageSpec(std::max(w, 1), std::max(h, 1), 4, OIIO::TypeDesc::UINT8), lim);
 }
 
 int64_t file_size(const std::string& path) {
@@ -224,7 +245,7 @@ namespace {
 
 OpenedInput open_input(const std::string& path, const ColorConfig& config,
                        const ReadOptions& opts) {
-    check_input_file(path);
+    check_input_file(path, opts.limits);
     OpenedInput r;
     OIIO::ImageSpec hints;
     hints.attribute("oiio:UnassociatedAlpha", 1);  // convert colour before premultiplying

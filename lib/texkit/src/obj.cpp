@@ -398,6 +398,22 @@ std::string parse_error(const std::string& err) {
            "' element with an index of 0 (OBJ counts from 1)";
 }
 
+// Every index of every face inside the arrays tinyobjloader filled. The line
+// check (objcheck.cpp) holds them to the file's own counts of v, vt and vn
+// lines; where tinyobjloader reads a line otherwise (fuzzing found one), an
+// index past its arrays is refused here rather than read.
+void check_indices_read(const std::string& path, const ObjData& d) {
+    const auto nv = d.attrib.vertices.size() / 3, nt = d.attrib.texcoords.size() / 2,
+               nn = d.attrib.normals.size() / 3;
+    for (const auto& shape : d.shapes)
+        for (const tinyobj::index_t& i : shape.mesh.indices)
+            if (i.vertex_index < 0 || size_t(i.vertex_index) >= nv || (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= nt) ||
+                (i.normal_index >= 0 && size_t(i.normal_index) >= nn))
+                throw Error(path, "a face names vertex " + std::to_string(i.vertex_index + 1) + " of the " +
+                                      std::to_string(nv) + " vertices that could be read (a v, vt or vn line "
+                                      "that is not three, two or three numbers?)");
+}
+
 // The parse: tinyobjloader through ObjStream and MtlReader (triangulated;
 // vertex colours only where every vertex has them).
 ObjData parse_obj(const std::string& path, const ObjOptions& opts) {
@@ -429,6 +445,7 @@ ObjData parse_obj(const std::string& path, const ObjOptions& opts) {
     d.polylines = stream.polylines;
     d.points = stream.points;
     d.big_faces = stream.checks().big_faces();
+    check_indices_read(path, d);
     return d;
 }
 
@@ -446,7 +463,7 @@ std::array<std::array<uint32_t, 3>, 2> split_quad(const tinyobj::attrib_t& a, co
 // Every face as triangles: quads as tinyobjloader splits them, larger
 // polygons by triangulate_polygon (linear for convex ones; tinyobjloader's
 // ear clipping is quadratic: 20 s for a face of 100,000 corners).
-void triangulate(ObjData& d) {
+void triangulate(const std::string& path, ObjData& d) {
     uint64_t face = 0;
     size_t big = 0;
     for (auto& shape : d.shapes) {
@@ -458,6 +475,13 @@ void triangulate(ObjData& d) {
             uint32_t n = m.num_face_vertices[f];
             if (big < d.big_faces.size() && d.big_faces[big].first == face)
                 n = d.big_faces[big++].second;
+            // The corners counted per face must be the indices read (a face
+            // line tinyobjloader reads otherwise than texkit's line check
+            // would shift them: found by fuzzing, never read past the end).
+            if (n < 3 || first + n > m.indices.size())
+                throw Error(path, "a face of " + std::to_string(n) + " corners where " +
+                                      std::to_string(m.indices.size() - std::min(first, m.indices.size())) +
+                                      " indices are left: the file's faces cannot be read consistently");
             const int mid = f < m.material_ids.size() ? m.material_ids[f] : -1;
             auto emit = [&](const std::array<uint32_t, 3>& tri) {
                 for (uint32_t k : tri)
@@ -758,7 +782,7 @@ bool prepare_colours(const std::string& path, ObjData& d, std::vector<std::strin
 
 ObjMesh read_obj(const std::string& path, const SceneObject& base, const ObjOptions& opts) {
     ObjData d = parse_obj(path, opts);
-    triangulate(d);
+    triangulate(path, d);
     ObjMesh mesh;
     const Groups g = group_faces(d, opts.keep_material);
     if (g.material.empty())
