@@ -30,32 +30,30 @@ namespace texkit {
 
 namespace {
 
-// TIFF's magic bytes (classic or BigTIFF, either byte order).
-bool starts_as_tiff(const std::string& path) {
-    unsigned char m[4] = {0, 0, 0, 0};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
-        return false;
-    const size_t n = std::fread(m, 1, 4, f);
-    std::fclose(f);
-    return n == 4 && ((m[0] == 'I' && m[1] == 'I' && (m[2] == 42 || m[2] == 43) && m[3] == 0) ||
-                      (m[0] == 'M' && m[1] == 'M' && m[2] == 0 && (m[3] == 42 || m[3] == 43)));
-}
+// The first bytes of a file (fewer when it is shorter), for the magic checks.
+struct FileHead {
+    unsigned char b[10] = {0};
+    size_t n = 0;
+    explicit FileHead(const std::string& path) {
+        if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+            n = std::fread(b, 1, sizeof b, f);
+            std::fclose(f);
+        }
+    }
+    // TIFF's magic bytes (classic or BigTIFF, either byte order).
+    bool tiff() const {
+        return n >= 4 && ((b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0) ||
+                          (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43)));
+    }
+    // A GIF's logical screen (its canvas), 0 x 0 when it is no GIF.
+    std::pair<int, int> gif_screen() const {
+        if (n < sizeof b || std::memcmp(b, "GIF8", 4) != 0)
+            return {0, 0};
+        return {b[6] | (b[7] << 8), b[8] | (b[9] << 8)};
+    }
+};
 
 void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Limits& lim);
-
-// A GIF's logical screen (its canvas), 0 x 0 when path is no GIF.
-std::pair<int, int> gif_screen(const std::string& path) {
-    unsigned char m[10] = {0};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
-        return {0, 0};
-    const size_t n = std::fread(m, 1, sizeof m, f);
-    std::fclose(f);
-    if (n < sizeof m || std::memcmp(m, "GIF8", 4) != 0)
-        return {0, 0};
-    return {m[6] | (m[7] << 8), m[8] | (m[9] << 8)};
-}
 
 // Stat-level checks first, so the messages are plain: a FIFO or a device
 // is refused before anything opens it (it would block, or never end). A
@@ -67,9 +65,10 @@ void check_input_file(const std::string& path, const Limits& lim = Limits{}) {
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && st.st_size == 0)
         throw Error(path, "is empty (0 bytes)");
-    if (starts_as_tiff(path))
+    const FileHead head(path);
+    if (head.tiff())
         check_tiff_structure(path);
-    const auto [w, h] = gif_screen(path);
+    const auto [w, h] = head.gif_screen();
     if (w > 0 || h > 0)
         check_limits(path, OIIO::ImageSpec(std::max(w, 1), std::max(h, 1), 4, OIIO::TypeDesc::UINT8), lim);
 }
