@@ -1,5 +1,6 @@
 #include "texkit/exrwrite.h"
 
+#include "texkit/deflate.h"
 #include "texkit/error.h"
 
 #include <Imath/half.h>
@@ -144,13 +145,8 @@ bool describe_part(exr_const_context_t c, int p, const OIIO::ImageSpec& spec, Pa
 // replaced by its difference from the one before (plus 128), then zlib.
 // When that does not shrink the chunk, the chunk is stored as it is
 // (readers tell by the size), as OpenEXR does.
-struct DeflaterDeleter {
-    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
-
 void zip_chunk(const std::vector<unsigned char>& raw, std::vector<unsigned char>& out) {
-    thread_local std::unique_ptr<libdeflate_compressor, DeflaterDeleter> deflater(
-        libdeflate_alloc_compressor(kDeflateLevel));
+    libdeflate_compressor* deflater = thread_deflater(kDeflateLevel);
     thread_local std::vector<unsigned char> shuffled;
     const size_t n = raw.size();
     shuffled.resize(n);
@@ -163,8 +159,8 @@ void zip_chunk(const std::vector<unsigned char>& raw, std::vector<unsigned char>
     }
     for (size_t i = n; i-- > 1;)
         shuffled[i] = (unsigned char)(int(shuffled[i]) - int(shuffled[i - 1]) + (128 + 256));
-    out.resize(libdeflate_zlib_compress_bound(deflater.get(), n));
-    const size_t z = deflater ? libdeflate_zlib_compress(deflater.get(), shuffled.data(), n,
+    out.resize(libdeflate_zlib_compress_bound(deflater, n));
+    const size_t z = deflater ? libdeflate_zlib_compress(deflater, shuffled.data(), n,
                                                          out.data(), out.size())
                               : 0;
     if (z == 0 || z >= n)

@@ -1,10 +1,12 @@
 #include "texkit/pngwrite.h"
 
+#include "texkit/deflate.h"
 #include "texkit/error.h"
 #include "texkit/parallel.h"
 
 #include <OpenImageIO/strutil.h>
 
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <unistd.h>
@@ -24,9 +26,7 @@ namespace {
 
 using Bytes = std::vector<unsigned char>;
 
-constexpr size_t kWindow = 32768;          // deflate's window: a band's dictionary
 constexpr size_t kBandBytes = 256 * 1024;  // filtered bytes a band, about
-constexpr int kMemLevel = 8;               // zlib's and libpng's default
 
 // ---------------------------------------------------------------- chunks
 
@@ -298,7 +298,6 @@ struct Layout {
     size_t bpp = 0;        // bytes a pixel
     unsigned filters = 0x1f;
     int level = 6;
-    size_t dict_rows = 0;  // rows before a band that fill its dictionary
 };
 
 unsigned char zlib_flevel(int level) { return level < 2 ? 0 : level < 6 ? 1 : level == 6 ? 2 : 3; }
@@ -309,68 +308,34 @@ Bytes zlib_header(int level) {
     return {(unsigned char)(h >> 8), (unsigned char)h};
 }
 
-// Deflates in (raw) after dict into out, ending with flush.
-void deflate_band(const unsigned char* dict, size_t dict_len, const unsigned char* in, size_t len,
-                  int level, int flush, Bytes& out) {
-    z_stream s{};
-    if (deflateInit2(&s, level, Z_DEFLATED, -15, kMemLevel, Z_DEFAULT_STRATEGY) != Z_OK)
-        throw std::runtime_error("zlib: cannot start a deflate stream");
-    if (dict_len && deflateSetDictionary(&s, dict, uInt(dict_len)) != Z_OK) {
-        deflateEnd(&s);
-        throw std::runtime_error("zlib: cannot set a dictionary");
-    }
-    const size_t start = out.size();
-    out.resize(start + deflateBound(&s, uLong(len)) + 64);
-    s.next_in = const_cast<unsigned char*>(in);
-    s.avail_in = uInt(len);
-    int rc = Z_OK;
-    for (;;) {
-        if (start + s.total_out == out.size())
-            out.resize(out.size() + len / 4 + 1024);
-        s.next_out = out.data() + start + s.total_out;
-        s.avail_out = uInt(out.size() - start - s.total_out);
-        rc = deflate(&s, flush);
-        // A sync flush is done once deflate leaves output space unused; a
-        // finish once the stream has ended.
-        const bool done = flush == Z_FINISH ? rc == Z_STREAM_END : s.avail_out != 0;
-        if (done || (rc != Z_OK && rc != Z_BUF_ERROR))
-            break;
-    }
-    out.resize(start + s.total_out);
-    deflateEnd(&s);
-    if (rc != (flush == Z_FINISH ? Z_STREAM_END : Z_OK))
-        throw std::runtime_error("zlib: deflate failed");
-}
-
 // Rows [y0, y1) of the image, whose codes (file byte order) start at row
-// codes_y0 in codes: filtered, with the rows before them that make the
-// dictionary, and deflated into one IDAT chunk.
+// codes_y0 in codes (which holds row y0 - 1 too, for the filters), filtered
+// and deflated into one IDAT chunk.
 Band encode_band(const Layout& L, const unsigned char* codes, int codes_y0, int y0, int y1) {
-    const int d0 = std::max(0, y0 - int(L.dict_rows));
     const size_t stride = L.row_bytes + 1;
-    Bytes filtered(size_t(y1 - d0) * stride), try_(L.row_bytes);
-    const Bytes zeros(L.row_bytes, 0);
-    for (int y = d0; y < y1; ++y) {
+    thread_local Bytes filtered, try_, zeros;
+    filtered.resize(size_t(y1 - y0) * stride);
+    try_.resize(L.row_bytes);
+    zeros.assign(L.row_bytes, 0);
+    for (int y = y0; y < y1; ++y) {
         const unsigned char* cur = codes + size_t(y - codes_y0) * L.row_bytes;
         const unsigned char* prev = y > 0 ? cur - L.row_bytes : zeros.data();
-        filter_row(cur, prev, L.row_bytes, L.bpp, L.filters, filtered.data() + size_t(y - d0) * stride,
+        filter_row(cur, prev, L.row_bytes, L.bpp, L.filters, filtered.data() + size_t(y - y0) * stride,
                    try_);
     }
-    const size_t before = size_t(y0 - d0) * stride;
-    const size_t dict_len = std::min(before, kWindow);
     Band b;
-    b.length = filtered.size() - before;
-    b.adler = uint32_t(adler32(1L, filtered.data() + before, uInt(b.length)));
+    b.length = filtered.size();
+    b.adler = libdeflate_adler32(1, filtered.data(), b.length);
+    // Room for the worst case at once: no reallocation as the band is deflated.
+    b.chunk.reserve(8 + 2 + libdeflate_deflate_compress_bound(nullptr, b.length) + 8);
     b.chunk.resize(8);  // length and type, filled below
     if (y0 == 0) {
         const Bytes h = zlib_header(L.level);
         b.chunk.insert(b.chunk.end(), h.begin(), h.end());
     }
-    const bool last = y1 == L.height;
-    deflate_band(filtered.data() + before - dict_len, dict_len, filtered.data() + before, b.length,
-                 L.level, last ? Z_FINISH : Z_SYNC_FLUSH, b.chunk);
+    deflate_band(filtered.data(), b.length, L.level, y1 == L.height, b.chunk);
     std::memcpy(b.chunk.data() + 4, "IDAT", 4);
-    b.crc = uint32_t(crc32(0L, b.chunk.data() + 4, uInt(b.chunk.size() - 4)));
+    b.crc = libdeflate_crc32(0, b.chunk.data() + 4, b.chunk.size() - 4);
     return b;
 }
 
@@ -481,10 +446,10 @@ void PngWriter::Impl::compress(int nbands) {
         Bytes().swap(b.chunk);
     }
     band_y = std::min(layout.height, band_y + band_rows * nbands);
-    drop_rows_before(band_y - int(layout.dict_rows) - 1);
+    drop_rows_before(band_y - 1);
 }
 
-// Keeps only the rows from y on: the next band's dictionary and filter context.
+// Keeps only the rows from y on: the row above the next band, for its filters.
 void PngWriter::Impl::drop_rows_before(int y) {
     if (y <= pending_y0)
         return;
@@ -526,7 +491,6 @@ PngWriter::PngWriter(const std::string& path, const std::string& final_path,
     L.row_bytes = size_t(spec.width) * L.bpp;
     L.filters = allowed_filters(spec.width, spec.height);
     L.level = std::clamp(opts.level, 0, 9);
-    L.dict_rows = (kWindow + L.row_bytes) / (L.row_bytes + 1);  // ceil(32 KiB / stride)
     m.swap16 = spec.format == OIIO::TypeDesc::UINT16;
     m.band_rows = opts.band_rows > 0 ? opts.band_rows
                                      : default_png_band_rows(spec.width, spec.nchannels, spec.format);

@@ -1,4 +1,5 @@
 #include "texkit/tiffwrite.h"
+#include "texkit/deflate.h"
 #include "texkit/parallel.h"
 
 #include "texkit/error.h"
@@ -53,16 +54,6 @@ int keep_error(TIFF*, void* user, const char*, const char* fmt, va_list ap) {
     return 1;
 }
 int ignore_warning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
-
-// libdeflate compressors are not thread-safe: one per worker thread.
-libdeflate_compressor* thread_compressor() {
-    struct Holder {
-        libdeflate_compressor* c = libdeflate_alloc_compressor(kZipLevel);
-        ~Holder() { libdeflate_free_compressor(c); }
-    };
-    thread_local Holder h;
-    return h.c;
-}
 
 // TIFF's horizontal differencing (Predictor 2) on one tile row of n
 // samples, stride = samples per pixel, as libtiff's horDiff8/16.
@@ -242,7 +233,7 @@ static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, bool z
     if (!zip)
         return tile;
     apply_predictor(tile.data(), tw, th, nc, spec.format);
-    libdeflate_compressor* c = thread_compressor();
+    libdeflate_compressor* c = thread_deflater(kZipLevel);
     std::vector<unsigned char> out(libdeflate_zlib_compress_bound(c, tile.size()));
     out.resize(libdeflate_zlib_compress(c, tile.data(), tile.size(), out.data(), out.size()));
     return out;

@@ -6,12 +6,15 @@
 // stream is the one OpenImageIO's PNG writer (libpng) deflates today. That
 // stream is cut into bands of a fixed number of rows, chosen from the row
 // size alone (never from the thread count), and every band is deflated on its
-// own thread with zlib: raw deflate at OpenImageIO's level (6, the default
-// strategy), the previous 32 KiB of the filtered stream set as its
-// dictionary, ending on a byte boundary (Z_SYNC_FLUSH; the last band
-// Z_FINISH). The bands' adler32s are combined (adler32_combine), so the
-// concatenation behind one zlib header is ONE valid zlib stream, written one
-// IDAT chunk a band. The file is the same bytes whatever the thread count.
+// own thread by libdeflate at OpenImageIO's level (6): raw DEFLATE with no
+// dictionary (a 256 KiB band loses nothing measurable by it), whose last
+// block is then made non-final and followed by an empty stored block, so
+// that the band ends on a byte boundary (deflate.h deflate_band; the last
+// band ends the stream). The bands' adler32s are combined (adler32_combine),
+// so the concatenation behind one zlib header is ONE valid zlib stream,
+// written one IDAT chunk a band. The file is the same bytes whatever the
+// thread count. libdeflate takes 0.37 of zlib's time for the same size
+// (bench/pngfloor.cpp).
 //
 // The chunks before IDAT are those that OpenImageIO 2.4 writes for the same
 // ImageSpec: IHDR; gAMA, sRGB and cHRM from oiio:ColorSpace ("linear",
@@ -33,7 +36,7 @@
 namespace texkit {
 
 struct PngWriteOptions {
-    int level = 6;      // zlib level: OpenImageIO's png:compressionLevel default
+    int level = 6;      // deflate level: OpenImageIO's png:compressionLevel default
     int threads = 0;    // 0: every thread of OpenImageIO's pool
     int band_rows = 0;  // rows a band; 0 picks ~256 KiB of filtered bytes a band
 };
