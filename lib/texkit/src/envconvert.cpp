@@ -258,6 +258,12 @@ const float* EnvironmentRows::row(int y, std::vector<float>&) const {
     return it->second.data() + size_t(y - b * band_rows_) * shape_.width * shape_.nchannels;
 }
 
+void EnvironmentRows::prepare(int y0, int y1) const {
+    std::vector<float> unused;
+    for (int y = y0 - y0 % band_rows_; y < y1; y += band_rows_)
+        row(y, unused);
+}
+
 void EnvironmentRows::done_before(int y, Consumer who) const {
     if (who != kWriter)
         return;

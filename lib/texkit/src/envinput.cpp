@@ -291,20 +291,21 @@ private:
 
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps) {
-    write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps);
+                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
+    write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps,
+               threads);
 }
 
 void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps) {
+                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
     const int n = cube.width();
     attrs.attribute("wrapmodes", "clamp,clamp");
     attrs.attribute("texkit:envmap", "cube");
     if (!is_face_pattern(output)) {
         attrs.attribute("textureformat", "CubeFace Environment");
         AtomicFile file(output);
-        write_flat(file.temp_path(), output, cube, config, type, colorspace, false, attrs);
+        write_flat(file.temp_path(), output, cube, config, type, colorspace, false, attrs, threads);
         commit_with_depfile(file, depfile, deps);
         return;
     }
@@ -317,7 +318,7 @@ void write_cube(const RowSource& cube, const std::string& output, const ColorCon
         attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
         files.push_back(std::make_unique<AtomicFile>(names[f]));
         write_flat(files.back()->temp_path(), names[f], RowsWindow(cube, int(f) * n, n), config,
-                   type, colorspace, false, attrs);
+                   type, colorspace, false, attrs, threads);
         ptrs.push_back(files.back().get());
     }
     commit_with_depfile(ptrs, depfile, deps);

@@ -759,6 +759,7 @@ public:
             if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
                           codes_.data()))
                 return codes_.data();
+            img.prepare(y0, y1);
             texkit::parallel_for_chunked(
                 y0, y1, 0,
                 [&](int64_t b0, int64_t b1) {

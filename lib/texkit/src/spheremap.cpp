@@ -328,7 +328,8 @@ void write_map(const SpheremapOptions& o, const ColorConfig& config, const Spher
                const RowSource& out, const OIIO::ParamValueList& attrs,
                const std::vector<std::string>& deps, const Log& log) {
     if (o.layout == EnvLayout::Cube) {
-        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps);
+        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps,
+                   o.common.threads);
         log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width()) + "x" +
                                 std::to_string(out.width())
                           : o.output + ": a cube map, " + std::to_string(out.width()) + "x" +
@@ -384,14 +385,6 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     const OIIO::ParamValueList attrs = map_attributes(o, plan, in, prov);
     const EnvironmentMap env = make_environment(o, in, in_view);
     const EnvConvertOptions co = map_options(o, plan.view, progress);
-    if (is_integer_type(plan.type)) {
-        // Integer codes are made on several threads that each ask for rows,
-        // which EnvironmentRows must not be asked from (it renders on the
-        // pool itself): the whole map first, as before.
-        const Image out = render_environment(env, co);
-        write_map(o, config, plan, ImageRows(out), attrs, deps, log);
-        return;
-    }
     write_map(o, config, plan, EnvironmentRows(env, co), attrs, deps, log);
 }
 

@@ -127,7 +127,8 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     attrs.attribute("texkit:aov", o.aov);
     add_datetime(attrs, o.output);  // a scene records no date
     if (job.cube) {
-        write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps);
+        write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps,
+                   o.common.threads);
         log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +
                  " from " + o.cubemap_at);
         return;

@@ -75,6 +75,7 @@ public:
     const std::vector<std::string>& channelnames() const override { return shape_.channelnames; }
     const float* row(int y, std::vector<float>& scratch) const override;
     void done_before(int y, Consumer who) const override;
+    void prepare(int y0, int y1) const override;
 
 private:
     const EnvironmentMap& env_;

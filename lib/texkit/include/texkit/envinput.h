@@ -51,14 +51,17 @@ Image cross_from_cube(const Image& cube, CrossLayout layout);
 // Writes a cube image (N x 6N) to output: one OpenEXR-style cube file, or,
 // when output is a % pattern, six face files (as exrenvmap writes them),
 // with attrs (textureformat "CubeFace Environment" on the one file) and
-// the depfile, all committed together. Outputs go through write_flat.
+// the depfile, all committed together. Outputs go through write_flat, on
+// threads threads (0: all of them; the bytes are the same either way).
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps);
+                const std::string& depfile, const std::vector<std::string>& deps,
+                int threads = 0);
 // The same from rows that may be rendered as the writer asks for them.
 void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
                 OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps);
+                const std::string& depfile, const std::vector<std::string>& deps,
+                int threads = 0);
 
 struct EnvironmentInput {
     Image image;                     // linear; a cube is N x 6N whatever the form

@@ -33,6 +33,11 @@ public:
     // the writer and the filter are past it.
     enum Consumer { kWriter = 0, kFilter = 1 };
     virtual void done_before(int /*y*/, Consumer /*who*/) const {}
+    // Rows [y0, y1) are about to be asked for from several threads at once:
+    // a source that makes rows on the pool itself (EnvironmentRows) makes
+    // them now, on the caller's thread, since a pool task must not wait on
+    // the pool.
+    virtual void prepare(int /*y0*/, int /*y1*/) const {}
     virtual bool frees_rows() const { return false; }
     // The whole image as one block of floats, when it is one (else null).
     virtual const float* contiguous() const { return nullptr; }
