@@ -2,6 +2,7 @@
 
 #include "texkit/deflate.h"
 #include "texkit/error.h"
+#include "texkit/parallel.h"
 
 #include <Imath/half.h>
 #include <OpenEXR/openexr.h>
@@ -9,9 +10,14 @@
 #include <OpenImageIO/thread.h>
 #include <libdeflate.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 #include <deque>
 #include <future>
 
@@ -169,6 +175,15 @@ void zip_chunk(const std::vector<unsigned char>& raw, std::vector<unsigned char>
         out.resize(z);
 }
 
+// A chunk's packed pixels as the file stores them (zip and zips deflated).
+void compress_chunk(exr_compression_t comp, std::vector<unsigned char>& bytes) {
+    if (comp == EXR_COMPRESSION_NONE)
+        return;
+    std::vector<unsigned char> packed;
+    packed.swap(bytes);
+    zip_chunk(packed, bytes);
+}
+
 // One chunk on its way to the file: its packed pixels, then its bytes.
 struct Chunk {
     int part = 0, level = 0, x = 0, y = 0;  // tile coordinates, or the first scanline
@@ -214,7 +229,8 @@ std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& p
 }
 
 struct ExrChunkWriter::Impl {
-    std::string final_path;
+    std::string path, final_path;
+    size_t header_bytes = 0;  // OpenImageIO's header: where patch_header() looks
     Context ctx;
     std::vector<PartLayout> parts;
     int threads = 0;
@@ -227,6 +243,8 @@ struct ExrChunkWriter::Impl {
     void pack_tile(const PartLayout& L, int width, int tx, int ty, int th, int y0,
                    const float* rows, std::vector<unsigned char>& raw) const;
     void submit(std::unique_ptr<Chunk> c);
+    void advance(int part, int level, int y0, int y1);
+    void write_chunk(const Chunk& c);
     void write_front();
     void drain(size_t keep_bytes);
     void fail(const std::string& what, exr_result_t rv) const {
@@ -286,13 +304,7 @@ void ExrChunkWriter::Impl::pack_tile(const PartLayout& L, int width, int tx, int
 void ExrChunkWriter::Impl::submit(std::unique_ptr<Chunk> c) {
     const exr_compression_t comp = parts[size_t(c->part)].compression;
     Chunk* raw = c.get();
-    auto compress = [raw, comp](int) {
-        if (comp != EXR_COMPRESSION_NONE) {
-            std::vector<unsigned char> packed;
-            packed.swap(raw->bytes);
-            zip_chunk(packed, raw->bytes);
-        }
-    };
+    auto compress = [raw, comp](int) { compress_chunk(comp, raw->bytes); };
     if (threads == 1) {
         compress(0);
         std::promise<void> p;
@@ -314,6 +326,12 @@ void ExrChunkWriter::Impl::write_front() {
         if (!pool->run_one_task(std::this_thread::get_id()))
             c.done.wait_for(std::chrono::microseconds(200));
     c.done.get();
+    write_chunk(c);
+    pending_bytes -= c.raw_size;
+    pending.pop_front();
+}
+
+void ExrChunkWriter::Impl::write_chunk(const Chunk& c) {
     const PartLayout& L = parts[size_t(c.part)];
     const exr_result_t rv =
         L.storage == EXR_STORAGE_TILED
@@ -322,8 +340,22 @@ void ExrChunkWriter::Impl::write_front() {
             : exr_write_scanline_chunk(ctx.get(), c.part, c.y, c.bytes.data(), c.bytes.size());
     if (rv != EXR_ERR_SUCCESS)
         fail("cannot write", rv);
-    pending_bytes -= c.raw_size;
-    pending.pop_front();
+}
+
+// Rows [y0, y1) of a level are next in file order, on chunk boundaries:
+// checks it and moves past them.
+void ExrChunkWriter::Impl::advance(int part, int level, int y0, int y1) {
+    const PartLayout& L = parts[size_t(part)];
+    const int height = L.levels[size_t(level)].second;
+    if (y0 % L.chunk_rows || (y1 % L.chunk_rows && y1 != height) || y1 > height || y0 >= y1 ||
+        part != next_part || level != next_level || y0 != next_y)
+        throw std::logic_error("ExrChunkWriter: rows out of order or off the chunk boundaries");
+    next_y = y1;
+    if (y1 == height) {  // on to the next level, or the next part
+        next_y = 0;
+        if (++next_level == int(L.levels.size()))
+            next_level = 0, ++next_part;
+    }
 }
 
 void ExrChunkWriter::Impl::drain(size_t keep_bytes) {
@@ -344,24 +376,53 @@ ExrChunkWriter::~ExrChunkWriter() {
     // ctx closes the file; the caller's AtomicFile removes what is left.
 }
 
+namespace {
+
+// The parts' header as OpenImageIO writes it, read back by the C core, and
+// their layouts; false when the fast path does not cover them.
+bool describe_parts(const std::vector<OIIO::ImageSpec>& specs, const std::string& scratch_path,
+                    std::vector<unsigned char>& header, MemoryStream& stream, Context& src,
+                    std::vector<PartLayout>& parts) {
+    header = oiio_exr_header(specs, scratch_path);
+    src = header.empty() ? nullptr : read_header(header, stream);
+    int count = 0;
+    if (!src || exr_get_count(src.get(), &count) || count != int(specs.size()))
+        return false;
+    for (int p = 0; p < count; ++p) {
+        parts.emplace_back();
+        if (!describe_part(src.get(), p, specs[size_t(p)], parts.back()))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool ExrChunkWriter::covers(const std::vector<OIIO::ImageSpec>& specs) {
+    if (specs.size() != 1)  // several parts would be written to a scratch file
+        return false;
+    std::vector<unsigned char> header;
+    MemoryStream stream;
+    Context src;
+    std::vector<PartLayout> parts;
+    return describe_parts(specs, "covers.exr", header, stream, src, parts);
+}
+
 std::unique_ptr<ExrChunkWriter> ExrChunkWriter::create(const std::string& path,
                                                        const std::string& final_path,
                                                        const std::vector<OIIO::ImageSpec>& specs,
                                                        int threads) {
-    const std::vector<unsigned char> header = oiio_exr_header(specs, path);
+    std::vector<unsigned char> header;
     MemoryStream stream;
-    Context src = header.empty() ? nullptr : read_header(header, stream);
-    int count = 0;
-    if (!src || exr_get_count(src.get(), &count) || count != int(specs.size()))
-        return nullptr;
+    Context src;
     auto impl = std::make_unique<Impl>();
+    if (!describe_parts(specs, path, header, stream, src, impl->parts))
+        return nullptr;
+    const int count = int(specs.size());
+    impl->path = path;
     impl->final_path = final_path;
+    impl->header_bytes = header.size();
     impl->threads = threads;
-    for (int p = 0; p < count; ++p) {
-        impl->parts.emplace_back();
-        if (!describe_part(src.get(), p, specs[size_t(p)], impl->parts.back()))
-            return nullptr;
-    }
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
     init.error_handler_fn = keep_exr_error;
     exr_context_t c = nullptr;
@@ -389,16 +450,8 @@ int ExrChunkWriter::chunk_rows(int part) const { return impl_->parts[size_t(part
 void ExrChunkWriter::add_rows(int part, int level, int y0, int y1, const float* rows) {
     Impl& m = *impl_;
     const PartLayout& L = m.parts[size_t(part)];
-    const auto [width, height] = L.levels[size_t(level)];
-    if (y0 % L.chunk_rows || (y1 % L.chunk_rows && y1 != height) || y1 > height || y0 >= y1 ||
-        part != m.next_part || level != m.next_level || y0 != m.next_y)
-        throw std::logic_error("ExrChunkWriter: rows out of order or off the chunk boundaries");
-    m.next_y = y1;
-    if (y1 == height) {  // on to the next level, or the next part
-        m.next_y = 0;
-        if (++m.next_level == int(L.levels.size()))
-            m.next_level = 0, ++m.next_part;
-    }
+    const int width = L.levels[size_t(level)].first;
+    m.advance(part, level, y0, y1);
     for (int cy = y0; cy < y1; cy += L.chunk_rows) {
         const int cy1 = std::min(y1, cy + L.chunk_rows);
         const int ntiles = L.storage == EXR_STORAGE_TILED ? (width + L.tile_w - 1) / L.tile_w : 1;
@@ -419,6 +472,71 @@ void ExrChunkWriter::add_rows(int part, int level, int y0, int y1, const float* 
         }
         m.drain(kMaxPendingBytes);
     }
+}
+
+ExrChunkWriter::Tiles ExrChunkWriter::compress_tiles(int part, int level, int y0, int y1,
+                                                     const float* rows) const {
+    const Impl& m = *impl_;
+    const PartLayout& L = m.parts[size_t(part)];
+    const int width = L.levels[size_t(level)].first, height = L.levels[size_t(level)].second;
+    TEXKIT_CHECK(L.storage == EXR_STORAGE_TILED && y0 % L.chunk_rows == 0 && y0 < y1 &&
+                 (y1 % L.chunk_rows == 0 || y1 == height) && y1 <= height);
+    const int ntx = (width + L.tile_w - 1) / L.tile_w;
+    const int nty = (y1 - y0 + L.chunk_rows - 1) / L.chunk_rows;
+    Tiles tiles(size_t(ntx) * size_t(nty));
+    texkit::parallel_for(
+        int64_t(0), int64_t(tiles.size()),
+        [&](int64_t i) {
+            const int ty = y0 / L.chunk_rows + int(i) / ntx, tx = int(i) % ntx;
+            const int th = std::min(L.chunk_rows, y1 - ty * L.chunk_rows);
+            m.pack_tile(L, width, tx, ty, th, y0, rows, tiles[size_t(i)]);
+            compress_chunk(L.compression, tiles[size_t(i)]);
+        },
+        parallel_options(m.threads));
+    return tiles;
+}
+
+void ExrChunkWriter::add_compressed(int part, int level, int y0, int y1, Tiles&& tiles) {
+    Impl& m = *impl_;
+    const PartLayout& L = m.parts[size_t(part)];
+    const int ntx = (L.levels[size_t(level)].first + L.tile_w - 1) / L.tile_w;
+    const int nty = (y1 - y0 + L.chunk_rows - 1) / L.chunk_rows;
+    TEXKIT_CHECK(L.storage == EXR_STORAGE_TILED && tiles.size() == size_t(ntx) * size_t(nty));
+    m.advance(part, level, y0, y1);
+    m.drain(0);  // what add_rows() queued comes first in the file
+    Chunk c;
+    c.part = part;
+    c.level = level;
+    for (size_t i = 0; i < tiles.size(); ++i) {
+        c.x = int(i) % ntx;
+        c.y = y0 / L.chunk_rows + int(i) / ntx;
+        c.bytes.swap(tiles[i]);
+        m.write_chunk(c);
+        std::vector<unsigned char>().swap(c.bytes);
+    }
+}
+
+void ExrChunkWriter::patch_header(const std::string& from, const std::string& to) {
+    Impl& m = *impl_;
+    TEXKIT_CHECK(from.size() == to.size() && !from.empty());
+    const int fd = ::open(m.path.c_str(), O_RDWR | O_CLOEXEC);
+    if (fd < 0)
+        throw Error(m.final_path, std::string("cannot reopen to finish the header: ") +
+                                      std::strerror(errno));
+    // The C core writes the same attributes as OpenImageIO's header, in its
+    // own order: the value is within about that many bytes of the start.
+    std::vector<char> head(2 * m.header_bytes + 4096);
+    const ssize_t n = ::pread(fd, head.data(), head.size(), 0);
+    const std::string_view text(head.data(), n > 0 ? size_t(n) : 0);
+    const size_t at = text.find(from);
+    const bool once = at != std::string_view::npos && text.find(from, at + 1) == std::string_view::npos;
+    const bool written = once && ::pwrite(fd, to.data(), to.size(), off_t(at)) == ssize_t(to.size());
+    const int err = errno;
+    ::close(fd);
+    if (!written)
+        throw Error(m.final_path, once ? std::string("cannot finish the header: ") + std::strerror(err)
+                                       : std::string("internal error: the header's late value is "
+                                                     "not there exactly once"));
 }
 
 void ExrChunkWriter::finish() {

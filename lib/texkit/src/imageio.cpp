@@ -1121,117 +1121,214 @@ std::string folder_of(const std::string& path) {
 
 }  // namespace
 
-struct CascadeTiffWriter::Impl {
+namespace {
+
+// The rows of the levels after the first, gathered into whole tile rows:
+// flush(level, tile row, its rows) is called once a tile row is complete.
+class TileRowGather {
+public:
+    TileRowGather(const std::vector<LevelSize>& sizes, int tile_h, const RowSource& shape)
+        : sizes_(sizes), tile_h_(tile_h), shape_(shape), pending_(sizes.size()) {}
+
+    int tile_rows(int level, int tr) const {
+        return std::min(tile_h_, sizes_[size_t(level)].height - tr * tile_h_);
+    }
+    template <class Flush>
+    void put(const LevelRows& rows, Flush&& flush) {
+        const int level = rows.level;
+        TEXKIT_CHECK(level >= 1 && size_t(level) < sizes_.size());
+        const size_t row_values = size_t(rows.width) * size_t(rows.nchannels);
+        for (size_t i = 0; i < rows.ys.size(); ++i) {
+            const int y = rows.ys[i], tr = y / tile_h_;
+            auto it = pending_[size_t(level)].find(tr);
+            if (it == pending_[size_t(level)].end()) {
+                TileRow fresh;
+                fresh.rows = Image::uninitialized(rows.width, tile_rows(level, tr), rows.nchannels);
+                fresh.rows.alpha_channel = shape_.alpha_channel();
+                fresh.rows.channelnames = shape_.channelnames();
+                it = pending_[size_t(level)].emplace(tr, std::move(fresh)).first;
+            }
+            TileRow& t = it->second;
+            std::copy(rows.rows[i].begin(), rows.rows[i].begin() + ptrdiff_t(row_values),
+                      t.rows.row(y - tr * tile_h_));
+            if (++t.have == t.rows.height) {
+                flush(level, tr, t.rows);
+                pending_[size_t(level)].erase(it);
+            }
+        }
+    }
+
+private:
+    struct TileRow {
+        Image rows;  // the tile row's rows so far
+        int have = 0;
+    };
+    std::vector<LevelSize> sizes_;
+    int tile_h_;
+    const RowSource& shape_;
+    std::vector<std::map<int, TileRow>> pending_;  // level -> tile row being filled
+};
+
+bool convert_for(const ColorConfig& config, const TextureWriteOptions& o) {
+    return !o.data && !o.colorspace.empty() && !config.is_data(o.colorspace) &&
+           o.colorspace != config.linear();
+}
+
+// What both cascade writers keep: the levels' shapes, the converter, the
+// gathered rows and the held tiles of the smaller levels (tile row ->
+// handles, per level).
+struct CascadeCommon {
     std::string final_path;
     TextureWriteOptions opts;
     std::vector<LevelSize> sizes;
-    std::vector<OIIO::ImageSpec> specs;
     std::vector<std::unique_ptr<LevelShape>> shapes;
-    TiledTiffWriter tiff;
     BandConverter conv;
+    TileRowGather gather;
     HeldTiles held;
-    struct TileRow {
-        Image rows;   // the tile row's rows so far
-        int have = 0;
-    };
-    std::vector<std::map<int, TileRow>> pending;            // level -> tile row being filled
-    std::vector<std::map<int, std::vector<size_t>>> tiles;  // level -> tile row -> held tiles
+    std::vector<std::map<int, std::vector<size_t>>> tiles;
 
-    Impl(const std::string& path, const std::string& fp, const ColorConfig& config,
-         const TextureWriteOptions& o, bool convert)
-        : final_path(fp), opts(o), tiff(path, fp, o.threads),
-          conv(config, o.colorspace, convert, o.type, false, o.threads), held(folder_of(path), fp) {}
-
-    int tile_rows(int level, int tr) const {
-        return std::min(opts.tile_h, sizes[size_t(level)].height - tr * opts.tile_h);
+    CascadeCommon(const std::string& path, const std::string& fp, const ColorConfig& config,
+                  const TextureWriteOptions& o, const std::vector<LevelSize>& s, const RowSource& shape)
+        : final_path(fp), opts(o), sizes(s),
+          conv(config, o.colorspace, convert_for(config, o), o.type, false, o.threads),
+          gather(s, o.tile_h, shape), held(folder_of(path), fp), tiles(s.size()) {
+        for (const LevelSize& size : s)
+            shapes.push_back(std::make_unique<LevelShape>(shape, size));
     }
-    void flush_tile_row(int level, int tr, const Image& band) {
-        const int y0 = tr * opts.tile_h;
-        const void* px = conv.convert_band(ImageRows(band), 0, band.height);
-        TiledTiffWriter::Tiles t = tiff.compress_band(specs[size_t(level)], y0, y0 + band.height, px);
+    void hold(int level, int tr, std::vector<std::vector<unsigned char>>&& t) {
         std::vector<size_t>& handles = tiles[size_t(level)][tr];
         for (auto& tile : t)
             handles.push_back(held.add(std::move(tile)));
     }
+    std::vector<std::vector<unsigned char>> take(int level, int tr) {
+        std::vector<std::vector<unsigned char>> t;
+        for (size_t h : tiles[size_t(level)][tr])
+            t.push_back(held.take(h));
+        return t;
+    }
+    int tile_row_count(size_t level) const {
+        const int nty = (sizes[level].height + opts.tile_h - 1) / opts.tile_h;
+        TEXKIT_CHECK_EQ(int(tiles[level].size()), nty);
+        return nty;
+    }
 };
 
-bool CascadeTiffWriter::supports(const TextureWriteOptions& opts, const std::string& final_path,
-                                 const RowSource& shape) {
+// TIFF: a directory a level, so level 0's directory is written (with the
+// late attributes in its tags) before the held tiles follow.
+class TiffCascade final : public CascadeWriter {
+public:
+    TiffCascade(const std::string& path, const std::string& fp, const ColorConfig& config,
+                const TextureWriteOptions& o, const std::vector<LevelSize>& sizes,
+                const RowSource& shape)
+        : c_(path, fp, config, o, sizes, shape), tiff_(path, fp, o.threads) {
+        tiff_.begin_level(texture_level_spec(*c_.shapes[0], o, "tiff", true));
+    }
+    void put_level0(int y0, int y1, const RowSource& src) override {
+        tiff_.write_band(y0, y1, c_.conv.band(src, y0, y1));
+    }
+    void put_rows(const LevelRows& rows) override {
+        c_.gather.put(rows, [&](int level, int tr, const Image& band) {
+            const int y0 = tr * c_.opts.tile_h;
+            const OIIO::ImageSpec spec = texture_level_spec(*c_.shapes[size_t(level)], c_.opts, "tiff", false);
+            const void* px = c_.conv.convert_band(ImageRows(band), 0, band.height);
+            c_.hold(level, tr, tiff_.compress_band(spec, y0, y0 + band.height, px));
+        });
+    }
+    void close(const OIIO::ParamValueList& late) override {
+        TextureWriteOptions opts = c_.opts;
+        for (const auto& p : late)
+            opts.attributes.attribute(p.name().string(), p.type(), p.data());
+        tiff_.update_tags(texture_level_spec(*c_.shapes[0], opts, "tiff", true));
+        tiff_.end_level();
+        const int th = opts.tile_h;
+        for (size_t k = 1; k < c_.sizes.size(); ++k) {
+            tiff_.begin_level(texture_level_spec(*c_.shapes[k], opts, "tiff", false));
+            const int nty = c_.tile_row_count(k);
+            for (int tr = 0; tr < nty; ++tr)
+                tiff_.write_tiles(tr * th, tr * th + c_.gather.tile_rows(int(k), tr), c_.take(int(k), tr));
+            tiff_.end_level();
+        }
+        tiff_.close();
+    }
+
+private:
+    CascadeCommon c_;
+    TiledTiffWriter tiff_;
+};
+
+// OpenEXR: one header before every level, so the late attributes are
+// written first with stand-in values of the same length (opts' own) and
+// patched in place once the file is finished.
+class ExrCascade final : public CascadeWriter {
+public:
+    ExrCascade(const std::string& path, const std::string& fp, const ColorConfig& config,
+               const TextureWriteOptions& o, const std::vector<LevelSize>& sizes,
+               const RowSource& shape)
+        : c_(path, fp, config, o, sizes, shape),
+          exr_(ExrChunkWriter::create(path, fp, {texture_level_spec(*c_.shapes[0], o, "openexr", true)},
+                                      o.threads)) {
+        TEXKIT_CHECK(exr_ != nullptr);
+    }
+    void put_level0(int y0, int y1, const RowSource& src) override {
+        exr_->add_rows(0, 0, y0, y1, static_cast<const float*>(c_.conv.band(src, y0, y1)));
+    }
+    void put_rows(const LevelRows& rows) override {
+        c_.gather.put(rows, [&](int level, int tr, const Image& band) {
+            const int y0 = tr * c_.opts.tile_h;
+            const float* px = static_cast<const float*>(c_.conv.convert_band(ImageRows(band), 0, band.height));
+            c_.hold(level, tr, exr_->compress_tiles(0, level, y0, y0 + band.height, px));
+        });
+    }
+    void close(const OIIO::ParamValueList& late) override {
+        const int th = c_.opts.tile_h;
+        for (size_t k = 1; k < c_.sizes.size(); ++k) {
+            const int nty = c_.tile_row_count(k);
+            for (int tr = 0; tr < nty; ++tr)
+                exr_->add_compressed(0, int(k), tr * th, tr * th + c_.gather.tile_rows(int(k), tr),
+                                     c_.take(int(k), tr));
+        }
+        exr_->finish();
+        for (const auto& p : late) {
+            const std::string now = c_.opts.attributes.get_string(p.name().string());
+            const std::string then = p.get_string();
+            if (now == then)
+                continue;
+            if (now.size() != then.size() || p.type() != OIIO::TypeDesc::STRING)
+                throw Error(c_.final_path, "internal error: late attribute " + p.name().string() +
+                                               " has no stand-in of its length");
+            exr_->patch_header(now, then);
+        }
+    }
+
+private:
+    CascadeCommon c_;
+    std::unique_ptr<ExrChunkWriter> exr_;
+};
+
+}  // namespace
+
+bool CascadeWriter::supports(const TextureWriteOptions& opts, const std::string& final_path,
+                             const RowSource& shape) {
     const std::string format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
-    return format == "tiff" && !oiio_tiff_forced() &&
-           tiled_tiff_supports(texture_level_spec(shape, opts, format, true));
+    if (format == "tiff")
+        return !oiio_tiff_forced() && tiled_tiff_supports(texture_level_spec(shape, opts, format, true));
+    if (format == "openexr")
+        return !is_int_type(opts.type) &&
+               ExrChunkWriter::covers({texture_level_spec(shape, opts, format, true)});
+    return false;
 }
 
-CascadeTiffWriter::CascadeTiffWriter(const std::string& path, const std::string& final_path,
-                                     const ColorConfig& config, const TextureWriteOptions& opts,
-                                     const std::vector<LevelSize>& sizes, const RowSource& shape) {
+std::unique_ptr<CascadeWriter> CascadeWriter::create(const std::string& path,
+                                                     const std::string& final_path,
+                                                     const ColorConfig& config,
+                                                     const TextureWriteOptions& opts,
+                                                     const std::vector<LevelSize>& sizes,
+                                                     const RowSource& shape) {
     TEXKIT_CHECK(supports(opts, final_path, shape));
-    const bool convert = !opts.data && !opts.colorspace.empty() &&
-                         !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
-    impl_ = std::make_unique<Impl>(path, final_path, config, opts, convert);
-    Impl& m = *impl_;
-    m.sizes = sizes;
-    for (size_t k = 0; k < sizes.size(); ++k) {
-        m.shapes.push_back(std::make_unique<LevelShape>(shape, sizes[k]));
-        m.specs.push_back(texture_level_spec(*m.shapes.back(), opts, "tiff", k == 0));
-    }
-    m.pending.resize(sizes.size());
-    m.tiles.resize(sizes.size());
-    m.tiff.begin_level(m.specs[0]);
-}
-
-CascadeTiffWriter::~CascadeTiffWriter() = default;
-
-void CascadeTiffWriter::put_level0(int y0, int y1, const RowSource& src) {
-    impl_->tiff.write_band(y0, y1, impl_->conv.band(src, y0, y1));
-}
-
-void CascadeTiffWriter::put_rows(const LevelRows& rows) {
-    Impl& m = *impl_;
-    const int level = rows.level, th = m.opts.tile_h;
-    TEXKIT_CHECK(level >= 1 && size_t(level) < m.sizes.size());
-    const size_t row_values = size_t(rows.width) * size_t(rows.nchannels);
-    for (size_t i = 0; i < rows.ys.size(); ++i) {
-        const int y = rows.ys[i], tr = y / th;
-        auto it = m.pending[size_t(level)].find(tr);
-        if (it == m.pending[size_t(level)].end()) {
-            Impl::TileRow fresh;
-            fresh.rows = Image::uninitialized(rows.width, m.tile_rows(level, tr), rows.nchannels);
-            fresh.rows.alpha_channel = m.shapes[0]->alpha_channel();
-            fresh.rows.channelnames = m.shapes[0]->channelnames();
-            it = m.pending[size_t(level)].emplace(tr, std::move(fresh)).first;
-        }
-        Impl::TileRow& t = it->second;
-        std::copy(rows.rows[i].begin(), rows.rows[i].begin() + ptrdiff_t(row_values),
-                  t.rows.row(y - tr * th));
-        if (++t.have == t.rows.height) {
-            m.flush_tile_row(level, tr, t.rows);
-            m.pending[size_t(level)].erase(it);
-        }
-    }
-}
-
-void CascadeTiffWriter::close(const OIIO::ParamValueList& late_attributes) {
-    Impl& m = *impl_;
-    TextureWriteOptions opts = m.opts;
-    for (const auto& p : late_attributes)
-        opts.attributes.attribute(p.name().string(), p.type(), p.data());
-    m.tiff.update_tags(texture_level_spec(*m.shapes[0], opts, "tiff", true));
-    m.tiff.end_level();
-    const int th = opts.tile_h;
-    for (size_t k = 1; k < m.sizes.size(); ++k) {
-        m.tiff.begin_level(texture_level_spec(*m.shapes[k], opts, "tiff", false));
-        const int nty = (m.sizes[k].height + th - 1) / th;
-        TEXKIT_CHECK_EQ(int(m.tiles[k].size()), nty);
-        for (int tr = 0; tr < nty; ++tr) {
-            TiledTiffWriter::Tiles t;
-            for (size_t h : m.tiles[k][tr])
-                t.push_back(m.held.take(h));
-            m.tiff.write_tiles(tr * th, tr * th + m.tile_rows(int(k), tr), t);
-        }
-        m.tiff.end_level();
-    }
-    m.tiff.close();
+    const std::string format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
+    if (format == "tiff")
+        return std::make_unique<TiffCascade>(path, final_path, config, opts, sizes, shape);
+    return std::make_unique<ExrCascade>(path, final_path, config, opts, sizes, shape);
 }
 
 void write_texture(const std::string& path, const std::string& final_path,

@@ -572,9 +572,12 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
 // the parallel writer covers. Everything else is made in memory
 // (write_levels), with the same pixels.
 bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return plan.format == "tiff" && o.resize == ResizeMode::None && !o.mip.normal_map &&
+    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None && !o.mip.normal_map &&
            o.mip.source == MipSource::Previous && !keeps_all_levels(o);
 }
+
+// What the header holds for the source's hash until it is known.
+constexpr char kLateHash[] = "@texkit-pending@";
 
 // The source's hash, for -u, from a first pass over the stream.
 std::string stream_hash(SourceCodes& src) {
@@ -586,7 +589,7 @@ std::string stream_hash(SourceCodes& src) {
 
 // Hands each band of the stream to the writer (level 0) and, as linear
 // floats in small chunks, to the cascade (the other levels).
-void pump_bands(SourceCodes& src, CascadeTiffWriter& writer, MipCascade& cascade, int threads,
+void pump_bands(SourceCodes& src, CascadeWriter& writer, MipCascade& cascade, int threads,
                 Progress& progress) {
     constexpr int kChunk = 32;
     const size_t row_values = size_t(src.width()) * size_t(src.nchannels());
@@ -636,7 +639,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     const bool clamp = clamps_at_zero(o, true);  // (integer codes: no value below zero)
     if (clamp)
         wo.attributes.attribute("texkit:clamp", "zero");
-    if (!CascadeTiffWriter::supports(wo, o.output, *src))
+    if (!CascadeWriter::supports(wo, o.output, *src))
         return std::nullopt;
     const std::vector<std::string> deps = dependencies(o, config);
     if (o.common.update && file_exists(o.output)) {
@@ -648,14 +651,19 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);
     Temporaries temps;
     AtomicFile& main = temps.add(o.output);
-    CascadeTiffWriter writer(main.temp_path(), o.output, config, wo, sizes, *src);
-    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), clamp, writer,
+    // The provenance's source hash is known once every row is in: until
+    // then a stand-in of its length (OpenEXR writes its header first).
+    static_assert(sizeof(kLateHash) - 1 == kHashDigits, "a stand-in of a hash's length");
+    make_provenance(o, config, kLateHash).add_to(wo.attributes);
+    std::unique_ptr<CascadeWriter> writer =
+        CascadeWriter::create(main.temp_path(), o.output, config, wo, sizes, *src);
+    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), clamp, *writer,
                        o.common.threads);
-    pump_bands(*src, writer, cascade, o.common.threads, progress);
+    pump_bands(*src, *writer, cascade, o.common.threads, progress);
     cascade.finish();
     OIIO::ParamValueList late;
     make_provenance(o, config, src->hash()).add_to(late);
-    writer.close(late);
+    writer->close(late);
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              ", read, filtered and written band by band, " + laps.lap("all levels"));
     commit_outputs(o, {o.output}, deps, temps);

@@ -50,8 +50,26 @@ public:
     void add_rows(int part, int level, int y0, int y1, const float* rows);
     // Rows a band should be a multiple of: the chunk or tile height.
     int chunk_rows(int part) const;
+
+    // For callers that make a tiled part's levels out of file order
+    // (mipgen's cascade, which holds the smaller levels' tiles until level
+    // 0 is written): whole tile rows [y0, y1) of a level, packed and
+    // compressed now on the tool's threads (the same bytes add_rows() would
+    // write), to be written later by add_compressed(), which takes them in
+    // file order as add_rows() takes rows.
+    using Tiles = std::vector<std::vector<unsigned char>>;
+    Tiles compress_tiles(int part, int level, int y0, int y1, const float* rows) const;
+    void add_compressed(int part, int level, int y0, int y1, Tiles&& tiles);
+
     // Writes what is left and the chunk tables. Throws Error(final_path, ...).
     void finish();
+    // After finish(): replaces the one occurrence of from in the header by
+    // to, of the same length (an attribute known only once every pixel was
+    // written: mipgen's source hash). Throws Error(final_path, ...) unless
+    // from is found exactly once.
+    void patch_header(const std::string& from, const std::string& to);
+    // Whether create() would take these parts (no file is made).
+    static bool covers(const std::vector<OIIO::ImageSpec>& parts);
 
 private:
     struct Impl;

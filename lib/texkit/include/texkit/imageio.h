@@ -202,34 +202,35 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// A tiled TIFF pyramid written as a MipCascade (cascade.h) makes it, for
-// memory that does not grow with the image. Level 0's tiles go to the file as
-// their rows come (put_level0, top to bottom); the tiles of the other levels
-// are compressed as soon as their tile row is complete and held, in an
-// unnamed temporary file beside the output (memory if the file system has
-// none), until their directory comes at close().
-class CascadeTiffWriter final : public CascadeSink {
+// A tiled pyramid (TIFF or OpenEXR) written as a MipCascade (cascade.h)
+// makes it, for memory that does not grow with the image. Level 0's tiles go
+// to the file as their rows come (put_level0, top to bottom); the tiles of
+// the other levels are compressed as soon as their tile row is complete and
+// held, in an unnamed temporary file beside the output (memory if the file
+// system has none), until they follow level 0 at close(), in file order.
+class CascadeWriter : public CascadeSink {
 public:
-    // sizes: every level, level 0 first; shape: level 0's channels (its rows
-    // are not read here). opts.format must be "tiff" or empty with a TIFF
-    // name.
-    CascadeTiffWriter(const std::string& path, const std::string& final_path,
-                      const ColorConfig& config, const TextureWriteOptions& opts,
-                      const std::vector<LevelSize>& sizes, const RowSource& shape);
-    ~CascadeTiffWriter() override;
-    // Whether the cascade can write these options (else use TextureWriter).
+    // Whether a cascade writer covers these options (else use TextureWriter):
+    // a TIFF that TiledTiffWriter writes, or a half/float OpenEXR that
+    // ExrChunkWriter writes.
     static bool supports(const TextureWriteOptions& opts, const std::string& final_path,
                          const RowSource& shape);
+    // sizes: every level, level 0 first; shape: level 0's channels (its rows
+    // are not read here). Creates path (a temporary; errors name final_path).
+    static std::unique_ptr<CascadeWriter> create(const std::string& path,
+                                                 const std::string& final_path,
+                                                 const ColorConfig& config,
+                                                 const TextureWriteOptions& opts,
+                                                 const std::vector<LevelSize>& sizes,
+                                                 const RowSource& shape);
     // Rows [y0, y1) of level 0 from src: whole tile rows, after the ones before.
-    void put_level0(int y0, int y1, const RowSource& src);
-    void put_rows(const LevelRows& rows) override;  // levels >= 1, from the cascade
-    // Writes every directory, with late_attributes added to each level's
-    // (what is known only once every row is in: the source's hash).
-    void close(const OIIO::ParamValueList& late_attributes);
-
-private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
+    virtual void put_level0(int y0, int y1, const RowSource& src) = 0;
+    // Writes the smaller levels and finishes the file, with late_attributes
+    // (what is known only once every row is in: the source's hash) added to
+    // every level. OpenEXR writes its header first: each late attribute
+    // must be in opts.attributes already, a string of the same length (a
+    // stand-in), which is replaced in place.
+    virtual void close(const OIIO::ParamValueList& late_attributes) = 0;
 };
 
 // Writes the levels (level 0 first, each the ROUND_DOWN half of the one before)

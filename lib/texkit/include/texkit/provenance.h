@@ -32,6 +32,9 @@ struct Provenance {
     void add_to(OIIO::ParamValueList& attrs) const;
 };
 
+// Every hash below is this many hex digits (64 bits).
+constexpr size_t kHashDigits = 16;
+
 // Hash of the pixel values and layout of img (farmhash over the floats), hex.
 std::string hash_pixels(const Image& img);
 // Hash of raw bytes plus a layout string, hex (fixed chunks: thread-proof).
