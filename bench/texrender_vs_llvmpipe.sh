@@ -63,5 +63,6 @@ set -- $(tail -n 1 mesh_stats.txt | sed 's/texrender: \([0-9]*\) triangles, [0-9
 awk -v tri="$1" -v tex="$2" -v s="$secs" 'BEGIN {
   printf "mesh: %d triangles, %d textured pixels in %.3f s: %.2f M triangles/s, %.2f M textured pixels/s\n",
          tri, tex, s, tri / s / 1e6, tex / s / 1e6 }'
-psnr=$(oiiotool gl_plane.exr tr_plane.exr --diff 2>&1 | awk '/Peak SNR/ {print $4}' || true)
+# (texrender writes coverage as alpha; the GL image has none: colour only.)
+psnr=$(oiiotool gl_plane.exr tr_plane.exr --ch R,G,B --diff 2>&1 | awk '/Peak SNR/ {print $4}' || true)
 echo "plane, texrender vs llvmpipe: PSNR ${psnr:-?} dB"
