@@ -153,26 +153,28 @@ bool describe_part(exr_const_context_t c, int p, const OIIO::ImageSpec& spec, Pa
 // (readers tell by the size), as OpenEXR does.
 void zip_chunk(const std::vector<unsigned char>& raw, std::vector<unsigned char>& out) {
     libdeflate_compressor* deflater = thread_deflater(kDeflateLevel);
-    thread_local std::vector<unsigned char> shuffled;
-    const size_t n = raw.size();
+    // This thread's scratch, reused chunk after chunk: fresh buffers cost
+    // a page fault a page (a fifth of a slopes texture's time).
+    thread_local std::vector<unsigned char> split, shuffled, packed;
+    const size_t n = raw.size(), half = (n + 1) / 2;
+    split.resize(n);
     shuffled.resize(n);
-    unsigned char* even = shuffled.data();
-    unsigned char* odd = shuffled.data() + (n + 1) / 2;
-    for (size_t i = 0; i < n; i += 2) {
-        *even++ = raw[i];
-        if (i + 1 < n)
-            *odd++ = raw[i + 1];
-    }
-    for (size_t i = n; i-- > 1;)
-        shuffled[i] = (unsigned char)(int(shuffled[i]) - int(shuffled[i - 1]) + (128 + 256));
-    out.resize(libdeflate_zlib_compress_bound(deflater, n));
+    for (size_t i = 0; i < half; ++i)
+        split[i] = raw[2 * i];
+    for (size_t i = 0; i + half < n; ++i)
+        split[half + i] = raw[2 * i + 1];
+    if (n)
+        shuffled[0] = split[0];
+    for (size_t i = 1; i < n; ++i)
+        shuffled[i] = (unsigned char)(int(split[i]) - int(split[i - 1]) + (128 + 256));
+    packed.resize(libdeflate_zlib_compress_bound(deflater, n));
     const size_t z = deflater ? libdeflate_zlib_compress(deflater, shuffled.data(), n,
-                                                         out.data(), out.size())
+                                                         packed.data(), packed.size())
                               : 0;
     if (z == 0 || z >= n)
         out = raw;
     else
-        out.resize(z);
+        out.assign(packed.begin(), packed.begin() + ptrdiff_t(z));
 }
 
 // A chunk's packed pixels as the file stores them (zip and zips deflated).
