@@ -21,11 +21,12 @@ int main(int argc, char** argv) {
                "  bumpnormal h.exr -o h_slopes.exr --kind slopes --mip\n"
                "See bumpnormal(1) for the details.\n\n" + procedural_help());
     app.add_option("INPUT", o.input, "Height image (any format OpenImageIO reads), read as data; - for standard input");
-    app.add_option("-o,--output", o.output, "Output image; a tiled MIP texture with --mip; - for standard output")->required();
+    app.add_option("-o,--output", o.output, "Output image (.png, .tif, .exr; a tiled MIP texture with --mip); - for standard output")->required();
     app.add_option("--procedural", o.procedural,
                    "Compute the height instead of reading it: KIND[:key=value...], KIND one of " +
                        std::string(procedural_kind_words()) + " (see bumpnormal(1))")
         ->check(one_of(words_of(kProceduralWords), ':'))
+        ->type_name("KIND[:key=value...]")
         ->group("Height");
     app.add_option("--size", size, "Size of a procedural height field, WIDTHxHEIGHT")->group("Height");
     app.add_option("--channel", channel,
