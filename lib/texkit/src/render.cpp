@@ -137,8 +137,9 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     report.add_to_stats(tris.size());
     if (!opts.alpha || opts.aov != Aov::Beauty)
         return resolve(std::move(buf.samples), ns, opts.aov);
-    Image coverage = sample_coverage(buf, sc.image.has_background);
-    return with_alpha(resolve(std::move(buf.samples), ns, opts.aov), resolve(std::move(coverage), ns, Aov::Beauty));
+    Image coverage = sample_coverage(buf, sc.image.has_background, opts.threads);
+    return with_alpha(resolve(std::move(buf.samples), ns, opts.aov), resolve(std::move(coverage), ns, Aov::Beauty),
+                      opts.threads);
 }
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,

@@ -1,5 +1,7 @@
 #include "texkit/resolve.h"
 
+#include "texkit/parallel.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -70,22 +72,34 @@ Image resolve(Image fine, int ns, Aov aov) {
     return out;
 }
 
-Image sample_coverage(const SampleBuffer& buf, bool opaque) {
+Image sample_coverage(const SampleBuffer& buf, bool opaque, int threads) {
     const Image& s = buf.samples;
-    Image out(s.width, s.height, 1);
+    Image out = Image::uninitialized(s.width, s.height, 1);  // every value is written
     out.channelnames = {"A"};
-    for (size_t i = 0; i < s.npixels(); ++i)
-        out.pixels[i] = opaque || buf.z[i] < std::numeric_limits<float>::infinity() ? 1.0f : 0.0f;
+    const size_t w = size_t(s.width);
+    texkit::parallel_for_chunked(
+        0, s.height, 0,
+        [&](int64_t y0, int64_t y1) {
+            for (size_t i = size_t(y0) * w; i < size_t(y1) * w; ++i)
+                out.pixels[i] = opaque || buf.z[i] < std::numeric_limits<float>::infinity() ? 1.0f : 0.0f;
+        },
+        parallel_options(threads));
     return out;
 }
 
-Image with_alpha(const Image& rgb, const Image& coverage) {
+Image with_alpha(const Image& rgb, const Image& coverage, int threads) {
     const int nc = rgb.nchannels;
-    Image out(rgb.width, rgb.height, nc + 1);
-    for (size_t i = 0; i < rgb.npixels(); ++i) {
-        std::copy_n(&rgb.pixels[i * size_t(nc)], nc, &out.pixels[i * size_t(nc + 1)]);
-        out.pixels[i * size_t(nc + 1) + size_t(nc)] = coverage.pixels[i];
-    }
+    Image out = Image::uninitialized(rgb.width, rgb.height, nc + 1);  // every value is written
+    const size_t w = size_t(rgb.width);
+    texkit::parallel_for_chunked(
+        0, rgb.height, 0,
+        [&](int64_t y0, int64_t y1) {
+            for (size_t i = size_t(y0) * w; i < size_t(y1) * w; ++i) {
+                std::copy_n(&rgb.pixels[i * size_t(nc)], nc, &out.pixels[i * size_t(nc + 1)]);
+                out.pixels[i * size_t(nc + 1) + size_t(nc)] = coverage.pixels[i];
+            }
+        },
+        parallel_options(threads));
     out.channelnames = rgb.channelnames;
     out.channelnames.push_back("A");
     out.alpha_channel = nc;

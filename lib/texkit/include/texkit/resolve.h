@@ -36,9 +36,9 @@ Image resolve(Image samples, int n, Aov aov);
 
 // One channel per sample: 1 where something was drawn (or everywhere, for
 // an opaque background), else 0; resolved, a pixel's coverage.
-Image sample_coverage(const SampleBuffer& buf, bool opaque);
+Image sample_coverage(const SampleBuffer& buf, bool opaque, int threads = 0);
 // RGB and a coverage of the same size as one RGBA image (A its alpha).
-Image with_alpha(const Image& rgb, const Image& coverage);
+Image with_alpha(const Image& rgb, const Image& coverage, int threads = 0);
 
 // The miplevel AOV as a picture (for 8- and 16-bit files): each level its
 // own colour, blended between levels (0 blue, 1 cyan, 2 green, 3 yellow,
