@@ -2,14 +2,14 @@
 // and no colour work. Decodes INPUT (an 8- or 16-bit PNG) to its codes, then
 // encodes them ROUNDS times each way and prints the fastest wall time, the
 // CPU time of that run and the size:
-//   oiio       OpenImageIO's PNG writer (libpng, zlib level 6), today's path
+//   oiio       OpenImageIO's PNG writer (libpng, zlib level 6)
 //   texkit tN  texkit's parallel encoder (pngwrite.h) on N threads
 // and, on the filtered stream of texkit's file (inflated back), what the
 // deflate step alone costs when each band of the stream is compressed
 //   zlib-dict      with zlib level 6 and the previous 32 KiB as dictionary
-//                  (what pngwrite.cpp does)
-//   libdeflate     with libdeflate level 6 and no dictionary (it has none,
-//                  and its blocks end the stream: no concatenation)
+//                  (what pngwrite.cpp did until session 8)
+//   libdeflate     with libdeflate level 6 and no dictionary (what
+//                  pngwrite.cpp does, without deflate_band's block walk)
 //   libdeflate-1   with libdeflate level 6, the whole stream as one band
 // The band studies run on one thread.
 //   texkit_bench_pngfloor INPUT.png SCRATCH_FOLDER [ROUNDS]

@@ -49,7 +49,8 @@ StreamEnds walk_blocks(const unsigned char* z, size_t zn, const unsigned char* i
         else
             e.last_header = at;
     }
-    const bool same = rc == Z_STREAM_END && e.end > 0 && s.total_out == n && std::memcmp(back.data(), in, n) == 0;
+    const bool same = rc == Z_STREAM_END && e.end > 0 && s.total_out == n &&
+                      std::memcmp(back.data(), in, n) == 0;
     inflateEnd(&s);
     if (!same)
         throw std::runtime_error("deflate: a band does not inflate back to its bytes");

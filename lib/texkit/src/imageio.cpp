@@ -1221,7 +1221,9 @@ public:
                 const TextureWriteOptions& o, const std::vector<LevelSize>& sizes,
                 const RowSource& shape)
         : c_(path, fp, config, o, sizes, shape), tiff_(path, fp, o.threads) {
-        tiff_.begin_level(texture_level_spec(*c_.shapes[0], o, "tiff", true));
+        for (size_t k = 0; k < sizes.size(); ++k)
+            specs_.push_back(texture_level_spec(*c_.shapes[k], o, "tiff", k == 0));
+        tiff_.begin_level(specs_[0]);
     }
     void put_level0(int y0, int y1, const RowSource& src) override {
         tiff_.write_band(y0, y1, c_.conv.band(src, y0, y1));
@@ -1229,9 +1231,8 @@ public:
     void put_rows(const LevelRows& rows) override {
         c_.gather.put(rows, [&](int level, int tr, const Image& band) {
             const int y0 = tr * c_.opts.tile_h;
-            const OIIO::ImageSpec spec = texture_level_spec(*c_.shapes[size_t(level)], c_.opts, "tiff", false);
             const void* px = c_.conv.convert_band(ImageRows(band), 0, band.height);
-            c_.hold(level, tr, tiff_.compress_band(spec, y0, y0 + band.height, px));
+            c_.hold(level, tr, tiff_.compress_band(specs_[size_t(level)], y0, y0 + band.height, px));
         });
     }
     void close(const OIIO::ParamValueList& late) override {
@@ -1254,6 +1255,7 @@ public:
 private:
     CascadeCommon c_;
     TiledTiffWriter tiff_;
+    std::vector<OIIO::ImageSpec> specs_;  // each level's layout (the late attributes come at close)
 };
 
 // OpenEXR: one header before every level, so the late attributes are

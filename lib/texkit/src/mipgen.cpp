@@ -568,12 +568,12 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
 // the smaller levels, whose tiles are compressed as they complete. Memory
 // stays a few bands, whatever the image's size. It takes the common case:
 // an 8/16-bit scanline source kept in its codes (no resize, no normal map),
-// levels each from the one before, no per-level views, a TIFF output that
-// the parallel writer covers. Everything else is made in memory
+// levels each from the one before, no per-level views, a TIFF or OpenEXR
+// output that a parallel writer covers (CascadeWriter::supports). Everything else is made in memory
 // (write_levels), with the same pixels.
 bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None && !o.mip.normal_map &&
-           o.mip.source == MipSource::Previous && !keeps_all_levels(o);
+    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None &&
+           !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
 }
 
 // What the header holds for the source's hash until it is known.
