@@ -8,21 +8,21 @@ function(texkit_bench name source)
 endfunction()
 
 # mipgen's floor, through OpenImageIO's writer or texkit's parallel one.
-texkit_bench(floor floor.cpp texkit::texkit)
+texkit_bench(floor floor.cpp texkit::texkit OpenImageIO::OpenImageIO)
 # Big PNGs made a row at a time, for mipgen's memory against the size.
 texkit_bench(makebig makebig.cpp OpenImageIO::OpenImageIO)
-texkit_bench(envfloor envfloor.cpp texkit::texkit)
+texkit_bench(envfloor envfloor.cpp texkit::texkit OpenImageIO::OpenImageIO)
 # shadowbake's GL side: a depth-only shadow map on llvmpipe (OSMesa), as
 # tests/reference's texkit_glref finds and links it.
 pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
-texkit_bench(gldepth gldepth.cpp texkit::texkit PkgConfig::OSMESA_BENCH)
+texkit_bench(gldepth gldepth.cpp texkit::texkit OpenImageIO::OpenImageIO PkgConfig::OSMESA_BENCH)
 # The PNG encoding floor: OpenImageIO's writer against texkit's parallel one,
 # and what zlib and libdeflate cost on the bands.
-texkit_bench(pngfloor pngfloor.cpp texkit::texkit PkgConfig::ZLIB PkgConfig::DEFLATE)
+texkit_bench(pngfloor pngfloor.cpp texkit::texkit OpenImageIO::OpenImageIO PkgConfig::ZLIB PkgConfig::DEFLATE)
 # PNG decoding: OpenImageIO's reader (libpng) against libspng.
 texkit_bench(pngdecode pngdecode.cpp OpenImageIO::OpenImageIO PkgConfig::SPNG)
 # OpenEXR written through OpenImageIO (bands, whole levels) or exrwrite.h.
-texkit_bench(exrwrite exrwrite_options.cpp texkit::texkit)
+texkit_bench(exrwrite exrwrite_options.cpp texkit::texkit OpenImageIO::OpenImageIO)
 # Many textures in one process against one process a texture (batch mode;
 # bench/cluster_scaling.sh, docs/scaling.md).
-texkit_bench(batch batch.cpp texkit::texkit)
+texkit_bench(batch batch.cpp texkit::texkit OpenImageIO::OpenImageIO)

@@ -5,6 +5,7 @@
 // the parallel writer spheremap uses (exrwrite.h: OpenImageIO's header, the
 // chunks deflated on every core), in bands of 256 rows.
 //   texkit_bench_envfloor INPUT OUTPUT.exr W H
+#include "texkit/oiioconvert.h"
 #include "texkit/error.h"
 #include "texkit/exrwrite.h"
 
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
     OIIO::ImageSpec os(w, h, nc, OIIO::TypeDesc::HALF);
     os.attribute("compression", "zip");
     try {
-        auto out = texkit::ExrChunkWriter::create(argv[2], argv[2], {os}, 0);
+        auto out = texkit::ExrChunkWriter::create(argv[2], argv[2], {texkit::from_oiio(os)}, 0);
         if (!out)
             return 1;
         for (int y0 = 0; y0 < h; y0 += 256)

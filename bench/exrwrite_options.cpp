@@ -11,6 +11,7 @@
 // Pixels: a smooth gradient plus noise. Prints the median wall time of
 // ROUNDS rounds and the file size of each.
 //   texkit_bench_exrwrite OUTDIR [ROUNDS]
+#include "texkit/oiioconvert.h"
 #include "texkit/exrwrite.h"
 
 #include <OpenImageIO/imageio.h>
@@ -91,7 +92,7 @@ bool write_oiio(const std::string& path, const std::vector<Level>& levels, int n
 
 void write_texkit(const std::string& path, const std::vector<Level>& levels, int nc,
                   OIIO::TypeDesc t, bool tiled) {
-    auto out = texkit::ExrChunkWriter::create(path, path, {spec_of(levels[0], nc, t, tiled)}, 0);
+    auto out = texkit::ExrChunkWriter::create(path, path, {texkit::from_oiio(spec_of(levels[0], nc, t, tiled))}, 0);
     for (size_t l = 0; l < levels.size(); ++l)
         for (int y0 = 0; y0 < levels[l].h; y0 += 256)
             out->add_rows(0, int(l), y0, std::min(levels[l].h, y0 + 256),

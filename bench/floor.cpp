@@ -6,6 +6,7 @@
 // WRITER "texkit" through texkit's TiledTiffWriter (tiles deflated in
 // parallel by libdeflate: the floor after issue 10). No overlap of the two.
 //   texkit_bench_floor INPUT OUTPUT.tx [oiio|texkit]
+#include "texkit/oiioconvert.h"
 #include "texkit/error.h"
 #include "texkit/tiffwrite.h"
 
@@ -30,7 +31,7 @@ public:
         if (!texkit_)
             return oiio_->open(path_, spec, first ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage) &&
                    oiio_->write_image(spec.format, px);
-        ours_.begin_level(spec);
+        ours_.begin_level(texkit::from_oiio(spec));
         for (int y = 0; y < spec.height; y += 256)
             ours_.write_band(y, std::min(spec.height, y + 256), px + size_t(y) * spec.scanline_bytes());
         ours_.end_level();

@@ -15,6 +15,7 @@
 // depth), readback B s, write W s": read is load_scene (the OBJ parse) and
 // the light's camera, arrays make_mesh and the float positions, draw the GL
 // context, the draws and glFinish. Mesa 22.3's OSMesa gives at most 24 bits.
+#include "texkit/oiioconvert.h"
 #include "texkit/error.h"
 #include "texkit/geometry.h"
 #include "texkit/scene.h"
@@ -134,7 +135,9 @@ int main(int argc, char** argv) {
         OIIO::ImageSpec spec(size, size, 1, OIIO::TypeDesc::FLOAT);
         spec.channelnames = {"Z"};
         spec.attribute("textureformat", "Shadow");
-        add_camera_attributes(cam, size, size, spec.extra_attribs);
+        texkit::ParamValueList attrs;
+        add_camera_attributes(cam, size, size, attrs);
+        spec.extra_attribs = texkit::to_oiio(attrs);
         auto out = OIIO::ImageOutput::create(argv[4]);
         if (!out || !out->open(argv[4], spec) || !out->write_image(OIIO::TypeDesc::FLOAT, z.data()) ||
             !out->close()) {

@@ -13,6 +13,7 @@
 //   libdeflate-1   with libdeflate level 6, the whole stream as one band
 // The band studies run on one thread.
 //   texkit_bench_pngfloor INPUT.png SCRATCH_FOLDER [ROUNDS]
+#include "texkit/oiioconvert.h"
 #include "texkit/pngwrite.h"
 
 #include <OpenImageIO/imageio.h>
@@ -155,13 +156,13 @@ int main(int argc, char** argv) {
         texkit::PngWriteOptions opts;
         opts.threads = threads;
         const Timing t = time_it(rounds, [&] {
-            texkit::write_png(ours, ours, spec, codes.data(), opts);
+            texkit::write_png(ours, ours, texkit::from_oiio(spec), codes.data(), opts);
             return file_size(ours);
         });
         report(threads == 1 ? "texkit t1" : "texkit t2", t, oiio.bytes);
     }
     const Bytes s = filtered_stream(ours, spec.image_bytes() + size_t(spec.height));
-    const size_t band = size_t(texkit::default_png_band_rows(spec.width, spec.nchannels, spec.format)) *
+    const size_t band = size_t(texkit::default_png_band_rows(spec.width, spec.nchannels, texkit::from_oiio(spec.format))) *
                         (spec.scanline_bytes() + 1);
     std::printf("deflate alone, bands of %zu bytes, one thread:\n", band);
     report("zlib-dict", time_it(rounds, [&] { return zlib_bands(s, band); }), oiio.bytes);

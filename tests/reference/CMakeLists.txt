@@ -3,11 +3,11 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(texkit_glref glref.cpp)
-target_link_libraries(texkit_glref PRIVATE texkit::texkit PkgConfig::OSMESA)
+target_link_libraries(texkit_glref PRIVATE texkit::texkit OpenImageIO::OpenImageIO PkgConfig::OSMESA)
 texkit_target_settings(texkit_glref)
 
 # The supersampled truth of a mirror sphere's reflection, and the error of
 # texrender's and llvmpipe's images against it (reflection_truth.h).
 add_executable(texkit_reflection_truth reflection_truth.cpp)
-target_link_libraries(texkit_reflection_truth PRIVATE texkit::texkit)
+target_link_libraries(texkit_reflection_truth PRIVATE texkit::texkit OpenImageIO::OpenImageIO)
 texkit_target_settings(texkit_reflection_truth)

@@ -306,8 +306,8 @@ struct GlShadow {
     }
 };
 
-M44d matrix_attribute(const OIIO::ImageSpec& spec, const char* name, const std::string& path) {
-    const OIIO::ParamValue* a = spec.find_attribute(name, OIIO::TypeMatrix44);
+M44d matrix_attribute(const texkit::ImageSpec& spec, const char* name, const std::string& path) {
+    const texkit::ParamValue* a = spec.find_attribute(name, texkit::TypeMatrix44);
     if (!a)
         throw Error(path, std::string("has no ") + name + " matrix: not a shadow map");
     const float* m = static_cast<const float*>(a->data());
@@ -328,7 +328,7 @@ GlShadow upload_shadow(const std::string& path, double bias, const ColorConfig& 
     ro.data = true;
     ro.allow_nonfinite = true;  // +Inf: no surface seen there
     const Image depth = read_image(path, config, ro);
-    const OIIO::ImageSpec spec = read_spec(path);
+    const texkit::ImageSpec spec = read_spec(path);
     GlShadow s;
     s.width = depth.width;
     s.height = depth.height;

@@ -7,7 +7,7 @@
 using namespace texkit;
 
 TEST(AssetKind, RecordedKindsFromTheirAttributes) {
-    OIIO::ImageSpec s(8, 8, 3);
+    texkit::ImageSpec s(8, 8, 3);
     EXPECT_EQ(recorded_kind(s).kind, AssetKind::Unknown);
     s.attribute("texkit:kind", "normal");
     EXPECT_EQ(recorded_kind(s).kind, AssetKind::NormalMap);
@@ -16,21 +16,21 @@ TEST(AssetKind, RecordedKindsFromTheirAttributes) {
     EXPECT_EQ(recorded_kind(s).kind, AssetKind::BumpSlopes);
     s.attribute("texkit:envmap", "latlong");  // an environment wins over a kind
     EXPECT_EQ(recorded_kind(s).kind, AssetKind::Environment);
-    OIIO::ImageSpec m(8, 8, 3);
+    texkit::ImageSpec m(8, 8, 3);
     m.attribute("texkit:normalmap", "1");  // mipgen --normal-map
     EXPECT_EQ(recorded_kind(m).kind, AssetKind::NormalMap);
     m.attribute("textureformat", "Shadow");
     EXPECT_EQ(recorded_kind(m).kind, AssetKind::ShadowMap);
-    OIIO::ImageSpec t(8, 8, 1);
+    texkit::ImageSpec t(8, 8, 1);
     t.attribute("texkit:light", "key");
     EXPECT_EQ(recorded_kind(t).kind, AssetKind::ShadowTexture);
-    OIIO::ImageSpec e(8, 16, 3);
+    texkit::ImageSpec e(8, 16, 3);
     e.attribute("textureformat", "LatLong Environment");
     EXPECT_EQ(recorded_kind(e).kind, AssetKind::Environment);
 }
 
 TEST(AssetKind, ContradictionNamesFileKindAndUse) {
-    OIIO::ImageSpec s(8, 8, 3);
+    texkit::ImageSpec s(8, 8, 3);
     EXPECT_EQ(kind_contradiction("a.png", s, AssetKind::Colour), "");  // records nothing
     s.attribute("texkit:kind", "normal");
     EXPECT_EQ(kind_contradiction("a.png", s, AssetKind::NormalMap), "");

@@ -9,19 +9,19 @@ using namespace texkit;
 using texkit_test::smooth_cube;
 
 TEST(EnvInput, DetectsForms) {
-    OIIO::ImageSpec s(64, 32, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec s(64, 32, 3, texkit::TypeDesc::HALF);
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::LatLong);
-    s = OIIO::ImageSpec(16, 96, 3, OIIO::TypeDesc::HALF);
+    s = texkit::ImageSpec(16, 96, 3, texkit::TypeDesc::HALF);
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::Cube);
-    s = OIIO::ImageSpec(64, 48, 3, OIIO::TypeDesc::HALF);
+    s = texkit::ImageSpec(64, 48, 3, texkit::TypeDesc::HALF);
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::HorizontalCross);
-    s = OIIO::ImageSpec(48, 64, 3, OIIO::TypeDesc::HALF);
+    s = texkit::ImageSpec(48, 64, 3, texkit::TypeDesc::HALF);
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::VerticalCross);
-    s = OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::HALF);
+    s = texkit::ImageSpec(32, 32, 3, texkit::TypeDesc::HALF);
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::Sphere);
     s.attribute("textureformat", "LatLong Environment");  // the attribute wins
     EXPECT_EQ(detect_form(s, "a").form, EnvForm::LatLong);
-    s = OIIO::ImageSpec(50, 30, 3, OIIO::TypeDesc::HALF);
+    s = texkit::ImageSpec(50, 30, 3, texkit::TypeDesc::HALF);
     EXPECT_THROW(detect_form(s, "a"), Error);
 }
 

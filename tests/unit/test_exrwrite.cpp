@@ -10,6 +10,8 @@
 
 #include <Imath/ImathMatrix.h>
 #include <OpenImageIO/imageio.h>
+#include "texkit/oiioconvert.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -52,9 +54,9 @@ std::vector<std::vector<float>> all_pixels(const std::string& path) {
         return levels;
     for (int s = 0; in->seek_subimage(s, 0); ++s)
         for (int m = 0; in->seek_subimage(s, m); ++m) {
-            const OIIO::ImageSpec& spec = in->spec();
+            const texkit::ImageSpec spec = texkit::from_oiio(in->spec());
             levels.emplace_back(spec.image_pixels() * size_t(spec.nchannels));
-            EXPECT_TRUE(in->read_image(s, m, 0, spec.nchannels, OIIO::TypeFloat,
+            EXPECT_TRUE(in->read_image(s, m, 0, spec.nchannels, texkit::to_oiio(texkit::TypeFloat),
                                        levels.back().data()));
         }
     return levels;
@@ -74,21 +76,21 @@ void expect_same_as_oiio(const std::string& ours, const std::string& oiio) {
     EXPECT_LT((a - b) / b, 0.02) << a << " bytes against OpenImageIO's " << b;
 }
 
-OIIO::ParamValueList texkit_attributes() {
-    OIIO::ParamValueList attrs;
+texkit::ParamValueList texkit_attributes() {
+    texkit::ParamValueList attrs;
     attrs.attribute("DateTime", "2026:12:16 00:00:00");  // else the clock's, which moves
     attrs.attribute("textureformat", "CubeFace Environment");
     attrs.attribute("wrapmodes", "clamp,clamp");
     attrs.attribute("texkit:tool", "test_exrwrite");
     attrs.attribute("texkit:options", "a=1 b=two");
     const Imath::M44f m(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16);
-    attrs.attribute("worldtocamera", OIIO::TypeMatrix, &m);
+    attrs.attribute("worldtocamera", texkit::TypeMatrix, &m);
     return attrs;
 }
 
 TextureWriteOptions mip_options(int threads) {
     TextureWriteOptions o;
-    o.type = OIIO::TypeDesc::HALF;
+    o.type = texkit::TypeDesc::HALF;
     o.data = true;
     o.tile_w = o.tile_h = 32;
     o.format = "openexr";
@@ -134,7 +136,7 @@ TEST(ExrWrite, TiledMipSameBytesWhateverTheThreads) {
 TEST(ExrWrite, ScanlineSameBytesWhateverTheThreads) {
     const std::string dir = texkit_test::scratch("exrwrite_scan_threads");
     const Image img = texkit_test::noise_image(300, 333, 3, 7);  // 333: a short last chunk
-    OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec spec(img.width, img.height, 3, texkit::TypeDesc::HALF);
     spec.attribute("compression", "zip");
     spec.attribute("DateTime", "2026:12:16 00:00:00");  // else the clock's (texkit always gives one)
     std::vector<std::string> bytes;
@@ -162,21 +164,21 @@ TEST(ExrWrite, TiledMipMatchesOpenImageIO) {
     write_texture(ours, ours, levels, cfg, o);
     // OpenImageIO's own file of the same spec, as TextureWriter made it
     // before exrwrite.h.
-    OIIO::ImageSpec spec(levels[0].width, levels[0].height, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec spec(levels[0].width, levels[0].height, 3, texkit::TypeDesc::HALF);
     spec.tile_width = spec.tile_height = 32;
     spec.attribute("compression", "zip");
     spec.attribute("textureformat", "Plain Texture");
     spec.attribute("openexr:levelmode", 1);
     spec.attribute("openexr:roundingmode", 0);
     for (const auto& p : o.attributes)
-        spec.attribute(p.name().string(), p.type(), p.data());
+        spec.attribute(p.name(), p.type(), p.data());
     auto out = OIIO::ImageOutput::create(oiio);
     for (size_t l = 0; l < levels.size(); ++l) {
-        OIIO::ImageSpec s = spec;
+        texkit::ImageSpec s = spec;
         s.width = s.full_width = levels[l].width;
         s.height = s.full_height = levels[l].height;
-        ASSERT_TRUE(out->open(oiio, s, l ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::Create));
-        ASSERT_TRUE(out->write_image(OIIO::TypeFloat, levels[l].pixels.data()));
+        ASSERT_TRUE(out->open(oiio, texkit::to_oiio(s), l ? OIIO::ImageOutput::AppendMIPLevel : OIIO::ImageOutput::Create));
+        ASSERT_TRUE(out->write_image(texkit::to_oiio(texkit::TypeFloat), levels[l].pixels.data()));
     }
     ASSERT_TRUE(out->close());
     out.reset();  // OpenEXR finishes the file when the output is destroyed
@@ -187,15 +189,15 @@ TEST(ExrWrite, ScanlineMatchesOpenImageIO) {
     const std::string dir = texkit_test::scratch("exrwrite_scan_oiio");
     ColorConfig cfg;
     const Image img = texkit_test::noise_image(257, 300, 3, 9);
-    const OIIO::ParamValueList attrs = texkit_attributes();
+    const texkit::ParamValueList attrs = texkit_attributes();
     const std::string ours = dir + "/ours.exr", oiio = dir + "/oiio.exr";
-    write_flat(ours, ours, img, cfg, OIIO::TypeDesc::HALF, "", true, attrs);
-    OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::HALF);
+    write_flat(ours, ours, img, cfg, texkit::TypeDesc::HALF, "", true, attrs);
+    texkit::ImageSpec spec(img.width, img.height, 3, texkit::TypeDesc::HALF);
     spec.channelnames = img.channelnames;
     for (const auto& p : attrs)
-        spec.attribute(p.name().string(), p.type(), p.data());
+        spec.attribute(p.name(), p.type(), p.data());
     auto out = OIIO::ImageOutput::create(oiio);
-    ASSERT_TRUE(out->open(oiio, spec) && out->write_image(OIIO::TypeFloat, img.pixels.data()) &&
+    ASSERT_TRUE(out->open(oiio, texkit::to_oiio(spec)) && out->write_image(texkit::to_oiio(texkit::TypeFloat), img.pixels.data()) &&
                 out->close());
     out.reset();  // OpenEXR finishes the file when the output is destroyed
     expect_same_as_oiio(ours, oiio);
@@ -207,7 +209,7 @@ TEST(ExrWrite, SubimagesMatchOpenImageIO) {
     const std::string dir = texkit_test::scratch("exrwrite_parts_oiio");
     std::vector<Image> faces;
     std::vector<const Image*> ptrs;
-    std::vector<OIIO::ParamValueList> attrs(6, texkit_attributes());
+    std::vector<texkit::ParamValueList> attrs(6, texkit_attributes());
     for (int f = 0; f < 6; ++f) {
         faces.push_back(texkit_test::noise_image(40, 40, 1, unsigned(f + 1)));
         faces.back().channelnames = {"Z"};
@@ -216,21 +218,24 @@ TEST(ExrWrite, SubimagesMatchOpenImageIO) {
     for (const Image& f : faces)
         ptrs.push_back(&f);
     const std::string ours = dir + "/ours.exr", oiio = dir + "/oiio.exr";
-    write_data_subimages(ours, ours, ptrs, attrs, OIIO::TypeFloat);
-    std::vector<OIIO::ImageSpec> specs;
+    write_data_subimages(ours, ours, ptrs, attrs, texkit::TypeFloat);
+    std::vector<texkit::ImageSpec> specs;
     for (int f = 0; f < 6; ++f) {
-        specs.emplace_back(40, 40, 1, OIIO::TypeFloat);
+        specs.emplace_back(40, 40, 1, texkit::TypeFloat);
         specs.back().channelnames = {"Z"};
         for (const auto& p : attrs[size_t(f)])
-            specs.back().attribute(p.name().string(), p.type(), p.data());
+            specs.back().attribute(p.name(), p.type(), p.data());
     }
     auto out = OIIO::ImageOutput::create(oiio);
-    ASSERT_TRUE(out->open(oiio, 6, specs.data()));
+    std::vector<OIIO::ImageSpec> oiio_specs;
+    for (const texkit::ImageSpec& s : specs)
+        oiio_specs.push_back(texkit::to_oiio(s));
+    ASSERT_TRUE(out->open(oiio, 6, oiio_specs.data()));
     for (int f = 0; f < 6; ++f) {
         if (f > 0) {
-            ASSERT_TRUE(out->open(oiio, specs[size_t(f)], OIIO::ImageOutput::AppendSubimage));
+            ASSERT_TRUE(out->open(oiio, oiio_specs[size_t(f)], OIIO::ImageOutput::AppendSubimage));
         }
-        ASSERT_TRUE(out->write_image(OIIO::TypeFloat, faces[size_t(f)].pixels.data()));
+        ASSERT_TRUE(out->write_image(texkit::to_oiio(texkit::TypeFloat), faces[size_t(f)].pixels.data()));
     }
     ASSERT_TRUE(out->close());
     out.reset();  // OpenEXR finishes the file when the output is destroyed
@@ -238,7 +243,7 @@ TEST(ExrWrite, SubimagesMatchOpenImageIO) {
 }
 
 TEST(ExrWrite, OtherCompressionsAreLeftToOpenImageIO) {
-    OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec spec(64, 64, 3, texkit::TypeDesc::HALF);
     spec.attribute("compression", "piz");
     const std::string dir = texkit_test::scratch("exrwrite_piz");
     EXPECT_FALSE(ExrChunkWriter::create(dir + "/p.exr", "p.exr", {spec}, 0));
@@ -246,7 +251,7 @@ TEST(ExrWrite, OtherCompressionsAreLeftToOpenImageIO) {
 }
 
 TEST(ExrWrite, AnUnwritablePathIsAnErrorNamingTheOutput) {
-    OIIO::ImageSpec spec(64, 64, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec spec(64, 64, 3, texkit::TypeDesc::HALF);
     spec.attribute("compression", "zip");
     try {
         ExrChunkWriter::create("/nonexistent-dir/x.exr", "final.exr", {spec}, 0);

@@ -3,6 +3,8 @@
 #include "texkit/imageio.h"
 
 #include <OpenImageIO/imageio.h>
+#include "texkit/oiioconvert.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -13,19 +15,19 @@ namespace {
 
 void write_png8(const std::string& path, int w, int h, int c, const std::vector<uint8_t>& px) {
     auto out = OIIO::ImageOutput::create(path);
-    OIIO::ImageSpec spec(w, h, c, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec spec(w, h, c, texkit::TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // px holds PNG's own convention
-    ASSERT_TRUE(out->open(path, spec));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    ASSERT_TRUE(out->open(path, texkit::to_oiio(spec)));
+    ASSERT_TRUE(out->write_image(texkit::to_oiio(texkit::TypeDesc::UINT8), px.data()));
     out->close();
 }
 
 // Reads one MIP level (or subimage, for TIFF) back as float.
-std::vector<float> read_level(const std::string& path, int level, OIIO::ImageSpec* spec_out) {
+std::vector<float> read_level(const std::string& path, int level, texkit::ImageSpec* spec_out) {
     auto in = OIIO::ImageInput::open(path);
     EXPECT_TRUE(in);
     EXPECT_TRUE(in->seek_subimage(0, level));  // TIFF levels read as MIP levels too
-    OIIO::ImageSpec spec = in->spec();
+    texkit::ImageSpec spec = texkit::from_oiio(in->spec());
     std::vector<float> px(spec.image_pixels() * spec.nchannels);
     EXPECT_TRUE(in->read_image(in->current_subimage(), in->current_miplevel(), 0,
                                spec.nchannels, OIIO::TypeFloat, px.data()));
@@ -44,7 +46,7 @@ TEST(ImageIO, ReadsSrgbPngToLinear) {
     Image img = read_image(dir + "/a.png", cfg, ReadOptions{}, &info);
     EXPECT_EQ(info.format, "png");
     EXPECT_EQ(info.colorspace, "sRGB");
-    EXPECT_EQ(info.type, OIIO::TypeDesc::UINT8);
+    EXPECT_EQ(info.type, texkit::TypeDesc::UINT8);
     EXPECT_NEAR(img.pixels[0], 0.5, 0.003);
     EXPECT_FLOAT_EQ(img.pixels[3], 1.0f);
     ReadOptions data;
@@ -119,14 +121,14 @@ TEST(ImageIO, WritesTiledMipLevelsToExrAndTiff) {
                                  texkit_test::noise_image(1, 1, 3, 4)};
     for (const char* name : {"t.exr", "t.tx"}) {
         TextureWriteOptions o;
-        o.type = OIIO::TypeDesc::FLOAT;
+        o.type = texkit::TypeDesc::FLOAT;
         o.colorspace = "linear";
         o.tile_w = o.tile_h = 16;
         o.attributes.attribute("texkit:tool", "unit");
         const std::string path = dir + "/" + name;
         write_texture(path, path, levels, cfg, o);
         for (int k = 0; k < 4; ++k) {
-            OIIO::ImageSpec spec;
+            texkit::ImageSpec spec;
             std::vector<float> px = read_level(path, k, &spec);
             EXPECT_EQ(spec.width, levels[k].width) << name;
             EXPECT_EQ(spec.tile_width, 16) << name;
@@ -150,7 +152,7 @@ TEST(ImageIO, EightBitSrgbOutputRoundTripsTheInputBytes) {
     write_texture(dir + "/ramp.tx", dir + "/ramp.tx", {img}, cfg, o);
     auto in = OIIO::ImageInput::open(dir + "/ramp.tx");
     std::vector<uint8_t> back(256 * 3);
-    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, texkit::to_oiio(texkit::TypeDesc::UINT8), back.data()));
     EXPECT_EQ(back, px);
 }
 
@@ -182,7 +184,7 @@ TEST(ImageIO, ColourSpaceSurvivesInEveryTextureFormat) {
     ColorConfig cfg;
     for (const char* name : {"t.exr", "t.tx"}) {
         TextureWriteOptions o;
-        o.type = OIIO::TypeDesc::HALF;
+        o.type = texkit::TypeDesc::HALF;
         o.colorspace = "sRGB";
         o.attributes.attribute("texkit:colorspace", "sRGB");
         const std::string path = dir + "/" + name;
@@ -196,18 +198,18 @@ TEST(ImageIO, SixteenBitAlphaRoundTripsWithoutOverflow) {
     std::string dir = texkit_test::scratch("imageio_alpha16");
     {
         auto out = OIIO::ImageOutput::create(dir + "/w.png");
-        OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::UINT16);
+        texkit::ImageSpec spec(4, 4, 4, texkit::TypeDesc::UINT16);
         spec.attribute("oiio:UnassociatedAlpha", 1);
-        ASSERT_TRUE(out->open(dir + "/w.png", spec));
+        ASSERT_TRUE(out->open(dir + "/w.png", texkit::to_oiio(spec)));
         std::vector<uint16_t> px(4 * 4 * 4, 65535);
-        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, px.data()));
+        ASSERT_TRUE(out->write_image(texkit::to_oiio(texkit::TypeDesc::UINT16), px.data()));
         out->close();
     }
     ColorConfig cfg;
     auto codes = SourceCodes::read(dir + "/w.png", cfg, ReadOptions{}, nullptr);
     ASSERT_TRUE(codes);
     std::vector<uint16_t> back(4 * 4);
-    ASSERT_TRUE(codes->codes(0, 1, OIIO::TypeDesc::UINT16, "sRGB", false, back.data()));
+    ASSERT_TRUE(codes->codes(0, 1, texkit::TypeDesc::UINT16, "sRGB", false, back.data()));
     for (uint16_t v : back)
         EXPECT_EQ(v, 65535);
 }
@@ -217,17 +219,17 @@ TEST(ImageIO, ChannelsAfterRgbAreDataBothWays) {
     std::string dir = texkit_test::scratch("imageio_five");
     {
         auto out = OIIO::ImageOutput::create(dir + "/f.tif");
-        OIIO::ImageSpec spec(2, 2, 5, OIIO::TypeDesc::UINT8);
+        texkit::ImageSpec spec(2, 2, 5, texkit::TypeDesc::UINT8);
         spec.channelnames = {"R", "G", "B", "A", "Z"};
         spec.alpha_channel = 3;
-        ASSERT_TRUE(out->open(dir + "/f.tif", spec));
+        ASSERT_TRUE(out->open(dir + "/f.tif", texkit::to_oiio(spec)));
         std::vector<uint8_t> px(2 * 2 * 5);
         for (int i = 0; i < 4; ++i) {
             px[5 * i + 0] = px[5 * i + 1] = px[5 * i + 2] = 128;
             px[5 * i + 3] = 255;
             px[5 * i + 4] = 51;
         }
-        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+        ASSERT_TRUE(out->write_image(texkit::to_oiio(texkit::TypeDesc::UINT8), px.data()));
         out->close();
     }
     ColorConfig cfg;
@@ -238,7 +240,7 @@ TEST(ImageIO, ChannelsAfterRgbAreDataBothWays) {
     write_texture(dir + "/f.tx", dir + "/f.tx", {img}, cfg, o);
     auto in = OIIO::ImageInput::open(dir + "/f.tx");
     std::vector<uint8_t> back(2 * 2 * 5);
-    ASSERT_TRUE(in->read_image(0, 0, 0, 5, OIIO::TypeDesc::UINT8, back.data()));
+    ASSERT_TRUE(in->read_image(0, 0, 0, 5, texkit::to_oiio(texkit::TypeDesc::UINT8), back.data()));
     EXPECT_EQ(back[4], 51);
     EXPECT_EQ(back[0], 128);
 }

@@ -4,6 +4,8 @@
 #include "texkit/pngwrite.h"
 
 #include <OpenImageIO/imageio.h>
+#include "texkit/oiioconvert.h"
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -104,16 +106,16 @@ Bytes random_bytes(size_t n, unsigned seed) {
 }
 
 // What OpenImageIO reads, in the file's own codes, alpha unassociated.
-Bytes oiio_codes(const std::string& path, OIIO::ImageSpec* spec = nullptr) {
+Bytes oiio_codes(const std::string& path, texkit::ImageSpec* spec = nullptr) {
     OIIO::ImageSpec keep;
     keep.attribute("oiio:UnassociatedAlpha", 1);
     auto in = OIIO::ImageInput::open(path, &keep);
     EXPECT_TRUE(in) << path << ": " << OIIO::geterror();
     if (!in)
         return {};
-    const OIIO::ImageSpec& s = in->spec();
+    const texkit::ImageSpec s = texkit::from_oiio(in->spec());
     Bytes b(s.image_bytes());
-    EXPECT_TRUE(in->read_image(0, 0, 0, s.nchannels, s.format, b.data())) << in->geterror();
+    EXPECT_TRUE(in->read_image(0, 0, 0, s.nchannels, texkit::to_oiio(s.format), b.data())) << in->geterror();
     if (spec)
         *spec = s;
     return b;
@@ -130,7 +132,7 @@ Bytes spng_codes(const std::string& path, int band) {
 }
 
 void expect_same_as_oiio(const std::string& path) {
-    OIIO::ImageSpec theirs;
+    texkit::ImageSpec theirs;
     const Bytes want = oiio_codes(path, &theirs);
     for (int band : {1, 7, 1000})
         EXPECT_EQ(spng_codes(path, band), want) << path << ", bands of " << band;
@@ -141,9 +143,9 @@ void expect_same_as_oiio(const std::string& path) {
     EXPECT_EQ(r->spec().alpha_channel, theirs.alpha_channel) << path;
 }
 
-std::string texkit_png(const std::string& path, int w, int h, int nc, OIIO::TypeDesc t,
+std::string texkit_png(const std::string& path, int w, int h, int nc, texkit::TypeDesc t,
                        const std::string& cs) {
-    OIIO::ImageSpec spec(w, h, nc, t);
+    texkit::ImageSpec spec(w, h, nc, t);
     if (!cs.empty())
         spec.attribute("oiio:ColorSpace", cs);
     spec.attribute("texkit:tool", "test");
@@ -157,7 +159,7 @@ std::string texkit_png(const std::string& path, int w, int h, int nc, OIIO::Type
 
 TEST(PngRead, RowsAreThoseOpenImageIOReads) {
     const std::string dir = texkit_test::scratch("pngread_rows");
-    for (OIIO::TypeDesc t : {OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT16})
+    for (texkit::TypeDesc t : {texkit::TypeDesc::UINT8, texkit::TypeDesc::UINT16})
         for (int nc = 1; nc <= 4; ++nc)
             expect_same_as_oiio(texkit_png(dir + "/a.png", 123, 45, nc, t, ""));
 }
@@ -195,8 +197,8 @@ TEST(PngRead, ColourFactsAreThoseOpenImageIOSees) {
     const std::string dir = texkit_test::scratch("pngread_colour");
     for (const char* cs : {"sRGB", "linear", "Gamma2.2", "raw", ""}) {
         const std::string path = texkit_png(dir + "/c.png", 8, 8, 3,
-                                            *cs ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16, cs);
-        OIIO::ImageSpec theirs;
+                                            *cs ? texkit::TypeDesc::UINT8 : texkit::TypeDesc::UINT16, cs);
+        texkit::ImageSpec theirs;
         oiio_codes(path, &theirs);
         auto r = PngRowReader::open(path);
         for (const char* name : {"oiio:ColorSpace", "texkit:tool", "DateTime"})
@@ -210,7 +212,7 @@ TEST(PngRead, ColourFactsAreThoseOpenImageIOSees) {
     for (const auto& g : {std::make_pair(std::string("g22"), gama), {"g10", Bytes{0, 1, 0x86, 0xa0}}}) {
         const std::string path = dir + "/" + g.first + ".png";
         write_raw_png(path, {4, 4, 8, 0, 1, false, {{"gAMA", g.second}}}, Bytes(16, 9));
-        OIIO::ImageSpec theirs;
+        texkit::ImageSpec theirs;
         oiio_codes(path, &theirs);
         auto r = PngRowReader::open(path);
         EXPECT_TRUE(r->header().has_gama);
@@ -223,7 +225,7 @@ TEST(PngRead, ColourFactsAreThoseOpenImageIOSees) {
 
 TEST(PngRead, TruncatedFileIsOneErrorNamingIt) {
     const std::string dir = texkit_test::scratch("pngread_truncated");
-    const std::string path = texkit_png(dir + "/a.png", 200, 100, 3, OIIO::TypeDesc::UINT8, "");
+    const std::string path = texkit_png(dir + "/a.png", 200, 100, 3, texkit::TypeDesc::UINT8, "");
     std::ifstream f(path, std::ios::binary);
     const Bytes b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     const std::string cut = dir + "/cut.png", stub = dir + "/stub.png";
@@ -243,7 +245,7 @@ TEST(PngRead, TruncatedFileIsOneErrorNamingIt) {
 
 TEST(PngRead, RowsAreReadInOrder) {
     const std::string dir = texkit_test::scratch("pngread_order");
-    auto r = PngRowReader::open(texkit_png(dir + "/a.png", 4, 9, 1, OIIO::TypeDesc::UINT8, ""));
+    auto r = PngRowReader::open(texkit_png(dir + "/a.png", 4, 9, 1, texkit::TypeDesc::UINT8, ""));
     Bytes row(4 * 9);
     EXPECT_THROW(r->read_rows(3, 4, row.data()), Error);
     r->read_rows(0, 2, row.data());

@@ -3,6 +3,8 @@
 #include "texkit/pngwrite.h"
 
 #include <OpenImageIO/imageio.h>
+#include "texkit/oiioconvert.h"
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -77,8 +79,8 @@ Bytes filtered_stream(const std::string& path, size_t expected) {
     return out;
 }
 
-OIIO::ImageSpec png_spec(int w, int h, int nc, OIIO::TypeDesc t) {
-    OIIO::ImageSpec spec(w, h, nc, t);
+texkit::ImageSpec png_spec(int w, int h, int nc, texkit::TypeDesc t) {
+    texkit::ImageSpec spec(w, h, nc, t);
     if (nc == 2 || nc == 4) {
         spec.alpha_channel = nc - 1;
         spec.attribute("oiio:UnassociatedAlpha", 1);  // the codes are PNG's own
@@ -86,17 +88,17 @@ OIIO::ImageSpec png_spec(int w, int h, int nc, OIIO::TypeDesc t) {
     return spec;
 }
 
-void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, const void* codes) {
+void write_with_oiio(const std::string& path, const texkit::ImageSpec& spec, const void* codes) {
     auto out = OIIO::ImageOutput::create(path);
     ASSERT_TRUE(out);
-    ASSERT_TRUE(out->open(path, spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(spec.format, codes)) << out->geterror();
+    ASSERT_TRUE(out->open(path, texkit::to_oiio(spec))) << out->geterror();
+    ASSERT_TRUE(out->write_image(texkit::to_oiio(spec.format), codes)) << out->geterror();
     ASSERT_TRUE(out->close()) << out->geterror();
 }
 
 // Codes with smooth parts, edges and noise, so that every filter wins some
 // rows; bytes, whatever the type.
-Bytes test_codes(const OIIO::ImageSpec& spec, unsigned seed) {
+Bytes test_codes(const texkit::ImageSpec& spec, unsigned seed) {
     Bytes b(spec.image_bytes());
     std::mt19937 rng(seed);
     const size_t row = spec.scanline_bytes();
@@ -134,7 +136,7 @@ Bytes photo_like(int w, int h) {
     return b;
 }
 
-std::string mine(const std::string& dir, const std::string& name, const OIIO::ImageSpec& spec,
+std::string mine(const std::string& dir, const std::string& name, const texkit::ImageSpec& spec,
                  const Bytes& codes, PngWriteOptions opts = {}) {
     const std::string path = dir + "/" + name;
     write_png(path, path, spec, codes.data(), opts);
@@ -143,14 +145,14 @@ std::string mine(const std::string& dir, const std::string& name, const OIIO::Im
 
 struct Case {
     int w, h, nc;
-    OIIO::TypeDesc type;
+    texkit::TypeDesc type;
 };
 
 // Every channel count and depth; a single pixel, one row, one column, an
 // image smaller than a band, and several bands.
 std::vector<Case> cases() {
     std::vector<Case> v;
-    for (OIIO::TypeDesc t : {OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT16})
+    for (texkit::TypeDesc t : {texkit::TypeDesc::UINT8, texkit::TypeDesc::UINT16})
         for (int nc = 1; nc <= 4; ++nc)
             for (auto wh : {std::pair<int, int>{1, 1}, {37, 1}, {1, 29}, {13, 9}, {301, 67}})
                 v.push_back({wh.first, wh.second, nc, t});
@@ -167,7 +169,7 @@ std::string describe(const Case& c) {
 TEST(PngWrite, FilteredRowsAreThoseOfLibpng) {
     const std::string dir = texkit_test::scratch("pngwrite_filters");
     for (const Case& c : cases()) {
-        const OIIO::ImageSpec spec = png_spec(c.w, c.h, c.nc, c.type);
+        const texkit::ImageSpec spec = png_spec(c.w, c.h, c.nc, c.type);
         const Bytes codes = test_codes(spec, unsigned(c.w * 7 + c.nc));
         write_with_oiio(dir + "/oiio.png", spec, codes.data());
         PngWriteOptions small_bands;
@@ -182,7 +184,7 @@ TEST(PngWrite, FilteredRowsAreThoseOfLibpng) {
 TEST(PngWrite, OpenImageIOReadsBackTheCodes) {
     const std::string dir = texkit_test::scratch("pngwrite_readback");
     for (const Case& c : cases()) {
-        const OIIO::ImageSpec spec = png_spec(c.w, c.h, c.nc, c.type);
+        const texkit::ImageSpec spec = png_spec(c.w, c.h, c.nc, c.type);
         const Bytes codes = test_codes(spec, unsigned(c.h * 5 + c.nc));
         for (int band_rows : {0, 1, 5}) {
             PngWriteOptions opts;
@@ -195,9 +197,9 @@ TEST(PngWrite, OpenImageIOReadsBackTheCodes) {
             EXPECT_EQ(in->spec().width, c.w);
             EXPECT_EQ(in->spec().height, c.h);
             EXPECT_EQ(in->spec().nchannels, c.nc);
-            EXPECT_EQ(in->spec().format, c.type);
+            EXPECT_EQ(texkit::from_oiio(in->spec().format), c.type);
             Bytes back(spec.image_bytes());
-            ASSERT_TRUE(in->read_image(0, 0, 0, c.nc, c.type, back.data())) << in->geterror();
+            ASSERT_TRUE(in->read_image(0, 0, 0, c.nc, texkit::to_oiio(c.type), back.data())) << in->geterror();
             EXPECT_EQ(back, codes) << describe(c) << ", bands of " << band_rows;
         }
     }
@@ -206,7 +208,7 @@ TEST(PngWrite, OpenImageIOReadsBackTheCodes) {
 TEST(PngWrite, SameBytesWhateverTheThreadCount) {
     const std::string dir = texkit_test::scratch("pngwrite_threads");
     // 150 bands of two rows: several batches at every thread count.
-    const OIIO::ImageSpec spec = png_spec(211, 300, 4, OIIO::TypeDesc::UINT8);
+    const texkit::ImageSpec spec = png_spec(211, 300, 4, texkit::TypeDesc::UINT8);
     const Bytes codes = test_codes(spec, 3);
     PngWriteOptions opts;
     opts.band_rows = 2;
@@ -220,7 +222,7 @@ TEST(PngWrite, SameBytesWhateverTheThreadCount) {
 
 TEST(PngWrite, RowsGivenInAnyCountGiveTheSameBytes) {
     const std::string dir = texkit_test::scratch("pngwrite_calls");
-    const OIIO::ImageSpec spec = png_spec(97, 250, 3, OIIO::TypeDesc::UINT16);
+    const texkit::ImageSpec spec = png_spec(97, 250, 3, texkit::TypeDesc::UINT16);
     const Bytes codes = test_codes(spec, 4);
     PngWriteOptions opts;
     opts.band_rows = 3;
@@ -252,7 +254,7 @@ TEST(PngWrite, HeaderChunksAreThoseOfOpenImageIO) {
     };
     const Bytes codes(5 * 3 * 3, 77);
     for (size_t i = 0; i < sets.size(); ++i) {
-        OIIO::ImageSpec spec = png_spec(5, 3, 3, OIIO::TypeDesc::UINT8);
+        texkit::ImageSpec spec = png_spec(5, 3, 3, texkit::TypeDesc::UINT8);
         for (const auto& kv : sets[i])
             spec.attribute(kv.first, kv.second);
         spec.attribute("someint", 3);   // not strings: written by neither
@@ -270,20 +272,20 @@ TEST(PngWrite, HeaderChunksAreThoseOfOpenImageIO) {
 }
 
 TEST(PngWrite, RefusesWhatItDoesNotReproduce) {
-    OIIO::ImageSpec spec = png_spec(4, 4, 3, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec spec = png_spec(4, 4, 3, texkit::TypeDesc::UINT8);
     EXPECT_TRUE(png_spec_supported(spec));
     spec.attribute("XResolution", 72.0f);
     EXPECT_FALSE(png_spec_supported(spec));
-    EXPECT_FALSE(png_spec_supported(png_spec(4, 4, 5, OIIO::TypeDesc::UINT8)));
-    EXPECT_FALSE(png_spec_supported(png_spec(4, 4, 3, OIIO::TypeDesc::FLOAT)));
-    OIIO::ImageSpec bad = png_spec(4, 4, 3, OIIO::TypeDesc::UINT8);
+    EXPECT_FALSE(png_spec_supported(png_spec(4, 4, 5, texkit::TypeDesc::UINT8)));
+    EXPECT_FALSE(png_spec_supported(png_spec(4, 4, 3, texkit::TypeDesc::FLOAT)));
+    texkit::ImageSpec bad = png_spec(4, 4, 3, texkit::TypeDesc::UINT8);
     bad.attribute("   ", "a keyword libpng refuses");
     EXPECT_FALSE(png_spec_supported(bad));
 }
 
 TEST(PngWrite, PhotoLikeImageWithinTwoPercentOfOpenImageIO) {
     const std::string dir = texkit_test::scratch("pngwrite_size");
-    const OIIO::ImageSpec spec = png_spec(1024, 768, 3, OIIO::TypeDesc::UINT8);
+    const texkit::ImageSpec spec = png_spec(1024, 768, 3, texkit::TypeDesc::UINT8);
     const Bytes codes = photo_like(spec.width, spec.height);
     write_with_oiio(dir + "/oiio.png", spec, codes.data());
     const size_t theirs = file_bytes(dir + "/oiio.png").size();
@@ -296,7 +298,7 @@ TEST(PngWrite, PhotoLikeImageWithinTwoPercentOfOpenImageIO) {
 TEST(PngWrite, FullDiskIsOneErrorNamingTheFile) {
     if (!std::ifstream("/dev/full"))
         GTEST_SKIP() << "no /dev/full";
-    const OIIO::ImageSpec spec = png_spec(300, 200, 3, OIIO::TypeDesc::UINT8);
+    const texkit::ImageSpec spec = png_spec(300, 200, 3, texkit::TypeDesc::UINT8);
     const Bytes codes = test_codes(spec, 5);
     try {
         write_png("/dev/full", "out/final.png", spec, codes.data());
@@ -310,7 +312,7 @@ TEST(PngWrite, FullDiskIsOneErrorNamingTheFile) {
 
 TEST(PngWrite, TooFewRowsIsAnError) {
     const std::string dir = texkit_test::scratch("pngwrite_short");
-    const OIIO::ImageSpec spec = png_spec(8, 8, 1, OIIO::TypeDesc::UINT8);
+    const texkit::ImageSpec spec = png_spec(8, 8, 1, texkit::TypeDesc::UINT8);
     const Bytes codes(64, 1);
     PngWriter w(dir + "/a.png", "final.png", spec);
     w.write_rows(5, codes.data());

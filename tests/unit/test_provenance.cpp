@@ -32,7 +32,7 @@ TEST(Provenance, UpToDateNeedsTheSameProvenanceNotTimes) {
     std::string in = dir + "/in.exr", out = dir + "/out.exr";
     Image img(4, 4, 1);
     TextureWriteOptions o;
-    o.type = OIIO::TypeDesc::HALF;
+    o.type = texkit::TypeDesc::HALF;
     write_texture(in, in, {img}, cfg, o);
     Provenance p{"mipgen", "1", "filter=box", "abc"};
     EXPECT_FALSE(up_to_date(out, {in}, p));  // no output yet

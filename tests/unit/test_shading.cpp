@@ -83,10 +83,10 @@ std::string mirror_scene(EnvLayout layout) {
     o.size = layout == EnvLayout::Sphere ? 256 : 128;
     o.samples = 4;
     const Image img = render_environment(EnvironmentMap(checker_latlong(1024, 512), EnvLayout::LatLong), o);
-    OIIO::ParamValueList attrs;
+    texkit::ParamValueList attrs;
     attrs.attribute("texkit:envmap", word_of(kEnvLayoutWords, layout));
     const std::string path = dir + "/" + env + ".exr";
-    write_flat(path, path, img, config, OIIO::TypeDesc::FLOAT, config.linear(), false, attrs);
+    write_flat(path, path, img, config, texkit::TypeDesc::FLOAT, config.linear(), false, attrs);
     return mirror_scene(dir, env);
 }
 

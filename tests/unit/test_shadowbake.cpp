@@ -35,7 +35,7 @@ Scene exercise_12_2() {
     return s;
 }
 
-Imath::M44d row_matrix(const OIIO::ParamValueList& attrs, const char* name) {
+Imath::M44d row_matrix(const texkit::ParamValueList& attrs, const char* name) {
     const float* m = static_cast<const float*>(attrs.find(name)->data());
     Imath::M44d r;
     for (int i = 0; i < 4; ++i)
@@ -64,14 +64,14 @@ TEST(Shadowbake, Exercise12_7PixelToShadowMap) {
     const std::vector<SceneCamera> light = light_cameras(s.lights[0], caster_bounds(s), 512);
     ASSERT_EQ(light.size(), 1u);
     EXPECT_NEAR(light[0].fov, 60, 1e-12);
-    OIIO::ParamValueList la;
+    texkit::ParamValueList la;
     add_camera_attributes(light[0], 512, 512, la);
     SceneCamera viewer;
     viewer.position = {2, 2, 5};
     viewer.look_at = {4, 0, 1};
     viewer.fov = 40;
     const int w = 101, h = 101;  // pixel (50, 50) is the image centre
-    OIIO::ParamValueList va;
+    texkit::ParamValueList va;
     add_camera_attributes(viewer, w, h, va);
     // The pixel's centre in the viewer's NDC, at the window depth of P.
     const double eye_depth = std::sqrt(24.0) - 1;
@@ -120,7 +120,7 @@ TEST(Shadowbake, DirectionalMapFitsTheBounds) {
     const int n = 256;
     const SceneCamera c = light_cameras(s.lights[0], b, n)[0];
     EXPECT_TRUE(c.orthographic);
-    OIIO::ParamValueList a;
+    texkit::ParamValueList a;
     add_camera_attributes(c, n, n, a);
     const Imath::M44d ws = row_matrix(a, "worldtoscreen");
     double extent = 0;
@@ -145,7 +145,7 @@ TEST(Shadowbake, PointLightSixViewsCoverTheSphere) {
     ASSERT_EQ(cams.size(), 6u);
     std::vector<Imath::M44d> screens;
     for (const SceneCamera& c : cams) {
-        OIIO::ParamValueList a;
+        texkit::ParamValueList a;
         add_camera_attributes(c, 64, 64, a);
         screens.push_back(row_matrix(a, "worldtoscreen"));
     }

@@ -8,6 +8,8 @@
 #include "texkit/tiffwrite.h"
 
 #include <OpenImageIO/texture.h>
+#include "texkit/oiioconvert.h"
+
 #include <gtest/gtest.h>
 #include <tiffio.h>
 
@@ -22,7 +24,7 @@ namespace {
 struct Case {
     const char* name;
     int width, height, nchannels;
-    OIIO::TypeDesc type;
+    texkit::TypeDesc type;
     const char* colorspace;  // "" for data
     int tile_w, tile_h;
     const char* compression;
@@ -64,7 +66,7 @@ std::string write_case(const std::string& dir, const Case& c, const char* writer
         o.attributes.attribute("oiio:ColorSpace", c.colorspace);
     o.attributes.attribute("texkit:tool", "test_tiffwrite");
     const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2, 3, 4, 1};
-    o.attributes.attribute("worldtocamera", OIIO::TypeMatrix, m);
+    o.attributes.attribute("worldtocamera", texkit::TypeMatrix, m);
     write_texture(path, path, levels, cfg, o);
     unsetenv("TEXKIT_TIFF_WRITER");
     return path;
@@ -121,12 +123,12 @@ std::vector<std::string> raw_tiles(const std::string& path) {
 }
 
 const Case kCases[] = {
-    {"rgba8_srgb", 300, 200, 4, OIIO::TypeDesc::UINT8, "sRGB", 64, 64, "zip"},
-    {"rgb16_linear", 97, 131, 3, OIIO::TypeDesc::UINT16, "linear", 32, 16, "zip"},
-    {"grey_float_data", 130, 70, 1, OIIO::TypeDesc::FLOAT, "", 64, 64, "zip"},
-    {"ga8_data", 65, 65, 2, OIIO::TypeDesc::UINT8, "", 16, 16, "zip"},
-    {"rgba_float_none", 80, 33, 4, OIIO::TypeDesc::FLOAT, "linear", 64, 32, "none"},
-    {"five_channels16", 40, 50, 5, OIIO::TypeDesc::UINT16, "", 16, 16, "zip"},
+    {"rgba8_srgb", 300, 200, 4, texkit::TypeDesc::UINT8, "sRGB", 64, 64, "zip"},
+    {"rgb16_linear", 97, 131, 3, texkit::TypeDesc::UINT16, "linear", 32, 16, "zip"},
+    {"grey_float_data", 130, 70, 1, texkit::TypeDesc::FLOAT, "", 64, 64, "zip"},
+    {"ga8_data", 65, 65, 2, texkit::TypeDesc::UINT8, "", 16, 16, "zip"},
+    {"rgba_float_none", 80, 33, 4, texkit::TypeDesc::FLOAT, "linear", 64, 32, "none"},
+    {"five_channels16", 40, 50, 5, texkit::TypeDesc::UINT16, "", 16, 16, "zip"},
 };
 
 }  // namespace
@@ -181,7 +183,7 @@ TEST(TiffWrite, TextureLookupsMatchOpenImageIOsFile) {
 
 TEST(TiffWrite, BigTiffWhenAsked) {
     const std::string dir = texkit_test::scratch("tiffwrite_bigtiff");
-    OIIO::ImageSpec spec(70, 40, 3, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec spec(70, 40, 3, texkit::TypeDesc::UINT8);
     spec.tile_width = spec.tile_height = 32;
     spec.attribute("compression", "zip");
     spec.attribute("tiff:bigtiff", 1);
@@ -202,28 +204,28 @@ TEST(TiffWrite, BigTiffWhenAsked) {
     auto in = OIIO::ImageInput::open(path);
     ASSERT_TRUE(in);
     std::vector<unsigned char> back(px.size());
-    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, texkit::to_oiio(texkit::TypeDesc::UINT8), back.data()));
     EXPECT_TRUE(back == px);
 }
 
 TEST(TiffWrite, UnknownAttributesGoThroughOpenImageIO) {
-    OIIO::ImageSpec spec(8, 8, 3, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec spec(8, 8, 3, texkit::TypeDesc::UINT8);
     spec.tile_width = spec.tile_height = 16;
     spec.attribute("compression", "zip");
     EXPECT_TRUE(tiled_tiff_supports(spec));
     spec.attribute("Artist", "someone");
     EXPECT_FALSE(tiled_tiff_supports(spec));
-    OIIO::ImageSpec half(8, 8, 3, OIIO::TypeDesc::HALF);
+    texkit::ImageSpec half(8, 8, 3, texkit::TypeDesc::HALF);
     half.tile_width = half.tile_height = 16;
     EXPECT_FALSE(tiled_tiff_supports(half));
-    OIIO::ImageSpec lzw(8, 8, 3, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec lzw(8, 8, 3, texkit::TypeDesc::UINT8);
     lzw.tile_width = lzw.tile_height = 16;
     lzw.attribute("compression", "lzw");
     EXPECT_FALSE(tiled_tiff_supports(lzw));
 }
 
 TEST(TiffWrite, AFullDiskIsAnErrorNamingTheFile) {
-    OIIO::ImageSpec spec(256, 256, 4, OIIO::TypeDesc::UINT8);
+    texkit::ImageSpec spec(256, 256, 4, texkit::TypeDesc::UINT8);
     spec.tile_width = spec.tile_height = 64;
     spec.attribute("compression", "none");
     std::vector<unsigned char> px(spec.image_bytes(), 1);

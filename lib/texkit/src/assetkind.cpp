@@ -5,7 +5,7 @@
 
 namespace texkit {
 
-RecordedKind recorded_kind(const OIIO::ImageSpec& spec) {
+RecordedKind recorded_kind(const ImageSpec& spec) {
     auto attr = [&](const char* name) { return std::string(spec.get_string_attribute(name)); };
     const std::string tf = attr("textureformat"), kind = attr("texkit:kind"), env = attr("texkit:envmap");
     if (tf == "Shadow")
@@ -39,7 +39,7 @@ std::string kind_words(AssetKind kind) {
     return "";
 }
 
-std::string kind_contradiction(const std::string& path, const OIIO::ImageSpec& spec, AssetKind use) {
+std::string kind_contradiction(const std::string& path, const ImageSpec& spec, AssetKind use) {
     const RecordedKind k = recorded_kind(spec);
     if (k.kind == AssetKind::Unknown || k.kind == use)
         return "";

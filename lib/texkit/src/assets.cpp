@@ -52,7 +52,7 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
     if (m.shadow_texture.empty())
         return nullptr;
     const Texture* t = texture(m.shadow_texture, AssetKind::ShadowTexture);
-    const OIIO::ImageSpec spec = read_spec(m.shadow_texture);
+    const ImageSpec spec = read_spec(m.shadow_texture);
     if (spec.get_string_attribute("textureformat") == "Shadow" || t->levels[0].nchannels != 1)
         throw Error(scene_.path, m.shadow_texture_path + ": '" + m.shadow_texture +
                                      "' is not a shadow texture (one channel of the light's fraction, from "
@@ -119,7 +119,7 @@ const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
 // A warning where the file records another kind than its use, or, for a
 // normal map that records nothing, where its texels are not normals.
 void SceneAssets::check_kind(const std::string& path, AssetKind use, const Texture& t) {
-    const OIIO::ImageSpec spec = read_spec(path);
+    const ImageSpec spec = read_spec(path);
     const std::string contradiction = kind_contradiction(path, spec, use);
     if (!contradiction.empty()) {
         warn(contradiction);

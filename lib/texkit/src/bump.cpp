@@ -3,7 +3,6 @@
 
 #include "texkit/error.h"
 
-#include <OpenImageIO/parallel.h>
 
 #include <cmath>
 #include <vector>

@@ -9,7 +9,7 @@
 #include "texkit/provenance.h"
 #include "texkit/version.h"
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <charconv>
 #include <cmath>
@@ -77,8 +77,8 @@ Image extract_height(const Image& img, HeightChannel channel, const std::string&
 
 namespace {
 
-bool is_int(OIIO::TypeDesc t) {
-    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+bool is_int(TypeDesc t) {
+    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
 }
 
 // What the checks settle before any work.
@@ -86,7 +86,7 @@ struct BumpnormalPlan {
     std::vector<std::string> inputs;  // INPUT, or none for --procedural
     ProceduralSpec spec;              // --procedural, parsed
     std::string format;               // "png", "openexr" or "tiff"
-    OIIO::TypeDesc type;              // the output's pixel type
+    TypeDesc type;              // the output's pixel type
 };
 
 // 1. The height's source: an image or --procedural (with --size), never
@@ -123,10 +123,10 @@ void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
     const std::string& format = plan.format;
     // Defaults: 8-bit normals (half where the format holds no integers), float
     // slopes and heights.
-    OIIO::TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
-                          : o.kind != BumpKind::Normal ? OIIO::TypeDesc::FLOAT
-                          : format == "openexr"        ? OIIO::TypeDesc::HALF
-                                                       : OIIO::TypeDesc::UINT8;
+    TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
+                          : o.kind != BumpKind::Normal ? TypeDesc::FLOAT
+                          : format == "openexr"        ? TypeDesc::HALF
+                                                       : TypeDesc::UINT8;
     if (!holds_float(o.output) && !is_int(type))
         throw UsageError(o.output, o.kind == BumpKind::Slopes
                                        ? std::string("slopes are signed floats; write .exr or .tif")
@@ -136,8 +136,8 @@ void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
         throw UsageError("-d", "slopes are signed; use -d half or float");
     if (format == "openexr" && is_int(type))
         throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
-    if (format == "tiff" && type.basetype == OIIO::TypeDesc::HALF)
-        type = OIIO::TypeDesc::FLOAT;  // libtiff has no half
+    if (format == "tiff" && type.basetype == TypeDesc::HALF)
+        type = TypeDesc::FLOAT;  // libtiff has no half
     plan.type = type;
     if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16");
@@ -192,7 +192,7 @@ BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
 // 3. The asset from the height: the height itself (scaled, inverted),
 // normals when they are MIP-mapped, or slopes. Flat normals are left empty:
 // write_asset() makes them from the heights a band of rows at a time.
-Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, OIIO::TypeDesc type,
+Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, TypeDesc type,
                  const Image& height, const Log& log) {
     Image out;
     if (o.kind == BumpKind::Height) {
@@ -223,9 +223,9 @@ Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, OIIO::TypeD
 
 // 4. What a reader needs to know: data, the kind, the kernel, the normal
 // convention and the provenance.
-OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
+ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
                                       const Provenance& prov) {
-    OIIO::ParamValueList attrs;
+    ParamValueList attrs;
     add_datetime(attrs, o.output, recorded_datetime(o.input));
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("wrapmodes", to_string(so.wrap));
@@ -241,7 +241,7 @@ OIIO::ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOpt
 
 // 4. (cont.) --mip: the asset's pyramid as one tiled texture.
 void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
-                       const SlopeOptions& so, Image out, const OIIO::ParamValueList& attrs,
+                       const SlopeOptions& so, Image out, const ParamValueList& attrs,
                        const AtomicFile& main, const ColorConfig& raw_config, Progress& progress) {
     TextureWriteOptions wo;
     wo.type = plan.type;
@@ -269,7 +269,7 @@ void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
 // 4. (cont.) Write the asset (a temporary, committed with the depfile): a
 // MIP texture, or one flat image (normals straight from the heights).
 void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const SlopeOptions& so,
-                 const Image& height, Image out, OIIO::ParamValueList attrs,
+                 const Image& height, Image out, ParamValueList attrs,
                  const std::vector<std::string>& deps, Progress& progress) {
     AtomicFile main(o.output);
     ColorConfig raw_config("", false);  // data only: no conversion happens

@@ -9,7 +9,7 @@
 #include "texkit/progress.h"
 #include "texkit/version.h"
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <sys/stat.h>
 

@@ -4,7 +4,6 @@
 #include "texkit/error.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/parallel.h>
 
 #include <cmath>
 #include <cstdint>

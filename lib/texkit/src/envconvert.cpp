@@ -5,7 +5,6 @@
 
 #include "texkit/error.h"
 
-#include <OpenImageIO/parallel.h>
 
 #include <algorithm>
 #include <atomic>

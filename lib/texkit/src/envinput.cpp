@@ -51,7 +51,7 @@ bool exr_envmap(const std::string& path, EnvForm& form) {
 
 }  // namespace
 
-DetectedForm detect_form(const OIIO::ImageSpec& spec, const std::string& path) {
+DetectedForm detect_form(const ImageSpec& spec, const std::string& path) {
     EnvForm form;
     if (exr_envmap(path, form))
         return {form, ""};
@@ -135,7 +135,7 @@ bool empty_parts_are_empty(const Image& img, EnvForm form) {
 
 // The one warning of a guessed form, or of a recorded kind or layout that
 // is not what the file is read as.
-void warn_about_form(const std::string& input, const OIIO::ImageSpec& spec, const std::string& form_word,
+void warn_about_form(const std::string& input, const ImageSpec& spec, const std::string& form_word,
                      const DetectedForm& detected, const std::string& hint, EnvironmentInput& env) {
     const std::string kind = kind_contradiction(input, spec, AssetKind::Environment);
     const std::string words = form_words(env.form);
@@ -290,14 +290,14 @@ private:
 }  // namespace
 
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps, int threads) {
     write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps,
                threads);
 }
 
 void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps, int threads) {
     const int n = cube.width();
     attrs.attribute("wrapmodes", "clamp,clamp");
@@ -374,7 +374,7 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     }
     env.files = {input};
     env.image = read_image(input, config, ro);
-    const OIIO::ImageSpec spec = read_spec(input);
+    const ImageSpec spec = read_spec(input);
     const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
                                                     : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
     env.form = detected.form;

@@ -2,12 +2,11 @@
 
 #include "texkit/deflate.h"
 #include "texkit/error.h"
+#include "texkit/oiioplugin.h"
 #include "texkit/parallel.h"
 
 #include <Imath/half.h>
 #include <OpenEXR/openexr.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/thread.h>
 #include <libdeflate.h>
 
 #include <fcntl.h>
@@ -100,7 +99,7 @@ struct PartLayout {
 };
 
 // The layout of part p, or false when the fast path does not cover it.
-bool describe_part(exr_const_context_t c, int p, const OIIO::ImageSpec& spec, PartLayout& L) {
+bool describe_part(exr_const_context_t c, int p, const ImageSpec& spec, PartLayout& L) {
     exr_attr_box2i_t dw;
     const exr_attr_chlist_t* ch = nullptr;
     if (exr_get_storage(c, p, &L.storage) || exr_get_compression(c, p, &L.compression) ||
@@ -196,38 +195,10 @@ struct Chunk {
 
 }  // namespace
 
-std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts,
+std::vector<unsigned char> oiio_exr_header(const std::vector<ImageSpec>& parts,
                                            const std::string& scratch_path) {
-    // OpenEXR writes the header (and a zeroed chunk table) when the file is
-    // opened; the pixels never come. One part goes to memory; OpenImageIO
-    // 2.4 writes several parts to their file whatever the proxy says, so
-    // they go to scratch_path (the caller's own temporary), read back here.
-    auto out = OIIO::ImageOutput::create("openexr");
-    if (!out)
-        return {};
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    std::vector<OIIO::ImageSpec> specs = parts;
-    if (specs.size() == 1) {
-        void* proxy_ptr = &proxy;  // the attribute holds the pointer itself
-        specs[0].attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
-        if (!out->open(scratch_path, specs[0]))
-            return {};
-        std::vector<unsigned char> header = bytes;
-        out.reset();  // closes; what it adds to the proxy is not used
-        return header;
-    }
-    if (!out->open(scratch_path, int(specs.size()), specs.data()))
-        return {};
-    out.reset();
-    std::vector<unsigned char> header;
-    if (FILE* f = std::fopen(scratch_path.c_str(), "rb")) {
-        unsigned char buf[1 << 16];
-        for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;)
-            header.insert(header.end(), buf, buf + n);
-        std::fclose(f);
-    }
-    return header;
+    const OiioPlugin* plugin = oiio_plugin();
+    return plugin ? plugin->exr_header(parts, scratch_path) : std::vector<unsigned char>();
 }
 
 struct ExrChunkWriter::Impl {
@@ -313,7 +284,7 @@ void ExrChunkWriter::Impl::submit(std::unique_ptr<Chunk> c) {
         p.set_value();
         c->done = p.get_future();
     } else {
-        c->done = OIIO::default_thread_pool()->push(compress);
+        c->done = run_async([compress] { compress(0); });
     }
     pending_bytes += c->raw_size;
     pending.push_back(std::move(c));
@@ -323,9 +294,8 @@ void ExrChunkWriter::Impl::write_front() {
     Chunk& c = *pending.front();
     // Help the pool while the oldest chunk is being compressed: the caller
     // is one of the tool's threads too.
-    auto* pool = OIIO::default_thread_pool();
     while (c.done.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
-        if (!pool->run_one_task(std::this_thread::get_id()))
+        if (!help_pool())
             c.done.wait_for(std::chrono::microseconds(200));
     c.done.get();
     write_chunk(c);
@@ -382,7 +352,7 @@ namespace {
 
 // The parts' header as OpenImageIO writes it, read back by the C core, and
 // their layouts; false when the fast path does not cover them.
-bool describe_parts(const std::vector<OIIO::ImageSpec>& specs, const std::string& scratch_path,
+bool describe_parts(const std::vector<ImageSpec>& specs, const std::string& scratch_path,
                     std::vector<unsigned char>& header, MemoryStream& stream, Context& src,
                     std::vector<PartLayout>& parts) {
     header = oiio_exr_header(specs, scratch_path);
@@ -400,7 +370,7 @@ bool describe_parts(const std::vector<OIIO::ImageSpec>& specs, const std::string
 
 }  // namespace
 
-bool ExrChunkWriter::covers(const std::vector<OIIO::ImageSpec>& specs) {
+bool ExrChunkWriter::covers(const std::vector<ImageSpec>& specs) {
     if (specs.size() != 1)  // several parts would be written to a scratch file
         return false;
     std::vector<unsigned char> header;
@@ -412,7 +382,7 @@ bool ExrChunkWriter::covers(const std::vector<OIIO::ImageSpec>& specs) {
 
 std::unique_ptr<ExrChunkWriter> ExrChunkWriter::create(const std::string& path,
                                                        const std::string& final_path,
-                                                       const std::vector<OIIO::ImageSpec>& specs,
+                                                       const std::vector<ImageSpec>& specs,
                                                        int threads) {
     std::vector<unsigned char> header;
     MemoryStream stream;

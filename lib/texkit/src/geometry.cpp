@@ -116,7 +116,7 @@ Imath::M44d view_matrix(const SceneCamera& sc) {
     return m;
 }
 
-void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamValueList& attrs) {
+void add_camera_attributes(const SceneCamera& camera, int w, int h, ParamValueList& attrs) {
     const Imath::M44d v = view_matrix(camera);
     const Imath::M44d s = projection_matrix(camera, double(w) / h) * v;
     float wc[16], ws[16];
@@ -125,8 +125,8 @@ void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamV
             wc[i * 4 + j] = float(v[j][i]);  // column vectors -> row vectors
             ws[i * 4 + j] = float(s[j][i]);
         }
-    attrs.attribute("worldtocamera", OIIO::TypeMatrix44, wc);
-    attrs.attribute("worldtoscreen", OIIO::TypeMatrix44, ws);
+    attrs.attribute("worldtocamera", TypeMatrix44, wc);
+    attrs.attribute("worldtoscreen", TypeMatrix44, ws);
 }
 
 Imath::M44d projection_matrix(const SceneCamera& sc, double aspect) {

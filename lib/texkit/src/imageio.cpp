@@ -11,8 +11,9 @@
 #include "texkit/pngwrite.h"
 #include "texkit/provenance.h"
 
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/parallel.h>
+#include "texkit/codecs.h"
+#include "texkit/oiioplugin.h"
+#include "texkit/strutil.h"
 
 #include <condition_variable>
 #include <fcntl.h>
@@ -53,7 +54,7 @@ struct FileHead {
     }
 };
 
-void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Limits& lim);
+void check_limits(const std::string& path, const ImageSpec& spec, const Limits& lim);
 
 // Stat-level checks first, so the messages are plain: a FIFO or a device
 // is refused before anything opens it (it would block, or never end). A
@@ -70,7 +71,7 @@ void check_input_file(const std::string& path, const Limits& lim = Limits{}) {
         check_tiff_structure(path);
     const auto [w, h] = head.gif_screen();
     if (w > 0 || h > 0)
-        check_limits(path, OIIO::ImageSpec(std::max(w, 1), std::max(h, 1), 4, OIIO::TypeDesc::UINT8), lim);
+        check_limits(path, ImageSpec(std::max(w, 1), std::max(h, 1), 4, TypeDesc::UINT8), lim);
 }
 
 int64_t file_size(const std::string& path) {
@@ -123,10 +124,6 @@ private:
     }
 };
 
-bool starts_with(const std::string& s, const char* prefix) {
-    return s.compare(0, std::strlen(prefix), prefix) == 0;
-}
-
 std::string first_line(std::string s) {
     auto nl = s.find('\n');
     if (nl != std::string::npos)
@@ -134,7 +131,7 @@ std::string first_line(std::string s) {
     return s.empty() ? std::string("unknown error") : s;
 }
 
-void check_limits(const std::string& path, const OIIO::ImageSpec& spec, const Limits& lim) {
+void check_limits(const std::string& path, const ImageSpec& spec, const Limits& lim) {
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw Error(path, "has no pixels (its header says " + std::to_string(spec.width) + "x" +
                               std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
@@ -179,15 +176,15 @@ void refuse_nonfinite(const std::string& path, const Image& img, const ReadOptio
                               "; repair them first (mipgen --fixnan black|box3, oiiotool --fixnan)");
 }
 
-bool is_unsigned_int(OIIO::TypeDesc t) {
-    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+bool is_unsigned_int(TypeDesc t) {
+    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
 }
 
 }  // namespace
 
 // texkit attributes that a TIFF carries in its ImageDescription, one
 // "name=value" a line, become attributes again.
-void merge_description_attributes(OIIO::ImageSpec& spec) {
+void merge_description_attributes(ImageSpec& spec) {
     const std::string desc = spec.get_string_attribute("ImageDescription");
     size_t pos = 0;
     while (pos < desc.size()) {
@@ -203,7 +200,7 @@ void merge_description_attributes(OIIO::ImageSpec& spec) {
     }
 }
 
-std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& config) {
+std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config) {
     // texkit's own record first: OpenEXR files read back as "Linear"
     // whatever OpenImageIO was told, and TIFF keeps only sRGB.
     std::string cs = spec.get_string_attribute("texkit:colorspace");
@@ -218,23 +215,21 @@ std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& conf
     return config.resolve("sRGB");
 }
 
-OIIO::ImageSpec read_spec(const std::string& path, int subimage) {
+ImageSpec read_spec(const std::string& path, int subimage) {
     check_input_file(path);
     QuietStderr quiet;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    auto in = open_image_input(path, false);
     if (subimage > 0 && !in->seek_subimage(subimage, 0))
         throw Error(path, "has no subimage " + std::to_string(subimage));
-    OIIO::ImageSpec spec = in->spec();
+    ImageSpec spec = in->spec();
     merge_description_attributes(spec);
     return spec;
 }
 
 // What read_image() and SourceCodes::read() decide from the header.
 struct OpenedInput {
-    std::unique_ptr<OIIO::ImageInput> in;
-    OIIO::ImageSpec spec;
+    std::unique_ptr<ImageInput> in;
+    ImageSpec spec;
     std::string from;        // the file's colour space ("" for data)
     bool convert = false;    // from != linear
     bool unassociated = false;
@@ -246,11 +241,7 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
                        const ReadOptions& opts) {
     check_input_file(path, opts.limits);
     OpenedInput r;
-    OIIO::ImageSpec hints;
-    hints.attribute("oiio:UnassociatedAlpha", 1);  // convert colour before premultiplying
-    r.in = OIIO::ImageInput::open(path, &hints);
-    if (!r.in)
-        throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    r.in = open_image_input(path, true);  // unassociated: convert colour before premultiplying
     if (opts.subimage > 0 && !r.in->seek_subimage(opts.subimage, 0))
         throw Error(path, "has no subimage " + std::to_string(opts.subimage));
     r.spec = r.in->spec();
@@ -302,7 +293,7 @@ void fill_info(OpenedInput& r, SourceInfo* info) {
 // What read() and stream() share: the layout and the code -> linear tables.
 std::unique_ptr<SourceCodes> SourceCodes::from_input(const OpenedInput& r, const ColorConfig& config,
                                                     int band_rows) {
-    const OIIO::ImageSpec& spec = r.spec;
+    const ImageSpec& spec = r.spec;
     const int a = spec.alpha_channel;
     if (!is_unsigned_int(spec.format) || spec.tile_width != 0 ||
         !(r.unassociated || a < 0 || !r.convert))
@@ -313,12 +304,12 @@ std::unique_ptr<SourceCodes> SourceCodes::from_input(const OpenedInput& r, const
     src->nchannels_ = spec.nchannels;
     src->alpha_ = a;
     src->names_ = spec.channelnames;
-    src->type_ = spec.format.basetype == OIIO::TypeDesc::UINT16 ? OIIO::TypeDesc::UINT16
-                                                                 : OIIO::TypeDesc::UINT8;
+    src->type_ = spec.format.basetype == TypeDesc::UINT16 ? TypeDesc::UINT16
+                                                                 : TypeDesc::UINT8;
     src->colorspace_ = r.from;
     src->unassociated_ = r.unassociated && a >= 0;
     src->band_rows_ = band_rows;
-    const int n = src->type_ == OIIO::TypeDesc::UINT16 ? 65536 : 256;
+    const int n = src->type_ == TypeDesc::UINT16 ? 65536 : 256;
     std::vector<float> ident = config.table(config.linear(), config.linear(), n);
     std::vector<float> colour = r.convert ? config.table(r.from, config.linear(), n) : ident;
     for (int c = 0; c < spec.nchannels; ++c)
@@ -340,10 +331,10 @@ void SourceCodes::decode_band(size_t b, Read&& read) {
 }
 
 // Band b through OpenImageIO.
-void SourceCodes::decode_band(OIIO::ImageInput& in, const std::string& path, size_t b) {
+void SourceCodes::decode_band(ImageInput& in, const std::string& path, size_t b) {
     decode_band(b, [&](int y0, int y1, unsigned char* dst) {
-        const OIIO::ImageSpec& spec = in.spec();
-        if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, nchannels_, type_, dst))
+        const ImageSpec& spec = in.spec();
+        if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, nchannels_, type_, dst))
             throw Error(path, "cannot read pixels (truncated or corrupt?): " + first_line(in.geterror()));
     });
 }
@@ -367,7 +358,7 @@ std::unique_ptr<SourceCodes> SourceCodes::read(const std::string& path, const Co
 struct SourceCodes::Stream {
     static constexpr size_t kAhead = 2;  // bands decoded but not yet taken
     std::string path;
-    std::unique_ptr<OIIO::ImageInput> in;
+    std::unique_ptr<ImageInput> in;
     std::unique_ptr<PngRowReader> png;  // libspng: a quarter faster than OpenImageIO's PNG reader
     std::thread thread;
     std::mutex mutex;
@@ -384,7 +375,7 @@ static std::unique_ptr<PngRowReader> png_rows_for(const std::string& path, const
     if (std::string(r.in->format_name()) != "png")
         return nullptr;
     std::unique_ptr<PngRowReader> png = PngRowReader::open(path);
-    const OIIO::ImageSpec& spec = r.spec;
+    const ImageSpec& spec = r.spec;
     if (png->header().interlaced || png->width() != spec.width || png->height() != spec.height ||
         png->nchannels() != spec.nchannels || png->type() != spec.format || spec.x != 0 || spec.y != 0)
         return nullptr;
@@ -503,7 +494,7 @@ const float* SourceCodes::row(int y, std::vector<float>& scratch) const {
     float* out = scratch.data();
     const int nc = nchannels_;
     const std::vector<float>* t = tables_.data();
-    if (type_ == OIIO::TypeDesc::UINT16) {
+    if (type_ == TypeDesc::UINT16) {
         const uint16_t* in = reinterpret_cast<const uint16_t*>(row_codes(y));
         for (size_t i = 0; i < n; ++i)
             out[i] = t[i % nc][in[i]];
@@ -522,7 +513,7 @@ const float* SourceCodes::row(int y, std::vector<float>& scratch) const {
     return out;
 }
 
-bool SourceCodes::codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs,
+bool SourceCodes::codes(int y0, int y1, TypeDesc t, const std::string& cs,
                         bool unassociated, void* dst) const {
     if (t.basetype != type_.basetype || cs != colorspace_)
         return false;
@@ -544,7 +535,7 @@ bool SourceCodes::codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs,
                     o[c] = c == a ? in[c]
                                 : (uint64_t(in[c]) * in[a] * 2 + maxcode) / (2 * uint64_t(maxcode));
         };
-        if (type_ == OIIO::TypeDesc::UINT16)
+        if (type_ == TypeDesc::UINT16)
             assoc(reinterpret_cast<uint16_t*>(out), reinterpret_cast<const uint16_t*>(src), 65535u);
         else
             assoc(out, src, 255u);
@@ -589,11 +580,11 @@ Image read_image(const std::string& path, const ColorConfig& config,
             return codes->to_image(opts.threads);
     QuietStderr quiet;
     OpenedInput r = open_input(path, config, opts);
-    const OIIO::ImageSpec& spec = r.spec;
+    const ImageSpec& spec = r.spec;
     Image img(spec.width, spec.height, spec.nchannels);
     img.channelnames = spec.channelnames;
     img.alpha_channel = spec.alpha_channel;
-    if (!r.in->read_image(opts.subimage, 0, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+    if (!r.in->read_image(opts.subimage, 0, 0, spec.nchannels, TypeFloat, img.pixels.data()))
         throw Error(path, "cannot read pixels (truncated or corrupt?): " +
                               first_line(r.in->geterror()));
     refuse_nonfinite(path, img, opts);
@@ -608,9 +599,7 @@ Image read_image(const std::string& path, const ColorConfig& config,
 int count_subimages(const std::string& path) {
     QuietStderr quiet;
     check_input_file(path);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        throw Error(path, "cannot read: " + first_line(OIIO::geterror()));
+    auto in = open_image_input(path, false);
     int n = 1;
     while (in->seek_subimage(n, 0))
         ++n;
@@ -622,11 +611,11 @@ Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const R
     OpenedInput r = open_input(path, config, opts);
     Pyramid levels;
     for (int m = 0; r.in->seek_subimage(opts.subimage, m); ++m) {
-        const OIIO::ImageSpec spec = r.in->spec(opts.subimage, m);
+        const ImageSpec spec = r.in->spec();
         Image img(spec.width, spec.height, spec.nchannels);
         img.channelnames = spec.channelnames;
         img.alpha_channel = spec.alpha_channel;
-        if (!r.in->read_image(opts.subimage, m, 0, spec.nchannels, OIIO::TypeFloat, img.pixels.data()))
+        if (!r.in->read_image(opts.subimage, m, 0, spec.nchannels, TypeFloat, img.pixels.data()))
             throw Error(path, "cannot read MIP level " + std::to_string(m) +
                                   " (truncated or corrupt?): " + first_line(r.in->geterror()));
         refuse_nonfinite(path, img, opts, m);
@@ -641,39 +630,39 @@ Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const R
     return levels;
 }
 
-OIIO::TypeDesc flat_output_type(const std::string& output, const std::string& datatype) {
+TypeDesc flat_output_type(const std::string& output, const std::string& datatype) {
     const bool exr = has_extension(output, {"exr"}), png = has_extension(output, {"png"});
-    OIIO::TypeDesc type = !datatype.empty() ? parse_datatype(datatype)
-                          : exr             ? OIIO::TypeDesc::HALF
-                          : png             ? OIIO::TypeDesc::UINT8
-                                            : OIIO::TypeDesc::FLOAT;
+    TypeDesc type = !datatype.empty() ? parse_datatype(datatype)
+                          : exr             ? TypeDesc::HALF
+                          : png             ? TypeDesc::UINT8
+                                            : TypeDesc::FLOAT;
     if (exr && is_integer_type(type))
         throw UsageError("-d", "OpenEXR holds half or float, not " + to_string(type));
     if (png && !is_integer_type(type))
         throw UsageError("-d", "PNG holds uint8 or uint16; write .exr or .tif for HDR");
-    if (!exr && type.basetype == OIIO::TypeDesc::HALF)
-        type = OIIO::TypeDesc::FLOAT;  // TIFF holds no half
+    if (!exr && type.basetype == TypeDesc::HALF)
+        type = TypeDesc::FLOAT;  // TIFF holds no half
     return type;
 }
 
-OIIO::TypeDesc parse_datatype(const std::string& word) {
+TypeDesc parse_datatype(const std::string& word) {
     if (word == "uint8")
-        return OIIO::TypeDesc::UINT8;
+        return TypeDesc::UINT8;
     if (word == "uint16")
-        return OIIO::TypeDesc::UINT16;
+        return TypeDesc::UINT16;
     if (word == "half")
-        return OIIO::TypeDesc::HALF;
+        return TypeDesc::HALF;
     if (word == "float")
-        return OIIO::TypeDesc::FLOAT;
+        return TypeDesc::FLOAT;
     throw UsageError("-d", "unknown data type '" + word + "' (use uint8, uint16, half or float)");
 }
 
-std::string to_string(OIIO::TypeDesc t) {
+std::string to_string(TypeDesc t) {
     switch (t.basetype) {
-    case OIIO::TypeDesc::UINT8: return "uint8";
-    case OIIO::TypeDesc::UINT16: return "uint16";
-    case OIIO::TypeDesc::HALF: return "half";
-    case OIIO::TypeDesc::FLOAT: return "float";
+    case TypeDesc::UINT8: return "uint8";
+    case TypeDesc::UINT16: return "uint16";
+    case TypeDesc::HALF: return "half";
+    case TypeDesc::FLOAT: return "float";
     default: return t.c_str();
     }
 }
@@ -727,8 +716,8 @@ std::string texture_format_for(const std::string& path) {
 
 namespace {
 
-bool is_int_type(OIIO::TypeDesc t) {
-    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+bool is_int_type(TypeDesc t) {
+    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
 }
 
 // Turns rows [y0, y1) of a linear, premultiplied image into what the file
@@ -738,7 +727,7 @@ bool is_int_type(OIIO::TypeDesc t) {
 class BandConverter {
 public:
     BandConverter(const ColorConfig& config, const std::string& to, bool convert,
-                  OIIO::TypeDesc type, bool unassociated, int threads)
+                  TypeDesc type, bool unassociated, int threads)
         : config_(config), to_(to), convert_(convert), type_(type),
           unassociated_(unassociated), threads_(threads),
           encoder_(config, convert ? to : std::string()) {}
@@ -754,7 +743,7 @@ public:
         const size_t row_values = size_t(w) * nc;
         const size_t n = size_t(y1 - y0) * row_values;
         if (is_int_type(type_)) {
-            const bool u16 = type_.basetype == OIIO::TypeDesc::UINT16;
+            const bool u16 = type_.basetype == TypeDesc::UINT16;
             codes_.resize(n * (u16 ? 2 : 1));
             if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
                           codes_.data()))
@@ -796,13 +785,13 @@ public:
         return floats_.data();
     }
 
-    OIIO::TypeDesc buffer_type() const { return is_int_type(type_) ? type_ : OIIO::TypeFloat; }
+    TypeDesc buffer_type() const { return is_int_type(type_) ? type_ : TypeFloat; }
 
 private:
     const ColorConfig& config_;
     std::string to_;
     bool convert_;
-    OIIO::TypeDesc type_;
+    TypeDesc type_;
     bool unassociated_;
     int threads_;
     Encoder encoder_;
@@ -813,9 +802,9 @@ private:
 // TIFF stores whole tiles, and OpenImageIO pads the edge tiles of a level
 // with whatever its scratch memory holds. Handing it zero-padded tiles one by
 // one keeps the file the same bytes from run to run.
-bool write_padded_tiles(OIIO::ImageOutput& out, int width, int y0, int y1, const void* band,
-                        OIIO::TypeDesc type) {
-    const OIIO::ImageSpec& spec = out.spec();
+bool write_padded_tiles(ImageOutput& out, int width, int y0, int y1, const void* band,
+                        TypeDesc type) {
+    const ImageSpec& spec = out.spec();
     const int tw = spec.tile_width, th = spec.tile_height, nc = spec.nchannels;
     const size_t px = type.size() * size_t(nc);
     const size_t band_row = px * size_t(width);
@@ -840,17 +829,17 @@ bool write_padded_tiles(OIIO::ImageOutput& out, int width, int y0, int y1, const
 // TIFF has no free-form attributes: carry texkit's in the ImageDescription,
 // one "name=value" a line (maketx does the same with its oiio:SHA-1);
 // read_spec() turns them back.
-void pack_description(OIIO::ImageSpec& spec, const OIIO::ParamValueList& attributes) {
+void pack_description(ImageSpec& spec, const ParamValueList& attributes) {
     std::string desc;
     for (const auto& p : attributes)
-        if (starts_with(p.name().string(), "texkit:"))
-            desc += p.name().string() + "=" + p.get_string() + "\n";
+        if (starts_with(p.name(), "texkit:"))
+            desc += p.name() + "=" + p.get_string() + "\n";
     if (!desc.empty())
         spec.attribute("ImageDescription", desc);
 }
 
-OIIO::ImageSpec make_spec(const RowSource& img, OIIO::TypeDesc type) {
-    OIIO::ImageSpec spec(img.width(), img.height(), img.nchannels(), type);
+ImageSpec make_spec(const RowSource& img, TypeDesc type) {
+    ImageSpec spec(img.width(), img.height(), img.nchannels(), type);
     spec.channelnames = img.channelnames();
     spec.alpha_channel = img.alpha_channel();
     return spec;
@@ -895,9 +884,9 @@ void write_texture(const std::string& path, const std::string& final_path,
 namespace {
 
 // The spec of one level of a tiled texture, as OpenImageIO's writers want it.
-OIIO::ImageSpec texture_level_spec(const RowSource& img, const TextureWriteOptions& opts,
+ImageSpec texture_level_spec(const RowSource& img, const TextureWriteOptions& opts,
                                    const std::string& format, bool first_level) {
-    OIIO::ImageSpec spec = make_spec(img, opts.type);
+    ImageSpec spec = make_spec(img, opts.type);
     spec.tile_width = opts.tile_w;
     spec.tile_height = opts.tile_h;
     spec.tile_depth = 1;
@@ -909,7 +898,7 @@ OIIO::ImageSpec texture_level_spec(const RowSource& img, const TextureWriteOptio
         spec.attribute("openexr:roundingmode", 0);  // ROUND_DOWN
     }
     for (const auto& p : opts.attributes)
-        spec.attribute(p.name().string(), p.type(), p.data());
+        spec.attribute(p.name(), p.type(), p.data());
     if (format == "tiff") {
         pack_description(spec, opts.attributes);
         // Classic TIFF ends at 4 GiB; the pyramid is 4/3 of level 0.
@@ -925,7 +914,7 @@ struct TextureWriter::Impl {
     std::string path, final_path, format;
     const ColorConfig& config;
     TextureWriteOptions opts;
-    std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<ImageOutput> out;
     std::unique_ptr<TiledTiffWriter> tiff;  // TIFF with tiles deflated in parallel
     std::unique_ptr<BandConverter> conv;
     std::unique_ptr<ExrChunkWriter> exr;  // OpenEXR's parallel path (exrwrite.h)
@@ -936,23 +925,21 @@ struct TextureWriter::Impl {
     // OpenEXR stores levels as MIP levels; TIFF as a chain of subimages
     // that readers treat as the levels of a "textureformat" file (as maketx
     // does).
-    void open_oiio_level(const OIIO::ImageSpec& spec) {
+    void open_oiio_level(const ImageSpec& spec) {
         if (!out)
-            out = OIIO::ImageOutput::create(format);
-        if (!out)
-            throw Error(final_path, "no OpenImageIO writer for '" + format + "'");
-        auto mode = nlevels == 0 ? OIIO::ImageOutput::Create
-                                 : (out->supports("mipmap") ? OIIO::ImageOutput::AppendMIPLevel
-                                                            : OIIO::ImageOutput::AppendSubimage);
+            out = create_image_output(format, final_path);
+        auto mode = nlevels == 0 ? ImageOutput::Create
+                                 : (out->supports("mipmap") ? ImageOutput::AppendMIPLevel
+                                                            : ImageOutput::AppendSubimage);
         if (!out->open(path, spec, mode))
             throw Error(final_path, "cannot write: " + first_line(out->geterror()));
     }
-    bool write_exr_level(const OIIO::ImageSpec& spec, const RowSource& img);
+    bool write_exr_level(const ImageSpec& spec, const RowSource& img);
 };
 
 // OpenEXR through ExrChunkWriter, when it covers the spec (false: use
 // OpenImageIO). The writer is made with level 0 and takes every level.
-bool TextureWriter::Impl::write_exr_level(const OIIO::ImageSpec& spec, const RowSource& img) {
+bool TextureWriter::Impl::write_exr_level(const ImageSpec& spec, const RowSource& img) {
     if (nlevels == 0)
         exr = ExrChunkWriter::create(path, final_path, {spec}, opts.threads);
     if (!exr)
@@ -1004,7 +991,7 @@ TextureWriter::~TextureWriter() {
 void TextureWriter::add_level(const RowSource& img) {
     Impl& m = *impl_;
     const TextureWriteOptions& opts = m.opts;
-    OIIO::ImageSpec spec = texture_level_spec(img, opts, m.format, m.nlevels == 0);
+    ImageSpec spec = texture_level_spec(img, opts, m.format, m.nlevels == 0);
     if (m.format == "openexr" && m.write_exr_level(spec, img))
         return;
     if (m.nlevels == 0 && m.format == "tiff" && tiled_tiff_supports(spec) && !oiio_tiff_forced())
@@ -1235,10 +1222,10 @@ public:
             c_.hold(level, tr, tiff_.compress_band(specs_[size_t(level)], y0, y0 + band.height, px));
         });
     }
-    void close(const OIIO::ParamValueList& late) override {
+    void close(const ParamValueList& late) override {
         TextureWriteOptions opts = c_.opts;
         for (const auto& p : late)
-            opts.attributes.attribute(p.name().string(), p.type(), p.data());
+            opts.attributes.attribute(p.name(), p.type(), p.data());
         tiff_.update_tags(texture_level_spec(*c_.shapes[0], opts, "tiff", true));
         tiff_.end_level();
         const int th = opts.tile_h;
@@ -1255,7 +1242,7 @@ public:
 private:
     CascadeCommon c_;
     TiledTiffWriter tiff_;
-    std::vector<OIIO::ImageSpec> specs_;  // each level's layout (the late attributes come at close)
+    std::vector<ImageSpec> specs_;  // each level's layout (the late attributes come at close)
 };
 
 // OpenEXR: one header before every level, so the late attributes are
@@ -1281,7 +1268,7 @@ public:
             c_.hold(level, tr, exr_->compress_tiles(0, level, y0, y0 + band.height, px));
         });
     }
-    void close(const OIIO::ParamValueList& late) override {
+    void close(const ParamValueList& late) override {
         const int th = c_.opts.tile_h;
         for (size_t k = 1; k < c_.sizes.size(); ++k) {
             const int nty = c_.tile_row_count(k);
@@ -1291,12 +1278,12 @@ public:
         }
         exr_->finish();
         for (const auto& p : late) {
-            const std::string now = c_.opts.attributes.get_string(p.name().string());
+            const std::string now = c_.opts.attributes.get_string(p.name());
             const std::string then = p.get_string();
             if (now == then)
                 continue;
-            if (now.size() != then.size() || p.type() != OIIO::TypeDesc::STRING)
-                throw Error(c_.final_path, "internal error: late attribute " + p.name().string() +
+            if (now.size() != then.size() || p.type() != TypeDesc::STRING)
+                throw Error(c_.final_path, "internal error: late attribute " + p.name() +
                                                " has no stand-in of its length");
             exr_->patch_header(now, then);
         }
@@ -1345,24 +1332,20 @@ void write_texture(const std::string& path, const std::string& final_path,
 }
 
 void write_flat(const std::string& path, const std::string& final_path, const Image& img,
-                const ColorConfig& config, OIIO::TypeDesc type,
+                const ColorConfig& config, TypeDesc type,
                 const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes, int threads) {
+                const ParamValueList& attributes, int threads) {
     write_flat(path, final_path, ImageRows(img), config, type, colorspace, data, attributes,
                threads);
 }
 
 void write_flat(const std::string& path, const std::string& final_path, const RowSource& img,
-                const ColorConfig& config, OIIO::TypeDesc type,
+                const ColorConfig& config, TypeDesc type,
                 const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes, int threads) {
-    auto out = OIIO::ImageOutput::create(final_path);
-    if (!out)
-        throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
-                                         first_line(OIIO::geterror()));
-    OIIO::ImageSpec spec = make_spec(img, type);
+                const ParamValueList& attributes, int threads) {
+    ImageSpec spec = make_spec(img, type);
     // Formats that store unassociated alpha get it directly from us.
-    const std::string fmt = out->format_name();
+    const std::string fmt = format_for_name(final_path);
     const bool unassociated = img.alpha_channel() >= 0 &&
                               (fmt == "png" || fmt == "targa" || fmt == "webp" || fmt == "gif");
     if (unassociated)
@@ -1370,7 +1353,7 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
     if (!data && !colorspace.empty())
         spec.attribute("oiio:ColorSpace", colorspace);
     for (const auto& p : attributes)
-        spec.attribute(p.name().string(), p.type(), p.data());
+        spec.attribute(p.name(), p.type(), p.data());
     if (fmt == "tiff")
         pack_description(spec, attributes);
     const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
@@ -1396,6 +1379,7 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
             exr->finish();
             return;
         }
+    auto out = create_image_output(final_path, final_path);
     const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));
@@ -1403,35 +1387,33 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
     // them; read the file back whole before it may be committed.
     if (fmt != "tiff" && fmt != "openexr") {
         QuietStderr quiet;
-        auto in = OIIO::ImageInput::open(path);
+        std::string error;
+        auto in = oiio_plugin()->open_input(path, nullptr, error);
         std::vector<unsigned char> back(in ? in->spec().image_bytes() : 0);
         if (!in || !in->read_image(0, 0, 0, in->spec().nchannels, in->spec().format, back.data()))
             throw Error(final_path, "the written file does not read back (disk full?): " +
-                                        first_line(in ? in->geterror() : OIIO::geterror()));
+                                        first_line(in ? in->geterror() : error));
     }
 }
 
 void write_data_subimages(const std::string& path, const std::string& final_path,
                           const std::vector<const Image*>& images,
-                          const std::vector<OIIO::ParamValueList>& attributes, OIIO::TypeDesc type) {
-    auto out = OIIO::ImageOutput::create(final_path);
-    if (!out)
-        throw UsageError(final_path, "no OpenImageIO writer for this file name: " +
-                                         first_line(OIIO::geterror()));
-    if (images.size() > 1 && !out->supports("multiimage"))
-        throw UsageError(final_path, "a " + std::string(out->format_name()) +
-                                         " file holds one image; write .exr or .tif, or name six files with %");
-    const bool tiff = std::string(out->format_name()) == "tiff";
-    std::vector<OIIO::ImageSpec> specs;
+                          const std::vector<ParamValueList>& attributes, TypeDesc type) {
+    const std::string fmt = format_for_name(final_path);
+    if (images.size() > 1 && fmt != "openexr" && fmt != "tiff")
+        throw UsageError(final_path, "a " + (fmt.empty() ? std::string("file of this kind") : fmt + " file") +
+                                         " holds one image; write .exr or .tif, or name six files with %");
+    const bool tiff = fmt == "tiff";
+    std::vector<ImageSpec> specs;
     for (size_t i = 0; i < images.size(); ++i) {
-        OIIO::ImageSpec spec = make_spec(ImageRows(*images[i]), type);
+        ImageSpec spec = make_spec(ImageRows(*images[i]), type);
         for (const auto& p : attributes[i])
-            spec.attribute(p.name().string(), p.type(), p.data());
+            spec.attribute(p.name(), p.type(), p.data());
         if (tiff)
             pack_description(spec, attributes[i]);
         specs.push_back(spec);
     }
-    if (std::string(out->format_name()) == "openexr")
+    if (fmt == "openexr")
         if (auto exr = ExrChunkWriter::create(path, final_path, specs, 0)) {
             for (size_t i = 0; i < images.size(); ++i)
                 write_exr_bands(*exr, int(i), 0, images[i]->height, [&](int y0, int) {
@@ -1440,11 +1422,12 @@ void write_data_subimages(const std::string& path, const std::string& final_path
             exr->finish();
             return;
         }
+    auto out = create_image_output(final_path, final_path);
     bool ok = out->open(path, int(specs.size()), specs.data());
     for (size_t i = 0; ok && i < images.size(); ++i) {
         if (i > 0)
-            ok = out->open(path, specs[i], OIIO::ImageOutput::AppendSubimage);
-        ok = ok && out->write_image(OIIO::TypeFloat, images[i]->pixels.data());
+            ok = out->open(path, specs[i], ImageOutput::AppendSubimage);
+        ok = ok && out->write_image(TypeFloat, images[i]->pixels.data());
     }
     if (!ok || !out->close())
         throw Error(final_path, "cannot write: " + first_line(out->geterror()));

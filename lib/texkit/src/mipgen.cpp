@@ -10,13 +10,12 @@
 #include "texkit/provenance.h"
 #include "texkit/version.h"
 
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/parallel.h>
-#include <OpenImageIO/timer.h>
+#include "texkit/spec.h"
 
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <ctime>
 #include <cstdio>
@@ -50,13 +49,13 @@ int pow2_axis(int n, ResizeMode mode) {
     }
 }
 
-OIIO::TypeDesc default_type(OIIO::TypeDesc in, const std::string& format) {
+TypeDesc default_type(TypeDesc in, const std::string& format) {
     const bool exr = format == "openexr";
     switch (in.basetype) {
-    case OIIO::TypeDesc::UINT8: return exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
-    case OIIO::TypeDesc::UINT16: return exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT16;
-    case OIIO::TypeDesc::HALF: return OIIO::TypeDesc::HALF;
-    default: return OIIO::TypeDesc::FLOAT;  // float, 32-bit ints, double: keep precision
+    case TypeDesc::UINT8: return exr ? TypeDesc::HALF : TypeDesc::UINT8;
+    case TypeDesc::UINT16: return exr ? TypeDesc::HALF : TypeDesc::UINT16;
+    case TypeDesc::HALF: return TypeDesc::HALF;
+    default: return TypeDesc::FLOAT;  // float, 32-bit ints, double: keep precision
     }
 }
 
@@ -135,7 +134,7 @@ namespace {
 // options' until settle_output_type() completes them from the source.
 struct MipgenPlan {
     std::string format;                // "openexr" or "tiff"
-    OIIO::TypeDesc type;               // -d, else unknown until settled
+    TypeDesc type;               // -d, else unknown until settled
     std::string out_cs;                // --out-colorspace, else "" until settled
     bool data = false;                 // --data or --normal-map: no colour conversion
     std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
@@ -173,12 +172,15 @@ class Laps {
 public:
     std::string lap(const char* what) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%s in %.2f s", what, timer_.lap());
+        const auto now = std::chrono::steady_clock::now();
+        std::snprintf(buf, sizeof buf, "%s in %.2f s", what,
+                      std::chrono::duration<double>(now - start_).count());
+        start_ = now;
         return std::string(buf);
     }
 
 private:
-    OIIO::Timer timer_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // The per-level views (--levels-out, --contact-sheet) need every level.
@@ -395,13 +397,13 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
         plan.out_cs = is_integer_type(plan.type) ? info.colorspace : config.linear();
     if (plan.data)
         plan.out_cs.clear();
-    if (plan.format == "tiff" && plan.type.basetype == OIIO::TypeDesc::HALF) {
+    if (plan.format == "tiff" && plan.type.basetype == TypeDesc::HALF) {
         // libtiff has no half: OpenImageIO would silently write float.
         if (!o.datatype.empty())
             log.warn(o.output + ": TIFF cannot hold half floats; writing float (use .exr for half)");
-        plan.type = OIIO::TypeDesc::FLOAT;
+        plan.type = TypeDesc::FLOAT;
     }
-    if (!plan.data && plan.type.basetype == OIIO::TypeDesc::UINT8 &&
+    if (!plan.data && plan.type.basetype == TypeDesc::UINT8 &&
         plan.out_cs == config.linear())
         log.warn(o.output + ": 8-bit linear output bands in the darks; "
                             "consider --out-colorspace sRGB");
@@ -421,7 +423,7 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.format = plan.format;
     wo.threads = o.common.threads;
     wo.attributes.attribute("textureformat", "Plain Texture");
-    const OIIO::ImageSpec in = read_spec(o.input);
+    const ImageSpec in = read_spec(o.input);
     add_datetime(wo.attributes, o.output, in.get_string_attribute("DateTime"));
     wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
@@ -433,7 +435,7 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     // A shadow map's camera and kind travel with its pyramid: texrender
     // looks EVSM moment maps up through it (shadowmap.h).
     for (const char* name : {"worldtocamera", "worldtoscreen", "texkit:shadow", "texkit:light", "texkit:object"})
-        if (const OIIO::ParamValue* p = in.find_attribute(name))
+        if (const ParamValue* p = in.find_attribute(name))
             wo.attributes.attribute(name, p->type(), p->data());
     return wo;
 }
@@ -497,13 +499,13 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
                        const std::vector<std::string>& level_names, const std::string& recorded,
                        Temporaries& temps) {
     const bool data = plan.data;
-    const OIIO::TypeDesc type = plan.type;
+    const TypeDesc type = plan.type;
     Image& img = src.img;
     if (src.codes && keeps_all_levels(o))
         img = src.codes->to_image(o.common.threads);  // the per-level views want an Image
     auto level_image = [&](size_t k) -> const Image& { return k == 0 ? img : *levels[k]; };
     auto dated = [&](const std::string& file) {
-        OIIO::ParamValueList attrs;
+        ParamValueList attrs;
         add_datetime(attrs, file, recorded);
         return attrs;
     };
@@ -512,16 +514,16 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
         // Integer-only formats (PNG, JPEG, ...) get 16 or 8 bits, and colour
         // in sRGB rather than banded linear.
         // OpenEXR holds no integers: half, linear.
-        OIIO::TypeDesc lt = type;
+        TypeDesc lt = type;
         std::string lcs = plan.out_cs;
         const bool float_ok = holds_float(level_names[k]);
         if (!is_integer_type(type) && !float_ok) {
-            lt = has_extension(level_names[k], {"png"}) ? OIIO::TypeDesc::UINT16
-                                                        : OIIO::TypeDesc::UINT8;
+            lt = has_extension(level_names[k], {"png"}) ? TypeDesc::UINT16
+                                                        : TypeDesc::UINT8;
             if (!data && lcs == config.linear())
                 lcs = config.resolve("sRGB");
         } else if (is_integer_type(type) && has_extension(level_names[k], {"exr"})) {
-            lt = OIIO::TypeDesc::HALF;
+            lt = TypeDesc::HALF;
             if (!data)
                 lcs = config.linear();
         }
@@ -535,7 +537,7 @@ void write_level_views(const MipgenOptions& o, const ColorConfig& config, const 
             all_levels.push_back(&level_image(k));
         Image sheet = contact_sheet(all_levels);
         std::string sheet_cs = data ? std::string() : config.resolve("sRGB");
-        write_flat(f.temp_path(), o.contact_sheet, sheet, config, OIIO::TypeDesc::UINT8,
+        write_flat(f.temp_path(), o.contact_sheet, sheet, config, TypeDesc::UINT8,
                    sheet_cs, data, dated(o.contact_sheet), o.common.threads);
     }
 }
@@ -661,7 +663,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
                        o.common.threads);
     pump_bands(*src, *writer, cascade, o.common.threads, progress);
     cascade.finish();
-    OIIO::ParamValueList late;
+    ParamValueList late;
     make_provenance(o, config, src->hash()).add_to(late);
     writer->close(late);
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +

@@ -4,7 +4,6 @@
 #include "texkit/error.h"
 #include "texkit/texspace.h"
 
-#include <OpenImageIO/parallel.h>
 
 #include <charconv>
 #include <cmath>

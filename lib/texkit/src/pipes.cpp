@@ -3,6 +3,7 @@
 #include "texkit/atomic.h"
 #include "texkit/cli.h"
 #include "texkit/error.h"
+#include "texkit/strutil.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -32,10 +33,6 @@ struct Spool {
 Spool& spool() {
     static Spool* s = new Spool;  // its file goes at exit (atomic.h's registry)
     return *s;
-}
-
-bool starts_with(const std::string& s, const char* prefix) {
-    return s.compare(0, std::strlen(prefix), prefix) == 0;
 }
 
 // Reads up to n bytes (fewer only at the end of the stream).

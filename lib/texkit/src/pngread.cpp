@@ -3,7 +3,7 @@
 #include "texkit/error.h"
 #include "texkit/files.h"
 
-#include <OpenImageIO/strutil.h>
+#include "texkit/strutil.h"
 
 #include <spng.h>
 
@@ -24,13 +24,13 @@ struct Target {
     int fmt = SPNG_FMT_PNG;
     int flags = 0;
     int nchannels = 1;
-    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    TypeDesc type = TypeDesc::UINT8;
 };
 
 Target target_for(const spng_ihdr& h, bool trns) {
     Target t;
     const bool deep = h.bit_depth == 16;
-    t.type = deep ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+    t.type = deep ? TypeDesc::UINT16 : TypeDesc::UINT8;
     switch (h.color_type) {
     case SPNG_COLOR_TYPE_GRAYSCALE:
         t.nchannels = trns ? 2 : 1;
@@ -41,7 +41,7 @@ Target target_for(const spng_ihdr& h, bool trns) {
         t.fmt = trns ? (deep ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8) : SPNG_FMT_PNG;
         break;
     case SPNG_COLOR_TYPE_INDEXED:
-        t.type = OIIO::TypeDesc::UINT8;
+        t.type = TypeDesc::UINT8;
         t.nchannels = trns ? 4 : 3;
         t.fmt = trns ? SPNG_FMT_RGBA8 : SPNG_FMT_RGB8;
         break;
@@ -54,7 +54,7 @@ Target target_for(const spng_ihdr& h, bool trns) {
 }
 
 // OpenImageIO's names: Y (and A) for grey, R G B (A) for colour.
-void name_channels(OIIO::ImageSpec& spec) {
+void name_channels(ImageSpec& spec) {
     spec.default_channel_names();
     if (spec.nchannels <= 2) {
         spec.channelnames[0] = "Y";
@@ -65,7 +65,7 @@ void name_channels(OIIO::ImageSpec& spec) {
 }
 
 // The text chunks under OpenImageIO's attribute names.
-void add_texts(spng_ctx* ctx, OIIO::ImageSpec& spec) {
+void add_texts(spng_ctx* ctx, ImageSpec& spec) {
     uint32_t n = 0;
     if (spng_get_text(ctx, nullptr, &n) != 0 || n == 0)
         return;
@@ -74,18 +74,18 @@ void add_texts(spng_ctx* ctx, OIIO::ImageSpec& spec) {
         return;
     for (const spng_text& t : texts) {
         std::string key = t.keyword;
-        if (OIIO::Strutil::iequals(key, "Description"))
+        if (iequals(key, "Description"))
             key = "ImageDescription";
-        else if (OIIO::Strutil::iequals(key, "Author"))
+        else if (iequals(key, "Author"))
             key = "Artist";
-        else if (OIIO::Strutil::iequals(key, "Title"))
+        else if (iequals(key, "Title"))
             key = "DocumentName";
         spec.attribute(key, std::string(t.text, t.length));
     }
 }
 
 // Colour facts and the attributes OpenImageIO derives from them.
-void read_colour(spng_ctx* ctx, PngHeader& h, OIIO::ImageSpec& spec) {
+void read_colour(spng_ctx* ctx, PngHeader& h, ImageSpec& spec) {
     uint8_t intent = 0;
     h.has_srgb = spng_get_srgb(ctx, &intent) == 0;
     h.has_gama = spng_get_gama(ctx, &h.gama) == 0;
@@ -98,19 +98,19 @@ void read_colour(spng_ctx* ctx, PngHeader& h, OIIO::ImageSpec& spec) {
         const float g = std::round(100.0f * float(1.0 / h.gama)) / 100.0f;
         spec.attribute("oiio:Gamma", g);
         spec.attribute("oiio:ColorSpace", g == 1.0f ? std::string("linear")
-                                                    : OIIO::Strutil::sprintf("Gamma%.2g", g));
+                                                    : format_string("Gamma%.2g", g));
     } else {
         spec.attribute("oiio:ColorSpace", "sRGB");  // OpenImageIO's default for PNG
     }
     if (h.has_iccp && iccp.profile_len)
-        spec.attribute("ICCProfile", OIIO::TypeDesc(OIIO::TypeDesc::UINT8, int(iccp.profile_len)),
+        spec.attribute("ICCProfile", TypeDesc(TypeDesc::UINT8, int(iccp.profile_len)),
                        iccp.profile);
 }
 
-void add_time(spng_ctx* ctx, OIIO::ImageSpec& spec) {
+void add_time(spng_ctx* ctx, ImageSpec& spec) {
     spng_time t;
     if (spng_get_time(ctx, &t) == 0)
-        spec.attribute("DateTime", OIIO::Strutil::sprintf("%4d:%02d:%02d %02d:%02d:%02d", t.year,
+        spec.attribute("DateTime", format_string("%4d:%02d:%02d %02d:%02d:%02d", t.year,
                                                           t.month, t.day, t.hour, t.minute, t.second));
 }
 
@@ -121,7 +121,7 @@ struct PngRowReader::Impl {
     FILE* file = nullptr;
     spng_ctx* ctx = nullptr;
     PngHeader header;
-    OIIO::ImageSpec spec;
+    ImageSpec spec;
     Target target;
     size_t row_bytes = 0;
     int next_row = 0;
@@ -163,7 +163,7 @@ std::unique_ptr<PngRowReader> PngRowReader::open(const std::string& path) {
     m.header.interlaced = ihdr.interlace_method != 0;
     m.header.has_trns = spng_get_trns(m.ctx, &trns) == 0;
     m.target = target_for(ihdr, m.header.has_trns);
-    m.spec = OIIO::ImageSpec(int(ihdr.width), int(ihdr.height), m.target.nchannels, m.target.type);
+    m.spec = ImageSpec(int(ihdr.width), int(ihdr.height), m.target.nchannels, m.target.type);
     name_channels(m.spec);
     read_colour(m.ctx, m.header, m.spec);
     add_time(m.ctx, m.spec);
@@ -214,8 +214,8 @@ void PngRowReader::read_rows(int y0, int y1, void* dst) {
 int PngRowReader::width() const { return impl_->spec.width; }
 int PngRowReader::height() const { return impl_->spec.height; }
 int PngRowReader::nchannels() const { return impl_->spec.nchannels; }
-OIIO::TypeDesc PngRowReader::type() const { return impl_->spec.format; }
+TypeDesc PngRowReader::type() const { return impl_->spec.format; }
 const PngHeader& PngRowReader::header() const { return impl_->header; }
-const OIIO::ImageSpec& PngRowReader::spec() const { return impl_->spec; }
+const ImageSpec& PngRowReader::spec() const { return impl_->spec; }
 
 }  // namespace texkit

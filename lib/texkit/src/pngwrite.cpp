@@ -4,7 +4,7 @@
 #include "texkit/error.h"
 #include "texkit/parallel.h"
 
-#include <OpenImageIO/strutil.h>
+#include "texkit/strutil.h"
 
 #include <libdeflate.h>
 #include <zlib.h>
@@ -55,11 +55,11 @@ int png_color_type(int nchannels) {
     return kTypes[nchannels - 1];
 }
 
-void append_ihdr(Bytes& out, const OIIO::ImageSpec& spec) {
+void append_ihdr(Bytes& out, const ImageSpec& spec) {
     Bytes d;
     put_u32(d, uint32_t(spec.width));
     put_u32(d, uint32_t(spec.height));
-    d.push_back(spec.format == OIIO::TypeDesc::UINT16 ? 16 : 8);
+    d.push_back(spec.format == TypeDesc::UINT16 ? 16 : 8);
     d.push_back((unsigned char)png_color_type(spec.nchannels));
     d.push_back(0);  // deflate
     d.push_back(0);  // adaptive filtering
@@ -75,8 +75,8 @@ void append_gama(Bytes& out, float file_gamma) {
 
 // The gamma OpenImageIO 2.4 writes for "GammaCorrected<g>" or "Gamma<g>":
 // g when it is sane, else the spec's oiio:Gamma.
-float named_gamma(const OIIO::ImageSpec& spec, const std::string& cs) {
-    const size_t skip = OIIO::Strutil::istarts_with(cs, "GammaCorrected") ? 14 : 5;
+float named_gamma(const ImageSpec& spec, const std::string& cs) {
+    const size_t skip = istarts_with(cs, "GammaCorrected") ? 14 : 5;
     const float g = std::strtof(cs.c_str() + skip, nullptr);
     if (g >= 0.01f && g <= 10.0f)
         return g;
@@ -85,13 +85,13 @@ float named_gamma(const OIIO::ImageSpec& spec, const std::string& cs) {
 
 // gAMA, sRGB and cHRM as OpenImageIO 2.4 derives them from oiio:ColorSpace
 // (libpng writes them in that order).
-void append_colour_chunks(Bytes& out, const OIIO::ImageSpec& spec) {
+void append_colour_chunks(Bytes& out, const ImageSpec& spec) {
     const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-    if (OIIO::Strutil::iequals(cs, "Linear")) {
+    if (iequals(cs, "Linear")) {
         append_gama(out, 1.0f);
-    } else if (OIIO::Strutil::istarts_with(cs, "Gamma")) {
+    } else if (istarts_with(cs, "Gamma")) {
         append_gama(out, 1.0f / named_gamma(spec, cs));
-    } else if (OIIO::Strutil::iequals(cs, "sRGB")) {
+    } else if (iequals(cs, "sRGB")) {
         // png_set_sRGB_gAMA_and_cHRM(..., PNG_sRGB_INTENT_ABSOLUTE)
         append_gama(out, 0.45455f);
         append_chunk(out, "sRGB", Bytes{3});
@@ -102,7 +102,7 @@ void append_colour_chunks(Bytes& out, const OIIO::ImageSpec& spec) {
     }
 }
 
-void append_offs(Bytes& out, const OIIO::ImageSpec& spec) {
+void append_offs(Bytes& out, const ImageSpec& spec) {
     Bytes d;
     put_u32(d, uint32_t(int32_t(spec.x)));
     put_u32(d, uint32_t(int32_t(spec.y)));
@@ -148,14 +148,14 @@ std::string png_keyword(const std::string& key) {
 
 // String attributes that OpenImageIO 2.4 writes as no tEXt (DateTime is tIME).
 bool no_text(const std::string& name) {
-    using OIIO::Strutil::iequals;
+
     return iequals(name, "planarconfig") || iequals(name, "compression") ||
            iequals(name, "ResolutionUnit") || iequals(name, "DateTime");
 }
 
 // The tEXt keyword OpenImageIO 2.4 gives a string attribute.
 std::string text_keyword(const std::string& name) {
-    using OIIO::Strutil::iequals;
+
     if (iequals(name, "Artist"))
         return "Author";
     if (iequals(name, "name") || iequals(name, "DocumentName"))
@@ -165,13 +165,13 @@ std::string text_keyword(const std::string& name) {
     return png_keyword(name);
 }
 
-void append_texts(Bytes& out, const OIIO::ImageSpec& spec) {
+void append_texts(Bytes& out, const ImageSpec& spec) {
     for (const auto& p : spec.extra_attribs) {
-        if (p.type() != OIIO::TypeDesc::STRING)
+        if (p.type() != TypeDesc::STRING)
             continue;
-        if (no_text(p.name().string()))
+        if (no_text(p.name()))
             continue;
-        const std::string key = text_keyword(p.name().string());
+        const std::string key = text_keyword(p.name());
         const char* text = *static_cast<const char* const*>(p.data());
         Bytes d(key.begin(), key.end());
         d.push_back(0);
@@ -182,7 +182,7 @@ void append_texts(Bytes& out, const OIIO::ImageSpec& spec) {
 }
 
 // Signature and every chunk before IDAT, in libpng's order.
-Bytes header_bytes(const OIIO::ImageSpec& spec) {
+Bytes header_bytes(const ImageSpec& spec) {
     Bytes out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     append_ihdr(out, spec);
     append_colour_chunks(out, spec);
@@ -347,13 +347,13 @@ void seal_chunk(Band& b) {
     put_u32(b.chunk, b.crc);
 }
 
-bool type_supported(OIIO::TypeDesc t) {
-    return t == OIIO::TypeDesc::UINT8 || t == OIIO::TypeDesc::UINT16;
+bool type_supported(TypeDesc t) {
+    return t == TypeDesc::UINT8 || t == TypeDesc::UINT16;
 }
 
 }  // namespace
 
-bool png_spec_supported(const OIIO::ImageSpec& spec) {
+bool png_spec_supported(const ImageSpec& spec) {
     if (spec.nchannels < 1 || spec.nchannels > 4 || !type_supported(spec.format) ||
         spec.width < 1 || spec.height < 1 || spec.depth > 1)
         return false;
@@ -362,13 +362,13 @@ bool png_spec_supported(const OIIO::ImageSpec& spec) {
             return false;
     // libpng refuses a keyword that its rules leave empty.
     for (const auto& p : spec.extra_attribs)
-        if (p.type() == OIIO::TypeDesc::STRING && !no_text(p.name().string()) &&
-            text_keyword(p.name().string()).empty())
+        if (p.type() == TypeDesc::STRING && !no_text(p.name()) &&
+            text_keyword(p.name()).empty())
             return false;
     return true;
 }
 
-int default_png_band_rows(int width, int nchannels, OIIO::TypeDesc type) {
+int default_png_band_rows(int width, int nchannels, TypeDesc type) {
     const size_t stride = size_t(width) * size_t(nchannels) * type.size() + 1;
     return int(std::max<size_t>(1, (kBandBytes + stride / 2) / stride));
 }
@@ -429,7 +429,7 @@ void PngWriter::Impl::compress(int nbands) {
                 }
             }
         },
-        OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));
+        parallel_options(threads));
     for (const std::string& e : errors)
         if (!e.empty())
             throw Error(final_path, "cannot write: " + e);
@@ -476,7 +476,7 @@ void PngWriter::Impl::close_file() {
 }
 
 PngWriter::PngWriter(const std::string& path, const std::string& final_path,
-                     const OIIO::ImageSpec& spec, const PngWriteOptions& opts)
+                     const ImageSpec& spec, const PngWriteOptions& opts)
     : impl_(new Impl) {
     Impl& m = *impl_;
     m.path = path;
@@ -491,11 +491,11 @@ PngWriter::PngWriter(const std::string& path, const std::string& final_path,
     L.row_bytes = size_t(spec.width) * L.bpp;
     L.filters = allowed_filters(spec.width, spec.height);
     L.level = std::clamp(opts.level, 0, 9);
-    m.swap16 = spec.format == OIIO::TypeDesc::UINT16;
+    m.swap16 = spec.format == TypeDesc::UINT16;
     m.band_rows = opts.band_rows > 0 ? opts.band_rows
                                      : default_png_band_rows(spec.width, spec.nchannels, spec.format);
     m.threads = opts.threads;
-    const int nthreads = opts.threads > 0 ? opts.threads : OIIO::default_thread_pool()->size() + 1;
+    const int nthreads = opts.threads > 0 ? opts.threads : hardware_threads();
     m.batch_bands = std::max(8, 4 * nthreads);
     m.file = std::fopen(path.c_str(), "wb");
     if (!m.file)
@@ -540,7 +540,7 @@ void PngWriter::finish() {
     m.close_file();
 }
 
-void write_png(const std::string& path, const std::string& final_path, const OIIO::ImageSpec& spec,
+void write_png(const std::string& path, const std::string& final_path, const ImageSpec& spec,
                const void* codes, const PngWriteOptions& opts) {
     PngWriter w(path, final_path, spec, opts);
     w.write_rows(spec.height, codes);

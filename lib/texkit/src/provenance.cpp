@@ -1,5 +1,6 @@
 #include "texkit/provenance.h"
 
+#include "texkit/farmhash.h"
 #include "texkit/pipes.h"
 #include "texkit/parallel.h"
 
@@ -10,8 +11,6 @@
 #include "texkit/files.h"
 #include "texkit/imageio.h"
 
-#include <OpenImageIO/hash.h>
-#include <OpenImageIO/parallel.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -35,7 +34,7 @@ std::string hex64(uint64_t v) {
 
 }  // namespace
 
-void Provenance::add_to(OIIO::ParamValueList& attrs) const {
+void Provenance::add_to(ParamValueList& attrs) const {
     attrs.attribute("texkit:tool", tool);
     attrs.attribute("texkit:version", version);
     attrs.attribute("texkit:options", options);
@@ -52,10 +51,10 @@ std::string hash_bytes(const void* data, size_t total, const std::string& layout
     texkit::parallel_for(int64_t(0), int64_t(nchunks), [&](int64_t i) {
         size_t begin = size_t(i) * chunk;
         size_t len = std::min(chunk, total - begin);
-        parts[size_t(i)] = OIIO::farmhash::Fingerprint64(bytes + begin, len);
+        parts[size_t(i)] = fingerprint64(bytes + begin, len);
     }, parallel_options(0));
-    parts[nchunks] = OIIO::farmhash::Fingerprint64(layout.data(), layout.size());
-    return hex64(OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(parts.data()),
+    parts[nchunks] = fingerprint64(layout.data(), layout.size());
+    return hex64(fingerprint64(reinterpret_cast<const char*>(parts.data()),
                                                parts.size() * sizeof(uint64_t)));
 }
 
@@ -68,7 +67,7 @@ std::string hash_pixels(const Image& img) {
 }
 
 std::string hash_string(const std::string& s) {
-    return hex64(OIIO::farmhash::Fingerprint64(s.data(), s.size()));
+    return hex64(fingerprint64(s.data(), s.size()));
 }
 
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
@@ -87,7 +86,7 @@ bool up_to_date(const std::string& output, const std::vector<std::string>& input
             return false;
     }
     try {
-        OIIO::ImageSpec spec = read_spec(output);
+        ImageSpec spec = read_spec(output);
         return spec.get_string_attribute("texkit:tool") == p.tool &&
                spec.get_string_attribute("texkit:version") == p.version &&
                spec.get_string_attribute("texkit:options") == p.options &&
@@ -188,7 +187,7 @@ std::string output_datetime(const std::string& recorded) {
     return buf;
 }
 
-void add_datetime(OIIO::ParamValueList& attrs, const std::string& output,
+void add_datetime(ParamValueList& attrs, const std::string& output,
                   const std::string& recorded) {
     std::string date = output_datetime(recorded);
     if (date.empty() && !has_extension(output, {"png"}))

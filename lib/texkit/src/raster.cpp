@@ -1,7 +1,6 @@
 #include "texkit/raster.h"
 #include "texkit/parallel.h"
 
-#include <OpenImageIO/parallel.h>
 
 #include <limits>
 

@@ -11,7 +11,6 @@
 #include "texkit/provenance.h"
 #include "texkit/version.h"
 
-#include <OpenImageIO/parallel.h>
 
 #include <algorithm>
 #include <atomic>
@@ -158,7 +157,7 @@ ShadowMap render_shadow_map(const Scene& scene, const std::vector<SceneCamera>& 
         v.depth = render_depth(scene, cam, size, size, [](const SceneObject& o) { return o.casts_shadows; }, opts);
         // The matrices as the file stores them (floats), so that a baked
         // texture and a live lookup of the file agree to the bit.
-        OIIO::ParamValueList attrs;
+        ParamValueList attrs;
         add_camera_attributes(cam, size, size, attrs);
         for (int k = 0; k < 2; ++k) {
             const float* m = static_cast<const float*>(attrs[k].data());
@@ -387,7 +386,7 @@ struct BakeJob {
     Imath::Box3d casters;
     std::vector<std::string> outputs, deps;
     Provenance prov;
-    OIIO::TypeDesc type = OIIO::TypeFloat;
+    TypeDesc type = TypeFloat;
 };
 
 Imath::Box3d parse_box(const std::string& text) {
@@ -458,7 +457,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r) {
     auto t0 = std::chrono::steady_clock::now();
-    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits}), 0, {}, {}, {}, {}, {}, OIIO::TypeFloat};
+    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits}), 0, {}, {}, {}, {}, {}, TypeFloat};
     r.read_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     job.light = find_scene_light(job.scene, o.light);
@@ -518,8 +517,8 @@ std::string light_label(const BakeJob& job) {
     return l.name.empty() ? std::to_string(job.light) : l.name;
 }
 
-OIIO::ParamValueList base_attributes(const BakeJob& job) {
-    OIIO::ParamValueList attrs;
+ParamValueList base_attributes(const BakeJob& job) {
+    ParamValueList attrs;
     job.prov.add_to(attrs);
     attrs.attribute("texkit:light", light_label(job));
     attrs.attribute("wrapmodes", "clamp,clamp");
@@ -545,10 +544,10 @@ void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
         progress.update("rendering view " + std::to_string(view + 1), done, total);
     };
     std::vector<Image> images;
-    std::vector<OIIO::ParamValueList> attrs;
+    std::vector<ParamValueList> attrs;
     for (const SceneCamera& cam : cams) {
         Image img = render_shadow_map(job.scene, {cam}, o.size, ro).views[0].depth;
-        OIIO::ParamValueList a = base_attributes(job);
+        ParamValueList a = base_attributes(job);
         add_camera_attributes(cam, o.size, o.size, a);
         if (o.kind == ShadowKind::Moments) {
             EvsmParams p;
@@ -575,7 +574,7 @@ void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
         files.push_back(std::make_unique<AtomicFile>(job.outputs[i]));
         ptrs.push_back(files.back().get());
         std::vector<const Image*> mine;
-        std::vector<OIIO::ParamValueList> mine_attrs;
+        std::vector<ParamValueList> mine_attrs;
         for (size_t v = i; v < images.size(); v += job.outputs.size())  // six in one, or one a file
             mine.push_back(&images[v]), mine_attrs.push_back(attrs[v]);
         write_data_subimages(files.back()->temp_path(), job.outputs[i], mine, mine_attrs, job.type);
@@ -630,7 +629,7 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
                      " lie in more than one triangle): those texels hold one triangle's shadow");
     }
     t0 = std::chrono::steady_clock::now();
-    OIIO::ParamValueList attrs = base_attributes(job);
+    ParamValueList attrs = base_attributes(job);
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("texkit:object", o.bake_object);
     const bool round = job.scene.objects[job.objects[0]].kind == SceneObject::Kind::Sphere;

@@ -209,8 +209,8 @@ double ShadowMap::visibility(const ShadowQuery& q) const {
 
 namespace {
 
-Imath::M44d matrix_attribute(const OIIO::ImageSpec& spec, const char* name, const std::string& path) {
-    const OIIO::ParamValue* a = spec.find_attribute(name, OIIO::TypeMatrix44);
+Imath::M44d matrix_attribute(const ImageSpec& spec, const char* name, const std::string& path) {
+    const ParamValue* a = spec.find_attribute(name, TypeMatrix44);
     if (!a)
         throw Error(path, std::string("has no ") + name +
                               " matrix: not a shadow map (make one with shadowbake, or texrender --aov "
@@ -231,7 +231,7 @@ ShadowView read_view(const std::string& path, int subimage, bool moments, const 
     ro.subimage = subimage;
     ro.allow_nonfinite = true;  // +Inf: nothing seen there
     ShadowView v;
-    const OIIO::ImageSpec spec = read_spec(path, subimage);
+    const ImageSpec spec = read_spec(path, subimage);
     v.to_camera = matrix_attribute(spec, "worldtocamera", path);
     v.to_screen = matrix_attribute(spec, "worldtoscreen", path);
     v.from_screen = v.to_screen.inverse();
@@ -253,7 +253,7 @@ ShadowView read_view(const std::string& path, int subimage, bool moments, const 
 ShadowMap read_shadow_map(const std::string& path, const ColorConfig& config, const ReadOptions& ro) {
     const std::vector<std::string> files = is_face_pattern(path) ? cube_face_files(path) : std::vector<std::string>{path};
     ShadowMap m;
-    const OIIO::ImageSpec first = read_spec(files[0]);
+    const ImageSpec first = read_spec(files[0]);
     const std::string kind = first.get_string_attribute("texkit:shadow");
     m.moments = !kind.empty();
     if (m.moments) {

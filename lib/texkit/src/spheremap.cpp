@@ -98,7 +98,7 @@ struct SpheremapPlan {
     bool six = false;                  // a cube to six face files (a % pattern)
     std::vector<std::string> outputs;  // the map, or its six faces
     ViewFrame view;                    // the sphere map's frame
-    OIIO::TypeDesc type;
+    TypeDesc type;
     std::string out_cs;
     std::unique_ptr<Scene> scene;      // --scene, loaded
     std::vector<std::string> inputs;   // the files read: INPUT's, or the scene's
@@ -138,7 +138,7 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
 
 // 1. (cont.) The colour space to write, in the config.
 std::string output_colorspace(const SpheremapOptions& o, const ColorConfig& config,
-                              OIIO::TypeDesc type) {
+                              TypeDesc type) {
     const bool int_type = is_integer_type(type);
     std::string out_cs = o.out_colorspace.empty() ? (int_type ? config.resolve("sRGB") : config.linear())
                                                   : config.resolve(o.out_colorspace);
@@ -295,10 +295,10 @@ EnvConvertOptions map_options(const SpheremapOptions& o, const ViewFrame& view,
 
 // 4. What a reader needs to know: the layout, the view, the wrap modes, the
 // colour space and the provenance.
-OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPlan& plan,
+ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPlan& plan,
                                     const EnvironmentInput& in, const Provenance& prov) {
     const ViewFrame& view = plan.view;
-    OIIO::ParamValueList attrs;
+    ParamValueList attrs;
     // A scene records no date; an image may (a cube's first face speaks for it).
     add_datetime(attrs, o.output, plan.scene ? "" : recorded_datetime(in.files[0]));
     if (o.layout == EnvLayout::LatLong)
@@ -325,7 +325,7 @@ OIIO::ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPl
 // 4. (cont.) Write the map (a cube as one file or six), committed with the
 // depfile.
 void write_map(const SpheremapOptions& o, const ColorConfig& config, const SpheremapPlan& plan,
-               const RowSource& out, const OIIO::ParamValueList& attrs,
+               const RowSource& out, const ParamValueList& attrs,
                const std::vector<std::string>& deps, const Log& log) {
     if (o.layout == EnvLayout::Cube) {
         write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps,
@@ -382,7 +382,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
 
     // 3. The map, rendered as it is written (4), with what a reader needs
     // to know.
-    const OIIO::ParamValueList attrs = map_attributes(o, plan, in, prov);
+    const ParamValueList attrs = map_attributes(o, plan, in, prov);
     const EnvironmentMap env = make_environment(o, in, in_view);
     const EnvConvertOptions co = map_options(o, plan.view, progress);
     write_map(o, config, plan, EnvironmentRows(env, co), attrs, deps, log);

@@ -30,7 +30,7 @@ namespace {
 struct RenderJob {
     Scene scene;
     Aov aov = Aov::Beauty;
-    OIIO::TypeDesc type;
+    TypeDesc type;
     bool cube = false;
     Imath::V3d at{0, 0, 0};
     std::vector<std::string> outputs, deps;
@@ -122,7 +122,7 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     if (view_cs.empty())
         view_cs = config.resolve("sRGB");
     const std::string cs = data ? "" : int_type ? view_cs : config.linear();
-    OIIO::ParamValueList attrs;
+    ParamValueList attrs;
     job.prov.add_to(attrs);
     attrs.attribute("texkit:aov", o.aov);
     add_datetime(attrs, o.output);  // a scene records no date

@@ -4,8 +4,7 @@
 
 #include "texkit/error.h"
 
-#include <OpenImageIO/parallel.h>
-#include <OpenImageIO/strutil.h>
+#include "texkit/strutil.h"
 #include <libdeflate.h>
 #include <tiffio.h>
 
@@ -34,12 +33,12 @@ bool known_attribute(const std::string& name) {
     for (const char* k : known)
         if (name == k)
             return true;
-    return OIIO::Strutil::starts_with(name, "texkit:");
+    return starts_with(name, "texkit:");
 }
 
-bool supported_type(OIIO::TypeDesc t) {
-    return t == OIIO::TypeDesc::UINT8 || t == OIIO::TypeDesc::UINT16 ||
-           t == OIIO::TypeDesc::FLOAT;
+bool supported_type(TypeDesc t) {
+    return t == TypeDesc::UINT8 || t == TypeDesc::UINT16 ||
+           t == TypeDesc::FLOAT;
 }
 
 // libtiff reports errors through a handler; keep the first one for the
@@ -74,15 +73,15 @@ void float_difference(unsigned char* row, size_t bytes, size_t stride, std::vect
     horizontal_difference(row, bytes, stride);
 }
 
-void apply_predictor(unsigned char* tile, int tw, int th, int nc, OIIO::TypeDesc type) {
+void apply_predictor(unsigned char* tile, int tw, int th, int nc, TypeDesc type) {
     const size_t samples = size_t(tw) * size_t(nc);
     const size_t row_bytes = samples * type.size();
     std::vector<unsigned char> tmp;
     for (int y = 0; y < th; ++y) {
         unsigned char* row = tile + size_t(y) * row_bytes;
-        if (type == OIIO::TypeDesc::UINT8)
+        if (type == TypeDesc::UINT8)
             horizontal_difference(row, samples, size_t(nc));
-        else if (type == OIIO::TypeDesc::UINT16)
+        else if (type == TypeDesc::UINT16)
             horizontal_difference(reinterpret_cast<uint16_t*>(row), samples, size_t(nc));
         else
             float_difference(row, row_bytes, size_t(nc), tmp);
@@ -91,7 +90,7 @@ void apply_predictor(unsigned char* tile, int tw, int th, int nc, OIIO::TypeDesc
 
 }  // namespace
 
-bool tiled_tiff_supports(const OIIO::ImageSpec& spec) {
+bool tiled_tiff_supports(const ImageSpec& spec) {
     if (!supported_type(spec.format) || !spec.channelformats.empty() || spec.tile_width <= 0 ||
         spec.tile_height <= 0 || spec.tile_depth > 1 || spec.depth > 1)
         return false;
@@ -99,7 +98,7 @@ bool tiled_tiff_supports(const OIIO::ImageSpec& spec) {
     if (!is_zip(c) && c != "none")
         return false;
     for (const auto& p : spec.extra_attribs)
-        if (!known_attribute(p.name().string()))
+        if (!known_attribute(p.name()))
             return false;
     return true;
 }
@@ -109,7 +108,7 @@ struct TiledTiffWriter::Impl {
     int threads = 0;
     std::string error;  // libtiff's first error message
     TIFF* tif = nullptr;
-    OIIO::ImageSpec spec;
+    ImageSpec spec;
     bool zip = false;
     int next_row = 0;
     int levels = 0;
@@ -166,7 +165,7 @@ void TiledTiffWriter::Impl::set_tags() {
     TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(nc));
     TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(spec.format.size() * 8));
     TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT,
-                 uint16_t(spec.format == OIIO::TypeDesc::FLOAT ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT));
+                 uint16_t(spec.format == TypeDesc::FLOAT ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT));
     TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, uint16_t(rgb ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG));
     TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT));
@@ -180,7 +179,7 @@ void TiledTiffWriter::Impl::set_tags() {
     TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(zip ? COMPRESSION_ADOBE_DEFLATE : COMPRESSION_NONE));
     if (zip)
         TIFFSetField(tif, TIFFTAG_PREDICTOR,
-                     uint16_t(spec.format == OIIO::TypeDesc::FLOAT ? PREDICTOR_FLOATINGPOINT
+                     uint16_t(spec.format == TypeDesc::FLOAT ? PREDICTOR_FLOATINGPOINT
                                                                    : PREDICTOR_HORIZONTAL));
     set_text_tags();
 }
@@ -196,7 +195,7 @@ void TiledTiffWriter::Impl::set_text_tags() {
     text("textureformat", TIFFTAG_PIXAR_TEXTUREFORMAT);
     text("wrapmodes", TIFFTAG_PIXAR_WRAPMODES);
     auto matrix = [&](const char* name, uint32_t tag) {
-        const OIIO::ParamValue* p = spec.find_attribute(name, OIIO::TypeMatrix);
+        const ParamValue* p = spec.find_attribute(name, TypeMatrix);
         if (p)
             TIFFSetField(tif, tag, static_cast<const float*>(p->data()));
     };
@@ -204,7 +203,7 @@ void TiledTiffWriter::Impl::set_text_tags() {
     matrix("worldtoscreen", TIFFTAG_PIXAR_MATRIX_WORLDTOSCREEN);
 }
 
-void TiledTiffWriter::begin_level(const OIIO::ImageSpec& spec) {
+void TiledTiffWriter::begin_level(const ImageSpec& spec) {
     Impl& m = *impl_;
     TEXKIT_CHECK(tiled_tiff_supports(spec));
     TEXKIT_CHECK(!m.tif || m.next_row < 0);
@@ -213,14 +212,14 @@ void TiledTiffWriter::begin_level(const OIIO::ImageSpec& spec) {
     m.spec = spec;
     m.zip = is_zip(spec.get_string_attribute("compression", "none"));
     m.next_row = 0;
-    if (m.levels == 0 && OIIO::Strutil::iequals(spec.get_string_attribute("oiio:ColorSpace"), "sRGB"))
+    if (m.levels == 0 && iequals(spec.get_string_attribute("oiio:ColorSpace"), "sRGB"))
         m.write_exif_colorspace();
     m.set_tags();
 }
 
 // One tile of the band, zero-padded past the image's edge (so the file is
 // the same bytes from run to run), predicted and deflated.
-static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, bool zip, int tx, int ty,
+static std::vector<unsigned char> tile_bytes(const ImageSpec& spec, bool zip, int tx, int ty,
                                              int y0, int y1, const unsigned char* band) {
     const int tw = spec.tile_width, th = spec.tile_height, nc = spec.nchannels;
     const size_t px = spec.format.size() * size_t(nc);
@@ -239,7 +238,7 @@ static std::vector<unsigned char> tile_bytes(const OIIO::ImageSpec& spec, bool z
     return out;
 }
 
-TiledTiffWriter::Tiles TiledTiffWriter::compress_band(const OIIO::ImageSpec& spec, int y0, int y1,
+TiledTiffWriter::Tiles TiledTiffWriter::compress_band(const ImageSpec& spec, int y0, int y1,
                                                       const void* pixels) const {
     const int tw = spec.tile_width, th = spec.tile_height;
     TEXKIT_CHECK(y0 % th == 0 && y1 > y0 && y1 <= spec.height);
@@ -279,7 +278,7 @@ void TiledTiffWriter::write_band(int y0, int y1, const void* pixels) {
     write_tiles(y0, y1, compress_band(impl_->spec, y0, y1, pixels));
 }
 
-void TiledTiffWriter::update_tags(const OIIO::ImageSpec& spec) {
+void TiledTiffWriter::update_tags(const ImageSpec& spec) {
     TEXKIT_CHECK(spec.width == impl_->spec.width && spec.height == impl_->spec.height);
     impl_->spec = spec;
     impl_->set_text_tags();

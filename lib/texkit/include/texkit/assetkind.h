@@ -14,7 +14,7 @@
 #include "texkit/image.h"
 #include "texkit/words.h"
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <string>
 
@@ -28,14 +28,14 @@ struct RecordedKind {
     AssetKind kind = AssetKind::Unknown;
     std::string evidence;  // e.g. "texkit:kind=normal"
 };
-RecordedKind recorded_kind(const OIIO::ImageSpec& spec);
+RecordedKind recorded_kind(const ImageSpec& spec);
 
 // "a normal map", "an environment map", ...
 std::string kind_words(AssetKind kind);
 
 // One warning line (without the tool's prefix) when path records a kind
 // other than use, else "".
-std::string kind_contradiction(const std::string& path, const OIIO::ImageSpec& spec, AssetKind use);
+std::string kind_contradiction(const std::string& path, const ImageSpec& spec, AssetKind use);
 
 // The fraction of up to 32 x 32 texels, spread over level, that are
 // tangent-space normals: 2c - 1 of unit length (within 0.25) facing out

@@ -14,7 +14,7 @@
 #include "texkit/image.h"
 #include "texkit/imageio.h"
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <string>
 #include <vector>
@@ -41,7 +41,7 @@ struct DetectedForm {
     EnvForm form = EnvForm::LatLong;
     std::string guessed_from;
 };
-DetectedForm detect_form(const OIIO::ImageSpec& spec, const std::string& path);
+DetectedForm detect_form(const ImageSpec& spec, const std::string& path);
 
 // A cross (w, h = 4N x 3N or 3N x 4N) as a cube image N x 6N, and back:
 // the same texels, moved (and turned where envmap.h says).
@@ -54,12 +54,12 @@ Image cross_from_cube(const Image& cube, CrossLayout layout);
 // the depfile, all committed together. Outputs go through write_flat, on
 // threads threads (0: all of them; the bytes are the same either way).
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps,
                 int threads = 0);
 // The same from rows that may be rendered as the writer asks for them.
 void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, OIIO::ParamValueList attrs,
+                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
                 const std::string& depfile, const std::vector<std::string>& deps,
                 int threads = 0);
 

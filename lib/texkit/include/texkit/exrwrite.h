@@ -18,7 +18,7 @@
 // OpenImageIO.
 #pragma once
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <memory>
 #include <string>
@@ -34,7 +34,7 @@ public:
     // cover the specs. threads: 0 = every core, 1 = compress in the caller.
     static std::unique_ptr<ExrChunkWriter> create(const std::string& path,
                                                   const std::string& final_path,
-                                                  const std::vector<OIIO::ImageSpec>& parts,
+                                                  const std::vector<ImageSpec>& parts,
                                                   int threads);
     ~ExrChunkWriter();
     ExrChunkWriter(const ExrChunkWriter&) = delete;
@@ -69,7 +69,7 @@ public:
     // from is found exactly once.
     void patch_header(const std::string& from, const std::string& to);
     // Whether create() would take these parts (no file is made).
-    static bool covers(const std::vector<OIIO::ImageSpec>& parts);
+    static bool covers(const std::vector<ImageSpec>& parts);
 
 private:
     struct Impl;
@@ -80,7 +80,7 @@ private:
 // The header OpenImageIO writes for these parts, as bytes (the start of the
 // file it would write). A file of several parts is made at scratch_path (and
 // left there), one part in memory. Empty when OpenImageIO fails.
-std::vector<unsigned char> oiio_exr_header(const std::vector<OIIO::ImageSpec>& parts,
+std::vector<unsigned char> oiio_exr_header(const std::vector<ImageSpec>& parts,
                                            const std::string& scratch_path);
 
 }  // namespace texkit

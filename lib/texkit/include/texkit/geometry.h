@@ -18,7 +18,7 @@
 #include "texkit/raster.h"
 #include "texkit/scene.h"
 
-#include <OpenImageIO/paramlist.h>
+#include "texkit/spec.h"
 
 #include <Imath/ImathBox.h>
 #include <Imath/ImathMatrix.h>
@@ -51,7 +51,7 @@ Imath::M44d projection_matrix(const SceneCamera& camera, double aspect);
 // The camera as OpenImageIO's renderers record it: worldtocamera and
 // worldtoscreen, row vectors (p * M), for an image of w x h. A depth render
 // from a light with these is the shadow map shadowmap.h reads.
-void add_camera_attributes(const SceneCamera& camera, int w, int h, OIIO::ParamValueList& attrs);
+void add_camera_attributes(const SceneCamera& camera, int w, int h, ParamValueList& attrs);
 
 // The camera of one render: its eye frame in world space and projection.
 struct Camera {

@@ -13,7 +13,7 @@
 
 #include "texkit/words.h"
 
-#include <OpenImageIO/paramlist.h>
+#include "texkit/spec.h"
 
 #include <cstddef>
 #include <memory>
@@ -52,7 +52,7 @@ struct Image {
     PixelBuffer pixels;                     // width * height * nchannels
     std::vector<std::string> channelnames;  // one per channel
     int alpha_channel = -1;                 // -1: no alpha
-    OIIO::ParamValueList metadata;          // attributes carried along
+    ParamValueList metadata;          // attributes carried along
 
     Image() = default;
     Image(int w, int h, int c) { reset(w, h, c); }

@@ -1,4 +1,4 @@
-// Reading and writing images through OpenImageIO, with resource limits.
+// Reading and writing images (codecs.h picks the codec), with resource limits.
 //
 // read_image() checks the header against Limits before it allocates anything,
 // converts the file's colour space to linear (color.h) unless told the image
@@ -15,9 +15,10 @@
 #include "texkit/limits.h"
 #include "texkit/mipmap.h"
 #include "texkit/rows.h"
+#include "texkit/codec.h"
 
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/typedesc.h>
+#include "texkit/spec.h"
+#include "texkit/spec.h"
 
 #include <cstdint>
 #include <memory>
@@ -31,7 +32,7 @@ namespace texkit {
 // What the file said about itself.
 struct SourceInfo {
     std::string format;      // OIIO format name: "png", "openexr", "tiff", ...
-    OIIO::TypeDesc type;     // the pixel type stored in the file
+    TypeDesc type;     // the pixel type stored in the file
     std::string colorspace;  // canonical name in the config ("" for data)
     int nlevels = 1;         // MIP levels of subimage 0
     int width = 0, height = 0, nchannels = 0;
@@ -100,7 +101,7 @@ public:
     int alpha_channel() const override { return alpha_; }
     const std::vector<std::string>& channelnames() const override { return names_; }
     const float* row(int y, std::vector<float>& scratch) const override;
-    bool codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs, bool unassociated,
+    bool codes(int y0, int y1, TypeDesc t, const std::string& cs, bool unassociated,
                void* dst) const override;
 
     void done_before(int y, Consumer who) const override;
@@ -119,7 +120,7 @@ private:
     SourceCodes() = default;
     int width_ = 0, height_ = 0, nchannels_ = 0, alpha_ = -1;
     std::vector<std::string> names_;
-    OIIO::TypeDesc type_;
+    TypeDesc type_;
     std::string colorspace_;   // "" for data
     bool unassociated_ = false;
     static constexpr int kBandRows = 256;
@@ -136,39 +137,39 @@ private:
     const unsigned char* row_codes(int y) const;
     static std::unique_ptr<SourceCodes> from_input(const OpenedInput& r,
                                                    const ColorConfig& config, int band_rows);
-    void decode_band(OIIO::ImageInput& in, const std::string& path, size_t b);
+    void decode_band(ImageInput& in, const std::string& path, size_t b);
     template <class Read>
     void decode_band(size_t b, Read&& read);
     void decode_ahead();
 };
 
 // Reads only the header (and all attributes) of a subimage, level 0. Throws.
-OIIO::ImageSpec read_spec(const std::string& path, int subimage = 0);
+ImageSpec read_spec(const std::string& path, int subimage = 0);
 
 // Guesses the colour space of a file from its header: its oiio:ColorSpace,
 // else sRGB for integer pixels and linear for floating point.
-std::string file_colorspace(const OIIO::ImageSpec& spec, const ColorConfig& config);
+std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config);
 
 // Parses "uint8|uint16|half|float" (throws UsageError).
 // The pixel type for a flat output: -d's word, else half for .exr, uint8
 // for .png, float otherwise (TIFF's half becomes float). Throws UsageError
 // ("-d") for a type the format lacks.
-OIIO::TypeDesc flat_output_type(const std::string& output, const std::string& datatype);
-inline bool is_integer_type(OIIO::TypeDesc t) {
-    return t.basetype == OIIO::TypeDesc::UINT8 || t.basetype == OIIO::TypeDesc::UINT16;
+TypeDesc flat_output_type(const std::string& output, const std::string& datatype);
+inline bool is_integer_type(TypeDesc t) {
+    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
 }
 
-OIIO::TypeDesc parse_datatype(const std::string& word);
-std::string to_string(OIIO::TypeDesc t);  // back to those words
+TypeDesc parse_datatype(const std::string& word);
+std::string to_string(TypeDesc t);  // back to those words
 
 struct TextureWriteOptions {
-    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    TypeDesc type = TypeDesc::UINT8;
     std::string colorspace;        // the file's space; "" or data: no conversion
     bool data = false;
     int tile_w = 64, tile_h = 64;
     std::string compression = "zip";
     std::string format;            // OIIO format name; "" from the extension
-    OIIO::ParamValueList attributes;  // written into every level
+    ParamValueList attributes;  // written into every level
     int threads = 0;
 };
 
@@ -230,7 +231,7 @@ public:
     // every level. OpenEXR writes its header first: each late attribute
     // must be in opts.attributes already, a string of the same length (a
     // stand-in), which is replaced in place.
-    virtual void close(const OIIO::ParamValueList& late_attributes) = 0;
+    virtual void close(const ParamValueList& late_attributes) = 0;
 };
 
 // Writes the levels (level 0 first, each the ROUND_DOWN half of the one before)
@@ -250,19 +251,19 @@ void write_texture(const std::string& path, const std::string& final_path,
 // OpenImageIO.
 void write_flat(const std::string& path, const std::string& final_path,
                 const Image& img, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes = {}, int threads = 0);
+                TypeDesc type, const std::string& colorspace, bool data,
+                const ParamValueList& attributes = {}, int threads = 0);
 // The same from rows, which may be computed as they are asked for.
 void write_flat(const std::string& path, const std::string& final_path,
                 const RowSource& img, const ColorConfig& config,
-                OIIO::TypeDesc type, const std::string& colorspace, bool data,
-                const OIIO::ParamValueList& attributes = {}, int threads = 0);
+                TypeDesc type, const std::string& colorspace, bool data,
+                const ParamValueList& attributes = {}, int threads = 0);
 
 // Writes data images (no colour conversion) as the subimages of one file
 // (OpenEXR, TIFF), each with its own attributes; one image writes any
 // format. Throws UsageError for a format that holds one image only.
 void write_data_subimages(const std::string& path, const std::string& final_path,
                           const std::vector<const Image*>& images,
-                          const std::vector<OIIO::ParamValueList>& attributes, OIIO::TypeDesc type);
+                          const std::vector<ParamValueList>& attributes, TypeDesc type);
 
 }  // namespace texkit

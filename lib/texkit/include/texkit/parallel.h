@@ -1,36 +1,38 @@
-// texkit's parallel loops: OpenImageIO's, with the options and the
-// exceptions texkit needs.
+// texkit's parallel loops, on a thread pool of texkit's own (threadpool.cpp).
 //
-// OpenImageIO's paropt(n) runs a loop of fewer than 1024 items (its default
-// minitems) as one task, on one thread. texkit's loops are over rows, tiles
-// and bands, each of them already worth a task of its own: a band of 128
-// tiles must be spread over every core. parallel_options() keeps the thread
-// count and takes the minimum task size down to one item.
+// A loop is split into tasks (single items, or chunks of items); the
+// calling thread takes tasks too, and up to threads - 1 of the pool's
+// workers help (threads 0: every core). A loop called from inside a task
+// runs the same way, so nested loops never wait for a worker that is busy.
+// The pool starts its threads on the first loop that can use them, never
+// at start-up.
 //
-// OpenImageIO 2.4's parallel_for drops an exception thrown on one of its
-// worker threads (its task_set waits for the futures but never get()s them):
-// the loop would end as if it had succeeded, with part of the work undone,
-// and a std::bad_alloc under `ulimit -v` would give a wrong file instead of
-// an error. texkit::parallel_for and texkit::parallel_for_chunked keep the
-// first exception of any task, skip the tasks not yet started, and rethrow it
-// on the calling thread when the loop is over. Call them qualified
-// (texkit::parallel_for), so that argument-dependent lookup does not find
-// OpenImageIO's.
+// The first exception of any task is kept, the tasks not yet started are
+// skipped, and it is rethrown on the calling thread when the loop is over:
+// a std::bad_alloc under `ulimit -v` gives an error, never a file with part
+// of the work undone.
 #pragma once
-
-#include <OpenImageIO/parallel.h>
 
 #include <atomic>
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <future>
 #include <mutex>
 
 namespace texkit {
 
-inline OIIO::paropt parallel_options(int threads) {
-    return OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1);
-}
+// How many threads a loop may use, the caller's included (0: every core).
+struct ParallelOptions {
+    int threads = 0;
+};
+
+inline ParallelOptions parallel_options(int threads) { return ParallelOptions{threads}; }
+
+// The number of hardware threads (at least 1): what threads = 0 means.
+int hardware_threads();
+// threads, or hardware_threads() for 0.
+inline int resolve_threads(int threads) { return threads > 0 ? threads : hardware_threads(); }
 
 // The first exception that the tasks of one loop threw.
 class FirstException {
@@ -59,20 +61,20 @@ private:
     std::exception_ptr first_;
 };
 
-inline void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t)>& task,
-                         OIIO::paropt opt = OIIO::paropt(0)) {
-    FirstException first;
-    OIIO::parallel_for(begin, end, [&](int64_t i) { first.run([&] { task(i); }); }, opt);
-    first.rethrow();
-}
+// task(i) for every i in [begin, end).
+void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t)>& task,
+                  ParallelOptions opt = {});
 
-inline void parallel_for_chunked(int64_t begin, int64_t end, int64_t chunksize,
-                                 const std::function<void(int64_t, int64_t)>& task,
-                                 OIIO::paropt opt = OIIO::paropt(0)) {
-    FirstException first;
-    OIIO::parallel_for_chunked(
-        begin, end, chunksize, [&](int64_t b, int64_t e) { first.run([&] { task(b, e); }); }, opt);
-    first.rethrow();
-}
+// task(b, e) for consecutive ranges of chunksize items covering [begin, end)
+// (chunksize 0: a few ranges a thread).
+void parallel_for_chunked(int64_t begin, int64_t end, int64_t chunksize,
+                          const std::function<void(int64_t, int64_t)>& task,
+                          ParallelOptions opt = {});
+
+// One task for the pool's workers, for a pipeline that overlaps its stages
+// (exrwrite.cpp): the future is ready when it has run; help_pool() runs a
+// queued task on the calling thread, false when none is queued.
+std::future<void> run_async(std::function<void()> task);
+bool help_pool();
 
 }  // namespace texkit

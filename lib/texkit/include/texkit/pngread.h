@@ -15,7 +15,7 @@
 // from tIME; header() keeps the raw facts (bit depth, sRGB, gAMA, iCCP).
 #pragma once
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <memory>
 #include <string>
@@ -45,9 +45,9 @@ public:
     int width() const;
     int height() const;
     int nchannels() const;
-    OIIO::TypeDesc type() const;  // UINT8 or UINT16
+    TypeDesc type() const;  // UINT8 or UINT16
     const PngHeader& header() const;
-    const OIIO::ImageSpec& spec() const;
+    const ImageSpec& spec() const;
 
     // Rows [y0, y1) into dst (interleaved, scanline after scanline). Rows
     // are read in order: y0 is the row after the last one read. Throws

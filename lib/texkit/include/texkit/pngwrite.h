@@ -27,7 +27,7 @@
 // disk among them) throw Error(final_path, ...), one line naming the file.
 #pragma once
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <cstdint>
 #include <memory>
@@ -43,17 +43,17 @@ struct PngWriteOptions {
 
 // True when PngWriter writes this spec as OpenImageIO would: 1-4 channels of
 // uint8 or uint16, and no attribute it does not reproduce.
-bool png_spec_supported(const OIIO::ImageSpec& spec);
+bool png_spec_supported(const ImageSpec& spec);
 
 // The rows of a band for an image of this row size when none is asked for.
-int default_png_band_rows(int width, int nchannels, OIIO::TypeDesc type);
+int default_png_band_rows(int width, int nchannels, TypeDesc type);
 
 class PngWriter {
 public:
     // Creates path (a temporary: callers rename it into place) and writes the
     // header chunks. Errors name final_path. Throws Error for a spec that
     // png_spec_supported() refuses.
-    PngWriter(const std::string& path, const std::string& final_path, const OIIO::ImageSpec& spec,
+    PngWriter(const std::string& path, const std::string& final_path, const ImageSpec& spec,
               const PngWriteOptions& opts = {});
     ~PngWriter();
     PngWriter(const PngWriter&) = delete;
@@ -78,7 +78,7 @@ private:
 };
 
 // The whole image at once: height rows of codes as write_rows() takes them.
-void write_png(const std::string& path, const std::string& final_path, const OIIO::ImageSpec& spec,
+void write_png(const std::string& path, const std::string& final_path, const ImageSpec& spec,
                const void* codes, const PngWriteOptions& opts = {});
 
 }  // namespace texkit

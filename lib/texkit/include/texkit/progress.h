@@ -79,7 +79,7 @@ public:
     }
     void done_before(int y, Consumer who) const override { src_.done_before(y, who); }
     bool frees_rows() const override { return src_.frees_rows(); }
-    bool codes(int y0, int y1, OIIO::TypeDesc t, const std::string& cs, bool unassociated,
+    bool codes(int y0, int y1, TypeDesc t, const std::string& cs, bool unassociated,
                void* dst) const override {
         const bool ok = src_.codes(y0, y1, t, cs, unassociated, dst);
         if (ok)

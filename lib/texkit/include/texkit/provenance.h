@@ -16,7 +16,7 @@
 
 #include "texkit/image.h"
 
-#include <OpenImageIO/paramlist.h>
+#include "texkit/spec.h"
 
 #include <cstdint>
 #include <string>
@@ -29,7 +29,7 @@ struct Provenance {
     std::string version;
     std::string options;
     std::string source_hash;
-    void add_to(OIIO::ParamValueList& attrs) const;
+    void add_to(ParamValueList& attrs) const;
 };
 
 // Every hash below is this many hex digits (64 bits).
@@ -77,7 +77,7 @@ std::string output_datetime(const std::string& recorded = "");
 // output_datetime(recorded). With no date known, a PNG gets none (no tIME
 // chunk), and OpenEXR and TIFF files 1970:01:01 00:00:00: without one,
 // OpenImageIO would write the clock's into them.
-void add_datetime(OIIO::ParamValueList& attrs, const std::string& output,
+void add_datetime(ParamValueList& attrs, const std::string& output,
                   const std::string& recorded = "");
 // The DateTime an image file records, "" when it has none (or cannot be
 // read: the run's own read reports that).

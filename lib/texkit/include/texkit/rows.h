@@ -9,7 +9,7 @@
 
 #include "texkit/image.h"
 
-#include <OpenImageIO/typedesc.h>
+#include "texkit/spec.h"
 
 #include <vector>
 
@@ -44,7 +44,7 @@ public:
     // Optional fast path for writers: rows [y0, y1) as integer codes of type
     // t in colour space cs ("" for data), with associated alpha unless
     // unassociated. Returns false when this source cannot give them exactly.
-    virtual bool codes(int /*y0*/, int /*y1*/, OIIO::TypeDesc /*t*/, const std::string& /*cs*/,
+    virtual bool codes(int /*y0*/, int /*y1*/, TypeDesc /*t*/, const std::string& /*cs*/,
                        bool /*unassociated*/, void* /*dst*/) const {
         return false;
     }

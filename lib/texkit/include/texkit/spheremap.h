@@ -13,7 +13,7 @@
 #include "texkit/cli.h"
 #include "texkit/envconvert.h"
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <string>
 

@@ -18,7 +18,7 @@
 // on its own and written in the same place.
 #pragma once
 
-#include <OpenImageIO/imageio.h>
+#include "texkit/spec.h"
 
 #include <cstdint>
 #include <memory>
@@ -30,7 +30,7 @@ namespace texkit {
 // Whether TiledTiffWriter can write this spec exactly as OpenImageIO would:
 // 8/16-bit unsigned or 32-bit float pixels, zip or no compression, and only
 // attributes it knows how to carry. Others go through OpenImageIO.
-bool tiled_tiff_supports(const OIIO::ImageSpec& spec);
+bool tiled_tiff_supports(const ImageSpec& spec);
 
 class TiledTiffWriter {
 public:
@@ -43,7 +43,7 @@ public:
 
     // Starts the next directory (a MIP level) with the spec's size, tiles,
     // type and attributes. The spec must pass tiled_tiff_supports().
-    void begin_level(const OIIO::ImageSpec& spec);
+    void begin_level(const ImageSpec& spec);
     // Rows [y0, y1) of the level as contiguous pixels of the spec's type;
     // y0 is the first row after the previous band and a multiple of the tile
     // height, and y1 too unless it is the last row.
@@ -53,12 +53,12 @@ public:
     // compress_band() needs no file and may run for any level, in any
     // order; write_tiles() writes the current level's next band.
     using Tiles = std::vector<std::vector<unsigned char>>;
-    Tiles compress_band(const OIIO::ImageSpec& spec, int y0, int y1, const void* pixels) const;
+    Tiles compress_band(const ImageSpec& spec, int y0, int y1, const void* pixels) const;
     void write_tiles(int y0, int y1, const Tiles& tiles);
     // Sets the current directory's text and matrix tags again from spec,
     // before end_level(): attributes known only once the rows are in (the
     // source's hash).
-    void update_tags(const OIIO::ImageSpec& spec);
+    void update_tags(const ImageSpec& spec);
     // Writes the level's directory. Every row must have been written.
     void end_level();
     // Ends the file. Throws Error on failure (a full disk among them).

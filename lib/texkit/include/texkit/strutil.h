@@ -1,0 +1,43 @@
+// The few string helpers every layer uses, on the standard library.
+#pragma once
+
+#include <cstdarg>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <strings.h>
+
+namespace texkit {
+
+inline bool starts_with(std::string_view s, std::string_view prefix) {
+    return s.size() >= prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+
+inline bool iequals(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && ::strncasecmp(a.data(), b.data(), a.size()) == 0;
+}
+
+inline bool istarts_with(std::string_view s, std::string_view prefix) {
+    return s.size() >= prefix.size() && ::strncasecmp(s.data(), prefix.data(), prefix.size()) == 0;
+}
+
+// printf into a std::string.
+[[gnu::format(printf, 1, 2)]] inline std::string format_string(const char* fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    char buf[256];
+    const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (n < 0)
+        return {};
+    if (size_t(n) < sizeof buf)
+        return std::string(buf, size_t(n));
+    std::string out(size_t(n) + 1, '\0');
+    va_start(ap, fmt);
+    std::vsnprintf(out.data(), out.size(), fmt, ap);
+    va_end(ap);
+    out.resize(size_t(n));
+    return out;
+}
+
+}  // namespace texkit
