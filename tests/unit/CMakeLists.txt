@@ -7,3 +7,4 @@ target_link_libraries(texkit_unit_tests PRIVATE texkit::texkit OpenImageIO::Open
 texkit_target_settings(texkit_unit_tests)
 gtest_discover_tests(texkit_unit_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "TEXKIT_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp" LABELS unit)
+target_compile_definitions(texkit_unit_tests PRIVATE TEXKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

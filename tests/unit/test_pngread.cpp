@@ -2,6 +2,7 @@
 #include "texkit/error.h"
 #include "texkit/pngread.h"
 #include "texkit/pngwrite.h"
+#include "differential.h"
 
 #include <OpenImageIO/imageio.h>
 #include "texkit/oiioconvert.h"
@@ -10,6 +11,8 @@
 #include <zlib.h>
 
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -251,4 +254,34 @@ TEST(PngRead, RowsAreReadInOrder) {
     r->read_rows(0, 2, row.data());
     EXPECT_THROW(r->read_rows(0, 2, row.data()), Error);
     r->read_rows(2, 9, row.data());
+}
+
+// The differential oracle (differential.h): every PNG variant above, and
+// every PNG of the test tree, read by texkit's own codec and by OpenImageIO.
+TEST(PngRead, TexkitsCodecReadsEveryPngAsOpenImageIODoes) {
+    const std::string dir = texkit_test::scratch("pngread_differential");
+    std::vector<std::string> files;
+    for (texkit::TypeDesc t : {texkit::TypeDesc::UINT8, texkit::TypeDesc::UINT16})
+        for (int nc = 1; nc <= 4; ++nc)
+            for (const char* cs : {"sRGB", "linear", "Gamma2.2", ""})
+                files.push_back(texkit_png(dir + "/t" + std::to_string(files.size()) + ".png", 31, 17, nc, t, cs));
+    Bytes plte;
+    for (int i = 0; i < 16; ++i)
+        plte.insert(plte.end(), {(unsigned char)(i * 16), (unsigned char)(255 - i * 9), 7});
+    Bytes idx = random_bytes(37 * 11, 2);
+    for (auto& v : idx)
+        v &= 15;
+    files.push_back(write_raw_png(dir + "/pal.png", {37, 11, 4, 3, 1, false, {{"PLTE", plte}, {"tRNS", {0, 128}}}}, idx));
+    files.push_back(write_raw_png(dir + "/grey2.png", {37, 11, 2, 0, 1, false, {}}, random_bytes(37 * 11, 3)));
+    files.push_back(write_raw_png(dir + "/i16.png", {29, 19, 16, 6, 4, true, {}}, random_bytes(29 * 19 * 8, 5)));
+    files.push_back(write_raw_png(dir + "/rgbt.png", {9, 5, 8, 2, 3, false, {{"tRNS", {0, 7, 0, 7, 0, 7}}}},
+                                  random_bytes(9 * 5 * 3, 4)));
+    for (const char* tree : {"/tests", "/samples"})
+        for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TEXKIT_SOURCE_DIR) + tree))
+            if (e.is_regular_file() && e.path().extension() == ".png")
+                files.push_back(e.path().string());
+    int images = 0;
+    for (const std::string& f : files)
+        images += texkit_test::expect_reads_as_oiio(f, "png");
+    EXPECT_GE(images, 40);
 }

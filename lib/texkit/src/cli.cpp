@@ -8,6 +8,8 @@
 #include "texkit/files.h"
 #include "texkit/progress.h"
 #include "texkit/version.h"
+#include "texkit/codecs.h"
+#include "texkit/oiioplugin.h"
 
 #include "texkit/spec.h"
 
@@ -578,6 +580,31 @@ bool asks_for_completion(const Args& args) {
     return false;
 }
 
+// --version -v: the version, then what reads and writes files: texkit's
+// own codecs and whether OpenImageIO's plugin is there (loading it).
+bool asks_for_verbose_version(const Args& args) {
+    bool version = false, verbose = false;
+    for (const std::string& a : args) {
+        if (a == "--")
+            break;
+        version = version || a == "--version";
+        verbose = verbose || a == "-v" || a == "--verbose";
+    }
+    return version && verbose;
+}
+
+int print_verbose_version(const std::string& name) {
+    std::cout << name << " (texkit) " << kVersion << "\n"
+              << "codecs: " << native_codecs() << "\n";
+    if (const OiioPlugin* p = oiio_plugin())
+        std::cout << "plugin: " << oiio_plugin_path() << " (OpenImageIO " << p->version()
+                  << "): every other format\n";
+    else
+        std::cout << "plugin: missing (" << oiio_plugin_error()
+                  << "): only the formats above can be read and written\n";
+    return 0;
+}
+
 }  // namespace
 
 
@@ -592,6 +619,8 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
     const Args args(argv + 1, argv + argc);
     if (asks_for_completion(args))
         return print_completion(app, name, args);
+    if (asks_for_verbose_version(args))
+        return print_verbose_version(name);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

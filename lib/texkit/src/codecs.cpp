@@ -33,7 +33,7 @@ public:
     PngInput(const std::string& path, bool unassociated) : path_(path) {
         reopen();
         spec_ = png_->spec();
-        if (unassociated && spec_.alpha_channel >= 0)
+        if (unassociated)  // (OpenImageIO says so whenever it is asked)
             spec_.attribute("oiio:UnassociatedAlpha", 1);
     }
     const char* format_name() const override { return "png"; }
@@ -100,6 +100,12 @@ std::string first_line(std::string s) {
 }
 
 }  // namespace
+
+std::string native_codecs() {
+    return "png (read: libspng; write: texkit's parallel encoder), "
+           "tiff (write: tiled, texkit's libtiff writer), "
+           "openexr (write: texkit's chunk writer on OpenEXRCore)";
+}
 
 std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unassociated) {
     if (has_png_magic(path))

@@ -10,6 +10,10 @@
 
 namespace texkit {
 
+// What texkit reads and writes itself, for --version -v: "png (libspng;
+// texkit's writer), ...".
+std::string native_codecs();
+
 // Opens path for reading. unassociated: keep alpha as the file stores it
 // (OpenImageIO's "oiio:UnassociatedAlpha" hint; the spec then says so).
 // Throws Error(path, "cannot read: ...") when no codec can open it.
