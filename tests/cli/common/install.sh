@@ -1,5 +1,6 @@
 # Installing: `cmake --install` (here staged with DESTDIR) puts every tool
-# and texkit-batch in bin, every man page in share/man (section 1, and texrender.5) and every
+# and texkit-batch in bin, OpenImageIO's plugin in lib/texkit (where the
+# installed tools find it), every man page in share/man (section 1, and texrender.5) and every
 # bash completion in share/bash-completion/completions; `make install
 # PREFIX=...` does the same, and the tools then run from the PATH.
 source "$TEXKIT_CLI_LIB"
@@ -14,6 +15,10 @@ installed_ok() {
     "$root/bin/$tool" --version >version.txt || fail "the installed $tool does not run"
     grep -q "^$tool (texkit) " version.txt || fail "the installed $tool --version: $(cat version.txt)"
     same_bytes "$root/share/bash-completion/completions/$tool" "$build/completion/$tool"
+    # OpenImageIO's plugin, found beside the installed tool (issue 20).
+    "$root/bin/$tool" --version -v >version.txt || fail "the installed $tool --version -v does not run"
+    grep -q "^plugin: $root/bin/../lib.*/texkit/texkit-oiio.so (OpenImageIO " version.txt ||
+      fail "the installed $tool does not find its plugin: $(cat version.txt)"
   done
   for page in "$TEXKIT_SRC"/man/*.1; do
     same_bytes "$root/share/man/man1/$(basename "$page")" "$page"
