@@ -50,6 +50,8 @@ pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 # PNG decoding through libspng where it beats libpng through OpenImageIO
 # (bench/pngdecode.cpp; pngread.h).
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+# JPEG decoding through libjpeg-turbo (jpegread.cpp; issue 20).
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -10,7 +10,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
 target_link_libraries(texkit PUBLIC
   OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 target_link_libraries(texkit PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
-  PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG)
+  PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG)
 texkit_target_settings(texkit)
 install(TARGETS texkit ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/texkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

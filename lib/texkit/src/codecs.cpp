@@ -1,6 +1,8 @@
 #include "texkit/codecs.h"
 
 #include "texkit/error.h"
+#include "texkit/hdr.h"
+#include "texkit/jpegread.h"
 #include "texkit/oiioplugin.h"
 #include "texkit/pngread.h"
 #include "texkit/strutil.h"
@@ -102,7 +104,8 @@ std::string first_line(std::string s) {
 }  // namespace
 
 std::string native_codecs() {
-    return "png (read: libspng; write: texkit's parallel encoder), "
+    return "png (read: libspng; write: texkit's parallel encoder), jpeg (read: libjpeg-turbo), "
+           "hdr (read and write: texkit's RGBE codec), "
            "tiff (write: tiled, texkit's libtiff writer), "
            "openexr (write: texkit's chunk writer on OpenEXRCore)";
 }
@@ -110,7 +113,11 @@ std::string native_codecs() {
 std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unassociated) {
     if (has_png_magic(path))
         return std::make_unique<PngInput>(path, unassociated);
-    const OiioPlugin& plugin = require_oiio_plugin(path, "not a PNG");
+    if (auto in = open_jpeg_input(path))
+        return in;
+    if (auto in = open_hdr_input(path))
+        return in;
+    const OiioPlugin& plugin = require_oiio_plugin(path, "in a format texkit does not read itself");
     ImageSpec hints;
     if (unassociated)
         hints.attribute("oiio:UnassociatedAlpha", 1);

@@ -12,6 +12,7 @@
 #include "texkit/provenance.h"
 
 #include "texkit/codecs.h"
+#include "texkit/hdr.h"
 #include "texkit/oiioplugin.h"
 #include "texkit/strutil.h"
 
@@ -1379,6 +1380,12 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
             exr->finish();
             return;
         }
+    // Radiance HDR: texkit's RGBE writer (hdr.h), OpenImageIO's bytes.
+    if (fmt == "hdr" && spec.nchannels == 3 && type == TypeFloat) {
+        const float* rgb = static_cast<const float*>(conv.band(img, 0, img.height()));
+        write_hdr(path, final_path, img.width(), img.height(), rgb);
+        return;
+    }
     auto out = create_image_output(final_path, final_path);
     const void* buf = conv.band(img, 0, img.height());
     if (!out->open(path, spec) || !out->write_image(conv.buffer_type(), buf) || !out->close())
