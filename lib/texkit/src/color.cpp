@@ -5,6 +5,10 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -286,31 +290,71 @@ inline float bits_float(uint32_t b) {
 
 }  // namespace
 
+// The table is 276,482 entries, one binade of 2048 a block, filled through
+// OCIO the first time a value of that binade is encoded: an image's values
+// span a few binades, and the whole table cost a small texture's bake more
+// than its pixels did (a third of a 256x256 mipgen run).
+struct Encoder::Table {
+    static constexpr uint32_t kBlockShift = 23 - kEncShift;  // entries a binade: 2048
+    static constexpr uint32_t kBlocks = (kEncSize + (1u << kBlockShift) - 1) >> kBlockShift;
+    const ColorConfig& config;
+    std::string to;
+    std::vector<float> values;
+    std::unique_ptr<std::atomic<bool>[]> ready;
+    std::mutex mutex;
+
+    Table(const ColorConfig& c, std::string t)
+        : config(c), to(std::move(t)), values(kEncSize), ready(new std::atomic<bool>[kBlocks]) {
+        for (uint32_t k = 0; k < kBlocks; ++k)
+            ready[k].store(false, std::memory_order_relaxed);
+    }
+    // Entries i and i + 1 (the interpolation's two ends), filled.
+    const float* pair(uint32_t i) {
+        ensure(i >> kBlockShift);
+        ensure((i + 1) >> kBlockShift);
+        return values.data() + i;
+    }
+    void ensure(uint32_t block) {
+        if (block >= kBlocks || ready[block].load(std::memory_order_acquire))
+            return;
+        std::lock_guard<std::mutex> lock(mutex);
+        if (ready[block].load(std::memory_order_relaxed))
+            return;
+        // A grey ramp of the block's floats (its start a multiple of 4
+        // pixels, as OCIO's vector paths take them), channel 0 kept.
+        const uint32_t b = block << kBlockShift, e = std::min(kEncSize, b + (1u << kBlockShift));
+        std::vector<float> rgb(size_t(e - b) * 3);
+        for (uint32_t i = b; i < e; ++i)
+            rgb[size_t(i - b) * 3] = rgb[size_t(i - b) * 3 + 1] = rgb[size_t(i - b) * 3 + 2] =
+                bits_float(i << kEncShift);
+        config.apply_rgb(config.linear(), to, rgb.data(), long(e - b));
+        for (uint32_t i = b; i < e; ++i)
+            values[i] = rgb[size_t(i - b) * 3];
+        ready[block].store(true, std::memory_order_release);
+    }
+};
+
 Encoder::Encoder(const ColorConfig& config, const std::string& to) {
     identity_ = to.empty() || config.is_data(to) || to == config.linear();
-    if (identity_)
-        return;
-    std::vector<float> rgb(size_t(kEncSize) * 3);
-    for (uint32_t i = 0; i < kEncSize; ++i)
-        rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = bits_float(i << kEncShift);
-    config.apply_rgb(config.linear(), to, rgb.data(), long(kEncSize));
-    table_.resize(kEncSize);
-    for (uint32_t i = 0; i < kEncSize; ++i)
-        table_[i] = rgb[3 * i];
+    if (!identity_)
+        table_ = std::make_shared<Table>(config, to);
 }
+
+Encoder::~Encoder() = default;
 
 float Encoder::encode(float v) const {
     if (identity_)
         return v;
     if (!(v > 0.0f))
-        return table_[0];
+        return table_->pair(0)[0];
     uint32_t b = float_bits(v);
     if (b >= kEncTop)
-        return table_[kEncTop >> kEncShift];
+        return table_->pair(kEncTop >> kEncShift)[0];
     const uint32_t i = b >> kEncShift;
     const float lo = bits_float(i << kEncShift), hi = bits_float((i + 1) << kEncShift);
     const float f = (v - lo) / (hi - lo);
-    return table_[i] + f * (table_[i + 1] - table_[i]);
+    const float* t = table_->pair(i);
+    return t[0] + f * (t[1] - t[0]);
 }
 
 template <typename T>

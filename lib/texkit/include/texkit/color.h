@@ -98,8 +98,11 @@ private:
 class Encoder {
 public:
     // to: the file's colour space; "" or a data space: no conversion.
+    // The config must outlive the Encoder (its table is filled as values
+    // come, through the config).
     Encoder(const ColorConfig& config, const std::string& to);
-    float encode(float linear) const;  // one colour value
+    ~Encoder();
+    float encode(float linear) const;  // one colour value (thread-safe)
     // Converts n pixels of nc channels (alpha at index a, or -1) to codes
     // 0..maxcode (255 or 65535) of type T.
     template <typename T>
@@ -108,7 +111,8 @@ public:
     bool identity() const { return identity_; }
 
 private:
-    std::vector<float> table_;
+    struct Table;
+    std::shared_ptr<Table> table_;
     bool identity_ = true;
 };
 
