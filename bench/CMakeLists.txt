@@ -26,3 +26,8 @@ texkit_bench(exrwrite exrwrite_options.cpp texkit::texkit OpenImageIO::OpenImage
 # Many textures in one process against one process a texture (batch mode;
 # bench/cluster_scaling.sh, docs/scaling.md).
 texkit_bench(batch batch.cpp texkit::texkit OpenImageIO::OpenImageIO)
+# The PNG decoder's serial inflate: zlib against Intel ISA-L (issue 20).
+pkg_check_modules(ISAL_BENCH IMPORTED_TARGET libisal)
+if(ISAL_BENCH_FOUND)
+  texkit_bench(inflate inflate.cpp PkgConfig::ISAL_BENCH PkgConfig::ZLIB)
+endif()
