@@ -2,6 +2,7 @@
 
 #include "texkit/deflate.h"
 #include "texkit/error.h"
+#include "texkit/exrheader.h"
 #include "texkit/oiioplugin.h"
 #include "texkit/parallel.h"
 
@@ -203,7 +204,7 @@ std::vector<unsigned char> oiio_exr_header(const std::vector<ImageSpec>& parts,
 
 struct ExrChunkWriter::Impl {
     std::string path, final_path;
-    size_t header_bytes = 0;  // OpenImageIO's header: where patch_header() looks
+    size_t header_bytes = 0;  // the header's size: where patch_header() looks
     Context ctx;
     std::vector<PartLayout> parts;
     int threads = 0;
@@ -350,12 +351,24 @@ ExrChunkWriter::~ExrChunkWriter() {
 
 namespace {
 
-// The parts' header as OpenImageIO writes it, read back by the C core, and
-// their layouts; false when the fast path does not cover them.
+// The parts' header as OpenImageIO writes it: made here (exrheader.h), or,
+// for the specs that native_exr_header() leaves to it, by OpenImageIO's
+// plugin (a file of several parts then goes to scratch_path, unless
+// scratch_path is empty).
+std::vector<unsigned char> exr_header(const std::vector<ImageSpec>& specs,
+                                      const std::string& scratch_path) {
+    std::vector<unsigned char> header = native_exr_header(specs);
+    if (header.empty() && (specs.size() == 1 || !scratch_path.empty()))
+        header = oiio_exr_header(specs, scratch_path);
+    return header;
+}
+
+// The parts' header, read back by the C core, and their layouts; false
+// when the fast path does not cover them.
 bool describe_parts(const std::vector<ImageSpec>& specs, const std::string& scratch_path,
                     std::vector<unsigned char>& header, MemoryStream& stream, Context& src,
                     std::vector<PartLayout>& parts) {
-    header = oiio_exr_header(specs, scratch_path);
+    header = exr_header(specs, scratch_path);
     src = header.empty() ? nullptr : read_header(header, stream);
     int count = 0;
     if (!src || exr_get_count(src.get(), &count) || count != int(specs.size()))
@@ -371,13 +384,13 @@ bool describe_parts(const std::vector<ImageSpec>& specs, const std::string& scra
 }  // namespace
 
 bool ExrChunkWriter::covers(const std::vector<ImageSpec>& specs) {
-    if (specs.size() != 1)  // several parts would be written to a scratch file
-        return false;
+    // Several parts that only the plugin makes a header for would need a
+    // scratch file: not covered.
     std::vector<unsigned char> header;
     MemoryStream stream;
     Context src;
     std::vector<PartLayout> parts;
-    return describe_parts(specs, "covers.exr", header, stream, src, parts);
+    return describe_parts(specs, specs.size() == 1 ? "covers.exr" : "", header, stream, src, parts);
 }
 
 std::unique_ptr<ExrChunkWriter> ExrChunkWriter::create(const std::string& path,

@@ -1,12 +1,14 @@
 // Writing OpenEXR files with their chunks compressed in parallel (issue 10).
 //
 // OpenImageIO 2.4 compresses an OpenEXR file one chunk after another, in
-// bands of the caller's size. ExrChunkWriter keeps OpenImageIO for what it
-// does well, the header: OpenImageIO writes the header of the same specs
-// into memory (so every attribute is exactly what it writes today: envmap,
-// wrapmodes, worldtocamera, texkit:*, the tile description, the part names),
-// OpenEXR's C core (openexr.h) reads it back and starts the file with a copy
-// of it. The pixels are packed, predicted and deflated (libdeflate, zlib
+// bands of the caller's size. ExrChunkWriter starts the file with the
+// header OpenImageIO writes for the same specs (so every attribute is
+// exactly what it writes: envmap, wrapmodes, worldtocamera, texkit:*, the
+// tile description, the part names): native_exr_header() (exrheader.h)
+// makes those bytes with OpenEXR's C++ library and OpenImageIO's rules, and
+// only a spec it leaves alone asks OpenImageIO's plugin for them.
+// OpenEXR's C core (openexr.h) reads the header back and starts the file
+// with a copy of it. The pixels are packed, predicted and deflated (libdeflate, zlib
 // format, as OpenEXR's ZIP) on the tool's threads, and the chunks are
 // written in the file's own order (level by level, tile rows top to bottom,
 // tiles left to right), so the bytes do not depend on the thread count.
@@ -78,8 +80,10 @@ private:
 };
 
 // The header OpenImageIO writes for these parts, as bytes (the start of the
-// file it would write). A file of several parts is made at scratch_path (and
-// left there), one part in memory. Empty when OpenImageIO fails.
+// file it would write), from OpenImageIO's plugin (loaded for it). A file of
+// several parts is made at scratch_path (and left there), one part in
+// memory. Empty when OpenImageIO fails. native_exr_header() makes the same
+// bytes without the plugin; this is the fallback for what it leaves.
 std::vector<unsigned char> oiio_exr_header(const std::vector<ImageSpec>& parts,
                                            const std::string& scratch_path);
 
