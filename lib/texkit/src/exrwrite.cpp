@@ -351,10 +351,9 @@ ExrChunkWriter::~ExrChunkWriter() {
 
 namespace {
 
-// The parts' header as OpenImageIO writes it: made here (exrheader.h), or,
-// for the specs that native_exr_header() leaves to it, by OpenImageIO's
-// plugin (a file of several parts then goes to scratch_path, unless
-// scratch_path is empty).
+// The parts' header as OpenImageIO writes it (exrheader.h), or the
+// plugin's for the specs native_exr_header() leaves (several parts then
+// go to scratch_path; none when it is empty).
 std::vector<unsigned char> exr_header(const std::vector<ImageSpec>& specs,
                                       const std::string& scratch_path) {
     std::vector<unsigned char> header = native_exr_header(specs);

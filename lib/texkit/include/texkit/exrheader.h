@@ -11,9 +11,9 @@
 //     and, in a one-part file, a repeated name made "channelN";
 //   - "compression": none, rle, zip (and deflate), zips, piz, pxr24, b44,
 //     b44a, dwaa, dwab, anything else zip; "name:quality" and
-//     CompressionQuality (a dwa quality is kept as dwaCompressionLevel);
-//     dwa on one-channel tiles smaller than 16 or not powers of two
-//     becomes zip;
+//     CompressionQuality (dwa records its level, 45 unless given, as
+//     dwaCompressionLevel); dwa of one channel in scanlines, in tiles
+//     smaller than 16 or not powers of two, becomes zip;
 //   - openexr:lineOrder (increasingY by default; randomY for tiles only);
 //   - tiles with openexr:levelmode (MIP levels for a "Plain Texture",
 //     "CubeFace Environment" or "LatLong Environment", one level for

@@ -32,7 +32,8 @@ struct OiioPlugin {
     // and error set when OpenImageIO has none.
     std::unique_ptr<ImageOutput> (*create_output)(const std::string& name, std::string& error);
     // The bytes OpenImageIO's OpenEXR writer puts before the first chunk
-    // for these parts (exrwrite.cpp); empty on failure.
+    // for these parts; empty on failure. exrwrite.cpp asks for them only
+    // for the specs native_exr_header() (exrheader.h) leaves alone.
     std::vector<unsigned char> (*exr_header)(const std::vector<ImageSpec>& parts,
                                              const std::string& scratch_path);
 };
