@@ -507,9 +507,8 @@ TEST(ExrHeader, GeneratedSet) {
         std::vector<ImageSpec> parts;
         for (int p = 0; p < nparts; ++p)
             parts.push_back(generated_spec(rng, w, h));
-        const ::testing::AssertionResult r = same_header(parts, false);
-        EXPECT_TRUE(r) << "spec " << i;
+        EXPECT_TRUE(same_header(parts, false)) << "spec " << i;
         made += !native_exr_header(parts).empty();
     }
-    EXPECT_GT(made, 380);  // the rest: several parts OpenEXR refuses (a mixed line order)
+    EXPECT_EQ(made, 400);  // every one natively, none left to the plugin
 }
