@@ -1,7 +1,9 @@
-// OBJ meshes and their MTL materials (issue 11), read through tinyobjloader
-// the way a modelling tool or viewer reads them: leniently where a reader
-// can make sense of the file, with one warning line a problem, and an error
-// only where the file is broken.
+// OBJ meshes and their MTL materials (issue 11), read the way a modelling
+// tool or viewer reads them: leniently where a reader can make sense of the
+// file, with one warning line a problem, and an error only where the file
+// is broken. The OBJ is parsed by texkit's parallel parser (objparse.h),
+// which reads it as tinyobjloader reads it; the files it cannot vouch for,
+// and the MTL files, are read by tinyobjloader itself (objtiny.cpp).
 //
 //   - A face whose `usemtl` names a material no MTL defines, or whose
 //     `mtllib` is missing or unreadable, has the default material (the
@@ -85,6 +87,14 @@ struct ObjOptions {
     Progress* progress = nullptr;
     // Faces and lines (max_face_vertices, max_line_bytes).
     Limits limits;
+    // The parse's and the triangles' threads (0: every core), and the bytes
+    // of the file a task parses; the mesh is the same whatever they are.
+    int threads = 0;
+    int64_t chunk_bytes = int64_t(4) << 20;
+    // Reads the file with the reference reader (tinyobjloader through
+    // ObjLineCheck, one thread), as every file was read before issue 20:
+    // what the parallel parser is tested against.
+    bool reference = false;
 };
 
 struct ObjMesh {
@@ -93,6 +103,9 @@ struct ObjMesh {
     std::vector<SceneObject> objects;
     std::vector<std::string> mtl_files;  // the material libraries read
     std::vector<std::string> warnings;   // one line each, "FILE: what"
+    // "" when the parallel parser read the file; otherwise why the
+    // reference reader did ("a 'vw' line", ...).
+    std::string reference_read;
 };
 
 // Reads the OBJ at path. base gives each object its transform, name and the
