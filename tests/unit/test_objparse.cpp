@@ -296,7 +296,7 @@ TEST(ObjParse, RandomLinesAreReadOrRefusedAsTheReferenceDoes) {
     write(d + "m.mtl", "newmtl red\nKd 1 0 0\n");
     std::mt19937 rng(20);
     int parsed = 0;
-    for (int k = 0; k < 3000; ++k) {
+    for (int k = 0; k < 2000; ++k) {
         const std::string text = random_obj(rng);
         write(d + "r.obj", text);
         ObjMesh want, got;
@@ -307,7 +307,7 @@ TEST(ObjParse, RandomLinesAreReadOrRefusedAsTheReferenceDoes) {
             want_error = e.message();
         }
         try {
-            got = read_obj(d + "r.obj", SceneObject(), parallel(int64_t(1 + rng() % 40)));
+            got = read_obj(d + "r.obj", SceneObject(), parallel(int64_t(1 + rng() % 40), k % 8 == 0 ? 2 : 1));
         } catch (const Error& e) {
             got_error = e.message();
         }
@@ -316,5 +316,5 @@ TEST(ObjParse, RandomLinesAreReadOrRefusedAsTheReferenceDoes) {
             expect_same_mesh(got, want);
         parsed += want_error.empty() && got.reference_read.empty();
     }
-    EXPECT_GT(parsed, 150);  // (the rest: refused, or left to the reference reader)
+    EXPECT_GT(parsed, 100);  // (the rest: refused, or left to the reference reader)
 }

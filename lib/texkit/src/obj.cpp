@@ -6,7 +6,6 @@
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/objdata.h"
-#include "texkit/parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -394,10 +393,10 @@ void fill_triangles(const std::string& path, const ObjData& d, const Triangles& 
     const size_t n = t.material.size(), groups = g.material.size(), block = 65536;
     const size_t blocks = (n + block - 1) / block;
     std::vector<size_t> at(blocks * groups, 0);  // then: each block's first slot in each group
-    texkit::parallel_for(0, int64_t(blocks), [&](int64_t b) {
+    obj_tasks(int64_t(blocks), opts.threads, [&](int64_t b) {
         for (size_t i = size_t(b) * block; i < std::min(n, size_t(b + 1) * block); ++i)
             ++at[size_t(b) * groups + g.of[i]];
-    }, parallel_options(opts.threads));
+    });
     for (size_t k = 0; k < groups; ++k) {
         SceneObject& o = objects[k];
         size_t slot = o.positions.size() / 3;
@@ -413,7 +412,7 @@ void fill_triangles(const std::string& path, const ObjData& d, const Triangles& 
     std::atomic<size_t> done{0};
     std::mutex report;
     size_t reported = 0;
-    texkit::parallel_for(0, int64_t(blocks), [&](int64_t b) {
+    obj_tasks(int64_t(blocks), opts.threads, [&](int64_t b) {
         size_t* slot = &at[size_t(b) * groups];
         for (size_t i = size_t(b) * block; i < std::min(n, size_t(b + 1) * block); ++i) {
             const uint32_t k = g.of[i];
@@ -423,7 +422,7 @@ void fill_triangles(const std::string& path, const ObjData& d, const Triangles& 
         std::lock_guard<std::mutex> lock(report);
         reported = std::max(reported, now);
         steps(reported);
-    }, parallel_options(opts.threads));
+    });
     steps(n);
 }
 

@@ -87,8 +87,8 @@ std::vector<ObjChunk> parse_chunks(int fd, uint64_t size, const ObjParseOptions&
     std::atomic<uint64_t> read{0};
     std::mutex report;
     uint64_t reported = 0;  // (the largest count, under the mutex: the calls may come out of order)
-    texkit::parallel_for(
-        0, int64_t(chunks.size()),
+    obj_tasks(
+        int64_t(chunks.size()), opts.threads,
         [&](int64_t k) {
             if (stop.load())
                 return;
@@ -107,8 +107,7 @@ std::vector<ObjChunk> parse_chunks(int fd, uint64_t size, const ObjParseOptions&
                 reported = std::max(reported, done);
                 opts.on_read(reported);
             }
-        },
-        parallel_options(opts.threads));
+        });
     return chunks;
 }
 
@@ -161,8 +160,8 @@ void join(std::vector<ObjChunk>& chunks, const Offsets& o, bool colors, int thre
     out.colors.resize(colors ? out.vertices.size() : 0);
     out.face_sizes.resize(size_t(total[3]));
     out.corners.resize(size_t(total[4]));
-    texkit::parallel_for(
-        0, int64_t(chunks.size()),
+    obj_tasks(
+        int64_t(chunks.size()), threads,
         [&](int64_t i) {
             ObjChunk& c = chunks[size_t(i)];
             const auto& at = o.at[size_t(i)];
@@ -178,8 +177,7 @@ void join(std::vector<ObjChunk>& chunks, const Offsets& o, bool colors, int thre
                 put(c.geo.colors, out.colors, size_t(3 * at[0]));
             put(c.geo.face_sizes, out.face_sizes, size_t(at[3]));
             put(c.geo.corners, out.corners, size_t(at[4]));
-        },
-        parallel_options(threads));
+        });
     for (size_t k = 0; k < chunks.size(); ++k) {
         for (ObjMaterialLine& m : chunks[k].geo.material_lines) {
             m.faces_before += uint64_t(o.at[k][3]);
@@ -191,6 +189,15 @@ void join(std::vector<ObjChunk>& chunks, const Offsets& o, bool colors, int thre
 }
 
 }  // namespace
+
+void obj_tasks(int64_t n, int threads, const std::function<void(int64_t)>& task) {
+    if (n <= 1 || threads == 1) {
+        for (int64_t i = 0; i < n; ++i)
+            task(i);
+        return;
+    }
+    texkit::parallel_for(0, n, task, parallel_options(threads));
+}
 
 std::string parse_obj_lines(const std::string& path, const ObjParseOptions& opts, ObjGeometry& out) {
     File f;

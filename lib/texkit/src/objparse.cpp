@@ -67,12 +67,17 @@ bool exponent_digits(const char*& c, const char* e, int& exponent, bool& unsure_
 
 }  // namespace
 
+namespace {
+
 // tinyobjloader 2.0.0rc10's tryParseDouble, step for step: the same
 // operations in the same order give the same double, and so the same float
 // (std::from_chars would round some numbers to the other neighbour). [s, e)
 // is one word; tinyobjloader reads the byte at e (a blank or the line's
-// end) where this reads nothing.
-bool tinyobj_number(const char* s, const char* e, double& value, bool& unsure_) {
+// end) where this reads nothing. plain: the whole word was digits, with a
+// sign and a point at most (ObjLineCheck's std::from_chars reads it as the
+// same finite number, 0 only where it is 0).
+bool tinyobj_read(const char* s, const char* e, double& value, bool& unsure_, bool& plain) {
+    plain = false;
     if (s >= e)
         return false;
     const char* c = s;
@@ -86,23 +91,32 @@ bool tinyobj_number(const char* s, const char* e, double& value, bool& unsure_) 
     } else if (!digit(*c)) {
         return false;
     }
+    const char* digits = c;
     double mantissa = 0.0;
     if (!leading_dot) {
-        int read = 0;
-        for (; c != e && digit(*c); ++c, ++read) {
+        for (; c != e && digit(*c); ++c) {
             mantissa *= 10;
             mantissa += static_cast<int>(*c - '0');
         }
-        if (read == 0)
+        if (c == digits)
             return false;
     }
     int exponent = 0;
-    if (c != e && *c == '.')
+    const bool point = c != e && *c == '.';
+    if (point)
         mantissa = fraction_digits(++c, e, mantissa);
+    plain = c == e && c - digits > (point ? 1 : 0) && e - s <= 40;
     if (c != e && (*c == 'e' || *c == 'E') && !exponent_digits(++c, e, exponent, unsure_))
         return false;
     value = (sign == '+' ? 1 : -1) * (exponent ? std::ldexp(mantissa * std::pow(5.0, exponent), exponent) : mantissa);
     return true;
+}
+
+}  // namespace
+
+bool tinyobj_number(const char* s, const char* e, double& value, bool& unsure_) {
+    bool plain = false;
+    return tinyobj_read(s, e, value, unsure_, plain);
 }
 
 namespace {
@@ -159,16 +173,17 @@ void vertex_line(const char* p, const char* q, int kind, ObjChunk& c) {
     bool zero_length = true;
     for (p = skip_blanks(p, q); p < q; p = skip_blanks(p, q), ++n) {
         const char* e = word_end(p, q);
-        bool zero = false;
-        if (!plain_number(p, e, zero) && !checked_number(p, e, zero))
+        bool zero = false, plain = false, unsure_number = false;
+        if (n < used) {
+            parsed[n] = tinyobj_read(p, e, value[n], unsure_number, plain);
+            if (unsure_number)
+                return unsure(c, "an exponent over 9999");
+            zero = plain && value[n] == 0;
+        }
+        if (!plain && !plain_number(p, e, zero) && !checked_number(p, e, zero))
             return unsure(c, "a number that is not finite");
         if (n < 3)
             zero_length = zero_length && zero;
-        bool unsure_number = false;
-        if (n < used)
-            parsed[n] = tinyobj_number(p, e, value[n], unsure_number);
-        if (unsure_number)
-            return unsure(c, "an exponent over 9999");
         p = e;
     }
     if (kind == 2 && n >= 3 && zero_length)
@@ -287,12 +302,10 @@ std::string trimmed(const char* p, const char* q) {
     return std::string(p, q);
 }
 
-// One line [p, q), without its line end and not empty.
+// One line [p, q), without its line end and not empty (nor NUL bytes).
 void parse_line(const char* p, const char* q, const Limits& limits, ObjChunk& c) {
     if (q - p > limits.max_line_bytes)
         return unsure(c, "a line over the limit");
-    if (std::memchr(p, 0, size_t(q - p)))
-        return unsure(c, "a NUL byte");
     p = skip_blanks(p, q);
     if (p == q || *p == '#')
         return;
@@ -320,15 +333,24 @@ void parse_line(const char* p, const char* q, const Limits& limits, ObjChunk& c)
     }
 }
 
+// The first c of [p, q), or q.
+const char* find(const char* p, const char* q, char c) {
+    const void* f = std::memchr(p, c, size_t(q - p));
+    return f ? static_cast<const char*>(f) : q;
+}
+
 }  // namespace
 
 void parse_obj_range(const char* p, const char* q, const Limits& limits, ObjChunk& chunk) {
+    if (std::memchr(p, 0, size_t(q - p)))  // (a NUL byte is always in a line: a refusal)
+        return unsure(chunk, "a NUL byte");
+    const char* newline = find(p, q, '\n');  // the first at or after p (kept: a file of '\r' ends has none)
     while (p < q && !chunk.unsure) {
         while (p < q && line_end(*p))
             ++p;
-        const char* e = p;
-        while (e < q && !line_end(*e))
-            ++e;
+        if (newline < p)
+            newline = find(p, q, '\n');
+        const char* e = find(p, newline, '\r');
         if (e > p)
             parse_line(p, e, limits, chunk);
         p = e;

@@ -84,6 +84,10 @@ struct ObjChunk {
 // Parses the lines of [p, q) (whole lines, no line ends) into chunk.
 void parse_obj_range(const char* p, const char* q, const Limits& limits, ObjChunk& chunk);
 
+// task(i) for i in [0, n): on the threads, or on the calling thread alone
+// when there is one task or one thread (a small file wakes no pool).
+void obj_tasks(int64_t n, int threads, const std::function<void(int64_t)>& task);
+
 // tinyobjloader's reading of a number, [s, e) one word: false where it
 // takes the default instead; unsure where this copy might read otherwise
 // (an exponent over 9999).
