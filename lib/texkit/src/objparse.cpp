@@ -65,10 +65,6 @@ bool exponent_digits(const char*& c, const char* e, int& exponent, bool& unsure_
     return read > 0;
 }
 
-}  // namespace
-
-namespace {
-
 // tinyobjloader 2.0.0rc10's tryParseDouble, step for step: the same
 // operations in the same order give the same double, and so the same float
 // (std::from_chars would round some numbers to the other neighbour). [s, e)
