@@ -267,6 +267,7 @@ void add_obj(const SceneObject& o, const std::string& file, const SceneReadOptio
     oo.keep_diffuse = o.obj_keep_diffuse;
     oo.progress = opts.progress;
     oo.limits = opts.limits;
+    oo.threads = opts.threads;
     ObjMesh mesh;
     try {
         mesh = read_obj(o.obj_file, o, oo);

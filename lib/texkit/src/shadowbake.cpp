@@ -457,7 +457,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r) {
     auto t0 = std::chrono::steady_clock::now();
-    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits}), 0, {}, {}, {}, {}, {}, TypeFloat};
+    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits, o.common.threads}), 0, {}, {}, {}, {}, {}, TypeFloat};
     r.read_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     job.light = find_scene_light(job.scene, o.light);

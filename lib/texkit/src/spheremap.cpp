@@ -156,6 +156,7 @@ void find_inputs(const SpheremapOptions& o, SpheremapPlan& plan) {
         // mirror, whose map this run makes).
         SceneReadOptions read;
         read.limits = o.common.limits;
+        read.threads = o.common.threads;
         plan.scene = std::make_unique<Scene>(load_scene_for_render(o.scene, Aov::Beauty, o.exclude, read));
         if (o.view.empty()) {
             // The scene's own camera frame: the map is for that viewer.

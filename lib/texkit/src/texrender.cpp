@@ -63,6 +63,7 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     SceneReadOptions read;
     read.progress = &progress;  // (big OBJ files)
     read.limits = o.common.limits;
+    read.threads = o.common.threads;
     job.scene = load_scene_for_render(o.scene, job.aov, o.exclude, read);
     return job;
 }

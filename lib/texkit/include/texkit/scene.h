@@ -142,6 +142,8 @@ struct SceneReadOptions {
     // Scene size and depth, OBJ faces and lines (the image limits are the
     // asset readers').
     Limits limits;
+    // The OBJ reader's threads (--threads; 0: every core).
+    int threads = 0;
 };
 
 // Reads and checks a scene file. Throws Error(path, "JSONPATH: what").
