@@ -6,6 +6,7 @@
 #include "texkit/oiioplugin.h"
 #include "texkit/pngread.h"
 #include "texkit/strutil.h"
+#include "texkit/tiffread.h"
 
 #include <Imath/half.h>
 
@@ -106,18 +107,21 @@ std::string first_line(std::string s) {
 std::string native_codecs() {
     return "png (read: libspng; write: texkit's parallel encoder), jpeg (read: libjpeg-turbo), "
            "hdr (read and write: texkit's RGBE codec), "
-           "tiff (write: tiled, texkit's libtiff writer), "
+           "tiff (read: texkit's libtiff reader, the plugin for the variants it declines; "
+           "write: tiled, texkit's libtiff writer), "
            "openexr (write: texkit's chunk writer on OpenEXRCore)";
 }
 
 std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unassociated) {
     if (has_png_magic(path))
         return std::make_unique<PngInput>(path, unassociated);
+    if (auto in = open_tiff_input(path, unassociated))  // null: not a TIFF, or a variant it declines
+        return in;
     if (auto in = open_jpeg_input(path))
         return in;
     if (auto in = open_hdr_input(path))
         return in;
-    const OiioPlugin& plugin = require_oiio_plugin(path, "in a format texkit does not read itself");
+    const OiioPlugin& plugin = require_oiio_plugin(path, "in a format (or a variant) texkit does not read itself");
     ImageSpec hints;
     if (unassociated)
         hints.attribute("oiio:UnassociatedAlpha", 1);
@@ -179,6 +183,7 @@ bool convert_values(TypeDesc from, const void* src, TypeDesc to, void* dst, size
     switch (from.basetype) {
     case TypeDesc::UINT8: to_float(static_cast<const uint8_t*>(src), d, n, 1.0f / 255.0f); return true;
     case TypeDesc::UINT16: to_float(static_cast<const uint16_t*>(src), d, n, 1.0f / 65535.0f); return true;
+    case TypeDesc::UINT32: to_float(static_cast<const uint32_t*>(src), d, n, 1.0f / 4294967295.0f); return true;
     case TypeDesc::HALF: to_float(static_cast<const Imath::half*>(src), d, n, 1.0f); return true;
     default: return false;
     }

@@ -1,5 +1,5 @@
 // Which codec opens a file: texkit's own for the formats it reads itself
-// (PNG today; codec.h), OpenImageIO's plugin for the rest (oiioplugin.h).
+// (PNG and TIFF; codec.h), OpenImageIO's plugin for the rest (oiioplugin.h).
 #pragma once
 
 #include "texkit/codec.h"
