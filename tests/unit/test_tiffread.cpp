@@ -16,48 +16,12 @@
 #include <fstream>
 
 using namespace texkit;
+using tiffread_oracle::Expect;
 using tiffread_oracle::RawTiff;
+using tiffread_oracle::check_file;
+using tiffread_oracle::raw_file;
 
 namespace {
-
-enum class Expect { Native, Declined, Either };
-
-// One file, without and with the unassociated-alpha hint.
-void check_file(const std::string& path, Expect expect) {
-    for (bool hint : {false, true}) {
-        const std::string what = path + (hint ? " (unassociated)" : "");
-        try {
-            check_tiff_structure(path);
-        } catch (const Error& e) {
-            EXPECT_NE(expect, Expect::Native) << what << ": " << e.what();
-            continue;  // refused before any codec opens it, whichever
-        }
-        std::unique_ptr<ImageInput> ours = open_tiff_input(path, hint);
-        OIIO::ImageSpec config;
-        if (hint)
-            config.attribute("oiio:UnassociatedAlpha", 1);
-        auto theirs = OIIO::ImageInput::open(path, &config);
-        if (expect != Expect::Either) {
-            EXPECT_EQ(bool(ours), expect == Expect::Native) << what;
-        }
-        if (!ours) {
-            if (!theirs)
-                continue;  // both refuse
-            std::unique_ptr<ImageInput> plugin = open_image_input(path, hint);
-            tiffread_oracle::compare_inputs(*plugin, *theirs, what + " through the plugin", false);
-            continue;
-        }
-        ASSERT_TRUE(theirs) << what << ": texkit opens what OpenImageIO refuses";
-        EXPECT_STREQ(ours->format_name(), "tiff");
-        tiffread_oracle::compare_inputs(*ours, *theirs, what);
-    }
-}
-
-std::string raw_file(const std::string& dir, const std::string& name, const RawTiff& r, unsigned seed = 1) {
-    const std::string path = dir + "/" + name + ".tif";
-    EXPECT_TRUE(tiffread_oracle::write_raw(path, r, seed)) << path;
-    return path;
-}
 
 struct Sample {
     const char* name;

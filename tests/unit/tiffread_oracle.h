@@ -8,6 +8,10 @@
 #pragma once
 
 #include "texkit/codec.h"
+#include "texkit/codecs.h"
+#include "texkit/error.h"
+#include "texkit/imageio.h"
+#include "texkit/tiffread.h"
 #include "texkit/oiioconvert.h"
 
 #include <OpenImageIO/imageio.h>
@@ -254,6 +258,46 @@ inline bool write_raw(const std::string& path, const RawTiff& r, unsigned seed =
     }
     TIFFClose(tif);
     return ok;
+}
+
+enum class Expect { Native, Declined, Either };
+
+// One file, without and with the unassociated-alpha hint: texkit's reader
+// (Native), the plugin (Declined) or either against OpenImageIO.
+inline void check_file(const std::string& path, Expect expect) {
+    for (bool hint : {false, true}) {
+        const std::string what = path + (hint ? " (unassociated)" : "");
+        try {
+            texkit::check_tiff_structure(path);
+        } catch (const texkit::Error& e) {
+            EXPECT_NE(expect, Expect::Native) << what << ": " << e.what();
+            continue;  // refused before any codec opens it, whichever
+        }
+        std::unique_ptr<texkit::ImageInput> ours = texkit::open_tiff_input(path, hint);
+        OIIO::ImageSpec config;
+        if (hint)
+            config.attribute("oiio:UnassociatedAlpha", 1);
+        auto theirs = OIIO::ImageInput::open(path, &config);
+        if (expect != Expect::Either) {
+            EXPECT_EQ(bool(ours), expect == Expect::Native) << what;
+        }
+        if (!ours) {
+            if (!theirs)
+                continue;  // both refuse
+            std::unique_ptr<texkit::ImageInput> plugin = texkit::open_image_input(path, hint);
+            compare_inputs(*plugin, *theirs, what + " through the plugin", false);
+            continue;
+        }
+        ASSERT_TRUE(theirs) << what << ": texkit opens what OpenImageIO refuses";
+        EXPECT_STREQ(ours->format_name(), "tiff");
+        compare_inputs(*ours, *theirs, what);
+    }
+}
+
+inline std::string raw_file(const std::string& dir, const std::string& name, const RawTiff& r, unsigned seed = 1) {
+    const std::string path = dir + "/" + name + ".tif";
+    EXPECT_TRUE(write_raw(path, r, seed)) << path;
+    return path;
 }
 
 }  // namespace tiffread_oracle
