@@ -31,3 +31,5 @@ pkg_check_modules(ISAL_BENCH IMPORTED_TARGET libisal)
 if(ISAL_BENCH_FOUND)
   texkit_bench(inflate inflate.cpp PkgConfig::ISAL_BENCH PkgConfig::ZLIB)
 endif()
+# TIFF decoding: texkit's reader (tiffread.h) against OpenImageIO's.
+texkit_bench(tiffdecode tiffdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
