@@ -155,18 +155,29 @@ TEST(TiffRead, AlphaAndExtraSamples) {
         }
 }
 
-// The tags OpenImageIO turns into attributes, the EXIF colour space, the
-// maketx hints in ImageDescription and OpenImageIO's sanity check of them.
+namespace {
+
+struct TagCase {
+    const char* name;
+    std::function<void(TIFF*, int)> tags;
+    bool tiled;
+};
+
+void check_tag_cases(const std::string& dir, const std::vector<TagCase>& cases) {
+    for (const TagCase& c : cases) {
+        RawTiff r;
+        r.tags = c.tags;
+        r.tile_w = r.tile_h = c.tiled ? 16 : 0;
+        check_file(raw_file(dir, c.name, r), Expect::Native);
+    }
+}
+
+}  // namespace
+
+// The tags OpenImageIO turns into attributes, ImageDescription among them.
 TEST(TiffRead, TagsAndAttributes) {
-    const std::string dir = texkit_test::scratch("tiffread_tags");
-    const float m[16] = {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1};
     const unsigned char icc[8] = {1, 2, 3, 4, 5, 6, 7, 8};
-    struct Case {
-        const char* name;
-        std::function<void(TIFF*, int)> tags;
-        bool tiled;
-    };
-    const Case cases[] = {
+    check_tag_cases(texkit_test::scratch("tiffread_tags"), {
         {"orientation6", [](TIFF* t, int) { TIFFSetField(t, TIFFTAG_ORIENTATION, uint16_t(6)); }, false},
         {"resolution_in",
          [](TIFF* t, int) {
@@ -196,6 +207,23 @@ TEST(TiffRead, TagsAndAttributes) {
              TIFFSetField(t, TIFFTAG_SUBFILETYPE, uint32_t(FILETYPE_PAGE));
          },
          false},
+        {"icc", [&](TIFF* t, int) { TIFFSetField(t, TIFFTAG_ICCPROFILE, uint32_t(8), icc); }, false},
+        {"hints_only", [](TIFF* t, int) { TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, " oiio:SHA-1=x \n"); }, false},
+        {"description_empty", [](TIFF* t, int) { TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, ""); }, false},
+        {"description_texkit",
+         [](TIFF* t, int) {
+             TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, "texkit:tool=mipgen\ntexkit:hash=0123\n");
+         },
+         false},
+    });
+}
+
+// The Pixar texture tags, maketx's hints in ImageDescription with
+// OpenImageIO's sanity check of them, the EXIF colour space.
+TEST(TiffRead, TextureTagsHintsAndExif) {
+    const std::string dir = texkit_test::scratch("tiffread_texture_tags");
+    const float m[16] = {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1};
+    check_tag_cases(dir, {
         {"pixar",
          [&](TIFF* t, int) {
              TIFFSetField(t, TIFFTAG_PIXAR_TEXTUREFORMAT, "Plain Texture");
@@ -207,7 +235,6 @@ TEST(TiffRead, TagsAndAttributes) {
              TIFFSetField(t, TIFFTAG_PIXAR_IMAGEFULLLENGTH, uint32_t(32));
          },
          true},
-        {"icc", [&](TIFF* t, int) { TIFFSetField(t, TIFFTAG_ICCPROFILE, uint32_t(8), icc); }, false},
         {"hints_kept",
          [](TIFF* t, int) {
              TIFFSetField(t, TIFFTAG_SOFTWARE, "OpenImageIO 2.4.7 : maketx");
@@ -221,20 +248,7 @@ TEST(TiffRead, TagsAndAttributes) {
              TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, "oiio:ConstantColor=1 SHA-1=DEF  ");
          },
          true},
-        {"hints_only", [](TIFF* t, int) { TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, " oiio:SHA-1=x \n"); }, false},
-        {"description_empty", [](TIFF* t, int) { TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, ""); }, false},
-        {"description_texkit",
-         [](TIFF* t, int) {
-             TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, "texkit:tool=mipgen\ntexkit:hash=0123\n");
-         },
-         false},
-    };
-    for (const Case& c : cases) {
-        RawTiff r;
-        r.tags = c.tags;
-        r.tile_w = r.tile_h = c.tiled ? 16 : 0;
-        check_file(raw_file(dir, c.name, r), Expect::Native);
-    }
+    });
     for (int cs : {1, 0xffff}) {
         RawTiff r;
         r.exif_colorspace = cs;

@@ -200,6 +200,10 @@ std::string why_not_pixels(TIFF* tif) {
     TIFFGetFieldDefaulted(tif, TIFFTAG_COMPRESSION, &compression);
     if (width == 0 || height == 0 || spp == 0)
         return "no pixels";
+    uint32_t tw = 1, th = 1;
+    if (TIFFIsTiled(tif) && (!TIFFGetField(tif, TIFFTAG_TILEWIDTH, &tw) ||
+                             !TIFFGetField(tif, TIFFTAG_TILELENGTH, &th) || tw == 0 || th == 0))
+        return "tiles of no size";
     if (depth != 1 || tile_depth != 1)
         return "a volume";
     if (pixel_type(bits, sampleformat) == TypeUnknown)
