@@ -1,7 +1,7 @@
 # OpenImageIO as a plugin (issue 20): no tool links libOpenImageIO or its
 # Util library; texkit-oiio.so is loaded only for a file texkit's own
 # codecs do not read, from one place beside the executable; without it, a
-# PNG still bakes and a TGA is a one-line error that names the file and
+# PNG or a .tx still bakes and a TGA is a one-line error that names the file and
 # where the plugin was looked for, and leaves nothing behind.
 source "$TEXKIT_CLI_LIB"
 tools="mipgen bumpnormal spheremap cubemap2sphere shadowbake texrender"
@@ -23,6 +23,21 @@ oiiotool in.png -o in.tga
 # A PNG in and a .tx out never load the plugin.
 LD_DEBUG=files mipgen in.png -o png.tx 2>ld.txt || { cat ld.txt; fail "mipgen in.png failed"; }
 if grep -q 'texkit-oiio' ld.txt; then fail "mipgen in.png -o png.tx loaded the plugin"; fi
+# Nor does a TIFF texkit's reader takes (tiffread.h): a .tx baked again,
+# and rendered.
+LD_DEBUG=files mipgen png.tx -o tx.tx 2>ld.txt || { cat ld.txt; fail "mipgen png.tx failed"; }
+if grep -q 'texkit-oiio' ld.txt; then fail "mipgen png.tx -o tx.tx loaded the plugin"; fi
+cat >scene.json <<'JSON'
+{"camera": {"position": [0, 0, 3]}, "image": {"width": 32, "height": 32},
+ "objects": [{"type": "plane", "rotate": [90, 0, 0], "material": {"texture": "png.tx"}}]}
+JSON
+LD_DEBUG=files texrender scene.json -o scene.png 2>ld.txt || { cat ld.txt; fail "texrender of a .tx failed"; }
+if grep -q 'texkit-oiio' ld.txt; then fail "texrender of a .tx-only scene loaded the plugin"; fi
+# A variant it declines (separate planes) goes to the plugin, with the same pixels.
+oiiotool in.png --planarconfig separate -o sep.tif
+LD_DEBUG=files mipgen sep.tif -o sep.tx 2>ld.txt || { cat ld.txt; fail "mipgen sep.tif failed"; }
+grep -q 'texkit-oiio' ld.txt || fail "mipgen sep.tif did not load the plugin"
+idiff -q png.tx sep.tx || fail "the separate-planes TIFF's pyramid differs from the PNG's"
 # A TGA does, and reads as OpenImageIO reads it.
 LD_DEBUG=files mipgen in.tga -o tga.tx 2>ld.txt || { cat ld.txt; fail "mipgen in.tga failed"; }
 grep -q 'texkit-oiio' ld.txt || fail "mipgen in.tga did not load the plugin"
@@ -38,6 +53,8 @@ grep -q "^plugin: missing (not found at .*alone/bin/../lib/texkit/texkit-oiio.so
   { cat out.txt; fail "--version -v without the plugin"; }
 expect_exit 0 alone/bin/mipgen in.png -o alone.tx
 cmp alone.tx png.tx || fail "without the plugin, a PNG bakes to other bytes"
+expect_exit 0 alone/bin/mipgen png.tx -o alone_tx.tx
+cmp alone_tx.tx tx.tx || fail "without the plugin, a .tx bakes to other bytes"
 expect_exit 1 alone/bin/mipgen in.tga -o nothing.tx
 expect_one_line_error mipgen in.tga
 grep -qF "alone/bin/../lib/texkit/texkit-oiio.so" err.txt || { cat err.txt; fail "the error does not say where the plugin was looked for"; }
