@@ -297,6 +297,7 @@ void TiffInput::decode_range(const Layout& l, int64_t b0, int64_t b1, int y1, co
                              CachedBlock& previous, CachedBlock& next) {
     const int64_t last = b1 - 1;
     const bool keep_last = !l.tiled && (last / l.across + 1) * int64_t(l.bh) > y1;
+    const int64_t kept = previous.dir == cur_ ? previous.index : -1;  // (only its task touches previous)
     parallel_for_chunked(b0, b1, 0, [&](int64_t begin, int64_t end) {
         Handle* h = acquire();
         struct Lease {
@@ -306,8 +307,10 @@ void TiffInput::decode_range(const Layout& l, int64_t b0, int64_t b1, int y1, co
         } lease{this, h};
         std::vector<unsigned char> buf;
         for (int64_t i = begin; i < end; ++i) {
-            if (previous.dir == cur_ && previous.index == i) {
+            if (i == kept) {
                 copy_block(l, previous.bytes.data(), i, y1, t);
+                if (keep_last && i == last)  // (a strip longer than the read: it stays)
+                    next = std::move(previous);
                 continue;
             }
             decode_block(*h, l, i, buf);
