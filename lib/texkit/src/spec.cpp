@@ -26,10 +26,10 @@ bool TypeDesc::is_signed() const {
 namespace {
 
 const char* const kBaseNames[TypeDesc::LASTBASE] = {
-    "unknown", "void", "uint8", "int8", "uint16", "int16", "uint32", "int32",
+    "unknown", "void", "uint8", "int8", "uint16", "int16", "uint", "int",
     "uint64", "int64", "half", "float", "double", "string", "pointer"};
 const char* const kBaseCodes[TypeDesc::LASTBASE] = {"unknown", "void", "uc", "c", "us", "s", "ui", "i",
-                                                    "ulh", "lh", "h", "f", "d", "str", "ptr"};
+                                                    "ull", "ll", "h", "f", "d", "str", "ptr"};
 
 // The words of compound types, made once each and kept for the process.
 const char* intern(const std::string& s) {
@@ -39,38 +39,33 @@ const char* intern(const std::string& s) {
     return words.insert(s).first->c_str();
 }
 
+// OpenImageIO 2.4's words (test_spec checks them against its c_str()):
+// float2, float3i, matrixd, color, colorh, point2, rational2i, box2i, ...
 std::string compound_name(const TypeDesc& t) {
     const int base = t.basetype < TypeDesc::LASTBASE ? t.basetype : 0;
+    const std::string code = t.basetype == TypeDesc::FLOAT ? "" : kBaseCodes[base];
     if (t.aggregate == TypeDesc::SCALAR)
         return kBaseNames[base];
-    if (t.aggregate == TypeDesc::MATRIX44 && t.basetype == TypeDesc::FLOAT)
-        return "matrix";
-    if (t.aggregate == TypeDesc::MATRIX33 && t.basetype == TypeDesc::FLOAT)
-        return "matrix33";
-    if (t.aggregate == TypeDesc::VEC4 && t.basetype == TypeDesc::FLOAT && t.vecsemantics == 0)
-        return "float4";
-    std::string r;
     if (t.vecsemantics == TypeDesc::NOSEMANTICS) {
         switch (t.aggregate) {
-        case TypeDesc::VEC2: r = "vec2"; break;
-        case TypeDesc::VEC3: r = "vec3"; break;
-        case TypeDesc::VEC4: r = "vec4"; break;
-        case TypeDesc::MATRIX33: r = "matrix33"; break;
-        case TypeDesc::MATRIX44: r = "matrix44"; break;
-        default: break;
+        case TypeDesc::VEC2: return "float2" + code;
+        case TypeDesc::VEC3: return "float3" + code;
+        case TypeDesc::VEC4: return "float4" + code;
+        case TypeDesc::MATRIX33: return "matrix33" + code;
+        case TypeDesc::MATRIX44: return "matrix" + code;
+        default: return kBaseNames[base];
         }
-        return r + kBaseCodes[base];
     }
     static const char* const sem[] = {"", "color", "point", "vector", "normal",
                                       "timecode", "keycode", "rational", "box"};
-    r = t.vecsemantics <= TypeDesc::BOX ? sem[t.vecsemantics] : "";
-    if (t.vecsemantics == TypeDesc::RATIONAL || t.vecsemantics == TypeDesc::BOX)
-        r += t.aggregate == TypeDesc::VEC2 ? "2" : t.aggregate == TypeDesc::VEC3 ? "3" : "";
-    else if (t.aggregate == TypeDesc::VEC2)
+    std::string r = t.vecsemantics <= TypeDesc::BOX ? sem[t.vecsemantics] : "";
+    if (t.aggregate == TypeDesc::VEC2)
         r += "2";
-    if (t.basetype != TypeDesc::FLOAT)
-        r += kBaseCodes[base];
-    return r;
+    else if (t.aggregate == TypeDesc::VEC4)
+        r += "4";
+    else if (t.aggregate == TypeDesc::VEC3 && t.vecsemantics == TypeDesc::BOX)
+        r += "3";
+    return r + code;
 }
 
 }  // namespace
@@ -78,7 +73,13 @@ std::string compound_name(const TypeDesc& t) {
 const char* TypeDesc::c_str() const {
     if (arraylen == 0 && aggregate == SCALAR && basetype < LASTBASE)
         return kBaseNames[basetype];
+    if (*this == TypeTimeCode)
+        return "timecode";
+    if (*this == TypeKeyCode)
+        return "keycode";
     std::string s = compound_name(*this);
+    if (vecsemantics == BOX && arraylen == 2)
+        return intern(s);
     if (arraylen > 0)
         s += "[" + std::to_string(arraylen) + "]";
     else if (arraylen < 0)
@@ -178,7 +179,7 @@ std::string ParamValue::get_string(int maxsize) const {
     std::string out;
     for (size_t i = 0; i < n; ++i) {
         if (i)
-            out += type_.basetype == TypeDesc::STRING ? ", " : " ";
+            out += ", ";
         double v = 0;
         if (type_.basetype == TypeDesc::STRING) {
             out += strings_[i];
@@ -292,11 +293,6 @@ void ImageSpec::default_channel_names() {
         channelnames = {"Y"};
         return;
     }
-    if (nchannels == 2) {
-        channelnames = {"Y", "A"};
-        alpha_channel = 1;
-        return;
-    }
     static const char* const rgba[] = {"R", "G", "B", "A"};
     for (int c = 0; c < nchannels; ++c)
         channelnames.push_back(c < 4 ? std::string(rgba[c]) : "channel" + std::to_string(c));
@@ -328,9 +324,12 @@ int ImageSpec::get_int_attribute(const std::string& name, int defaultval) const 
     return p ? p->get_int(defaultval) : defaultval;
 }
 
+// (OpenImageIO's: only a single floating-point value, never an integer.)
 float ImageSpec::get_float_attribute(const std::string& name, float defaultval) const {
     const ParamValue* p = find_attribute(name);
-    return p ? p->get_float(defaultval) : defaultval;
+    if (!p || !p->type().is_floating_point() || p->type().aggregate != TypeDesc::SCALAR)
+        return defaultval;
+    return p->get_float(defaultval);
 }
 
 }  // namespace texkit

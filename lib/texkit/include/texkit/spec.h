@@ -41,7 +41,7 @@ public:
     size_t datasize() const { return type_.size() * size_t(nvalues_); }
 
     // The value as text: a string itself, numbers as OpenImageIO prints
-    // them ("%d", "%g", space separated), up to maxsize values.
+    // them ("%d", "%g", separated by ", "), up to maxsize values.
     std::string get_string(int maxsize = 64) const;
     // The first value converted, else defaultval.
     int get_int(int defaultval = 0) const;
@@ -113,7 +113,7 @@ public:
     // OpenImageIO names them (default_channel_names()).
     ImageSpec(int width, int height, int nchannels, TypeDesc fmt = TypeUInt8);
 
-    // Y; Y A; R G B; R G B A; then channel4, channel5, ...
+    // Y; R G; R G B; R G B A (alpha 3); then channel4, channel5, ...
     void default_channel_names();
     void set_format(TypeDesc fmt) {
         format = fmt;
