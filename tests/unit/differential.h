@@ -29,19 +29,58 @@ inline bool texkit_uses(const std::string& name) {
     return name.rfind("texkit:", 0) == 0;
 }
 
-inline void expect_same_spec(const texkit::ImageSpec& ours, const texkit::ImageSpec& theirs, const std::string& where) {
+// Every attribute, in the same order, with the same name, type and values.
+inline void expect_same_attributes(const texkit::ParamValueList& ours, const texkit::ParamValueList& theirs,
+                                   const std::string& where) {
+    auto names = [](const texkit::ParamValueList& l) {
+        std::string s;
+        for (const texkit::ParamValue& p : l)
+            s += p.name() + " ";
+        return s;
+    };
+    ASSERT_EQ(names(ours), names(theirs)) << where;
+    for (size_t i = 0; i < ours.size(); ++i) {
+        const texkit::ParamValue &a = ours[i], &b = theirs[i];
+        EXPECT_EQ(a.type(), b.type()) << where << ": " << a.name() << " " << a.type().c_str() << " vs "
+                                      << b.type().c_str();
+        EXPECT_EQ(a.nvalues(), b.nvalues()) << where << ": " << a.name();
+        if (a.type() != b.type() || a.nvalues() != b.nvalues())
+            continue;
+        if (a.type().basetype == texkit::TypeDesc::STRING) {
+            for (size_t k = 0; k < a.type().basevalues() * size_t(a.nvalues()); ++k)
+                EXPECT_EQ(a.get_ustring(int(k)), b.get_ustring(int(k))) << where << ": " << a.name() << "[" << k << "]";
+        } else {
+            EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.datasize()))
+                << where << ": " << a.name() << " = " << a.get_string(1024) << " vs " << b.get_string(1024);
+        }
+    }
+}
+
+// all_attributes: every attribute as OpenImageIO gives it (expect_same_attributes),
+// else those texkit reads.
+inline void expect_same_spec(const texkit::ImageSpec& ours, const texkit::ImageSpec& theirs, const std::string& where,
+                             bool all_attributes = false) {
     EXPECT_EQ(ours.width, theirs.width) << where;
     EXPECT_EQ(ours.height, theirs.height) << where;
     EXPECT_EQ(ours.x, theirs.x) << where;
     EXPECT_EQ(ours.y, theirs.y) << where;
+    EXPECT_EQ(ours.full_x, theirs.full_x) << where;
+    EXPECT_EQ(ours.full_y, theirs.full_y) << where;
     EXPECT_EQ(ours.full_width, theirs.full_width) << where;
     EXPECT_EQ(ours.full_height, theirs.full_height) << where;
+    EXPECT_EQ(ours.full_depth, theirs.full_depth) << where;
     EXPECT_EQ(ours.nchannels, theirs.nchannels) << where;
     EXPECT_EQ(ours.format, theirs.format) << where << ": " << ours.format.c_str() << " vs " << theirs.format.c_str();
     EXPECT_EQ(ours.channelnames, theirs.channelnames) << where;
     EXPECT_EQ(ours.alpha_channel, theirs.alpha_channel) << where;
+    EXPECT_EQ(ours.z_channel, theirs.z_channel) << where;
+    EXPECT_EQ(ours.channelformats.size(), theirs.channelformats.size()) << where;
+    for (size_t c = 0; c < ours.channelformats.size() && c < theirs.channelformats.size(); ++c)
+        EXPECT_EQ(ours.channelformats[c], theirs.channelformats[c]) << where << ": channel " << c;
     EXPECT_EQ(ours.tile_width, theirs.tile_width) << where;
     EXPECT_EQ(ours.tile_height, theirs.tile_height) << where;
+    if (all_attributes)
+        expect_same_attributes(ours.extra_attribs, theirs.extra_attribs, where);
     for (const texkit::ParamValue& p : theirs.extra_attribs) {
         if (!texkit_uses(p.name()))
             continue;
@@ -58,7 +97,7 @@ inline void expect_same_spec(const texkit::ImageSpec& ours, const texkit::ImageS
 }
 
 // Reads path both ways; returns how many images (subimage, level) it compared.
-inline int expect_reads_as_oiio(const std::string& path, const std::string& format_name) {
+inline int expect_reads_as_oiio(const std::string& path, const std::string& format_name, bool all_attributes = false) {
     std::unique_ptr<texkit::ImageInput> ours;
     std::string our_error;
     try {
@@ -83,13 +122,14 @@ inline int expect_reads_as_oiio(const std::string& path, const std::string& form
         return 0;
     }
     EXPECT_EQ(std::string(ours->format_name()), format_name) << path << ": not read by texkit's own codec";
-    int images = 0;
-    for (int sub = 0; theirs->seek_subimage(sub, 0); ++sub)
-        for (int mip = 0; theirs->seek_subimage(sub, mip); ++mip, ++images) {
+    int images = 0, sub = 0;
+    for (; theirs->seek_subimage(sub, 0); ++sub) {
+        int mip = 0;
+        for (; theirs->seek_subimage(sub, mip); ++mip, ++images) {
             const std::string where = path + " subimage " + std::to_string(sub) + " level " + std::to_string(mip);
             EXPECT_TRUE(ours->seek_subimage(sub, mip)) << where;
             const texkit::ImageSpec ts = texkit::from_oiio(theirs->spec());
-            expect_same_spec(ours->spec(), ts, where);
+            expect_same_spec(ours->spec(), ts, where, all_attributes);
             const int nc = ts.nchannels;
             std::vector<unsigned char> a(ts.image_bytes()), b(ts.image_bytes());
             const bool ra = ours->read_image(sub, mip, 0, nc, ts.format, a.data());
@@ -103,6 +143,9 @@ inline int expect_reads_as_oiio(const std::string& path, const std::string& form
             theirs->read_image(sub, mip, 0, nc, OIIO::TypeFloat, fb.data());
             EXPECT_EQ(0, std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(float))) << where << ": other floats";
         }
+        EXPECT_FALSE(ours->seek_subimage(sub, mip)) << path << ": more MIP levels in subimage " << sub;
+    }
+    EXPECT_FALSE(ours->seek_subimage(sub, 0)) << path << ": more subimages";
     EXPECT_FALSE(ours->seek_subimage(0, images > 0 ? 1 << 20 : 1)) << path;
     return images;
 }
