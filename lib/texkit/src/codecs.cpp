@@ -1,6 +1,7 @@
 #include "texkit/codecs.h"
 
 #include "texkit/error.h"
+#include "texkit/exrread.h"
 #include "texkit/hdr.h"
 #include "texkit/jpegread.h"
 #include "texkit/oiioplugin.h"
@@ -109,7 +110,7 @@ std::string native_codecs() {
            "hdr (read and write: texkit's RGBE codec), "
            "tiff (read: texkit's libtiff reader, the plugin for the variants it declines; "
            "write: tiled, texkit's libtiff writer), "
-           "openexr (write: texkit's chunk writer on OpenEXRCore)";
+           "openexr (read: texkit's chunk reader on OpenEXRCore; write: texkit's chunk writer on OpenEXRCore)";
 }
 
 std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unassociated) {
@@ -117,6 +118,9 @@ std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unass
         return std::make_unique<PngInput>(path, unassociated);
     if (auto in = open_tiff_input(path, unassociated))  // null: not a TIFF, or a variant it declines
         return in;
+    if (has_exr_magic(path))
+        if (auto in = open_exr_input(path, unassociated))
+            return in;
     if (auto in = open_jpeg_input(path))
         return in;
     if (auto in = open_hdr_input(path))
