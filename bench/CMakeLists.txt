@@ -33,3 +33,5 @@ if(ISAL_BENCH_FOUND)
 endif()
 # TIFF decoding: texkit's reader (tiffread.h) against OpenImageIO's.
 texkit_bench(tiffdecode tiffdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
+# OpenEXR decoding: OpenImageIO's reader against texkit's (exrread.h).
+texkit_bench(exrdecode exrdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
