@@ -2,7 +2,7 @@
 // threads) against texkit's (exrread.h: the C core's chunks on texkit's
 // threads), the whole image read as float, checked equal. Prints the median
 // wall time of ROUNDS runs, and its CPU time.
-//   texkit_bench_exrdecode INPUT.exr [ROUNDS]
+//   texkit_bench_exrdecode INPUT.exr [ROUNDS [oiio|texkit]]   (one reader alone: for a profile)
 //   texkit_bench_exrdecode --make OUTPUT.exr W H   (half RGBA, zip, noise)
 #include "texkit/codecs.h"
 
@@ -16,6 +16,7 @@
 #include <ctime>
 #include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -82,10 +83,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     const int rounds = argc > 2 ? std::atoi(argv[2]) : 5;
+    const std::string only = argc > 3 ? argv[3] : "";
     std::vector<float> a, b;
     double base = 0;
-    time_it("oiio", rounds, [&] { return read_oiio(argv[1], a); }, &base);
-    time_it("texkit", rounds, [&] { return read_texkit(argv[1], b); }, &base);
+    if (only != "texkit")
+        time_it("oiio", rounds, [&] { return read_oiio(argv[1], a); }, &base);
+    if (only != "oiio")
+        time_it("texkit", rounds, [&] { return read_texkit(argv[1], b); }, &base);
+    if (!only.empty())
+        return 0;
     const bool same = a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
     std::printf("same floats: %s\n", same ? "yes" : "NO");
     return same ? 0 : 1;

@@ -14,7 +14,7 @@ bool make_exr_layout(const ImageSpec& s, int chbegin, int chend, TypeDesc format
         L.from_pixel += s.channelformat(c).size();
     }
     L.from_offset.assign(offset.begin() + chbegin, offset.begin() + chend);
-    L.copy = chbegin == 0 && chend == s.nchannels;
+    L.copy = L.halves = chbegin == 0 && chend == s.nchannels;
     for (int c = chbegin; c < chend; ++c) {
         const TypeDesc from = s.channelformat(c), to = format.is_unknown() ? from : format;
         if (from != to && !(to == TypeFloat && (from == TypeHalf || from == TypeUInt)))
@@ -24,6 +24,7 @@ bool make_exr_layout(const ImageSpec& s, int chbegin, int chend, TypeDesc format
         L.to_offset.push_back(L.to_pixel);
         L.to_pixel += to.size();
         L.copy &= from == to;
+        L.halves &= from == TypeHalf && to == TypeFloat;
     }
     return true;
 }
@@ -69,6 +70,16 @@ void put_exr_block(const ExrBlock& b, const ExrLayout& L, int r0, int r1, int wi
         unsigned char* d = dst + (size_t(y - r0) * size_t(width) + size_t(b.x)) * L.to_pixel;
         if (L.copy) {
             std::memcpy(d, s, size_t(b.w) * L.from_pixel);
+            continue;
+        }
+        if (L.halves) {  // the common case, a contiguous run
+            const size_t n = size_t(b.w) * L.from.size();
+            for (size_t i = 0; i < n; ++i) {
+                Imath::half h;
+                std::memcpy(&h, s + 2 * i, 2);
+                const float f = float(h);
+                std::memcpy(d + 4 * i, &f, 4);
+            }
             continue;
         }
         for (size_t c = 0; c < L.from.size(); ++c)

@@ -16,6 +16,7 @@ struct ExrLayout {
     std::vector<size_t> from_offset, to_offset;
     size_t from_pixel = 0, to_pixel = 0;       // bytes
     bool copy = true;                          // every channel, each in its own type
+    bool halves = true;                        // every channel, half to float
 };
 
 // The layout of channels [chbegin, chend) of s read as format (TypeUnknown:
