@@ -118,14 +118,17 @@ std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unass
         return std::make_unique<PngInput>(path, unassociated);
     if (auto in = open_tiff_input(path, unassociated))  // null: not a TIFF, or a variant it declines
         return in;
+    std::string declined;  // why texkit's OpenEXR reader left it to the plugin
     if (has_exr_magic(path))
-        if (auto in = open_exr_input(path, unassociated))
+        if (auto in = open_exr_input(path, unassociated, &declined))
             return in;
     if (auto in = open_jpeg_input(path))
         return in;
     if (auto in = open_hdr_input(path))
         return in;
-    const OiioPlugin& plugin = require_oiio_plugin(path, "in a format (or a variant) texkit does not read itself");
+    const OiioPlugin& plugin = require_oiio_plugin(
+        path, declined.empty() ? "in a format (or a variant) texkit does not read itself"
+                               : "an OpenEXR file that texkit's own reader leaves to OpenImageIO (" + declined + ")");
     ImageSpec hints;
     if (unassociated)
         hints.attribute("oiio:UnassociatedAlpha", 1);

@@ -1,8 +1,9 @@
 # OpenImageIO as a plugin (issue 20): no tool links libOpenImageIO or its
 # Util library; texkit-oiio.so is loaded only for a file texkit's own
 # codecs do not read, from one place beside the executable; without it, a
-# PNG or a .tx still bakes and a TGA is a one-line error that names the file and
-# where the plugin was looked for, and leaves nothing behind.
+# PNG, a .tx or an OpenEXR still bakes (a damaged OpenEXR is a one-line
+# error) and a TGA is a one-line error that names the file and where the
+# plugin was looked for, and leaves nothing behind.
 source "$TEXKIT_CLI_LIB"
 tools="mipgen bumpnormal spheremap cubemap2sphere shadowbake texrender"
 plugin=$(readlink -f "$TEXKIT_BIN/../lib/texkit/texkit-oiio.so")
@@ -19,6 +20,10 @@ done
 
 oiiotool --pattern checker:width=8:height=8 64x64 4 -d uint8 -o in.png
 oiiotool in.png -o in.tga
+oiiotool in.png -d half --compression piz -o in.exr
+oiiotool in.png -d half --compression dwaa --tile 32 32 -o dwaa.exr
+head -c 300 in.exr >cut_header.exr
+head -c "$(($(stat -c %s in.exr) - 1))" in.exr >cut_pixels.exr
 
 # A PNG in and a .tx out never load the plugin.
 LD_DEBUG=files mipgen in.png -o png.tx 2>ld.txt || { cat ld.txt; fail "mipgen in.png failed"; }
@@ -38,6 +43,11 @@ oiiotool in.png --planarconfig separate -o sep.tif
 LD_DEBUG=files mipgen sep.tif -o sep.tx 2>ld.txt || { cat ld.txt; fail "mipgen sep.tif failed"; }
 grep -q 'texkit-oiio' ld.txt || fail "mipgen sep.tif did not load the plugin"
 idiff -q png.tx sep.tx || fail "the separate-planes TIFF's pyramid differs from the PNG's"
+# Nor does an OpenEXR in (texkit's own reader, exrread.h), whatever its compression.
+for f in in.exr dwaa.exr; do
+  LD_DEBUG=files mipgen "$f" -o "$f.tx" 2>ld.txt || { cat ld.txt; fail "mipgen $f failed"; }
+  if grep -q 'texkit-oiio' ld.txt; then fail "mipgen $f -o $f.tx loaded the plugin"; fi
+done
 # A TGA does, and reads as OpenImageIO reads it.
 LD_DEBUG=files mipgen in.tga -o tga.tx 2>ld.txt || { cat ld.txt; fail "mipgen in.tga failed"; }
 grep -q 'texkit-oiio' ld.txt || fail "mipgen in.tga did not load the plugin"
@@ -59,4 +69,14 @@ expect_exit 1 alone/bin/mipgen in.tga -o nothing.tx
 expect_one_line_error mipgen in.tga
 grep -qF "alone/bin/../lib/texkit/texkit-oiio.so" err.txt || { cat err.txt; fail "the error does not say where the plugin was looked for"; }
 expect_no_file nothing.tx
+# OpenEXR needs no plugin: the same bytes; a damaged file is one line naming it.
+for f in in.exr dwaa.exr; do
+  expect_exit 0 alone/bin/mipgen "$f" -o "alone_$f.tx"
+  cmp "alone_$f.tx" "$f.tx" || fail "without the plugin, $f bakes to other bytes"
+done
+for f in cut_header.exr cut_pixels.exr; do
+  expect_exit 1 alone/bin/mipgen "$f" -o nothing.tx
+  expect_one_line_error mipgen "$f"
+  expect_no_file nothing.tx
+done
 echo "plugin: ok"
