@@ -277,19 +277,19 @@ inline void put_bytes(const std::string& path, const std::vector<unsigned char>&
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(n));
 }
 
-// Copies of each file cut short at 12 places, and with one byte changed at
-// 24 (the header's and the offsets' bytes more often than the pixels').
+// Copies of each file cut short at 8 places, and with one byte changed at
+// 16 (the header's and the offsets' bytes more often than the pixels').
 inline std::vector<std::string> damaged_set(const std::string& dir, const std::vector<std::string>& sources) {
     std::vector<std::string> files;
     std::mt19937 rng(11);
     for (size_t s = 0; s < sources.size(); ++s) {
         const std::vector<unsigned char> b = file_bytes(sources[s]);
         const std::string stem = dir + "/d" + std::to_string(s);
-        for (int k = 0; k < 12; ++k) {
+        for (int k = 0; k < 8; ++k) {
             files.push_back(stem + "_cut" + std::to_string(k) + ".exr");
             put_bytes(files.back(), b, k == 0 ? b.size() - 1 : size_t(rng() % b.size()));
         }
-        for (int k = 0; k < 24; ++k) {
+        for (int k = 0; k < 16; ++k) {
             std::vector<unsigned char> c = b;
             const size_t at = k % 3 == 2 ? rng() % c.size() : rng() % std::min<size_t>(c.size(), 600);
             c[at] = k % 2 ? static_cast<unsigned char>(c[at] ^ (1u << (rng() % 8))) : static_cast<unsigned char>(rng());

@@ -94,7 +94,7 @@ private:
     exr_const_context_t c_;
     int part_;
     const ExrPart& info_;
-    exr_decode_pipeline_t dec_ = EXR_DECODE_PIPELINE_INITIALIZER;
+    exr_decode_pipeline_t dec_{};
     bool started_ = false;
     std::vector<unsigned char> pixels_;
 };
