@@ -4,8 +4,9 @@
 # temporary (the next run sweeps the one before), and a finished run leaves
 # none.
 source "$TEXKIT_CLI_LIB"
-oiiotool --pattern noise:seed=1 1024x1024 4 -d half -o a.exr
-oiiotool --pattern noise:seed=2 1024x1024 4 -d half -o b.exr
+# (2048²: with the start-up gone a 1024² bake is over in about 0.2 s.)
+oiiotool --pattern noise:seed=1 2048x2048 4 -d half -o a.exr
+oiiotool --pattern noise:seed=2 2048x2048 4 -d half -o b.exr
 bake() { mipgen "$1" -o out.exr --filter lanczos3 -d half; }
 start=$(date +%s%N)
 bake a.exr
