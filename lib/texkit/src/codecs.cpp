@@ -21,18 +21,12 @@ namespace {
 
 bool has_png_magic(const std::string& path) {
     static const unsigned char magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    unsigned char b[8] = {0};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
-        return false;
-    const size_t n = std::fread(b, 1, sizeof b, f);
-    std::fclose(f);
-    return n == sizeof b && std::memcmp(b, magic, sizeof b) == 0;
+    return file_starts_with(path, magic, sizeof magic);
 }
 
 // A PNG through libspng (pngread.h), rows in order; a read that starts
 // before the rows already given reopens the file.
-class PngInput final : public ImageInput {
+class PngInput final : public SingleImageInput {
 public:
     PngInput(const std::string& path, bool unassociated) : path_(path) {
         reopen();
@@ -42,7 +36,6 @@ public:
     }
     const char* format_name() const override { return "png"; }
     const ImageSpec& spec() const override { return spec_; }
-    bool seek_subimage(int subimage, int miplevel) override { return subimage == 0 && miplevel == 0; }
     bool read_scanlines(int subimage, int miplevel, int ybegin, int yend, int chbegin, int chend,
                         TypeDesc format, void* data) override {
         if (subimage != 0 || miplevel != 0 || ybegin < 0 || yend > spec_.height || ybegin > yend)
@@ -66,14 +59,6 @@ public:
             return fail(e.what());
         }
     }
-    bool read_image(int subimage, int miplevel, int chbegin, int chend, TypeDesc format, void* data) override {
-        return read_scanlines(subimage, miplevel, 0, spec_.height, chbegin, chend, format, data);
-    }
-    std::string geterror() override {
-        std::string e;
-        e.swap(error_);
-        return e;
-    }
 
 private:
     void reopen() {
@@ -85,15 +70,10 @@ private:
         for (; next_ < y; ++next_)
             png_->read_rows(next_, next_ + 1, row.data());
     }
-    bool fail(const std::string& e) {
-        error_ = e;
-        return false;
-    }
     std::string path_;
     std::unique_ptr<PngRowReader> png_;
     ImageSpec spec_;
     int next_ = 0;
-    std::string error_;
 };
 
 std::string first_line(std::string s) {
@@ -104,6 +84,16 @@ std::string first_line(std::string s) {
 }
 
 }  // namespace
+
+bool file_starts_with(const std::string& path, const void* magic, size_t n) {
+    std::vector<unsigned char> b(n);
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f)
+        return false;
+    const size_t got = std::fread(b.data(), 1, n, f);
+    std::fclose(f);
+    return got == n && std::memcmp(b.data(), magic, n) == 0;
+}
 
 std::string native_codecs() {
     return "png (read: libspng; write: texkit's parallel encoder), jpeg (read: libjpeg-turbo), "

@@ -144,7 +144,7 @@ void imf_band(const std::string& path, int part, int level, const ExrPart& p, co
     }
 }
 
-class ExrInput final : public ImageInput {
+class ExrInput final : public CodecInput {
 public:
     ExrInput(std::string path, bool unassociated, Context c, std::vector<ExrPart> parts)
         : path_(std::move(path)), unassociated_(unassociated), c_(std::move(c)), parts_(std::move(parts)),
@@ -172,17 +172,8 @@ public:
             return fail("no subimage " + std::to_string(subimage) + " level " + std::to_string(miplevel));
         return read_rows(0, spec_.height, chbegin, chend, format, data);
     }
-    std::string geterror() override {
-        std::string e;
-        e.swap(error_);
-        return e;
-    }
 
 private:
-    bool fail(const std::string& e) {
-        error_ = e;
-        return false;
-    }
     bool read_rows(int r0, int r1, int chbegin, int chend, TypeDesc format, void* data);
     void core_rows(int r0, int r1, const ExrLayout& L, unsigned char* dst);
     void imf_rows(int r0, int r1, const ExrLayout& L, unsigned char* dst);
@@ -194,7 +185,6 @@ private:
     std::vector<ExrPart> parts_;
     ImageSpec spec_;
     int sub_ = 0, mip_ = 0;
-    std::string error_;
     std::unique_ptr<ImageInput> oiio_;  // the plugin's reader, for a damaged file
 };
 
@@ -339,13 +329,7 @@ std::unique_ptr<ImageInput> open_native(const std::string& path, bool unassociat
 
 bool has_exr_magic(const std::string& path) {
     static const unsigned char magic[4] = {0x76, 0x2f, 0x31, 0x01};
-    unsigned char b[4] = {0};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
-        return false;
-    const size_t n = std::fread(b, 1, sizeof b, f);
-    std::fclose(f);
-    return n == sizeof b && std::memcmp(b, magic, sizeof b) == 0;
+    return file_starts_with(path, magic, sizeof magic);
 }
 
 std::unique_ptr<ImageInput> open_exr_input(const std::string& path, bool unassociated, std::string* declined) {

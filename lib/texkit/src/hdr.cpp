@@ -25,7 +25,7 @@ int orientation_of(const char* a, const char* b) {
     return 0;
 }
 
-class HdrInput final : public ImageInput {
+class HdrInput final : public SingleImageInput {
 public:
     HdrInput(std::FILE* f, const std::string& path) : file_(f), path_(path) {}
     ~HdrInput() override {
@@ -35,23 +35,10 @@ public:
     bool read_header();
     const char* format_name() const override { return "hdr"; }
     const ImageSpec& spec() const override { return spec_; }
-    bool seek_subimage(int subimage, int miplevel) override { return subimage == 0 && miplevel == 0; }
     bool read_scanlines(int subimage, int miplevel, int ybegin, int yend, int chbegin, int chend,
                         TypeDesc format, void* data) override;
-    bool read_image(int subimage, int miplevel, int chbegin, int chend, TypeDesc format, void* data) override {
-        return read_scanlines(subimage, miplevel, 0, spec_.height, chbegin, chend, format, data);
-    }
-    std::string geterror() override {
-        std::string e;
-        e.swap(error_);
-        return e;
-    }
 
 private:
-    bool fail(const std::string& e) {
-        error_ = e;
-        return false;
-    }
     bool read_rgbe_row(std::vector<unsigned char>& rgbe);
     bool read_flat(unsigned char* rgbe, int n, bool have_first4, const unsigned char* first4);
     std::FILE* file_;
@@ -59,7 +46,6 @@ private:
     ImageSpec spec_;
     long data_start_ = 0;
     int next_ = 0;  // the next scanline in the file
-    std::string error_;
 };
 
 bool HdrInput::read_header() {

@@ -86,7 +86,7 @@ private:
     mutable bool big_ = false;
 };
 
-class JpegInput final : public ImageInput {
+class JpegInput final : public SingleImageInput {
 public:
     explicit JpegInput(const std::string& path) : path_(path) {}
     ~JpegInput() override { close(); }
@@ -95,17 +95,8 @@ public:
     bool open(bool& declined);
     const char* format_name() const override { return "jpeg"; }
     const ImageSpec& spec() const override { return spec_; }
-    bool seek_subimage(int subimage, int miplevel) override { return subimage == 0 && miplevel == 0; }
     bool read_scanlines(int subimage, int miplevel, int ybegin, int yend, int chbegin, int chend,
                         TypeDesc format, void* data) override;
-    bool read_image(int subimage, int miplevel, int chbegin, int chend, TypeDesc format, void* data) override {
-        return read_scanlines(subimage, miplevel, 0, spec_.height, chbegin, chend, format, data);
-    }
-    std::string geterror() override {
-        std::string e;
-        e.swap(error_);
-        return e;
-    }
 
 private:
     bool start(bool& declined);
@@ -118,10 +109,6 @@ private:
         std::fclose(file_);
         file_ = nullptr;
     }
-    bool fail(const std::string& e) {
-        error_ = e;
-        return false;
-    }
     std::string path_;
     std::FILE* file_ = nullptr;
     jpeg_decompress_struct cinfo_{};
@@ -129,7 +116,6 @@ private:
     ImageSpec spec_;
     int next_ = 0;
     bool finished_ = false;
-    std::string error_;
 };
 
 bool JpegInput::open(bool& declined) {
@@ -220,13 +206,8 @@ bool JpegInput::read_scanlines(int subimage, int miplevel, int ybegin, int yend,
 }
 
 bool has_jpeg_magic(const std::string& path) {
-    unsigned char b[3] = {0, 0, 0};
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
-        return false;
-    const size_t n = std::fread(b, 1, 3, f);
-    std::fclose(f);
-    return n == 3 && b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff;
+    static const unsigned char magic[3] = {0xff, 0xd8, 0xff};
+    return file_starts_with(path, magic, sizeof magic);
 }
 
 }  // namespace

@@ -167,7 +167,7 @@ struct CachedBlock {
     std::vector<unsigned char> bytes;
 };
 
-class TiffInput final : public ImageInput {
+class TiffInput final : public CodecInput {
 public:
     TiffInput(const std::string& path, bool unassociated, std::unique_ptr<Handle> main, int ndirs)
         : path_(path), keep_unassociated_(unassociated), ndirs_(ndirs) {
@@ -193,17 +193,8 @@ public:
             return false;
         return read_rows(0, spec_.height, chbegin, chend, format, data, true);
     }
-    std::string geterror() override {
-        std::string e;
-        e.swap(error_);
-        return e;
-    }
 
 private:
-    bool fail(const std::string& e) {
-        error_ = e;
-        return false;
-    }
     Handle& main() { return *handles_.front(); }
     bool seek(int subimage, int miplevel);
     bool read_rows(int y0, int y1, int chbegin, int chend, TypeDesc format, void* data, bool whole_image);
@@ -227,7 +218,6 @@ private:
     std::vector<std::unique_ptr<Handle>> handles_;
     std::vector<Handle*> free_;
     CachedBlock cache_;
-    std::string error_;
 };
 
 // OpenImageIO's TIFFInput::seek_subimage(): a "textureformat" file is one

@@ -9,6 +9,7 @@
 
 #include "texkit/spec.h"
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,38 @@ public:
     // The reason for the last failure (and clears it).
     virtual std::string geterror() = 0;
 };
+
+// What texkit's own codecs share: the last failure, kept for geterror().
+class CodecInput : public ImageInput {
+public:
+    std::string geterror() override {
+        std::string e;
+        e.swap(error_);
+        return e;
+    }
+
+protected:
+    bool fail(const std::string& e) {
+        error_ = e;
+        return false;
+    }
+
+private:
+    std::string error_;
+};
+
+// A file of one image without MIP levels (PNG, JPEG, HDR): the whole image
+// is every scanline.
+class SingleImageInput : public CodecInput {
+public:
+    bool seek_subimage(int subimage, int miplevel) override { return subimage == 0 && miplevel == 0; }
+    bool read_image(int subimage, int miplevel, int chbegin, int chend, TypeDesc format, void* data) override {
+        return read_scanlines(subimage, miplevel, spec().y, spec().y + spec().height, chbegin, chend, format, data);
+    }
+};
+
+// Whether the file at path starts with the n bytes of magic.
+bool file_starts_with(const std::string& path, const void* magic, size_t n);
 
 class ImageOutput {
 public:
