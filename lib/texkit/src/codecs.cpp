@@ -181,7 +181,14 @@ bool convert_values(TypeDesc from, const void* src, TypeDesc to, void* dst, size
     case TypeDesc::UINT8: to_float(static_cast<const uint8_t*>(src), d, n, 1.0f / 255.0f); return true;
     case TypeDesc::UINT16: to_float(static_cast<const uint16_t*>(src), d, n, 1.0f / 65535.0f); return true;
     case TypeDesc::UINT32: to_float(static_cast<const uint32_t*>(src), d, n, 1.0f / 4294967295.0f); return true;
-    case TypeDesc::HALF: to_float(static_cast<const Imath::half*>(src), d, n, 1.0f); return true;
+    case TypeDesc::HALF: {
+        // Exactly, NaN payloads too: no arithmetic (x * 1.0f quiets a
+        // signalling NaN where a compiler does not fold it away).
+        const Imath::half* h = static_cast<const Imath::half*>(src);
+        for (size_t i = 0; i < n; ++i)
+            d[i] = float(h[i]);
+        return true;
+    }
     default: return false;
     }
 }
