@@ -76,12 +76,6 @@ private:
     int next_ = 0;
 };
 
-std::string first_line(std::string s) {
-    const auto nl = s.find('\n');
-    if (nl != std::string::npos)
-        s.resize(nl);
-    return s.empty() ? std::string("unknown error") : s;
-}
 
 }  // namespace
 

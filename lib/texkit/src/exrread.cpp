@@ -7,6 +7,7 @@
 // OpenImageIO's plugin when it is there, so that a damaged file reads, or
 // fails, exactly as it did before texkit read OpenEXR itself.
 #include "texkit/exrread.h"
+#include "texkit/strutil.h"
 
 #include "exrpixels.h"
 #include "exrspec.h"
@@ -40,10 +41,6 @@ std::string core_message(exr_result_t rv) {
     return m.substr(0, m.find('\n'));
 }
 
-std::string first_line(const std::string& s) {
-    const std::string l = s.substr(0, s.find('\n'));
-    return l.empty() ? std::string("unknown error") : l;
-}
 
 struct ContextCloser {
     void operator()(exr_context_t c) const { exr_finish(&c); }

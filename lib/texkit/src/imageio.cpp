@@ -125,12 +125,6 @@ private:
     }
 };
 
-std::string first_line(std::string s) {
-    auto nl = s.find('\n');
-    if (nl != std::string::npos)
-        s.resize(nl);
-    return s.empty() ? std::string("unknown error") : s;
-}
 
 void check_limits(const std::string& path, const ImageSpec& spec, const Limits& lim) {
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)

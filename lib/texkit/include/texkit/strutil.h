@@ -21,6 +21,14 @@ inline bool istarts_with(std::string_view s, std::string_view prefix) {
     return s.size() >= prefix.size() && ::strncasecmp(s.data(), prefix.data(), prefix.size()) == 0;
 }
 
+// A codec's message cut to its first line ("unknown error" when empty).
+inline std::string first_line(std::string s) {
+    const size_t nl = s.find('\n');
+    if (nl != std::string::npos)
+        s.resize(nl);
+    return s.empty() ? std::string("unknown error") : s;
+}
+
 // printf into a std::string.
 [[gnu::format(printf, 1, 2)]] inline std::string format_string(const char* fmt, ...) {
     va_list ap;
