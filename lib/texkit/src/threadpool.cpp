@@ -60,8 +60,8 @@ public:
         loop.helpers = std::min<int64_t>(threads - 1, loop.ntasks - 1);
         const bool shared = loop.helpers > 0;
         if (shared) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            grow(loop.helpers);
+            std::unique_lock<std::mutex> lock(mutex_);
+            grow(loop.helpers, lock);
             loops_.push_back(&loop);
             wake_.notify_all();
         }
@@ -77,8 +77,8 @@ public:
     std::future<void> push(std::function<void()> task) {
         auto job = std::make_shared<std::packaged_task<void()>>(std::move(task));
         std::future<void> f = job->get_future();
-        std::lock_guard<std::mutex> lock(mutex_);
-        grow(1);
+        std::unique_lock<std::mutex> lock(mutex_);
+        grow(1, lock);
         singles_.push_back([job] { (*job)(); });
         wake_.notify_one();
         return f;
@@ -98,14 +98,25 @@ public:
     }
 
 private:
-    // Enough workers for `want` helpers (called with mutex_ held).
-    void grow(int want) {
+    // Enough workers for `want` helpers (called with mutex_ held). It returns
+    // once each new worker is running: a process that exits right after its
+    // first loop then never ends while a thread is still being born (the leak
+    // checker reports the half-made thread's attributes as leaked).
+    void grow(int want, std::unique_lock<std::mutex>& lock) {
         want = std::min(want, 255);
+        if (int(workers_.size()) >= want)
+            return;
         while (int(workers_.size()) < want)
             workers_.emplace_back([this] { serve(); }).detach();
+        started_.wait(lock, [&] { return running_ == workers_.size(); });
     }
 
     void serve() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++running_;
+        }
+        started_.notify_all();
         for (;;) {
             Loop* loop = nullptr;
             std::function<void()> single;
@@ -141,6 +152,8 @@ private:
 
     std::mutex mutex_;
     std::condition_variable wake_;
+    std::condition_variable started_;
+    size_t running_ = 0;  // workers that have entered serve()
     std::vector<std::thread> workers_;
     std::vector<Loop*> loops_;
     std::deque<std::function<void()>> singles_;
