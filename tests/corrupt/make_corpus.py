@@ -6,8 +6,9 @@ the folder of this script). tests/cli/corrupt/*.sh run every tool that reads
 a kind on each file; tests/cli/corrupt/generator.sh checks that this script
 reproduces the committed files.
 
-Kinds, by the name's prefix: exr_, png_, tif_, jpg_, hdr_ (images that are
-damaged or claim too much), nan_ (well-formed images whose pixels are not
+Kinds, by the name's prefix: exr_, png_, tif_, jpg_, hdr_, tga_, bmp_, gif_
+(images that are damaged or claim too much; *_whole.* are the undamaged
+files the cut ones were cut from), nan_ (well-formed images whose pixels are not
 finite), json_ (scenes), obj_ (meshes, each with a scene obj_NAME.json that
 names it).
 """
@@ -214,6 +215,151 @@ def make_jpeg_hdr():
             "\x80\x80\x80\x80" * 16)
 
 
+# --- Whole images cut short or damaged: JPEG, Radiance HDR, TGA, BMP, GIF ---------
+# Each is first made whole and valid (a reader decodes it: the checks in
+# tests/cli/corrupt/images.sh), then cut at 40% and by 2% of its bytes, as a
+# download or a copy that stopped would leave it.
+
+def noise_bytes(n, seed=12345):
+    out = bytearray()
+    x = seed
+    for _ in range(n):
+        x = (1103515245 * x + 12345) & 0x7FFFFFFF
+        out.append((x >> 16) & 0xFF)
+    return bytes(out)
+
+
+def cuts(prefix, ext, good):
+    put("%s_whole.%s" % (prefix, ext), good)
+    put("%s_cut_40.%s" % (prefix, ext), good[: len(good) * 40 // 100])
+    put("%s_cut_98.%s" % (prefix, ext), good[: len(good) * 98 // 100])
+
+
+class Bits:
+    """MSB-first bit writer with JPEG's 0xFF byte stuffing."""
+
+    def __init__(self):
+        self.out, self.acc, self.n = bytearray(), 0, 0
+
+    def put(self, value, length):
+        for i in range(length - 1, -1, -1):
+            self.acc = (self.acc << 1) | ((value >> i) & 1)
+            self.n += 1
+            if self.n == 8:
+                self.out.append(self.acc)
+                if self.acc == 0xFF:
+                    self.out.append(0)
+                self.acc, self.n = 0, 0
+
+    def flush(self):
+        while self.n:
+            self.put(1, 1)
+        return bytes(self.out)
+
+
+def jpeg_whole(w, h):
+    """A baseline greyscale JPEG whose blocks carry DC steps and a few AC
+    coefficients of +-1, with Huffman tables of three codes each (00, 01, 10):
+    DC categories 0..2; AC symbols EOB, (run 0, size 1), (run 1, size 1)."""
+    seg = lambda m, body: b"\xff" + bytes([m]) + struct.pack(">H", len(body) + 2) + body
+    dqt = b"\x00" + bytes([4] * 64)
+    sof = struct.pack(">BHHB", 8, h, w, 1) + b"\x01\x11\x00"
+    three = bytes([0, 3] + [0] * 14)
+    dht = b"\x00" + three + bytes([0, 1, 2]) + b"\x10" + three + bytes([0x00, 0x01, 0x11])
+    sos = b"\x01\x01\x00\x00\x3f\x00"
+    bits, rnd = Bits(), noise_bytes((w // 8) * (h // 8) * 4)
+    for b in range((w // 8) * (h // 8)):
+        r = rnd[4 * b: 4 * b + 4]
+        cat = r[0] % 3                       # DC difference: 0, +-1 or +-2..3
+        bits.put(cat, 2)
+        if cat:
+            bits.put(r[1] & ((1 << cat) - 1), cat)
+        for k in range(r[2] % 6):            # a few AC terms, one at most a run apart
+            sym = (0b01, 0b10)[(r[3] >> k) & 1]
+            bits.put(sym, 2)
+            bits.put((r[1] >> k) & 1, 1)
+        bits.put(0b00, 2)                    # EOB
+    return (b"\xff\xd8" + seg(0xDB, dqt) + seg(0xC0, sof) + seg(0xC4, dht) + seg(0xDA, sos) +
+            bits.flush() + b"\xff\xd9")
+
+
+def hdr_whole(w, h, rle):
+    head = ("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (h, w)).encode()
+    px = bytes((v % 200) + 20 if i % 4 != 3 else 128 for i, v in enumerate(noise_bytes(w * h * 4)))
+    if not rle:
+        return head + px
+    body = bytearray()
+    for y in range(h):
+        body += bytes([2, 2, w >> 8, w & 0xFF])
+        for c in range(4):
+            chan = px[4 * w * y + c: 4 * w * (y + 1): 4]
+            for x in range(0, w, 128):
+                part = chan[x: x + 128]
+                body += bytes([len(part)]) + part
+    return head + bytes(body)
+
+
+def tga_whole(w, h, rle):
+    head = struct.pack("<BBBHHBHHHHBB", 0, 0, 10 if rle else 2, 0, 0, 0, 0, 0, w, h, 24, 0)
+    px = noise_bytes(w * h * 3)
+    if not rle:
+        return head + px
+    body = bytearray()
+    for i in range(0, w * h, 4):              # raw packets of 4 pixels, then a run of 4
+        if (i // 4) % 2:
+            body += bytes([0x80 | 3]) + px[3 * i: 3 * i + 3]
+        else:
+            body += bytes([3]) + px[3 * i: 3 * i + 12]
+    return head + bytes(body)
+
+
+def bmp_whole(w, h):
+    row = (3 * w + 3) & ~3
+    info = struct.pack("<IiiHHIIiiII", 40, w, h, 1, 24, 0, row * h, 2835, 2835, 0, 0)
+    px = noise_bytes(row * h)
+    return b"BM" + struct.pack("<IHHI", 14 + 40 + len(px), 0, 0, 54) + info + px
+
+
+def gif_whole(w, h):
+    """A GIF of 8-bit codes sent uncompressed: a clear code every 250 pixels
+    keeps the LZW codes 9 bits wide."""
+    head = b"GIF89a" + struct.pack("<HHBBB", w, h, 0xF7, 0, 0) + bytes(v for i in range(256) for v in (i, i, 255 - i))
+    desc = b"\x2c" + struct.pack("<HHHHB", 0, 0, w, h, 0)
+    acc = n = 0
+    data = bytearray()
+
+    def code(c):
+        nonlocal acc, n
+        acc |= c << n
+        n += 9
+        while n >= 8:
+            data.append(acc & 0xFF)
+            acc >>= 8
+            n -= 8
+    for i, v in enumerate(noise_bytes(w * h)):
+        if i % 250 == 0:
+            code(256)
+        code(v)
+    code(257)
+    if n:
+        data.append(acc & 0xFF)
+    blocks = b"".join(bytes([len(data[i: i + 255])]) + data[i: i + 255] for i in range(0, len(data), 255))
+    return head + desc + b"\x08" + blocks + b"\x00\x3b"
+
+
+def make_cut_images():
+    cuts("jpg", "jpg", jpeg_whole(128, 128))
+    good = jpeg_whole(128, 128)
+    sos = good.index(b"\xff\xda")
+    put("jpg_bad_huffman.jpg", good[: sos + 200] + b"\xfe\xff\x00\xfe" * 8 + good[sos + 232:])
+    cuts("hdr_flat", "hdr", hdr_whole(64, 64, rle=False))
+    cuts("hdr_rle", "hdr", hdr_whole(64, 64, rle=True))
+    cuts("tga", "tga", tga_whole(64, 64, rle=False))
+    cuts("tga_rle", "tga", tga_whole(64, 64, rle=True))
+    cuts("bmp", "bmp", bmp_whole(64, 64))
+    cuts("gif", "gif", gif_whole(64, 64))
+
+
 # --- Scenes -----------------------------------------------------------------------
 
 GOOD = ('{"camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 40},\n'
@@ -286,7 +432,7 @@ def make_obj():
 
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
-    for make in (make_exr, make_nan, make_png, make_tiff, make_jpeg_hdr, make_json, make_obj):
+    for make in (make_exr, make_nan, make_png, make_tiff, make_jpeg_hdr, make_cut_images, make_json, make_obj):
         make()
     with open(os.path.join(OUT, "MANIFEST"), "w") as f:
         f.write("".join(n + "\n" for n in sorted(made)))
