@@ -9,6 +9,7 @@
 #include "texkit/geometry.h"
 #include "texkit/progress.h"
 #include "texkit/provenance.h"
+#include "texkit/scenehash.h"
 #include "texkit/version.h"
 
 
@@ -500,7 +501,9 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r)
     std::vector<std::string> targets = job.outputs;
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, job.deps);
-    job.prov = Provenance{"shadowbake", kVersion, o.canonical(), hash_files(job.deps)};
+    // -u compares only what the bake reads of them (scenehash.h): an edit
+    // of the camera or of a material does not re-bake.
+    job.prov = Provenance{"shadowbake", kVersion, o.canonical(), shadow_inputs_hash(job.scene, job.light, job.objects)};
     r.prepare_seconds = seconds_since(t0);
     return job;
 }

@@ -9,6 +9,7 @@
 #include "texkit/render.h"
 #include "texkit/scene.h"
 #include "texkit/provenance.h"
+#include "texkit/scenehash.h"
 #include "texkit/version.h"
 
 #include <cmath>
@@ -200,6 +201,15 @@ bool scene_up_to_date(const SpheremapOptions& o, const ColorConfig& config,
                                 early, o.common.depfile);
 }
 
+// What the six views read of the scene (scenehash.h): of the camera only
+// near and far (and its frame without --view), not the image's size.
+std::string scene_inputs_hash(const SpheremapOptions& o, const Scene& scene) {
+    SceneReads reads;
+    reads.camera = o.view.empty() ? SceneReads::Camera::DepthRangeAndFrame : SceneReads::Camera::DepthRange;
+    reads.image_size = false;
+    return render_inputs_hash(scene, reads);
+}
+
 // What the log and errors call the source.
 std::string source_name(const SpheremapOptions& o) {
     return o.scene.empty() ? o.input : o.scene + " from " + o.at;
@@ -361,7 +371,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     progress.update("reading", 0, 1);
     const std::string options =
         o.canonical() + " ocio=" + hash_string(config.source() + "\n" + config.cache_id());
-    const std::string scene_hash = plan.scene ? hash_files(plan.inputs) : std::string();
+    const std::string scene_hash = plan.scene ? scene_inputs_hash(o, *plan.scene) : std::string();
     if (plan.scene && scene_up_to_date(o, config, plan, options, scene_hash)) {
         log.info(o.output + ": up to date");
         return;

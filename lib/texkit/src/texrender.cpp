@@ -8,6 +8,7 @@
 #include "texkit/progress.h"
 #include "texkit/provenance.h"
 #include "texkit/scene.h"
+#include "texkit/scenehash.h"
 #include "texkit/version.h"
 
 #include <chrono>
@@ -77,8 +78,18 @@ void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, Rend
     std::vector<std::string> targets = job.outputs;
     targets.push_back(o.common.depfile);
     refuse_overwriting_inputs(targets, job.deps);
+    // -u compares what the render reads of the scene (scenehash.h), and
+    // the config's bytes.
+    SceneReads reads;
+    if (job.cube)
+        reads.camera = SceneReads::Camera::DepthRange;  // six views from --cubemap-at
+    reads.image_size = !(job.cube && o.face_size);       // (the faces' size is --size, or the image's height)
+    reads.shading = job.aov == Aov::Beauty || job.aov == Aov::MipLevel;
+    std::string inputs = render_inputs_hash(job.scene, reads);
+    if (config.source() != "built-in")
+        inputs = hash_string(inputs + " ocio=" + hash_file(config.source()));
     job.prov = Provenance{"texrender", kVersion, o.canonical(hash_string(config.source() + "\n" + config.cache_id())),
-                          hash_files(job.deps)};
+                          inputs};
 }
 
 Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig& config, const Log& log) {
