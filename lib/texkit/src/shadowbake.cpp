@@ -543,8 +543,10 @@ void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     ro.stats = &r.stats;
     auto t0 = std::chrono::steady_clock::now();
     int view = 0;
+    // One stage for all the views (a tenth of it a line in a log).
     ro.progress = [&](int done, int total) {
-        progress.update("rendering view " + std::to_string(view + 1), done, total);
+        progress.update(cams.size() > 1 ? "rendering views" : "rendering rows", view * total + done,
+                        int(cams.size()) * total);
     };
     std::vector<Image> images;
     std::vector<ParamValueList> attrs;
@@ -600,8 +602,11 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
     ro.stats = &r.stats;
     auto t0 = std::chrono::steady_clock::now();
     for (size_t k = 0; k < points.size(); ++k) {
+        // One stage for all the maps, not one a map (a 64-point light wrote
+        // 128 lines in a log).
         ro.progress = [&](int done, int total) {
-            progress.update("rendering map " + std::to_string(k + 1) + "/" + std::to_string(points.size()), done, total);
+            progress.update(points.size() > 1 ? "rendering maps" : "rendering rows", int(k) * total + done,
+                            int(points.size()) * total);
         };
         try {
             maps.push_back(render_shadow_map(job.scene, light_cameras(points[k], job.casters, o.map_size), o.map_size, ro));
