@@ -33,6 +33,14 @@ TEST(DidYouMean, ThreeOrMoreEquallyNearSayNothing) {
     EXPECT_EQ(did_you_mean("ab", {"ax", "ay", "az"}), "");
 }
 
+// A word one edit past the limit is not near, even when it is the nearest:
+// "cone" is two edits from "cube", and four letters allow one.
+TEST(DidYouMean, NothingPastTheLimit) {
+    EXPECT_EQ(did_you_mean("cone", {"plane", "cube", "sphere"}), "");
+    EXPECT_EQ(did_you_mean("flor", {"floor", "ball"}), " (did you mean 'floor'?)");
+    EXPECT_EQ(did_you_mean("materail", {"material", "name", "type"}), " (did you mean 'material'?)");
+}
+
 TEST(Validators, OneOfNamesTheWordsAndTheNearest) {
     CLI::Validator v = one_of({"box", "mitchell", "lanczos3"});
     std::string s = "box";

@@ -48,7 +48,7 @@ TEST(Scene, ReadsAWholeScene) {
 
 TEST(Scene, ErrorsNameTheJsonPath) {
     EXPECT_EQ(error_of(R"({"objects": [{"type": "plane"}, {"type": "plane", "material": {"textur": "a.tx"}}]})"),
-              "s.json: objects[1].material.textur: unknown key (a typo?)");
+              "s.json: objects[1].material.textur: unknown key (did you mean 'texture'?)");
     EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "material": {"texture": "nosuch.tx"}}]})"),
               "s.json: objects[0].material.texture: no such file 'nosuch.tx'");
     EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "scale": "big"}]})"),
@@ -65,7 +65,7 @@ TEST(Scene, ErrorsNameTheJsonPath) {
     EXPECT_EQ(error_of(R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}], "objects": []})"),
               "s.json: lights[0].direction: must not be zero");
     EXPECT_NE(error_of("{\"objects\": [}").find("s.json: not JSON"), std::string::npos);
-    EXPECT_EQ(error_of(R"({"objects": [], "extra": 1})"), "s.json: extra: unknown key (a typo?)");
+    EXPECT_EQ(error_of(R"({"objects": [], "extra": 1})"), "s.json: extra: unknown key (a typo? the keys here: ambient, camera, image, lights, objects)");
     EXPECT_EQ(error_of(R"({"objects": [{"type": "obj", "file": "/"}]})"),
               "s.json: objects[0].file: '/' is a folder, not a file");
 }

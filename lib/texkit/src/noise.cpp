@@ -2,6 +2,7 @@
 #include "texkit/parallel.h"
 
 #include "texkit/error.h"
+#include "texkit/suggest.h"
 #include "texkit/texspace.h"
 
 
@@ -382,8 +383,12 @@ ProceduralSpec parse_procedural(std::string_view text) {
                 info = &k;
         if (!info) {
             std::string shown = name.empty() ? "(empty)" : "'" + std::string(name) + "'";
-            fail("unknown key " + shown + " for " + std::string(parts[0]) + " (use " +
-                 keys_of(kind) + ")");
+            std::vector<std::string> keys;
+            for (const auto& k : kKeys)
+                if (uses(kind, k))
+                    keys.push_back(k.name);
+            fail("unknown key " + shown + " for " + std::string(parts[0]) +
+                 did_you_mean(std::string(name), keys) + " (use " + keys_of(kind) + ")");
         }
         const unsigned mask = 1u << unsigned(info->key);
         if (seen & mask)

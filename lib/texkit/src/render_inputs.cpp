@@ -72,7 +72,7 @@ Scene scene_for_render(const Scene& scene, Aov aov, const std::vector<std::strin
                                         [&](const SceneObject& o) { return o.name == name; }),
                          sc.objects.end());
         if (sc.objects.size() == before)
-            throw UsageError("--exclude", "no object is named '" + name + "' in " + scene.path);
+            throw UsageError("--exclude", no_object_named(scene, name));
     }
     drop_unread_assets(sc, aov);
     return sc;

@@ -4,6 +4,7 @@
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/obj.h"
+#include "texkit/suggest.h"
 
 #include <nlohmann/json.hpp>
 
@@ -99,12 +100,14 @@ public:
             return def;
         const std::string w = string(key, "");
         std::string list;
+        std::vector<std::string> names;
         for (const auto& p : words) {
             if (w == p.second)
                 return p.first;
             list += (list.empty() ? "" : ", ") + std::string(p.second);
+            names.push_back(p.second);
         }
-        fail("'" + w + "' is not one of " + list, key);
+        fail("'" + w + "' is not one of " + list + did_you_mean(w, names), key);
     }
     std::vector<double> numbers(const json& v, const std::string& key, size_t n) const {
         if (!v.is_array() || v.size() != n)
@@ -134,10 +137,18 @@ public:
         const auto c = numbers(v, key, 3);
         return {float(c[0]), float(c[1]), float(c[2])};
     }
+    // The keys asked for are the keys this object takes: the nearest is
+    // suggested, else they are listed.
     void check_done() const {
+        const std::vector<std::string> keys(used_.begin(), used_.end());
         for (auto it = j_.begin(); it != j_.end(); ++it)
-            if (!used_.count(it.key()))
-                fail("unknown key (a typo?)", it.key());
+            if (!used_.count(it.key())) {
+                const std::string hint = did_you_mean(it.key(), keys);
+                std::string list;
+                for (const std::string& k : keys)
+                    list += (list.empty() ? "" : ", ") + k;
+                fail("unknown key" + (hint.empty() ? " (a typo? the keys here: " + list + ")" : hint), it.key());
+            }
     }
 
 private:
@@ -222,7 +233,9 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
                                                  : std::string();
         m.shadow_light = find_light(lights, name);
         if (m.shadow_light < 0)
-            n.fail("'" + name + "' is no light of the scene (a light's name or index)", "shadow_light");
+            n.fail("'" + name + "' is no light of the scene (a light's name or index)" +
+                       did_you_mean(name, light_names(lights)),
+                   "shadow_light");
     } else if (n.has("shadow_light")) {
         n.fail("goes with shadow_texture", "shadow_light");
     }

@@ -48,11 +48,13 @@ Imath::Box3d caster_bounds(const Scene& scene) {
 size_t find_scene_light(const Scene& scene, const std::string& name) {
     if (const int k = find_light(scene.lights, name); k >= 0)
         return size_t(k);
+    const std::vector<std::string> all = light_names(scene.lights);
     std::string names;
-    for (size_t i = 0; i < scene.lights.size(); ++i)
-        names += (i ? ", " : "") + (scene.lights[i].name.empty() ? std::to_string(i) : scene.lights[i].name);
+    for (const std::string& n : all)
+        names += (names.empty() ? "" : ", ") + n;
+    const std::string hint = did_you_mean(name, all);
     throw UsageError("--light", "'" + name + "' is no light of " + scene.path +
-                                    (names.empty() ? " (it has none)" : " (its lights: " + names + ")"));
+                                    (!hint.empty() ? hint : names.empty() ? " (it has none)" : " (its lights: " + names + ")"));
 }
 
 namespace {
@@ -441,7 +443,7 @@ std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
         if (scene.objects[i].name == name)
             found.push_back(i);
     if (found.empty())
-        throw UsageError("--bake-object", "no object is named '" + name + "' in " + scene.path);
+        throw UsageError("--bake-object", no_object_named(scene, name));
     for (size_t i : found) {
         const SceneObject& ob = scene.objects[i];
         if (ob.kind == SceneObject::Kind::Triangles && ob.stq.empty())

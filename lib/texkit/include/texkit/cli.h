@@ -16,6 +16,7 @@
 #pragma once
 
 #include "texkit/imageio.h"
+#include "texkit/suggest.h"  // did_you_mean()
 
 #include <CLI/CLI.hpp>
 #include <Imath/ImathVec.h>
@@ -77,12 +78,6 @@ CLI::Validator existing_file();
 CLI::Validator colour_space();
 // The pixel types every tool's -d takes: uint8, uint16, half, float.
 const std::vector<std::string>& datatype_words();
-
-// " (did you mean 'periodic'?)" when some candidate is near word (edit
-// distance, ignoring case, or a unique prefix), else "". quote goes around
-// the suggestion ("" for options: "did you mean --wrap?").
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
-                         const std::string& quote = "'");
 
 // What --completion and the messages know of an option: the words its
 // one_of() or wrap_mode() accepts (none for other options), and whether it

@@ -129,6 +129,15 @@ std::vector<std::string> scene_files(const Scene& scene);
 // The light that name names, by its name or its index in lights (-1: none).
 int find_light(const std::vector<SceneLight>& lights, const std::string& name);
 
+// What a light or an object of the scene can be called, for the messages
+// about a name that is none (did_you_mean()): each light's name (its index
+// when it has none), each object's name once, in the scene's order.
+std::vector<std::string> light_names(const std::vector<SceneLight>& lights);
+std::vector<std::string> object_names(const Scene& scene);
+// "no object is named 'flor' in scene.json (did you mean 'floor'?)", or
+// with the names it has when none is near.
+std::string no_object_named(const Scene& scene, const std::string& name);
+
 // The files a scene's geometry reads: the scene and its OBJ files (what
 // shadowbake depends on: textures and shadow maps do not change a shadow).
 std::vector<std::string> scene_geometry_files(const Scene& scene);
