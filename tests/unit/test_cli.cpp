@@ -154,6 +154,29 @@ TEST(RunTool, ExitCodes) {
     EXPECT_EQ(run({"in", "-o", "out"}, [] { throw std::runtime_error("boom"); }), 1);
 }
 
+// --check-args: the options parsed and check() run instead of the body.
+TEST(RunTool, CheckArgsRunsTheCheckAndNotTheBody) {
+    Toy t;
+    CLI::App app{"toy", "toy"};
+    define(app, t);
+    int checked = 0, ran = 0;
+    auto call = [&](std::vector<std::string> args, const std::function<void()>& check) {
+        args.insert(args.begin(), "toy");
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        return run_tool("toy", app, int(argv.size()), argv.data(), check, [&] { ++ran; });
+    };
+    EXPECT_EQ(call({"in", "-o", "out", "--check-args"}, [&] { ++checked; }), 0);
+    EXPECT_EQ(checked, 1);
+    EXPECT_EQ(ran, 0);
+    EXPECT_TRUE(t.common.check_args);
+    EXPECT_EQ(call({"in", "-o", "out", "--check-args"}, [] { throw UsageError("--size", "too big"); }), 2);
+    EXPECT_EQ(call({"in", "-o", "out", "--check-args", "--wrp", "clamp"}, [&] { ++checked; }), 2);
+    EXPECT_EQ(checked, 1);  // a parse error comes first
+    EXPECT_EQ(ran, 0);
+}
+
 TEST(RunTool, ColourSpacesAreCheckedInTheBodysErrorBoundary) {
     bool ran = false;
     EXPECT_EQ(run({"in", "-o", "out", "--colorspace", "nope"}, [&] { ran = true; }), 2);

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         ->group("Output");
     add_common_options(app, o.common, /*colour=*/false);  // heights are data
 
-    return run_tool("bumpnormal", app, argc, argv, [&] {
+    const auto words = [&] {
         o.kind = parse_word(kBumpKindWords, kind, "--kind");
         o.channel = parse_word(kHeightChannelWords, channel, "--channel");
         o.slopes.kernel = parse_word(kKernelWords, kernel, "--kernel");
@@ -96,9 +96,19 @@ int main(int argc, char** argv) {
             o.width = s.width;
             o.height = s.height;
         }
-        read_stdin_if_dash(o.input);
-        write_stdout_if_dash(o.output, o.common,
-                             o.mip ? "tx" : extension_among(o.input, {"png", "tif", "tiff", "exr"}));
-        run_bumpnormal(o, Log("bumpnormal", o.common.quiet, o.common.verbose));
-    });
+    };
+    const auto stdout_ext = [&] { return o.mip ? "tx" : extension_among(o.input, {"png", "tif", "tiff", "exr"}); };
+    return run_tool(
+        "bumpnormal", app, argc, argv,
+        [&] {
+            words();
+            name_stdout_if_dash(o.output, o.common, stdout_ext());
+            check_bumpnormal_options(o);
+        },
+        [&] {
+            words();
+            read_stdin_if_dash(o.input);
+            write_stdout_if_dash(o.output, o.common, stdout_ext());
+            run_bumpnormal(o, Log("bumpnormal", o.common.quiet, o.common.verbose));
+        });
 }

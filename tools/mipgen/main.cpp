@@ -91,9 +91,7 @@ int main(int argc, char** argv) {
         ->group("Output");
     add_common_options(app, o.common);
 
-    return run_tool("mipgen", app, argc, argv, [&] {
-        read_stdin_if_dash(o.input);
-        write_stdout_if_dash(o.output, o.common, extension_of(o.input) == "exr" ? "exr" : "tx");
+    const auto words = [&] {
         o.mip.filter = parse_filter(filter);
         o.mip.source = parse_mipsource(source);
         o.mip.wrap = parse_wrapmodes(wrap);
@@ -105,6 +103,19 @@ int main(int argc, char** argv) {
         o.fixnan = parse_fixnan(fixnan);
         o.tile_w = tile[0];
         o.tile_h = tile[1];
-        run_mipgen(o, Log("mipgen", o.common.quiet, o.common.verbose));
-    });
+    };
+    const auto stdout_ext = [&] { return extension_of(o.input) == "exr" ? "exr" : "tx"; };
+    return run_tool(
+        "mipgen", app, argc, argv,
+        [&] {
+            words();
+            name_stdout_if_dash(o.output, o.common, stdout_ext());
+            check_mipgen_options(o);
+        },
+        [&] {
+            read_stdin_if_dash(o.input);
+            write_stdout_if_dash(o.output, o.common, stdout_ext());
+            words();
+            run_mipgen(o, Log("mipgen", o.common.quiet, o.common.verbose));
+        });
 }

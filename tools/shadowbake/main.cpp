@@ -65,7 +65,13 @@ int main(int argc, char** argv) {
         ->check(whole_number(0, 1024))
         ->group("Shadow textures");
     add_common_options(app, o.common, /*colour=*/false);  // depths and visibilities are data
-    return run_tool("shadowbake", app, argc, argv, [&] {
+    const auto check = [&] {
+        o.kind = parse_word(kShadowKindWords, kind, "--kind");
+        refuse_stdin_scene(o.scene);
+        name_stdout_if_dash(o.output, o.common, "");
+        check_shadowbake_options(o);
+    };
+    return run_tool("shadowbake", app, argc, argv, check, [&] {
         o.kind = parse_word(kShadowKindWords, kind, "--kind");
         refuse_stdin_scene(o.scene);
         write_stdout_if_dash(o.output, o.common, "");

@@ -41,10 +41,16 @@ int main(int argc, char** argv) {
         ->check(whole_number(2, 65536))
         ->group("Cube maps");
     add_common_options(app, o.common);
-    return run_tool("texrender", app, argc, argv,
-                    [&] {
-                        refuse_stdin_scene(o.scene);
-                        write_stdout_if_dash(o.output, o.common, "");
-                        run_texrender(o, Log("texrender", o.common.quiet, o.common.verbose));
-                    });
+    return run_tool(
+        "texrender", app, argc, argv,
+        [&] {
+            refuse_stdin_scene(o.scene);
+            name_stdout_if_dash(o.output, o.common, "");
+            check_texrender_options(o);
+        },
+        [&] {
+            refuse_stdin_scene(o.scene);
+            write_stdout_if_dash(o.output, o.common, "");
+            run_texrender(o, Log("texrender", o.common.quiet, o.common.verbose));
+        });
 }

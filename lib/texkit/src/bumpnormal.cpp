@@ -322,4 +322,9 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     return r;
 }
 
+void check_bumpnormal_options(const BumpnormalOptions& o) {
+    BumpnormalPlan plan = check_source(o);
+    check_output(o, plan);
+}
+
 }  // namespace texkit

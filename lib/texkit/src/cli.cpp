@@ -237,6 +237,10 @@ void add_common_options(CLI::App& app, CommonOptions& o, bool colour) {
             },
             "KEY=N", "limit"))
         ->group("Common");
+    app.add_flag("--check-args", o.check_args,
+                 "Check the options and their values (not the inputs) and exit: 0 when the run "
+                 "would start, else 2 with the error; nothing is read or written")
+        ->group("Common");
     app.add_option("--completion", "Print the bash completion script of the tool (bash) and exit")
         ->type_name("SHELL")
         ->check(one_of({"bash"}))
@@ -548,6 +552,11 @@ int print_verbose_version(const std::string& name) {
 
 int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
              const std::function<void()>& body) {
+    return run_tool(name, app, argc, argv, nullptr, body);
+}
+
+int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
+             const std::function<void()>& check, const std::function<void()>& body) {
     stderr_is_terminal();  // settled before any codec is kept quiet (progress.h)
     app.set_version_flag("--version", std::string(name) + " (texkit) " + kVersion);
     if (argc <= 1) {
@@ -577,6 +586,12 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
     install_signal_cleanup();
     try {
         check_colour_spaces(app);
+        const CLI::Option* checking = app.get_option_no_throw("--check-args");
+        if (checking && checking->count() > 0) {
+            if (check)
+                check();
+            return 0;
+        }
         body();
         return 0;
     } catch (const UsageError& e) {

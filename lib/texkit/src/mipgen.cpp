@@ -720,4 +720,9 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     return made(o, plan, sizes, log);
 }
 
+void check_mipgen_options(const MipgenOptions& o) {
+    const MipgenPlan plan = check_options(o);
+    refuse_overwriting_inputs(plan.outputs, {o.input});
+}
+
 }  // namespace texkit

@@ -176,18 +176,23 @@ void refuse_dash_output(const std::string& path) {
 
 void write_stdout_if_dash(std::string& output, const CommonOptions& common,
                           const std::string& default_ext) {
+    if (output == "-" && ::isatty(1) == 1)
+        throw UsageError("-o", "'-' writes standard output, which is a terminal; redirect it "
+                               "(> FILE, | TOOL) or name a file");
+    name_stdout_if_dash(output, common, default_ext);
+}
+
+void name_stdout_if_dash(std::string& output, const CommonOptions& common,
+                         const std::string& default_ext) {
     if (output != "-") {
         if (!common.format.empty())
             throw UsageError("--format", "says the format of -o - (standard output); a file's "
                                          "name says its own (drop --format)");
         return;
     }
-    if (::isatty(1) == 1)
-        throw UsageError("-o", "'-' writes standard output, which is a terminal; redirect it "
-                               "(> FILE, | TOOL) or name a file");
     if (common.update)
-        throw UsageError("-u", "standard output has no time to compare with the inputs; drop "
-                               "-u or name an output file");
+        throw UsageError("-u", "needs an output file to compare with (the content hashes it "
+                               "records); standard output is none: drop -u or name an output file");
     if (!common.depfile.empty())
         throw UsageError("--depfile", "standard output is no file that make can name; name an "
                                       "output file");

@@ -403,12 +403,9 @@ Imath::Box3d parse_box(const std::string& text) {
     return b;
 }
 
-void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
+// The options that go together, whatever the light.
+void check_pairs(const ShadowbakeOptions& o) {
     const bool bake = !o.bake_object.empty();
-    const char* kinds[] = {"a point", "a directional", "a spot"};
-    const std::string kind = kinds[int(light.kind)];
-    if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
-        throw UsageError("--box", "fits a directional light's map; '" + o.light + "' is " + kind + " light");
     if (bake && o.kind == ShadowKind::Moments)
         throw UsageError("--kind", "moments make a shadow map; --bake-object makes a shadow texture");
     const char* bake_only = o.light_radius > 0 ? "--light-radius"
@@ -423,6 +420,15 @@ void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
                                     "shadow_softness and shadow_bias in the scene)");
     if (bake && o.light_samples != 16 && o.light_radius <= 0)
         throw UsageError("--light-samples", "goes with --light-radius (a point light needs one map)");
+}
+
+void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
+    const bool bake = !o.bake_object.empty();
+    const char* kinds[] = {"a point", "a directional", "a spot"};
+    const std::string kind = kinds[int(light.kind)];
+    if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
+        throw UsageError("--box", "fits a directional light's map; '" + o.light + "' is " + kind + " light");
+    check_pairs(o);
     const bool pattern = is_face_pattern(o.output);
     if (pattern && (bake || light.kind != SceneLight::Kind::Point))
         throw UsageError("-o", "a % pattern names six cube-face maps, a point light's; '" + o.light + "' is " +
@@ -662,6 +668,13 @@ ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
     write_map(job, progress, r);
     r.views = job.scene.lights[job.light].kind == SceneLight::Kind::Point ? 6 : 1;
     return r;
+}
+
+void check_shadowbake_options(const ShadowbakeOptions& o) {
+    check_pairs(o);
+    if (!o.box.empty())
+        parse_box(o.box);
+    check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
 }
 
 }  // namespace texkit

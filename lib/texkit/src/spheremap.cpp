@@ -389,4 +389,9 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     write_map(o, config, plan, EnvironmentRows(env, co), attrs, deps, log);
 }
 
+void check_spheremap_options(const SpheremapOptions& o) {
+    check_options(o);
+    check_output_size(o);
+}
+
 }  // namespace texkit

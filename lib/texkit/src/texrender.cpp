@@ -37,8 +37,8 @@ struct RenderJob {
     Provenance prov;
 };
 
-// The output, the options and the scene, in the order a user meets them.
-RenderJob check_inputs(const TexrenderOptions& o) {
+// The output and the options, in the order a user meets them.
+RenderJob check_options(const TexrenderOptions& o) {
     RenderJob job;
     check_flat_format(o.output);
     job.type = flat_output_type(o.output, o.datatype);
@@ -57,6 +57,12 @@ RenderJob check_inputs(const TexrenderOptions& o) {
     if (is_integer_type(job.type) && (job.aov == Aov::Depth || job.aov == Aov::Normal || job.aov == Aov::Uv))
         throw UsageError("--aov", o.aov + " is data that 8- and 16-bit files would clip; write it to .exr or "
                                           "a float .tif");
+    return job;
+}
+
+// The options, then the scene.
+RenderJob check_inputs(const TexrenderOptions& o) {
+    RenderJob job = check_options(o);
     // Only what the render reads: without the excluded objects, and
     // without the assets that the AOV does not look at.
     Progress progress("texrender", o.common);
@@ -155,5 +161,7 @@ void run_texrender(const TexrenderOptions& o, const Log& log) {
     }
     write_image(o, job, render(o, job, config, log), config, log);
 }
+
+void check_texrender_options(const TexrenderOptions& o) { check_options(o); }
 
 }  // namespace texkit

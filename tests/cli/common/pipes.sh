@@ -75,7 +75,7 @@ expect_one_line_error mipgen "standard input"
 if grep -q "texkit-stdin" err.txt; then cat err.txt; fail "the error names the temporary, not standard input"; fi
 expect_no_file e.tx
 nothing_in_tmpdir "the errors of standard input"
-usage_says mipgen "-u: standard output has no time" in.png -o - -u
+usage_says mipgen "-u: needs an output file to compare with" in.png -o - -u
 usage_says mipgen "--depfile: standard output" in.png -o - --depfile x.d
 usage_says mipgen "--format: says the format of -o -" in.png -o x.tx --format exr
 usage_says texrender "needs the format to write" scene.json -o -

@@ -54,6 +54,8 @@ struct BumpnormalResult {
 };
 
 BumpnormalResult run_bumpnormal(const BumpnormalOptions& opts, const Log& log);
+// What run_bumpnormal() checks before reading INPUT (--check-args).
+void check_bumpnormal_options(const BumpnormalOptions& opts);
 
 // "WIDTHxHEIGHT" (both at least 1) -> {width, height}. Throws
 // UsageError("--size", ...).

@@ -6,6 +6,8 @@
 //   - prints a bash completion script for --completion bash (and exits 0),
 //   - exits 2 on a bad option or value (UsageError, CLI11 errors),
 //   - exits 1 on a runtime Error,
+//   - with --check-args, parses and checks the options (the tool's check(),
+//     which reads no input and writes nothing) and exits 0 or 2 there,
 // each error as one line on stderr: "TOOL: error: FILE: what went wrong",
 // and for a usage error "TOOL: error: --option: what is wrong", with the
 // nearest option or word suggested ("did you mean --wrap?").
@@ -40,6 +42,7 @@ struct CommonOptions {
     std::string colorconfig;  // --colorconfig
     std::string depfile;      // --depfile
     std::string format;       // --format: of -o - (standard output; pipes.h)
+    bool check_args = false;  // --check-args: check the options, do nothing
     Limits limits;
 };
 
@@ -89,6 +92,14 @@ bool takes_colour_space(CLI::Option* opt);
 // (colour spaces from `TOOL --completion colorspaces [CONFIG]`).
 std::string bash_completion(CLI::App& app, const std::string& tool);
 
+// check: what the tool checks of its options without reading an input or
+// writing anything (word options parsed, names of outputs, -u with -o -...);
+// with --check-args it runs instead of body (a UsageError is exit 2, and a
+// pass exit 0), for texkit-batch to refuse a manifest line before any task.
+// body does its own checks again: check need not run first.
+int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
+             const std::function<void()>& check, const std::function<void()>& body);
+// A tool with nothing to check beyond its options' own validators.
 int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
              const std::function<void()>& body);
 

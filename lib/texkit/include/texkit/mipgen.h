@@ -55,6 +55,8 @@ struct MipgenResult {
 };
 
 MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log);
+// What run_mipgen() checks before reading INPUT (--check-args): throws its UsageError.
+void check_mipgen_options(const MipgenOptions& opts);
 
 // The file name for level k under a --levels-out pattern ("%d", "%02d").
 std::string level_filename(const std::string& pattern, int level);

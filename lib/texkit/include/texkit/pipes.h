@@ -48,10 +48,14 @@ void refuse_dash_output(const std::string& path);
 
 // When output is "-": sets it to stdout_name() of --format, else of
 // default_ext (empty: --format is required). Throws UsageError when standard
-// output is a terminal, with -u or --depfile (standard output has no time
-// and is no file make can name), and for --format without "-o -".
+// output is a terminal, with -u or --depfile (standard output is no file to
+// compare with, nor one make can name), and for --format without "-o -".
 void write_stdout_if_dash(std::string& output, const CommonOptions& common,
                           const std::string& default_ext);
+// The same without looking at standard output (whether it is a terminal):
+// the checks of the options alone, for --check-args.
+void name_stdout_if_dash(std::string& output, const CommonOptions& common,
+                         const std::string& default_ext);
 
 // The format a file's first bytes say it is, as an extension ("png", "exr",
 // "tif", "jpg", "hdr", "pfm", "bmp", "gif", "pnm", "psd", "dds", "webp"),

@@ -115,5 +115,8 @@ struct ShadowbakeResult {
     double read_seconds = 0, prepare_seconds = 0, render_seconds = 0, bake_seconds = 0, write_seconds = 0;
 };
 ShadowbakeResult run_shadowbake(const ShadowbakeOptions& opts, const Log& log);
+// What run_shadowbake() checks without the scene (--check-args): the
+// checks that need its light (its kind, cone) come once it is read.
+void check_shadowbake_options(const ShadowbakeOptions& opts);
 
 }  // namespace texkit

@@ -46,5 +46,7 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& opts, std::string& l
 // The whole tool, for spheremap and cubemap2sphere (which differ in
 // opts.tool and opts.cube_only).
 void run_spheremap(const SpheremapOptions& opts, const Log& log);
+// What run_spheremap() checks before reading INPUT or --scene (--check-args).
+void check_spheremap_options(const SpheremapOptions& opts);
 
 }  // namespace texkit

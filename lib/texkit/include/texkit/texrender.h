@@ -27,5 +27,7 @@ struct TexrenderOptions {
 };
 
 void run_texrender(const TexrenderOptions& opts, const Log& log);
+// What run_texrender() checks before reading the scene (--check-args).
+void check_texrender_options(const TexrenderOptions& opts);
 
 }  // namespace texkit
