@@ -49,11 +49,13 @@ Imath::Box3d caster_bounds(const Scene& scene) {
 size_t find_scene_light(const Scene& scene, const std::string& name) {
     if (const int k = find_light(scene.lights, name); k >= 0)
         return size_t(k);
+    const std::vector<std::string> all = light_names(scene.lights);
     std::string names;
-    for (size_t i = 0; i < scene.lights.size(); ++i)
-        names += (i ? ", " : "") + (scene.lights[i].name.empty() ? std::to_string(i) : scene.lights[i].name);
+    for (const std::string& n : all)
+        names += (names.empty() ? "" : ", ") + n;
+    const std::string hint = did_you_mean(name, all);
     throw UsageError("--light", "'" + name + "' is no light of " + scene.path +
-                                    (names.empty() ? " (it has none)" : " (its lights: " + names + ")"));
+                                    (!hint.empty() ? hint : names.empty() ? " (it has none)" : " (its lights: " + names + ")"));
 }
 
 namespace {
@@ -402,12 +404,9 @@ Imath::Box3d parse_box(const std::string& text) {
     return b;
 }
 
-void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
+// The options that go together, whatever the light.
+void check_pairs(const ShadowbakeOptions& o) {
     const bool bake = !o.bake_object.empty();
-    const char* kinds[] = {"a point", "a directional", "a spot"};
-    const std::string kind = kinds[int(light.kind)];
-    if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
-        throw UsageError("--box", "fits a directional light's map; '" + o.light + "' is " + kind + " light");
     if (bake && o.kind == ShadowKind::Moments)
         throw UsageError("--kind", "moments make a shadow map; --bake-object makes a shadow texture");
     const char* bake_only = o.light_radius > 0 ? "--light-radius"
@@ -422,6 +421,15 @@ void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
                                     "shadow_softness and shadow_bias in the scene)");
     if (bake && o.light_samples != 16 && o.light_radius <= 0)
         throw UsageError("--light-samples", "goes with --light-radius (a point light needs one map)");
+}
+
+void check_options(const ShadowbakeOptions& o, const SceneLight& light) {
+    const bool bake = !o.bake_object.empty();
+    const char* kinds[] = {"a point", "a directional", "a spot"};
+    const std::string kind = kinds[int(light.kind)];
+    if (!o.box.empty() && light.kind != SceneLight::Kind::Directional)
+        throw UsageError("--box", "fits a directional light's map; '" + o.light + "' is " + kind + " light");
+    check_pairs(o);
     const bool pattern = is_face_pattern(o.output);
     if (pattern && (bake || light.kind != SceneLight::Kind::Point))
         throw UsageError("-o", "a % pattern names six cube-face maps, a point light's; '" + o.light + "' is " +
@@ -442,7 +450,7 @@ std::vector<size_t> objects_named(const Scene& scene, const std::string& name) {
         if (scene.objects[i].name == name)
             found.push_back(i);
     if (found.empty())
-        throw UsageError("--bake-object", "no object is named '" + name + "' in " + scene.path);
+        throw UsageError("--bake-object", no_object_named(scene, name));
     for (size_t i : found) {
         const SceneObject& ob = scene.objects[i];
         if (ob.kind == SceneObject::Kind::Triangles && ob.stq.empty())
@@ -668,6 +676,13 @@ ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
     write_map(job, progress, r);
     r.views = job.scene.lights[job.light].kind == SceneLight::Kind::Point ? 6 : 1;
     return r;
+}
+
+void check_shadowbake_options(const ShadowbakeOptions& o) {
+    check_pairs(o);
+    if (!o.box.empty())
+        parse_box(o.box);
+    check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
 }
 
 }  // namespace texkit
