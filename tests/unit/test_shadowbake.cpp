@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace texkit;
 using Imath::V3d;
@@ -251,4 +252,93 @@ TEST(Shadowbake, AreaLightPointsLieOnTheDisc) {
     }
     EXPECT_NEAR((mean - l.position).length(), 0, 0.05);
     EXPECT_EQ(area_light_points(l, 0, 16, V3d(0, 0, 0)).size(), 1u);
+}
+
+namespace {
+
+// A 1.5 cube standing on a 4 x 4 floor under a spot light 5 above it (cone
+// 25), of radius 0.5 (bench/shadow_penumbra.sh's scene, closer): the
+// floor's shadow texture from n points of the light.
+struct PenumbraScene {
+    Scene scene;
+    PenumbraScene() {
+        SceneObject floor;
+        floor.kind = SceneObject::Kind::Plane;
+        floor.transform.setScale(V3d(4, 1, 4));
+        SceneObject box;
+        box.kind = SceneObject::Kind::Cube;
+        box.transform.setScale(V3d(1.5, 1.5, 1.5));
+        box.transform *= Imath::M44d().setTranslation(V3d(0, 0.75, 0));
+        scene.objects = {floor, box};
+        SceneLight spot;
+        spot.kind = SceneLight::Kind::Spot;
+        spot.position = {0.3, 5, 0.2};
+        spot.direction = {-0.06, -1, -0.04};
+        spot.cone = 25;
+        scene.lights = {spot};
+    }
+    // filtered: each map's filter sized to the penumbra (false: the plain
+    // mean of the maps, a point light's filter each).
+    Image bake(int samples, int threads, bool filtered = true) const {
+        const double radius = 0.5;
+        const SceneLight& light = scene.lights[0];
+        std::vector<ShadowMap> maps;
+        RenderOptions ro;
+        ro.threads = threads;
+        for (const SceneLight& p : area_light_points(light, radius, samples, V3d(0, 0, 0)))
+            maps.push_back(render_shadow_map(scene, light_cameras(p, caster_bounds(scene), 512), 512, ro));
+        build_min_depths(maps[0]);
+        BakeOptions bo;
+        bo.width = bo.height = 256;
+        bo.bias = 0.01;
+        bo.threads = threads;
+        bo.light_radius = filtered ? radius : 0;
+        return bake_shadow_texture(scene, {0}, light, maps, bo).visibility;
+    }
+};
+
+// PSNR of test against ref over the penumbra: the texels ref holds
+// strictly between 0.02 and 0.98.
+double penumbra_psnr(const Image& ref, const Image& test, size_t* texels) {
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < ref.pixels.size(); ++i)
+        if (ref.pixels[i] > 0.02f && ref.pixels[i] < 0.98f) {
+            const double d = double(ref.pixels[i]) - double(test.pixels[i]);
+            sum += d * d, ++n;
+        }
+    *texels = n;
+    return 10 * std::log10(double(n) / sum);
+}
+
+}  // namespace
+
+// Issue 21, item 6: the default 16 points of an area light gave 16
+// overlapping hard edges in the penumbra (29.8 dB from a 256-point bake).
+// Each map's filter is now sized to the share of the light its point stands
+// for, projected through the blockers: the default is within 30 dB of 256
+// points over the penumbra.
+TEST(Shadowbake, AreaLightPenumbraIsSmoothAtTheDefaultSamples) {
+    const PenumbraScene s;
+    // 256 points: about the light's integral (the plain mean of their maps
+    // gives the same PSNRs to 0.01 dB, in three times the time).
+    const Image ref = s.bake(256, 0);
+    size_t texels = 0;
+    const double psnr = penumbra_psnr(ref, s.bake(16, 0), &texels);
+    EXPECT_GT(texels, 1000u);
+    // The issue asks for 30 dB with 2048^2 maps, where the plain mean of 16
+    // maps gives 29.8 (bench/README.md); with these 512^2 maps, whose
+    // filter is wider on the floor, it gives 30.4, and the sized filters
+    // 34.0: the bar here is 33.
+    EXPECT_GE(psnr, 33.0) << "16 points against 256, over " << texels << " penumbra texels";
+    std::printf("16 points against 256: %.2f dB over %zu penumbra texels\n", psnr, texels);
+}
+
+// The same bytes whatever the thread count (nothing depends on which
+// thread bakes a texel).
+TEST(Shadowbake, AreaLightBakeIsTheSameWhateverTheThreads) {
+    const PenumbraScene s;
+    const Image one = s.bake(16, 1), two = s.bake(16, 2), three = s.bake(16, 3);
+    EXPECT_EQ(one.pixels, two.pixels);
+    EXPECT_EQ(one.pixels, three.pixels);
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -205,6 +206,92 @@ double ShadowMap::visibility(const ShadowQuery& q) const {
     if (!best)
         return 1;
     return moments ? moments_visibility(*this, *best, at, q) : depth_visibility(*best, at, q);
+}
+
+MapPoint locate(const ShadowMap& map, const V3d& p, bool texel) {
+    MapPoint r;
+    ViewPoint at;
+    for (const ShadowView& v : map.views) {
+        const ViewPoint vp = project(v, p);
+        if (vp.inside && (!r.view || std::max(std::abs(vp.x), std::abs(vp.y)) < std::max(std::abs(at.x), std::abs(at.y))))
+            r.view = &v, at = vp;
+    }
+    if (!r.view)
+        return r;
+    const Image& depth = r.view->depth;
+    r.x = (at.x + 1) / 2 * depth.width - 0.5, r.y = (1 - at.y) / 2 * depth.height - 0.5;
+    r.depth = at.depth;
+    if (texel)
+        r.texel = texel_on_receiver(*r.view, at, p, depth.width);
+    return r;
+}
+
+void build_min_depths(ShadowMap& map) {
+    for (ShadowView& v : map.views) {
+        v.min_depths.assign(1, v.depth);
+        while (v.min_depths.back().width > 1 || v.min_depths.back().height > 1) {
+            const Image& a = v.min_depths.back();
+            Image b((a.width + 1) / 2, (a.height + 1) / 2, 1);
+            for (int y = 0; y < b.height; ++y)
+                for (int x = 0; x < b.width; ++x) {
+                    float m = std::numeric_limits<float>::infinity();
+                    for (int j = 0; j < 2; ++j)
+                        for (int i = 0; i < 2; ++i)
+                            if (2 * x + i < a.width && 2 * y + j < a.height)
+                                m = std::min(m, a.at(2 * x + i, 2 * y + j)[0]);
+                    b.at(x, y)[0] = m;
+                }
+            v.min_depths.push_back(std::move(b));
+        }
+    }
+}
+
+double nearest_depth(const MapPoint& at, double radius, double* covered) {
+    const std::vector<Image>& levels = at.view->min_depths;
+    // The level whose blocks are a quarter as wide as the square (and the
+    // bilinear taps' reach): it meets at most 5 x 5 of them.
+    const double side = 2 * radius + 2;
+    const int l = std::clamp(int(std::floor(std::log2(std::max(1.0, side / 4)))), 0, int(levels.size()) - 1);
+    const Image& m = levels[size_t(l)];
+    const double scale = std::ldexp(1.0, -l), block = std::ldexp(1.0, l);
+    const int x0 = std::clamp(int(std::floor((at.x - radius - 1) * scale)), 0, m.width - 1);
+    const int x1 = std::clamp(int(std::floor((at.x + radius + 1) * scale)), 0, m.width - 1);
+    const int y0 = std::clamp(int(std::floor((at.y - radius - 1) * scale)), 0, m.height - 1);
+    const int y1 = std::clamp(int(std::floor((at.y + radius + 1) * scale)), 0, m.height - 1);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            nearest = std::min(nearest, double(m.at(x, y)[0]));
+    if (covered)
+        *covered = std::max({at.x - x0 * block, (x1 + 1) * block - at.x, at.y - y0 * block, (y1 + 1) * block - at.y});
+    return nearest;
+}
+
+double mean_blocker_depth(const MapPoint& at, double below, const Imath::V2d& gradient, double radius, int k) {
+    const Image& depth = at.view->depth;
+    double sum = 0;
+    int count = 0;
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+            const int x = std::clamp(int(std::lround(at.x + radius * (2 * (i + 0.5) / k - 1))), 0, depth.width - 1);
+            const int y = std::clamp(int(std::lround(at.y + radius * (2 * (j + 0.5) / k - 1))), 0, depth.height - 1);
+            const double d = depth.at(x, y)[0];
+            if (d < below + gradient.x * (x - at.x) + gradient.y * (y - at.y))
+                sum += d, ++count;
+        }
+    return count ? sum / count : 0;
+}
+
+double disc_pcf(const MapPoint& at, double bias, double radius, int n, double turn) {
+    if (n <= 1)
+        return pcf2x2(at.view->depth, at.x, at.y, at.depth, bias);
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    double lit = 0;
+    for (int i = 0; i < n; ++i) {
+        const double r = radius * std::sqrt((i + 0.5) / n), a = turn + i * golden;
+        lit += pcf2x2(at.view->depth, at.x + r * std::cos(a), at.y + r * std::sin(a), at.depth, bias);
+    }
+    return lit / n;
 }
 
 namespace {

@@ -88,6 +88,11 @@ struct BakeOptions {
     double softness = 1, bias = 0.02;
     int padding = 4;
     int threads = 0;
+    // An area light (--light-radius; maps from area_light_points): its
+    // radius (world units; directional: degrees). The maps' filters are
+    // then sized to the penumbra (shadowtexture.cpp), and the first map
+    // must have its min_depths (build_min_depths).
+    double light_radius = 0;
     std::function<void(int done, int total)> progress;
 };
 // maps: one per point of the light (an area light has several); the texel

@@ -60,6 +60,9 @@ struct ShadowView {
     Pyramid moments;                   // four channels (moment maps)
     Imath::M44d to_camera, to_screen;  // row vectors, as stored (p * M)
     Imath::M44d from_screen;           // to_screen's inverse
+    // Depth maps, for an area light's lookups (build_min_depths): level l
+    // holds the nearest depth of each 2^l x 2^l block; empty until built.
+    std::vector<Image> min_depths;
 };
 
 // Where a shadow is looked up: the receiver's world point, its screen
@@ -87,6 +90,35 @@ public:
     // receiver's footprint (at least 2 softness texels wide), then EVSM.
     double visibility(const ShadowQuery& q) const;
 };
+
+// An area light's lookups (shadowbake --light-radius, issue 21 item 6):
+// where a receiver point falls in a depth map, what blocks the light
+// around it, and percentage-closer filtering on a turned disc of taps.
+struct MapPoint {
+    const ShadowView* view = nullptr;  // null: in no view
+    double x = 0, y = 0;               // memory position, in texels
+    double depth = 0;                  // along the light's axis
+    double texel = 0;                  // the size of a map texel at the receiver, world units
+};
+// The view that visibility() would take (the one that sees p nearest its
+// centre), and p there. texel is computed only when asked for.
+MapPoint locate(const ShadowMap& map, const Imath::V3d& p, bool texel = true);
+// Builds the min_depths of each view of a depth map.
+void build_min_depths(ShadowMap& map);
+// The nearest depth stored over the square of radius texels about at: a
+// bound from min_depths, over a square that may reach past that one (to
+// *covered texels from at, when asked), never short of it; +Inf when
+// nothing is there.
+double nearest_depth(const MapPoint& at, double radius, double* covered = nullptr);
+// PCSS's blocker search (Fernando 2005): the mean of the depths below the
+// receiver's plane at the texels of a k x k grid spread over the square of
+// radius texels about at (the plane: `below` at at, and gradient's change
+// in depth per texel in x and y); 0 when none is.
+double mean_blocker_depth(const MapPoint& at, double below, const Imath::V2d& gradient, double radius, int k);
+// The lit fraction of at: bilinear percentage-closer filtering of
+// at.depth <= stored + bias at n taps of a Vogel disc of radius texels
+// about at, turned by turn radians (one tap: at itself).
+double disc_pcf(const MapPoint& at, double bias, double radius, int n, double turn);
 
 // p * M for a row vector p: how the stored worldtocamera and worldtoscreen
 // apply.
