@@ -246,25 +246,29 @@ void build_min_depths(ShadowMap& map) {
     }
 }
 
-double nearest_depth(const MapPoint& at, double radius, double* covered) {
+bool clear_of_blockers(const MapPoint& at, double radius, double below, const Imath::V2d& gradient) {
     const std::vector<Image>& levels = at.view->min_depths;
     // The level whose blocks are a quarter as wide as the square (and the
-    // bilinear taps' reach): it meets at most 5 x 5 of them.
+    // bilinear taps' reach): it meets at most 5 x 5 of them. A block is
+    // clear when its nearest depth is no nearer than the plane anywhere
+    // in it.
     const double side = 2 * radius + 2;
     const int l = std::clamp(int(std::floor(std::log2(std::max(1.0, side / 4)))), 0, int(levels.size()) - 1);
     const Image& m = levels[size_t(l)];
     const double scale = std::ldexp(1.0, -l), block = std::ldexp(1.0, l);
+    const double spread = (std::abs(gradient.x) + std::abs(gradient.y)) * block / 2;
     const int x0 = std::clamp(int(std::floor((at.x - radius - 1) * scale)), 0, m.width - 1);
     const int x1 = std::clamp(int(std::floor((at.x + radius + 1) * scale)), 0, m.width - 1);
     const int y0 = std::clamp(int(std::floor((at.y - radius - 1) * scale)), 0, m.height - 1);
     const int y1 = std::clamp(int(std::floor((at.y + radius + 1) * scale)), 0, m.height - 1);
-    double nearest = std::numeric_limits<double>::infinity();
     for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-            nearest = std::min(nearest, double(m.at(x, y)[0]));
-    if (covered)
-        *covered = std::max({at.x - x0 * block, (x1 + 1) * block - at.x, at.y - y0 * block, (y1 + 1) * block - at.y});
-    return nearest;
+        for (int x = x0; x <= x1; ++x) {
+            const double cx = (x + 0.5) * block - 0.5, cy = (y + 0.5) * block - 0.5;  // the block's centre
+            const double plane = below + gradient.x * (cx - at.x) + gradient.y * (cy - at.y) + spread;
+            if (!(double(m.at(x, y)[0]) >= plane))
+                return false;
+        }
+    return true;
 }
 
 double mean_blocker_depth(const MapPoint& at, double below, const Imath::V2d& gradient, double radius, int k) {

@@ -97,7 +97,7 @@ Coverage cover_texels(const std::vector<BakeTriangle>& tris, int w, int h) {
 // the first map over the light's reach. The maps' edges then merge into
 // one penumbra instead of showing as many hard edges as there are maps.
 // A point that nothing in the reach blocks is lit without looking at the
-// maps (nearest_depth is a bound). The taps over all maps are about as
+// maps (clear_of_blockers is a bound). The taps over all maps are about as
 // many as a point light's 16 maps of the same softness take, at least one
 // a map; each map's disc turned by the golden angle from the last.
 // The receiver's plane (through p, along e1 and e2) in the view of at: its
@@ -132,12 +132,13 @@ double area_visibility(const V3d& p, const V3d& e1, const V3d& e2, double tan_th
         const double reach = std::min(spread(nearest_caster) / at.texel, 256.0);
         // The receiver's own plane is no blocker (nor is it, one texel on,
         // at a map's filter's reach).
-        // Nothing in the reach nearer than p (but the bias): lit.
-        if (!(nearest_depth(at, reach) < d - opts.bias - 1.5 * at.texel * slope))
-            return 1;
-        // The blockers: what is nearer than the receiver's own plane.
+        // The blockers: what is nearer than the receiver's own plane (but
+        // the bias); with none in the reach, p is lit.
         const double below = d - opts.bias - 1.5 * at.texel * slope;
-        const double blocker = mean_blocker_depth(at, below, plane_gradient(maps[0], at, p, e1, e2), reach, 6);
+        const Imath::V2d gradient = plane_gradient(maps[0], at, p, e1, e2);
+        if (clear_of_blockers(at, reach, below, gradient))
+            return 1;
+        const double blocker = mean_blocker_depth(at, below, gradient, reach, 6);
         if (blocker > 0)
             radius = std::max(radius, spread(blocker) / std::sqrt(n) / at.texel);
     }

@@ -105,11 +105,11 @@ struct MapPoint {
 MapPoint locate(const ShadowMap& map, const Imath::V3d& p, bool texel = true);
 // Builds the min_depths of each view of a depth map.
 void build_min_depths(ShadowMap& map);
-// The nearest depth stored over the square of radius texels about at: a
-// bound from min_depths, over a square that may reach past that one (to
-// *covered texels from at, when asked), never short of it; +Inf when
-// nothing is there.
-double nearest_depth(const MapPoint& at, double radius, double* covered = nullptr);
+// True when no depth stored over the square of radius texels about at is
+// nearer than the receiver's plane there (`below` at at, changing by
+// gradient per texel in x and y): a bound from min_depths, so false may be
+// wrong, true never is.
+bool clear_of_blockers(const MapPoint& at, double radius, double below, const Imath::V2d& gradient);
 // PCSS's blocker search (Fernando 2005): the mean of the depths below the
 // receiver's plane at the texels of a k x k grid spread over the square of
 // radius texels about at (the plane: `below` at at, and gradient's change
