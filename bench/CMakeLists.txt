@@ -35,3 +35,5 @@ endif()
 texkit_bench(tiffdecode tiffdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
 # OpenEXR decoding: OpenImageIO's reader against texkit's (exrread.h).
 texkit_bench(exrdecode exrdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
+# Ear clipping of one face of N corners (the default face-vertices limit).
+texkit_bench(earclip earclip.cpp texkit::texkit)
