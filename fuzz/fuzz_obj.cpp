@@ -14,7 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     base.obj_file = path;
     base.obj_json_path = "objects[0]";
     texkit::ObjOptions opts;
-    opts.require_assets = false;
     refused_cleanly_or_ran([&] { texkit::read_obj(path, base, opts); });
     return 0;
 }

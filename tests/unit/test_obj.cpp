@@ -63,7 +63,7 @@ TEST(Obj, MapsMtlKeysOntoTexrendersMaterial) {
                        "illum 2\nmap_Kd kd.png\nmap_Ks ks.png\nmap_d alpha.png\nmap_Bump -bm 0.5 b.png\n"
                        "newmtl matte\nKd 1 0 0\nKs 1 1 1\nillum 1\nbump b.png\nnorm -bm 2 n.png\n"
                        "newmtl maya\nKd 0 0 0\nmap_Kd kd.png\n");
-    write(d + "m.obj", "mtllib m.mtl\n" + quad("usemtl shiny\n") + "usemtl matte\nf 1 2 3\nusemtl maya\nf 1 3 4\n");
+    write(d + "m.obj", "mtllib m.mtl\n" + quad("usemtl shiny\n") + "usemtl matte\nf 1/1 2/2 3/3\nusemtl maya\nf 1/1 3/3 4/4\n");
     SceneObject base;
     base.obj_json_path = "objects[0].file";
     const ObjMesh m = read_obj(d + "m.obj", base);
@@ -123,12 +123,31 @@ TEST(Obj, ForgivesMissingLibrariesMaterialsAndMaps) {
     m = read_obj(d + "nolib.obj", base, keep);
     EXPECT_TRUE(m.warnings.empty());
     EXPECT_EQ(m.objects[0].material.diffuse, base.material.diffuse);
-    // Without require_assets (shadowbake) maps are taken as written, unchecked.
-    ObjOptions geometry;
-    geometry.require_assets = false;
-    m = read_obj(d + "nomap.obj", base, geometry);
-    EXPECT_TRUE(m.warnings.empty());
-    EXPECT_EQ(m.objects[0].material.texture, d + "tex\\gone.png");
+}
+
+TEST(Obj, MapsAreFoundOneWayAndTheScenesMapsReplaceThem) {
+    // A Windows exporter's names (".\\", backslashes) are where they say:
+    // found, without a word. The scene's "maps" put baked files in their
+    // place, by the name as written or its base name, ignoring case.
+    const std::string d = texkit_test::scratch("obj_maps") + "/";
+    write(d + "models/SpiderTex.jpg", "x");
+    write(d + "models/tex/Bump.png", "x");
+    write(d + "baked/spider.tx", "x");
+    write(d + "models/s.mtl", "newmtl skin\nKd 1 1 1\nmap_Kd .\\SpiderTex.jpg\nmap_Bump tex\\Bump.png\n");
+    write(d + "models/s.obj", "mtllib s.mtl\n" + quad("usemtl skin\n"));
+    ObjMesh m = read_obj(d + "models/s.obj", SceneObject());
+    EXPECT_TRUE(m.warnings.empty()) << m.warnings[0];
+    EXPECT_EQ(m.objects[0].material.texture, d + "models/./SpiderTex.jpg");
+    EXPECT_EQ(m.objects[0].material.normal_map, d + "models/tex/Bump.png");
+    ObjOptions opts;
+    opts.maps = {{"spidertex.JPG", d + "baked/spider.tx"}, {"nosuch.png", d + "baked/spider.tx"}};
+    m = read_obj(d + "models/s.obj", SceneObject(), opts);
+    EXPECT_EQ(m.objects[0].material.texture, d + "baked/spider.tx");
+    EXPECT_EQ(m.objects[0].material.normal_map, d + "models/tex/Bump.png");
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_EQ(m.warnings[0], d + "models/s.obj: maps 'nosuch.png' of the scene name no map of its MTL materials");
+    opts.maps = {{".\\SpiderTex.jpg", d + "baked/spider.tx"}};  // (as written)
+    EXPECT_EQ(read_obj(d + "models/s.obj", SceneObject(), opts).objects[0].material.texture, d + "baked/spider.tx");
 }
 
 TEST(Obj, ReadsLibraryNamesAsWritten) {
@@ -296,9 +315,11 @@ TEST(Obj, SplitsConcavePolygonsInsideThemselves) {
 }
 
 TEST(Obj, FacesOverTheLimitAreRefusedUnlessRaised) {
+    // The default (65536) takes any face a real file holds; under a lower
+    // limit one over it is refused, with how to raise it.
     const std::string d = texkit_test::scratch("obj_big_face") + "/";
     std::string text;
-    const int n = 300;  // over the default 256, and over the byte tinyobjloader counts corners in
+    const int n = 300;  // over the byte tinyobjloader counts corners in
     for (int k = 0; k < n; ++k)
         text += "v " + std::to_string(std::cos(2 * M_PI * k / n)) + " " + std::to_string(std::sin(2 * M_PI * k / n)) +
                 " 0\n";
@@ -306,14 +327,20 @@ TEST(Obj, FacesOverTheLimitAreRefusedUnlessRaised) {
     for (int k = 1; k <= n; ++k)
         text += " " + std::to_string(k);
     write(d + "big.obj", text + "\n");
-    EXPECT_EQ(error_of(d + "big.obj"), d + "big.obj: line " + std::to_string(n + 1) +
-                                           ": a face of 300 vertices, over the limit of 256 (raise it with --limit "
-                                           "face-vertices=N)");
-    ObjOptions opts;
-    opts.limits.max_face_vertices = 1000;
-    const ObjMesh mesh = read_obj(d + "big.obj", SceneObject(), opts);
+    const ObjMesh mesh = read_obj(d + "big.obj", SceneObject());
     ASSERT_EQ(mesh.objects.size(), 1u);
     EXPECT_EQ(mesh.objects[0].positions.size(), size_t(3 * (n - 2)));
+    EXPECT_TRUE(mesh.warnings.empty());
+    ObjOptions opts;
+    opts.limits.max_face_vertices = 256;
+    try {
+        read_obj(d + "big.obj", SceneObject(), opts);
+        ADD_FAILURE() << "not refused";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.message(), d + "big.obj: line " + std::to_string(n + 1) +
+                                   ": a face of 300 vertices, over the limit of 256 (raise it with --limit "
+                                   "face-vertices=N)");
+    }
 }
 
 TEST(Obj, LinesAreChecked) {
@@ -322,7 +349,9 @@ TEST(Obj, LinesAreChecked) {
     auto check = [&](const std::string& line) { return c.check(line.data(), line.data() + line.size(), 7); };
     EXPECT_EQ(check("v 1 2 3"), "");
     EXPECT_EQ(check("v 1 -inf 3"), "line 7: a vertex with '-inf', not a finite number");
-    EXPECT_EQ(check("vn 0 0 0"), "line 7: a zero normal (vn 0 0 0): it has no direction");
+    EXPECT_EQ(check("vn 0 0 0"), "");  // (read: its corners take the face's normal)
+    EXPECT_EQ(check("f 1 1"), "");     // (counted: left out)
+    EXPECT_EQ(c.short_faces(), 1u);
     EXPECT_EQ(check("f 1 1 -1"), "");
     // (two vertex lines so far: the refused one counts)
     EXPECT_EQ(check("f 1 1 -2"), "");

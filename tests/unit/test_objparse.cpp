@@ -228,11 +228,8 @@ TEST(ObjParse, RefusesWhatTheReferenceRefusesWherevertheChunksEnd) {
                                              "bits)"},
         {v + "f 1 2 4294967297\n", "line 6: the vertex index 4294967297 is out of range (3 defined so far)"},
         {v + "f 1 2 x\n", "line 6: 'x' is not a vertex index"},
-        {v + "f 1 2\n", "line 6: a face of 2 vertices (a face needs at least 3)"},
-        {v + "f\n", "line 6: a face of 0 vertices (a face needs at least 3)"},
         {"v 0 nan 0\n" + v, "line 1: a vertex with 'nan', not a finite number"},
         {v + "vt 1e999 0\n", "line 6: a texture coordinate with '1e999', not a finite number"},
-        {v + "vn 0 -0 0.0\n", "line 6: a zero normal (vn 0 0 0): it has no direction"},
         {v + "f 1 2 3\nvw 0 -1 0.5\n", "is not a readable OBJ: line 7: an 'v' element with an index of 0 (OBJ counts "
                                        "from 1)"},
         {v + "f 1/1/ 2/1/ 3/1/\n", "is not a readable OBJ: line 6: an 'f' element with an index of 0 (OBJ counts from 1)"},
@@ -260,6 +257,60 @@ TEST(ObjParse, RefusesWhatTheReferenceRefusesWherevertheChunksEnd) {
     lim.limits.max_face_vertices = 4;
     EXPECT_EQ(error_of(d + "r.obj", lim), o + "line 6: a face of 5 vertices, over the limit of 4 (raise it with "
                                               "--limit face-vertices=N)");
+}
+
+TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd) {
+    // A zero normal used by some corners, faces of fewer than 3 corners, a
+    // face that goes round its 4 corners 234 times (936 corners), a repeated
+    // corner, a face of no area, a triangle naming a vertex twice, faces with
+    // and without vt, unused vertices: read, with one warning a kind, by
+    // both readers alike.
+    const std::string d = texkit_test::scratch("obj_parse_forgive") + "/";
+    std::string t = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nv 2 0 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                    "vn 0 0 1\nvn 0 0 0\nvn 0 0.0 -0\n";                        // lines 1-12
+    t += "f 1/1/1 2/2/2 3/3/1\n";                                                // 13: a zero normal
+    t += "f 1 2\nf\n";                                                            // 14, 15: short
+    t += "f 1//3 3//1 4//1\n";                                                   // 16: no vt
+    t += "f";                                                                      // 17: round and round
+    for (int k = 0; k < 234; ++k)
+        t += " 1 2 3 4";
+    t += "\nf 1 2 2 3 4\n";                                                       // 18: a repeated corner
+    t += "f 1 2 6\n";                                                              // 19: no area
+    t += "f 3/1 3/2 4/3\n";                                                        // 20: a vertex twice
+    write(d + "f.obj", t);
+    const std::string f = d + "f.obj: ";
+    SceneObject textured;  // (a texture: faces without vt are worth a word)
+    textured.material.texture = d + "tex.tx";
+    const ObjMesh want = read_obj(d + "f.obj", textured, reference());
+    const std::vector<std::string> warnings = {
+        f + "2 faces of fewer than 3 corners, the first at line 14: left out",
+        f + "2 zero normals (vn 0 0 0), the first at line 11: the corners that use them take their face's normal",
+        f + "4 textured faces without texture coordinates (vt) among faces with them, the first at line 16: their "
+            "corners take (0, 0)",
+        f + "2 faces that repeat their corners, the first at line 17: drawn without the repeats"};
+    EXPECT_EQ(want.warnings, warnings);
+    ASSERT_EQ(want.objects.size(), 1u);
+    const SceneObject& o = want.objects[0];
+    // 1 + 1 + 2 (the quad, once) + 2 (the quad, without the repeat) + 1 (no
+    // area, as written: it draws nothing); line 20 none.
+    ASSERT_EQ(o.positions.size(), 3u * 7);
+    EXPECT_EQ(o.normals[0], Imath::V3d(0, 0, 1));
+    EXPECT_EQ(o.normals[1], Imath::V3d(0, 0, 1));  // the zero normal: the face's
+    EXPECT_EQ(o.normals[3], Imath::V3d(0, 0, 1));  // (vn 3, 0 0.0 -0: zero too)
+    for (int64_t chunk : {int64_t(1), int64_t(7), int64_t(64), int64_t(1000), int64_t(1) << 20}) {
+        const ObjMesh got = read_obj(d + "f.obj", textured, parallel(chunk));
+        EXPECT_EQ(got.reference_read, "") << chunk;
+        expect_same_mesh(got, want);
+    }
+    // Line ends of other systems count as the reference counts them.
+    std::string cr;
+    for (char c : t)
+        cr += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    write(d + "f.obj", cr);
+    const ObjOptions p = parallel(13);
+    EXPECT_EQ(read_obj(d + "f.obj", textured, p).warnings, warnings);
+    // Untextured, faces without vt are as good as any: nothing said.
+    EXPECT_EQ(read_obj(d + "f.obj", SceneObject(), p).warnings.size(), 3u);
 }
 
 namespace {

@@ -22,7 +22,7 @@ const LimitKey kKeys[] = {{"channels", &Limits::max_channels, 1},
 }  // namespace
 
 const char* limit_keys() {
-    return "channels (1024), pixels-per-byte (10000), json-depth (128), scene-mib (64), face-vertices (256), "
+    return "channels (1024), pixels-per-byte (10000), json-depth (128), scene-mib (64), face-vertices (65536), "
            "line-mib (1)";
 }
 

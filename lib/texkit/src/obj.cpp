@@ -31,6 +31,12 @@ std::string obj_as_written(const std::string& name, const std::string& dir) {
     return !name.empty() && name[0] == '/' ? name : dir + name;
 }
 
+bool obj_where_it_says(const std::string& found, const std::string& name, const std::string& dir) {
+    std::string slashed = name;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    return found == obj_as_written(name, dir) || found == obj_as_written(slashed, dir);
+}
+
 namespace {
 
 bool regular_file(const std::string& path) {
@@ -109,62 +115,6 @@ std::string find_file(const std::string& written, const std::string& dir) {
 
 namespace {
 
-// The faces as triangles, three corners and a material each.
-struct Triangles {
-    std::vector<ObjCorner> corners;
-    std::vector<int> material;
-};
-
-// A quad split along its shorter diagonal, as tinyobjloader splits it.
-std::array<std::array<uint32_t, 3>, 2> split_quad(const ObjGeometry& g, const ObjCorner* q) {
-    auto at = [&](int k) {
-        const size_t i = 3 * size_t(q[k].v);
-        return Imath::V3f(g.vertices[i], g.vertices[i + 1], g.vertices[i + 2]);
-    };
-    if ((at(2) - at(0)).length2() < (at(3) - at(1)).length2())
-        return {{{0, 1, 2}, {0, 2, 3}}};
-    return {{{0, 1, 3}, {1, 2, 3}}};
-}
-
-// Every face as triangles: quads as tinyobjloader splits them, larger
-// polygons by triangulate_polygon (linear for convex ones; tinyobjloader's
-// ear clipping is quadratic: 20 s for a face of 100,000 corners). A file
-// of triangles gives its arrays up as they are.
-Triangles triangulate(ObjData& d) {
-    const ObjGeometry& g = d.geo;
-    Triangles t;
-    if (std::all_of(g.face_sizes.begin(), g.face_sizes.end(), [](uint32_t n) { return n == 3; })) {
-        t.corners = std::move(d.geo.corners);
-        t.material = std::move(d.face_material);
-        return t;
-    }
-    t.corners.reserve(g.corners.size());
-    size_t first = 0;  // the face's first corner
-    for (size_t f = 0; f < g.face_sizes.size(); first += g.face_sizes[f], ++f) {
-        const uint32_t n = g.face_sizes[f];
-        auto emit = [&](const std::array<uint32_t, 3>& tri) {
-            for (uint32_t k : tri)
-                t.corners.push_back(g.corners[first + k]);
-            t.material.push_back(d.face_material[f]);
-        };
-        if (n == 3) {
-            emit({0, 1, 2});
-        } else if (n == 4) {
-            for (const auto& tri : split_quad(g, &g.corners[first]))
-                emit(tri);
-        } else {
-            std::vector<Imath::V3d> points(n);
-            for (uint32_t k = 0; k < n; ++k) {
-                const size_t i = 3 * size_t(g.corners[first + k].v);
-                points[k] = Imath::V3d(g.vertices[i], g.vertices[i + 1], g.vertices[i + 2]);
-            }
-            for (const auto& tri : triangulate_polygon(points))
-                emit(tri);
-        }
-    }
-    return t;
-}
-
 // "a, b and 3 more" (at most three named), each item quoted or as it is.
 std::string listed(const std::vector<std::string>& items, bool quote = true) {
     std::string s;
@@ -223,43 +173,74 @@ struct MapNotes {
     std::vector<std::string> moved, missing;  // "KEY 'name' of material 'm'" (moved: "'file' for ...")
 };
 
-// A map as the MTL names it: the file find_file finds next to the MTL,
-// with a note when it is not where the MTL says or nowhere ("": left out).
+// Whether a key of the scene's "maps" names the map written name: the name
+// as written, or its base name (after the last '/' or '\\'), ignoring case.
+bool names_map(const std::string& key, const std::string& name) {
+    const size_t slash = name.find_last_of("/\\");
+    return same_ignoring_case(key, name) ||
+           (slash != std::string::npos && same_ignoring_case(key, name.substr(slash + 1)));
+}
+
+// A map as the MTL names it: the scene's "maps" file for it, or else the
+// file find_file finds next to the MTL, with a note when it is not where
+// the MTL says or nowhere ("": left out). The one lookup of every render,
+// AOV and bake.
 std::string find_map(const std::string& name, const char* key, const ObjMaterial& m, MapNotes& notes,
-                     bool require_assets) {
+                     const ObjOptions& opts) {
     if (name.empty())
         return "";
+    for (const auto& [from, to] : opts.maps)
+        if (names_map(from, name))
+            return to;
     const std::string dir = obj_folder_of(notes.mtl);
-    if (!require_assets)
-        return obj_as_written(name, dir);
     const std::string found = find_file(name, dir);
     const std::string what = std::string(key) + " '" + name + "' of material '" + m.name + "'";
     if (found.empty()) {
         notes.missing.push_back(what);
-    } else if (found != obj_as_written(name, dir)) {
+    } else if (!obj_where_it_says(found, name, dir)) {
         notes.moved.push_back("'" + found + "' for " + what);
     }
     return found;
+}
+
+// The keys of the scene's "maps" that name no map of the MTL materials
+// read: one warning line (a typo, or a map the MTL does not name).
+void report_unused_maps(const std::string& path, const ObjData& d, const ObjOptions& opts,
+                        std::vector<std::string>& out) {
+    std::vector<std::string> unused;
+    for (const auto& entry : opts.maps) {
+        const bool used = std::any_of(d.materials.begin(), d.materials.end(), [&](const ObjMaterial& m) {
+            for (const std::string* n : {&m.diffuse_map, &m.normal_map, &m.bump_map})
+                if (!n->empty() && names_map(entry.first, *n))
+                    return true;
+            return false;
+        });
+        if (!used)
+            unused.push_back(entry.first);
+    }
+    if (!unused.empty())
+        out.push_back(path + ": maps " + listed(unused) + " of the scene name no map of its MTL materials" +
+                      (opts.keep_material ? " (the scene gives the material: no MTL is read)" : ""));
 }
 
 // An MTL material as texrender's: Kd, Ks (none under illum 0 and 1), Ns,
 // map_Kd modulated (by Kd, or by 1 where Kd is black), norm or else
 // map_Bump/bump as the normal map, with -bm as its scale.
 SceneMaterial scene_material(const ObjMaterial& m, MapNotes& notes, const std::string& json_path,
-                             bool require_assets) {
+                             const ObjOptions& opts) {
     SceneMaterial sm;
     sm.diffuse = {float(m.diffuse[0]), float(m.diffuse[1]), float(m.diffuse[2])};
     if (m.illum != 0 && m.illum != 1)
         sm.specular = {float(m.specular[0]), float(m.specular[1]), float(m.specular[2])};
     sm.shininess = std::clamp(double(m.shininess), 0.0, 1e4);
-    sm.texture = find_map(m.diffuse_map, "map_Kd", m, notes, require_assets);
+    sm.texture = find_map(m.diffuse_map, "map_Kd", m, notes, opts);
     sm.mode = TextureMode::Modulate;
     if (!m.diffuse_map.empty() && sm.diffuse == Imath::V3f(0, 0, 0))  // (Maya's way: the map is the colour)
         sm.diffuse = sm.texture.empty() ? SceneMaterial().diffuse : Imath::V3f(1, 1, 1);
-    sm.normal_map = find_map(m.normal_map, "norm", m, notes, require_assets);
+    sm.normal_map = find_map(m.normal_map, "norm", m, notes, opts);
     sm.bump_scale = m.normal_bump_scale;
     if (sm.normal_map.empty()) {
-        sm.normal_map = find_map(m.bump_map, "map_Bump", m, notes, require_assets);
+        sm.normal_map = find_map(m.bump_map, "map_Bump", m, notes, opts);
         sm.bump_scale = m.bump_bump_scale;
     }
     sm.bump_scale = std::clamp(sm.bump_scale, -1e6, 1e6);
@@ -292,7 +273,7 @@ struct Groups {
     std::vector<uint32_t> of;  // each triangle's group
 };
 
-Groups group_triangles(const Triangles& t, size_t materials, bool keep_material) {
+Groups group_triangles(const ObjTriangles& t, size_t materials, bool keep_material) {
     Groups g;
     g.of.resize(t.material.size());
     int last = INT_MIN;  // the material of the triangle before, and its group
@@ -330,7 +311,7 @@ std::vector<SceneObject> make_objects(const ObjData& d, const Groups& g, const S
             auto n = std::find_if(notes.begin(), notes.end(), [&](const MapNotes& x) { return x.mtl == mtl; });
             if (n == notes.end())
                 n = notes.insert(notes.end(), MapNotes{mtl, {}, {}});
-            o.material = scene_material(d.materials[size_t(mid)], *n, base.obj_json_path, opts.require_assets);
+            o.material = scene_material(d.materials[size_t(mid)], *n, base.obj_json_path, opts);
         }
         objects.push_back(std::move(o));
     }
@@ -368,8 +349,8 @@ bool read_corner(const ObjGeometry& a, const ObjCorner& idx, CornerData& c) {
 }
 
 // Triangle i into its object at triangle slot `at`; a corner without a
-// normal gets the face's.
-void put_triangle(const std::string& path, const ObjGeometry& a, const Triangles& t, size_t i, bool coloured,
+// normal, or with a zero one, gets the face's.
+void put_triangle(const std::string& path, const ObjGeometry& a, const ObjTriangles& t, size_t i, bool coloured,
                   SceneObject& o, size_t at) {
     CornerData c[3];
     for (size_t v = 0; v < 3; ++v)
@@ -380,7 +361,7 @@ void put_triangle(const std::string& path, const ObjGeometry& a, const Triangles
     for (size_t v = 0; v < 3; ++v) {
         o.positions[3 * at + v] = c[v].p;
         o.stq[3 * at + v] = c[v].stq;
-        o.normals[3 * at + v] = c[v].has_normal ? c[v].n : fn;
+        o.normals[3 * at + v] = c[v].has_normal && c[v].n != Imath::V3d(0, 0, 0) ? c[v].n : fn;
         if (coloured)
             o.colors[3 * at + v] = c[v].color;
     }
@@ -388,7 +369,7 @@ void put_triangle(const std::string& path, const ObjGeometry& a, const Triangles
 
 // Every triangle into its group's object, in blocks on the tool's threads:
 // each block's triangles of a group go after those of the blocks before.
-void fill_triangles(const std::string& path, const ObjData& d, const Triangles& t, const Groups& g, bool colours,
+void fill_triangles(const std::string& path, const ObjData& d, const ObjTriangles& t, const Groups& g, bool colours,
                     std::vector<SceneObject>& objects, const ObjOptions& opts) {
     const size_t n = t.material.size(), groups = g.material.size(), block = 65536;
     const size_t blocks = (n + block - 1) / block;
@@ -467,6 +448,18 @@ ObjData read_data(const std::string& path, const ObjOptions& opts) {
     return d;
 }
 
+// Whether each material has a map that texture coordinates look up ([0]
+// the default, the scene's; [m + 1] the MTL's material m).
+std::vector<char> textured_materials(const ObjData& d, const SceneMaterial& base, const ObjOptions& opts) {
+    const bool scene = !base.texture.empty() || !base.normal_map.empty() || !base.bump_slopes.empty() ||
+                       !base.shadow_texture.empty();
+    std::vector<char> textured = {char(scene)};
+    for (const ObjMaterial& m : d.materials)
+        textured.push_back(opts.keep_material ? scene
+                                              : !m.diffuse_map.empty() || !m.normal_map.empty() || !m.bump_map.empty());
+    return textured;
+}
+
 }  // namespace
 
 void check_indices_read(const std::string& path, const ObjGeometry& g) {
@@ -480,8 +473,8 @@ void check_indices_read(const std::string& path, const ObjGeometry& g) {
 
 ObjMesh read_obj(const std::string& path, const SceneObject& base, const ObjOptions& opts) {
     ObjData d = read_data(path, opts);
-    const Triangles t = triangulate(d);
     ObjMesh mesh;
+    const ObjTriangles t = obj_triangles(path, d, textured_materials(d, base.material, opts), opts.threads, mesh.warnings);
     mesh.reference_read = d.reference_read;
     const Groups g = group_triangles(t, d.materials.size(), opts.keep_material);
     if (g.material.empty())
@@ -492,6 +485,7 @@ ObjMesh read_obj(const std::string& path, const SceneObject& base, const ObjOpti
     report_obj(path, d, opts.keep_material, mesh.warnings);
     const bool colours = !opts.keep_diffuse && g.index.count(-1) && prepare_colours(path, d, mesh.warnings);
     mesh.objects = make_objects(d, g, base, opts, mesh.warnings);
+    report_unused_maps(path, d, opts, mesh.warnings);
     fill_triangles(path, d, t, g, colours, mesh.objects, opts);
     mesh.mtl_files = d.mtl_read;
     return mesh;

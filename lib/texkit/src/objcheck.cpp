@@ -49,11 +49,10 @@ std::string ObjLineCheck::check(const char* p, const char* q, uint64_t line) {
     return problem.empty() ? problem : at + problem;
 }
 
-// The numbers of a v, vt or vn line must be finite; a normal must not be zero.
+// The numbers of a v, vt or vn line must be finite (a zero normal is read:
+// its corners take the face's normal, obj.cpp).
 std::string ObjLineCheck::numbers(const char* p, const char* q, int kind) {
-    double length2 = 0;
-    int n = 0;
-    for (std::string_view w = next_word(p, q); !w.empty(); w = next_word(p, q), ++n) {
+    for (std::string_view w = next_word(p, q); !w.empty(); w = next_word(p, q)) {
         const char* b = w.data() + (w[0] == '+' ? 1 : 0);
         double d = 0;
         const auto r = std::from_chars(b, w.data() + w.size(), d);
@@ -63,17 +62,14 @@ std::string ObjLineCheck::numbers(const char* p, const char* q, int kind) {
             continue;  // (tinyobjloader's reading: not a number, 0)
         if (!std::isfinite(d))
             return std::string("a ") + kKinds[kind] + " with '" + std::string(w) + "', not a finite number";
-        if (n < 3)
-            length2 += d * d;
     }
-    if (kind == 2 && n >= 3 && length2 == 0)
-        return "a zero normal (vn 0 0 0): it has no direction";
     return "";
 }
 
-// A face: 3 to max_face_vertices corners, every index a 64-bit number
+// A face: up to max_face_vertices corners, every index a 64-bit number
 // that is not 0, negative ones not before the first element defined so
-// far; positive ones are checked against the counts at the end.
+// far; positive ones are checked against the counts at the end. One of
+// fewer than 3 corners is counted (tinyobjloader drops it).
 std::string ObjLineCheck::face(const char* p, const char* q, uint64_t line) {
     int64_t corners = 0;
     for (std::string_view w = next_word(p, q); !w.empty(); w = next_word(p, q), ++corners) {
@@ -89,8 +85,10 @@ std::string ObjLineCheck::face(const char* p, const char* q, uint64_t line) {
                 return problem;
         }
     }
-    if (corners < 3)
-        return "a face of " + std::to_string(corners) + " vertices (a face needs at least 3)";
+    if (corners < 3) {
+        ++short_faces_;
+        return "";
+    }
     if (corners > limits_.max_face_vertices)
         return "a face of " + std::to_string(corners) + " vertices, over the limit of " +
                std::to_string(limits_.max_face_vertices) + " (raise it with --limit face-vertices=N)";

@@ -184,6 +184,7 @@ void join(std::vector<ObjChunk>& chunks, const Offsets& o, bool colors, int thre
             out.material_lines.push_back(std::move(m));
         }
         out.polylines += chunks[k].geo.polylines;
+        out.short_faces += chunks[k].geo.short_faces;
         out.points += chunks[k].geo.points;
     }
 }

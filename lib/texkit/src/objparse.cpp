@@ -70,8 +70,8 @@ bool exponent_digits(const char*& c, const char* e, int& exponent, bool& unsure_
 // (std::from_chars would round some numbers to the other neighbour). [s, e)
 // is one word; tinyobjloader reads the byte at e (a blank or the line's
 // end) where this reads nothing. plain: the whole word was digits, with a
-// sign and a point at most (ObjLineCheck's std::from_chars reads it as the
-// same finite number, 0 only where it is 0).
+// sign and a point at most (ObjLineCheck's std::from_chars reads it as a
+// finite number).
 bool tinyobj_read(const char* s, const char* e, double& value, bool& unsure_, bool& plain) {
     plain = false;
     if (s >= e)
@@ -118,43 +118,32 @@ bool tinyobj_number(const char* s, const char* e, double& value, bool& unsure_) 
 namespace {
 
 // A word of digits with at most one '.' and a sign, up to 40 bytes: a
-// finite number for std::from_chars (never out of range), whose square is 0
-// only when every digit is.
-bool plain_number(const char* b, const char* e, bool& zero) {
+// finite number for std::from_chars (never out of range).
+bool plain_number(const char* b, const char* e) {
     if (e - b > 40)
         return false;
     const char* c = b + (b < e && (*b == '+' || *b == '-') ? 1 : 0);
     int digits = 0, dots = 0;
-    bool nonzero = false;
     for (; c < e; ++c) {
-        if (digit(*c)) {
+        if (digit(*c))
             ++digits;
-            nonzero = nonzero || *c != '0';
-        } else if (*c == '.' && dots == 0) {
+        else if (*c == '.' && dots == 0)
             ++dots;
-        } else {
+        else
             return false;
-        }
     }
-    zero = !nonzero;
     return digits > 0;
 }
 
 // ObjLineCheck::numbers' reading of one word: false where it refuses it
-// (not finite, or out of range); zero where its square adds nothing to a
-// normal's length (also a word that is no number, which it skips).
-bool checked_number(const char* b, const char* e, bool& zero) {
+// (not finite, or out of range; a word that is no number it skips).
+bool checked_number(const char* b, const char* e) {
     const char* s = b + (*b == '+' ? 1 : 0);
     double d = 0;
     const auto r = std::from_chars(s, e, d);
     if (r.ec == std::errc::result_out_of_range)
         return false;
-    if (r.ec != std::errc()) {
-        zero = true;
-        return true;
-    }
-    zero = d * d == 0;
-    return std::isfinite(d);
+    return r.ec != std::errc() || std::isfinite(d);
 }
 
 // A v (kind 0), vt (1) or vn (2) line after its key: ObjLineCheck's test of
@@ -166,24 +155,18 @@ void vertex_line(const char* p, const char* q, int kind, ObjChunk& c) {
     bool parsed[6] = {false, false, false, false, false, false};
     const int used = kind == 0 ? 6 : kind == 1 ? 2 : 3;
     int n = 0;
-    bool zero_length = true;
     for (p = skip_blanks(p, q); p < q; p = skip_blanks(p, q), ++n) {
         const char* e = word_end(p, q);
-        bool zero = false, plain = false, unsure_number = false;
+        bool plain = false, unsure_number = false;
         if (n < used) {
             parsed[n] = tinyobj_read(p, e, value[n], unsure_number, plain);
             if (unsure_number)
                 return unsure(c, "an exponent over 9999");
-            zero = plain && value[n] == 0;
         }
-        if (!plain && !plain_number(p, e, zero) && !checked_number(p, e, zero))
+        if (!plain && !plain_number(p, e) && !checked_number(p, e))
             return unsure(c, "a number that is not finite");
-        if (n < 3)
-            zero_length = zero_length && zero;
         p = e;
     }
-    if (kind == 2 && n >= 3 && zero_length)
-        return unsure(c, "a zero normal");
     ++c.count[kind];
     std::vector<float>& to = kind == 0 ? c.geo.vertices : kind == 1 ? c.geo.texcoords : c.geo.normals;
     for (int k = 0; k < (kind == 1 ? 2 : 3); ++k)
@@ -256,9 +239,11 @@ bool resolve(int64_t v, int kind, size_t corner, ObjChunk& c, int32_t& out) {
     return true;
 }
 
-// A face line after its key: 3 to max_face_vertices corners.
+// A face line after its key: at most max_face_vertices corners; one of
+// fewer than 3 is counted and left out (its indices checked all the same).
 void face_line(const char* p, const char* q, const Limits& limits, ObjChunk& c) {
     int64_t corners = 0;
+    const size_t first = c.geo.corners.size(), relative = c.relative.size();
     for (p = skip_blanks(p, q); p < q; p = skip_blanks(p, q), ++corners) {
         int64_t idx[3];
         if (!read_corner(p, q, idx))
@@ -270,8 +255,14 @@ void face_line(const char* p, const char* q, const Limits& limits, ObjChunk& c) 
                 return unsure(c, "a face index out of range");
         c.geo.corners.push_back(k);
     }
-    if (corners < 3 || corners > limits.max_face_vertices)
-        return unsure(c, "a face of fewer than 3 corners or over the limit");
+    if (corners > limits.max_face_vertices)
+        return unsure(c, "a face over the limit");
+    if (corners < 3) {
+        c.geo.corners.resize(first);
+        c.relative.resize(relative);
+        ++c.geo.short_faces;
+        return;
+    }
     c.geo.face_sizes.push_back(uint32_t(corners));
 }
 
@@ -312,11 +303,8 @@ void parse_line(const char* p, const char* q, const Limits& limits, ObjChunk& c)
             return unsure(c, "a v, vt or vn line of nothing");
         return vertex_line(k, q, key == "v" ? 0 : key == "vt" ? 1 : 2, c);
     }
-    if (key == "f") {
-        if (k == q)
-            return unsure(c, "a face of no corners");
+    if (key == "f")
         return face_line(k, q, limits, c);
-    }
     if ((key == "l" || key == "p") && k < q)
         return element_line(k, q, c, key == "l" ? c.geo.polylines : c.geo.points);
     if (key == "vw")

@@ -250,7 +250,7 @@ private:
             failed.emplace_back(name, "cannot be read");
             return false;
         }
-        if (file != obj_as_written(name, dir_))
+        if (!obj_where_it_says(file, name, dir_))
             moved.emplace_back(name, file);
         std::string warnings, errors;  // (tinyobjloader's: nothing the user needs)
         tinyobj::LoadMtl(map, materials, &in, &warnings, &errors);
@@ -378,6 +378,7 @@ ObjData read_obj_reference(const std::string& path, const ObjOptions& opts) {
     d.materials_used = std::move(stream.materials_used);
     d.geo.polylines = stream.polylines;
     d.geo.points = stream.points;
+    d.geo.short_faces = stream.checks().short_faces();
     flatten(path, attrib, shapes, stream.checks().big_faces(), d);
     return d;
 }

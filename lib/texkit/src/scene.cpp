@@ -258,11 +258,32 @@ std::string folder_of(const std::string& path) {
     return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
+// An obj object's "maps": {"name in the MTL": "file from the scene's folder"}.
+std::vector<std::pair<std::string, std::string>> read_maps(Node& n, const std::string& dir, bool require_assets) {
+    std::vector<std::pair<std::string, std::string>> maps;
+    if (!n.has("maps"))
+        return maps;
+    const json& m = n.at("maps");
+    if (!m.is_object())
+        n.fail("must be an object of file names: {\"name in the MTL\": \"file\"}", "maps");
+    for (auto it = m.begin(); it != m.end(); ++it) {
+        const std::string key = "maps." + it.key();
+        if (!it.value().is_string() || it.value().get<std::string>().empty())
+            n.fail("must be a file name (a string)", key);
+        const std::string f = it.value().get<std::string>();
+        const std::string path = f[0] == '/' ? f : dir + f;
+        if (require_assets && !named_file_problem(path).empty())
+            n.fail(named_file_problem(path), key);
+        maps.emplace_back(it.key(), path);
+    }
+    return maps;
+}
+
 // An "obj" object as the Triangles objects of its file (obj.h), its
 // errors named by the scene and the object's JSON path.
 void add_obj(const SceneObject& o, const std::string& file, const SceneReadOptions& opts, Scene& sc) {
     ObjOptions oo;
-    oo.require_assets = opts.require_assets;
+    oo.maps = o.obj_maps;
     oo.keep_material = o.obj_keep_material;
     oo.keep_diffuse = o.obj_keep_diffuse;
     oo.progress = opts.progress;
@@ -313,6 +334,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
         o.obj_json_path = n.path("file");
         o.obj_keep_material = n.has("material");
         o.obj_keep_diffuse = o.obj_keep_material && n.at("material").contains("diffuse");
+        o.obj_maps = read_maps(n, dir, require_assets);
     }
     if (n.has("repeat")) {
         const auto v = n.numbers(n.at("repeat"), "repeat", 2);

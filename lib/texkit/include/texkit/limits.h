@@ -15,7 +15,7 @@ struct Limits {
     int64_t max_pixels_per_byte = 10000;         // pixels a header claims per byte of its file (--limit pixels-per-byte=N)
     int64_t max_json_depth = 128;                // scene nesting (--limit json-depth=N)
     int64_t max_scene_bytes = int64_t(64) << 20; // a scene file (--limit scene-mib=N)
-    int64_t max_face_vertices = 256;             // an OBJ face (--limit face-vertices=N)
+    int64_t max_face_vertices = 65536;           // an OBJ face (--limit face-vertices=N)
     int64_t max_line_bytes = int64_t(1) << 20;   // an OBJ or MTL line (--limit line-mib=N)
 };
 

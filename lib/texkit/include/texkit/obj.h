@@ -12,8 +12,16 @@
 //     looked for next to the OBJ or MTL: as written, then with `\` as `/`,
 //     then by their base name, each exactly and then ignoring case (find_file).
 //     A map that is nowhere is left out (the material keeps its colours).
+//     The scene's "maps" (ObjOptions::maps) put a baked file in a map's place.
 //   - `l` and `p` lines are skipped; a file of nothing else holds no
 //     triangles, which is an error.
+//   - What exporters write that cannot be drawn as it is (issue 21), one
+//     warning a kind with its count and first line (objrepair.cpp): a zero
+//     normal (its corners take the face's normal), a face of fewer than 3
+//     corners (left out), a face that repeats its corners (a ring that goes
+//     round more than once, fewer than 3 vertices: drawn without the
+//     repeats), textured faces without vt among faces with them ((0, 0)). What cannot be drawn (an
+//     index out of range, a number that is not finite) is an error.
 //   - Vertex colours (`v x y z r g b`, all vertices or none) are the diffuse
 //     colour of faces that have no MTL material, unless the scene's material
 //     gives one; 0-255 values are scaled.
@@ -41,10 +49,11 @@ class Progress;
 // The checks texkit makes of each OBJ line itself, as the file streams by
 // (tinyobjloader wraps indices, warns instead of failing, reads "nan"):
 // lines of at most Limits::max_line_bytes and without NUL bytes; finite
-// numbers in v, vt and vn lines and no zero normal; faces of 3 to
+// numbers in v, vt and vn lines; faces of at most
 // Limits::max_face_vertices corners whose indices are 64-bit numbers, not
 // 0, negative ones not before the first element. Each problem is "line N:
-// what" (with how to raise a limit); "" when there is none.
+// what" (with how to raise a limit); "" when there is none. Faces of fewer
+// than 3 corners are counted, not refused (read_obj warns).
 class ObjLineCheck {
 public:
     explicit ObjLineCheck(const Limits& limits);
@@ -56,6 +65,8 @@ public:
     // The faces of 256 corners or more (tinyobjloader counts corners in a
     // byte): (the face's number in the file, from 0; its corners).
     const std::vector<std::pair<uint64_t, uint32_t>>& big_faces() const { return big_faces_; }
+    // The faces of fewer than 3 corners (which tinyobjloader drops).
+    uint64_t short_faces() const { return short_faces_; }
 
 private:
     std::string numbers(const char* p, const char* q, int kind);
@@ -65,7 +76,7 @@ private:
     int64_t count_[3] = {0, 0, 0};  // v, vt, vn lines so far
     int64_t max_[3] = {0, 0, 0};    // the largest positive index of each
     uint64_t max_line_[3] = {0, 0, 0};
-    uint64_t faces_ = 0;
+    uint64_t faces_ = 0, short_faces_ = 0;
     std::vector<std::pair<uint64_t, uint32_t>> big_faces_;
 };
 
@@ -77,9 +88,11 @@ private:
 std::vector<std::array<uint32_t, 3>> triangulate_polygon(const std::vector<Imath::V3d>& points);
 
 struct ObjOptions {
-    // Whether the maps an MTL names are looked for (and their absence
-    // reported); shadowbake's geometry does not need them.
-    bool require_assets = true;
+    // The scene's "maps": a map an MTL names (as written, or by its base
+    // name, ignoring case) and the file used for it instead (a baked
+    // asset). Every other map is looked for by find_file next to its MTL,
+    // whatever the caller (a render of any AOV, a bake): one lookup.
+    std::vector<std::pair<std::string, std::string>> maps;
     // The scene gave the object's material: no MTL is read; and one with a
     // diffuse colour: no vertex colour is used.
     bool keep_material = false, keep_diffuse = false;

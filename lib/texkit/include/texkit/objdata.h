@@ -50,9 +50,44 @@ void read_obj_materials(const std::string& path, bool keep_material, ObjData& d)
 // reference reader's reading of a line can differ from ObjLineCheck's).
 void check_indices_read(const std::string& path, const ObjGeometry& g);
 
+// The faces as triangles, three corners and a material each.
+struct ObjTriangles {
+    std::vector<ObjCorner> corners;
+    std::vector<int> material;
+};
+
+// Every face as triangles (objrepair.cpp): quads as tinyobjloader splits
+// them, larger polygons by triangulate_polygon (linear for convex ones;
+// tinyobjloader's ear clipping is quadratic), without the corners that
+// repeat a vertex: one that names the vertex of the corner before, the
+// rounds after the first of a ring that goes round more than once, a face
+// left with fewer than 3. One warning line a kind (count and first line):
+// faces whose repeats change what is drawn, faces of fewer than 3
+// corners (left out by the readers), zero normals (their corners take the
+// face's normal, in obj.cpp) and textured faces without vt among faces
+// with them (textured[m + 1]: whether material m has a map, [0] the
+// default). A file of triangles without degenerate ones gives its arrays
+// up. The same triangles whatever threads is (0: every core).
+ObjTriangles obj_triangles(const std::string& path, ObjData& d, const std::vector<char>& textured, int threads,
+                           std::vector<std::string>& warnings);
+
+// The line (from 1) of element k (from 0) of an OBJ, found by reading it
+// again (only for a warning): the k-th vn line, f line of 3 corners or
+// more (a face of ObjGeometry), or f line of fewer; 0 if there is none.
+enum class ObjElement { Normal, Face, ShortFace };
+uint64_t obj_line_of(const std::string& path, ObjElement what, uint64_t k);
+
+// "PATH: line L: ONE: THEN_ONE" for n = 1, else
+// "PATH: N MANY, the first at line L: THEN_MANY".
+std::string obj_counted(const std::string& path, uint64_t n, uint64_t first_line, const std::string& one,
+                        const std::string& many, const std::string& then_one, const std::string& then_many);
+
 std::string obj_folder_of(const std::string& path);
 // name as written: absolute, or relative to dir.
 std::string obj_as_written(const std::string& name, const std::string& dir);
+// Whether find_file found name where it says: as written, or with '\' read
+// as '/' (a Windows path, ".\tex\a.png", is where it says).
+bool obj_where_it_says(const std::string& found, const std::string& name, const std::string& dir);
 
 // Progress in steps: a report when the hundredth changes (a terminal) or
 // the tenth (a log).

@@ -5,9 +5,9 @@
 // without a word: every line ObjLineCheck passes and tinyobjloader reads
 // the same way. Numbers are tinyobjloader's (its digit-by-digit reading,
 // step for step, so the same float, not the nearest one), ObjLineCheck's
-// test of them is its own (std::from_chars: finite, no zero normal); face
+// test of them is its own (std::from_chars: finite); face
 // indices are read with std::from_chars and held to ObjLineCheck's rules
-// (3 to max_face_vertices corners, no 0, negative ones not before the
+// (at most max_face_vertices corners, fewer than 3 counted and left out, no 0, negative ones not before the
 // first element, positive ones not past the file's last). A file it cannot
 // vouch for (a refusal, a line the two readers would read apart, such as
 // "f 1/2/", "vw", a "v" of no numbers, an exponent over 9999) is left to
@@ -51,6 +51,7 @@ struct ObjGeometry {
     std::vector<uint32_t> face_sizes;                 // corners a face
     std::vector<ObjMaterialLine> material_lines;      // in file order
     uint64_t polylines = 0, points = 0;               // l and p lines
+    uint64_t short_faces = 0;                         // f lines of fewer than 3 corners (left out)
 };
 
 struct ObjParseOptions {

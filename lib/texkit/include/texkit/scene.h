@@ -106,6 +106,9 @@ struct SceneObject {
     // colour (then neither are vertex colours).
     std::string obj_file, obj_json_path;
     bool obj_keep_material = false, obj_keep_diffuse = false;
+    // Its "maps": a map name of its MTL, and the file (from the scene's
+    // folder) used in its place (ObjOptions::maps).
+    std::vector<std::pair<std::string, std::string>> obj_maps;
 };
 
 struct Scene {
