@@ -1,7 +1,11 @@
+#include "helpers.h"
+
 #include "texkit/error.h"
 #include "texkit/scene.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 using namespace texkit;
 
@@ -91,4 +95,31 @@ TEST(Scene, IntegersMayBeWrittenAsWholeNumbers) {
               "s.json: image.width: must be between 1 and 65536, not 1e+300");
     EXPECT_EQ(error_of(R"({"image": {"width": true}, "objects": []})"),
               "s.json: image.width: must be an integer, not boolean");
+}
+
+TEST(Scene, ObjMapsAreFileNamesOfObjObjectsOnly) {
+    EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "maps": {"a.jpg": "a.tx"}}]})"),
+              "s.json: objects[0].maps: unknown key (a typo?)");
+    const std::string d = texkit_test::scratch("scene_obj_maps") + "/";
+    std::ofstream(d + "m.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
+    std::ofstream(d + "a.tx") << "x";
+    auto read = [&](const std::string& maps) {
+        return parse_scene(R"({"objects": [{"type": "obj", "file": "m.obj", "maps": )" + maps + "}]}", d + "s.json");
+    };
+    auto error_of_maps = [&](const std::string& maps) {
+        try {
+            read(maps);
+        } catch (const Error& e) {
+            return e.message();
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error_of_maps(R"(["a.tx"])"),
+              d + "s.json: objects[0].maps: must be an object of file names: {\"name in the MTL\": \"file\"}");
+    EXPECT_EQ(error_of_maps(R"({"a.jpg": 1})"), d + "s.json: objects[0].maps.a.jpg: must be a file name (a string)");
+    EXPECT_EQ(error_of_maps(R"({"a.jpg": "gone.tx"})"),
+              d + "s.json: objects[0].maps.a.jpg: no such file '" + d + "gone.tx'");
+    const Scene s = read(R"({"a.jpg": "a.tx"})");  // (the mesh has no MTL: a warning, not an error)
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(s.warnings[0], d + "m.obj: maps 'a.jpg' of the scene name no map of its MTL materials");
 }
