@@ -229,7 +229,6 @@ TEST(ObjParse, RefusesWhatTheReferenceRefusesWherevertheChunksEnd) {
         {v + "f 1 2 4294967297\n", "line 6: the vertex index 4294967297 is out of range (3 defined so far)"},
         {v + "f 1 2 x\n", "line 6: 'x' is not a vertex index"},
         {"v 0 nan 0\n" + v, "line 1: a vertex with 'nan', not a finite number"},
-        {v + "vt 1e999 0\n", "line 6: a texture coordinate with '1e999', not a finite number"},
         {v + "f 1 2 3\nvw 0 -1 0.5\n", "is not a readable OBJ: line 7: an 'v' element with an index of 0 (OBJ counts "
                                        "from 1)"},
         {v + "f 1/1/ 2/1/ 3/1/\n", "is not a readable OBJ: line 6: an 'f' element with an index of 0 (OBJ counts from 1)"},
@@ -262,9 +261,9 @@ TEST(ObjParse, RefusesWhatTheReferenceRefusesWherevertheChunksEnd) {
 TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd) {
     // A zero normal used by some corners, faces of fewer than 3 corners, a
     // face that goes round its 4 corners 234 times (936 corners), a repeated
-    // corner, a face of no area, a triangle naming a vertex twice, faces with
-    // and without vt, unused vertices: read, with one warning a kind, by
-    // both readers alike.
+    // corner, a face of no area, a triangle naming a vertex twice, a vt and
+    // a vn that are not finite, faces with and without vt, unused vertices:
+    // read, with one warning a kind, by both readers alike.
     const std::string d = texkit_test::scratch("obj_parse_forgive") + "/";
     std::string t = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nv 2 0 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
                     "vn 0 0 1\nvn 0 0 0\nvn 0 0.0 -0\n";                        // lines 1-12
@@ -277,6 +276,7 @@ TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd)
     t += "\nf 1 2 2 3 4\n";                                                       // 18: a repeated corner
     t += "f 1 2 6\n";                                                              // 19: no area
     t += "f 3/1 3/2 4/3\n";                                                        // 20: a vertex twice
+    t += "vt nan 1e400\nvn 0 -1e999 1\nf 1/4/4 2/4/4 3/4/4\n";                      // 21-23: not finite
     write(d + "f.obj", t);
     const std::string f = d + "f.obj: ";
     SceneObject textured;  // (a texture: faces without vt are worth a word)
@@ -285,6 +285,8 @@ TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd)
     const std::vector<std::string> warnings = {
         f + "2 faces of fewer than 3 corners, the first at line 14: left out",
         f + "2 zero normals (vn 0 0 0), the first at line 11: the corners that use them take their face's normal",
+        f + "line 22: a normal that is not finite: the corners that use it take their face's normal",
+        f + "line 21: a texture coordinate that is not finite: the corners that use it take (0, 0)",
         f + "4 textured faces without texture coordinates (vt) among faces with them, the first at line 16: their "
             "corners take (0, 0)",
         f + "2 faces that repeat their corners, the first at line 17: drawn without the repeats"};
@@ -292,8 +294,10 @@ TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd)
     ASSERT_EQ(want.objects.size(), 1u);
     const SceneObject& o = want.objects[0];
     // 1 + 1 + 2 (the quad, once) + 2 (the quad, without the repeat) + 1 (no
-    // area, as written: it draws nothing); line 20 none.
-    ASSERT_EQ(o.positions.size(), 3u * 7);
+    // area, as written: it draws nothing); line 20 none; + 1 (line 23).
+    ASSERT_EQ(o.positions.size(), 3u * 8);
+    EXPECT_EQ(o.normals[21], Imath::V3d(0, 0, 1));  // (the face's)
+    EXPECT_EQ(o.stq[21], Imath::V3d(0, 0, 1));      // (0, 0)
     EXPECT_EQ(o.normals[0], Imath::V3d(0, 0, 1));
     EXPECT_EQ(o.normals[1], Imath::V3d(0, 0, 1));  // the zero normal: the face's
     EXPECT_EQ(o.normals[3], Imath::V3d(0, 0, 1));  // (vn 3, 0 0.0 -0: zero too)
@@ -310,7 +314,7 @@ TEST(ObjParse, ForgivesWhatExportersWriteAsTheReferenceDoesWherevertheChunksEnd)
     const ObjOptions p = parallel(13);
     EXPECT_EQ(read_obj(d + "f.obj", textured, p).warnings, warnings);
     // Untextured, faces without vt are as good as any: nothing said.
-    EXPECT_EQ(read_obj(d + "f.obj", SceneObject(), p).warnings.size(), 3u);
+    EXPECT_EQ(read_obj(d + "f.obj", SceneObject(), p).warnings.size(), 5u);
 }
 
 namespace {

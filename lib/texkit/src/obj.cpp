@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cctype>
 #include <climits>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -349,7 +350,8 @@ bool read_corner(const ObjGeometry& a, const ObjCorner& idx, CornerData& c) {
 }
 
 // Triangle i into its object at triangle slot `at`; a corner without a
-// normal, or with a zero one, gets the face's.
+// normal, or with a zero or non-finite one, gets the face's; one of
+// non-finite texture coordinates (0, 0).
 void put_triangle(const std::string& path, const ObjGeometry& a, const ObjTriangles& t, size_t i, bool coloured,
                   SceneObject& o, size_t at) {
     CornerData c[3];
@@ -361,7 +363,11 @@ void put_triangle(const std::string& path, const ObjGeometry& a, const ObjTriang
     for (size_t v = 0; v < 3; ++v) {
         o.positions[3 * at + v] = c[v].p;
         o.stq[3 * at + v] = c[v].stq;
-        o.normals[3 * at + v] = c[v].has_normal && c[v].n != Imath::V3d(0, 0, 0) ? c[v].n : fn;
+        const Imath::V3d& n = c[v].n;
+        const bool direction = n != Imath::V3d(0, 0, 0) && std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
+        o.normals[3 * at + v] = c[v].has_normal && direction ? n : fn;
+        if (!std::isfinite(c[v].stq.x) || !std::isfinite(c[v].stq.y))
+            o.stq[3 * at + v] = Imath::V3d(0, 0, 1);
         if (coloured)
             o.colors[3 * at + v] = c[v].color;
     }

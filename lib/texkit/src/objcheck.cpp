@@ -49,8 +49,9 @@ std::string ObjLineCheck::check(const char* p, const char* q, uint64_t line) {
     return problem.empty() ? problem : at + problem;
 }
 
-// The numbers of a v, vt or vn line must be finite (a zero normal is read:
-// its corners take the face's normal, obj.cpp).
+// The numbers of a v line must be finite (a vt or vn line's need not: their
+// corners take (0, 0) or the face's normal, as those of a zero normal do;
+// objrepair.cpp).
 std::string ObjLineCheck::numbers(const char* p, const char* q, int kind) {
     for (std::string_view w = next_word(p, q); !w.empty(); w = next_word(p, q)) {
         const char* b = w.data() + (w[0] == '+' ? 1 : 0);
@@ -60,7 +61,7 @@ std::string ObjLineCheck::numbers(const char* p, const char* q, int kind) {
             d = HUGE_VAL;
         else if (r.ec != std::errc())
             continue;  // (tinyobjloader's reading: not a number, 0)
-        if (!std::isfinite(d))
+        if (kind == 0 && !std::isfinite(d))
             return std::string("a ") + kKinds[kind] + " with '" + std::string(w) + "', not a finite number";
     }
     return "";

@@ -147,7 +147,7 @@ bool checked_number(const char* b, const char* e) {
 }
 
 // A v (kind 0), vt (1) or vn (2) line after its key: ObjLineCheck's test of
-// every number, tinyobjloader's values (the first three, two or three
+// every number of a v line, tinyobjloader's values (the first three, two or three
 // words; 0 where one is missing or no number) and, for v, its colour (the
 // next three, if all three are numbers).
 void vertex_line(const char* p, const char* q, int kind, ObjChunk& c) {
@@ -163,7 +163,7 @@ void vertex_line(const char* p, const char* q, int kind, ObjChunk& c) {
             if (unsure_number)
                 return unsure(c, "an exponent over 9999");
         }
-        if (!plain && !plain_number(p, e) && !checked_number(p, e))
+        if (kind == 0 && !plain && !plain_number(p, e) && !checked_number(p, e))
             return unsure(c, "a number that is not finite");
         p = e;
     }

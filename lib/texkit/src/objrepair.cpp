@@ -4,6 +4,7 @@
 #include "texkit/objdata.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <string_view>
@@ -20,11 +21,12 @@ bool is_element(std::string_view line, ObjElement what) {
     size_t i = 0;
     while (i < line.size() && blank(line[i]))
         ++i;
-    const std::string_view key = what == ObjElement::Normal ? "vn" : "f";
+    const bool vertex = what == ObjElement::Normal || what == ObjElement::Texcoord;
+    const std::string_view key = what == ObjElement::Normal ? "vn" : what == ObjElement::Texcoord ? "vt" : "f";
     if (line.compare(i, key.size(), key) != 0)
         return false;
     i += key.size();
-    if (what == ObjElement::Normal)
+    if (vertex)
         return i < line.size() && blank(line[i]);
     if (i < line.size() && !blank(line[i]))
         return false;
@@ -218,10 +220,16 @@ Count faces_without_vt(const ObjData& d, const std::vector<char>& textured) {
 ObjTriangles obj_triangles(const std::string& path, ObjData& d, const std::vector<char>& textured, int threads,
                            std::vector<std::string>& warnings) {
     const ObjGeometry& g = d.geo;
-    Count zero_normals;
-    for (size_t k = 0; 3 * k < g.normals.size(); ++k)
-        if (g.normals[3 * k] == 0 && g.normals[3 * k + 1] == 0 && g.normals[3 * k + 2] == 0)
+    Count zero_normals, infinite_normals, infinite_texcoords;
+    const auto& n = g.normals;
+    for (size_t k = 0; 3 * k < n.size(); ++k)
+        if (n[3 * k] == 0 && n[3 * k + 1] == 0 && n[3 * k + 2] == 0)
             zero_normals.add(k);
+        else if (!std::isfinite(n[3 * k]) || !std::isfinite(n[3 * k + 1]) || !std::isfinite(n[3 * k + 2]))
+            infinite_normals.add(k);
+    for (size_t k = 0; 2 * k < g.texcoords.size(); ++k)
+        if (!std::isfinite(g.texcoords[2 * k]) || !std::isfinite(g.texcoords[2 * k + 1]))
+            infinite_texcoords.add(k);
     const Count no_vt = faces_without_vt(d, textured);
     // (the notes of the faces before they are made into triangles)
     if (g.short_faces)
@@ -233,6 +241,18 @@ ObjTriangles obj_triangles(const std::string& path, ObjData& d, const std::vecto
                                        "a zero normal (vn 0 0 0)", "zero normals (vn 0 0 0)",
                                        "the corners that use it take their face's normal",
                                        "the corners that use them take their face's normal"));
+    if (infinite_normals.n)
+        warnings.push_back(obj_counted(path, infinite_normals.n,
+                                       obj_line_of(path, ObjElement::Normal, infinite_normals.first),
+                                       "a normal that is not finite", "normals that are not finite",
+                                       "the corners that use it take their face's normal",
+                                       "the corners that use them take their face's normal"));
+    if (infinite_texcoords.n)
+        warnings.push_back(obj_counted(path, infinite_texcoords.n,
+                                       obj_line_of(path, ObjElement::Texcoord, infinite_texcoords.first),
+                                       "a texture coordinate that is not finite",
+                                       "texture coordinates that are not finite", "the corners that use it take (0, 0)",
+                                       "the corners that use them take (0, 0)"));
     if (no_vt.n)
         warnings.push_back(obj_counted(path, no_vt.n, obj_line_of(path, ObjElement::Face, no_vt.first),
                                        "a textured face without texture coordinates (vt) among faces with them",

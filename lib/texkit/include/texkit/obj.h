@@ -17,11 +17,12 @@
 //     triangles, which is an error.
 //   - What exporters write that cannot be drawn as it is (issue 21), one
 //     warning a kind with its count and first line (objrepair.cpp): a zero
-//     normal (its corners take the face's normal), a face of fewer than 3
+//     or non-finite normal (its corners take the face's normal), a
+//     non-finite vt (its corners take (0, 0)), a face of fewer than 3
 //     corners (left out), a face that repeats its corners (a ring that goes
 //     round more than once, fewer than 3 vertices: drawn without the
 //     repeats), textured faces without vt among faces with them ((0, 0)). What cannot be drawn (an
-//     index out of range, a number that is not finite) is an error.
+//     index out of range, a position that is not finite) is an error.
 //   - Vertex colours (`v x y z r g b`, all vertices or none) are the diffuse
 //     colour of faces that have no MTL material, unless the scene's material
 //     gives one; 0-255 values are scaled.
@@ -49,7 +50,7 @@ class Progress;
 // The checks texkit makes of each OBJ line itself, as the file streams by
 // (tinyobjloader wraps indices, warns instead of failing, reads "nan"):
 // lines of at most Limits::max_line_bytes and without NUL bytes; finite
-// numbers in v, vt and vn lines; faces of at most
+// numbers in v lines; faces of at most
 // Limits::max_face_vertices corners whose indices are 64-bit numbers, not
 // 0, negative ones not before the first element. Each problem is "line N:
 // what" (with how to raise a limit); "" when there is none. Faces of fewer

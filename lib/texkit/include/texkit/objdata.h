@@ -63,8 +63,8 @@ struct ObjTriangles {
 // rounds after the first of a ring that goes round more than once, a face
 // left with fewer than 3. One warning line a kind (count and first line):
 // faces whose repeats change what is drawn, faces of fewer than 3
-// corners (left out by the readers), zero normals (their corners take the
-// face's normal, in obj.cpp) and textured faces without vt among faces
+// corners (left out by the readers), zero or non-finite normals (their
+// corners take the face's normal, in obj.cpp), non-finite vt ((0, 0)) and textured faces without vt among faces
 // with them (textured[m + 1]: whether material m has a map, [0] the
 // default). A file of triangles without degenerate ones gives its arrays
 // up. The same triangles whatever threads is (0: every core).
@@ -72,9 +72,9 @@ ObjTriangles obj_triangles(const std::string& path, ObjData& d, const std::vecto
                            std::vector<std::string>& warnings);
 
 // The line (from 1) of element k (from 0) of an OBJ, found by reading it
-// again (only for a warning): the k-th vn line, f line of 3 corners or
-// more (a face of ObjGeometry), or f line of fewer; 0 if there is none.
-enum class ObjElement { Normal, Face, ShortFace };
+// again (only for a warning): the k-th vn or vt line, f line of 3 corners
+// or more (a face of ObjGeometry), or f line of fewer; 0 if there is none.
+enum class ObjElement { Normal, Texcoord, Face, ShortFace };
 uint64_t obj_line_of(const std::string& path, ObjElement what, uint64_t k);
 
 // "PATH: line L: ONE: THEN_ONE" for n = 1, else

@@ -5,7 +5,7 @@
 // without a word: every line ObjLineCheck passes and tinyobjloader reads
 // the same way. Numbers are tinyobjloader's (its digit-by-digit reading,
 // step for step, so the same float, not the nearest one), ObjLineCheck's
-// test of them is its own (std::from_chars: finite); face
+// test of them is its own (std::from_chars: finite positions); face
 // indices are read with std::from_chars and held to ObjLineCheck's rules
 // (at most max_face_vertices corners, fewer than 3 counted and left out, no 0, negative ones not before the
 // first element, positive ones not past the file's last). A file it cannot
