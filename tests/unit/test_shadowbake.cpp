@@ -201,6 +201,22 @@ TEST(Shadowbake, EvsmParamsRoundTrip) {
 // Conservative coverage: a sliver thinner than a texel, between texel
 // centres, still covers the texels it crosses, each with a point inside it
 // (distance at most half a diagonal); texels it misses are not visited.
+// Issue 21 (12b): the options and the EVSM parameters print each number as
+// the shortest decimal that reads back as it.
+TEST(Shadowbake, OptionsPrintShortestNumbers) {
+    ShadowbakeOptions o;
+    o.softness = 0.1;
+    o.light_radius = 0.3;
+    o.bias = 0.02;
+    const std::string s = o.canonical();
+    EXPECT_NE(s.find(" softness=0.1 radius=0.3 "), std::string::npos) << s;
+    EXPECT_NE(s.find(" bias=0.02 "), std::string::npos) << s;
+    EvsmParams p;
+    p.near = 0.1, p.far = 1.0 / 3.0;
+    EXPECT_EQ(p.canonical().substr(0, 15), "evsm near=0.1 f") << p.canonical();
+    EXPECT_EQ(EvsmParams::parse(p.canonical()).far, 1.0 / 3.0);
+}
+
 TEST(Shadowbake, ConservativeCoverageOfASliver) {
     const double x[3] = {0.2, 7.8, 7.8}, y[3] = {3.9, 3.9, 4.1};
     int visited = 0;

@@ -1,4 +1,5 @@
 #include "texkit/bumpnormal.h"
+#include "texkit/strutil.h"
 
 #include "texkit/atomic.h"
 #include "texkit/error.h"
@@ -13,7 +14,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
 namespace texkit {
@@ -25,7 +25,7 @@ std::string BumpnormalOptions::canonical() const {
                                            : parse_procedural(procedural).to_string() + "@" +
                                                  std::to_string(width) + "x" + std::to_string(height))
       << " kernel=" << word_of(kKernelWords, slopes.kernel) << " wrap=" << to_string(slopes.wrap)
-      << " scale=" << std::setprecision(9) << slopes.scale << std::setprecision(6) << " invert=" << (slopes.invert ? 1 : 0)
+      << " scale=" << shortest(slopes.scale) << " invert=" << (slopes.invert ? 1 : 0)
       << " directx=" << (directx ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
       << " mip=" << (mip ? 1 : 0) << " compression=" << compression;
     if (mip)

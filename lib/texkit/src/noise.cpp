@@ -1,4 +1,5 @@
 #include "texkit/noise.h"
+#include "texkit/strutil.h"
 #include "texkit/parallel.h"
 
 #include "texkit/error.h"
@@ -195,11 +196,7 @@ constexpr KeyInfo kKeys[] = {
 
 bool uses(ProceduralKind kind, const KeyInfo& k) { return (k.kinds & bit(kind)) != 0; }
 
-std::string number(double v) {
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof(buf), v);
-    return std::string(buf, r.ptr);
-}
+std::string number(double v) { return shortest(v); }
 
 std::string value_of(const ProceduralSpec& s, Key k) {
     switch (k) {

@@ -1,4 +1,5 @@
 #include "texkit/shadowbake.h"
+#include "texkit/strutil.h"
 #include "texkit/parallel.h"
 
 #include "texkit/envmap.h"
@@ -26,14 +27,12 @@ using Imath::V2d;
 using Imath::V3d;
 
 std::string ShadowbakeOptions::canonical() const {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "light=%s size=%d kind=%s box=%s bake=%s map=%d softness=%.9g radius=%.9g samples=%d "
-                  "padding=%d bias=%.9g type=%s",
-                  light.c_str(), size, word_of(kShadowKindWords, kind), box.c_str(), bake_object.c_str(),
-                  bake_object.empty() ? 0 : map_size, softness, light_radius, light_samples, padding, bias,
-                  datatype.empty() ? "auto" : datatype.c_str());
-    return buf;
+    return format_string("light=%s size=%d kind=%s box=%s bake=%s map=%d softness=%s radius=%s samples=%d "
+                         "padding=%d bias=%s type=%s",
+                         light.c_str(), size, word_of(kShadowKindWords, kind), box.c_str(), bake_object.c_str(),
+                         bake_object.empty() ? 0 : map_size, shortest(softness).c_str(),
+                         shortest(light_radius).c_str(), light_samples, padding, shortest(bias).c_str(),
+                         datatype.empty() ? "auto" : datatype.c_str());
 }
 
 Imath::Box3d caster_bounds(const Scene& scene) {

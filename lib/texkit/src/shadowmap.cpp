@@ -1,4 +1,5 @@
 #include "texkit/shadowmap.h"
+#include "texkit/strutil.h"
 
 #include "texkit/envinput.h"
 #include "texkit/error.h"
@@ -15,10 +16,8 @@ using Imath::V3d;
 using Imath::V4d;
 
 std::string EvsmParams::canonical() const {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "evsm near=%.9g far=%.9g cpos=%.9g cneg=%.9g bleed=%.9g", near, far, cpos, cneg,
-                  bleed);
-    return buf;
+    return "evsm near=" + shortest(near) + " far=" + shortest(far) + " cpos=" + shortest(cpos) +
+           " cneg=" + shortest(cneg) + " bleed=" + shortest(bleed);
 }
 
 EvsmParams EvsmParams::parse(const std::string& text) {

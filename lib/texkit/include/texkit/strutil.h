@@ -1,6 +1,7 @@
 // The few string helpers every layer uses, on the standard library.
 #pragma once
 
+#include <charconv>
 #include <cstdarg>
 #include <cstdio>
 #include <string>
@@ -27,6 +28,20 @@ inline std::string first_line(std::string s) {
     if (nl != std::string::npos)
         s.resize(nl);
     return s.empty() ? std::string("unknown error") : s;
+}
+
+// The shortest decimal that reads back as the same number (std::to_chars):
+// 0.02f is "0.02", not %.9g's "0.0199999996". Options texts (texkit:options)
+// print their numbers so, and a float and the double of its value differ.
+inline std::string shortest(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+inline std::string shortest(float v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
 }
 
 // printf into a std::string.
