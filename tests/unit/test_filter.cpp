@@ -81,6 +81,27 @@ TEST(Filter, BoxHalvingIsTheExact2x2Average) {
             }
 }
 
+// Issue 21 (item 8): a box halving sums as maketx does, the mean of the two
+// row pairs' means, to the bit (in another order a float ulp above 8 is
+// already more than idiff's 1e-6).
+TEST(Filter, BoxHalvingSumsAsMaketx) {
+    Image img(64, 32, 3);
+    uint32_t state = 12345;
+    for (float& v : img.pixels) {
+        state = state * 1664525u + 1013904223u;
+        v = float(state >> 8) / float(1 << 24) * 5000.0f;
+    }
+    const Image out = resample(img, 32, 16, FilterKind::Box, {Wrap::Periodic, Wrap::Clamp});
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const float a = img.at(2 * x, 2 * y)[c], b = img.at(2 * x + 1, 2 * y)[c];
+                const float d = img.at(2 * x, 2 * y + 1)[c], e = img.at(2 * x + 1, 2 * y + 1)[c];
+                const float s0 = 0.5f * (a + b), s1 = 0.5f * (d + e);
+                ASSERT_EQ(out.at(x, y)[c], 0.5f * (s0 + s1)) << x << "," << y << "," << c;
+            }
+}
+
 TEST(Filter, NonPowerOfTwoKeepsTexelCentresAligned) {
     // A ramp holding s at each texel must still hold s at each texel centre of
     // the smaller image (away from the clamped borders). A half-texel shift

@@ -43,6 +43,24 @@ TEST(Image, FindsNonFiniteValuesAndTheFirstPosition) {
     EXPECT_EQ(r.c, 1);
 }
 
+// Issue 21 (item 13): each channel's own range, and values put back in it.
+TEST(Image, ChannelRangeAndClampToIt) {
+    Image img(2, 2, 2);
+    img.pixels = {0.5f, -0.0003f, 2000.0f, 0.1f, 0.25f, 0.0f, 1.0f, 0.2f};
+    const ChannelRange r = channel_range(img);
+    ASSERT_EQ(r.lo.size(), 2u);
+    EXPECT_EQ(r.lo[0], 0.25f);
+    EXPECT_EQ(r.hi[0], 2000.0f);
+    EXPECT_EQ(r.lo[1], -0.0003f);
+    EXPECT_EQ(r.hi[1], 0.2f);
+    Image level(1, 2, 2);
+    level.pixels = {-27.9f, -27.9f, 2100.0f, 0.15f};
+    EXPECT_EQ(clamp_to_range(level, r), 3u);
+    EXPECT_EQ(std::vector<float>(level.pixels.begin(), level.pixels.end()),
+              (std::vector<float>{0.25f, -0.0003f, 2000.0f, 0.15f}));
+    EXPECT_EQ(clamp_to_range(level, ChannelRange{}), 0u);
+}
+
 TEST(Image, FixNanBlackAndBox3) {
     Image img(3, 3, 1);
     for (int i = 0; i < 9; ++i)

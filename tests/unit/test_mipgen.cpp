@@ -130,4 +130,7 @@ TEST(Mipgen, CanonicalOptionsChangeWithEveryPixelShapingChoice) {
     b = a;
     b.mip.wrap.s = Wrap::Periodic;
     EXPECT_NE(a.canonical(), b.canonical());
+    b = a;
+    b.env = "latlong";  // the layout shapes the levels (a cube's) and the tags
+    EXPECT_NE(a.canonical(), b.canonical());
 }

@@ -46,6 +46,16 @@ int main(int argc, char** argv) {
                  "INPUT is a tangent-space normal map (RGB = N/2 + 1/2): filter the vectors "
                  "and renormalise every level; implies --data")
         ->group("Filtering");
+    bool envlatl = false, envcube = false;
+    app.add_flag("--envlatl", envlatl,
+                 "INPUT is a lat-long environment: tag the texture \"LatLong Environment\", wrap "
+                 "periodic,clamp (what INPUT records says it without this)")
+        ->group("Filtering");
+    app.add_flag("--envcube", envcube,
+                 "INPUT is a cube map (W x 6W, faces +X, -X, +Y, -Y, +Z, -Z from the top): tag it "
+                 "\"CubeFace Environment\", filter each face on its own, wrap clamp")
+        ->excludes("--envlatl")
+        ->group("Filtering");
     app.add_option("--resize", resize,
                    "Resample to a power of two first: none (default), up, down, nearest")
         ->check(one_of(words_of(kResizeWords)))
@@ -96,6 +106,8 @@ int main(int argc, char** argv) {
         write_stdout_if_dash(o.output, o.common, extension_of(o.input) == "exr" ? "exr" : "tx");
         o.mip.filter = parse_filter(filter);
         o.mip.source = parse_mipsource(source);
+        o.env = envlatl ? "latlong" : envcube ? "cube" : "";
+        o.wrap_given = app.count("--wrap") + app.count("--swrap") + app.count("--twrap") > 0;
         o.mip.wrap = parse_wrapmodes(wrap);
         if (!swrap.empty())
             o.mip.wrap.s = parse_wrap(swrap);

@@ -19,7 +19,7 @@ struct MipCascade::Stage {
     std::vector<int> users;                 // input row -> output rows not yet done
     std::vector<std::vector<float>> held;   // input rows that are here and still needed
     int done = 0;                           // output rows computed
-    bool clamp = false;                     // values below zero made zero (mipmap.h's nonnegative)
+    ChannelRange clamp;                     // the range every value is put back into
 
     Stage(int lvl, LevelSize in, LevelSize out, int nchannels, FilterKind f, WrapModes wrap)
         : level(lvl), in_w(in.width), in_h(in.height), out_w(out.width), out_h(out.height),
@@ -58,32 +58,11 @@ struct MipCascade::Stage {
         return ready;
     }
 
-    // resample()'s arithmetic for one output row: the vertical taps into a
-    // row of the input's width, then the horizontal taps, in tap order.
+    // resample()'s arithmetic for one output row (filter_row()).
     void compute(int y, std::vector<float>& out, std::vector<float>& tmp) const {
-        const size_t in_row = size_t(in_w) * size_t(nc);
-        tmp.assign(in_row, 0.0f);
-        for (int k = wy.offset[size_t(y)]; k < wy.offset[size_t(y) + 1]; ++k) {
-            const float wgt = wy.weight[size_t(k)];
-            const float* s = held[size_t(wy.index[size_t(k)])].data();
-            for (size_t i = 0; i < in_row; ++i)
-                tmp[i] += wgt * s[i];
-        }
         out.resize(size_t(out_w) * size_t(nc));
-        for (int x = 0; x < out_w; ++x) {
-            float* d = out.data() + size_t(x) * size_t(nc);
-            for (int c = 0; c < nc; ++c)
-                d[c] = 0.0f;
-            for (int k = wx.offset[size_t(x)]; k < wx.offset[size_t(x) + 1]; ++k) {
-                const float wgt = wx.weight[size_t(k)];
-                const float* s = tmp.data() + size_t(wx.index[size_t(k)]) * size_t(nc);
-                for (int c = 0; c < nc; ++c)
-                    d[c] += wgt * s[c];
-            }
-        }
-        if (clamp)
-            for (float& v : out)
-                v = v < 0.0f ? 0.0f : v;
+        filter_row(wx, wy, y, in_w, nc, [&](int i) { return held[size_t(i)].data(); }, out.data(), tmp);
+        clamp_to_range(out.data(), out.size(), nc, clamp);
     }
 
     // Drops the input rows that no output row still needs.
@@ -97,11 +76,11 @@ struct MipCascade::Stage {
 };
 
 MipCascade::MipCascade(const std::vector<LevelSize>& sizes, int nchannels, FilterKind f,
-                       WrapModes wrap, bool clamp_at_zero, CascadeSink& sink, int threads)
+                       WrapModes wrap, const ChannelRange& clamp, CascadeSink& sink, int threads)
     : sink_(sink), threads_(threads) {
     for (size_t k = 1; k < sizes.size(); ++k) {
         stages_.push_back(std::make_unique<Stage>(int(k), sizes[k - 1], sizes[k], nchannels, f, wrap));
-        stages_.back()->clamp = clamp_at_zero;
+        stages_.back()->clamp = clamp;
     }
 }
 

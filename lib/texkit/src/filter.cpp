@@ -99,6 +99,7 @@ float filter_eval(FilterKind f, float xf) {
 
 AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
     AxisWeights aw;
+    aw.box_halving = f == FilterKind::Box && n_in == 2 * n_out;
     aw.offset.reserve(size_t(n_out) + 1);
     aw.offset.push_back(0);
     const double ratio = double(n_in) / double(n_out);
@@ -147,6 +148,41 @@ AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
     return aw;
 }
 
+void filter_row(const AxisWeights& wx, const AxisWeights& wy, int y, int in_width, int nc,
+                const std::function<const float*(int)>& row, float* dst, std::vector<float>& tmp) {
+    const int w = int(wx.offset.size()) - 1;
+    if (wx.box_halving && wy.box_halving) {
+        // maketx's halve_scanline of each row, then the mean of the two.
+        const float* a = row(2 * y);
+        const float* b = row(2 * y + 1);
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < nc; ++c) {
+                const size_t i = size_t(2 * x) * nc + c, j = i + size_t(nc);
+                dst[size_t(x) * nc + c] = 0.5f * (0.5f * (a[i] + a[j]) + 0.5f * (b[i] + b[j]));
+            }
+        return;
+    }
+    const size_t in_row = size_t(in_width) * nc;
+    tmp.assign(in_row, 0.0f);
+    for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
+        const float wgt = wy.weight[k];
+        const float* s = row(wy.index[k]);
+        for (size_t i = 0; i < in_row; ++i)
+            tmp[i] += wgt * s[i];
+    }
+    for (int x = 0; x < w; ++x) {
+        float* d = dst + size_t(x) * nc;
+        for (int c = 0; c < nc; ++c)
+            d[c] = 0.0f;
+        for (int k = wx.offset[x]; k < wx.offset[x + 1]; ++k) {
+            const float wgt = wx.weight[k];
+            const float* s = tmp.data() + size_t(wx.index[k]) * nc;
+            for (int c = 0; c < nc; ++c)
+                d[c] += wgt * s[c];
+        }
+    }
+}
+
 Image resample(const Image& img, int w, int h, FilterKind f, WrapModes wrap,
                int threads) {
     Image out = resample(ImageRows(img), w, h, f, wrap, threads);
@@ -164,33 +200,15 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
     out.alpha_channel = src.alpha_channel();
     const AxisWeights wx = axis_weights(f, src.width(), w, wrap.s);
     const AxisWeights wy = axis_weights(f, src.height(), h, wrap.t);
-    const size_t in_row = size_t(src.width()) * nc;
     // Vertical pass into a per-task row buffer, then the horizontal pass: no
     // full-size temporary, and each output row depends only on its own taps,
     // summed in a fixed order, so the thread count cannot change a bit.
     auto rows = [&](int64_t y0, int64_t y1) {
-        std::vector<float> tmp(in_row), scratch;
-        for (int64_t y = y0; y < y1; ++y) {
-            std::fill(tmp.begin(), tmp.end(), 0.0f);
-            for (int k = wy.offset[y]; k < wy.offset[y + 1]; ++k) {
-                const float wgt = wy.weight[k];
-                const float* s = src.row(wy.index[k], scratch);
-                for (size_t i = 0; i < in_row; ++i)
-                    tmp[i] += wgt * s[i];
-            }
-            float* dst = out.row(int(y));
-            for (int x = 0; x < w; ++x) {
-                float* d = dst + size_t(x) * nc;
-                for (int c = 0; c < nc; ++c)
-                    d[c] = 0.0f;
-                for (int k = wx.offset[x]; k < wx.offset[x + 1]; ++k) {
-                    const float wgt = wx.weight[k];
-                    const float* s = tmp.data() + size_t(wx.index[k]) * nc;
-                    for (int c = 0; c < nc; ++c)
-                        d[c] += wgt * s[c];
-                }
-            }
-        }
+        std::vector<float> tmp, scratch[2];
+        int turn = 0;  // two rows in flight: a box halving reads two at once
+        const auto row = [&](int i) { return src.row(i, scratch[turn++ & 1]); };
+        for (int64_t y = y0; y < y1; ++y)
+            filter_row(wx, wy, int(y), src.width(), nc, row, out.row(int(y)), tmp);
     };
     if (!src.frees_rows()) {
         texkit::parallel_for_chunked(0, h, 0, rows, parallel_options(threads));

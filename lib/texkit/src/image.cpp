@@ -3,6 +3,7 @@
 #include "texkit/error.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace texkit {
@@ -140,6 +141,39 @@ size_t clamp_at_zero(Image& img) {
         if (v < 0.0f)
             v = 0.0f, ++n;
     return n;
+}
+
+ChannelRange channel_range(const Image& img) {
+    const int nc = img.nchannels;
+    ChannelRange r;
+    r.lo.assign(size_t(nc), std::numeric_limits<float>::infinity());
+    r.hi.assign(size_t(nc), -std::numeric_limits<float>::infinity());
+    const float* p = img.pixels.data();
+    for (size_t i = 0, n = img.npixels(); i < n; ++i, p += nc)
+        for (int c = 0; c < nc; ++c) {
+            r.lo[size_t(c)] = std::min(r.lo[size_t(c)], p[c]);  // (NaN compares false: skipped)
+            r.hi[size_t(c)] = std::max(r.hi[size_t(c)], p[c]);
+        }
+    return r;
+}
+
+size_t clamp_to_range(float* values, size_t count, int nchannels, const ChannelRange& range) {
+    if (range.empty() || nchannels <= 0)
+        return 0;
+    size_t n = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const size_t c = i % size_t(nchannels);
+        float& v = values[i];
+        if (v < range.lo[c])
+            v = range.lo[c], ++n;
+        else if (v > range.hi[c])
+            v = range.hi[c], ++n;
+    }
+    return n;
+}
+
+size_t clamp_to_range(Image& img, const ChannelRange& range) {
+    return clamp_to_range(img.pixels.data(), img.pixels.size(), img.nchannels, range);
 }
 
 }  // namespace texkit

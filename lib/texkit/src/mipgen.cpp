@@ -1,4 +1,5 @@
 #include "texkit/mipgen.h"
+#include "mipgen_kind.h"
 #include "texkit/parallel.h"
 
 #include "texkit/atomic.h"
@@ -11,11 +12,14 @@
 #include "texkit/version.h"
 
 #include "texkit/spec.h"
+#include "texkit/strutil.h"
 
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <ctime>
 #include <cstdio>
@@ -124,7 +128,8 @@ std::string MipgenOptions::canonical() const {
       << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace)
       << " data=" << (data ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
       << " tile=" << tile_w << "x" << tile_h << " compression=" << compression
-      << " resize=" << to_string(resize) << " fixnan=" << to_string(fixnan);
+      << " resize=" << to_string(resize) << " fixnan=" << to_string(fixnan)
+      << " env=" << (env.empty() ? "none" : env);
     return s.str();
 }
 
@@ -146,7 +151,7 @@ struct MipgenSource {
     SourceInfo info;                     // as the file says
     std::unique_ptr<SourceCodes> codes;  // level 0 in its codes, or null
     Image img;                           // level 0 as floats, when codes is null
-    bool clamp = false;                  // levels clamped at zero (clamps_at_zero)
+    ChannelRange clamp;                  // the range levels are clamped to (clamp_range), or none
     int width() const { return codes ? codes->width() : img.width; }
     int height() const { return codes ? codes->height() : img.height; }
 };
@@ -245,16 +250,9 @@ ReadOptions read_options(const MipgenOptions& o, bool data) {
     return ro;
 }
 
-// Whether levels (and a resized level 0) are clamped at zero: where the
-// source has no value below zero (integer sources have none) and the filter
-// has negative lobes, which ring below zero next to bright texels (an HDR
-// sun); normal maps are renormalised instead. Recorded as texkit:clamp.
-bool clamps_at_zero(const MipgenOptions& o, bool source_nonnegative) {
-    return source_nonnegative && has_negative_lobes(o.mip.filter) && !o.mip.normal_map;
-}
 
-MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
-                         Progress& progress, Laps& laps, const Log& log) {
+MipgenSource read_source(const MipgenOptions& o, const ImageSpec& in, const ColorConfig& config,
+                         bool data, Progress& progress, Laps& laps, const Log& log) {
     const ReadOptions ro = read_options(o, data);
     MipgenSource src;
     int subimages = 1;
@@ -284,7 +282,9 @@ MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool
     if (o.mip.normal_map && src.img.nchannels < 3)
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(src.img.nchannels) + " channel(s)");
-    src.clamp = clamps_at_zero(o, src.codes || is_integer_type(info.type) || !any_negative(src.img));
+    check_normal_map(o, in, src.img, log);
+    if (clamps(o) && (src.codes || is_integer_type(info.type)))
+        src.clamp = zero_and_up(src.codes ? src.codes->nchannels() : src.img.nchannels);
     return src;
 }
 
@@ -357,6 +357,8 @@ void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
         log.warn(o.input + ": repaired " + std::to_string(n) + " NaN or infinite value(s) with " +
                  to_string(o.fixnan));
     }
+    if (clamps(o) && src.clamp.empty())
+        src.clamp = channel_range(img);  // a float source, repaired
 
     if (o.resize != ResizeMode::None) {
         LevelSize s = power_of_two_size(img.width, img.height, o.resize);
@@ -365,8 +367,7 @@ void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
                      " to " + std::to_string(s.width) + "x" + std::to_string(s.height));
             img = resample(img, s.width, s.height, o.mip.filter, filter_wrap(o.mip.wrap),
                            o.common.threads);
-            if (src.clamp)
-                clamp_at_zero(img);
+            clamp_to_range(img, src.clamp);
         }
     }
     if (o.mip.normal_map)
@@ -422,10 +423,9 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.compression = o.compression;
     wo.format = plan.format;
     wo.threads = o.common.threads;
-    wo.attributes.attribute("textureformat", "Plain Texture");
     const ImageSpec in = read_spec(o.input);
+    add_kind_attributes(o, in, wo.attributes);
     add_datetime(wo.attributes, o.output, in.get_string_attribute("DateTime"));
-    wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));
@@ -462,20 +462,16 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
     AtomicFile& main = temps.add(o.output);
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
-    const WrapModes fwrap = filter_wrap(o.mip.wrap);
     std::future<void> writing = std::async(std::launch::async, [&] { writer.add_level(level0); });
     for (size_t k = 1; k < nlevels; ++k) {
         progress.update("levels", int(k), int(nlevels));
         const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
         auto next = std::make_unique<Image>(
-            from_previous ? resample(ImageRows(*levels[k - 1]), sizes[k].width, sizes[k].height,
-                                     o.mip.filter, fwrap, o.common.threads)
-                          : resample(level0, sizes[k].width, sizes[k].height, o.mip.filter,
-                                     fwrap, o.common.threads));
+            from_previous ? next_level(ImageRows(*levels[k - 1]), sizes[k], o) : next_level(level0, sizes[k], o));
         if (o.mip.normal_map)
             renormalize_encoded_normals(*next);
-        else if (src.clamp)
-            clamp_at_zero(*next);
+        else
+            clamp_to_range(*next, src.clamp);
         writing.get();  // level k-1 is in the file
         if (!keep_all && k >= 2)
             levels[k - 1].reset();
@@ -574,7 +570,7 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
 // output that a parallel writer covers (CascadeWriter::supports). Everything else is made in memory
 // (write_levels), with the same pixels.
 bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None &&
+    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None && cascade_fits_kind(o) &&
            !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
 }
 
@@ -638,9 +634,9 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
         return std::nullopt;
     settle_output_type(o, config, info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);
-    const bool clamp = clamps_at_zero(o, true);  // (integer codes: no value below zero)
-    if (clamp)
-        wo.attributes.attribute("texkit:clamp", "zero");
+    const ChannelRange clamp = clamps(o) ? zero_and_up(src->nchannels()) : ChannelRange{};
+    if (!clamp.empty())
+        wo.attributes.attribute("texkit:clamp", clamp_words(clamp));
     if (!CascadeWriter::supports(wo, o.output, *src))
         return std::nullopt;
     const std::vector<std::string> deps = dependencies(o, config);
@@ -676,19 +672,22 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
 
 }  // namespace
 
-MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
-    // 1. Everything that can be checked before reading a pixel.
-    MipgenPlan plan = check_options(o);
-    ColorConfig config(o.common.colorconfig);
-    check_colour_spaces(o, config, plan);
-    refuse_overwriting_inputs(plan.outputs, {o.input});
+MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
+    // 1. Everything that can be checked before reading a pixel, and what
+    // the input is: an environment's layout settles the wraps.
+    MipgenPlan plan = check_options(opts);
+    ColorConfig config(opts.common.colorconfig);
+    check_colour_spaces(opts, config, plan);
+    refuse_overwriting_inputs(plan.outputs, {opts.input});
+    MipgenOptions o = opts;
+    const ImageSpec in = settle_input_kind(o, log);
 
     // 2. Read; -u stops here when the output is up to date.
     Progress progress("mipgen", o.common);
     Laps laps;
     if (auto r = run_cascade(o, config, plan, progress, laps, log))
         return *r;
-    MipgenSource src = read_source(o, config, plan.data, progress, laps, log);
+    MipgenSource src = read_source(o, in, config, plan.data, progress, laps, log);
     const Provenance prov = make_provenance(o, config, src);
     const std::vector<std::string> deps = dependencies(o, config);
     if (o.common.update && side_outputs_exist(o, src.info) && up_to_date(o.output, deps, prov))
@@ -702,8 +701,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     // 4. Output type and colour space.
     settle_output_type(o, config, src.info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);
-    if (src.clamp)
-        wo.attributes.attribute("texkit:clamp", "zero");
+    if (!src.clamp.empty())
+        wo.attributes.attribute("texkit:clamp", clamp_words(src.clamp));
     prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.

@@ -5,12 +5,14 @@
 #include "texkit/error.h"
 #include "texkit/files.h"
 #include "texkit/imageio.h"
+#include "texkit/mipgen.h"
 #include "texkit/progress.h"
 #include "texkit/render.h"
 #include "texkit/scene.h"
 #include "texkit/provenance.h"
 #include "texkit/version.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -32,6 +34,8 @@ std::string SpheremapOptions::canonical() const {
     }
     s
       << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace);
+    if (mip)
+        s << " mip=1";
     return s.str();
 }
 
@@ -66,6 +70,10 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
                    "Pixel type: uint8, uint16, half, float (default half for .exr, uint8 for "
                    ".png, float for .tif)")
         ->check(one_of(datatype_words()))
+        ->group("Output");
+    app.add_flag("--mip", o.mip,
+                 "Write a lat-long or cube map as a tiled MIP-mapped texture (.exr, .tif, .tx), "
+                 "its levels made as mipgen makes an environment's")
         ->group("Output");
     app.add_option("--colorspace", o.colorspace,
                    "Colour space of INPUT, overriding what its file says")
@@ -126,7 +134,14 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
     plan.outputs = plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
     if (is_face_pattern(o.output) && !plan.six)
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
-    check_flat_format(o.output);
+    if (o.mip && o.layout == EnvLayout::Sphere)
+        throw UsageError("--mip", "goes with --layout latlong or cube (a sphere map is for one view: mipgen it)");
+    if (o.mip && plan.six)
+        throw UsageError("--mip", "writes one texture; a % pattern names six face files");
+    if (o.mip)
+        texture_format_for(o.output);
+    else
+        check_flat_format(o.output);
     if (o.size < 1 || o.size > 16384)
         throw UsageError("--size", "must be between 1 and 16384");
     if (o.samples < 1 || o.samples > 16)
@@ -323,12 +338,41 @@ ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPlan& pl
     return attrs;
 }
 
+// 4. (cont.) --mip: the map rendered whole, then its levels as mipgen makes
+// an environment's (mipgen.h), written as one tiled texture.
+void write_pyramid(const std::string& temp, const SpheremapOptions& o, const ColorConfig& config,
+                   const SpheremapPlan& plan, const RowSource& out, ParamValueList attrs) {
+    Image level0 = Image::uninitialized(out.width(), out.height(), out.nchannels());
+    level0.channelnames = out.channelnames();
+    level0.alpha_channel = out.alpha_channel();
+    std::vector<float> scratch;
+    for (int y0 = 0; y0 < out.height(); y0 += 64) {
+        const int y1 = std::min(out.height(), y0 + 64);
+        out.prepare(y0, y1);
+        for (int y = y0; y < y1; ++y) {
+            const float* r = out.row(y, scratch);
+            std::copy(r, r + size_t(out.width()) * size_t(out.nchannels()), level0.row(y));
+        }
+    }
+    TextureWriteOptions wo;
+    wo.type = plan.type;
+    wo.colorspace = plan.out_cs;
+    wo.format = texture_format_for(o.output);
+    wo.threads = o.common.threads;
+    const std::vector<Image> levels = environment_pyramid(std::move(level0), o.layout, o.common.threads, attrs);
+    wo.attributes = attrs;
+    TextureWriter writer(temp, o.output, config, wo);
+    for (const Image& l : levels)
+        writer.add_level(ImageRows(l));
+    writer.close();
+}
+
 // 4. (cont.) Write the map (a cube as one file or six), committed with the
 // depfile.
 void write_map(const SpheremapOptions& o, const ColorConfig& config, const SpheremapPlan& plan,
                const RowSource& out, const ParamValueList& attrs,
                const std::vector<std::string>& deps, const Log& log) {
-    if (o.layout == EnvLayout::Cube) {
+    if (o.layout == EnvLayout::Cube && !o.mip) {
         write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps,
                    o.common.threads);
         log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width()) + "x" +
@@ -338,8 +382,11 @@ void write_map(const SpheremapOptions& o, const ColorConfig& config, const Spher
         return;
     }
     AtomicFile main(o.output);
-    write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs,
-               o.common.threads);
+    if (o.mip)
+        write_pyramid(main.temp_path(), o, config, plan, out, attrs);
+    else
+        write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs,
+                   o.common.threads);
     commit_with_depfile(main, o.common.depfile, deps);
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
              std::to_string(out.width()) + "x" + std::to_string(out.height()));

@@ -44,9 +44,9 @@ class MipCascade {
 public:
     // sizes: every level, level 0 first (level_sizes()). The levels 1..n-1
     // are made with filter f and wrap modes wrap, each from the one before,
-    // and clamped at zero when clamp_at_zero (mipmap.h's nonnegative).
+    // and clamped to clamp (image.h; empty: not clamped).
     MipCascade(const std::vector<LevelSize>& sizes, int nchannels, FilterKind f, WrapModes wrap,
-               bool clamp_at_zero, CascadeSink& sink, int threads = 0);
+               const ChannelRange& clamp, CascadeSink& sink, int threads = 0);
     ~MipCascade();
     // Rows [y0, y1) of level 0, linear premultiplied floats one row after
     // another, in order, each band after the one before.

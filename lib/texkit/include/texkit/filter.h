@@ -25,6 +25,7 @@
 #include "texkit/rows.h"
 #include "texkit/wrap.h"
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,9 +60,18 @@ struct AxisWeights {
                                // (taps of black texels are dropped, but their
                                // weight still counted in the normalisation)
     int taps(int i) const { return offset[i + 1] - offset[i]; }
+    bool box_halving = false;  // box, n_in = 2 n_out: texel i is (2i + 2i+1) / 2
 };
 
 AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap);
+
+// Output row y of a separable resample from rows of in_width x nchannels
+// floats (row(i) gives input row i): the vertical taps into tmp, a row of
+// the input's width, then the horizontal taps, in tap order. A box halving
+// of both axes sums as maketx does, 0.5 (0.5 (a + b) + 0.5 (c + d)) with
+// a, b and c, d the pairs of each row, so that its levels agree to the bit.
+void filter_row(const AxisWeights& wx, const AxisWeights& wy, int y, int in_width, int nchannels,
+                const std::function<const float*(int)>& row, float* dst, std::vector<float>& tmp);
 
 // Resamples img to w x h with filter f, honouring wrap modes at the borders.
 // Deterministic: each output row is computed independently, so the result is

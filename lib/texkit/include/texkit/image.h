@@ -104,6 +104,19 @@ NonFinite find_nonfinite(const Image& img);
 bool any_negative(const Image& img);
 size_t clamp_at_zero(Image& img);
 
+// The range of each channel: lo[c] <= every value of channel c <= hi[c].
+// Empty: no bounds. A filter with negative lobes rings outside the range of
+// what it filters (an HDR sun's black halo); clamp_to_range() puts a level
+// back inside its source's (NaN is left as it is). Returns the count of
+// values moved.
+struct ChannelRange {
+    std::vector<float> lo, hi;
+    bool empty() const { return lo.empty(); }
+};
+ChannelRange channel_range(const Image& img);
+size_t clamp_to_range(float* values, size_t count, int nchannels, const ChannelRange& range);
+size_t clamp_to_range(Image& img, const ChannelRange& range);
+
 enum class FixNan { None, Black, Box3 };
 inline constexpr Word<FixNan> kFixNanWords[] = {
     {FixNan::None, "none"}, {FixNan::Black, "black"}, {FixNan::Box3, "box3"}};

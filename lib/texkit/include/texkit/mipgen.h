@@ -11,6 +11,7 @@
 #pragma once
 
 #include "texkit/cli.h"
+#include "texkit/envmap.h"
 #include "texkit/mipmap.h"
 
 #include <string>
@@ -41,6 +42,11 @@ struct MipgenOptions {
     FixNan fixnan = FixNan::None;
     std::string levels_out;       // pattern with %d (or %0Nd) for the level
     std::string contact_sheet;    // one picture of all levels
+    // An environment's layout: "latlong" (--envlatl), "cube" (--envcube),
+    // "sphere"; "" = what INPUT records (none: a plain texture). Its wraps
+    // are the layout's (periodic,clamp; clamp,clamp) unless wrap_given.
+    std::string env;
+    bool wrap_given = false;      // --wrap, --swrap or --twrap was given
     CommonOptions common;
 
     // The options that shape the output's pixels and layout, in a canonical
@@ -55,6 +61,13 @@ struct MipgenResult {
 };
 
 MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log);
+
+// The MIP levels of an environment map (layout latlong or cube, level0 its
+// first) as mipgen makes them: the default filter, the layout's wraps, a
+// cube face by face, every level clamped to level 0's range. attrs gets
+// what mipgen records of them (texkit:filter, texkit:mipsource,
+// texkit:clamp). For spheremap --mip.
+std::vector<Image> environment_pyramid(Image level0, EnvLayout layout, int threads, ParamValueList& attrs);
 
 // The file name for level k under a --levels-out pattern ("%d", "%02d").
 std::string level_filename(const std::string& pattern, int level);

@@ -35,6 +35,7 @@ struct SpheremapOptions {
     std::string datatype;        // "" = half for .exr, uint8 for .png, float for .tif
     std::string colorspace;      // the input's, overriding its file
     std::string out_colorspace;  // "" = linear for half/float, sRGB for integers
+    bool mip = false;            // a lat-long or cube map as a tiled MIP-mapped texture, as mipgen makes it
     CommonOptions common;
     std::string canonical() const;
 };
