@@ -43,6 +43,13 @@ level_stats hdr_neg.exr.tx.exr Min |
 level_stats hdr_neg.exr.tx.exr Max |
   awk '$1 > 2000 || $2 > 1900 || $3 > 1500 {print "FAIL: a level has " $0 >"/dev/stderr"; bad = 1} END {exit bad}' ||
   fail "a level went above the source's maximum"
+# A wide bright block: lanczos3 overshoots above it (to 2190 of 2000 at
+# level 2 without the clamp); no level goes above the source's maximum.
+oiiotool --pattern constant:color=0.1,0.1,0.1 256x128 3 --fill:color=2000,1900,1500 32x32+150+60 -d float -o block.exr
+expect_exit 0 mipgen block.exr -o block.tx.exr -d float --filter lanczos3
+level_stats block.tx.exr Max |
+  awk '$1 > 2000 || $2 > 1900 || $3 > 1500 {print "FAIL: a level has " $0 >"/dev/stderr"; bad = 1} END {exit bad}' ||
+  fail "lanczos3 overshot the source's maximum"
 # Box has no negative lobes: no clamp, no attribute.
 expect_exit 0 mipgen hdr.exr -o hdr_box.exr -d half --filter box
 iinfo -v hdr_box.exr | grep -q 'texkit:clamp' && fail "box recorded a clamp"
