@@ -1,5 +1,6 @@
 #include "texkit/mipgen.h"
 #include "mipgen_kind.h"
+#include "mipgen_steps.h"
 #include "texkit/parallel.h"
 
 #include "texkit/atomic.h"
@@ -133,17 +134,7 @@ std::string MipgenOptions::canonical() const {
     return s.str();
 }
 
-namespace {
-
-// What the checks settle before a pixel is read. type and out_cs are the
-// options' until settle_output_type() completes them from the source.
-struct MipgenPlan {
-    std::string format;                // "openexr" or "tiff"
-    TypeDesc type;               // -d, else unknown until settled
-    std::string out_cs;                // --out-colorspace, else "" until settled
-    bool data = false;                 // --data or --normal-map: no colour conversion
-    std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
-};
+namespace mipgen_detail {
 
 // Level 0: in its file's 8/16-bit codes when nothing has to change it,
 // otherwise a float Image.
@@ -154,38 +145,6 @@ struct MipgenSource {
     ChannelRange clamp;                  // the range levels are clamped to (clamp_range), or none
     int width() const { return codes ? codes->width() : img.width; }
     int height() const { return codes ? codes->height() : img.height; }
-};
-
-// The run's outputs: temporaries, committed together at the end.
-class Temporaries {
-public:
-    AtomicFile& add(const std::string& path) {
-        files_.push_back(std::make_unique<AtomicFile>(path));
-        return *files_.back();
-    }
-    void commit_all() {
-        for (auto& f : files_)
-            f->commit();
-    }
-
-private:
-    std::vector<std::unique_ptr<AtomicFile>> files_;
-};
-
-// Wall-clock laps for the log: "read in 0.12 s".
-class Laps {
-public:
-    std::string lap(const char* what) {
-        char buf[64];
-        const auto now = std::chrono::steady_clock::now();
-        std::snprintf(buf, sizeof buf, "%s in %.2f s", what,
-                      std::chrono::duration<double>(now - start_).count());
-        start_ = now;
-        return std::string(buf);
-    }
-
-private:
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // The per-level views (--levels-out, --contact-sheet) need every level.
@@ -561,118 +520,10 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
     return r;
 }
 
-// The cascade (cascade.h): level 0 decoded band by band in a thread of its
-// own while the bands before are compressed into the file and filtered into
-// the smaller levels, whose tiles are compressed as they complete. Memory
-// stays a few bands, whatever the image's size. It takes the common case:
-// an 8/16-bit scanline source kept in its codes (no resize, no normal map),
-// levels each from the one before, no per-level views, a TIFF or OpenEXR
-// output that a parallel writer covers (CascadeWriter::supports). Everything else is made in memory
-// (write_levels), with the same pixels.
-bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None && cascade_fits_kind(o) &&
-           !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
-}
-
-// What the header holds for the source's hash until it is known.
-constexpr char kLateHash[] = "@texkit-pending@";
-
-// The source's hash, for -u, from a first pass over the stream.
-std::string stream_hash(SourceCodes& src) {
-    int y0 = 0, y1 = 0;
-    while (src.next_band(y0, y1))
-        src.release_band(y0);
-    return src.hash();
-}
-
-// Hands each band of the stream to the writer (level 0) and, as linear
-// floats in small chunks, to the cascade (the other levels).
-void pump_bands(SourceCodes& src, CascadeWriter& writer, MipCascade& cascade, int threads,
-                Progress& progress) {
-    constexpr int kChunk = 32;
-    const size_t row_values = size_t(src.width()) * size_t(src.nchannels());
-    std::vector<float> floats(size_t(kChunk) * row_values);
-    int y0 = 0, y1 = 0;
-    while (src.next_band(y0, y1)) {
-        progress.update("rows", y0, src.height());
-        writer.put_level0(y0, y1, src);
-        for (int c0 = y0; c0 < y1; c0 += kChunk) {
-            const int c1 = std::min(y1, c0 + kChunk);
-            texkit::parallel_for(
-                int64_t(c0), int64_t(c1),
-                [&](int64_t y) {
-                    std::vector<float> scratch;
-                    const float* r = src.row(int(y), scratch);
-                    std::copy(r, r + row_values, floats.data() + size_t(y - c0) * row_values);
-                },
-                parallel_options(threads));
-            cascade.push_level0(c0, c1, floats.data());
-        }
-        src.release_band(y0);
-    }
-    progress.update("rows", src.height(), src.height());
-}
-
-std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfig& config,
-                                        MipgenPlan plan, Progress& progress, Laps& laps,
-                                        const Log& log) {
-    if (!cascade_applies(o, plan))
-        return std::nullopt;
-    const ReadOptions ro = read_options(o, plan.data);
-    const int band_rows = o.tile_h * std::max(1, 256 / o.tile_h);
-    SourceInfo info;
-    progress.update("reading", 0, 1);
-    // A file of several subimages gets read_source()'s warning; a file that
-    // cannot be read, the stream's error below.
-    try {
-        if (count_subimages(o.input) > 1)
-            return std::nullopt;
-    } catch (const Error&) {
-    }
-    std::unique_ptr<SourceCodes> src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
-    if (!src)
-        return std::nullopt;
-    settle_output_type(o, config, info, plan, log);
-    TextureWriteOptions wo = texture_options(o, plan);
-    const ChannelRange clamp = clamps(o) ? zero_and_up(src->nchannels()) : ChannelRange{};
-    if (!clamp.empty())
-        wo.attributes.attribute("texkit:clamp", clamp_words(clamp));
-    if (!CascadeWriter::supports(wo, o.output, *src))
-        return std::nullopt;
-    const std::vector<std::string> deps = dependencies(o, config);
-    if (o.common.update && file_exists(o.output)) {
-        if (up_to_date(o.output, deps, make_provenance(o, config, stream_hash(*src))))
-            return report_up_to_date(o, info, deps, log);
-        src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
-    }
-    progress.update("reading", 1, 1);
-    const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);
-    Temporaries temps;
-    AtomicFile& main = temps.add(o.output);
-    // The provenance's source hash is known once every row is in: until
-    // then a stand-in of its length (OpenEXR writes its header first).
-    static_assert(sizeof(kLateHash) - 1 == kHashDigits, "a stand-in of a hash's length");
-    make_provenance(o, config, kLateHash).add_to(wo.attributes);
-    std::unique_ptr<CascadeWriter> writer =
-        CascadeWriter::create(main.temp_path(), o.output, config, wo, sizes, *src);
-    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), clamp, *writer,
-                       o.common.threads);
-    pump_bands(*src, *writer, cascade, o.common.threads, progress);
-    cascade.finish();
-    ParamValueList late;
-    make_provenance(o, config, src->hash()).add_to(late);
-    writer->close(late);
-    log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
-             ", read, filtered and written band by band, " + laps.lap("all levels"));
-    commit_outputs(o, {o.output}, deps, temps);
-    progress.update("levels", int(sizes.size()), int(sizes.size()));
-    progress.finish();
-    return made(o, plan, sizes, log);
-}
-
-}  // namespace
+}  // namespace mipgen_detail
 
 MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
+    using namespace mipgen_detail;
     // 1. Everything that can be checked before reading a pixel, and what
     // the input is: an environment's layout settles the wraps.
     MipgenPlan plan = check_options(opts);
