@@ -1,4 +1,6 @@
 #include "texkit/mipgen.h"
+#include "mipgen_kind.h"
+#include "mipgen_steps.h"
 #include "texkit/parallel.h"
 
 #include "texkit/atomic.h"
@@ -11,11 +13,14 @@
 #include "texkit/version.h"
 
 #include "texkit/spec.h"
+#include "texkit/strutil.h"
 
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <ctime>
 #include <cstdio>
@@ -124,21 +129,12 @@ std::string MipgenOptions::canonical() const {
       << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace)
       << " data=" << (data ? 1 : 0) << " type=" << (datatype.empty() ? "auto" : datatype)
       << " tile=" << tile_w << "x" << tile_h << " compression=" << compression
-      << " resize=" << to_string(resize) << " fixnan=" << to_string(fixnan);
+      << " resize=" << to_string(resize) << " fixnan=" << to_string(fixnan)
+      << " env=" << (env.empty() ? "none" : env);
     return s.str();
 }
 
-namespace {
-
-// What the checks settle before a pixel is read. type and out_cs are the
-// options' until settle_output_type() completes them from the source.
-struct MipgenPlan {
-    std::string format;                // "openexr" or "tiff"
-    TypeDesc type;               // -d, else unknown until settled
-    std::string out_cs;                // --out-colorspace, else "" until settled
-    bool data = false;                 // --data or --normal-map: no colour conversion
-    std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
-};
+namespace mipgen_detail {
 
 // Level 0: in its file's 8/16-bit codes when nothing has to change it,
 // otherwise a float Image.
@@ -146,41 +142,9 @@ struct MipgenSource {
     SourceInfo info;                     // as the file says
     std::unique_ptr<SourceCodes> codes;  // level 0 in its codes, or null
     Image img;                           // level 0 as floats, when codes is null
-    bool clamp = false;                  // levels clamped at zero (clamps_at_zero)
+    ChannelRange clamp;                  // the range levels are clamped to (clamp_range), or none
     int width() const { return codes ? codes->width() : img.width; }
     int height() const { return codes ? codes->height() : img.height; }
-};
-
-// The run's outputs: temporaries, committed together at the end.
-class Temporaries {
-public:
-    AtomicFile& add(const std::string& path) {
-        files_.push_back(std::make_unique<AtomicFile>(path));
-        return *files_.back();
-    }
-    void commit_all() {
-        for (auto& f : files_)
-            f->commit();
-    }
-
-private:
-    std::vector<std::unique_ptr<AtomicFile>> files_;
-};
-
-// Wall-clock laps for the log: "read in 0.12 s".
-class Laps {
-public:
-    std::string lap(const char* what) {
-        char buf[64];
-        const auto now = std::chrono::steady_clock::now();
-        std::snprintf(buf, sizeof buf, "%s in %.2f s", what,
-                      std::chrono::duration<double>(now - start_).count());
-        start_ = now;
-        return std::string(buf);
-    }
-
-private:
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // The per-level views (--levels-out, --contact-sheet) need every level.
@@ -245,16 +209,9 @@ ReadOptions read_options(const MipgenOptions& o, bool data) {
     return ro;
 }
 
-// Whether levels (and a resized level 0) are clamped at zero: where the
-// source has no value below zero (integer sources have none) and the filter
-// has negative lobes, which ring below zero next to bright texels (an HDR
-// sun); normal maps are renormalised instead. Recorded as texkit:clamp.
-bool clamps_at_zero(const MipgenOptions& o, bool source_nonnegative) {
-    return source_nonnegative && has_negative_lobes(o.mip.filter) && !o.mip.normal_map;
-}
 
-MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool data,
-                         Progress& progress, Laps& laps, const Log& log) {
+MipgenSource read_source(const MipgenOptions& o, const ImageSpec& in, const ColorConfig& config,
+                         bool data, Progress& progress, Laps& laps, const Log& log) {
     const ReadOptions ro = read_options(o, data);
     MipgenSource src;
     int subimages = 1;
@@ -284,7 +241,9 @@ MipgenSource read_source(const MipgenOptions& o, const ColorConfig& config, bool
     if (o.mip.normal_map && src.img.nchannels < 3)
         throw Error(o.input, "--normal-map needs an RGB image, this one has " +
                                  std::to_string(src.img.nchannels) + " channel(s)");
-    src.clamp = clamps_at_zero(o, src.codes || is_integer_type(info.type) || !any_negative(src.img));
+    check_normal_map(o, in, src.img, log);
+    if (clamps(o) && (src.codes || is_integer_type(info.type)))
+        src.clamp = zero_and_up(src.codes ? src.codes->nchannels() : src.img.nchannels);
     return src;
 }
 
@@ -357,6 +316,8 @@ void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
         log.warn(o.input + ": repaired " + std::to_string(n) + " NaN or infinite value(s) with " +
                  to_string(o.fixnan));
     }
+    if (clamps(o) && src.clamp.empty())
+        src.clamp = channel_range(img);  // a float source, repaired
 
     if (o.resize != ResizeMode::None) {
         LevelSize s = power_of_two_size(img.width, img.height, o.resize);
@@ -365,8 +326,7 @@ void prepare_level0(const MipgenOptions& o, MipgenSource& src, const Log& log) {
                      " to " + std::to_string(s.width) + "x" + std::to_string(s.height));
             img = resample(img, s.width, s.height, o.mip.filter, filter_wrap(o.mip.wrap),
                            o.common.threads);
-            if (src.clamp)
-                clamp_at_zero(img);
+            clamp_to_range(img, src.clamp);
         }
     }
     if (o.mip.normal_map)
@@ -422,10 +382,9 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
     wo.compression = o.compression;
     wo.format = plan.format;
     wo.threads = o.common.threads;
-    wo.attributes.attribute("textureformat", "Plain Texture");
     const ImageSpec in = read_spec(o.input);
+    add_kind_attributes(o, in, wo.attributes);
     add_datetime(wo.attributes, o.output, in.get_string_attribute("DateTime"));
-    wo.attributes.attribute("wrapmodes", to_string(o.mip.wrap));
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));
@@ -462,20 +421,16 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
     AtomicFile& main = temps.add(o.output);
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
-    const WrapModes fwrap = filter_wrap(o.mip.wrap);
     std::future<void> writing = std::async(std::launch::async, [&] { writer.add_level(level0); });
     for (size_t k = 1; k < nlevels; ++k) {
         progress.update("levels", int(k), int(nlevels));
         const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
         auto next = std::make_unique<Image>(
-            from_previous ? resample(ImageRows(*levels[k - 1]), sizes[k].width, sizes[k].height,
-                                     o.mip.filter, fwrap, o.common.threads)
-                          : resample(level0, sizes[k].width, sizes[k].height, o.mip.filter,
-                                     fwrap, o.common.threads));
+            from_previous ? next_level(ImageRows(*levels[k - 1]), sizes[k], o) : next_level(level0, sizes[k], o));
         if (o.mip.normal_map)
             renormalize_encoded_normals(*next);
-        else if (src.clamp)
-            clamp_at_zero(*next);
+        else
+            clamp_to_range(*next, src.clamp);
         writing.get();  // level k-1 is in the file
         if (!keep_all && k >= 2)
             levels[k - 1].reset();
@@ -565,130 +520,25 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
     return r;
 }
 
-// The cascade (cascade.h): level 0 decoded band by band in a thread of its
-// own while the bands before are compressed into the file and filtered into
-// the smaller levels, whose tiles are compressed as they complete. Memory
-// stays a few bands, whatever the image's size. It takes the common case:
-// an 8/16-bit scanline source kept in its codes (no resize, no normal map),
-// levels each from the one before, no per-level views, a TIFF or OpenEXR
-// output that a parallel writer covers (CascadeWriter::supports). Everything else is made in memory
-// (write_levels), with the same pixels.
-bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None &&
-           !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
-}
+}  // namespace mipgen_detail
 
-// What the header holds for the source's hash until it is known.
-constexpr char kLateHash[] = "@texkit-pending@";
-
-// The source's hash, for -u, from a first pass over the stream.
-std::string stream_hash(SourceCodes& src) {
-    int y0 = 0, y1 = 0;
-    while (src.next_band(y0, y1))
-        src.release_band(y0);
-    return src.hash();
-}
-
-// Hands each band of the stream to the writer (level 0) and, as linear
-// floats in small chunks, to the cascade (the other levels).
-void pump_bands(SourceCodes& src, CascadeWriter& writer, MipCascade& cascade, int threads,
-                Progress& progress) {
-    constexpr int kChunk = 32;
-    const size_t row_values = size_t(src.width()) * size_t(src.nchannels());
-    std::vector<float> floats(size_t(kChunk) * row_values);
-    int y0 = 0, y1 = 0;
-    while (src.next_band(y0, y1)) {
-        progress.update("rows", y0, src.height());
-        writer.put_level0(y0, y1, src);
-        for (int c0 = y0; c0 < y1; c0 += kChunk) {
-            const int c1 = std::min(y1, c0 + kChunk);
-            texkit::parallel_for(
-                int64_t(c0), int64_t(c1),
-                [&](int64_t y) {
-                    std::vector<float> scratch;
-                    const float* r = src.row(int(y), scratch);
-                    std::copy(r, r + row_values, floats.data() + size_t(y - c0) * row_values);
-                },
-                parallel_options(threads));
-            cascade.push_level0(c0, c1, floats.data());
-        }
-        src.release_band(y0);
-    }
-    progress.update("rows", src.height(), src.height());
-}
-
-std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfig& config,
-                                        MipgenPlan plan, Progress& progress, Laps& laps,
-                                        const Log& log) {
-    if (!cascade_applies(o, plan))
-        return std::nullopt;
-    const ReadOptions ro = read_options(o, plan.data);
-    const int band_rows = o.tile_h * std::max(1, 256 / o.tile_h);
-    SourceInfo info;
-    progress.update("reading", 0, 1);
-    // A file of several subimages gets read_source()'s warning; a file that
-    // cannot be read, the stream's error below.
-    try {
-        if (count_subimages(o.input) > 1)
-            return std::nullopt;
-    } catch (const Error&) {
-    }
-    std::unique_ptr<SourceCodes> src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
-    if (!src)
-        return std::nullopt;
-    settle_output_type(o, config, info, plan, log);
-    TextureWriteOptions wo = texture_options(o, plan);
-    const bool clamp = clamps_at_zero(o, true);  // (integer codes: no value below zero)
-    if (clamp)
-        wo.attributes.attribute("texkit:clamp", "zero");
-    if (!CascadeWriter::supports(wo, o.output, *src))
-        return std::nullopt;
-    const std::vector<std::string> deps = dependencies(o, config);
-    if (o.common.update && file_exists(o.output)) {
-        if (up_to_date(o.output, deps, make_provenance(o, config, stream_hash(*src))))
-            return report_up_to_date(o, info, deps, log);
-        src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
-    }
-    progress.update("reading", 1, 1);
-    const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);
-    Temporaries temps;
-    AtomicFile& main = temps.add(o.output);
-    // The provenance's source hash is known once every row is in: until
-    // then a stand-in of its length (OpenEXR writes its header first).
-    static_assert(sizeof(kLateHash) - 1 == kHashDigits, "a stand-in of a hash's length");
-    make_provenance(o, config, kLateHash).add_to(wo.attributes);
-    std::unique_ptr<CascadeWriter> writer =
-        CascadeWriter::create(main.temp_path(), o.output, config, wo, sizes, *src);
-    MipCascade cascade(sizes, src->nchannels(), o.mip.filter, filter_wrap(o.mip.wrap), clamp, *writer,
-                       o.common.threads);
-    pump_bands(*src, *writer, cascade, o.common.threads, progress);
-    cascade.finish();
-    ParamValueList late;
-    make_provenance(o, config, src->hash()).add_to(late);
-    writer->close(late);
-    log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
-             ", read, filtered and written band by band, " + laps.lap("all levels"));
-    commit_outputs(o, {o.output}, deps, temps);
-    progress.update("levels", int(sizes.size()), int(sizes.size()));
-    progress.finish();
-    return made(o, plan, sizes, log);
-}
-
-}  // namespace
-
-MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
-    // 1. Everything that can be checked before reading a pixel.
-    MipgenPlan plan = check_options(o);
-    ColorConfig config(o.common.colorconfig);
-    check_colour_spaces(o, config, plan);
-    refuse_overwriting_inputs(plan.outputs, {o.input});
+MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
+    using namespace mipgen_detail;
+    // 1. Everything that can be checked before reading a pixel, and what
+    // the input is: an environment's layout settles the wraps.
+    MipgenPlan plan = check_options(opts);
+    ColorConfig config(opts.common.colorconfig);
+    check_colour_spaces(opts, config, plan);
+    refuse_overwriting_inputs(plan.outputs, {opts.input});
+    MipgenOptions o = opts;
+    const ImageSpec in = settle_input_kind(o, log);
 
     // 2. Read; -u stops here when the output is up to date.
     Progress progress("mipgen", o.common);
     Laps laps;
     if (auto r = run_cascade(o, config, plan, progress, laps, log))
         return *r;
-    MipgenSource src = read_source(o, config, plan.data, progress, laps, log);
+    MipgenSource src = read_source(o, in, config, plan.data, progress, laps, log);
     const Provenance prov = make_provenance(o, config, src);
     const std::vector<std::string> deps = dependencies(o, config);
     if (o.common.update && side_outputs_exist(o, src.info) && up_to_date(o.output, deps, prov))
@@ -702,8 +552,8 @@ MipgenResult run_mipgen(const MipgenOptions& o, const Log& log) {
     // 4. Output type and colour space.
     settle_output_type(o, config, src.info, plan, log);
     TextureWriteOptions wo = texture_options(o, plan);
-    if (src.clamp)
-        wo.attributes.attribute("texkit:clamp", "zero");
+    if (!src.clamp.empty())
+        wo.attributes.attribute("texkit:clamp", clamp_words(src.clamp));
     prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.
