@@ -67,6 +67,29 @@ TEST(ImageIO, AlphaIsPremultipliedAfterTheColourConversion) {
     EXPECT_NEAR(img.pixels[3], a, 1e-6);
 }
 
+// OpenImageIO 2.4's GIF reader calls channel 4 of 4 the alpha: taken as
+// it is, the colour conversion divided each pixel by the next one's red.
+TEST(ImageIO, AlphaOfAGifIsItsFourthChannel) {
+    const std::string path = std::string(TEXKIT_SOURCE_DIR) + "/tests/corrupt/gif_whole.gif";
+    auto theirs = OIIO::ImageInput::open(path);
+    ASSERT_TRUE(theirs);
+    const OIIO::ImageSpec& spec = theirs->spec();
+    ASSERT_EQ(spec.nchannels, 4);
+    std::vector<uint8_t> codes(spec.image_pixels() * 4);
+    ASSERT_TRUE(theirs->read_image(0, 0, 0, 4, OIIO::TypeUInt8, codes.data()));
+    ColorConfig cfg;
+    const Image img = read_image(path, cfg, ReadOptions{});
+    EXPECT_EQ(img.alpha_channel, 3);
+    const std::vector<float> linear = cfg.table("sRGB", "linear", 256);
+    int wrong = 0;
+    for (size_t i = 0; i < codes.size(); ++i) {
+        const bool alpha = i % 4 == 3;  // the file is opaque: premultiplying changes nothing
+        wrong += std::abs(img.pixels[i] - (alpha ? codes[i] / 255.0f : linear[codes[i]])) > 1e-6f;
+    }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(texkit::from_oiio(spec).alpha_channel, 3);
+}
+
 TEST(ImageIO, LimitsAreCheckedBeforeReading) {
     std::string dir = texkit_test::scratch("imageio_limits");
     write_png8(dir + "/a.png", 40, 10, 1, std::vector<uint8_t>(400, 7));

@@ -51,10 +51,19 @@ TEST(JpegRead, ReadsEveryFileAsOpenImageIODoes) {
     images += texkit_test::expect_reads_as_oiio(oiio_jpeg(name(), 40, 30, 3, {{"jpeg:progressive", "1"}}), "jpeg");
     images += texkit_test::expect_reads_as_oiio(oiio_jpeg(name(), 40, 30, 3, {{"jpeg:subsampling", "4:4:4"}}), "jpeg");
     images += texkit_test::expect_reads_as_oiio(oiio_jpeg(name(), 40, 30, 3, {{"Compression", "jpeg:30"}}), "jpeg");
+    // Not the files cut or corrupted on purpose, which OpenImageIO 2.4 reads
+    // with grey from the damage on and texkit refuses (ATruncatedFileIsAnError,
+    // cli.corrupt.images).
+    auto damaged = [](const std::string& name) {
+        for (const char* word : {"trunc", "_cut_", "_bad_"})
+            if (name.find(word) != std::string::npos)
+                return true;
+        return false;
+    };
     for (const char* tree : {"/tests", "/samples"})
         for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(TEXKIT_SOURCE_DIR) + tree))
             if (e.is_regular_file() && (e.path().extension() == ".jpg" || e.path().extension() == ".jpeg") &&
-                e.path().string().find("trunc") == std::string::npos)
+                !damaged(e.path().filename().string()))
                 images += texkit_test::expect_reads_as_oiio(e.path().string(), "jpeg");
     // More files to compare, for a developer: TEXKIT_DIFF_JPEGS=a.jpg:b.jpg.
     if (const char* more = std::getenv("TEXKIT_DIFF_JPEGS"))

@@ -99,7 +99,8 @@ TEST(Scene, IntegersMayBeWrittenAsWholeNumbers) {
 
 TEST(Scene, ObjMapsAreFileNamesOfObjObjectsOnly) {
     EXPECT_EQ(error_of(R"({"objects": [{"type": "plane", "maps": {"a.jpg": "a.tx"}}]})"),
-              "s.json: objects[0].maps: unknown key (a typo?)");
+              "s.json: objects[0].maps: unknown key (a typo? the keys here: casts_shadows, material, matrix, name, "
+              "repeat, rotate, scale, segments, translate, type)");
     const std::string d = texkit_test::scratch("scene_obj_maps") + "/";
     std::ofstream(d + "m.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
     std::ofstream(d + "a.tx") << "x";

@@ -571,7 +571,7 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
 }
 
 void check_mipgen_options(const MipgenOptions& o) {
-    const MipgenPlan plan = check_options(o);
+    const mipgen_detail::MipgenPlan plan = mipgen_detail::check_options(o);
     refuse_overwriting_inputs(plan.outputs, {o.input});
 }
 

@@ -57,8 +57,19 @@ inline ImageSpec from_oiio(const OIIO::ImageSpec& o) {
     for (OIIO::TypeDesc t : o.channelformats)
         s.channelformats.push_back(from_oiio(t));
     s.channelnames = o.channelnames;
-    s.alpha_channel = o.alpha_channel;
-    s.z_channel = o.z_channel;
+    // A reader may name a channel past the last: OpenImageIO 2.4's GIF
+    // reader says alpha is channel 4 of 4. Then the channel named so is it.
+    auto channel = [&](int c, std::initializer_list<const char*> names) {
+        if (c >= 0 && c < o.nchannels)
+            return c;
+        for (int k = 0; k < o.nchannels && k < int(o.channelnames.size()); ++k)
+            for (const char* n : names)
+                if (o.channelnames[size_t(k)] == n)
+                    return k;
+        return -1;
+    };
+    s.alpha_channel = o.alpha_channel < 0 ? -1 : channel(o.alpha_channel, {"A", "Alpha", "a"});
+    s.z_channel = o.z_channel < 0 ? -1 : channel(o.z_channel, {"Z", "z", "depth"});
     s.deep = o.deep;
     for (const OIIO::ParamValue& p : o.extra_attribs)
         s.extra_attribs.push_back(ParamValue(p.name().string(), from_oiio(p.type()), p.nvalues(), p.data()));
