@@ -126,6 +126,26 @@ TEST(ObjParse, ReadsWhatTinyobjloaderReadsToTheBit) {
     }
 }
 
+// assimp's space_in_material_name.obj: a material's name is the rest of
+// the newmtl and usemtl lines (tinyobjloader's own usemtl keeps only the
+// first word, and found no such material), in both readers.
+TEST(ObjParse, MaterialNamesMayHoldSpaces) {
+    const std::string d = texkit_test::scratch("obj_parse_material_spaces") + "/";
+    write(d + "m.mtl", "newmtl Hard\nKd 1 0 0\nnewmtl Hard Shiny Plastic White \nKd 0 0 1\n");
+    write(d + "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                       "usemtl Hard Shiny Plastic White\t\r\nf 1 2 3\nf 1 2\nusemtl Hard\nf 1 3 4\n"
+                       "usemtl   Hard Shiny Plastic White\nf 1 2 4\n");
+    for (const ObjOptions& o : {reference(), parallel(4099), parallel(7, 1)}) {
+        const ObjMesh m = read_obj(d + "m.obj", SceneObject(), o);
+        ASSERT_EQ(m.objects.size(), 2u) << o.reference;
+        EXPECT_EQ(m.objects[0].material.diffuse, Imath::V3f(0, 0, 1)) << o.reference;
+        EXPECT_EQ(m.objects[0].positions.size(), 6u) << o.reference;  // two triangles
+        EXPECT_EQ(m.objects[1].material.diffuse, Imath::V3f(1, 0, 0)) << o.reference;
+        for (const std::string& w : m.warnings)
+            EXPECT_EQ(w.find("in no MTL"), std::string::npos) << w;
+    }
+}
+
 TEST(ObjParse, ReadsNumbersAsTinyobjloaderDoes) {
     // Its digit-by-digit reading, not the nearest float: long mantissas,
     // exponents, leading and trailing points, signs, junk after a number,

@@ -310,8 +310,9 @@ void parse_line(const char* p, const char* q, const Limits& limits, ObjChunk& c)
     if (key == "vw")
         return unsure(c, "a 'vw' line");
     if (key.substr(0, 6) == "usemtl") {  // (tinyobjloader reads "usemtlNAME" too)
-        const char* name = skip_blanks(p + 6, q);
-        c.geo.material_lines.push_back({false, std::string(name, word_end(name, q)), c.geo.face_sizes.size()});
+        // The name is the rest of the line, as newmtl's is: assimp's and
+        // Blender's reading ("usemtl Hard Shiny Plastic White").
+        c.geo.material_lines.push_back({false, trimmed(p + 6, q), c.geo.face_sizes.size()});
     } else if (key == "mtllib" && k < q) {
         c.geo.material_lines.push_back({true, trimmed(k, q), c.geo.face_sizes.size()});
     }

@@ -45,7 +45,10 @@ public:
 
     std::function<void(uint64_t)> on_read;  // bytes read so far
     std::vector<std::string> mtllibs;       // each mtllib line's names, as written
-    std::set<std::string> materials_used;   // usemtl names, as tinyobjloader takes them
+    // The mtllib and usemtl lines, in file order, each with the faces
+    // before it: tinyobjloader's own usemtl takes only a name's first
+    // word, so the materials are the parallel parser's (read_obj_materials).
+    std::vector<ObjMaterialLine> material_lines;
     uint64_t polylines = 0, points = 0;     // l and p lines
 
 protected:
@@ -163,11 +166,11 @@ private:
         };
         if (keyword("mtllib", 6)) {
             mtllibs.push_back(rest(6));
+            material_lines.push_back({true, mtllibs.back(), check_.faces()});
             return true;
         }
-        if (q - p >= 6 && std::equal(p, p + 6, "usemtl")) {  // (tinyobjloader takes the first word)
-            const std::string name = rest(6);
-            materials_used.insert(name.substr(0, name.find_first_of(" \t")));
+        if (q - p >= 6 && std::equal(p, p + 6, "usemtl")) {
+            material_lines.push_back({false, rest(6), check_.faces()});
         } else if (keyword("l", 1)) {
             ++polylines;
         } else if (keyword("p", 1)) {
@@ -341,7 +344,6 @@ void flatten(const std::string& path, tinyobj::attrib_t& a, const std::vector<ti
             kept += n;
             first += n;
             g.face_sizes.push_back(n);
-            d.face_material.push_back(f < m.material_ids.size() ? m.material_ids[f] : -1);
         }
         base += m.indices.size();
     }
@@ -359,13 +361,13 @@ ObjData read_obj_reference(const std::string& path, const ObjOptions& opts) {
     const uint64_t size = std::filesystem::file_size(path, ec);
     Steps steps(opts.progress, "reading " + path + " (MiB)", ec ? 1 : size, uint64_t(1) << 20);
     stream.on_read = [&](uint64_t n) { steps(n); };
-    MtlReader mtl(stream.mtllibs, obj_folder_of(path), opts.keep_material);
     std::istream in(&stream);
     std::string warnings, errors;  // (tinyobjloader's, for nobody's eyes)
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &errors, &in, &mtl, false, false);
+    // (No material reader: the materials are read_obj_materials', below.)
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &errors, &in, nullptr, false, false);
     if (stream.failed())
         throw Error(path, "could not be read (an I/O error)");
     if (!stream.problem().empty())
@@ -373,13 +375,12 @@ ObjData read_obj_reference(const std::string& path, const ObjOptions& opts) {
     if (!ok)
         throw Error(path, parse_error(errors));
     ObjData d;
-    take_mtl(mtl, materials, d);
-    d.mtllib_lines = stream.mtllibs.size();
-    d.materials_used = std::move(stream.materials_used);
     d.geo.polylines = stream.polylines;
     d.geo.points = stream.points;
     d.geo.short_faces = stream.checks().short_faces();
     flatten(path, attrib, shapes, stream.checks().big_faces(), d);
+    d.geo.material_lines = std::move(stream.material_lines);
+    read_obj_materials(path, opts.keep_material, d);
     return d;
 }
 

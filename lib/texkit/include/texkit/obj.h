@@ -68,6 +68,8 @@ public:
     const std::vector<std::pair<uint64_t, uint32_t>>& big_faces() const { return big_faces_; }
     // The faces of fewer than 3 corners (which tinyobjloader drops).
     uint64_t short_faces() const { return short_faces_; }
+    // The faces of 3 corners or more so far (those tinyobjloader keeps).
+    uint64_t faces() const { return faces_; }
 
 private:
     std::string numbers(const char* p, const char* q, int kind);
