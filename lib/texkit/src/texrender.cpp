@@ -4,6 +4,7 @@
 #include "texkit/envinput.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
+#include "texkit/geometry.h"
 #include "texkit/imageio.h"
 #include "texkit/progress.h"
 #include "texkit/provenance.h"
@@ -11,7 +12,9 @@
 #include "texkit/scenehash.h"
 #include "texkit/version.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
@@ -98,6 +101,36 @@ void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, Rend
                           inputs};
 }
 
+// A render of a scene with objects that drew no fragment: where the
+// objects are from the camera, for a model of another scale than the
+// camera's near and far (an OBJ in millimetres, or a kilometre across).
+std::string nothing_drawn(const Scene& scene) {
+    Imath::Box3d box;
+    for (const SceneObject& object : scene.objects)
+        box.extendBy(world_bounds(object));
+    if (box.isEmpty())
+        return "";
+    const SceneCamera& cam = scene.camera;
+    double nearest = 0, farthest = 0;
+    const Imath::V3d c = box.center();
+    for (int k = 0; k < 8; ++k) {
+        const Imath::V3d corner((k & 1 ? box.max : box.min).x, (k & 2 ? box.max : box.min).y,
+                                (k & 4 ? box.max : box.min).z);
+        farthest = std::max(farthest, (corner - cam.position).length());
+    }
+    const Imath::V3d inside(std::clamp(cam.position.x, box.min.x, box.max.x),
+                            std::clamp(cam.position.y, box.min.y, box.max.y),
+                            std::clamp(cam.position.z, box.min.z, box.max.z));
+    nearest = (inside - cam.position).length();
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "nothing drawn: the camera sees none of the scene's objects, which lie %.3g to %.3g from it and "
+                  "span %.3g (centre %.3g %.3g %.3g); camera.near is %.3g and camera.far %.3g: aim camera.look_at "
+                  "at them, move camera.position, or set near and far about them",
+                  nearest, farthest, box.size().length(), c.x, c.y, c.z, cam.near, cam.far);
+    return buf;
+}
+
 Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig& config, const Log& log) {
     RenderOptions ro;
     ro.limits = o.common.limits;
@@ -118,6 +151,9 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (const auto& w : warnings)
         log.warn(w);
+    if (!job.cube && stats.fragments == 0 && !job.scene.objects.empty() && job.aov == Aov::Beauty)
+        if (const std::string w = nothing_drawn(job.scene); !w.empty())
+            log.warn(w);
     std::ostringstream s;
     s << stats.triangles << " triangles, " << stats.fragments << " fragments shaded (" << stats.textured
       << " textured) in " << std::fixed << std::setprecision(3) << secs
