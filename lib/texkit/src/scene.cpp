@@ -43,8 +43,17 @@ public:
     }
     const json& at(const std::string& key) {
         if (!has(key))
-            fail("missing (required)", key);
+            missing(key, "missing (required)");
         return j_.at(key);
+    }
+    // A key that must be there is not: a key not asked for that is near it
+    // is the typo ("shadowlight"), else key is missing.
+    [[noreturn]] void missing(const std::string& key, const std::string& what) const {
+        for (auto it = j_.begin(); it != j_.end(); ++it)
+            if (!used_.count(it.key()))
+                if (const std::string hint = did_you_mean(it.key(), {key}); !hint.empty())
+                    fail("unknown key" + hint, it.key());
+        fail(what, key);
     }
     std::string path(const std::string& key) const { return join(path_, key); }
 
@@ -225,7 +234,7 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
     if (!m.shadow_texture.empty()) {
         m.shadow_texture_path = n.path("shadow_texture");
         if (!n.has("shadow_light"))
-            n.fail("missing: the light (name or index) whose shadow texture this is", "shadow_light");
+            n.missing("shadow_light", "missing: the light (name or index) whose shadow texture this is");
         const json& l = n.at("shadow_light");
         const std::string name = l.is_number() ? std::to_string(static_cast<long long>(
                                                    std::clamp(n.integral(l, "shadow_light"), -1e15, 1e15)))
@@ -325,7 +334,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
     SceneObject o;
     o.kind = n.word("type", o.kind, kObjects);
     if (!n.has("type"))
-        n.fail("missing (required): plane, cube, sphere, triangles or obj", "type");
+        n.missing("type", "missing (required): plane, cube, sphere, triangles or obj");
     o.name = n.string("name", "");
     o.transform = read_transform(n);
     for (int i = 0; i < 16; ++i)
@@ -338,7 +347,7 @@ SceneObject read_object(Node n, const std::string& dir, const std::string& file,
     if (o.kind == SceneObject::Kind::Obj) {
         const std::string f = n.string("file", "");
         if (f.empty())
-            n.fail("missing (required): the OBJ file", "file");
+            n.missing("file", "missing (required): the OBJ file");
         const std::string path = f[0] == '/' ? f : dir + f;
         if (!named_file_problem(path).empty())
             n.fail(named_file_problem(path), "file");
@@ -497,7 +506,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneR
             Node l(ls[k], "lights[" + std::to_string(k) + "]", file);
             SceneLight L;
             if (!l.has("type"))
-                l.fail("missing (required): point, directional or spot", "type");
+                l.missing("type", "missing (required): point, directional or spot");
             L.kind = l.word("type", L.kind, kLights);
             L.position = l.vec3("position", L.position);
             L.direction = l.vec3("direction", L.direction);

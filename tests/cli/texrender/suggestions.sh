@@ -29,6 +29,15 @@ says "material"
 scene_with ', "material": {"shadow_texture": "s.exr", "shadow_light": "kye"}'
 expect_exit 1 texrender scene.json -o out.exr --aov depth
 expect_one_line_error texrender "'kye' is no light of the scene (a light's name or index) (did you mean 'key'?)"
+# A typo of a key that must be there is the typo, not the key missing.
+scene_with ', "material": {"shadow_texture": "s.exr", "shadowlight": "key"}'
+touch s.exr
+expect_exit 1 texrender scene.json -o out.png
+expect_one_line_error texrender "objects[1].material.shadowlight: unknown key (did you mean 'shadow_light'?)"
+scene_with ', "tpye": "sphere"'
+sed -i 's/"type": "sphere", //' scene.json
+expect_exit 1 texrender scene.json -o out.png
+expect_one_line_error texrender "objects[1].tpye: unknown key (did you mean 'type'?)"
 
 scene_with ''
 expect_usage_error shadowbake scene.json --light key --bake-object flor -o out.exr
