@@ -146,6 +146,23 @@ TEST(ObjParse, MaterialNamesMayHoldSpaces) {
     }
 }
 
+// A byte-order mark: UTF-8's is no part of line 1 (Notepad writes it);
+// UTF-16 is refused with how to convert it (assimp's box_UTF16BE.obj).
+TEST(ObjParse, ByteOrderMarks) {
+    const std::string d = texkit_test::scratch("obj_parse_bom") + "/";
+    write(d + "utf8.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
+    for (const ObjOptions& o : {reference(), parallel(4099), parallel(2, 1)}) {
+        const ObjMesh m = read_obj(d + "utf8.obj", SceneObject(), o);
+        ASSERT_EQ(m.objects.size(), 1u) << o.reference;
+        EXPECT_EQ(m.objects[0].positions.size(), 3u) << o.reference;
+    }
+    write(d + "utf16.obj", std::string("\xFE\xFF\0v\0 \0" "0\0\n", 10));
+    for (const ObjOptions& o : {reference(), parallel(4099)})
+        EXPECT_EQ(error_of(d + "utf16.obj", o),
+                  d + "utf16.obj: is UTF-16 text (it begins with a byte-order mark), and an OBJ is read as UTF-8: "
+                      "convert it first (iconv -f UTF-16 -t UTF-8 IN.obj > OUT.obj)");
+}
+
 TEST(ObjParse, ReadsNumbersAsTinyobjloaderDoes) {
     // Its digit-by-digit reading, not the nearest float: long mantissas,
     // exponents, leading and trailing points, signs, junk after a number,

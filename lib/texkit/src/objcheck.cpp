@@ -35,8 +35,13 @@ std::string ObjLineCheck::check(const char* p, const char* q, uint64_t line) {
     if (int64_t(q - p) > limits_.max_line_bytes)
         return at + "is longer than the limit of " + std::to_string(limits_.max_line_bytes >> 20) +
                " MiB a line (raise it with --limit line-mib=N)";
-    if (std::memchr(p, 0, size_t(q - p)))
+    if (std::memchr(p, 0, size_t(q - p))) {
+        const unsigned char* u = reinterpret_cast<const unsigned char*>(p);
+        if (line == 1 && q - p >= 2 && ((u[0] == 0xFE && u[1] == 0xFF) || (u[0] == 0xFF && u[1] == 0xFE)))
+            return "is UTF-16 text (it begins with a byte-order mark), and an OBJ is read as UTF-8: convert it "
+                   "first (iconv -f UTF-16 -t UTF-8 IN.obj > OUT.obj)";
         return at + "holds a NUL byte (is it an OBJ file?)";
+    }
     const std::string_view key = next_word(p, q);
     std::string problem;
     if (key == "v" || key == "vn" || key == "vt") {

@@ -97,6 +97,8 @@ std::vector<ObjChunk> parse_chunks(int fd, uint64_t size, const ObjParseOptions&
             size_t b = 0, e = 0;
             const uint64_t from = uint64_t(k) * step, to = std::min(size, from + step);
             c.unsure = read_chunk(fd, size, from, to, opts.limits.max_line_bytes, buf, b, e);
+            if (from == 0 && e >= 3 && std::memcmp(buf.data(), "\xEF\xBB\xBF", 3) == 0)
+                b = 3;  // UTF-8's byte-order mark (Windows' Notepad writes one): no part of line 1
             if (!c.unsure)
                 parse_obj_range(buf.data() + b, buf.data() + e, opts.limits, c);
             if (c.unsure)

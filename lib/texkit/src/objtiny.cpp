@@ -10,6 +10,7 @@
 #include <tiny_obj_loader.h>
 
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,8 @@ private:
             raw_.resize(kept + kChunk);
             const size_t n = std::fread(raw_.data() + kept, 1, kChunk, in_);
             raw_.resize(kept + n);
+            if (read_ == 0 && n >= 3 && std::memcmp(raw_.data(), "\xEF\xBB\xBF", 3) == 0)
+                raw_.erase(raw_.begin(), raw_.begin() + 3);  // UTF-8's byte-order mark (as the parallel parser)
             if (n < kChunk) {
                 eof_ = true;
                 failed_ = std::ferror(in_) != 0;
