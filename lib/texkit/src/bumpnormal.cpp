@@ -12,8 +12,10 @@
 
 #include "texkit/spec.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace texkit {
@@ -189,6 +191,36 @@ BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
     return r;
 }
 
+// A normal map whose normals mostly lie nearly flat is edges and noise:
+// a photo's heights change by much of their range between neighbours, and
+// --scale 1 (a rise of 1 across the image is a slope of 1) makes that a
+// slope of hundreds. The median slope over a grid of up to 256 x 256
+// central differences inside the image; past 75 degrees (a slope of
+// 3.73), a warning with the scale that makes the median 45 degrees.
+void warn_if_steep(const BumpnormalOptions& o, const Image& height, const Log& log) {
+    if (o.kind != BumpKind::Normal || height.width < 3 || height.height < 3)
+        return;
+    const int sx = std::max(1, (height.width - 2) / 256), sy = std::max(1, (height.height - 2) / 256);
+    std::vector<float> slopes;
+    for (int y = 1; y + 1 < height.height; y += sy)
+        for (int x = 1; x + 1 < height.width; x += sx) {
+            const float ds = (height.at(x + 1, y)[0] - height.at(x - 1, y)[0]) * 0.5f * float(height.width);
+            const float dt = (height.at(x, y + 1)[0] - height.at(x, y - 1)[0]) * 0.5f * float(height.height);
+            slopes.push_back(std::abs(o.slopes.scale) * std::sqrt(ds * ds + dt * dt));
+        }
+    auto mid = slopes.begin() + std::ptrdiff_t(slopes.size() / 2);
+    std::nth_element(slopes.begin(), mid, slopes.end());
+    const float median = *mid;
+    if (!(median > 3.73f))
+        return;
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: half the normals lean more than 75 degrees (a median slope of %.3g at --scale %g): the map "
+                  "is mostly edges; --scale %.2g gives a median of 45 degrees",
+                  o.output.c_str(), double(median), double(o.slopes.scale), double(o.slopes.scale / median));
+    log.warn(buf);
+}
+
 // 3. The asset from the height: the height itself (scaled, inverted),
 // normals when they are MIP-mapped, or slopes. Flat normals are left empty:
 // write_asset() makes them from the heights a band of rows at a time.
@@ -309,6 +341,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     // 3. The asset.
     SlopeOptions so = o.slopes;
     so.threads = o.common.threads;
+    warn_if_steep(o, height, log);
     Image out = make_asset(o, so, plan.type, height, log);
 
     // 4. Write it, with what a reader needs to know.
