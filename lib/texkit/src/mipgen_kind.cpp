@@ -71,10 +71,11 @@ ImageSpec settle_input_kind(MipgenOptions& o, const Log& log) {
         log.warn(o.input + ": is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                  ", not the 2:1 of a lat-long map");
     // Longitude goes round; latitude stops at the poles; faces meet at
-    // edges a texel-wise filter cannot follow (as maketx --envlatl writes).
+    // edges a texel-wise filter cannot follow (as maketx --envlatl writes);
+    // a sphere map's disc ends at its rim (as spheremap writes it).
     if (!o.wrap_given && o.env == "latlong")
         o.mip.wrap = {Wrap::Periodic, Wrap::Clamp};
-    else if (!o.wrap_given && o.env == "cube")
+    else if (!o.wrap_given && (o.env == "cube" || o.env == "sphere"))
         o.mip.wrap = {Wrap::Clamp, Wrap::Clamp};
     return spec;
 }

@@ -73,7 +73,7 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
         ->check(one_of(datatype_words()))
         ->group("Output");
     app.add_flag("--mip", o.mip,
-                 "Write a lat-long or cube map as a tiled MIP-mapped texture (.exr, .tif, .tx), "
+                 "Write the map as a tiled MIP-mapped texture (.exr, .tif, .tx), "
                  "its levels made as mipgen makes an environment's")
         ->group("Output");
     app.add_option("--colorspace", o.colorspace,
@@ -135,8 +135,6 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
     plan.outputs = plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
     if (is_face_pattern(o.output) && !plan.six)
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
-    if (o.mip && o.layout == EnvLayout::Sphere)
-        throw UsageError("--mip", "goes with --layout latlong or cube (a sphere map is for one view: mipgen it)");
     if (o.mip && plan.six)
         throw UsageError("--mip", "writes one texture; a % pattern names six face files");
     if (o.mip)

@@ -83,6 +83,15 @@ expect_exit 0 mipgen ll.exr -o ll_mipgen.exr
 idiff_ok ll_mip.exr ll_mipgen.exr -a -fail 0
 expect_exit 0 spheremap sky.exr --input-layout latlong --layout cube -o cube_mip.tx --size 16 -d float --mip -q
 iinfo -v cube_mip.tx | grep -q 'textureformat: "CubeFace Environment"' || fail "--mip cube: tag"
-expect_usage_error spheremap sky.exr --input-layout latlong -o s.exr --mip
+# A sphere map too, clamped at its rim; and mipgen keeps a sphere map's
+# wraps (a new user's was "black,black").
+expect_exit 0 spheremap sky.exr --input-layout latlong -o s_mip.exr --size 32 -d float --mip -q
+iinfo -v s_mip.exr | grep -q 'wrapmodes: "clamp,clamp"' || fail "--mip sphere: wraps"
+iinfo -v s_mip.exr | grep -q 'texkit:envmap: "sphere"' || fail "--mip sphere: tag"
+expect_exit 0 spheremap sky.exr --input-layout latlong -o s.exr --size 32 -d float -q
+expect_exit 0 mipgen s.exr -o s_mipgen.exr
+iinfo -v s_mipgen.exr | grep -q 'wrapmodes: "clamp,clamp"' || fail "mipgen of a sphere map: wraps"
+iinfo -v s_mipgen.exr | grep -q 'texkit:envmap: "sphere"' || fail "mipgen of a sphere map: tag"
+idiff_ok s_mip.exr s_mipgen.exr -a -fail 0
 expect_usage_error spheremap sky.exr --input-layout latlong --layout latlong -o s.png --mip
 exit 0
