@@ -93,6 +93,25 @@ void expect_same_read(const std::string& what, size_t bytes, Ours&& ours, Theirs
     }
 }
 
+// The bands of rows a scanline file is read in. Under AddressSanitizer,
+// not one row at a time: OpenImageIO's TIFF reader allocates a strip's
+// buffer for each call (the whole image, in a file of one strip), which
+// the sanitizer's allocator maps and poisons anew, and rows one at a time
+// took 265 s a test (1-3 s without it). Bands of 7 rows still cross the
+// strips at odd rows there.
+#if defined(__SANITIZE_ADDRESS__)
+#define TEXKIT_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEXKIT_TEST_ASAN 1
+#endif
+#endif
+#ifdef TEXKIT_TEST_ASAN
+inline constexpr int kBands[] = {7, 64};
+#else
+inline constexpr int kBands[] = {1, 7, 64};
+#endif
+
 // The current subimage and level read both ways: whole in the file's type
 // and as float, as bands of rows (a scanline file), and channel ranges.
 inline void compare_pixels(texkit::ImageInput& ours, OIIO::ImageInput& theirs, int s, int m,
@@ -125,7 +144,7 @@ inline void compare_pixels(texkit::ImageInput& ours, OIIO::ImageInput& theirs, i
     }
     if (spec.tile_width)
         return;
-    for (int band : {1, 7, 64}) {
+    for (int band : kBands) {
         for (int y = 0; y < spec.height; y += band) {
             const int ye = std::min(spec.height, y + band);
             for (texkit::TypeDesc t : {spec.format, texkit::TypeFloat}) {
