@@ -27,6 +27,9 @@ TEST(DidYouMean, OptionsWithoutQuotesAndTies) {
     EXPECT_EQ(did_you_mean("--uwrap", {"--swrap", "--twrap"}, ""), " (did you mean --swrap or --twrap?)");
     EXPECT_EQ(did_you_mean("--norm", opts, ""), " (did you mean --normal-map?)");
     EXPECT_EQ(did_you_mean("--fil", opts, ""), " (did you mean --filter?)");
+    // A word and more: the word (a new user's spheremap --layout cubemap).
+    EXPECT_EQ(did_you_mean("cubemap", {"sphere", "latlong", "cube"}), " (did you mean 'cube'?)");
+    EXPECT_EQ(did_you_mean("latlongs", {"sphere", "latlong", "cube"}), " (did you mean 'latlong'?)");
 }
 
 TEST(DidYouMean, ThreeOrMoreEquallyNearSayNothing) {

@@ -51,7 +51,9 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
         const std::string lc = lower(strip_dashes(c));
         if (lc.empty() || c == word)
             continue;
-        if (w.size() >= 2 && lc.compare(0, w.size(), w) == 0)
+        // A word begun ("--norm"), or a word and more ("cubemap" for "cube").
+        if ((w.size() >= 2 && lc.compare(0, w.size(), w) == 0) ||
+            (lc.size() >= 3 && w.compare(0, lc.size(), lc) == 0))
             prefixed.push_back(c);
         const size_t d = edit_distance(w, lc);
         if (d < best_d)
