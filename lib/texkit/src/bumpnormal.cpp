@@ -341,12 +341,12 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     // 3. The asset.
     SlopeOptions so = o.slopes;
     so.threads = o.common.threads;
-    warn_if_steep(o, height, log);
     Image out = make_asset(o, so, plan.type, height, log);
 
     // 4. Write it, with what a reader needs to know.
     write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, prov), deps,
                 progress);
+    warn_if_steep(o, height, log);  // (of a map written: a failed write says only its error)
     BumpnormalResult r;
     r.width = height.width;
     r.height = height.height;

@@ -17,6 +17,9 @@ on_tty() {
 for tool in $TEXKIT_TOOLS; do
   # shellcheck disable=SC2046
   set -- $(base_args "$tool")
+  # (bumpnormal's checker at --scale 1 is steep, and says so after the
+  # progress line: gently here, so that the erase ends what the pty shows)
+  [ "$tool" != bumpnormal ] || set -- "$@" --scale 0.02
   on_tty tty.txt "$tool" "$@"
   grep -q $'\r'"$tool: [a-z]" tty.txt || { cat -v tty.txt; fail "$tool: no progress line on a terminal"; }
   grep -qE "[0-9]+/[0-9]+  [0-9]+%"$'\033\\[K' tty.txt || { cat -v tty.txt; fail "$tool: the line has no count and share"; }
