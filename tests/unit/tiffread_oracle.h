@@ -93,36 +93,32 @@ void expect_same_read(const std::string& what, size_t bytes, Ours&& ours, Theirs
     }
 }
 
-// The bands of rows a scanline file is read in. Under AddressSanitizer,
-// not one row at a time: OpenImageIO's TIFF reader allocates a strip's
-// buffer for each call (the whole image, in a file of one strip), which
-// the sanitizer's allocator maps and poisons anew, and rows one at a time
-// took 265 s a test (1-3 s without it). Bands of 7 rows still cross the
-// strips at odd rows there.
-#if defined(__SANITIZE_ADDRESS__)
-#define TEXKIT_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEXKIT_TEST_ASAN 1
-#endif
-#endif
-#ifdef TEXKIT_TEST_ASAN
-inline constexpr int kBands[] = {7, 64};
-#else
-inline constexpr int kBands[] = {1, 7, 64};
-#endif
-
 // The current subimage and level read both ways: whole in the file's type
-// and as float, as bands of rows (a scanline file), and channel ranges.
+// and as float, as bands of rows of 1, 7 and 64 (a scanline file), and
+// channel ranges. A band of texkit's is the same rows of OpenImageIO's
+// whole read, or else what OpenImageIO reads of the band (a damaged strip:
+// both must refuse the same bands).
+// (OpenImageIO's TIFF reader decodes a strip for each call of
+// read_scanlines, the whole image in a file of one strip, and under
+// AddressSanitizer maps and poisons a buffer of it anew: its rows one at a
+// time took 265 s a test there.)
 inline void compare_pixels(texkit::ImageInput& ours, OIIO::ImageInput& theirs, int s, int m,
                            const std::string& what, bool native) {
     const texkit::ImageSpec spec = ours.spec();
     const int nch = spec.nchannels;
-    for (texkit::TypeDesc t : {spec.format, texkit::TypeFloat}) {
+    std::vector<std::vector<unsigned char>> whole;  // OpenImageIO's, for each type; empty when it refused
+    const texkit::TypeDesc types[2] = {spec.format, texkit::TypeFloat};
+    for (texkit::TypeDesc t : types) {
         const size_t bytes = spec.image_pixels() * size_t(nch) * t.size();
-        expect_same_read(what + " read_image as " + t.c_str(), bytes,
-                         [&](void* d) { return ours.read_image(s, m, 0, nch, t, d); },
-                         [&](void* d) { return theirs.read_image(s, m, 0, nch, texkit::to_oiio(t), d); });
+        std::vector<unsigned char> a(bytes, 0xab), b(bytes, 0xcd);
+        const bool ra = ours.read_image(s, m, 0, nch, t, a.data());
+        const bool rb = theirs.read_image(s, m, 0, nch, texkit::to_oiio(t), b.data());
+        EXPECT_EQ(ra, rb) << what << " read_image as " << t.c_str() << ": texkit " << (ra ? "reads" : "refuses")
+                          << ", OpenImageIO " << (rb ? "reads" : "refuses");
+        if (ra && rb) {
+            EXPECT_TRUE(a == b) << what << " read_image as " << t.c_str() << ": the pixels differ";
+        }
+        whole.push_back(rb ? std::move(b) : std::vector<unsigned char>());
     }
     // Channels 1..: when they hold an alpha to premultiply, OpenImageIO
     // premultiplies them with the whole pixel's layout, past the end of the
@@ -144,16 +140,24 @@ inline void compare_pixels(texkit::ImageInput& ours, OIIO::ImageInput& theirs, i
     }
     if (spec.tile_width)
         return;
-    for (int band : kBands) {
+    for (int band : {1, 7, 64}) {
         for (int y = 0; y < spec.height; y += band) {
             const int ye = std::min(spec.height, y + band);
-            for (texkit::TypeDesc t : {spec.format, texkit::TypeFloat}) {
-                const size_t bytes = size_t(ye - y) * size_t(spec.width) * size_t(nch) * t.size();
-                expect_same_read(what + " rows " + std::to_string(y) + " as " + t.c_str(), bytes,
-                                 [&](void* d) { return ours.read_scanlines(s, m, y, ye, 0, nch, t, d); },
-                                 [&](void* d) {
-                                     return theirs.read_scanlines(s, m, y, ye, 0, 0, nch, texkit::to_oiio(t), d);
-                                 });
+            for (size_t k = 0; k < 2; ++k) {
+                const texkit::TypeDesc t = types[k];
+                const size_t row = size_t(spec.width) * size_t(nch) * t.size(), bytes = size_t(ye - y) * row;
+                const std::string where = what + " rows " + std::to_string(y) + " as " + t.c_str();
+                auto ours_band = [&](void* d) { return ours.read_scanlines(s, m, y, ye, 0, nch, t, d); };
+                if (!whole[k].empty()) {
+                    std::vector<unsigned char> a(bytes, 0xab);
+                    if (ours_band(a.data()) && std::memcmp(a.data(), whole[k].data() + size_t(y) * row, bytes) == 0)
+                        continue;
+                }
+                // Else as OpenImageIO reads the band: its bands of a float64
+                // file (through the plugin) are not the rows of its whole read.
+                expect_same_read(where, bytes, ours_band, [&](void* d) {
+                    return theirs.read_scanlines(s, m, y, ye, 0, 0, nch, texkit::to_oiio(t), d);
+                });
             }
         }
     }
