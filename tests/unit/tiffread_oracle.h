@@ -140,7 +140,11 @@ inline void compare_pixels(texkit::ImageInput& ours, OIIO::ImageInput& theirs, i
     }
     if (spec.tile_width)
         return;
+    // (Through the plugin texkit's band is OpenImageIO's own read: bands of
+    // 7 and 64 rows check that it is passed through.)
     for (int band : {1, 7, 64}) {
+        if (band == 1 && !native)
+            continue;
         for (int y = 0; y < spec.height; y += band) {
             const int ye = std::min(spec.height, y + band);
             for (size_t k = 0; k < 2; ++k) {
