@@ -29,18 +29,5 @@ int main(int argc, char** argv) {
         ->required();
     add_spheremap_options(app, o, layout);
 
-    const auto stdout_ext = [&] { return extension_among(o.input, {"png", "tif", "tiff", "exr"}); };
-    return run_tool(
-        "cubemap2sphere", app, argc, argv,
-        [&] {
-            o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
-            name_stdout_if_dash(o.output, o.common, stdout_ext());
-            check_spheremap_options(o);
-        },
-        [&] {
-            o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
-            read_stdin_if_dash(o.input);
-            write_stdout_if_dash(o.output, o.common, stdout_ext());
-            run_spheremap(o, Log("cubemap2sphere", o.common.quiet, o.common.verbose));
-        });
+    return spheremap_main("cubemap2sphere", app, argc, argv, o, layout);
 }

@@ -1,6 +1,8 @@
 #include "texkit/spheremap.h"
 
 #include "texkit/atomic.h"
+#include "texkit/cli.h"
+#include "texkit/pipes.h"
 #include "texkit/envinput.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
@@ -97,6 +99,24 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
             ->group("Scene");
     }
     add_common_options(app, o.common);
+}
+
+int spheremap_main(const std::string& tool, CLI::App& app, int argc, char** argv, SpheremapOptions& o,
+                   const std::string& layout) {
+    const auto stdout_ext = [&] { return extension_among(o.input, {"png", "tif", "tiff", "exr"}); };
+    return run_tool(
+        tool, app, argc, argv,
+        [&] {
+            o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
+            name_stdout_if_dash(o.output, o.common, stdout_ext());
+            check_spheremap_options(o);
+        },
+        [&] {
+            o.layout = parse_word(kEnvLayoutWords, layout, "--layout");
+            read_stdin_if_dash(o.input);
+            write_stdout_if_dash(o.output, o.common, stdout_ext());
+            run_spheremap(o, Log(tool, o.common.quiet, o.common.verbose));
+        });
 }
 
 namespace {

@@ -43,6 +43,10 @@ struct SpheremapOptions {
 // The options the two tools share, into app (Mapping, Output and Common
 // groups); layout receives --layout's word.
 void add_spheremap_options(CLI::App& app, SpheremapOptions& opts, std::string& layout);
+// The tool once app holds its options: run_tool (cli.h) with --layout's
+// word, '-' for standard input and output, and the check or the run.
+int spheremap_main(const std::string& tool, CLI::App& app, int argc, char** argv, SpheremapOptions& opts,
+                   const std::string& layout);
 
 // The whole tool, for spheremap and cubemap2sphere (which differ in
 // opts.tool and opts.cube_only).
