@@ -12,8 +12,10 @@ writer() {  # writer INPUT: 100 runs, each checked
   local i
   for i in $(seq 100); do
     mipgen "$1" -o out.tx 2>>"err_$1.txt" || { echo "run $i of $1 failed: $(cat "err_$1.txt")"; return 1; }
-    # One read of out.tx (the other writer may replace it between two).
-    cp out.tx "snap_$1"
+    # One read of out.tx (the other writer may replace it between two):
+    # cat reads the one file it opened; cp (coreutils 9) fails when the name
+    # is renamed over while it copies.
+    cat out.tx >"snap_$1"
     cmp -s "snap_$1" a.ref || cmp -s "snap_$1" b.ref || { echo "after run $i of $1, out.tx is neither a's nor b's"; return 1; }
   done
 }
