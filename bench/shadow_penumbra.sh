@@ -24,13 +24,17 @@ psnr() {  # REF TEST: PSNR (dB) over the texels where 0.02 < REF < 0.98, and the
         <(oiiotool --dumpdata "$2" | awk -F'[(), :]+' '/Pixel/ {print $5}') |
     awk '$1 > 0.02 && $1 < 0.98 {d = $1 - $2; s += d * d; n++} END {printf "%.2f dB over %d texels\n", 10 * log(n / s) / log(10), n}'
 }
-bake -o ref.exr --size 512 --light-samples 256
+bake -o ref.exr --size 512 --light-samples 256 --map-size 2048  # (the truth: maps of 2048, whatever the default)
 for n in 16 64; do
   bake -o s$n.exr --size 512 --light-samples $n
   echo "512^2, $n samples against 256: $(psnr ref.exr s$n.exr)"
 done
+bake -o s64_2048.exr --size 512 --light-samples 64 --map-size 2048
+echo "512^2, 64 samples on maps of 2048 (the default before) against 256: $(psnr ref.exr s64_2048.exr)"
 for r in $(seq "$rounds"); do
-  /usr/bin/time -f "2048^2 texture, 64 samples, 2048^2 maps: %e s wall, %M KiB peak" \
-    "$bin/shadowbake" scene.json --light key --bake-object floor --light-radius 0.5 --light-samples 64 \
-    --size 2048 -o big.exr -v 2>&1 | grep -E "wall|maps|texels" || true
+  for maps in default 2048; do
+    /usr/bin/time -f "2048^2 texture, 64 samples, maps $maps: %e s wall, %M KiB peak" \
+      "$bin/shadowbake" scene.json --light key --bake-object floor --light-radius 0.5 --light-samples 64 \
+      --size 2048 -o big.exr -v $([ $maps = default ] || echo --map-size $maps) 2>&1 | grep -E "wall|maps|texels" || true
+  done
 done

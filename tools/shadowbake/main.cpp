@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
     app.add_option("--bake-object", o.bake_object,
                    "Bake the shadow texture of the object of this name, in its own texture space")
         ->group("Shadow textures");
-    app.add_option("--map-size", o.map_size, "With --bake-object: the side of the light's maps (default 2048)")
+    app.add_option("--map-size", o.map_size,
+                   "With --bake-object: the side of the light's maps (default 2048; for N > 16 light samples "
+                   "2048*sqrt(16/N), at least 256)")
         ->check(whole_number(2, 65536))
         ->group("Shadow textures");
     app.add_option("--softness", o.softness,

@@ -27,11 +27,19 @@ namespace texkit {
 using Imath::V2d;
 using Imath::V3d;
 
+int map_side(const ShadowbakeOptions& o) {
+    if (o.map_size > 0)
+        return o.map_size;
+    if (o.light_radius <= 0 || o.light_samples <= 16)
+        return 2048;
+    return std::max(256, int(std::lround(2048 * std::sqrt(16.0 / o.light_samples))));
+}
+
 std::string ShadowbakeOptions::canonical() const {
     return format_string("light=%s size=%d kind=%s box=%s bake=%s map=%d softness=%s radius=%s samples=%d "
                          "padding=%d bias=%s type=%s",
                          light.c_str(), size, word_of(kShadowKindWords, kind), box.c_str(), bake_object.c_str(),
-                         bake_object.empty() ? 0 : map_size, shortest(softness).c_str(),
+                         bake_object.empty() ? 0 : map_side(*this), shortest(softness).c_str(),
                          shortest(light_radius).c_str(), light_samples, padding, shortest(bias).c_str(),
                          datatype.empty() ? "auto" : datatype.c_str());
 }
@@ -243,7 +251,7 @@ void check_pairs(const ShadowbakeOptions& o) {
                             : o.padding != 4   ? "--padding"
                             : o.bias >= 0      ? "--bias"
                             : o.softness != 1  ? "--softness"
-                            : o.map_size != 2048 ? "--map-size"
+                            : o.map_size != 0  ? "--map-size"
                             : o.light_samples != 16 ? "--light-samples"
                                                     : nullptr;
     if (!bake && bake_only)
@@ -315,10 +323,12 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r)
         // (and moments), or the texture's texels with their coverage.
         const SceneLight& l = job.scene.lights[job.light];
         const int64_t views = l.kind == SceneLight::Kind::Point ? 6 : 1;
-        const int side = o.bake_object.empty() ? o.size : std::max(o.size, o.map_size);
+        // (An area light's maps are held at once, one a point.)
+        const int map = map_side(o);
+        const int64_t maps = views * (o.light_radius > 0 ? o.light_samples : 1);
+        const int side = o.bake_object.empty() ? o.size : std::max(o.size, map);
         const int64_t bytes = o.bake_object.empty() ? int64_t(o.size) * o.size * views * 20
-                                                    : int64_t(o.map_size) * o.map_size * views * 8 +
-                                                          int64_t(o.size) * o.size * 48;
+                                                    : int64_t(map) * map * maps * 8 + int64_t(o.size) * o.size * 48;
         if (side > o.common.limits.max_side)
             throw UsageError(o.size == side ? "--size" : "--map-size",
                              std::to_string(side) + " texels a side is over --max-side " +
@@ -447,7 +457,8 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
                             int(points.size()) * total);
         };
         try {
-            maps.push_back(render_shadow_map(job.scene, light_cameras(points[k], job.casters, o.map_size), o.map_size, ro));
+            const int side = map_side(o);
+            maps.push_back(render_shadow_map(job.scene, light_cameras(points[k], job.casters, side), side, ro));
         } catch (const Error& e) {
             if (!e.subject().empty())
                 throw;

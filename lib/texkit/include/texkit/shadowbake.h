@@ -42,7 +42,7 @@ inline constexpr Word<ShadowKind> kShadowKindWords[] = {{ShadowKind::Depth, "dep
 struct ShadowbakeOptions {
     std::string scene, light, output;  // light: a name or an index
     int size = 1024;                   // the map's side, or the shadow texture's
-    int map_size = 2048;               // --bake-object: the side of the light's maps
+    int map_size = 0;                  // --bake-object: the side of the light's maps (0: map_side()'s)
     ShadowKind kind = ShadowKind::Depth;
     std::string box;                   // "X0,Y0,Z0,X1,Y1,Z1": a directional light's fit
     std::string bake_object;           // a shadow texture of this object
@@ -57,6 +57,15 @@ struct ShadowbakeOptions {
     // What shapes the output (texkit:options, compared by -u).
     std::string canonical() const;
 };
+
+// The side of the light's maps for a shadow texture: --map-size, else 2048
+// for a point light or an area light of up to 16 points, and for N points
+// more 2048 sqrt(16 / N) (at least 256): the maps of all the points hold as
+// many texels as 16 of 2048^2 do. Each map's filter is the share of the
+// light its point stands for, so more points need no sharper maps: 64
+// points on maps of 1024 are 39.9 dB from 256 on maps of 2048 over the
+// penumbra, on 2048 39.3 dB (bench/shadow_penumbra.sh).
+int map_side(const ShadowbakeOptions& o);
 
 // The light's cameras: one (spot, directional) or six (point: +X, -X, +Y,
 // -Y, +Z, -Z), for maps of size x size, fitted to the bounds of the casters.
