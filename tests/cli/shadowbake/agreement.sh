@@ -31,10 +31,17 @@ texrender ex.json -o live.exr -d float
 texrender baked.json -o baked.exr -d float
 psnr_at_least live.exr baked.exr 35
 # The floor is shadowed in both: without any shadow the images differ.
-sed 's/, *"shadow": "spot.exr"//' ex.json >open.json
+# (The scene without the light's map is bake.json; a sed of ex.json across
+# its lines matched nothing, and compared the scene with itself.)
+cp bake.json open.json
+! grep -q '"shadow"' open.json || fail "open.json still has the light's shadow map"
 texrender open.json -o open.exr -d float
-diff=$(oiiotool live.exr open.exr --diff 2>&1 | awk '/Peak SNR/ {print $4}')
-awk -v p="$diff" 'BEGIN {exit !(p < 30)}' || fail "the shadow is too faint to test (unshadowed is $diff dB from shadowed)"
+# (oiiotool --diff exits 1 on images that differ: its report, whatever.)
+diff=$({ oiiotool live.exr open.exr --diff 2>&1 || true; } | awk '/Peak SNR/ {print $4}')
+[[ $diff =~ ^[0-9.]+$ ]] || fail "no PSNR of the shadowed against the unshadowed image ('$diff')"
+echo "unshadowed against shadowed: $diff dB"
+# A bake without the shadow would fail the 35 dB above.
+awk -v p="$diff" 'BEGIN {exit !(p < 35)}' || fail "the shadow is too faint to test (unshadowed is $diff dB from shadowed)"
 
 cat >seam.json <<'JSON'
 {"camera": {"position": [0, 0.4, 4], "look_at": [0, 0, 0], "fov": 30},
