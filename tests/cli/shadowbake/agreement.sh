@@ -52,7 +52,7 @@ cat >seam.json <<'JSON'
  "objects": [
    {"name": "ball", "type": "sphere", "scale": [2, 2, 2], "segments": 96,
     "material": {"diffuse": 0.9, "shading": "phong"}},
-   {"name": "lid", "type": "cube", "translate": [0, 1.6, 0.3], "scale": [0.6, 0.1, 1.2], "rotate": [0, 30, 0]}]}
+   {"name": "lid", "type": "cube", "translate": [-0.5, 1.6, 0.3], "scale": [0.6, 0.1, 1.2], "rotate": [0, 30, 0]}]}
 JSON
 sed 's/"shadow": "sun.exr",//' seam.json >seam_bake.json
 shadowbake seam_bake.json --light sun -o sun.exr --size 2048
@@ -62,9 +62,25 @@ sed 's/"material": {"diffuse": 0.9, "shading": "phong"}/"material": {"diffuse": 
 texrender seam.json -o seam_live.exr -d float
 texrender seam_baked.json -o seam_baked.exr -d float
 psnr_at_least seam_live.exr seam_baked.exr 35
-# The seam runs down the middle column (x = 100) of the ball: no pixel of
-# it is off by more than a shadow edge's worth elsewhere.
-oiiotool seam_live.exr --cut 6x160+97+20 -o live_col.exr
-oiiotool seam_baked.exr --cut 6x160+97+20 -o baked_col.exr
-idiff -fail 0.05 live_col.exr baked_col.exr >idiff.txt 2>&1 ||
-  { cat idiff.txt; fail "the seam column of the baked ball differs from the live one by more than 0.05"; }
+# The seam runs down the middle column (x = 100) of the ball, and the lid's
+# shadow edge crosses it (the lid is moved left so that it does: rows 20 to
+# 180 of that column held no shadow before, and a bake pyramided with
+# --swrap clamp passed). Baked and live differ along any shadow edge (their
+# filters differ); along the seam no more than along the edge elsewhere.
+# Measured: the seam 0.229, the edge at x = 60, 75, 120 up to 0.258; with
+# --swrap clamp the seam is 0.320.
+max_error() {  # max_error X: the largest difference in the 6 columns from x = X, rows 20 to 180
+  oiiotool seam_live.exr --cut 6x160+"$1"+20 -o live_col.exr
+  oiiotool seam_baked.exr --cut 6x160+"$1"+20 -o baked_col.exr
+  { idiff live_col.exr baked_col.exr 2>&1 || true; } | awk '/Max error/ {print $4; found = 1} END {if (!found) print 0}'
+}
+seam=$(max_error 97)
+awk -v s="$seam" 'BEGIN {exit !(s > 0.05)}' || fail "no shadow edge crosses the seam column (its largest difference is $seam)"
+edge=0
+for x in 60 75 120; do
+  e=$(max_error "$x")
+  edge=$(awk -v a="$edge" -v b="$e" 'BEGIN {print (b > a ? b : a)}')
+done
+echo "the seam column: $seam; the shadow edge elsewhere: up to $edge"
+awk -v s="$seam" -v e="$edge" 'BEGIN {exit !(s <= e)}' ||
+  fail "the seam column of the baked ball differs from the live one by $seam, more than the shadow edge elsewhere ($edge)"
