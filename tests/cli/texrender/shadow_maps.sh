@@ -76,10 +76,22 @@ texrender open.json -o open.exr -d float
 oiiotool lit.exr --cut 36x160+0+0 -o lit_part.exr
 oiiotool open.exr --cut 36x160+0+0 -o open_part.exr
 idiff -fail 0 lit_part.exr open_part.exr >idiff.txt 2>&1 || { cat idiff.txt; fail "shadow acne on the lit floor"; }
-# The box (x in [-2, -1]) casts a shadow 1 / tan(20) = 2.75 long: from
-# x = -1 to 1.75. One pixel (0.05) past the box's foot is in it.
-v=$(value lit.exr 101 80)
-awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the floor just past the box is $v: the shadow has detached"
+# The box (x in [-2, -1], pixels 40 to 59: a pixel is 0.05) casts a
+# shadow 1 / tan(20) = 2.75 long: from x = -1 to 1.75. The floor half a
+# pixel past the box's foot (pixel 60, x = -0.975) is in it. (Pixel 101,
+# x = 1.075, was tested as "one pixel past the foot": a shadow detached by
+# 0.95 passed.) A shadow detached by a bias of 2 (0.95 along the floor)
+# fails the check.
+attached() { # attached IMAGE: the floor at pixel 60 of row 80 is in the shadow
+  local v
+  v=$(value "$1" 60 80)
+  awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}'
+}
+attached lit.exr || fail "the floor just past the box is $(value lit.exr 60 80): the shadow has detached"
+sed 's/"shadow": "sun.exr"}/"shadow": "sun.exr", "shadow_bias": 2.0}/' sun.json >detached.json
+grep -q '"shadow_bias": 2.0' detached.json || fail "sed did not add the bias"
+texrender detached.json -o detached.exr -d float
+! attached detached.exr || fail "a shadow detached by 0.95 passes the check"
 v=$(value lit.exr 113 80)
 awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the floor at x = 1.7 is $v, not in the shadow"
 v=$(value lit.exr 116 80)
