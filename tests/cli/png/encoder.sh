@@ -47,9 +47,18 @@ make_sky sky.exr 128
 spheremap sky.exr -o sph.png --size 64 -d uint8
 png_ok sph.png
 pngcheck -v sph.png | grep -q "32-bit RGB+alpha" || fail "sph.png is not RGBA"
-# OpenImageIO's own PNG of the same (unassociated) codes reads the same.
-oiiotool --nosoftwareattrib --iconfig oiio:UnassociatedAlpha 1 sph.png -o sph_oiio.png
-idiff_ok sph_oiio.png sph.png -fail 0
+# The same map through OpenImageIO's TIFF writer, which keeps alpha
+# associated: its colour codes are the premultiplied ones rounded, a code
+# (1/255) apart from the PNG's where alpha is fractional; its alpha is the
+# PNG's exactly. (OpenImageIO's re-encoding of sph.png was compared before:
+# any PNG passed, one with its channels swapped too.)
+spheremap sky.exr -o sph.tif --size 64 -d uint8
+idiff_ok sph.tif sph.png -fail 0.0040
+oiiotool sph.tif --ch A -o sph_a.tif
+oiiotool sph.png --ch A -o sph_a.png
+idiff_ok sph_a.tif sph_a.png -fail 0
+oiiotool sph.png --ch B,G,R,A -o swapped.png
+if idiff -fail 0.0040 sph.tif swapped.png >idiff.txt 2>&1; then fail "a PNG with its channels swapped passes"; fi
 
 # Size: a 1024^2 normal map of fBm heights (a photo-like texture) against
 # OpenImageIO's PNG of the same pixels, at the same zlib level (6).
