@@ -24,10 +24,10 @@ namespace texkit {
 namespace {
 
 // The OBJ as tinyobjloader reads it, a chunk at a time. It counts the bytes
-// (for progress), notes what tinyobjloader does not say (the names usemtl
-// lines give, how many l and p lines there are), and hands each mtllib line
-// on as "mtllib #K", K the index of its names as written in mtllibs:
-// tinyobjloader would split a name at its spaces and drop its backslashes.
+// (for progress) and notes what tinyobjloader does not say or says
+// otherwise: the mtllib and usemtl lines as written (it would split a
+// library's name at its spaces and drop its backslashes, and keep a
+// material's first word), and how many l and p lines there are.
 class ObjStream : public std::streambuf {
 public:
     ObjStream(const std::string& path, const Limits& limits)
@@ -45,7 +45,6 @@ public:
     const ObjLineCheck& checks() const { return check_; }
 
     std::function<void(uint64_t)> on_read;  // bytes read so far
-    std::vector<std::string> mtllibs;       // each mtllib line's names, as written
     // The mtllib and usemtl lines, in file order, each with the faces
     // before it: tinyobjloader's own usemtl takes only a name's first
     // word, so the materials are the parallel parser's (read_obj_materials).
@@ -123,8 +122,6 @@ private:
     }
 
     void pass_on(const char* begin, const char* end) {
-        out_.clear();
-        const char* copied = begin;
         for (const char* p = begin; p < end;) {
             const char* q = p;
             while (q < end && !line_end(*q))
@@ -136,23 +133,18 @@ private:
                 if (!problem.empty())
                     return stop(problem);
             }
-            if (look_at(p, q)) {  // an mtllib line: "mtllib #K"
-                out_.insert(out_.end(), copied, p);
-                const std::string line = "mtllib #" + std::to_string(mtllibs.size() - 1);
-                out_.insert(out_.end(), line.begin(), line.end());
-                copied = q;
-            }
+            look_at(p, q);
             const char* r = q;
             while (r < end && line_end(*r))
                 ++r;
             count_line_ends(q, r);
             p = r;
         }
-        out_.insert(out_.end(), copied, end);
+        out_.assign(begin, end);
     }
 
-    // Notes what line [p, q) says; true for an mtllib line (its names kept).
-    bool look_at(const char* p, const char* q) {
+    // Notes what line [p, q) says.
+    void look_at(const char* p, const char* q) {
         while (p < q && (*p == ' ' || *p == '\t'))
             ++p;
         auto keyword = [&](const char* k, size_t n) {
@@ -168,18 +160,14 @@ private:
             return std::string(b, e);
         };
         if (keyword("mtllib", 6)) {
-            mtllibs.push_back(rest(6));
-            material_lines.push_back({true, mtllibs.back(), check_.faces()});
-            return true;
-        }
-        if (q - p >= 6 && std::equal(p, p + 6, "usemtl")) {
+            material_lines.push_back({true, rest(6), check_.faces()});
+        } else if (q - p >= 6 && std::equal(p, p + 6, "usemtl")) {
             material_lines.push_back({false, rest(6), check_.faces()});
         } else if (keyword("l", 1)) {
             ++polylines;
         } else if (keyword("p", 1)) {
             ++points;
         }
-        return false;
     }
 
     std::FILE* in_;

@@ -111,7 +111,7 @@ std::string nothing_drawn(const Scene& scene) {
     if (box.isEmpty())
         return "";
     const SceneCamera& cam = scene.camera;
-    double nearest = 0, farthest = 0;
+    double farthest = 0;
     const Imath::V3d c = box.center();
     for (int k = 0; k < 8; ++k) {
         const Imath::V3d corner((k & 1 ? box.max : box.min).x, (k & 2 ? box.max : box.min).y,
@@ -121,7 +121,7 @@ std::string nothing_drawn(const Scene& scene) {
     const Imath::V3d inside(std::clamp(cam.position.x, box.min.x, box.max.x),
                             std::clamp(cam.position.y, box.min.y, box.max.y),
                             std::clamp(cam.position.z, box.min.z, box.max.z));
-    nearest = (inside - cam.position).length();
+    const double nearest = (inside - cam.position).length();
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "nothing drawn: the camera sees none of the scene's objects, which lie %.3g to %.3g from it and "
