@@ -5,8 +5,8 @@
 // with mipgen's defaults and --wrap periodic, one after the other, as
 // `mipgen IN -o OUT_DIR/NAME.tx --wrap periodic` would (the same bytes:
 // bench/cluster_scaling.sh checks it), and prints the wall time.
-#include "texkit/mipgen.h"
-#include "texkit/wrap.h"
+#include "texkit/ops/mipgen.h"
+#include "texkit/imaging/wrap.h"
 
 #include <chrono>
 #include <cstdio>

@@ -3,7 +3,7 @@
 // (every other corner reflex) and a comb (long thin teeth). Prints the
 // median wall time of ROUNDS runs of each.
 //   texkit_bench_earclip [N [ROUNDS]]
-#include "texkit/obj.h"
+#include "texkit/scene/obj.h"
 
 #include <algorithm>
 #include <chrono>

@@ -5,9 +5,9 @@
 // the parallel writer spheremap uses (exrwrite.h: OpenImageIO's header, the
 // chunks deflated on every core), in bands of 256 rows.
 //   texkit_bench_envfloor INPUT OUTPUT.exr W H
-#include "texkit/oiioconvert.h"
-#include "texkit/error.h"
-#include "texkit/exrwrite.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/core/error.h"
+#include "texkit/io/exrwrite.h"
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/timer.h>

@@ -4,7 +4,7 @@
 // wall time of ROUNDS runs, and its CPU time.
 //   texkit_bench_exrdecode INPUT.exr [ROUNDS [oiio|texkit]]   (one reader alone: for a profile)
 //   texkit_bench_exrdecode --make OUTPUT.exr W H   (half RGBA, zip, noise)
-#include "texkit/codecs.h"
+#include "texkit/io/codecs.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -11,8 +11,8 @@
 // Pixels: a smooth gradient plus noise. Prints the median wall time of
 // ROUNDS rounds and the file size of each.
 //   texkit_bench_exrwrite OUTDIR [ROUNDS]
-#include "texkit/oiioconvert.h"
-#include "texkit/exrwrite.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/io/exrwrite.h"
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/sysutil.h>

@@ -6,9 +6,9 @@
 // WRITER "texkit" through texkit's TiledTiffWriter (tiles deflated in
 // parallel by libdeflate: the floor after issue 10). No overlap of the two.
 //   texkit_bench_floor INPUT OUTPUT.tx [oiio|texkit]
-#include "texkit/oiioconvert.h"
-#include "texkit/error.h"
-#include "texkit/tiffwrite.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/core/error.h"
+#include "texkit/io/tiffwrite.h"
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/timer.h>

@@ -15,11 +15,11 @@
 // depth), readback B s, write W s": read is load_scene (the OBJ parse) and
 // the light's camera, arrays make_mesh and the float positions, draw the GL
 // context, the draws and glFinish. Mesa 22.3's OSMesa gives at most 24 bits.
-#include "texkit/oiioconvert.h"
-#include "texkit/error.h"
-#include "texkit/geometry.h"
-#include "texkit/scene.h"
-#include "texkit/shadowbake.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/core/error.h"
+#include "texkit/render/geometry.h"
+#include "texkit/scene/scene.h"
+#include "texkit/ops/shadowbake.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>

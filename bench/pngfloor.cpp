@@ -13,8 +13,8 @@
 //   libdeflate-1   with libdeflate level 6, the whole stream as one band
 // The band studies run on one thread.
 //   texkit_bench_pngfloor INPUT.png SCRATCH_FOLDER [ROUNDS]
-#include "texkit/oiioconvert.h"
-#include "texkit/pngwrite.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/io/pngwrite.h"
 
 #include <OpenImageIO/imageio.h>
 #include <libdeflate.h>

@@ -3,7 +3,7 @@
 // as float, the median of N runs each, and whether the pixels agree.
 //
 //   texkit_bench_tiffdecode FILE.tx [RUNS]
-#include "texkit/tiffread.h"
+#include "texkit/io/tiffread.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -5,9 +5,9 @@
 // its own asset back, with the levels and the size mipgen reported.
 #include "fuzz_common.h"
 
-#include "texkit/imageio.h"
-#include "texkit/mipgen.h"
-#include "texkit/pipes.h"
+#include "texkit/io/imageio.h"
+#include "texkit/ops/mipgen.h"
+#include "texkit/sys/pipes.h"
 
 #include <fstream>
 #include <iterator>

@@ -7,7 +7,7 @@
 // lets it escape, and libFuzzer (or the replay driver) reports it.
 #pragma once
 
-#include "texkit/error.h"
+#include "texkit/core/error.h"
 
 #include <cstddef>
 #include <cstdint>

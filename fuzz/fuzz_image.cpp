@@ -7,8 +7,8 @@
 // every reader it has on them (0.2 s a run), none of them texkit's code.
 #include "fuzz_common.h"
 
-#include "texkit/imageio.h"
-#include "texkit/pipes.h"
+#include "texkit/io/imageio.h"
+#include "texkit/sys/pipes.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 // (if it names any) are looked for beside it and found missing.
 #include "fuzz_common.h"
 
-#include "texkit/obj.h"
+#include "texkit/scene/obj.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace texkit_fuzz;

@@ -3,7 +3,7 @@
 // one small OBJ (mesh.obj), so that "obj" objects reach the OBJ reader too.
 #include "fuzz_common.h"
 
-#include "texkit/scene.h"
+#include "texkit/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace texkit_fuzz;

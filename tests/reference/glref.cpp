@@ -32,13 +32,13 @@
 // at those vertices too: keep them constant over a face, or leave them out).
 // Outside a map texrender lights; GL clamps to the map's edge texels: keep
 // receivers inside the maps (a spot's cone inside its map).
-#include "texkit/color.h"
-#include "texkit/envinput.h"
-#include "texkit/envsample.h"
-#include "texkit/error.h"
-#include "texkit/imageio.h"
-#include "texkit/render.h"
-#include "texkit/scene.h"
+#include "texkit/imaging/color.h"
+#include "texkit/env/envinput.h"
+#include "texkit/env/envsample.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
+#include "texkit/render/render.h"
+#include "texkit/scene/scene.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>

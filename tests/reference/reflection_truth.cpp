@@ -7,7 +7,7 @@
 // Images are read as linear (texrender -d float, texkit_glref).
 #include "reflection_truth.h"
 
-#include "texkit/imageio.h"
+#include "texkit/io/imageio.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -16,12 +16,12 @@
 // apparent radius by default: normals more than 64 degrees from the view).
 #pragma once
 
-#include "texkit/assets.h"
-#include "texkit/color.h"
-#include "texkit/error.h"
-#include "texkit/geometry.h"
-#include "texkit/image.h"
-#include "texkit/scene.h"
+#include "texkit/render/assets.h"
+#include "texkit/imaging/color.h"
+#include "texkit/core/error.h"
+#include "texkit/render/geometry.h"
+#include "texkit/core/image.h"
+#include "texkit/scene/scene.h"
 
 #include <cmath>
 #include <cstdint>

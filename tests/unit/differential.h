@@ -5,9 +5,9 @@
 // or both must refuse it.
 #pragma once
 
-#include "texkit/codecs.h"
-#include "texkit/error.h"
-#include "texkit/oiioconvert.h"
+#include "texkit/io/codecs.h"
+#include "texkit/core/error.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -7,10 +7,10 @@
 
 #include "exr_fixtures_imf.h"
 #include "helpers.h"
-#include "texkit/color.h"
-#include "texkit/imageio.h"
-#include "texkit/oiioconvert.h"
-#include "texkit/spheremap.h"
+#include "texkit/imaging/color.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/ops/spheremap.h"
 
 #include <Imath/ImathMatrix.h>
 #include <OpenImageIO/imageio.h>

@@ -1,8 +1,8 @@
 // Small helpers shared by the unit tests.
 #pragma once
 
-#include "texkit/envmap.h"
-#include "texkit/image.h"
+#include "texkit/env/envmap.h"
+#include "texkit/core/image.h"
 
 #include <cstdlib>
 #include <filesystem>

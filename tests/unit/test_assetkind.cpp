@@ -1,4 +1,4 @@
-#include "texkit/assetkind.h"
+#include "texkit/io/assetkind.h"
 
 #include <gtest/gtest.h>
 

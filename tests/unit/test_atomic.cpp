@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/atomic.h"
-#include "texkit/error.h"
+#include "texkit/sys/atomic.h"
+#include "texkit/core/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/bump.h"
-#include "texkit/error.h"
+#include "texkit/imaging/bump.h"
+#include "texkit/core/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "texkit/bumpnormal.h"
-#include "texkit/error.h"
+#include "texkit/ops/bumpnormal.h"
+#include "texkit/core/error.h"
 
 #include <gtest/gtest.h>
 

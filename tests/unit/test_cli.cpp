@@ -1,5 +1,5 @@
-#include "texkit/cli.h"
-#include "texkit/error.h"
+#include "texkit/cli/cli.h"
+#include "texkit/core/error.h"
 
 #include "helpers.h"
 

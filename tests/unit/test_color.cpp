@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/color.h"
-#include "texkit/error.h"
+#include "texkit/imaging/color.h"
+#include "texkit/core/error.h"
 
 #include <gtest/gtest.h>
 

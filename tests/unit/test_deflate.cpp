@@ -3,7 +3,7 @@
 // back to the whole input, at every level and for every kind of block
 // (stored at level 0 and for noise, fixed Huffman for tiny bands, dynamic
 // for the rest), whatever bit a band's last block ends on.
-#include "texkit/deflate.h"
+#include "texkit/io/deflate.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>

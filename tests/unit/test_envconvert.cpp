@@ -1,5 +1,5 @@
 #include "helpers.h"
-#include "texkit/envconvert.h"
+#include "texkit/env/envconvert.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "texkit/envinput.h"
-#include "texkit/error.h"
+#include "texkit/env/envinput.h"
+#include "texkit/core/error.h"
 
 #include "helpers.h"
 

@@ -1,6 +1,6 @@
 // Environment mappings: known answers from the chapter, and OpenEXR's own
 // ImfEnvmap functions as the reference for lat-long and cube maps.
-#include "texkit/envmap.h"
+#include "texkit/env/envmap.h"
 
 #include <OpenEXR/ImfEnvmap.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #include "helpers.h"
-#include "texkit/envsample.h"
+#include "texkit/env/envsample.h"
 
 #include <gtest/gtest.h>
 

@@ -4,10 +4,10 @@
 // file): for the specs every tool writes, for a generated set across
 // parts, tiles, levels, types, channels and compressions, and for every
 // attribute type and name rule of exroutput.cpp.
-#include "texkit/exrheader.h"
+#include "texkit/io/exrheader.h"
 
 #include "helpers.h"
-#include "texkit/oiioconvert.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <Imath/ImathMatrix.h>
 #include <Imath/half.h>

@@ -5,12 +5,12 @@
 // tiles, MIP levels, parts, data windows and header attribute types), every
 // .exr of the tree, and damaged copies of some of them: each must read with
 // the same spec, every attribute and the same pixels, or be refused by both.
-#include "texkit/exrread.h"
+#include "texkit/io/exrread.h"
 
 #include "differential.h"
 #include "exr_fixtures.h"
 #include "helpers.h"
-#include "texkit/imageio.h"
+#include "texkit/io/imageio.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -1,16 +1,16 @@
 // exrwrite.h: OpenEXR files whose chunks are compressed on our threads must
 // be the same bytes whatever the thread count, carry the header OpenImageIO
 // writes for the same spec, and hold the same pixels as OpenImageIO's file.
-#include "texkit/exrwrite.h"
+#include "texkit/io/exrwrite.h"
 
 #include "helpers.h"
-#include "texkit/color.h"
-#include "texkit/error.h"
-#include "texkit/imageio.h"
+#include "texkit/imaging/color.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
 
 #include <Imath/ImathMatrix.h>
 #include <OpenImageIO/imageio.h>
-#include "texkit/oiioconvert.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // texkit's Fingerprint64 against OpenImageIO's, the values assets record.
-#include "texkit/farmhash.h"
+#include "texkit/core/farmhash.h"
 
 #include <OpenImageIO/hash.h>
 #include <gtest/gtest.h>

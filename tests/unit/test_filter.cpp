@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/error.h"
-#include "texkit/filter.h"
+#include "texkit/core/error.h"
+#include "texkit/imaging/filter.h"
 
 #include <gtest/gtest.h>
 

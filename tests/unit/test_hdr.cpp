@@ -2,7 +2,7 @@
 // codec: the same pixels and attributes (differential.h), the same bytes.
 #include "differential.h"
 #include "helpers.h"
-#include "texkit/hdr.h"
+#include "texkit/io/hdr.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "texkit/error.h"
-#include "texkit/image.h"
+#include "texkit/core/error.h"
+#include "texkit/core/image.h"
 
 #include <gtest/gtest.h>
 

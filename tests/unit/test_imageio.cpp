@@ -1,9 +1,9 @@
 #include "helpers.h"
-#include "texkit/error.h"
-#include "texkit/imageio.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
 
 #include <OpenImageIO/imageio.h>
-#include "texkit/oiioconvert.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // grey for what is missing, a truncated file is an error.
 #include "differential.h"
 #include "helpers.h"
-#include "texkit/jpegread.h"
+#include "texkit/io/jpegread.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The mipgen operation, in process (the tool itself is tested in tests/cli).
 #include "helpers.h"
-#include "texkit/error.h"
-#include "texkit/mipgen.h"
+#include "texkit/core/error.h"
+#include "texkit/ops/mipgen.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

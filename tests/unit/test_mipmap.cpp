@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/error.h"
-#include "texkit/mipmap.h"
+#include "texkit/core/error.h"
+#include "texkit/imaging/mipmap.h"
 
 #include <gtest/gtest.h>
 

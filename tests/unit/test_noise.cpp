@@ -1,6 +1,6 @@
-#include "texkit/error.h"
-#include "texkit/noise.h"
-#include "texkit/texspace.h"
+#include "texkit/core/error.h"
+#include "texkit/imaging/noise.h"
+#include "texkit/core/texspace.h"
 
 #include <gtest/gtest.h>
 

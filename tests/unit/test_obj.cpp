@@ -1,7 +1,7 @@
 #include "helpers.h"
 
-#include "texkit/error.h"
-#include "texkit/obj.h"
+#include "texkit/core/error.h"
+#include "texkit/scene/obj.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // refusals with the same messages, wherever the chunks end.
 #include "helpers.h"
 
-#include "texkit/error.h"
-#include "texkit/obj.h"
-#include "texkit/objparse.h"
+#include "texkit/core/error.h"
+#include "texkit/scene/obj.h"
+#include "texkit/scene/objparse.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "texkit/parallel.h"
+#include "texkit/core/parallel.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 #include "helpers.h"
-#include "texkit/error.h"
-#include "texkit/pngwrite.h"
+#include "texkit/core/error.h"
+#include "texkit/io/pngwrite.h"
 
 #include <OpenImageIO/imageio.h>
-#include "texkit/oiioconvert.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>

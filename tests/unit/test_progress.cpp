@@ -1,5 +1,5 @@
-#include "texkit/cli.h"
-#include "texkit/progress.h"
+#include "texkit/cli/cli.h"
+#include "texkit/sys/progress.h"
 
 #include "helpers.h"
 

@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/imageio.h"
-#include "texkit/provenance.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/provenance.h"
 
 #include <gtest/gtest.h>
 

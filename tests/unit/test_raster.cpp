@@ -1,4 +1,4 @@
-#include "texkit/raster.h"
+#include "texkit/render/raster.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "texkit/render.h"
+#include "texkit/render/render.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "helpers.h"
-#include "texkit/sampler.h"
-#include "texkit/texspace.h"
+#include "texkit/imaging/sampler.h"
+#include "texkit/core/texspace.h"
 
 #include <gtest/gtest.h>
 

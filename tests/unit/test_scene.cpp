@@ -1,7 +1,7 @@
 #include "helpers.h"
 
-#include "texkit/error.h"
-#include "texkit/scene.h"
+#include "texkit/core/error.h"
+#include "texkit/scene/scene.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // sphere map and a cube map of a detailed environment.
 #include "../reference/reflection_truth.h"
 #include "helpers.h"
-#include "texkit/envconvert.h"
-#include "texkit/imageio.h"
-#include "texkit/render.h"
+#include "texkit/env/envconvert.h"
+#include "texkit/io/imageio.h"
+#include "texkit/render/render.h"
 
 #include <gtest/gtest.h>
 

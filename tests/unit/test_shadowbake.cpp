@@ -1,7 +1,7 @@
-#include "texkit/shadowbake.h"
+#include "texkit/ops/shadowbake.h"
 
-#include "texkit/geometry.h"
-#include "texkit/raster.h"
+#include "texkit/render/geometry.h"
+#include "texkit/render/raster.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // simd.h's lanes and the shading stages written on them: the vector
 // extension, the scalar path and the one-fragment formulas give the same
 // bits, so texrender's images do not depend on TEXKIT_SIMD.
-#include "texkit/raster.h"
-#include "texkit/shading.h"
-#include "texkit/simd.h"
+#include "texkit/render/raster.h"
+#include "texkit/render/shading.h"
+#include "texkit/core/simd.h"
 
 #include <gtest/gtest.h>
 

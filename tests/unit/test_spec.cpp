@@ -1,7 +1,7 @@
 // texkit's ImageSpec, TypeDesc and ParamValueList keep OpenImageIO's rules
 // (spec.h): default channel names, type words and sizes, attribute lookup.
-#include "texkit/oiioconvert.h"
-#include "texkit/spec.h"
+#include "texkit/io/oiioconvert.h"
+#include "texkit/core/spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "texkit/error.h"
-#include "texkit/spheremap.h"
+#include "texkit/core/error.h"
+#include "texkit/ops/spheremap.h"
 
 #include <gtest/gtest.h>
 

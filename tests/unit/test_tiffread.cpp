@@ -7,10 +7,10 @@
 #include "helpers.h"
 #include "tiffread_oracle.h"
 
-#include "texkit/codecs.h"
-#include "texkit/error.h"
-#include "texkit/imageio.h"
-#include "texkit/tiffread.h"
+#include "texkit/io/codecs.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/tiffread.h"
 
 #include <filesystem>
 #include <fstream>

@@ -6,7 +6,7 @@
 #include "helpers.h"
 #include "tiffread_oracle.h"
 
-#include "texkit/imageio.h"
+#include "texkit/io/imageio.h"
 
 #include <OpenImageIO/imageio.h>
 

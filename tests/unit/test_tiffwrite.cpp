@@ -3,12 +3,12 @@
 // and the same file whatever the thread count.
 #include "helpers.h"
 
-#include "texkit/error.h"
-#include "texkit/imageio.h"
-#include "texkit/tiffwrite.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/tiffwrite.h"
 
 #include <OpenImageIO/texture.h>
-#include "texkit/oiioconvert.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <gtest/gtest.h>
 #include <tiffio.h>

@@ -1,5 +1,5 @@
-#include "texkit/error.h"
-#include "texkit/wrap.h"
+#include "texkit/core/error.h"
+#include "texkit/imaging/wrap.h"
 
 #include <gtest/gtest.h>
 

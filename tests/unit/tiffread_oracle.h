@@ -7,12 +7,12 @@
 // not make (predictors, byte orders, strips, ExtraSamples, tags).
 #pragma once
 
-#include "texkit/codec.h"
-#include "texkit/codecs.h"
-#include "texkit/error.h"
-#include "texkit/imageio.h"
-#include "texkit/tiffread.h"
-#include "texkit/oiioconvert.h"
+#include "texkit/io/codec.h"
+#include "texkit/io/codecs.h"
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/tiffread.h"
+#include "texkit/io/oiioconvert.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

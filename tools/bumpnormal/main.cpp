@@ -1,9 +1,10 @@
 // bumpnormal: Blinn bump-mapping assets (normal maps, slopes, heights) from a
 // height image or procedural noise. All the work is in the library
 // (texkit/bumpnormal.h); this file only parses the command line.
-#include "texkit/bumpnormal.h"
-#include "texkit/cli.h"
-#include "texkit/pipes.h"
+#include "texkit/ops/bumpnormal.h"
+#include "texkit/cli/cli.h"
+#include "texkit/io/imageio.h"  // compression_words
+#include "texkit/sys/pipes.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -49,23 +50,17 @@ int main(int argc, char** argv) {
                    "sharp), sobel, scharr (smoother)")
         ->check(one_of(words_of(kKernelWords)))
         ->group("Output");
-    app.add_option("--wrap", wrap,
-                   "What lies past the edges for the derivatives: clamp (default), periodic "
-                   "(tiling), mirror")
-        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
-        ->group("Output");
-    app.add_option("--swrap", swrap, "Wrap of s (horizontal), overriding --wrap")
-        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
-        ->group("Output");
-    app.add_option("--twrap", twrap, "Wrap of t (vertical), overriding --wrap")
-        ->check(wrap_mode({"clamp", "periodic", "mirror"}))
-        ->group("Output");
+    add_wrap_options(app, wrap, swrap, twrap, {"clamp", "periodic", "mirror"},
+                     {"What lies past the edges for the derivatives: clamp (default), periodic "
+                      "(tiling), mirror",
+                      "Wrap of s (horizontal), overriding --wrap",
+                      "Wrap of t (vertical), overriding --wrap"},
+                     "Output");
     app.add_flag("--directx", o.directx, "Flip green (+Y down), as DirectX engines want")
         ->group("Output");
-    app.add_option("-d,--datatype", o.datatype,
-                   "Pixel type: uint8, uint16, half, float (default: uint8 for normal, half for a "
-                   "normal map in .exr, float for slopes and height)")
-        ->check(one_of(datatype_words()))
+    add_datatype_option(app, o.datatype,
+                        "Pixel type: uint8, uint16, half, float (default: uint8 for normal, half for a "
+                        "normal map in .exr, float for slopes and height)")
         ->group("Output");
     app.add_flag("--mip", o.mip,
                  "Write a tiled MIP texture (.exr, .tif, .tx), normals renormalised per level")

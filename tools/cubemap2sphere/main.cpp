@@ -1,9 +1,9 @@
 // cubemap2sphere: sphere maps (and lat-long and cube maps) from cube maps:
 // six files, one OpenEXR cube-face image, or a cross. All the work is in the
-// library (texkit/spheremap.h); this file only parses the command line.
-#include "texkit/cli.h"
-#include "texkit/pipes.h"
-#include "texkit/spheremap.h"
+// library (texkit/cli/spheremap_options.h); this file only parses the command line.
+#include "texkit/cli/cli.h"
+#include "texkit/sys/pipes.h"
+#include "texkit/cli/spheremap_options.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;

@@ -1,9 +1,10 @@
 // mipgen: Williams MIP pyramids, filtered in linear light, written as one
 // tiled multi-resolution OpenEXR or TIFF file. All the work is in the library
 // (texkit/mipgen.h); this file only parses the command line.
-#include "texkit/cli.h"
-#include "texkit/mipgen.h"
-#include "texkit/pipes.h"
+#include "texkit/cli/cli.h"
+#include "texkit/io/imageio.h"  // compression_words
+#include "texkit/ops/mipgen.h"
+#include "texkit/sys/pipes.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -32,16 +33,12 @@ int main(int argc, char** argv) {
                    "level0: each level from level 0 (sharper, slower)")
         ->check(one_of(words_of(kMipSourceWords)))
         ->group("Filtering");
-    app.add_option("--wrap", wrap, "Wrap mode of both axes: black, clamp, periodic, mirror "
-                                   "(default black)")
-        ->check(wrap_mode(words_of(kWrapWords)))
-        ->group("Filtering");
-    app.add_option("--swrap", swrap, "Wrap mode of s (horizontal), overriding --wrap")
-        ->check(wrap_mode(words_of(kWrapWords)))
-        ->group("Filtering");
-    app.add_option("--twrap", twrap, "Wrap mode of t (vertical), overriding --wrap")
-        ->check(wrap_mode(words_of(kWrapWords)))
-        ->group("Filtering");
+    add_wrap_options(app, wrap, swrap, twrap, words_of(kWrapWords),
+                     {"Wrap mode of both axes: black, clamp, periodic, mirror "
+                      "(default black)",
+                      "Wrap mode of s (horizontal), overriding --wrap",
+                      "Wrap mode of t (vertical), overriding --wrap"},
+                     "Filtering");
     app.add_flag("--normal-map", o.mip.normal_map,
                  "INPUT is a tangent-space normal map (RGB = N/2 + 1/2): filter the vectors "
                  "and renormalise every level; implies --data")
@@ -78,10 +75,9 @@ int main(int argc, char** argv) {
                  "INPUT is data (heights, normals, masks): no colour conversion at all")
         ->group("Colour");
 
-    app.add_option("-d,--datatype", o.datatype,
-                   "Output pixel type: uint8, uint16, half, float (default: the input's; half "
-                   "for an 8/16-bit input written as .exr)")
-        ->check(one_of(datatype_words()))
+    add_datatype_option(app, o.datatype,
+                        "Output pixel type: uint8, uint16, half, float (default: the input's; half "
+                        "for an 8/16-bit input written as .exr)")
         ->group("Output");
     app.add_option("--tile", tile, "Tile width and height (default 64 64; multiples of 16 for TIFF)")
         ->expected(2)

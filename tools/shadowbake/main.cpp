@@ -1,9 +1,9 @@
 // shadowbake: shadow maps and shadow textures of a texrender scene (chapter
 // 12.1.2), by imaging the scene from a light (texkit/shadowbake.h). This
 // file only parses the command line.
-#include "texkit/cli.h"
-#include "texkit/pipes.h"
-#include "texkit/shadowbake.h"
+#include "texkit/cli/cli.h"
+#include "texkit/sys/pipes.h"
+#include "texkit/ops/shadowbake.h"
 
 #include <cstdio>
 
@@ -39,9 +39,8 @@ int main(int argc, char** argv) {
                    "X0,Y0,Z0,X1,Y1,Z1: fit a directional light's map to this box instead of the casters' bounds");
     app.add_option("--bias", o.bias, "Depth bias in world units (default: the light's shadow_bias)")
         ->check(number(0.0, 1e12));
-    app.add_option("-d,--datatype", o.datatype,
-                   "Pixel type: half or float (default float); a shadow texture also uint8, uint16")
-        ->check(one_of(datatype_words()));
+    add_datatype_option(app, o.datatype,
+                        "Pixel type: half or float (default float); a shadow texture also uint8, uint16");
     app.add_option("--bake-object", o.bake_object,
                    "Bake the shadow texture of the object of this name, in its own texture space")
         ->group("Shadow textures");

@@ -1,9 +1,9 @@
 // spheremap: sphere maps (and lat-long and cube maps) from any environment.
-// All the work is in the library (texkit/spheremap.h); this file only
+// All the work is in the library (texkit/cli/spheremap_options.h); this file only
 // parses the command line.
-#include "texkit/cli.h"
-#include "texkit/pipes.h"
-#include "texkit/spheremap.h"
+#include "texkit/cli/cli.h"
+#include "texkit/sys/pipes.h"
+#include "texkit/cli/spheremap_options.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;

@@ -1,11 +1,11 @@
 // texrender: renders a JSON scene (texrender(5)) with the scanline z-buffer
 // pipeline of texkit/render.h. All the work is in the library
 // (texkit/texrender.h); this file only parses the command line.
-#include "texkit/cli.h"
-#include "texkit/pipes.h"
-#include "texkit/render.h"
-#include "texkit/sampler.h"
-#include "texkit/texrender.h"
+#include "texkit/cli/cli.h"
+#include "texkit/sys/pipes.h"
+#include "texkit/render/render.h"
+#include "texkit/imaging/sampler.h"
+#include "texkit/ops/texrender.h"
 
 int main(int argc, char** argv) {
     using namespace texkit;
@@ -27,10 +27,9 @@ int main(int argc, char** argv) {
         ->check(one_of(words_of(kAovWords)));
     app.add_option("--sampling", o.sampling, "Texture filter: nearest, bilinear, trilinear (default), anisotropic")
         ->check(one_of(words_of(kSampleModeWords)));
-    app.add_option("-d,--datatype", o.datatype,
-                   "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "
-                   "float for .tif)")
-        ->check(one_of(datatype_words()));
+    add_datatype_option(app, o.datatype,
+                        "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "
+                        "float for .tif)");
     app.add_option("--cubemap-at", o.cubemap_at,
                    "Render the six 90-degree views from the point X,Y,Z as a cube map (OpenEXR's "
                    "faces): one W x 6W file, or six files when OUTPUT has a %")
