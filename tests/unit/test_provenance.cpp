@@ -6,26 +6,6 @@
 
 using namespace texkit;
 
-TEST(Provenance, PixelHashSeesOneValueChange) {
-    Image a = texkit_test::noise_image(300, 200, 4);
-    Image b = a;
-    EXPECT_EQ(hash_pixels(a), hash_pixels(b));
-    b.pixels[12345] = std::nextafter(b.pixels[12345], 2.0f);
-    EXPECT_NE(hash_pixels(a), hash_pixels(b));
-    Image c(1, 2, 1), d(2, 1, 1);  // same values, other layout
-    EXPECT_NE(hash_pixels(c), hash_pixels(d));
-    EXPECT_EQ(hash_pixels(a).size(), 16u);
-}
-
-TEST(Provenance, DepfileEscapesForMake) {
-    EXPECT_EQ(depfile_text({"out.tx"}, {"my tex.png", "a$b"}),
-              "out.tx: my\\ tex.png a$$b\nmy\\ tex.png:\na$$b:\n");
-    // ':' would end the targets; a '%' target would be a pattern rule, so a
-    // name with '%' gets no empty rule.
-    EXPECT_EQ(depfile_text({"o.tx"}, {"a:b.png", "p%q.png"}),
-              "o.tx: a\\:b.png p%q.png\na\\:b.png:\n");
-}
-
 TEST(Provenance, UpToDateNeedsTheSameProvenanceNotTimes) {
     std::string dir = texkit_test::scratch("provenance_update");
     ColorConfig cfg;

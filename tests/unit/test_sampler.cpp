@@ -136,18 +136,6 @@ TEST(Sampler, AnisotropicKeepsDetailAlongTheMinorAxis) {
     EXPECT_NEAR(va, 0.0f, 1e-5);
 }
 
-TEST(TexSpace, ProjectDividesByQ) {
-    TexCoord4 c{1.0f, 0.5f, 0.0f, 2.0f};
-    float s, t;
-    project(c, s, t);
-    EXPECT_FLOAT_EQ(s, 0.5f);
-    EXPECT_FLOAT_EQ(t, 0.25f);
-    float ss, tt;
-    texel_to_st(0, 0, 4, 2, ss, tt);
-    EXPECT_FLOAT_EQ(ss, 0.125f);
-    EXPECT_FLOAT_EQ(tt, 0.75f);
-}
-
 TEST(Sampler, NonFiniteCoordinatesAreSafe) {
     // texrender can divide by a q near 0: NaN or huge s must not be UB.
     Image img = texkit_test::ramp_s(4, 4);

@@ -18,7 +18,7 @@ refuses() {
   rm -rf tree && cp -r "$lib" tree
   mkdir -p "tree/$(dirname "$file")"
   printf '%s\n' "$line" >>"tree/$file"
-  if check tree; then fail "the check passes with '$line' in $file"; fi
+  if check "$PWD/tree"; then fail "the check passes with '$line' in $file"; fi
   grep -F "lib/texkit/$file" out.txt | grep -qF -- "$text" ||
     { cat out.txt; fail "the check does not say '$text' of $file"; }
 }

@@ -7,6 +7,7 @@
 #include "texkit/io/imageio.h"
 #include "texkit/imaging/mipmap.h"
 #include "texkit/sys/progress.h"
+#include "texkit/io/outputs.h"
 #include "texkit/io/provenance.h"
 #include "texkit/version.h"
 
@@ -85,7 +86,7 @@ bool is_int(TypeDesc t) {
 
 // What the checks settle before any work.
 struct BumpnormalPlan {
-    std::vector<std::string> inputs;  // INPUT, or none for --procedural
+    RunOutputs out;                   // -o, its input (INPUT, or none for --procedural), its provenance
     ProceduralSpec spec;              // --procedural, parsed
     std::string format;               // "png", "openexr" or "tiff"
     TypeDesc type;              // the output's pixel type
@@ -104,9 +105,8 @@ BumpnormalPlan check_source(const BumpnormalOptions& o) {
     if (!o.input.empty() && (o.width > 0 || o.height > 0))
         throw UsageError("--size", "only with --procedural: the size of an image is its own");
     BumpnormalPlan plan;
-    if (!o.input.empty())
-        plan.inputs.push_back(o.input);
-    refuse_overwriting_inputs({o.output, o.common.depfile}, plan.inputs);
+    plan.out = RunOutputs({o.output}, o.common.depfile);
+    plan.out.set_inputs(o.input.empty() ? std::vector<std::string>{} : std::vector<std::string>{o.input});
     if (!o.procedural.empty())
         plan.spec = parse_procedural(o.procedural);
     return plan;
@@ -182,10 +182,8 @@ Image procedural_height(const BumpnormalOptions& o, const ProceduralSpec& spec, 
                              [&](int done, int rows) { progress.update("height rows", done, rows); });
 }
 
-BumpnormalResult report_up_to_date(const BumpnormalOptions& o,
-                                   const std::vector<std::string>& deps, const Log& log) {
+BumpnormalResult report_up_to_date(const BumpnormalOptions& o, const Log& log) {
     log.info(o.output + ": up to date");
-    mark_up_to_date({o.output}, o.common.depfile, deps);
     BumpnormalResult r;
     r.skipped = true;
     return r;
@@ -300,10 +298,9 @@ void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
 
 // 4. (cont.) Write the asset (a temporary, committed with the depfile): a
 // MIP texture, or one flat image (normals straight from the heights).
-void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const SlopeOptions& so,
-                 const Image& height, Image out, ParamValueList attrs,
-                 const std::vector<std::string>& deps, Progress& progress) {
-    AtomicFile main(o.output);
+void write_asset(const BumpnormalOptions& o, BumpnormalPlan& plan, const SlopeOptions& so,
+                 const Image& height, Image out, ParamValueList attrs, Progress& progress) {
+    AtomicFile& main = plan.out.open(o.output);
     ColorConfig raw_config("", false);  // data only: no conversion happens
     if (o.mip) {
         write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config, progress);
@@ -317,7 +314,7 @@ void write_asset(const BumpnormalOptions& o, const BumpnormalPlan& plan, const S
         write_flat(main.temp_path(), o.output, ProgressRows(rows, progress, "writing rows"), raw_config,
                    plan.type, "", true, attrs, o.common.threads);
     }
-    commit_with_depfile(main, o.common.depfile, deps);
+    plan.out.commit();
 }
 
 }  // namespace
@@ -334,9 +331,9 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     if (!o.input.empty())
         progress.update("reading", 1, 1);
     const Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
-    const std::vector<std::string>& deps = plan.inputs;
-    if (o.common.update && up_to_date(o.output, deps, prov))
-        return report_up_to_date(o, deps, log);
+    plan.out.set_provenance(prov);
+    if (plan.out.up_to_date(o.common.update))
+        return report_up_to_date(o, log);
 
     // 3. The asset.
     SlopeOptions so = o.slopes;
@@ -344,8 +341,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     Image out = make_asset(o, so, plan.type, height, log);
 
     // 4. Write it, with what a reader needs to know.
-    write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, prov), deps,
-                progress);
+    write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, prov), progress);
     warn_if_steep(o, height, log);  // (of a map written: a failed write says only its error)
     BumpnormalResult r;
     r.width = height.width;

@@ -91,16 +91,17 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
         wo.attributes.attribute("texkit:clamp", clamp_words(clamp));
     if (!CascadeWriter::supports(wo, o.output, *src))
         return std::nullopt;
-    const std::vector<std::string> deps = dependencies(o, config);
+    RunOutputs out({o.output}, o.common.depfile);
+    out.set_inputs(dependencies(o, config));
     if (o.common.update && file_exists(o.output)) {
-        if (up_to_date(o.output, deps, make_provenance(o, config, stream_hash(*src))))
-            return report_up_to_date(o, info, deps, log);
+        out.set_provenance(make_provenance(o, config, stream_hash(*src)));
+        if (out.up_to_date(true))
+            return report_up_to_date(o, log);
         src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
     }
     progress.update("reading", 1, 1);
     const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);
-    Temporaries temps;
-    AtomicFile& main = temps.add(o.output);
+    AtomicFile& main = out.open(o.output);
     // The provenance's source hash is known once every row is in: until
     // then a stand-in of its length (OpenEXR writes its header first).
     static_assert(sizeof(kLateHash) - 1 == kHashDigits, "a stand-in of a hash's length");
@@ -116,7 +117,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
     writer->close(late);
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
              ", read, filtered and written band by band, " + laps.lap("all levels"));
-    commit_outputs(o, {o.output}, deps, temps);
+    out.commit();
     progress.update("levels", int(sizes.size()), int(sizes.size()));
     progress.finish();
     return made(o, plan, sizes, log);

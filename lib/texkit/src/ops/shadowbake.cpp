@@ -9,6 +9,7 @@
 #include "texkit/sys/files.h"
 #include "texkit/render/geometry.h"
 #include "texkit/sys/progress.h"
+#include "texkit/io/outputs.h"
 #include "texkit/io/provenance.h"
 #include "texkit/scene/scenehash.h"
 #include "texkit/version.h"
@@ -55,8 +56,7 @@ struct BakeJob {
     size_t light = 0;
     std::vector<size_t> objects;  // --bake-object's
     Imath::Box3d casters;
-    std::vector<std::string> outputs, deps;
-    Provenance prov;
+    RunOutputs out;  // the map (or its six faces) or the texture, its inputs and provenance
     TypeDesc type = TypeFloat;
 };
 
@@ -134,12 +134,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r) {
     auto t0 = std::chrono::steady_clock::now();
-    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits, o.common.threads}), 0, {}, {}, {}, {}, {}, TypeFloat};
+    BakeJob job{o, log, load_scene(o.scene, SceneReadOptions{false, nullptr, o.common.limits, o.common.threads}), 0, {}, {},
+                RunOutputs(files_of_name(o.output), o.common.depfile), TypeFloat};
     r.read_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     job.light = find_scene_light(job.scene, o.light);
     check_options(o, job.scene.lights[job.light]);
-    check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
+    check_flat_format(files_of_name(o.output)[0]);
     // Depths and visibilities are float unless -d says otherwise (half
     // would round depths to 11 bits).
     job.type = flat_output_type(o.output, o.datatype.empty() && !is_face_pattern(o.output) &&
@@ -171,17 +172,14 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r)
     if (!o.bake_object.empty())
         job.objects = objects_named(job.scene, o.bake_object);
     job.casters = o.box.empty() ? caster_bounds(job.scene) : parse_box(o.box);
-    job.outputs = files_of_name(o.output);
     // What a shadow depends on: what a depth render reads, the scene and its
     // meshes; not the materials, textures or maps it names (often this
     // very output).
-    job.deps = scene_files(scene_for_render(job.scene, Aov::Depth, {}));
-    std::vector<std::string> targets = job.outputs;
-    targets.push_back(o.common.depfile);
-    refuse_overwriting_inputs(targets, job.deps);
+    job.out.set_inputs(scene_files(scene_for_render(job.scene, Aov::Depth, {})));
     // -u compares only what the bake reads of them (scenehash.h): an edit
     // of the camera or of a material does not re-bake.
-    job.prov = Provenance{"shadowbake", kVersion, o.canonical(), shadow_inputs_hash(job.scene, job.light, job.objects)};
+    job.out.set_provenance(
+        Provenance{"shadowbake", kVersion, o.canonical(), shadow_inputs_hash(job.scene, job.light, job.objects)});
     r.prepare_seconds = seconds_since(t0);
     return job;
 }
@@ -200,7 +198,7 @@ std::string light_label(const BakeJob& job) {
 
 ParamValueList base_attributes(const BakeJob& job) {
     ParamValueList attrs;
-    job.prov.add_to(attrs);
+    job.out.provenance().add_to(attrs);
     attrs.attribute("texkit:light", light_label(job));
     attrs.attribute("wrapmodes", "clamp,clamp");
     add_datetime(attrs, job.o.output);  // a scene records no date
@@ -208,7 +206,7 @@ ParamValueList base_attributes(const BakeJob& job) {
 }
 
 // The light's map (depth or moments), one file or six.
-void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
+void write_map(BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     const ShadowbakeOptions& o = job.o;
     const SceneLight& light = job.scene.lights[job.light];
     std::vector<SceneCamera> cams;
@@ -251,24 +249,21 @@ void write_map(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     progress.finish();
     r.render_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    std::vector<std::unique_ptr<AtomicFile>> files;
-    std::vector<AtomicFile*> ptrs;
-    for (size_t i = 0; i < job.outputs.size(); ++i) {
-        files.push_back(std::make_unique<AtomicFile>(job.outputs[i]));
-        ptrs.push_back(files.back().get());
+    const std::vector<std::string>& files = job.out.files();
+    for (size_t i = 0; i < files.size(); ++i) {
         std::vector<const Image*> mine;
         std::vector<ParamValueList> mine_attrs;
-        for (size_t v = i; v < images.size(); v += job.outputs.size())  // six in one, or one a file
+        for (size_t v = i; v < images.size(); v += files.size())  // six in one, or one a file
             mine.push_back(&images[v]), mine_attrs.push_back(attrs[v]);
-        write_data_subimages(files.back()->temp_path(), job.outputs[i], mine, mine_attrs, job.type);
+        write_data_subimages(job.out.open(files[i]).temp_path(), files[i], mine, mine_attrs, job.type);
     }
-    commit_with_depfile(ptrs, o.common.depfile, job.deps);
+    job.out.commit();
     r.write_seconds = seconds_since(t0);
 }
 
 // The object's shadow texture: the maps of the light (or of its points),
 // then the texels.
-void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) {
+void write_texture(BakeJob& job, Progress& progress, ShadowbakeResult& r) {
     const ShadowbakeOptions& o = job.o;
     const SceneLight& light = job.scene.lights[job.light];
     Imath::Box3d target;
@@ -324,10 +319,9 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
     attrs.attribute("texkit:object", o.bake_object);
     const bool round = job.scene.objects[job.objects[0]].kind == SceneObject::Kind::Sphere;
     attrs.attribute("wrapmodes", round ? "periodic,clamp" : "clamp,clamp");  // a sphere's s goes round
-    AtomicFile out(o.output);
-    write_flat(out.temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig), job.type, "", true, attrs,
-               o.common.threads);
-    commit_with_depfile(out, o.common.depfile, job.deps);
+    write_flat(job.out.open(o.output).temp_path(), o.output, tex.visibility, ColorConfig(o.common.colorconfig),
+               job.type, "", true, attrs, o.common.threads);
+    job.out.commit();
     r.write_seconds = seconds_since(t0);
     r.covered = tex.covered;
     r.overlapping = tex.overlapping;
@@ -337,8 +331,8 @@ void write_texture(const BakeJob& job, Progress& progress, ShadowbakeResult& r) 
 
 ShadowbakeResult run_shadowbake(const ShadowbakeOptions& o, const Log& log) {
     ShadowbakeResult r;
-    const BakeJob job = prepare(o, log, r);
-    if (skip_when_up_to_date(o.common.update, job.outputs, job.deps, job.prov, o.common.depfile)) {
+    BakeJob job = prepare(o, log, r);
+    if (job.out.up_to_date(o.common.update)) {
         r.skipped = true;
         return r;
     }
@@ -356,7 +350,7 @@ void check_shadowbake_options(const ShadowbakeOptions& o) {
     check_pairs(o);
     if (!o.box.empty())
         parse_box(o.box);
-    check_flat_format(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
+    check_flat_format(files_of_name(o.output)[0]);
 }
 
 }  // namespace texkit

@@ -11,6 +11,7 @@
 #include "texkit/sys/progress.h"
 #include "texkit/render/render.h"
 #include "texkit/scene/scene.h"
+#include "texkit/io/outputs.h"
 #include "texkit/io/provenance.h"
 #include "texkit/scene/scenehash.h"
 #include "texkit/version.h"
@@ -48,7 +49,7 @@ namespace {
 struct SpheremapPlan {
     Imath::V3d at;                     // --at (0,0,0 without a scene)
     bool six = false;                  // a cube to six face files (a % pattern)
-    std::vector<std::string> outputs;  // the map, or its six faces
+    RunOutputs out;                    // the map, or its six faces; their inputs and provenance
     ViewFrame view;                    // the sphere map's frame
     TypeDesc type;
     std::string out_cs;
@@ -75,7 +76,8 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
         throw UsageError("-o", "no output named");
     // Six face files when a cube goes to a % pattern, as exrenvmap writes them.
     plan.six = o.layout == EnvLayout::Cube && is_face_pattern(o.output);
-    plan.outputs = plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    plan.out = RunOutputs(plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output},
+                          o.common.depfile);
     if (is_face_pattern(o.output) && !plan.six)
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
     if (o.mip && plan.six)
@@ -124,9 +126,7 @@ void find_inputs(const SpheremapOptions& o, SpheremapPlan& plan) {
     plan.inputs = plan.scene ? scene_files(*plan.scene)
                   : is_face_pattern(o.input) ? cube_face_files(o.input)
                                              : std::vector<std::string>{o.input};
-    std::vector<std::string> targets = plan.outputs;
-    targets.push_back(o.common.depfile);
-    refuse_overwriting_inputs(targets, plan.inputs);
+    plan.out.set_inputs(plan.inputs);
 }
 
 // 1. (cont.) The output's size against --max-gib, before any work.
@@ -149,11 +149,11 @@ std::vector<std::string> dependencies(const std::vector<std::string>& files,
 // -u for a scene: the scene's files (its bytes and its assets') are what it
 // is made from, checked before the six views are rendered.
 bool scene_up_to_date(const SpheremapOptions& o, const ColorConfig& config,
-                      const SpheremapPlan& plan, const std::string& options,
+                      SpheremapPlan& plan, const std::string& options,
                       const std::string& scene_hash) {
-    const Provenance early{o.tool, kVersion, options, scene_hash};
-    return skip_when_up_to_date(o.common.update, plan.outputs, dependencies(plan.inputs, config),
-                                early, o.common.depfile);
+    plan.out.set_inputs(dependencies(plan.inputs, config));
+    plan.out.set_provenance(Provenance{o.tool, kVersion, options, scene_hash});
+    return plan.out.up_to_date(o.common.update);
 }
 
 // What the six views read of the scene (scenehash.h): of the camera only
@@ -319,11 +319,10 @@ void write_pyramid(const std::string& temp, const SpheremapOptions& o, const Col
 
 // 4. (cont.) Write the map (a cube as one file or six), committed with the
 // depfile.
-void write_map(const SpheremapOptions& o, const ColorConfig& config, const SpheremapPlan& plan,
-               const RowSource& out, const ParamValueList& attrs,
-               const std::vector<std::string>& deps, const Log& log) {
+void write_map(const SpheremapOptions& o, const ColorConfig& config, SpheremapPlan& plan,
+               const RowSource& out, const ParamValueList& attrs, const Log& log) {
     if (o.layout == EnvLayout::Cube && !o.mip) {
-        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, o.common.depfile, deps,
+        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, plan.out.depfile(), plan.out.inputs(),
                    o.common.threads);
         log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width()) + "x" +
                                 std::to_string(out.width())
@@ -331,13 +330,13 @@ void write_map(const SpheremapOptions& o, const ColorConfig& config, const Spher
                                 std::to_string(out.height()));
         return;
     }
-    AtomicFile main(o.output);
+    AtomicFile& main = plan.out.open(o.output);
     if (o.mip)
         write_pyramid(main.temp_path(), o, config, plan, out, attrs);
     else
         write_flat(main.temp_path(), o.output, out, config, plan.type, plan.out_cs, false, attrs,
                    o.common.threads);
-    commit_with_depfile(main, o.common.depfile, deps);
+    plan.out.commit();
     log.info(o.output + ": a " + word_of(kEnvLayoutWords, o.layout) + " map, " +
              std::to_string(out.width()) + "x" + std::to_string(out.height()));
 }
@@ -368,11 +367,12 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     log.info(source_name(o) + ": a " + word_of(kEnvFormWords, in.form) + " map, " +
              std::to_string(in.image.width) + "x" + std::to_string(in.image.height) +
              (in.layout == EnvLayout::Cube ? " as a cube" : ""));
-    const std::vector<std::string> deps = dependencies(in.files, config);
+    plan.out.set_inputs(dependencies(in.files, config));
     const ViewFrame in_view = input_view(o, in);
     const Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
                           plan.scene ? scene_hash : hash_pixels(in.image)};
-    if (skip_when_up_to_date(o.common.update, plan.outputs, deps, prov, o.common.depfile)) {
+    plan.out.set_provenance(prov);
+    if (plan.out.up_to_date(o.common.update)) {
         log.info(o.output + ": up to date");
         return;
     }
@@ -383,7 +383,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     const ParamValueList attrs = map_attributes(o, plan, in, prov);
     const EnvironmentMap env = make_environment(o, in, in_view);
     const EnvConvertOptions co = map_options(o, plan.view, progress);
-    write_map(o, config, plan, EnvironmentRows(env, co), attrs, deps, log);
+    write_map(o, config, plan, EnvironmentRows(env, co), attrs, log);
 }
 
 void check_spheremap_options(const SpheremapOptions& o) {

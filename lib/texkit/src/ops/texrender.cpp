@@ -8,6 +8,7 @@
 #include "texkit/render/geometry.h"
 #include "texkit/io/imageio.h"
 #include "texkit/sys/progress.h"
+#include "texkit/io/outputs.h"
 #include "texkit/io/provenance.h"
 #include "texkit/scene/scene.h"
 #include "texkit/scene/scenehash.h"
@@ -38,8 +39,7 @@ struct RenderJob {
     TypeDesc type;
     bool cube = false;
     Imath::V3d at{0, 0, 0};
-    std::vector<std::string> outputs, deps;
-    Provenance prov;
+    RunOutputs out;  // the image (or its six faces), its inputs and provenance
 };
 
 // The output and the options, in the order a user meets them.
@@ -49,8 +49,8 @@ RenderJob check_options(const TexrenderOptions& o) {
     job.type = flat_output_type(o.output, o.datatype);
     if (is_face_pattern(o.output) && o.cubemap_at.empty())
         throw UsageError("-o", "a % pattern names six cube faces; use it with --cubemap-at");
-    job.outputs = files_of_name(o.output);
-    refuse_overwriting_inputs(job.outputs, {o.scene});
+    job.out = RunOutputs(files_of_name(o.output), o.common.depfile);
+    job.out.set_inputs({o.scene});
     if (o.cubemap_at.empty() && (!o.exclude.empty() || o.face_size))
         throw UsageError(o.exclude.empty() ? "--size" : "--exclude", "goes with --cubemap-at");
     if (!o.cubemap_at.empty() && o.face_size < 0)
@@ -82,11 +82,9 @@ RenderJob check_inputs(const TexrenderOptions& o) {
 // Every file the render reads is an input: never overwritten, and what -u
 // and the depfile look at; the provenance covers them and the OCIO config.
 void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, RenderJob& job) {
-    job.deps = scene_files(job.scene);
-    add_config_dependency(job.deps, config);
-    std::vector<std::string> targets = job.outputs;
-    targets.push_back(o.common.depfile);
-    refuse_overwriting_inputs(targets, job.deps);
+    std::vector<std::string> deps = scene_files(job.scene);
+    add_config_dependency(deps, config);
+    job.out.set_inputs(deps);
     // -u compares what the render reads of the scene (scenehash.h), and
     // the config's bytes.
     SceneReads reads;
@@ -97,8 +95,7 @@ void add_dependencies(const TexrenderOptions& o, const ColorConfig& config, Rend
     std::string inputs = render_inputs_hash(job.scene, reads);
     if (config.source() != "built-in")
         inputs = hash_string(inputs + " ocio=" + hash_file(config.source()));
-    job.prov = Provenance{"texrender", kVersion, o.canonical(config_identity(config)),
-                          inputs};
+    job.out.set_provenance(Provenance{"texrender", kVersion, o.canonical(config_identity(config)), inputs});
 }
 
 // A render of a scene with objects that drew no fragment: where the
@@ -165,7 +162,7 @@ Image render(const TexrenderOptions& o, const RenderJob& job, const ColorConfig&
 // Writes the image: a picture in 8/16-bit files through the config's
 // default display and view (the built-in config's: sRGB, Standard), linear
 // in float files; AOVs as data, the level AOV as its heat map in 8/16 bits.
-void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, const ColorConfig& config,
+void write_image(const TexrenderOptions& o, RenderJob& job, Image img, const ColorConfig& config,
                  const Log& log) {
     const bool int_type = is_integer_type(job.type);
     const bool heat = job.aov == Aov::MipLevel && int_type;
@@ -177,11 +174,11 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
         view_cs = config.resolve("sRGB");
     const std::string cs = data ? "" : int_type ? view_cs : config.linear();
     ParamValueList attrs;
-    job.prov.add_to(attrs);
+    job.out.provenance().add_to(attrs);
     attrs.attribute("texkit:aov", o.aov);
     add_datetime(attrs, o.output);  // a scene records no date
     if (job.cube) {
-        write_cube(img, o.output, config, job.type, cs, attrs, o.common.depfile, job.deps,
+        write_cube(img, o.output, config, job.type, cs, attrs, job.out.depfile(), job.out.inputs(),
                    o.common.threads);
         log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +
                  " from " + o.cubemap_at);
@@ -190,9 +187,9 @@ void write_image(const TexrenderOptions& o, const RenderJob& job, Image img, con
     add_camera_attributes(job.scene.camera, img.width, img.height, attrs);
     if (job.aov == Aov::Depth)
         attrs.attribute("textureformat", "Shadow");  // a depth render is a shadow map
-    AtomicFile out(o.output);
-    write_flat(out.temp_path(), o.output, img, config, job.type, cs, data, attrs, o.common.threads);
-    commit_with_depfile(out, o.common.depfile, job.deps);
+    write_flat(job.out.open(o.output).temp_path(), o.output, img, config, job.type, cs, data, attrs,
+               o.common.threads);
+    job.out.commit();
     log.info(o.output + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) + " " + o.aov);
 }
 
@@ -202,7 +199,7 @@ void run_texrender(const TexrenderOptions& o, const Log& log) {
     RenderJob job = check_inputs(o);
     const ColorConfig config(o.common.colorconfig);
     add_dependencies(o, config, job);
-    if (skip_when_up_to_date(o.common.update, job.outputs, job.deps, job.prov, o.common.depfile)) {
+    if (job.out.up_to_date(o.common.update)) {
         log.info(o.output + ": up to date");
         return;
     }
