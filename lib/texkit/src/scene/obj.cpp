@@ -1,16 +1,16 @@
 // OBJ meshes (obj.h): the file read by texkit's parallel parser (objparse.h)
 // or by the reference reader (objtiny.cpp), then made into triangles, one
-// object a material, on the tool's threads.
+// object a material (objmaterials.cpp), on the tool's threads.
 #include "texkit/scene/obj.h"
+
+#include "obj_detail.h"
 
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
 #include "texkit/scene/objdata.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
-#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -23,104 +23,13 @@ namespace texkit {
 
 namespace fs = std::filesystem;
 
-std::string obj_as_written(const std::string& name, const std::string& dir) {
-    return !name.empty() && name[0] == '/' ? name : dir + name;
-}
-
-bool obj_where_it_says(const std::string& found, const std::string& name, const std::string& dir) {
-    std::string slashed = name;
-    std::replace(slashed.begin(), slashed.end(), '\\', '/');
-    return found == obj_as_written(name, dir) || found == obj_as_written(slashed, dir);
-}
-
 namespace {
 
-bool regular_file(const std::string& path) {
-    std::error_code ec;
-    return fs::is_regular_file(path, ec);
-}
-
-bool same_ignoring_case(const std::string& a, const std::string& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
-// The entry of folder dir ("" or ending in '/') named name, ignoring case.
-std::string entry_ignoring_case(const std::string& dir, const std::string& name) {
-    std::error_code ec;
-    for (fs::directory_iterator it(dir.empty() ? "." : dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string entry = it->path().filename().string();
-        if (same_ignoring_case(entry, name))
-            return dir + entry;
-    }
-    return "";
-}
-
-// rel ('/'-separated) under dir, each part matched exactly or else ignoring
-// case; "" unless that is a regular file.
-std::string path_ignoring_case(const std::string& dir, const std::string& rel) {
-    std::string at = dir;
-    size_t i = 0;
-    while (i < rel.size()) {
-        size_t j = rel.find('/', i);
-        j = j == std::string::npos ? rel.size() : j;
-        const std::string part = rel.substr(i, j - i);
-        i = j + 1;
-        if (part.empty() || part == ".")
-            continue;
-        std::error_code ec;
-        std::string next = at + part;
-        if (!fs::exists(next, ec) && (part == ".." || (next = entry_ignoring_case(at, part)).empty()))
-            return "";
-        at = next + (j < rel.size() ? "/" : "");
-    }
-    return regular_file(at) ? at : "";
-}
-
-}  // namespace
-
-std::string find_file(const std::string& written, const std::string& dir) {
-    std::string name = written;
-    if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
-        name = name.substr(1, name.size() - 2);
-    if (name.empty())
-        return "";
-    if (regular_file(obj_as_written(name, dir)))
-        return obj_as_written(name, dir);
-    // Another system's path: its trailing parts next to dir, longest first
-    // (for C:\Users\bob\tex\wood.png: Users/bob/tex/wood.png, ..., tex/wood.png,
-    // wood.png), each exactly and then ignoring case.
-    std::string slashed = name;
-    std::replace(slashed.begin(), slashed.end(), '\\', '/');
-    for (size_t from = 0; from < slashed.size();) {
-        const std::string rel = slashed.substr(from);
-        if (rel[0] != '/') {
-            if (regular_file(dir + rel))
-                return dir + rel;
-            const std::string found = path_ignoring_case(dir, rel);
-            if (!found.empty())
-                return found;
-        }
-        const size_t slash = slashed.find('/', from);
-        from = slash == std::string::npos ? slashed.size() : slash + 1;
-    }
-    return "";
-}
-
-
-namespace {
-
-// "a, b and 3 more" (at most three named), each item quoted or as it is.
-std::string listed(const std::vector<std::string>& items, bool quote = true) {
-    std::string s;
-    const std::string q = quote ? "'" : "";
-    for (size_t i = 0; i < items.size() && i < 3; ++i)
-        s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + q + items[i] + q;
-    if (items.size() > 3)
-        s += " and " + std::to_string(items.size() - 3) + " more";
-    return s;
-}
+using obj_detail::listed;
+using obj_detail::MapNotes;
+using obj_detail::report_maps;
+using obj_detail::report_unused_maps;
+using obj_detail::scene_material;
 
 // One line each for the libraries that could not be read, the materials no
 // library defines, and the l and p lines skipped.
@@ -162,102 +71,6 @@ void report_obj(const std::string& path, const ObjData& d, bool keep_material, s
                       (points ? std::to_string(points) + " point element" + (points == 1 ? "" : "s") + " (p)" : "") +
                       " skipped: texrender draws faces only");
 }
-
-// The maps of one MTL that were found elsewhere than it says, or nowhere.
-struct MapNotes {
-    std::string mtl;
-    std::vector<std::string> moved, missing;  // "KEY 'name' of material 'm'" (moved: "'file' for ...")
-};
-
-// Whether a key of the scene's "maps" names the map written name: the name
-// as written, or its base name (after the last '/' or '\\'), ignoring case.
-bool names_map(const std::string& key, const std::string& name) {
-    const size_t slash = name.find_last_of("/\\");
-    return same_ignoring_case(key, name) ||
-           (slash != std::string::npos && same_ignoring_case(key, name.substr(slash + 1)));
-}
-
-// A map as the MTL names it: the scene's "maps" file for it, or else the
-// file find_file finds next to the MTL, with a note when it is not where
-// the MTL says or nowhere ("": left out). The one lookup of every render,
-// AOV and bake.
-std::string find_map(const std::string& name, const char* key, const ObjMaterial& m, MapNotes& notes,
-                     const ObjOptions& opts) {
-    if (name.empty())
-        return "";
-    for (const auto& [from, to] : opts.maps)
-        if (names_map(from, name))
-            return to;
-    const std::string dir = folder_prefix(notes.mtl);
-    const std::string found = find_file(name, dir);
-    const std::string what = std::string(key) + " '" + name + "' of material '" + m.name + "'";
-    if (found.empty()) {
-        notes.missing.push_back(what);
-    } else if (!obj_where_it_says(found, name, dir)) {
-        notes.moved.push_back("'" + found + "' for " + what);
-    }
-    return found;
-}
-
-// The keys of the scene's "maps" that name no map of the MTL materials
-// read: one warning line (a typo, or a map the MTL does not name).
-void report_unused_maps(const std::string& path, const ObjData& d, const ObjOptions& opts,
-                        std::vector<std::string>& out) {
-    std::vector<std::string> unused;
-    for (const auto& entry : opts.maps) {
-        const bool used = std::any_of(d.materials.begin(), d.materials.end(), [&](const ObjMaterial& m) {
-            for (const std::string* n : {&m.diffuse_map, &m.normal_map, &m.bump_map})
-                if (!n->empty() && names_map(entry.first, *n))
-                    return true;
-            return false;
-        });
-        if (!used)
-            unused.push_back(entry.first);
-    }
-    if (!unused.empty())
-        out.push_back(path + ": maps " + listed(unused) + " of the scene name no map of its MTL materials" +
-                      (opts.keep_material ? " (the scene gives the material: no MTL is read)" : ""));
-}
-
-// An MTL material as texrender's: Kd, Ks (none under illum 0 and 1), Ns,
-// map_Kd modulated (by Kd, or by 1 where Kd is black), norm or else
-// map_Bump/bump as the normal map, with -bm as its scale.
-SceneMaterial scene_material(const ObjMaterial& m, MapNotes& notes, const std::string& json_path,
-                             const ObjOptions& opts) {
-    SceneMaterial sm;
-    sm.diffuse = {float(m.diffuse[0]), float(m.diffuse[1]), float(m.diffuse[2])};
-    if (m.illum != 0 && m.illum != 1)
-        sm.specular = {float(m.specular[0]), float(m.specular[1]), float(m.specular[2])};
-    sm.shininess = std::clamp(double(m.shininess), 0.0, 1e4);
-    sm.texture = find_map(m.diffuse_map, "map_Kd", m, notes, opts);
-    sm.mode = TextureMode::Modulate;
-    if (!m.diffuse_map.empty() && sm.diffuse == Imath::V3f(0, 0, 0))  // (Maya's way: the map is the colour)
-        sm.diffuse = sm.texture.empty() ? SceneMaterial().diffuse : Imath::V3f(1, 1, 1);
-    sm.normal_map = find_map(m.normal_map, "norm", m, notes, opts);
-    sm.bump_scale = m.normal_bump_scale;
-    if (sm.normal_map.empty()) {
-        sm.normal_map = find_map(m.bump_map, "map_Bump", m, notes, opts);
-        sm.bump_scale = m.bump_bump_scale;
-    }
-    sm.bump_scale = std::clamp(sm.bump_scale, -1e6, 1e6);
-    sm.json_path = json_path + " (material '" + m.name + "')";
-    return sm;
-}
-
-// One line for an MTL's maps found elsewhere, and one for those found nowhere.
-void report_maps(const MapNotes& n, std::vector<std::string>& out) {
-    if (n.moved.size() == 1)
-        out.push_back(n.mtl + ": a map is not where it says; using " + n.moved[0]);
-    else if (!n.moved.empty())
-        out.push_back(n.mtl + ": " + std::to_string(n.moved.size()) + " maps are not where it says; using " +
-                      listed(n.moved, false));
-    if (n.missing.size() == 1)
-        out.push_back(n.mtl + ": " + n.missing[0] + " not found: rendered without it");
-    else if (!n.missing.empty())
-        out.push_back(n.mtl + ": " + std::to_string(n.missing.size()) + " maps not found (" +
-                      listed(n.missing, false) + "): rendered without them");
-}
-
 
 // The triangles' groups: one object per material they use (the default,
 // -1, for those without one, and for all when the scene gave the

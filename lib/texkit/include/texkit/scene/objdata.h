@@ -1,7 +1,8 @@
-// What obj.cpp and objtiny.cpp hand each other: an OBJ as read, by texkit's
-// parallel parser (objparse.h) or by the reference reader (tinyobjloader
-// through ObjLineCheck), before it is made into triangles. Not for callers
-// of read_obj; tinyobjloader's types stay in objtiny.cpp.
+// What obj.cpp (with objmaterials.cpp) and objtiny.cpp hand each other: an
+// OBJ as read, by texkit's parallel parser (objparse.h) or by the reference
+// reader (tinyobjloader through ObjLineCheck), before it is made into
+// triangles. Not for callers of read_obj; tinyobjloader's types stay in
+// objtiny.cpp.
 #pragma once
 
 #include "texkit/scene/obj.h"
