@@ -2,10 +2,8 @@
 
 #include "texkit/io/assetkind.h"
 
-#include "texkit/sys/atomic.h"
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
-#include "texkit/io/provenance.h"
 
 #include <OpenEXR/ImfEnvmapAttribute.h>
 #include <OpenEXR/ImfHeader.h>
@@ -13,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace texkit {
 
@@ -255,63 +252,6 @@ Image cross_from_cube(const Image& cube, CrossLayout layout) {
     return cross;
 }
 
-namespace {
-
-// Rows [y0, y0 + height) of another source: one cube face of the N x 6N rows.
-class RowsWindow final : public RowSource {
-public:
-    RowsWindow(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
-    int width() const override { return src_.width(); }
-    int height() const override { return height_; }
-    int nchannels() const override { return src_.nchannels(); }
-    int alpha_channel() const override { return src_.alpha_channel(); }
-    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
-    const float* row(int y, std::vector<float>& scratch) const override {
-        return src_.row(y0_ + y, scratch);
-    }
-    void done_before(int y, Consumer who) const override { src_.done_before(y0_ + y, who); }
-
-private:
-    const RowSource& src_;
-    int y0_, height_;
-};
-
-}  // namespace
-
-void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
-    write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps,
-               threads);
-}
-
-void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
-    const int n = cube.width();
-    attrs.attribute("wrapmodes", "clamp,clamp");
-    attrs.attribute("texkit:envmap", "cube");
-    if (!is_face_pattern(output)) {
-        attrs.attribute("textureformat", "CubeFace Environment");
-        AtomicFile file(output);
-        write_flat(file.temp_path(), output, cube, config, type, colorspace, false, attrs, threads);
-        commit_with_depfile(file, depfile, deps);
-        return;
-    }
-    // One face a file: the face's rows of the N x 6N image.
-    const std::vector<std::string> names = cube_face_files(output);
-    std::vector<std::unique_ptr<AtomicFile>> files;
-    std::vector<AtomicFile*> ptrs;
-    attrs.attribute("textureformat", "Plain Texture");
-    for (size_t f = 0; f < 6; ++f) {
-        attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
-        files.push_back(std::make_unique<AtomicFile>(names[f]));
-        write_flat(files.back()->temp_path(), names[f], RowsWindow(cube, int(f) * n, n), config,
-                   type, colorspace, false, attrs, threads);
-        ptrs.push_back(files.back().get());
-    }
-    commit_with_depfile(ptrs, depfile, deps);
-}
 
 EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
                                   bool cube_only, const ColorConfig& config,

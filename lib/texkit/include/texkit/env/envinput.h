@@ -11,6 +11,7 @@
 #pragma once
 
 #include "texkit/env/envmap.h"
+#include "texkit/env/envoutput.h"  // write_cube, which this header declared before
 #include "texkit/core/image.h"
 #include "texkit/io/imageio.h"
 
@@ -42,21 +43,6 @@ DetectedForm detect_form(const ImageSpec& spec, const std::string& path);
 // the same texels, moved (and turned where envmap.h says).
 Image cube_from_cross(const Image& cross, CrossLayout layout);
 Image cross_from_cube(const Image& cube, CrossLayout layout);
-
-// Writes a cube image (N x 6N) to output: one OpenEXR-style cube file, or,
-// when output is a % pattern, six face files (as exrenvmap writes them),
-// with attrs (textureformat "CubeFace Environment" on the one file) and
-// the depfile, all committed together. Outputs go through write_flat, on
-// threads threads (0: all of them; the bytes are the same either way).
-void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps,
-                int threads = 0);
-// The same from rows that may be rendered as the writer asks for them.
-void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps,
-                int threads = 0);
 
 struct EnvironmentInput {
     Image image;                     // linear; a cube is N x 6N whatever the form
