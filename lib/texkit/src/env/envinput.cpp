@@ -252,83 +252,89 @@ Image cross_from_cube(const Image& cube, CrossLayout layout) {
     return cross;
 }
 
+namespace {
 
-EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
-                                  bool cube_only, const ColorConfig& config,
-                                  const ReadOptions& ro, const std::string& layout_hint) {
+// The six faces a % pattern names, each square, all alike: the odd one out
+// is the one named (the size and channel count most faces have is taken as
+// meant).
+std::vector<Image> read_faces(const std::vector<std::string>& files, const ColorConfig& config,
+                              const ReadOptions& ro) {
+    std::vector<Image> faces;
+    for (size_t f = 0; f < 6; ++f) {
+        const std::string& file = files[f];
+        faces.push_back(read_image(file, config, ro));
+        const Image& face = faces.back();
+        if (face.width != face.height)
+            throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
+                                  ": a cube face must be square");
+    }
+    auto shape = [](const Image& f) { return std::make_pair(f.width, f.nchannels); };
+    std::pair<int, int> common = shape(faces[0]);
+    int best = 0;
+    for (const Image& f : faces) {
+        const int votes = int(std::count_if(faces.begin(), faces.end(),
+                                            [&](const Image& g) { return shape(g) == shape(f); }));
+        if (votes > best)
+            best = votes, common = shape(f);
+    }
+    for (size_t f = 0; f < 6; ++f)
+        if (shape(faces[f]) != common)
+            throw Error(files[f], "is " + std::to_string(faces[f].width) + "x" +
+                                      std::to_string(faces[f].height) + " with " +
+                                      std::to_string(faces[f].nchannels) +
+                                      " channel(s); the other faces are " +
+                                      std::to_string(common.first) + "x" +
+                                      std::to_string(common.first) + " with " +
+                                      std::to_string(common.second) +
+                                      ": all six must be alike");
+    return faces;
+}
+
+// A cube map of six face files (input is their % pattern).
+EnvironmentInput read_face_files(const std::string& input, const std::string& form_word,
+                                 const ColorConfig& config, const ReadOptions& ro) {
     EnvironmentInput env;
-    if (is_face_pattern(input)) {
-        if (!form_word.empty() && form_word != "cube")
-            throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
-        env.files = cube_face_files(input);
-        std::vector<Image> faces;
-        for (size_t f = 0; f < 6; ++f) {
-            const std::string& file = env.files[f];
-            faces.push_back(read_image(file, config, ro));
-            const Image& face = faces.back();
-            if (face.width != face.height)
-                throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
-                                      ": a cube face must be square");
+    if (!form_word.empty() && form_word != "cube")
+        throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
+    env.files = cube_face_files(input);
+    const std::vector<Image> faces = read_faces(env.files, config, ro);
+    const int n = faces[0].width;
+    env.image = shaped_like(faces[0], n, 6 * n);
+    for (size_t f = 0; f < 6; ++f)
+        std::copy(faces[f].pixels.begin(), faces[f].pixels.end(),
+                  env.image.row(int(f) * n));
+    env.layout = EnvLayout::Cube;
+    env.form = EnvForm::Cube;
+    drop_alpha(env.image, false);
+    return env;
+}
+
+// cubemap2sphere's refusal of a lat-long or sphere map (form): one face of
+// six, a shape that was guessed, or a form an attribute says.
+[[noreturn]] void refuse_not_cube(const std::string& input, const ImageSpec& spec, const DetectedForm& detected,
+                                  EnvForm form) {
+    // One face of six, named as exrenvmap names them?
+    for (const auto& w : kCubeFaceWords) {
+        const auto at = input.rfind(w.word);
+        if (at != std::string::npos) {
+            std::string pattern = input;
+            pattern.replace(at, 2, "%");
+            throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
         }
-        // The faces must agree; the odd one out is the one named (the size
-        // and channel count most faces have is taken as meant).
-        auto shape = [](const Image& f) { return std::make_pair(f.width, f.nchannels); };
-        std::pair<int, int> common = shape(faces[0]);
-        int best = 0;
-        for (const Image& f : faces) {
-            const int votes = int(std::count_if(faces.begin(), faces.end(),
-                                                [&](const Image& g) { return shape(g) == shape(f); }));
-            if (votes > best)
-                best = votes, common = shape(f);
-        }
-        for (size_t f = 0; f < 6; ++f)
-            if (shape(faces[f]) != common)
-                throw Error(env.files[f], "is " + std::to_string(faces[f].width) + "x" +
-                                              std::to_string(faces[f].height) + " with " +
-                                              std::to_string(faces[f].nchannels) +
-                                              " channel(s); the other faces are " +
-                                              std::to_string(common.first) + "x" +
-                                              std::to_string(common.first) + " with " +
-                                              std::to_string(common.second) +
-                                              ": all six must be alike");
-        const int n = faces[0].width;
-        env.image = shaped_like(faces[0], n, 6 * n);
-        for (size_t f = 0; f < 6; ++f)
-            std::copy(faces[f].pixels.begin(), faces[f].pixels.end(),
-                      env.image.row(int(f) * n));
-        env.layout = EnvLayout::Cube;
-        env.form = EnvForm::Cube;
-        drop_alpha(env.image, false);
-        return env;
     }
-    env.files = {input};
-    env.image = read_image(input, config, ro);
-    const ImageSpec spec = read_spec(input);
-    const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
-                                                    : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
-    env.form = detected.form;
-    warn_about_form(input, spec, form_word, detected, layout_hint, env);
-    if (env.form == EnvForm::Sphere)
-        env.view = spec.get_string_attribute("texkit:view");
-    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere)) {
-        // One face of six, named as exrenvmap names them?
-        for (const auto& w : kCubeFaceWords) {
-            const auto at = input.rfind(w.word);
-            if (at != std::string::npos) {
-                std::string pattern = input;
-                pattern.replace(at, 2, "%");
-                throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
-            }
-        }
-        if (!detected.guessed_from.empty())
-            throw Error(input, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
-                                   detected.guessed_from + ", " + form_words(env.form) +
-                                   "'s shape), and no attribute says it is a cube map (spheremap takes it; if it is "
-                                   "a cube map, name the form with --input-layout)");
-        throw Error(input, "is " + form_words(env.form) +
-                               ", not a cube map (spheremap takes it; or name the form "
-                               "with --input-layout)");
-    }
+    if (!detected.guessed_from.empty())
+        throw Error(input, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
+                               detected.guessed_from + ", " + form_words(form) +
+                               "'s shape), and no attribute says it is a cube map (spheremap takes it; if it is "
+                               "a cube map, name the form with --input-layout)");
+    throw Error(input, "is " + form_words(form) +
+                           ", not a cube map (spheremap takes it; or name the form "
+                           "with --input-layout)");
+}
+
+// The layout env.form is read in: a sphere map square, a cube W x 6W, a
+// cross made a cube; a mismatch names input.
+void settle_layout(const std::string& input, EnvironmentInput& env) {
     try {
         switch (env.form) {
         case EnvForm::LatLong: env.layout = EnvLayout::LatLong; break;
@@ -359,6 +365,28 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     } catch (const Error& e) {
         throw Error(input, e.what());
     }
+}
+
+}  // namespace
+
+EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
+                                  bool cube_only, const ColorConfig& config,
+                                  const ReadOptions& ro, const std::string& layout_hint) {
+    if (is_face_pattern(input))
+        return read_face_files(input, form_word, config, ro);
+    EnvironmentInput env;
+    env.files = {input};
+    env.image = read_image(input, config, ro);
+    const ImageSpec spec = read_spec(input);
+    const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
+                                                    : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
+    env.form = detected.form;
+    warn_about_form(input, spec, form_word, detected, layout_hint, env);
+    if (env.form == EnvForm::Sphere)
+        env.view = spec.get_string_attribute("texkit:view");
+    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))
+        refuse_not_cube(input, spec, detected, env.form);
+    settle_layout(input, env);
     drop_alpha(env.image, env.layout == EnvLayout::Sphere);
     return env;
 }
