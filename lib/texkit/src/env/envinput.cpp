@@ -2,10 +2,8 @@
 
 #include "texkit/io/assetkind.h"
 
-#include "texkit/sys/atomic.h"
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
-#include "texkit/io/provenance.h"
 
 #include <OpenEXR/ImfEnvmapAttribute.h>
 #include <OpenEXR/ImfHeader.h>
@@ -13,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace texkit {
 
@@ -257,138 +254,87 @@ Image cross_from_cube(const Image& cube, CrossLayout layout) {
 
 namespace {
 
-// Rows [y0, y0 + height) of another source: one cube face of the N x 6N rows.
-class RowsWindow final : public RowSource {
-public:
-    RowsWindow(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
-    int width() const override { return src_.width(); }
-    int height() const override { return height_; }
-    int nchannels() const override { return src_.nchannels(); }
-    int alpha_channel() const override { return src_.alpha_channel(); }
-    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
-    const float* row(int y, std::vector<float>& scratch) const override {
-        return src_.row(y0_ + y, scratch);
-    }
-    void done_before(int y, Consumer who) const override { src_.done_before(y0_ + y, who); }
-
-private:
-    const RowSource& src_;
-    int y0_, height_;
-};
-
-}  // namespace
-
-void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
-    write_cube(ImageRows(cube), output, config, type, colorspace, std::move(attrs), depfile, deps,
-               threads);
-}
-
-void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
-                TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps, int threads) {
-    const int n = cube.width();
-    attrs.attribute("wrapmodes", "clamp,clamp");
-    attrs.attribute("texkit:envmap", "cube");
-    if (!is_face_pattern(output)) {
-        attrs.attribute("textureformat", "CubeFace Environment");
-        AtomicFile file(output);
-        write_flat(file.temp_path(), output, cube, config, type, colorspace, false, attrs, threads);
-        commit_with_depfile(file, depfile, deps);
-        return;
-    }
-    // One face a file: the face's rows of the N x 6N image.
-    const std::vector<std::string> names = cube_face_files(output);
-    std::vector<std::unique_ptr<AtomicFile>> files;
-    std::vector<AtomicFile*> ptrs;
-    attrs.attribute("textureformat", "Plain Texture");
+// The six faces a % pattern names, each square, all alike: the odd one out
+// is the one named (the size and channel count most faces have is taken as
+// meant).
+std::vector<Image> read_faces(const std::vector<std::string>& files, const ColorConfig& config,
+                              const ReadOptions& ro) {
+    std::vector<Image> faces;
     for (size_t f = 0; f < 6; ++f) {
-        attrs.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
-        files.push_back(std::make_unique<AtomicFile>(names[f]));
-        write_flat(files.back()->temp_path(), names[f], RowsWindow(cube, int(f) * n, n), config,
-                   type, colorspace, false, attrs, threads);
-        ptrs.push_back(files.back().get());
+        const std::string& file = files[f];
+        faces.push_back(read_image(file, config, ro));
+        const Image& face = faces.back();
+        if (face.width != face.height)
+            throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
+                                  ": a cube face must be square");
     }
-    commit_with_depfile(ptrs, depfile, deps);
+    auto shape = [](const Image& f) { return std::make_pair(f.width, f.nchannels); };
+    std::pair<int, int> common = shape(faces[0]);
+    int best = 0;
+    for (const Image& f : faces) {
+        const int votes = int(std::count_if(faces.begin(), faces.end(),
+                                            [&](const Image& g) { return shape(g) == shape(f); }));
+        if (votes > best)
+            best = votes, common = shape(f);
+    }
+    for (size_t f = 0; f < 6; ++f)
+        if (shape(faces[f]) != common)
+            throw Error(files[f], "is " + std::to_string(faces[f].width) + "x" +
+                                      std::to_string(faces[f].height) + " with " +
+                                      std::to_string(faces[f].nchannels) +
+                                      " channel(s); the other faces are " +
+                                      std::to_string(common.first) + "x" +
+                                      std::to_string(common.first) + " with " +
+                                      std::to_string(common.second) +
+                                      ": all six must be alike");
+    return faces;
 }
 
-EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
-                                  bool cube_only, const ColorConfig& config,
-                                  const ReadOptions& ro, const std::string& layout_hint) {
+// A cube map of six face files (input is their % pattern).
+EnvironmentInput read_face_files(const std::string& input, const std::string& form_word,
+                                 const ColorConfig& config, const ReadOptions& ro) {
     EnvironmentInput env;
-    if (is_face_pattern(input)) {
-        if (!form_word.empty() && form_word != "cube")
-            throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
-        env.files = cube_face_files(input);
-        std::vector<Image> faces;
-        for (size_t f = 0; f < 6; ++f) {
-            const std::string& file = env.files[f];
-            faces.push_back(read_image(file, config, ro));
-            const Image& face = faces.back();
-            if (face.width != face.height)
-                throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
-                                      ": a cube face must be square");
+    if (!form_word.empty() && form_word != "cube")
+        throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
+    env.files = cube_face_files(input);
+    const std::vector<Image> faces = read_faces(env.files, config, ro);
+    const int n = faces[0].width;
+    env.image = shaped_like(faces[0], n, 6 * n);
+    for (size_t f = 0; f < 6; ++f)
+        std::copy(faces[f].pixels.begin(), faces[f].pixels.end(),
+                  env.image.row(int(f) * n));
+    env.layout = EnvLayout::Cube;
+    env.form = EnvForm::Cube;
+    drop_alpha(env.image, false);
+    return env;
+}
+
+// cubemap2sphere's refusal of a lat-long or sphere map (form): one face of
+// six, a shape that was guessed, or a form an attribute says.
+[[noreturn]] void refuse_not_cube(const std::string& input, const ImageSpec& spec, const DetectedForm& detected,
+                                  EnvForm form) {
+    // One face of six, named as exrenvmap names them?
+    for (const auto& w : kCubeFaceWords) {
+        const auto at = input.rfind(w.word);
+        if (at != std::string::npos) {
+            std::string pattern = input;
+            pattern.replace(at, 2, "%");
+            throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
         }
-        // The faces must agree; the odd one out is the one named (the size
-        // and channel count most faces have is taken as meant).
-        auto shape = [](const Image& f) { return std::make_pair(f.width, f.nchannels); };
-        std::pair<int, int> common = shape(faces[0]);
-        int best = 0;
-        for (const Image& f : faces) {
-            const int votes = int(std::count_if(faces.begin(), faces.end(),
-                                                [&](const Image& g) { return shape(g) == shape(f); }));
-            if (votes > best)
-                best = votes, common = shape(f);
-        }
-        for (size_t f = 0; f < 6; ++f)
-            if (shape(faces[f]) != common)
-                throw Error(env.files[f], "is " + std::to_string(faces[f].width) + "x" +
-                                              std::to_string(faces[f].height) + " with " +
-                                              std::to_string(faces[f].nchannels) +
-                                              " channel(s); the other faces are " +
-                                              std::to_string(common.first) + "x" +
-                                              std::to_string(common.first) + " with " +
-                                              std::to_string(common.second) +
-                                              ": all six must be alike");
-        const int n = faces[0].width;
-        env.image = shaped_like(faces[0], n, 6 * n);
-        for (size_t f = 0; f < 6; ++f)
-            std::copy(faces[f].pixels.begin(), faces[f].pixels.end(),
-                      env.image.row(int(f) * n));
-        env.layout = EnvLayout::Cube;
-        env.form = EnvForm::Cube;
-        drop_alpha(env.image, false);
-        return env;
     }
-    env.files = {input};
-    env.image = read_image(input, config, ro);
-    const ImageSpec spec = read_spec(input);
-    const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
-                                                    : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
-    env.form = detected.form;
-    warn_about_form(input, spec, form_word, detected, layout_hint, env);
-    if (env.form == EnvForm::Sphere)
-        env.view = spec.get_string_attribute("texkit:view");
-    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere)) {
-        // One face of six, named as exrenvmap names them?
-        for (const auto& w : kCubeFaceWords) {
-            const auto at = input.rfind(w.word);
-            if (at != std::string::npos) {
-                std::string pattern = input;
-                pattern.replace(at, 2, "%");
-                throw Error(input, "is one face; name all six with a % pattern, e.g. '" + pattern + "'");
-            }
-        }
-        if (!detected.guessed_from.empty())
-            throw Error(input, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
-                                   detected.guessed_from + ", " + form_words(env.form) +
-                                   "'s shape), and no attribute says it is a cube map (spheremap takes it; if it is "
-                                   "a cube map, name the form with --input-layout)");
-        throw Error(input, "is " + form_words(env.form) +
-                               ", not a cube map (spheremap takes it; or name the form "
-                               "with --input-layout)");
-    }
+    if (!detected.guessed_from.empty())
+        throw Error(input, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " (" +
+                               detected.guessed_from + ", " + form_words(form) +
+                               "'s shape), and no attribute says it is a cube map (spheremap takes it; if it is "
+                               "a cube map, name the form with --input-layout)");
+    throw Error(input, "is " + form_words(form) +
+                           ", not a cube map (spheremap takes it; or name the form "
+                           "with --input-layout)");
+}
+
+// The layout env.form is read in: a sphere map square, a cube W x 6W, a
+// cross made a cube; a mismatch names input.
+void settle_layout(const std::string& input, EnvironmentInput& env) {
     try {
         switch (env.form) {
         case EnvForm::LatLong: env.layout = EnvLayout::LatLong; break;
@@ -419,6 +365,28 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
     } catch (const Error& e) {
         throw Error(input, e.what());
     }
+}
+
+}  // namespace
+
+EnvironmentInput read_environment(const std::string& input, const std::string& form_word,
+                                  bool cube_only, const ColorConfig& config,
+                                  const ReadOptions& ro, const std::string& layout_hint) {
+    if (is_face_pattern(input))
+        return read_face_files(input, form_word, config, ro);
+    EnvironmentInput env;
+    env.files = {input};
+    env.image = read_image(input, config, ro);
+    const ImageSpec spec = read_spec(input);
+    const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
+                                                    : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
+    env.form = detected.form;
+    warn_about_form(input, spec, form_word, detected, layout_hint, env);
+    if (env.form == EnvForm::Sphere)
+        env.view = spec.get_string_attribute("texkit:view");
+    if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))
+        refuse_not_cube(input, spec, detected, env.form);
+    settle_layout(input, env);
     drop_alpha(env.image, env.layout == EnvLayout::Sphere);
     return env;
 }
