@@ -167,10 +167,6 @@ void refuse_nonfinite(const std::string& path, const Image& img, const ReadOptio
                               "; repair them first (mipgen --fixnan black|box3, oiiotool --fixnan)");
 }
 
-bool is_unsigned_int(TypeDesc t) {
-    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
-}
-
 }  // namespace
 
 // texkit attributes that a TIFF carries in its ImageDescription, one
@@ -286,7 +282,7 @@ std::unique_ptr<SourceCodes> SourceCodes::from_input(const OpenedInput& r, const
                                                     int band_rows) {
     const ImageSpec& spec = r.spec;
     const int a = spec.alpha_channel;
-    if (!is_unsigned_int(spec.format) || spec.tile_width != 0 ||
+    if (!is_integer_type(spec.format) || spec.tile_width != 0 ||
         !(r.unassociated || a < 0 || !r.convert))
         return nullptr;
     std::unique_ptr<SourceCodes> src(new SourceCodes);
@@ -707,10 +703,6 @@ std::string texture_format_for(const std::string& path) {
 
 namespace {
 
-bool is_int_type(TypeDesc t) {
-    return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
-}
-
 // Turns rows [y0, y1) of a linear, premultiplied image into what the file
 // stores: integer codes through an Encoder, or floats (converted by OCIO when
 // the file's space is not linear). Returns a pointer to the band, which may
@@ -733,7 +725,7 @@ public:
         const int w = img.width(), nc = img.nchannels(), a = img.alpha_channel();
         const size_t row_values = size_t(w) * nc;
         const size_t n = size_t(y1 - y0) * row_values;
-        if (is_int_type(type_)) {
+        if (is_integer_type(type_)) {
             const bool u16 = type_.basetype == TypeDesc::UINT16;
             codes_.resize(n * (u16 ? 2 : 1));
             if (img.codes(y0, y1, type_, convert_ ? to_ : std::string(), unassociated_,
@@ -776,7 +768,7 @@ public:
         return floats_.data();
     }
 
-    TypeDesc buffer_type() const { return is_int_type(type_) ? type_ : TypeFloat; }
+    TypeDesc buffer_type() const { return is_integer_type(type_) ? type_ : TypeFloat; }
 
 private:
     const ColorConfig& config_;
@@ -948,7 +940,7 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     m.final_path = final_path;
     m.opts = opts;
     m.format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
-    if (m.format == "openexr" && is_int_type(opts.type))
+    if (m.format == "openexr" && is_integer_type(opts.type))
         throw UsageError(final_path, "OpenEXR holds half or float, not " + to_string(opts.type) +
                                          "; use -d half|float or a .tif/.tx output");
     if (opts.tile_w < 1 || opts.tile_h < 1 || opts.tile_w > 4096 || opts.tile_h > 4096)
@@ -1288,7 +1280,7 @@ bool CascadeWriter::supports(const TextureWriteOptions& opts, const std::string&
     if (format == "tiff")
         return !oiio_tiff_forced() && tiled_tiff_supports(texture_level_spec(shape, opts, format, true));
     if (format == "openexr")
-        return !is_int_type(opts.type) &&
+        return !is_integer_type(opts.type) &&
                ExrChunkWriter::covers({texture_level_spec(shape, opts, format, true)});
     return false;
 }
