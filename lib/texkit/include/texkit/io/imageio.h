@@ -18,11 +18,9 @@
 #include "texkit/io/codec.h"
 
 #include "texkit/core/spec.h"
-#include "texkit/core/spec.h"
 
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -69,8 +67,6 @@ Image read_image(const std::string& path, const ColorConfig& config,
 // premultiplied, level 0 first.
 Pyramid read_pyramid(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
 
-struct OpenedInput;  // a file opened for reading, its colour decided (imageio.cpp)
-
 // An 8- or 16-bit scanline image kept in its own codes: a quarter (or half)
 // of the memory of a float image. Rows come out linear and premultiplied,
 // converted through OCIO-built tables as they are asked for. A writer that
@@ -95,20 +91,20 @@ public:
     bool next_band(int& y0, int& y1);
     void release_band(int y0);
 
-    int width() const override { return width_; }
-    int height() const override { return height_; }
-    int nchannels() const override { return nchannels_; }
-    int alpha_channel() const override { return alpha_; }
-    const std::vector<std::string>& channelnames() const override { return names_; }
+    int width() const override;
+    int height() const override;
+    int nchannels() const override;
+    int alpha_channel() const override;
+    const std::vector<std::string>& channelnames() const override;
     const float* row(int y, std::vector<float>& scratch) const override;
     bool codes(int y0, int y1, TypeDesc t, const std::string& cs, bool unassociated,
                void* dst) const override;
 
     void done_before(int y, Consumer who) const override;
-    bool frees_rows() const override { return frees_; }
+    bool frees_rows() const override;
     // From now on, free the rows that both the writer and the filter are
     // past (done_before()); reading a freed row is an error.
-    void free_rows_when_done() { frees_ = true; }
+    void free_rows_when_done();
 
     // Hash of the codes and layout (provenance.h); for a stream, once every
     // band is out of next_band().
@@ -117,30 +113,11 @@ public:
     Image to_image(int threads = 0) const;
 
 private:
-    SourceCodes() = default;
-    int width_ = 0, height_ = 0, nchannels_ = 0, alpha_ = -1;
-    std::vector<std::string> names_;
-    TypeDesc type_;
-    std::string colorspace_;   // "" for data
-    bool unassociated_ = false;
-    static constexpr int kBandRows = 256;
-    int band_rows_ = kBandRows;
-    mutable std::vector<std::vector<unsigned char>> bands_;  // band_rows_ rows each
-    std::vector<std::string> band_hashes_;
-    struct Stream;
-    std::unique_ptr<Stream> stream_;
-    std::vector<std::vector<float>> tables_;  // per channel: code -> linear
-    bool frees_ = false;
-    mutable std::mutex mutex_;
-    mutable int done_[2] = {0, 0};
-    size_t row_bytes() const { return size_t(width_) * nchannels_ * type_.size(); }
-    const unsigned char* row_codes(int y) const;
-    static std::unique_ptr<SourceCodes> from_input(const OpenedInput& r,
-                                                   const ColorConfig& config, int band_rows);
-    void decode_band(ImageInput& in, const std::string& path, size_t b);
-    template <class Read>
-    void decode_band(size_t b, Read&& read);
-    void decode_ahead();
+    // The codes in bands, their code -> linear tables and a stream's
+    // decoding thread (src/io/sourcecodes.h).
+    struct Impl;
+    explicit SourceCodes(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
 };
 
 // Reads only the header (and all attributes) of a subimage, level 0. Throws.
@@ -150,7 +127,6 @@ ImageSpec read_spec(const std::string& path, int subimage = 0);
 // else sRGB for integer pixels and linear for floating point.
 std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config);
 
-// Parses "uint8|uint16|half|float" (throws UsageError).
 // The pixel type for a flat output: -d's word, else half for .exr, uint8
 // for .png, float otherwise (TIFF's half becomes float). Throws UsageError
 // ("-d") for a type the format lacks.
@@ -159,6 +135,7 @@ inline bool is_integer_type(TypeDesc t) {
     return t.basetype == TypeDesc::UINT8 || t.basetype == TypeDesc::UINT16;
 }
 
+// Parses "uint8|uint16|half|float" (throws UsageError).
 TypeDesc parse_datatype(const std::string& word);
 std::string to_string(TypeDesc t);  // back to those words
 
