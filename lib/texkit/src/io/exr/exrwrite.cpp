@@ -1,21 +1,22 @@
+// ExrChunkWriter (exrwrite.h): the pixels packed as the file stores them,
+// their chunks compressed on the tool's threads (exrzip.cpp) and written in
+// the file's order after the parts' header (exrlayout.cpp).
 #include "texkit/io/exrwrite.h"
 
-#include "texkit/io/deflate.h"
+#include "exrlayout.h"
+#include "exrzip.h"
+
 #include "texkit/core/error.h"
-#include "texkit/io/exrheader.h"
-#include "texkit/io/oiioplugin.h"
 #include "texkit/core/parallel.h"
 
 #include <Imath/half.h>
 #include <OpenEXR/openexr.h>
-#include <libdeflate.h>
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <string_view>
 #include <deque>
@@ -23,168 +24,20 @@
 
 namespace texkit {
 
-namespace {
+using exrwrite::compress_chunk;
+using exrwrite::Context;
+using exrwrite::describe_parts;
+using exrwrite::exr_message;
+using exrwrite::keep_exr_error;
+using exrwrite::MemoryStream;
+using exrwrite::PartLayout;
 
-// OpenEXR's C++ library (which OpenImageIO writes through) deflates at zlib
-// level 4 by default (Imf::Header::zipCompressionLevel). libdeflate's level
-// 3 keeps every texkit output within +0.7% of that size (19 kinds of output
-// compared, bench/README.md; level 2 made a small render 4.2% larger, level
-// 4 a shadow texture 1.2% larger), at 2-3 times zlib's speed.
-constexpr int kDeflateLevel = 3;
+namespace {
 
 // Chunks may wait, compressed or not, up to this many bytes of raw pixels
 // before the caller waits for the oldest: memory stays bounded whatever the
 // image size.
 constexpr size_t kMaxPendingBytes = size_t(24) << 20;
-
-// The C core reports errors through a callback; the last one on this thread
-// becomes our message (every C core call is made on the writing thread).
-thread_local std::string t_exr_error;
-void keep_exr_error(exr_const_context_t, exr_result_t code, const char* msg) {
-    t_exr_error = msg ? msg : exr_get_default_error_message(code);
-}
-
-std::string exr_message(exr_result_t rv) {
-    std::string m = t_exr_error.empty() ? exr_get_default_error_message(rv) : t_exr_error;
-    t_exr_error.clear();
-    return m.substr(0, m.find('\n'));
-}
-
-// Reading the header bytes back from memory.
-struct MemoryStream {
-    const std::vector<unsigned char>* bytes;
-};
-int64_t read_memory(exr_const_context_t, void* user, void* buffer, uint64_t size, uint64_t offset,
-                    exr_stream_error_func_ptr_t) {
-    const auto& b = *static_cast<MemoryStream*>(user)->bytes;
-    if (offset >= b.size())
-        return 0;
-    const uint64_t n = std::min<uint64_t>(size, b.size() - offset);
-    std::memcpy(buffer, b.data() + offset, n);
-    return int64_t(n);
-}
-int64_t memory_size(exr_const_context_t, void* user) {
-    return int64_t(static_cast<MemoryStream*>(user)->bytes->size());
-}
-
-struct ContextCloser {
-    void operator()(exr_context_t c) const { exr_finish(&c); }
-};
-using Context = std::unique_ptr<std::remove_pointer_t<exr_context_t>, ContextCloser>;
-
-Context read_header(const std::vector<unsigned char>& bytes, MemoryStream& stream) {
-    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-    init.user_data = &stream;
-    init.read_fn = read_memory;
-    init.size_fn = memory_size;
-    init.error_handler_fn = keep_exr_error;
-    init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
-    exr_context_t c = nullptr;
-    stream.bytes = &bytes;
-    if (exr_start_read(&c, "header", &init) != EXR_ERR_SUCCESS)
-        return nullptr;
-    return Context(c);
-}
-
-// How one part is laid out in the file.
-struct PartLayout {
-    exr_storage_t storage = EXR_STORAGE_SCANLINE;
-    exr_compression_t compression = EXR_COMPRESSION_NONE;
-    int chunk_rows = 1;          // scanlines per chunk, or the tile height
-    int tile_w = 0;              // tiled parts
-    int nchannels = 0;           // in the spec
-    std::vector<int> source;     // per file channel (sorted by name): its spec index
-    std::vector<int> bytes;      // per file channel: 2 (half) or 4 (float)
-    size_t pixel_bytes = 0;      // all file channels of one pixel
-    std::vector<std::pair<int, int>> levels;  // level sizes, level 0 first
-};
-
-// The layout of part p, or false when the fast path does not cover it.
-bool describe_part(exr_const_context_t c, int p, const ImageSpec& spec, PartLayout& L) {
-    exr_attr_box2i_t dw;
-    const exr_attr_chlist_t* ch = nullptr;
-    if (exr_get_storage(c, p, &L.storage) || exr_get_compression(c, p, &L.compression) ||
-        exr_get_data_window(c, p, &dw) || exr_get_channels(c, p, &ch))
-        return false;
-    const bool codec = L.compression == EXR_COMPRESSION_NONE ||
-                       L.compression == EXR_COMPRESSION_ZIP || L.compression == EXR_COMPRESSION_ZIPS;
-    if (!codec || dw.min.x != 0 || dw.min.y != 0 ||
-        (L.storage != EXR_STORAGE_SCANLINE && L.storage != EXR_STORAGE_TILED))
-        return false;
-    L.nchannels = spec.nchannels;
-    for (int i = 0; i < ch->num_channels; ++i) {
-        const exr_attr_chlist_entry_t& e = ch->entries[i];
-        auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), e.name.str);
-        if (e.x_sampling != 1 || e.y_sampling != 1 || e.pixel_type == EXR_PIXEL_UINT ||
-            it == spec.channelnames.end())
-            return false;
-        L.source.push_back(int(it - spec.channelnames.begin()));
-        L.bytes.push_back(e.pixel_type == EXR_PIXEL_HALF ? 2 : 4);
-        L.pixel_bytes += size_t(L.bytes.back());
-    }
-    if (L.storage == EXR_STORAGE_SCANLINE) {
-        int32_t lines = 1;
-        exr_get_scanlines_per_chunk(c, p, &lines);
-        L.chunk_rows = lines;
-        L.levels.emplace_back(dw.max.x + 1, dw.max.y + 1);
-        return true;
-    }
-    uint32_t tw = 0, th = 0;
-    exr_tile_level_mode_t mode;
-    exr_tile_round_mode_t round;
-    int32_t nx = 0, ny = 0;
-    if (exr_get_tile_descriptor(c, p, &tw, &th, &mode, &round) ||
-        (mode != EXR_TILE_ONE_LEVEL && mode != EXR_TILE_MIPMAP_LEVELS) ||
-        exr_get_tile_levels(c, p, &nx, &ny))
-        return false;
-    L.tile_w = int(tw);
-    L.chunk_rows = int(th);
-    for (int l = 0; l < nx; ++l) {
-        int32_t w = 0, h = 0;
-        exr_get_level_sizes(c, p, l, l, &w, &h);
-        L.levels.emplace_back(w, h);
-    }
-    return true;
-}
-
-// OpenEXR's ZIP: the bytes split into even and odd halves, then each byte
-// replaced by its difference from the one before (plus 128), then zlib.
-// When that does not shrink the chunk, the chunk is stored as it is
-// (readers tell by the size), as OpenEXR does.
-void zip_chunk(const std::vector<unsigned char>& raw, std::vector<unsigned char>& out) {
-    libdeflate_compressor* deflater = thread_deflater(kDeflateLevel);
-    // This thread's scratch, reused chunk after chunk: fresh buffers cost
-    // a page fault a page (a fifth of a slopes texture's time).
-    thread_local std::vector<unsigned char> split, shuffled, packed;
-    const size_t n = raw.size(), half = (n + 1) / 2;
-    split.resize(n);
-    shuffled.resize(n);
-    for (size_t i = 0; i < half; ++i)
-        split[i] = raw[2 * i];
-    for (size_t i = 0; i + half < n; ++i)
-        split[half + i] = raw[2 * i + 1];
-    if (n)
-        shuffled[0] = split[0];
-    for (size_t i = 1; i < n; ++i)
-        shuffled[i] = (unsigned char)(int(split[i]) - int(split[i - 1]) + (128 + 256));
-    packed.resize(libdeflate_zlib_compress_bound(deflater, n));
-    const size_t z = deflater ? libdeflate_zlib_compress(deflater, shuffled.data(), n,
-                                                         packed.data(), packed.size())
-                              : 0;
-    if (z == 0 || z >= n)
-        out = raw;
-    else
-        out.assign(packed.begin(), packed.begin() + ptrdiff_t(z));
-}
-
-// A chunk's packed pixels as the file stores them (zip and zips deflated).
-void compress_chunk(exr_compression_t comp, std::vector<unsigned char>& bytes) {
-    if (comp == EXR_COMPRESSION_NONE)
-        return;
-    std::vector<unsigned char> packed;
-    packed.swap(bytes);
-    zip_chunk(packed, bytes);
-}
 
 // One chunk on its way to the file: its packed pixels, then its bytes.
 struct Chunk {
@@ -195,12 +48,6 @@ struct Chunk {
 };
 
 }  // namespace
-
-std::vector<unsigned char> oiio_exr_header(const std::vector<ImageSpec>& parts,
-                                           const std::string& scratch_path) {
-    const OiioPlugin* plugin = oiio_plugin();
-    return plugin ? plugin->exr_header(parts, scratch_path) : std::vector<unsigned char>();
-}
 
 struct ExrChunkWriter::Impl {
     std::string path, final_path;
@@ -348,39 +195,6 @@ ExrChunkWriter::~ExrChunkWriter() {
             c->done.wait();
     // ctx closes the file; the caller's AtomicFile removes what is left.
 }
-
-namespace {
-
-// The parts' header as OpenImageIO writes it (exrheader.h), or the
-// plugin's for the specs native_exr_header() leaves (several parts then
-// go to scratch_path; none when it is empty).
-std::vector<unsigned char> exr_header(const std::vector<ImageSpec>& specs,
-                                      const std::string& scratch_path) {
-    std::vector<unsigned char> header = native_exr_header(specs);
-    if (header.empty() && (specs.size() == 1 || !scratch_path.empty()))
-        header = oiio_exr_header(specs, scratch_path);
-    return header;
-}
-
-// The parts' header, read back by the C core, and their layouts; false
-// when the fast path does not cover them.
-bool describe_parts(const std::vector<ImageSpec>& specs, const std::string& scratch_path,
-                    std::vector<unsigned char>& header, MemoryStream& stream, Context& src,
-                    std::vector<PartLayout>& parts) {
-    header = exr_header(specs, scratch_path);
-    src = header.empty() ? nullptr : read_header(header, stream);
-    int count = 0;
-    if (!src || exr_get_count(src.get(), &count) || count != int(specs.size()))
-        return false;
-    for (int p = 0; p < count; ++p) {
-        parts.emplace_back();
-        if (!describe_part(src.get(), p, specs[size_t(p)], parts.back()))
-            return false;
-    }
-    return true;
-}
-
-}  // namespace
 
 bool ExrChunkWriter::covers(const std::vector<ImageSpec>& specs) {
     // Several parts that only the plugin makes a header for would need a
