@@ -4,9 +4,11 @@
 // done the same way, through libtiff's field descriptions, so that a tag's
 // libtiff type decides what it becomes, as it does there. What that reader
 // derives by means this file does not reproduce is refused beforehand
-// (unsupported_reason()) and goes to the OpenImageIO plugin.
+// (unsupported_reason(), tiffsupport.cpp) and goes to the OpenImageIO
+// plugin; the tags are looked up as there (tifftags.cpp).
 #include "tiffread_spec.h"
 #include "tifferrors.h"
+#include "tifftags.h"
 
 #include "texkit/core/strutil.h"
 
@@ -17,12 +19,6 @@
 namespace texkit::tiffread {
 
 namespace {
-
-struct TagInfo {
-    uint32_t tag;
-    const char* name;
-    TIFFDataType type;
-};
 
 // OpenImageIO's "TIFF" tag table (tiffutils.h tag_table("TIFF")), in order.
 const TagInfo kTiffTags[] = {
@@ -52,106 +48,6 @@ const TagInfo kExifImageTags[] = {
     {306, "DateTime", TIFF_ASCII},
 };
 
-const TagInfo kExifColorSpace = {40961, "Exif:ColorSpace", TIFF_SHORT};
-
-// Tags stored as libtiff "custom" values that this reader understands; any
-// other (XMP, IPTC, Photoshop, GPS, unknown tags) sends the file to the plugin.
-bool known_custom_tag(uint32_t tag) {
-    static const uint32_t kTags[] = {269,   270,   271,   272,   285,   305,   306,  315, 316,
-                                     33300, 33301, 33302, 33303, 33304, 33305, 33306, 33432,
-                                     34665, 34675};
-    for (uint32_t t : kTags)
-        if (t == tag)
-            return true;
-    return false;
-}
-
-const TIFFField* any_field(TIFF* tif, uint32_t tag) { return TIFFFindField(tif, tag, TIFF_ANY); }
-
-// A field TIFFGetField hands back without a count (OpenImageIO's
-// safe_tiffgetfield() condition).
-bool plain_field(const TIFFField* f) { return f && !TIFFFieldPassCount(f) && TIFFFieldReadCount(f) > 0; }
-
-// tiff_get_string_field(): whether the tag is set, and its text.
-bool get_string(TIFF* tif, uint32_t tag, std::string& out) {
-    const TIFFField* f = any_field(tif, tag);
-    if (!f)
-        return false;
-    const TIFFDataType dt = TIFFFieldDataType(f);
-    const int pass = TIFFFieldPassCount(f), rc = TIFFFieldReadCount(f);
-    char* s = nullptr;
-    uint32_t count = 0;
-    int ok = 0;
-    if (dt == TIFF_ASCII && pass && rc == TIFF_VARIABLE) {
-        uint16_t shortcount = 0;
-        ok = TIFFGetField(tif, tag, &shortcount, &s);
-        count = shortcount;
-    } else if (dt == TIFF_ASCII && pass && rc == TIFF_VARIABLE2) {
-        ok = TIFFGetField(tif, tag, &count, &s);
-    } else if (rc > 0) {
-        ok = TIFFGetField(tif, tag, &s);
-        count = uint32_t(rc);
-    } else if (dt == TIFF_ASCII) {
-        ok = TIFFGetField(tif, tag, &s);
-        if (ok && s && *s)
-            count = uint32_t(std::strlen(s));
-    }
-    out.clear();
-    if (ok && s && *s) {
-        out.assign(s, count);
-        while (!out.empty() && out.back() == '\0')
-            out.pop_back();
-    }
-    return ok != 0;
-}
-
-void get_short_attribute(TIFF* tif, ImageSpec& spec, const char* name, uint32_t tag) {
-    const TIFFField* f = any_field(tif, tag);
-    // Only a single SHORT is taken (OpenImageIO checks the type first).
-    if (!plain_field(f) || TIFFFieldDataType(f) != TIFF_SHORT || TIFFFieldReadCount(f) != 1)
-        return;
-    uint16_t s[2] = {0, 0};
-    if (TIFFGetField(tif, tag, s))
-        spec.attribute(name, int(s[0]));
-}
-
-void get_int_attribute(TIFF* tif, ImageSpec& spec, const char* name, uint32_t tag) {
-    int i = 0;
-    if (plain_field(any_field(tif, tag)) && TIFFGetField(tif, tag, &i))
-        spec.attribute(name, i);
-}
-
-void get_float_attribute(TIFF* tif, ImageSpec& spec, const char* name, uint32_t tag) {
-    float f[16] = {0};
-    if (plain_field(any_field(tif, tag)) && TIFFGetField(tif, tag, f))
-        spec.attribute(name, f[0]);
-}
-
-void get_matrix_attribute(TIFF* tif, ImageSpec& spec, const char* name, uint32_t tag) {
-    float* f = nullptr;
-    if (plain_field(any_field(tif, tag)) && TIFFGetField(tif, tag, &f) && f)
-        spec.attribute(name, TypeMatrix, f);
-}
-
-// OpenImageIO's find_tag(): the tag as the table's type says, if libtiff
-// describes it with that type.
-void find_tag(TIFF* tif, ImageSpec& spec, const TagInfo& t) {
-    if (!TIFFFindField(tif, t.tag, t.type))
-        return;
-    if (t.type == TIFF_ASCII) {
-        std::string s;
-        if (get_string(tif, t.tag, s) && !s.empty())  // (an empty text is no attribute)
-            spec.attribute(t.name, s);
-    } else if (t.type == TIFF_SHORT) {
-        get_short_attribute(tif, spec, t.name, t.tag);
-    } else if (t.type == TIFF_LONG) {
-        get_int_attribute(tif, spec, t.name, t.tag);
-    } else if (t.type == TIFF_RATIONAL || t.type == TIFF_SRATIONAL || t.type == TIFF_FLOAT ||
-               t.type == TIFF_DOUBLE) {
-        get_float_attribute(tif, spec, t.name, t.tag);
-    }
-}
-
 // OpenImageIO 2.4's ImageSpec(w, h, n) channel names: Y; R G; R G B;
 // R G B A; then channel4, channel5, ...
 void default_channel_names(ImageSpec& spec) {
@@ -167,81 +63,6 @@ void default_channel_names(ImageSpec& spec) {
         spec.channelnames.push_back(c < 4 ? std::string(rgba[c]) : "channel" + std::to_string(c));
     if (spec.nchannels >= 4)
         spec.alpha_channel = 3;
-}
-
-TypeDesc pixel_type(int bits, int sampleformat) {
-    if (sampleformat == SAMPLEFORMAT_UINT)
-        return bits == 8 ? TypeUInt8 : bits == 16 ? TypeUInt16 : bits == 32 ? TypeUInt : TypeUnknown;
-    if (sampleformat == SAMPLEFORMAT_IEEEFP)
-        return bits == 16 ? TypeHalf : bits == 32 ? TypeFloat : TypeUnknown;
-    return TypeUnknown;
-}
-
-std::string why_not_pixels(TIFF* tif) {
-    uint16_t bits = 8, sampleformat = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG;
-    uint16_t compression = COMPRESSION_NONE, photometric = 0, spp = 1;
-    uint32_t width = 0, height = 0, depth = 1, tile_depth = 1;
-    TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &width);
-    TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &height);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_IMAGEDEPTH, &depth);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_TILEDEPTH, &tile_depth);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &spp);
-    TIFFGetField(tif, TIFFTAG_BITSPERSAMPLE, &bits);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &sampleformat);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_PLANARCONFIG, &planar);
-    TIFFGetFieldDefaulted(tif, TIFFTAG_COMPRESSION, &compression);
-    if (width == 0 || height == 0 || spp == 0)
-        return "no pixels";
-    uint32_t tw = 1, th = 1;
-    if (TIFFIsTiled(tif) && (!TIFFGetField(tif, TIFFTAG_TILEWIDTH, &tw) ||
-                             !TIFFGetField(tif, TIFFTAG_TILELENGTH, &th) || tw == 0 || th == 0))
-        return "tiles of no size";
-    if (depth != 1 || tile_depth != 1)
-        return "a volume";
-    if (pixel_type(bits, sampleformat) == TypeUnknown)
-        return std::to_string(bits) + "-bit samples of format " + std::to_string(sampleformat);
-    if (planar != PLANARCONFIG_CONTIG)
-        return "separate planes";
-    if (compression != COMPRESSION_NONE && compression != COMPRESSION_LZW &&
-        compression != COMPRESSION_ADOBE_DEFLATE && compression != COMPRESSION_DEFLATE &&
-        compression != COMPRESSION_PACKBITS)
-        return "compression " + std::to_string(compression);
-    if (TIFFGetField(tif, TIFFTAG_PHOTOMETRIC, &photometric) && photometric != PHOTOMETRIC_MINISBLACK &&
-        photometric != PHOTOMETRIC_RGB)
-        return "photometric " + std::to_string(photometric);
-    float xpos = 0, ypos = 0;
-    TIFFGetField(tif, TIFFTAG_XPOSITION, &xpos);
-    TIFFGetField(tif, TIFFTAG_YPOSITION, &ypos);
-    if (xpos != 0 || ypos != 0)
-        return "an image offset";
-    return {};
-}
-
-std::string why_not_tags(TIFF* tif) {
-    for (int i = 0, n = TIFFGetTagListCount(tif); i < n; ++i) {
-        const uint32_t tag = TIFFGetTagListEntry(tif, i);
-        if (!known_custom_tag(tag))
-            return "tag " + std::to_string(tag);
-    }
-    return {};
-}
-
-// The EXIF directory may hold the colour space, nothing else.
-std::string why_not_exif(Handle& h, int dir) {
-    TIFF* tif = h.get();
-    toff_t offset = 0;
-    if (!TIFFGetField(tif, TIFFTAG_EXIFIFD, &offset))
-        return {};
-    std::string why;
-    h.forget_directory();
-    if (!TIFFReadEXIFDirectory(tif, offset))
-        why = "an unreadable EXIF directory";
-    for (int i = 0, n = why.empty() ? TIFFGetTagListCount(tif) : 0; i < n; ++i)
-        if (TIFFGetTagListEntry(tif, i) != kExifColorSpace.tag)
-            why = "EXIF tag " + std::to_string(TIFFGetTagListEntry(tif, i));
-    if (!h.set_directory(dir))
-        why = "a directory that does not read again";
-    return why;
 }
 
 // The photometric, planar, compression and strip attributes, then the
@@ -478,15 +299,6 @@ std::string Handle::take_error() {
     std::string e;
     e.swap(error_);
     return e;
-}
-
-std::string unsupported_reason(Handle& h, int dir) {
-    std::string why = why_not_pixels(h.get());
-    if (why.empty())
-        why = why_not_tags(h.get());
-    if (why.empty())
-        why = why_not_exif(h, dir);
-    return why;
 }
 
 void read_directory_spec(Handle& h, int dir, bool read_meta, bool keep_unassociated, ImageSpec& spec,

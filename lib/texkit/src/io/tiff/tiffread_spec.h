@@ -1,6 +1,7 @@
-// Private to tiffread.cpp and tiffread_spec.cpp: a libtiff handle that
-// keeps its errors, which TIFF directories texkit reads itself, and the spec
-// of a directory as OpenImageIO 2.4's TIFF reader makes it (its readspec()).
+// Private to tiffread.cpp, tiffread_spec.cpp and tiffsupport.cpp: a libtiff
+// handle that keeps its errors, which TIFF directories texkit reads itself
+// (tiffsupport.cpp), and the spec of a directory as OpenImageIO 2.4's TIFF
+// reader makes it (its readspec()).
 #pragma once
 
 #include "texkit/core/spec.h"
