@@ -1,6 +1,5 @@
-// Private to the readers (imageio.cpp, sourcecodes.cpp, decoder.cpp): what
-// is checked of an input before a codec opens it and once its header is
-// read (inputcheck.cpp).
+// Private to imageio.cpp and inputcheck.cpp: what is checked of an input
+// before a codec opens it and once its header is read (inputcheck.cpp).
 #pragma once
 
 #include "texkit/core/limits.h"

@@ -1,5 +1,6 @@
-// Private to io: standard error closed while a codec opens and decodes a
-// file (defined in imageio.cpp).
+// Private to the readers and writers (imageio.cpp, sourcecodes.cpp,
+// decoder.cpp, flatwrite.cpp): standard error closed while a codec opens
+// and decodes a file (defined in imageio.cpp).
 #pragma once
 
 #include <mutex>
