@@ -27,6 +27,24 @@ expect_one_line_error() {
   [ ! -s out.txt ] || { cat out.txt; fail "stdout is not empty on error"; }
 }
 
+# names_path PATH [FILE]: FILE (default err.txt) names PATH as a whole
+# path: PATH is neither preceded by a character of a file name (a letter, a
+# digit, '_', '-' or '.'; a folder's '/' may precede it) nor followed by one
+# ('/' included; a '.' only at the end of a sentence). "cut.tx" is then not
+# found in "scene_cut.tx.json", nor "a.png" in "a.png.tmp".
+names_path() {
+  local re
+  re=$(printf '%s' "$1" | sed 's/[][\\.*^$+?(){}|]/\\&/g')
+  grep -qE -- "(^|[^A-Za-z0-9_.-])$re(\$|[^A-Za-z0-9_./-]|\.(\$|[^A-Za-z0-9_]))" "${2:-err.txt}"
+}
+
+# expect_one_line_error_path TOOL PATH: expect_one_line_error, and the line
+# names PATH as a whole path (names_path), not as a part of another name.
+expect_one_line_error_path() {
+  expect_one_line_error "$1" "$2"
+  names_path "$2" || { cat err.txt; fail "the error does not name '$2' as a path of its own (only within another name)"; }
+}
+
 # expect_no_file PATH...: none of them exists.
 expect_no_file() {
   for f in "$@"; do [ ! -e "$f" ] || fail "'$f' exists but should not"; done

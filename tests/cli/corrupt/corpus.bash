@@ -24,7 +24,8 @@ limit_memory() {
 
 # refuses SUBJECT TOOL ARGS...: TOOL (run in ./corpus, on the inputs it is
 # given) exits 1 or 2 within 60 s and under 4 GiB of memory, never by a
-# signal; stderr is one line "TOOL: error: ..." naming SUBJECT; stdout is
+# signal; stderr is one line "TOOL: error: ..." naming SUBJECT as a path of
+# its own (names_path: image_tools' scene_of_FILE.json holds FILE); stdout is
 # empty; nothing is left in ../out (its outputs) and no temporary anywhere;
 # every file of the corpus is unchanged.
 refuses() {
@@ -38,7 +39,7 @@ refuses() {
     echo "--- stderr"; cat err.txt
     fail "'$tool $*' on $subject exited $got, expected 1 or 2 (>= 128: a signal; 137: killed after 60 s or out of memory)"
   fi
-  expect_one_line_error "$tool" "$subject"
+  expect_one_line_error_path "$tool" "$subject"
   [ -z "$(ls -A out)" ] || fail "'$tool $*' left $(ls -A out) at its output path"
   expect_no_temporaries .
   RUNS=$((RUNS + 1))

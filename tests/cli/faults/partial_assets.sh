@@ -2,9 +2,10 @@
 # partial, instead of rendering its missing tiles black: a tiled TIFF (.tx)
 # and a tiled OpenEXR pyramid cut short (by one byte, too), and an OpenEXR
 # whose offset table is all zeros and whose data is cut (what a writer killed
-# mid-file leaves). Exit 1, one line naming the asset, no output, no
-# temporary. (The checks that find
-# the damage are imageio's; see tests/cli/corrupt/ for every image tool.)
+# mid-file leaves). Exit 1, one line naming the asset (as a path of its
+# own, not inside the scene's name), no output, no temporary. (The checks
+# that find the damage are imageio's; see tests/cli/corrupt/ for every image
+# tool.)
 source "$TEXKIT_CLI_LIB"
 oiiotool --pattern noise:seed=4 256x256 3 -d uint8 -o src.png
 mipgen src.png -o tex.tx
@@ -49,7 +50,9 @@ head -c $(($(stat -c %s zeros.exr) * 2 / 3)) zeros.exr >zeros_cut.exr
 for bad in cut.tx short.tx cut.exr short.exr zeros_cut.exr; do
   scene $bad
   expect_exit 1 texrender "scene_$bad.json" -o out.png
-  expect_one_line_error texrender "$bad"
+  # (The scene's own name, scene_$bad.json, holds $bad: the line must name
+  # the asset as a path of its own.)
+  expect_one_line_error_path texrender "$bad"
   expect_no_file out.png
   expect_no_temporaries
 done
