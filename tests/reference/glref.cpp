@@ -32,6 +32,8 @@
 // at those vertices too: keep them constant over a face, or leave them out).
 // Outside a map texrender lights; GL clamps to the map's edge texels: keep
 // receivers inside the maps (a spot's cone inside its map).
+#include "plain_environment.h"
+
 #include "texkit/color.h"
 #include "texkit/envinput.h"
 #include "texkit/envsample.h"
@@ -43,7 +45,6 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
-#include <OpenEXR/ImfEnvmap.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -118,51 +119,6 @@ GLuint upload_texture(const std::string& path, const ColorConfig& config) {
     return id;
 }
 
-// The environment's colour at a direction, without texkit's EnvironmentMap
-// (the code under test): OpenEXR's own direction-to-pixel mappings
-// (ImfEnvmap.h: LatLongMap, CubeMap), then a plain bilinear lookup between
-// the four pixels around that position, clamped to the image (lat-long) or
-// to the face (cube).
-class PlainEnvironment {
-public:
-    PlainEnvironment(const Image& rgb, EnvLayout layout) : img_(rgb), layout_(layout) {}
-
-    void lookup(const Imath::V3f& dir, float* rgb) const {
-        if (layout_ == EnvLayout::LatLong) {
-            const Imath::Box2i dw({0, 0}, {img_.width - 1, img_.height - 1});
-            bilinear(Imf::LatLongMap::pixelPosition(dw, dir), dw, rgb);
-            return;
-        }
-        const int n = img_.width;
-        const Imath::Box2i dw({0, 0}, {n - 1, 6 * n - 1});
-        Imf::CubeMapFace face;
-        Imath::V2f pos;
-        Imf::CubeMap::faceAndPixelPosition(dir, dw, face, pos);
-        const Imath::V2f lo = Imf::CubeMap::pixelPosition(face, dw, {0, 0});
-        const Imath::V2f hi = Imf::CubeMap::pixelPosition(face, dw, {float(n - 1), float(n - 1)});
-        const Imath::Box2i fw({int(std::min(lo.x, hi.x)), int(std::min(lo.y, hi.y))},
-                              {int(std::max(lo.x, hi.x)), int(std::max(lo.y, hi.y))});
-        bilinear(Imf::CubeMap::pixelPosition(face, dw, pos), fw, rgb);
-    }
-
-private:
-    // Pixel centres at whole numbers (OpenEXR's pixel positions), rows from
-    // the top (file order, as Image keeps them).
-    void bilinear(const Imath::V2f& p, const Imath::Box2i& box, float* rgb) const {
-        const float x = std::clamp(p.x, float(box.min.x), float(box.max.x));
-        const float y = std::clamp(p.y, float(box.min.y), float(box.max.y));
-        const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-        const int x1 = std::min(x0 + 1, box.max.x), y1 = std::min(y0 + 1, box.max.y);
-        const float fx = x - float(x0), fy = y - float(y0);
-        for (int c = 0; c < 3; ++c)
-            rgb[c] = (1 - fy) * ((1 - fx) * img_.at(x0, y0)[c] + fx * img_.at(x1, y0)[c]) +
-                     fy * ((1 - fx) * img_.at(x0, y1)[c] + fx * img_.at(x1, y1)[c]);
-    }
-
-    const Image& img_;
-    EnvLayout layout_;
-};
-
 // The direction of texel (i, j) of GL's cube face f (n x n texels, j along
 // t): the OpenGL specification's cube-map face table (2.1, table 3.21) read
 // backwards. A face's major axis picks it, and
@@ -177,24 +133,17 @@ Imath::V3f gl_face_direction(int f, int i, int j, int n) {
     return dirs[f];
 }
 
-Image rgb_of(const Image& in) {
-    Image rgb(in.width, in.height, 3);
-    for (size_t i = 0; i < rgb.npixels(); ++i)
-        for (size_t k = 0; k < 3; ++k)
-            rgb.pixels[3 * i + k] = in.pixels[size_t(in.nchannels) * i + (in.nchannels >= 3 ? k : 0)];
-    return rgb;
-}
-
 // An environment for GL: a sphere map as a 2D texture with box levels (for
 // GL_SPHERE_MAP), or GL's six cube faces for GL_REFLECTION_MAP, filled from
-// a lat-long or cube map by PlainEnvironment. latlong, when not empty, is
-// the lat-long that the scene's cube map was made from: the faces are filled
-// from it, so that the comparison also checks the conversion.
+// a lat-long or cube map by PlainEnvironment (plain_environment.h).
+// latlong, when not empty, is the lat-long that the scene's cube map was made
+// from: the faces are filled from it, so that the comparison also checks the
+// conversion.
 GLuint upload_environment(const std::string& path, const std::string& latlong, const ColorConfig& config,
                           bool& sphere) {
     ReadOptions ro;
     EnvironmentInput in = read_environment(path, "", false, config, ro);
-    Image rgb = rgb_of(in.image);
+    Image rgb = texkit_ref::rgb_of(in.image);
     GLuint id = 0;
     glGenTextures(1, &id);
     auto bytes = [](const Image& l, bool flip) {
@@ -227,9 +176,9 @@ GLuint upload_environment(const std::string& path, const std::string& latlong, c
     const int n = in.layout == EnvLayout::Cube ? in.image.width : in.image.height / 2;
     if (!latlong.empty()) {
         in = read_environment(latlong, "latlong", false, config, ro);
-        rgb = rgb_of(in.image);
+        rgb = texkit_ref::rgb_of(in.image);
     }
-    const PlainEnvironment env(rgb, in.layout);
+    const texkit_ref::PlainEnvironment env(rgb, in.layout);
     glBindTexture(GL_TEXTURE_CUBE_MAP, id);
     for (int f = 0; f < 6; ++f) {
         Image face(n, n, 3);

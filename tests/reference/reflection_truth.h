@@ -5,9 +5,14 @@
 // Per pixel, k x k stratified sub-pixel rays from the camera are intersected
 // analytically with the sphere (exact normal, no tessellation), reflected
 // (R = V - 2 N (N.V)), and each R is looked up bilinearly in level 0 of the
-// same EnvironmentMap that texrender reads (SceneAssets: a sphere map in eye
-// space, a cube or lat-long map in world space); the pixel is their mean.
-// Sub-rays that miss the sphere see the background.
+// environment file by the OpenGL reference's own mappings
+// (plain_environment.h: GL_SPHERE_MAP's s and t of the eye-space R for a
+// sphere map, OpenEXR's LatLongMap and CubeMap of the world-space R for the
+// others), not by texkit's EnvironmentMap; the pixel is their mean. The rays
+// and the eye frame are made here too, from the scene's camera (gluLookAt's
+// frame, the vertical field of view), not by texkit's Camera. Only the scene
+// reader and the environment reader (read_environment, as texkit_glref's)
+// are texkit's. Sub-rays that miss the sphere see the background.
 //
 // Regions: the disc is the pixels whose k x k sub-rays all hit the sphere
 // (silhouette pixels, whose coverage is an antialiasing matter, are left
@@ -16,11 +21,13 @@
 // apparent radius by default: normals more than 64 degrees from the view).
 #pragma once
 
-#include "texkit/assets.h"
+#include "plain_environment.h"
+
 #include "texkit/color.h"
+#include "texkit/envinput.h"
 #include "texkit/error.h"
-#include "texkit/geometry.h"
 #include "texkit/image.h"
+#include "texkit/imageio.h"
 #include "texkit/scene.h"
 
 #include <cmath>
@@ -61,23 +68,29 @@ inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index
     if (std::abs(ay.length() - ax.length()) > 1e-9 * ax.length() ||
         std::abs(az.length() - ax.length()) > 1e-9 * ax.length())
         throw texkit::Error(scene.path, "the sphere's scale is not uniform");
-    const texkit::SceneAssets assets(scene, config, texkit::AssetOptions{});
-    const texkit::Environment& env = *assets.material(index).environment;
-    const int w = scene.image.width, h = scene.image.height, nc = env.map->nchannels();
-    const texkit::Camera cam(scene.camera, w, h);
-    const double th = std::tan(scene.camera.fov * M_PI / 360.0), aspect = double(w) / h;
+    // The environment's level 0, read as texkit_glref reads it.
+    const texkit::EnvironmentInput in =
+        texkit::read_environment(o.material.environment, "", false, config, texkit::ReadOptions{});
+    const PlainEnvironment env(rgb_of(in.image), in.layout);
+    const bool eye_space = in.layout == texkit::EnvLayout::Sphere;
+    const int w = scene.image.width, h = scene.image.height;
+    // The eye frame (gluLookAt's): -z along the view, x = up x z, y = z x x.
+    const texkit::SceneCamera& sc = scene.camera;
+    const V3d cz = (sc.position - sc.look_at).normalized();
+    const V3d cx = sc.up.cross(cz).normalized();
+    const V3d cy = cz.cross(cx);
+    const double th = std::tan(sc.fov * M_PI / 360.0), aspect = double(w) / h;
     const V3d bg(scene.image.background.x, scene.image.background.y, scene.image.background.z);
 
     ReflectionTruth t;
     t.image = texkit::Image(w, h, 3);
     t.region.assign(size_t(w) * size_t(h), 0);
-    std::vector<float> ev(size_t(std::max(nc, 3)));
     // The ray through screen point (sx, sy) (pixels, y down): its origin and
     // unit direction.
     auto ray = [&](double sx, double sy, V3d& org, V3d& dir) {
         const double xn = 2 * sx / w - 1, yn = 1 - 2 * sy / h;
-        org = cam.pos;
-        dir = (cam.x * (xn * th * aspect) + cam.y * (yn * th) - cam.z).normalized();
+        org = sc.position;
+        dir = (cx * (xn * th * aspect) + cy * (yn * th) - cz).normalized();
     };
     // The nearest hit's distance along the ray (false: a miss).
     auto hit = [&](const V3d& org, const V3d& dir, double& dist) {
@@ -104,8 +117,10 @@ inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index
                     ++hits;
                     const V3d n = (org + dir * dist - centre).normalized();
                     const V3d r = dir - n * (2 * n.dot(dir));
-                    env.map->lookup_lod(env.eye_space ? cam.to_eye(r) : r, 0.0, ev.data());
-                    sum += nc >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
+                    const V3d d = eye_space ? V3d(r.dot(cx), r.dot(cy), r.dot(cz)) : r;
+                    float ev[3];
+                    env.lookup(Imath::V3f(float(d.x), float(d.y), float(d.z)), ev);
+                    sum += V3d(ev[0], ev[1], ev[2]);
                 }
             sum /= double(k * k);
             float* p = t.image.at(x, y);
