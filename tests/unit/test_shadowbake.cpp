@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 using namespace texkit;
 using Imath::V3d;
@@ -183,11 +185,28 @@ TEST(Shadowbake, EvsmOverlappingCastersDoNotLeak) {
     // A receiver between the casters is half lit in the filtered texel: the
     // near caster covers half of it.
     EXPECT_GT(evsm_visibility(m, 4, p), 0.2);
-    // Plain VSM on the same texel: mean 4, variance 4; Chebyshev's bound
-    // for the receiver at 6.5 is 4 / (4 + 2.5^2) = 0.39 of light through
-    // both casters.
-    const double mean = 4, var = 0.5 * (4 + 36) - 16;
-    EXPECT_GT(var / (var + (6.5 - mean) * (6.5 - mean)), 0.35);
+    // Plain VSM on the same texel, through the same code: exponents so
+    // small that the warps are all but linear (exp(0.05 x), x in [-1, 1])
+    // and no bleeding reduction. Mean 4, variance 4 in depth: Chebyshev's
+    // bound for the receiver at 6.5 is 4 / (4 + 2.5^2) = 0.39 of light
+    // through both casters, where EVSM's warps and reduction gave 0.
+    EvsmParams v = p;
+    v.cpos = v.cneg = 0.05;
+    v.bleed = 0;
+    float va[4], vb[4], vm[4];
+    evsm_moments(2, v, va);
+    evsm_moments(6, v, vb);
+    for (int k = 0; k < 4; ++k)
+        vm[k] = 0.5f * (va[k] + vb[k]);
+    EXPECT_NEAR(evsm_visibility(vm, 6.5, v), 4 / (4 + 2.5 * 2.5), 0.03);
+    EXPECT_NEAR(evsm_visibility(vm, 10, v), 4 / (4 + 6.0 * 6.0), 0.03);  // still leaks, far behind
+    // Either half of EVSM alone: the warps without the reduction leak less
+    // than plain VSM's 0.39 but do leak; the reduction makes it shadow.
+    EvsmParams warps = p;
+    warps.bleed = 0;
+    const double leak = evsm_visibility(m, 6.5, warps);
+    EXPECT_LT(leak, 0.35);
+    EXPECT_GT(leak, 0.0);
 }
 
 TEST(Shadowbake, EvsmParamsRoundTrip) {
@@ -253,20 +272,106 @@ TEST(Shadowbake, CoverageInsideIsTheCentre) {
     EXPECT_TRUE(found);
 }
 
+namespace {
+
+// What area_light_points' n offsets (2D, in units of the radius: positions
+// on the disc, or a directional light's tangents over the cone's) must be:
+// distinct, all on the disc, spread over it (mean at the centre, the outer
+// ones near the rim, half of them inside 1/sqrt(2) of it as the area goes,
+// and every quadrant holding its share).
+void expect_spread_over_the_disc(const std::vector<Imath::V2d>& d) {
+    const size_t n = d.size();
+    Imath::V2d mean(0, 0);
+    double max_r = 0, mean_r2 = 0, min_gap = 1e30;
+    int inner = 0, quadrant[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < n; ++i) {
+        const double r = d[i].length();
+        EXPECT_LE(r, 1 + 1e-9) << "point " << i << " is off the disc";
+        mean += d[i] / double(n);
+        max_r = std::max(max_r, r);
+        mean_r2 += r * r / double(n);
+        inner += r < std::sqrt(0.5);
+        ++quadrant[(d[i].x >= 0 ? 0 : 1) + (d[i].y >= 0 ? 0 : 2)];
+        for (size_t j = 0; j < i; ++j)
+            min_gap = std::min(min_gap, (d[i] - d[j]).length());
+    }
+    // n points evenly over the unit disc are about sqrt(pi / n) apart.
+    EXPECT_GT(min_gap, 0.5 * std::sqrt(M_PI / double(n))) << "two points (nearly) coincide";
+    EXPECT_LT(mean.length(), 0.05) << "the points' mean is off the centre";
+    EXPECT_GT(max_r, 0.9) << "no point near the rim";
+    EXPECT_NEAR(mean_r2, 0.5, 0.05) << "not spread as the area is";  // a uniform disc's mean r^2
+    EXPECT_NEAR(double(inner), double(n) / 2, double(n) / 8);
+    for (int q : quadrant)
+        EXPECT_GE(q, int(n) / 8) << "a quadrant of the disc holds too few points";
+}
+
+}  // namespace
+
 TEST(Shadowbake, AreaLightPointsLieOnTheDisc) {
     SceneLight l;
     l.kind = SceneLight::Kind::Spot;
     l.position = {0, 5, 0};
     l.direction = {0, -1, 0};
-    const auto pts = area_light_points(l, 0.5, 16, V3d(0, 0, 0));
+    const double radius = 0.5;
+    const auto pts = area_light_points(l, radius, 16, V3d(0, 0, 0));
     ASSERT_EQ(pts.size(), 16u);
-    V3d mean(0, 0, 0);
+    std::vector<Imath::V2d> d;
     for (const SceneLight& p : pts) {
         EXPECT_NEAR(p.position.y, 5, 1e-12);  // in the plane facing the axis
-        EXPECT_LE((p.position - l.position).length(), 0.5 + 1e-12);
-        mean += p.position / 16.0;
+        EXPECT_EQ(p.direction, l.direction);
+        d.emplace_back((p.position.x - l.position.x) / radius, (p.position.z - l.position.z) / radius);
     }
-    EXPECT_NEAR((mean - l.position).length(), 0, 0.05);
+    expect_spread_over_the_disc(d);
+    EXPECT_EQ(area_light_points(l, 0, 16, V3d(0, 0, 0)).size(), 1u);
+    EXPECT_EQ(area_light_points(l, radius, 1, V3d(0, 0, 0)).size(), 1u);
+}
+
+// A point light's disc faces the target: it is across the light-to-target
+// axis, whichever way that is.
+TEST(Shadowbake, AreaLightPointsOfAPointLightFaceTheTarget) {
+    SceneLight l;
+    l.kind = SceneLight::Kind::Point;
+    l.position = {1, 2, 3};
+    const V3d target(4, -2, 3), axis = (target - l.position).normalized();
+    const double radius = 0.25;
+    const auto pts = area_light_points(l, radius, 32, target);
+    ASSERT_EQ(pts.size(), 32u);
+    const V3d u = axis.cross(V3d(0, 0, 1)).normalized(), w = axis.cross(u);
+    std::vector<Imath::V2d> d;
+    for (const SceneLight& p : pts) {
+        const V3d off = p.position - l.position;
+        EXPECT_NEAR(off.dot(axis), 0, 1e-12);  // in the plane across the axis
+        d.emplace_back(off.dot(u) / radius, off.dot(w) / radius);
+    }
+    expect_spread_over_the_disc(d);
+}
+
+// A directional light of angular radius a: the points are directions,
+// spread over the cone of half-angle a about the light's (its position
+// unchanged), their tangents over the disc of radius tan a.
+TEST(Shadowbake, AreaLightPointsOfADirectionalLightFillTheCone) {
+    SceneLight l;
+    l.kind = SceneLight::Kind::Directional;
+    l.direction = V3d(1, -2, 0.5);
+    const V3d axis = l.direction.normalized();
+    const double degrees = 3, t = std::tan(degrees * M_PI / 180);
+    const auto pts = area_light_points(l, degrees, 16, V3d(0, 0, 0));
+    ASSERT_EQ(pts.size(), 16u);
+    const V3d u = axis.cross(V3d(0, 1, 0)).normalized(), w = axis.cross(u);
+    std::vector<Imath::V2d> d;
+    double max_angle = 0;
+    for (const SceneLight& p : pts) {
+        EXPECT_EQ(p.position, l.position);
+        EXPECT_NEAR(p.direction.length(), 1, 1e-12);
+        const V3d dir = p.direction.normalized();
+        const double c = dir.dot(axis);
+        ASSERT_GT(c, 0);
+        max_angle = std::max(max_angle, std::acos(std::min(1.0, c)) * 180 / M_PI);
+        d.emplace_back(dir.dot(u) / c / t, dir.dot(w) / c / t);  // the tangent plane, in units of tan a
+    }
+    EXPECT_LE(max_angle, degrees + 1e-9);
+    EXPECT_GT(max_angle, 0.9 * degrees);
+    expect_spread_over_the_disc(d);
     EXPECT_EQ(area_light_points(l, 0, 16, V3d(0, 0, 0)).size(), 1u);
 }
 
