@@ -97,10 +97,12 @@ shadowbake scene.json --light sun -o sun_again.exr --size 96 --threads 2
 same_bytes sun_1.exr sun_again.exr
 
 # SIGINT mid-run leaves no output and no temporary (timeout: a background
-# job of a script would ignore SIGINT).
+# job of a script would ignore SIGINT). timeout exits 124 only when its time
+# ran out and it sent the signal: any other status (0: the bake finished in
+# 1 s; 1 or 2: it was refused, by --max-gib say) tested no interruption.
 rc=0
 timeout -s INT 1 shadowbake scene.json --light key --bake-object floor -o big.exr --size 4096 --map-size 4096 \
-  2>/dev/null || rc=$?
-[ "$rc" -ne 0 ] || fail "the big bake finished in 1 s: the interruption was not tested"
+  2>int_err.txt || rc=$?
+[ "$rc" -eq 124 ] || { cat int_err.txt; fail "the big bake exited $rc, not 124 (interrupted by timeout's SIGINT): the interruption was not tested"; }
 expect_no_file big.exr
 expect_no_temporaries
