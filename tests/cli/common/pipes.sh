@@ -104,6 +104,9 @@ set +e
 mipgen big.png -o - --format exr -q | head -c 10 >/dev/null
 status=${PIPESTATUS[0]}
 set -e
-[ "$status" -ne 0 ] || fail "mipgen wrote into a closed pipe and said it succeeded"
+# 141 = 128 + SIGPIPE's 13: killed by the signal, as cat is (its handler
+# removes the temporary and raises it again), not an exit of its own (1: an
+# error, 0: success).
+[ "$status" -eq 141 ] || fail "mipgen writing into a closed pipe exited $status, not 141 (128 + SIGPIPE)"
 nothing_in_tmpdir "a closed pipe"
 echo "pipes: every tool reads - and writes -o -, same bytes as files, errors one line"
