@@ -54,4 +54,8 @@ echo "the face of 100k corners: $ring_ms ms; as 99,998 triangles: $fan_ms ms"
 idiff_ok out/ring.png out/fan.png
 rm corpus/fan.obj corpus/fan.json
 corpus_unchanged
+# make_corpus.py's 16 meshes (obj_*.obj) but the 2 forgiven, each through the
+# 3 scene tools: a corpus that lost files (or a loop that found none) ran
+# fewer.
+[ "$RUNS" -ge $(((16 - 2) * 3)) ] || fail "only $RUNS runs, not at least 42"
 echo "$RUNS runs refused their input"

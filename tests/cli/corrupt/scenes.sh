@@ -27,4 +27,8 @@ refuses self.png texrender json_self.json -o self.png
 same_bytes corpus/self.png self_copy.png
 rm -r corpus/self.png corpus/json_self.json corpus/scene_fifo.json corpus/folder.json
 corpus_unchanged
+# 19 scenes of make_corpus.py (json_*) and the 3 scenes that are no file,
+# each through the 3 scene tools, and the scene naming its own output: a
+# corpus that lost files (or a loop that found none) ran fewer.
+[ "$RUNS" -ge $((19 * 3 + 3 * 3 + 1)) ] || fail "only $RUNS runs, not at least 67"
 echo "$RUNS runs refused their input"
