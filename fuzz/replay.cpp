@@ -5,7 +5,8 @@
 // --ext keeps only the files of those extensions under the folders that
 // follow it, --not-ext drops them; a file named itself is always run. A finding
 // crashes the driver as it crashes the fuzzer; ctest runs it on the seeds,
-// the minimised crashes and the bad-file corpus (tests/corrupt/).
+// the minimised crashes and the bad-file corpus (tests/corrupt/). No input at
+// all (every path empty or missing, or filtered out) is a failure: exit 1.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -80,6 +81,12 @@ int main(int argc, char** argv) {
         std::ifstream in(f, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    }
+    // No input at all replayed nothing: a seed folder that moved, or a
+    // filter that keeps nothing, would otherwise pass as "no finding".
+    if (files.empty()) {
+        std::fprintf(stderr, "replay: no input found under the paths given: nothing was replayed\n");
+        return 1;
     }
     std::fprintf(stderr, "replay: %zu inputs, no finding\n", files.size());
     return 0;
