@@ -96,6 +96,35 @@ v=$(value lit.exr 113 80)
 awk -v v="$v" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "the floor at x = 1.7 is $v, not in the shadow"
 v=$(value lit.exr 116 80)
 awk -v v="$v" 'BEGIN {exit !(v > 0.3)}' || fail "the floor at x = 1.85 is $v, not lit past the shadow's end"
+# Those two pixels let the shadow's end lie anywhere between x = 1.675 and
+# 1.825 (1.5 pixels either way). Where it is: the row profile of the same
+# scene at 8 x 8 samples a pixel, over x = 1 .. 2.55 (pixels 100 to 130),
+# on the rows through the box's middle (76 to 84): the end is at x = 1 +
+# 0.05 x (the pixels' shadowed fractions summed), (lit - v) / (lit - 0.08)
+# each, lit = 0.08 + 0.8 cos 70 = 0.353616. The box's top edge (x = -1,
+# height 1) ends it at -1 + 1 / tan 20 = 1.74748; measured 1.7400 (the
+# bias and the map's texels: 0.15 pixel short). Each row's end must be
+# within 0.02 (0.4 pixel) of it, and the edge sharp: pixel 113 in shadow,
+# 115 lit (the end is in pixel 114).
+sed 's/"height": 160}/"height": 160, "samples": 8}/' sun.json >sun_ss.json
+grep -q '"samples": 8' sun_ss.json || fail "sed did not add the samples"
+texrender sun_ss.json -o lit_ss.exr -d float
+oiiotool lit_ss.exr --cut 31x9+100+76 -o end_rows.exr
+oiiotool --dumpdata end_rows.exr | awk -F'[(), :]+' -v lit=0.353616 -v want=1.74748 '
+  /Pixel/ { x = $3 + 100; r = $4 + 76  # (the cut starts at 0, 0)
+            s[r] += (lit - $5) / (lit - 0.08); n[r]++
+            if (x == 113 && ($5 < 0.079 || $5 > 0.081)) bad = bad " pixel 113 of row " r " is " $5 " (not in shadow);"
+            if (x == 115 && ($5 < lit - 0.001 || $5 > lit + 0.001)) bad = bad " pixel 115 of row " r " is " $5 " (not lit);" }
+  END {
+    for (r = 76; r <= 84; r++) {
+      if (n[r] != 31) { print "row " r " has " n[r] " pixels, not 31"; exit 1 }
+      x = 1 + 0.05 * s[r]
+      printf "row %d: the shadow ends at x = %.4f (%.4f)\n", r, x, want
+      if (x - want > 0.02 || want - x > 0.02) bad = bad sprintf(" row %d ends at %.4f;", r, x)
+    }
+    if (bad != "") { print "the shadow'"'"'s end is not at x = " want " within 0.02:" bad; exit 1 }
+  }' >end.txt || { cat end.txt; fail "the shadow's end is misplaced or not sharp"; }
+cat end.txt
 
 # Moments: the same shadow from an EVSM map pyramided by mipgen.
 shadowbake open.json --light sun --kind moments -o sun_m.exr --size 1024
