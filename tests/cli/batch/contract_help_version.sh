@@ -6,9 +6,12 @@ expect_exit 0 texkit-batch --version
 want="texkit-batch (texkit) $(mipgen --version | awk '{print $3}')"
 [ "$(cat out.txt)" = "$want" ] || fail "--version printed '$(cat out.txt)', expected '$want'"
 check_man_matches_help texkit-batch "$TEXKIT_SRC/man/texkit-batch.1"
+# Each subcommand's --help gives the usage of that subcommand (the first
+# usage line is "Usage: texkit-batch submit ...", the others are indented
+# under it): grepped for the subcommand run, not for submit's.
 for sub in submit run report; do
   expect_exit 0 texkit-batch "$sub" --help
-  grep -q "^Usage: texkit-batch submit MANIFEST" out.txt || fail "'$sub --help' prints no usage"
+  grep -qE "^(Usage:|      ) texkit-batch $sub MANIFEST" out.txt || { cat out.txt; fail "'$sub --help' prints no usage of '$sub'"; }
 done
 
 # no_output: nothing is made by a usage error.
