@@ -6,6 +6,7 @@
 #include "texkit/color.h"
 #include "texkit/error.h"
 #include "texkit/files.h"
+#include "texkit/parallel.h"
 #include "texkit/progress.h"
 #include "texkit/version.h"
 #include "texkit/codecs.h"
@@ -591,6 +592,13 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
             if (check)
                 check();
             return 0;
+        }
+        // -v: the thread count of the run (--threads, else SLURM_CPUS_PER_TASK, else every core).
+        const CLI::Option* threads = app.get_option_no_throw("--threads");
+        const CLI::Option* verbose = app.get_option_no_throw("--verbose");
+        if (threads && verbose && verbose->count() > 0) {
+            const int n = resolve_threads(threads->as<int>());
+            write_stderr_line(name + ": using " + std::to_string(n) + (n == 1 ? " thread" : " threads"));
         }
         body();
         return 0;
