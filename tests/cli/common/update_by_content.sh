@@ -3,7 +3,8 @@
 # server wrote it). For each tool that reads an image: an input dated in the
 # future and an output dated in the past are still up to date; new input
 # bytes with an output dated in the future are rebuilt. Under Slurm the
-# default --threads is the job's CPU share (SLURM_CPUS_PER_TASK).
+# default --threads is the job's CPU share (SLURM_CPUS_PER_TASK), as every
+# tool's -v says.
 source "$TEXKIT_CLI_LIB"
 make_checker in.png 32
 make_sky sky.exr 64 32
@@ -44,4 +45,27 @@ SLURM_CPUS_PER_TASK=abc expect_exit 2 mipgen in.png -o t3.tx
 grep -q -- "--threads" err.txt || { cat err.txt; fail "a bad SLURM_CPUS_PER_TASK is not named as --threads"; }
 mipgen --help >help.txt
 grep -q "SLURM_CPUS_PER_TASK" help.txt || fail "--help does not say that SLURM_CPUS_PER_TASK sets --threads"
+expect_no_temporaries
+# The bytes are the same at any thread count by design, so they cannot show
+# that SLURM_CPUS_PER_TASK was heeded: under -v each tool says how many
+# threads it uses, one line "TOOL: using N threads". N is one more than the
+# cores here, so that a tool that ignored it (every core) says another N;
+# --threads overrides it; without -v nothing is said.
+source "$TEXKIT_SRC/tests/cli/common/helpers.bash"
+n=$(($(nproc) + 1))
+mkdir threads
+cd threads
+small_inputs
+for tool in $TEXKIT_TOOLS; do
+  # shellcheck disable=SC2046
+  set -- $(base_args "$tool")
+  SLURM_CPUS_PER_TASK=$n expect_exit 0 "$tool" "$@" -v
+  [ "$(grep -c ": using [0-9]* threads\?$" err.txt)" -eq 1 ] || { cat err.txt; fail "$tool -v does not say its thread count once"; }
+  grep -qx "$tool: using $n threads" err.txt || { cat err.txt; fail "$tool -v under SLURM_CPUS_PER_TASK=$n does not say 'using $n threads'"; }
+  SLURM_CPUS_PER_TASK=$n expect_exit 0 "$tool" "$@" -v --threads 1
+  grep -qx "$tool: using 1 thread" err.txt || { cat err.txt; fail "$tool -v --threads 1 does not say 'using 1 thread'"; }
+  SLURM_CPUS_PER_TASK=$n expect_exit 0 "$tool" "$@"
+  ! grep -q ": using [0-9]* thread" err.txt || { cat err.txt; fail "$tool says its thread count without -v"; }
+done
+cd ..
 expect_no_temporaries
