@@ -14,6 +14,9 @@ foreach(script ${TEXKIT_CLI_CASES})
   get_filename_component(case ${script} NAME_WE)
   get_filename_component(dir ${script} DIRECTORY)
   get_filename_component(tool ${dir} NAME)
+  # Exit 77 is a skip (a case that cannot run here: no Slurm, pngcheck,
+  # script(1) or make), which ctest reports as skipped, not as passed; the
+  # cluster cases fail instead under CI (cluster/slurm.bash).
   add_test(NAME cli.${tool}.${case}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${script})
   set_tests_properties(cli.${tool}.${case} PROPERTIES

@@ -1,16 +1,38 @@
 # A real one-node Slurm cluster for a test case (sourced after lib.sh):
-# munged with a key made here, slurmctld and slurmd on this machine, all
-# state, sockets and logs in ./slurm, ports picked at random. The case
-# exits 77 with the reason when Slurm cannot start here (not installed, not
-# root, a daemon that does not come up), and the cluster is stopped when the
-# case ends, however it ends.
+# munged with a key made here, slurmctld and slurmd on this machine, state
+# and logs in ./slurm, the Unix sockets in a short folder of their own (see
+# SLURM_SOCKETS), ports picked at random. The case is skipped (exit 77,
+# which ctest reports as skipped: SKIP_RETURN_CODE in tests/cli/CMakeLists.txt)
+# with the reason when Slurm cannot start here (not installed, not root, a
+# daemon that does not come up), and fails instead under CI; the cluster is
+# stopped, and the short folder removed, when the case ends, however it ends.
 #   start_slurm [CPUS]   starts it; exports SLURM_CONF
 #   stop_slurm           stops it (the EXIT trap does too)
 #   slurm_logs           the daemons' logs, for a failure's message
 
-skip() { echo "SKIP: $*"; exit 77; }
+# skip REASON: the case cannot run here. Under CI (CI set, and not "false"
+# or "0") that fails it: CI installs Slurm (make deps) and runs as root, so a
+# skip there is a cluster that did not start, and a green run would hide it.
+skip() {
+  case "${CI:-}" in
+    "" | false | 0) echo "SKIP: $*"; exit 77 ;;
+    *) fail "the case would be skipped, which CI does not allow (CI=$CI): $*" ;;
+  esac
+}
 
 SLURM_DIR=$PWD/slurm
+# munged's socket and slurmstepd's (one a job step, in SlurmdSpoolDir) are
+# Unix sockets, whose path must fit in 108 bytes (sun_path): under a clone
+# with a long path ./slurm does not, and munged or the jobs fail. They live
+# in a folder of /tmp of their own (mktemp: /tmp/tkm.XXXXXX, 15 bytes), made
+# by start_slurm and removed when the case ends.
+SLURM_SOCKETS=
+
+# end_slurm: the EXIT trap: stops the cluster, removes the sockets' folder.
+end_slurm() {
+  stop_slurm
+  [ -z "$SLURM_SOCKETS" ] || rm -rf "$SLURM_SOCKETS"
+}
 
 slurm_logs() {
   local f
@@ -23,7 +45,7 @@ cluster_stepds() {
   local p
   for p in /proc/[0-9]*; do
     [ "$(cat "$p/comm" 2>/dev/null)" = slurmstepd ] || continue
-    tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$SLURM_CONF" && echo "${p#/proc/}"
+    tr '\0' '\n' 2>/dev/null <"$p/environ" | grep -qxF "SLURM_CONF=$SLURM_CONF" && echo "${p#/proc/}"
   done
   return 0
 }
@@ -71,11 +93,14 @@ start_slurm() {
   [ "$(id -u)" = 0 ] || skip "slurmd must run as root to start jobs here (run the tests as root)"
   host=$(hostname -s)
   port=$((20000 + RANDOM % 20000))
-  mkdir -p "$SLURM_DIR"/{munge,state,spool}
+  mkdir -p "$SLURM_DIR"/{munge,state}
   chmod 700 "$SLURM_DIR" "$SLURM_DIR/munge"
+  SLURM_SOCKETS=$(mktemp -d /tmp/tkm.XXXXXX)
+  trap end_slurm EXIT
+  mkdir "$SLURM_SOCKETS/spool"
   head -c 1024 /dev/urandom >"$SLURM_DIR/munge/munge.key"
   chmod 400 "$SLURM_DIR/munge/munge.key"
-  munged --key-file="$SLURM_DIR/munge/munge.key" --socket="$SLURM_DIR/munge/munge.socket" \
+  munged --key-file="$SLURM_DIR/munge/munge.key" --socket="$SLURM_SOCKETS/munge.socket" \
     --pid-file="$SLURM_DIR/munged.pid" --log-file="$SLURM_DIR/munged.log" \
     --seed-file="$SLURM_DIR/munge/munge.seed" --force 2>"$SLURM_DIR/munged.err" ||
     skip "munged does not start: $(tr '\n' ' ' <"$SLURM_DIR/munged.err")"
@@ -84,13 +109,13 @@ ClusterName=texkit-test
 SlurmctldHost=$host
 AuthType=auth/munge
 CryptoType=crypto/munge
-AuthInfo=socket=$SLURM_DIR/munge/munge.socket
+AuthInfo=socket=$SLURM_SOCKETS/munge.socket
 SlurmUser=root
 SlurmdUser=root
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 StateSaveLocation=$SLURM_DIR/state
-SlurmdSpoolDir=$SLURM_DIR/spool
+SlurmdSpoolDir=$SLURM_SOCKETS/spool
 SlurmctldPidFile=$SLURM_DIR/slurmctld.pid
 SlurmdPidFile=$SLURM_DIR/slurmd.pid
 SlurmctldLogFile=$SLURM_DIR/slurmctld.log
@@ -111,7 +136,6 @@ NodeName=$host CPUs=$cpus RealMemory=4000 State=UNKNOWN
 PartitionName=main Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF=$SLURM_DIR/slurm.conf
-  trap stop_slurm EXIT
   slurmctld -f "$SLURM_CONF" 2>"$SLURM_DIR/slurmctld.err" || skip "slurmctld does not start: $(slurm_logs | tail -3 | tr '\n' ' ')"
   slurmd -f "$SLURM_CONF" 2>"$SLURM_DIR/slurmd.err" || skip "slurmd does not start: $(slurm_logs | tail -3 | tr '\n' ' ')"
   local i
