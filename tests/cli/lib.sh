@@ -33,9 +33,15 @@ expect_one_line_error() {
 # ('/' included; a '.' only at the end of a sentence). "cut.tx" is then not
 # found in "scene_cut.tx.json", nor "a.png" in "a.png.tmp".
 names_path() {
-  local re
-  re=$(printf '%s' "$1" | sed 's/[][\\.*^$+?(){}|]/\\&/g')
-  grep -qE -- "(^|[^A-Za-z0-9_.-])$re(\$|[^A-Za-z0-9_./-]|\.(\$|[^A-Za-z0-9_]))" "${2:-err.txt}"
+  # (In bash itself, no process a call: the corpus cases make hundreds.
+  # The quoted "$1" in the pattern is matched as it is, not as a regex.)
+  local pre='(^|[^A-Za-z0-9_.-])' post='($|[^A-Za-z0-9_./-]|\.($|[^A-Za-z0-9_]))' line
+  local -a lines
+  mapfile -t lines <"${2:-err.txt}"
+  for line in "${lines[@]}"; do
+    [[ $line =~ $pre"$1"$post ]] && return 0
+  done
+  return 1
 }
 
 # expect_one_line_error_path TOOL PATH: expect_one_line_error, and the line
