@@ -42,8 +42,10 @@ TEST(EnvOutput, OneCubeFileWithItsAttributesAndDepfile) {
     const Image cube = texkit_test::noise_image(8, 48, 3, 7);
     ParamValueList attrs;
     attrs.attribute("Software", "test");
-    write_cube(cube, d + "cube.exr", config, TypeDesc::FLOAT, config.linear(), attrs, d + "cube.d",
-               {"in_a.exr", "in b.exr"});
+    RunOutputs out({d + "cube.exr"}, d + "cube.d");
+    out.set_inputs({"in_a.exr", "in b.exr"});
+    write_cube(cube, d + "cube.exr", config, TypeDesc::FLOAT, config.linear(), attrs, out);
+    out.commit();
     const ImageSpec spec = read_spec(d + "cube.exr");
     EXPECT_EQ(spec.width, 8);
     EXPECT_EQ(spec.height, 48);
@@ -71,8 +73,11 @@ TEST(EnvOutput, SixFaceFilesFromAPattern) {
     const std::string d = texkit_test::scratch("envoutput_six") + "/";
     const ColorConfig config;
     const Image cube = texkit_test::noise_image(4, 24, 1, 3);
-    write_cube(cube, d + "sky_%.exr", config, TypeDesc::FLOAT, config.linear(), ParamValueList(), d + "sky.d",
-               {"in.exr"}, 2);
+    RunOutputs out(files_of_name(d + "sky_%.exr"), d + "sky.d");
+    out.set_inputs({"in.exr"});
+    write_cube(cube, d + "sky_%.exr", config, TypeDesc::FLOAT, config.linear(), ParamValueList(), out, 2);
+    EXPECT_FALSE(std::filesystem::exists(d + "sky_+X.exr"));  // in place only once committed
+    out.commit();
     EXPECT_FALSE(std::filesystem::exists(d + "sky_%.exr"));
     const std::vector<std::string> files = cube_face_files(d + "sky_%.exr");
     ASSERT_EQ(files.size(), 6u);
@@ -99,8 +104,10 @@ TEST(EnvOutput, RowsWriteTheSameFileAsTheImage) {
     const std::string d = texkit_test::scratch("envoutput_rows") + "/";
     const ColorConfig config;
     const Image cube = texkit_test::noise_image(4, 24, 3, 11);
-    write_cube(cube, d + "a.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), "", {});
-    write_cube(ImageRows(cube), d + "b.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), "", {});
+    RunOutputs out({d + "a.exr", d + "b.exr"}, "");
+    write_cube(cube, d + "a.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), out);
+    write_cube(ImageRows(cube), d + "b.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), out);
+    out.commit();
     const std::string a = text_of(d + "a.exr");
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, text_of(d + "b.exr"));

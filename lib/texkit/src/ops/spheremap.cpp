@@ -322,8 +322,8 @@ void write_pyramid(const std::string& temp, const SpheremapOptions& o, const Col
 void write_map(const SpheremapOptions& o, const ColorConfig& config, SpheremapPlan& plan,
                const RowSource& out, const ParamValueList& attrs, const Log& log) {
     if (o.layout == EnvLayout::Cube && !o.mip) {
-        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, plan.out.depfile(), plan.out.inputs(),
-                   o.common.threads);
+        write_cube(out, o.output, config, plan.type, plan.out_cs, attrs, plan.out, o.common.threads);
+        plan.out.commit();
         log.info(plan.six ? o.output + ": six cube faces of " + std::to_string(out.width()) + "x" +
                                 std::to_string(out.width())
                           : o.output + ": a cube map, " + std::to_string(out.width()) + "x" +

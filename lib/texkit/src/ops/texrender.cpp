@@ -178,8 +178,8 @@ void write_image(const TexrenderOptions& o, RenderJob& job, Image img, const Col
     attrs.attribute("texkit:aov", o.aov);
     add_datetime(attrs, o.output);  // a scene records no date
     if (job.cube) {
-        write_cube(img, o.output, config, job.type, cs, attrs, job.out.depfile(), job.out.inputs(),
-                   o.common.threads);
+        write_cube(img, o.output, config, job.type, cs, attrs, job.out, o.common.threads);
+        job.out.commit();
         log.info(o.output + ": a cube map of faces " + std::to_string(img.width) + "x" + std::to_string(img.width) +
                  " from " + o.cubemap_at);
         return;

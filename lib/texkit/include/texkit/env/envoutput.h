@@ -7,6 +7,7 @@
 #include "texkit/core/rows.h"
 #include "texkit/core/spec.h"
 #include "texkit/imaging/color.h"
+#include "texkit/io/outputs.h"
 
 #include <string>
 #include <vector>
@@ -15,17 +16,16 @@ namespace texkit {
 
 // Writes a cube image (N x 6N) to output: one OpenEXR-style cube file, or,
 // when output is a % pattern, six face files (as exrenvmap writes them),
-// with attrs (textureformat "CubeFace Environment" on the one file) and
-// the depfile, all committed together. Outputs go through write_flat, on
-// threads threads (0: all of them; the bytes are the same either way).
+// with attrs (textureformat "CubeFace Environment" on the one file), into
+// temporaries of out (io/outputs.h), whose commit() puts them in place with
+// the depfile. Outputs go through write_flat, on threads threads (0: all of
+// them; the bytes are the same either way).
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps,
-                int threads = 0);
+                RunOutputs& out, int threads = 0);
 // The same from rows that may be rendered as the writer asks for them.
 void write_cube(const RowSource& cube, const std::string& output, const ColorConfig& config,
                 TypeDesc type, const std::string& colorspace, ParamValueList attrs,
-                const std::string& depfile, const std::vector<std::string>& deps,
-                int threads = 0);
+                RunOutputs& out, int threads = 0);
 
 }  // namespace texkit
