@@ -19,6 +19,7 @@
 #include "texkit/render/assets.h"
 #include "texkit/imaging/bump.h"
 #include "texkit/render/geometry.h"
+#include "texkit/render/lighting.h"
 #include "texkit/render/raster.h"
 #include "texkit/imaging/sampler.h"
 #include "texkit/scene/scene.h"
@@ -43,31 +44,6 @@ inline constexpr float kLodNothing = -1.0f, kLodUntextured = -2.0f;
 
 // Channels of an AOV: 3 (beauty, normal), 2 (uv) or 1 (depth, miplevel).
 int aov_channels(Aov aov);
-
-// Which lights a lighting sum takes: all of them (with ambient), the
-// unshadowed ones (with ambient: the part Gouraud and flat shading evaluate
-// per vertex or face), or the shadowed ones (per pixel, no ambient). A light
-// is shadowed where it has a shadow map, or where the material has a shadow
-// texture for it.
-enum class LightSet { All, Unshadowed, Shadowed };
-
-// What a lighting sum knows of shadows at its point.
-struct ShadowContext {
-    const std::vector<const ShadowMap*>* maps = nullptr;  // per light (null: none)
-    int texture_light = -1;         // the light the material's shadow texture is for
-    double texture_visibility = 1;  // its value here (it wins over the light's map)
-    Imath::V3d dpdx{0, 0, 0}, dpdy{0, 0, 0};  // the point's screen derivatives (moment maps)
-};
-
-// Blinn-Phong at world point p with normal n seen from eye, not clamped;
-// diffuse, where given, in place of the material's (a vertex colour).
-Imath::V3d light_sum(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, Imath::V3d n,
-                     const Imath::V3d& eye, LightSet set, const ShadowContext& shadows,
-                     const Imath::V3d* diffuse = nullptr);
-// The same clamped to [0, 1].
-Imath::V3d light(const Scene& scene, const SceneMaterial& m, const Imath::V3d& p, const Imath::V3d& n,
-                 const Imath::V3d& eye, LightSet set, const ShadowContext& shadows,
-                 const Imath::V3d* diffuse = nullptr);
 
 // What shading needs of a vertex once the triangle is set up: a third of a
 // Vertex's size (a million-triangle mesh keeps them all).
