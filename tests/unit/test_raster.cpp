@@ -226,3 +226,36 @@ TEST(Raster, SteppedEdgesMatchTheExactTest) {
     EXPECT_GT(fast, 1000);
     EXPECT_GT(wide, 20);
 }
+
+// Binning: each band holds, in order, exactly the triangles whose rows
+// reach it; binning into bins used before (a pass drawn a chunk at a
+// time) gives what fresh bins do, whatever they held.
+TEST(Raster, BinsHoldTheTrianglesOfEachBandInOrder) {
+    const int w = 50, h = 5 * kBandRows + 3;
+    std::vector<TriangleSetup> tris;
+    for (int i = 0; i < 40; ++i) {
+        const double y = (i * 37) % (h + 20) - 10.0, x = (i * 13) % w;
+        const TriangleSetup t = setup_triangle({x, y, 0.5}, {x + 9, y + 2, 0.5}, {x + 3, y + 1 + (i % 7) * 6, 0.5}, w, h);
+        if (!t.empty)  // (the geometry stage hands on no empty piece)
+            tris.push_back(t);
+    }
+    ASSERT_GT(tris.size(), 20u);
+    auto setup = [&](size_t i) -> const TriangleSetup& { return tris[i]; };
+    const Bins fresh = bin_triangles(tris.size(), h, setup);
+    ASSERT_EQ(fresh.count(), 6);
+    EXPECT_EQ(fresh.last_row(5), h - 1);
+    size_t placed = 0;
+    for (int b = 0; b < fresh.count(); ++b) {
+        std::vector<uint32_t> want;
+        for (size_t i = 0; i < tris.size(); ++i)
+            if (tris[i].y0 <= fresh.last_row(b) && tris[i].y1 >= fresh.first_row(b))
+                want.push_back(uint32_t(i));
+        EXPECT_EQ(fresh.band[size_t(b)], want) << "band " << b;
+        placed += want.size();
+    }
+    EXPECT_GT(placed, tris.size());  // some reach two bands
+    Bins reused = bin_triangles(7, 2 * h, setup);  // other bins, other height
+    bin_triangles(tris.size(), h, setup, reused);
+    EXPECT_EQ(reused.height, fresh.height);
+    EXPECT_EQ(reused.band, fresh.band);
+}

@@ -221,3 +221,55 @@ TEST(Render, GuardBandKeepsSilhouettes) {
             }
         }
 }
+
+// The depth pass (render_depth: DepthShader, positions only, drawn a chunk
+// at a time) and the colour pass's depth AOV (render_scene: the
+// FragmentShader, every attribute) are the one draw loop over the same
+// geometry: the same depths to the bit and the same counts, for a sphere
+// of 65536 triangles filling the view (pieces enough for two of the depth
+// pass's chunks) on a floor, a box in front, at 1 and 3 threads; and
+// leaving an object out of the depth pass gives what the scene without it
+// gives.
+TEST(Render, DepthPassIsTheColourPassesDepth) {
+    Scene s;
+    s.camera.position = {0.3, 0.9, 1.8};
+    s.camera.look_at = {0, 0.5, 0};
+    s.image.width = 200;
+    s.image.height = 150;
+    SceneObject floor;
+    floor.transform.setScale(Imath::V3d(10, 1, 10));
+    SceneObject ball;
+    ball.kind = SceneObject::Kind::Sphere;
+    ball.segments = 256;
+    ball.transform.setTranslation(Imath::V3d(0, 0.5, 0));
+    SceneObject box;
+    box.kind = SceneObject::Kind::Cube;
+    box.transform.setScale(Imath::V3d(0.2, 0.2, 0.2));
+    box.transform *= Imath::M44d().setTranslation(Imath::V3d(0.15, 0.45, 0.9));
+    box.casts_shadows = false;
+    s.objects = {floor, ball, box};
+    RenderOptions o;
+    o.aov = Aov::Depth;
+    for (int threads : {1, 3}) {
+        o.threads = threads;
+        RenderStats colour_stats, depth_stats;
+        o.stats = &colour_stats;
+        const Image colour = render_scene(s, ColorConfig(""), o);
+        o.stats = &depth_stats;
+        const Image depth = render_depth(s, s.camera, 200, 150, nullptr, o);
+        ASSERT_EQ(depth.pixels.size(), colour.pixels.size());
+        EXPECT_EQ(depth.pixels, colour.pixels) << threads << " threads";
+        EXPECT_EQ(depth_stats.fragments, colour_stats.fragments);
+        EXPECT_EQ(depth_stats.triangles, colour_stats.triangles);
+        EXPECT_GT(depth_stats.triangles, 16384);  // more than one of the depth pass's chunks
+        int box_pixels = 0;
+        const Image casters = render_depth(s, s.camera, 200, 150, [](const SceneObject& ob) { return ob.casts_shadows; }, o);
+        Scene without = s;
+        without.objects.pop_back();
+        o.stats = nullptr;
+        EXPECT_EQ(casters.pixels, render_scene(without, ColorConfig(""), o).pixels);
+        for (size_t i = 0; i < depth.pixels.size(); ++i)
+            box_pixels += depth.pixels[i] < casters.pixels[i];
+        EXPECT_GT(box_pixels, 100);  // the box was in front of something
+    }
+}

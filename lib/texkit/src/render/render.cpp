@@ -3,6 +3,7 @@
 #include "texkit/render/assets.h"
 #include "texkit/env/envmap.h"
 #include "texkit/core/error.h"
+#include "texkit/render/draw.h"
 #include "texkit/render/raster.h"
 
 #include <algorithm>
@@ -31,78 +32,92 @@ void check_image_limits(const Scene& sc, const RenderOptions& opts) {
                                       " samples needs " + std::to_string(bytes >> 20) + " MiB, over --max-gib");
 }
 
-// Progress and statistics of the bands, from any thread.
-struct BandReport {
+// render_scene's progress as its bands are done, from any thread: image
+// rows, not sample rows.
+struct BandProgress {
     const RenderOptions& opts;
     int rows, ns;
     std::atomic<int> rows_done{0};
-    std::atomic<long long> fragments{0}, textured{0};
     std::mutex mutex;
 
-    BandReport(const RenderOptions& o, int r, int n) : opts(o), rows(r), ns(n) {}
-    void band_done(int y0, int y1, const FragmentCounts& c) {
-        fragments += c.fragments;
-        textured += c.textured;
+    BandProgress(const RenderOptions& o, int r, int n) : opts(o), rows(r), ns(n) {}
+    void band_done(int y0, int y1) {
         const int done = rows_done += (y1 - y0 + 1);
-        if (opts.progress) {
-            std::lock_guard<std::mutex> lock(mutex);
-            opts.progress(done / ns, rows / ns);  // image rows, not sample rows
-        }
-    }
-    void add_to_stats(size_t triangles) const {
-        if (!opts.stats)
-            return;
-        opts.stats->triangles += (long long)triangles;
-        opts.stats->fragments += fragments;
-        opts.stats->textured += textured;
+        std::lock_guard<std::mutex> lock(mutex);
+        opts.progress(done / ns, rows / ns);
     }
 };
 
-// Draws every band: coverage, the depth test (window depth is affine in
-// screen space: the screen barycentrics, not the perspective weights), then
-// shade(triangle, batch) for the samples that pass, simd::kLanes at a time
-// (the pixels of one triangle are distinct, so batching changes no value).
-template <class Shade>
-void draw_bins(const DrawList& list, const Bins& bins, SampleBuffer& buf, BandReport& report, Shade&& shade) {
-    for_each_band(bins, report.opts.threads, [&](int band) {
-        const int y0 = bins.first_row(band), y1 = bins.last_row(band);
-        buf.clear_rows(y0, y1);
-        FragmentCounts counts;
-        for (const uint32_t ti : bins.band[size_t(band)]) {
-            const DrawTriangle& d = list.triangles[ti];
-            const TriangleSetup& t = d.setup;
-            FragmentBatch batch;
-            rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
-                const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];
-                float& zb = buf.depth(x, y);
-                if (!(float(z) < zb))
-                    return;
-                zb = float(z);
-                batch.add(l, buf.samples.at(x, y));
-                if (batch.full()) {
-                    shade(d, batch, counts);
-                    batch.n = 0;
-                }
-            });
-            if (batch.n > 0)
-                shade(d, batch, counts);
-        }
-        report.band_done(y0, y1, counts);
-    });
+void add_to_stats(const RenderOptions& opts, size_t triangles, const FragmentCounts& counts) {
+    if (!opts.stats)
+        return;
+    opts.stats->triangles += (long long)triangles;
+    opts.stats->fragments += counts.fragments;
+    opts.stats->textured += counts.textured;
 }
 
-// A triangle of the depth-only pass: its edges and its corners' depths.
-struct DepthTriangle {
-    TriangleSetup setup;
-    std::array<float, 3> eye_depth{};
-};
-
 // The depth pass draws the triangles a chunk at a time, as the geometry
-// stage makes them: each chunk is binned and its bands drawn in parallel,
-// then the chunk's storage is reused (a million set-up triangles would
-// otherwise take 300 MB, and their page faults most of the time). Each
-// band still draws its triangles in scene order.
+// stage makes them: each chunk is binned and its bands drawn in parallel
+// (draw_bins with DepthShader: no colour), then the chunk's storage is
+// reused (a million set-up triangles would otherwise take 300 MB, and
+// their page faults most of the time). Each band still draws its
+// triangles in scene order, so the depths are those of one draw of all.
 constexpr size_t kDepthChunk = size_t(1) << 14;
+
+class DepthChunks {
+public:
+    // Clears buf: the loop over no triangles yet.
+    DepthChunks(SampleBuffer& buf, const RenderOptions& opts, size_t expected)
+        : buf_(buf), opts_(opts), height_(buf.samples.height), expected_(std::max<size_t>(1, expected)) {
+        tris_.reserve(kDepthChunk);
+        const auto t0 = clock::now();
+        bin();
+        draw_bins(bins_, DepthShader{tris_}, buf_, DrawOptions{opts_.threads, true, nullptr});
+        raster_seconds_ = seconds_since(t0);
+    }
+    void add(const GeometryTriangle& t) {
+        ++seen_;
+        for (const TrianglePiece& p : *t.pieces) {
+            tris_.push_back({p.setup, {float(p.v[0]->eye_depth), float(p.v[1]->eye_depth), float(p.v[2]->eye_depth)}});
+            if (tris_.size() == kDepthChunk)
+                draw();
+        }
+    }
+    // Draws the chunk so far.
+    void draw() {
+        if (tris_.empty())
+            return;
+        const auto t0 = clock::now();
+        bin();
+        fragments_ += draw_bins(bins_, DepthShader{tris_}, buf_, DrawOptions{opts_.threads, false, nullptr}).fragments;
+        drawn_ += tris_.size();
+        tris_.clear();
+        if (opts_.progress)
+            opts_.progress(int(std::min<size_t>(size_t(height_) - 1, size_t(height_) * seen_ / expected_)), height_);
+        raster_seconds_ += seconds_since(t0);
+    }
+    size_t drawn() const { return drawn_; }
+    long long fragments() const { return fragments_; }
+    double raster_seconds() const { return raster_seconds_; }
+
+private:
+    using clock = std::chrono::steady_clock;
+    static double seconds_since(clock::time_point t0) {
+        return std::chrono::duration<double>(clock::now() - t0).count();
+    }
+    void bin() {
+        bin_triangles(tris_.size(), height_, [this](size_t i) -> const TriangleSetup& { return tris_[i].setup; }, bins_);
+    }
+
+    SampleBuffer& buf_;
+    const RenderOptions& opts_;
+    int height_;
+    size_t expected_, seen_ = 0, drawn_ = 0;
+    std::vector<DepthTriangle> tris_;
+    Bins bins_;
+    long long fragments_ = 0;
+    double raster_seconds_ = 0;
+};
 
 }  // namespace
 
@@ -130,11 +145,12 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
     const std::vector<DrawTriangle>& tris = list.triangles;
     const Bins bins = bin_triangles(tris.size(), H, [&](size_t i) -> const TriangleSetup& { return tris[i].setup; });
     SampleBuffer buf(W, H, opts.aov, sc.image.background);
-    BandReport report(opts, H, ns);
-    draw_bins(list, bins, buf, report, [&](const DrawTriangle& d, const FragmentBatch& batch, FragmentCounts& counts) {
-        shader.shade(list, d, batch, counts);
-    });
-    report.add_to_stats(tris.size());
+    BandProgress progress(opts, H, ns);
+    DrawOptions draw;
+    draw.threads = opts.threads;
+    if (opts.progress)
+        draw.band_done = [&](int y0, int y1, const FragmentCounts&) { progress.band_done(y0, y1); };
+    add_to_stats(opts, tris.size(), draw_bins(bins, FrameShader{shader, list}, buf, draw));
     if (!opts.alpha || opts.aov != Aov::Beauty)
         return resolve(std::move(buf.samples), ns, opts.aov);
     Image coverage = sample_coverage(buf, sc.image.has_background, opts.threads);
@@ -144,76 +160,23 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,
                    const std::function<bool(const SceneObject&)>& include, const RenderOptions& opts) {
-    using clock = std::chrono::steady_clock;
-    const auto t0 = clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
     const Camera cam(camera, width, height);
     SampleBuffer buf(width, height, Aov::Depth, Imath::V3f(0, 0, 0));
-    Bins bins;
-    bins.height = height;
-    bins.band.resize(size_t((height + kBandRows - 1) / kBandRows));
-    for_each_band(bins, opts.threads, [&](int band) { buf.clear_rows(bins.first_row(band), bins.last_row(band)); });
-    double raster_seconds = std::chrono::duration<double>(clock::now() - t0).count();  // (the clear)
-    const size_t expected = std::max<size_t>(1, count_triangles(sc));
-    std::vector<DepthTriangle> tris;
-    tris.reserve(kDepthChunk);
-    std::atomic<long long> fragments{0};
-    size_t drawn = 0, seen = 0;
-    auto draw_chunk = [&] {
-        const auto r0 = clock::now();
-        for (auto& b : bins.band)
-            b.clear();
-        for (size_t i = 0; i < tris.size(); ++i) {
-            const TriangleSetup& t = tris[i].setup;
-            for (int b = t.y0 / kBandRows; b <= t.y1 / kBandRows && b < bins.count(); ++b)
-                bins.band[size_t(b)].push_back(uint32_t(i));
-        }
-        for_each_band(bins, opts.threads, [&](int band) {
-            const int y0 = bins.first_row(band), y1 = bins.last_row(band);
-            long long count = 0;
-            for (const uint32_t ti : bins.band[size_t(band)]) {
-                const DepthTriangle& d = tris[ti];
-                const TriangleSetup& t = d.setup;
-                rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
-                    const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];
-                    float& zb = buf.depth(x, y);
-                    if (!(float(z) < zb))
-                        return;
-                    zb = float(z);
-                    const auto w = PerspectiveInterpolator(t, l).weights();
-                    buf.samples.at(x, y)[0] = float(double(d.eye_depth[0]) * w[0] + double(d.eye_depth[1]) * w[1] +
-                                                    double(d.eye_depth[2]) * w[2]);
-                    ++count;
-                });
-            }
-            fragments += count;
-        });
-        drawn += tris.size();
-        tris.clear();
-        if (opts.progress)
-            opts.progress(int(std::min<size_t>(size_t(height) - 1, size_t(height) * seen / expected)), height);
-        raster_seconds += std::chrono::duration<double>(clock::now() - r0).count();
-    };
+    DepthChunks chunks(buf, opts, count_triangles(sc));
     GeometryOptions go;
     go.include = include;
     go.positions_only = true;
-    build_geometry(sc, cam, width, height, go, [&](const GeometryTriangle& t) {
-        ++seen;
-        for (const TrianglePiece& p : *t.pieces) {
-            tris.push_back({p.setup, {float(p.v[0]->eye_depth), float(p.v[1]->eye_depth), float(p.v[2]->eye_depth)}});
-            if (tris.size() == kDepthChunk)
-                draw_chunk();
-        }
-    });
-    if (!tris.empty())
-        draw_chunk();
+    build_geometry(sc, cam, width, height, go, [&](const GeometryTriangle& t) { chunks.add(t); });
+    chunks.draw();
     if (opts.progress)
         opts.progress(height, height);
     if (opts.stats) {
-        opts.stats->triangles += (long long)drawn;
-        opts.stats->fragments += fragments;
-        const double total = std::chrono::duration<double>(clock::now() - t0).count();
-        opts.stats->geometry_seconds += total - raster_seconds;
-        opts.stats->raster_seconds += raster_seconds;
+        opts.stats->triangles += (long long)chunks.drawn();
+        opts.stats->fragments += chunks.fragments();
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        opts.stats->geometry_seconds += total - chunks.raster_seconds();
+        opts.stats->raster_seconds += chunks.raster_seconds();
     }
     return std::move(buf.samples);
 }

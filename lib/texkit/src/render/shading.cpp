@@ -18,10 +18,6 @@ using shading_detail::clamp01;
 using shading_detail::mul;
 using shading_detail::to_d;
 
-int aov_channels(Aov aov) {
-    return aov == Aov::Depth || aov == Aov::MipLevel ? 1 : aov == Aov::Uv ? 2 : 3;
-}
-
 Corner corner_of(const Vertex& v) {
     Corner c;
     c.world = Imath::V3f(float(v.world.x), float(v.world.y), float(v.world.z));
@@ -116,7 +112,6 @@ void FragmentShader::shade(const DrawList& list, const DrawTriangle& t, const Fr
 }
 
 void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, FragmentCounts& counts) const {
-    ++counts.fragments;
     if (aov_ == Aov::Depth) {
         px[0] = float(f.attr(d, [](const Corner& v) { return V3d(double(v.eye_depth), 0, 0); }).x);
         return;

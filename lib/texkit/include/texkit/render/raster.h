@@ -249,18 +249,26 @@ struct Bins {
     int last_row(int b) const { return std::min(height - 1, b * kBandRows + kBandRows - 1); }
 };
 
-// Bins n triangles; setup(i) gives triangle i's TriangleSetup.
+// Bins n triangles of an image height rows tall into bins (whose storage
+// is reused: a pass drawn a chunk at a time); setup(i) gives triangle i's
+// TriangleSetup.
 template <class GetSetup>
-Bins bin_triangles(size_t n, int height, GetSetup setup) {
-    Bins bins;
+void bin_triangles(size_t n, int height, GetSetup setup, Bins& bins) {
     bins.height = height;
     bins.band.resize(size_t((height + kBandRows - 1) / kBandRows));
+    for (std::vector<uint32_t>& b : bins.band)
+        b.clear();
     const int nbands = bins.count();
     for (size_t i = 0; i < n; ++i) {
         const TriangleSetup& t = setup(i);
         for (int b = t.y0 / kBandRows; b <= t.y1 / kBandRows && b < nbands; ++b)
             bins.band[size_t(b)].push_back(uint32_t(i));
     }
+}
+template <class GetSetup>
+Bins bin_triangles(size_t n, int height, GetSetup setup) {
+    Bins bins;
+    bin_triangles(n, height, setup, bins);
     return bins;
 }
 

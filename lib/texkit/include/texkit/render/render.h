@@ -4,13 +4,15 @@
 //   assets.h    textures, environments, shadow maps: each read once
 //   geometry.h  objects to world, then clip space, clipped and set up
 //   raster.h    binning into bands of rows, coverage (edge functions)
-//   shading.h   per vertex, per triangle and per fragment
+//   draw.h      the one rasteriser loop: coverage, the depth test, a shader
+//   shading.h   per vertex, per triangle and per fragment (lighting.h)
 //   resolve.h   the sample buffer, and n x n samples to pixels
 //
 // Rows are shaded in bands, in parallel, each band drawing its triangles in
 // scene order: the image is the same whatever the thread count.
 // render_scene, render_cube_faces (texrender --cubemap-at, spheremap
-// --scene) and render_depth (shadowbake) are compositions of them.
+// --scene) and render_depth (shadowbake) are compositions of them; the
+// colour and the depth pass are draw.h's loop with two shaders.
 #pragma once
 
 #include "texkit/imaging/color.h"

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "texkit/core/image.h"
-#include "texkit/render/shading.h"
+#include "texkit/render/aov.h"
 
 #include <Imath/ImathVec.h>
 

@@ -4,7 +4,8 @@
 //   per vertex    shade_vertex: Gouraud's Blinn-Phong of the unshadowed lights
 //   per triangle  DrawTriangle: set-up, corners, the object; FaceShading:
 //                 flat colour, tangent frame (Lengyel) for bump mapping
-//   per batch     four fragments' interpolation at once (simd.h)
+//   per batch     four fragments' interpolation at once (simd.h), as
+//                 draw.h's loop hands them on (FrameShader)
 //   per fragment  FragmentShader: perspective-correct attributes -> normal ->
 //                 s/q, t/q with exact derivatives -> bump (12.1.3) -> lit
 //                 colour (shadowed lights per pixel) -> OpenGL's texture
@@ -18,32 +19,20 @@
 
 #include "texkit/render/assets.h"
 #include "texkit/imaging/bump.h"
+#include "texkit/render/aov.h"
+#include "texkit/render/draw.h"
 #include "texkit/render/geometry.h"
 #include "texkit/render/lighting.h"
 #include "texkit/render/raster.h"
 #include "texkit/imaging/sampler.h"
 #include "texkit/scene/scene.h"
 #include "texkit/core/simd.h"
-#include "texkit/core/words.h"
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace texkit {
-
-enum class Aov { Beauty, Depth, Normal, Uv, MipLevel };
-inline constexpr Word<Aov> kAovWords[] = {{Aov::Beauty, "beauty"},
-                                          {Aov::Depth, "depth"},
-                                          {Aov::Normal, "normal"},
-                                          {Aov::Uv, "uv"},
-                                          {Aov::MipLevel, "miplevel"}};
-// The miplevel AOV where nothing is drawn, and on a surface drawn without a
-// colour texture.
-inline constexpr float kLodNothing = -1.0f, kLodUntextured = -2.0f;
-
-// Channels of an AOV: 3 (beauty, normal), 2 (uv) or 1 (depth, miplevel).
-int aov_channels(Aov aov);
 
 // What shading needs of a vertex once the triangle is set up: a third of a
 // Vertex's size (a million-triangle mesh keeps them all).
@@ -79,19 +68,6 @@ struct DrawList {
     std::vector<FaceShading> faces;
 };
 
-// Up to simd::kLanes fragments of one triangle that passed the depth test:
-// their screen barycentrics and where each one's value goes.
-struct FragmentBatch {
-    int n = 0;
-    double l[simd::kLanes][3];
-    float* px[simd::kLanes];
-    bool full() const { return n == simd::kLanes; }
-    void add(const double* lambda, float* out) {
-        l[n][0] = lambda[0], l[n][1] = lambda[1], l[n][2] = lambda[2];
-        px[n++] = out;
-    }
-};
-
 // s/q and t/q of a batch's lanes and their exact screen derivatives (D:
 // simd::D4, or simd::Scalar4 for the tests), lane by lane the bits of the
 // scalar formulas: s/q, and d(s/q)/dx = (ds/dx q - s dq/dx) / q^2.
@@ -117,11 +93,6 @@ LaneTexcoords lane_texcoords(const PerspectiveLanes<D>& in, const std::array<Cor
     return r;
 }
 
-// Counts for RenderStats.
-struct FragmentCounts {
-    long long fragments = 0, textured = 0;
-};
-
 class FragmentShader {
 public:
     FragmentShader(const Scene& scene, const Camera& camera, const SceneAssets& assets, Aov aov,
@@ -143,6 +114,7 @@ public:
     // The AOV's values of a batch of fragments of one triangle of list:
     // their interpolation (perspective weights, texture coordinates and
     // their derivatives) for all lanes at once, then the rest one by one.
+    // counts.textured: the fragments that looked up a colour texture.
     void shade(const DrawList& list, const DrawTriangle& d, const FragmentBatch& batch,
                FragmentCounts& counts) const;
 
@@ -162,6 +134,19 @@ private:
     const SceneAssets& assets_;
     Aov aov_;
     SampleOptions sampling_;
+};
+
+// A FragmentShader over one frame's DrawList: the shader (draw.h's
+// interface) that render_scene draws the bins with.
+struct FrameShader {
+    static constexpr int kBatch = simd::kLanes;  // (shade interpolates the lanes together)
+    const FragmentShader& shader;
+    const DrawList& list;
+
+    const TriangleSetup& setup(uint32_t i) const { return list.triangles[i].setup; }
+    void shade(uint32_t i, const FragmentBatch& batch, FragmentCounts& counts) const {
+        shader.shade(list, list.triangles[i], batch, counts);
+    }
 };
 
 }  // namespace texkit
