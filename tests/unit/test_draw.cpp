@@ -96,7 +96,8 @@ TEST(Draw, NearerTriangleWinsInEitherOrder) {
     ASSERT_GT(in_far.size(), 100u);
     std::vector<std::vector<float>> depths;
     std::vector<PixelBuffer> values;
-    for (const auto& order : {std::vector<DepthTriangle>{near_tri, far_tri}, std::vector<DepthTriangle>{far_tri, near_tri}}) {
+    using Order = std::vector<DepthTriangle>;
+    for (const Order& order : {Order{near_tri, far_tri}, Order{far_tri, near_tri}}) {
         SampleBuffer buf(kW, kH, Aov::Depth, Imath::V3f(0, 0, 0));
         const FragmentCounts c = draw_bins(bins_of(order), DepthShader{order}, buf);
         int overlap = 0;
@@ -132,7 +133,8 @@ TEST(Draw, NearerTriangleWinsInEitherOrder) {
 TEST(Draw, EqualDepthsKeepTheFirstDrawn) {
     const DepthTriangle a = flat_triangle(0, 0, 40, 0, 0, 40, 0.5, 1.0f);
     const DepthTriangle b = flat_triangle(0, 0, 40, 0, 0, 40, 0.5, 3.0f);
-    for (const auto& order : {std::vector<DepthTriangle>{a, b}, std::vector<DepthTriangle>{b, a}}) {
+    using Order = std::vector<DepthTriangle>;
+    for (const Order& order : {Order{a, b}, Order{b, a}}) {
         SampleBuffer buf(kW, kH, Aov::Depth, Imath::V3f(0, 0, 0));
         const FragmentCounts c = draw_bins(bins_of(order), DepthShader{order}, buf);
         const size_t n = covered(a.setup).size();
@@ -228,7 +230,8 @@ TEST(Draw, ThreadsAndChunksChangeNothing) {
     draw_bins(bins_of(none), DepthShader{none}, chunked);  // the clear
     Bins reused;
     for (size_t at = 0; at < tris.size(); at += 64) {
-        const std::vector<DepthTriangle> chunk(tris.begin() + long(at), tris.begin() + long(std::min(at + 64, tris.size())));
+        const size_t end = std::min(at + 64, tris.size());
+        const std::vector<DepthTriangle> chunk(tris.begin() + long(at), tris.begin() + long(end));
         bin_triangles(chunk.size(), kH, [&](size_t i) -> const TriangleSetup& { return chunk[i].setup; }, reused);
         DrawOptions o;
         o.clear = false;

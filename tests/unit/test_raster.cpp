@@ -235,7 +235,8 @@ TEST(Raster, BinsHoldTheTrianglesOfEachBandInOrder) {
     std::vector<TriangleSetup> tris;
     for (int i = 0; i < 40; ++i) {
         const double y = (i * 37) % (h + 20) - 10.0, x = (i * 13) % w;
-        const TriangleSetup t = setup_triangle({x, y, 0.5}, {x + 9, y + 2, 0.5}, {x + 3, y + 1 + (i % 7) * 6, 0.5}, w, h);
+        const double tall = 1 + (i % 7) * 6;
+        const TriangleSetup t = setup_triangle({x, y, 0.5}, {x + 9, y + 2, 0.5}, {x + 3, y + tall, 0.5}, w, h);
         if (!t.empty)  // (the geometry stage hands on no empty piece)
             tris.push_back(t);
     }

@@ -263,7 +263,8 @@ TEST(Render, DepthPassIsTheColourPassesDepth) {
         EXPECT_EQ(depth_stats.triangles, colour_stats.triangles);
         EXPECT_GT(depth_stats.triangles, 16384);  // more than one of the depth pass's chunks
         int box_pixels = 0;
-        const Image casters = render_depth(s, s.camera, 200, 150, [](const SceneObject& ob) { return ob.casts_shadows; }, o);
+        auto casts = [](const SceneObject& ob) { return ob.casts_shadows; };
+        const Image casters = render_depth(s, s.camera, 200, 150, casts, o);
         Scene without = s;
         without.objects.pop_back();
         o.stats = nullptr;

@@ -106,7 +106,8 @@ private:
         return std::chrono::duration<double>(clock::now() - t0).count();
     }
     void bin() {
-        bin_triangles(tris_.size(), height_, [this](size_t i) -> const TriangleSetup& { return tris_[i].setup; }, bins_);
+        auto setup = [this](size_t i) -> const TriangleSetup& { return tris_[i].setup; };
+        bin_triangles(tris_.size(), height_, setup, bins_);
     }
 
     SampleBuffer& buf_;

@@ -81,18 +81,19 @@ struct DrawOptions {
 
 // The triangles of one band, rows y0 .. y1, into buf: the one rasteriser
 // loop (above). Flattened: the coverage loop, the depth test and an inline
-// shader's work in one function, whatever the shader's linkage (GCC would
+// shader's work in one function, whatever the shader's linkage. (GCC would
 // otherwise call rasterize_rows out of line for a shader declared in a
-// header, and reload the loop's state from memory at every sample: 4%
-// more instructions and 15% more time in shadowbake's depth pass).
+// header and reload the loop's state from memory at every sample: the
+// bands of shadowbake's depth pass took 4% more instructions than the two
+// loops this one replaces; flattened, 7% fewer.)
 #if defined(__GNUC__)
 #define TEXKIT_DRAW_FLATTEN __attribute__((flatten))
 #else
 #define TEXKIT_DRAW_FLATTEN
 #endif
 template <class Shader>
-TEXKIT_DRAW_FLATTEN void draw_band(const std::vector<uint32_t>& triangles, int y0, int y1, const Shader& shader, SampleBuffer& buf,
-               FragmentCounts& counts) {
+TEXKIT_DRAW_FLATTEN void draw_band(const std::vector<uint32_t>& triangles, int y0, int y1, const Shader& shader,
+                                   SampleBuffer& buf, FragmentCounts& counts) {
     using Batch = FragmentBatchOf<Shader::kBatch>;
     for (const uint32_t i : triangles) {
         const TriangleSetup& t = shader.setup(i);
