@@ -268,11 +268,6 @@ inline std::vector<std::string> texkit_written_set(const std::string& dir) {
     return files;
 }
 
-inline std::vector<unsigned char> file_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), {});
-}
-
 inline void put_bytes(const std::string& path, const std::vector<unsigned char>& b, size_t n) {
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(n));
 }
@@ -283,7 +278,7 @@ inline std::vector<std::string> damaged_set(const std::string& dir, const std::v
     std::vector<std::string> files;
     std::mt19937 rng(11);
     for (size_t s = 0; s < sources.size(); ++s) {
-        const std::vector<unsigned char> b = file_bytes(sources[s]);
+        const std::vector<unsigned char> b = file_octets(sources[s]);
         const std::string stem = dir + "/d" + std::to_string(s);
         for (int k = 0; k < 8; ++k) {
             files.push_back(stem + "_cut" + std::to_string(k) + ".exr");

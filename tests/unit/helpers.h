@@ -6,8 +6,11 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace texkit_test {
 
@@ -19,6 +22,16 @@ inline std::string scratch(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+// A file's bytes ("" when it cannot be read), as a string and as octets.
+inline std::string file_bytes(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+}
+inline std::vector<unsigned char> file_octets(const std::string& path) {
+    const std::string s = file_bytes(path);
+    return std::vector<unsigned char>(s.begin(), s.end());
 }
 
 // Deterministic noise image in [0, 1).

@@ -11,17 +11,6 @@
 
 using namespace texkit;
 
-namespace {
-
-std::string text_of(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-}  // namespace
-
 TEST(Provenance, DepfileEscapesForMake) {
     EXPECT_EQ(depfile_text({"out.tx"}, {"my tex.png", "a$b"}),
               "out.tx: my\\ tex.png a$$b\nmy\\ tex.png:\na$$b:\n");
@@ -38,10 +27,10 @@ TEST(Depfile, CommittedAfterItsOutputsOrNotAtAll) {
         std::ofstream(out.temp_path()) << "asset";
         commit_with_depfile(out, dir + "/out.d", {dir + "/in.png"});
     }
-    EXPECT_EQ(text_of(dir + "/out.tx"), "asset");
-    EXPECT_EQ(text_of(dir + "/out.d"), dir + "/out.tx: " + dir + "/in.png\n" + dir + "/in.png:\n");
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/out.tx"), "asset");
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/out.d"), dir + "/out.tx: " + dir + "/in.png\n" + dir + "/in.png:\n");
     write_depfile(dir + "/again.d", {"a", "b"}, {});
-    EXPECT_EQ(text_of(dir + "/again.d"), "a b:\n");
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/again.d"), "a b:\n");
     {
         AtomicFile never(dir + "/never.tx");  // not committed: neither file appears
     }

@@ -17,13 +17,6 @@ using namespace texkit;
 
 namespace {
 
-std::string text_of(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // Every value of a's rows [y0, y0 + b.height) is b's.
 void expect_rows(const Image& a, int y0, const Image& b) {
     ASSERT_EQ(a.width, b.width);
@@ -56,7 +49,7 @@ TEST(EnvOutput, OneCubeFileWithItsAttributesAndDepfile) {
     EXPECT_EQ(spec.get_string_attribute("texkit:face"), "");
     expect_rows(read_image(d + "cube.exr", config, ReadOptions()), 0, cube);
     // (Each input a target of no rule too: make goes on when one is gone.)
-    EXPECT_EQ(text_of(d + "cube.d"), d + "cube.exr: in_a.exr in\\ b.exr\nin_a.exr:\nin\\ b.exr:\n");
+    EXPECT_EQ(texkit_test::file_bytes(d + "cube.d"), d + "cube.exr: in_a.exr in\\ b.exr\nin_a.exr:\nin\\ b.exr:\n");
     // Nothing is left behind but the output and its depfile.
     size_t files = 0;
     for (const auto& e : std::filesystem::directory_iterator(d)) {
@@ -96,7 +89,7 @@ TEST(EnvOutput, SixFaceFilesFromAPattern) {
         expect_rows(cube, int(f) * 4, face);
         targets += (f ? " " : "") + files[f];
     }
-    EXPECT_EQ(text_of(d + "sky.d"), targets + ": in.exr\nin.exr:\n");
+    EXPECT_EQ(texkit_test::file_bytes(d + "sky.d"), targets + ": in.exr\nin.exr:\n");
 }
 
 // The rows form: the same bytes as the image it gives rows of.
@@ -108,7 +101,7 @@ TEST(EnvOutput, RowsWriteTheSameFileAsTheImage) {
     write_cube(cube, d + "a.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), out);
     write_cube(ImageRows(cube), d + "b.exr", config, TypeDesc::HALF, config.linear(), ParamValueList(), out);
     out.commit();
-    const std::string a = text_of(d + "a.exr");
+    const std::string a = texkit_test::file_bytes(d + "a.exr");
     EXPECT_FALSE(a.empty());
-    EXPECT_EQ(a, text_of(d + "b.exr"));
+    EXPECT_EQ(a, texkit_test::file_bytes(d + "b.exr"));
 }

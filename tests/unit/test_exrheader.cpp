@@ -57,8 +57,11 @@ Bytes oiio_header(const std::vector<ImageSpec>& parts, const std::string& scratc
     }
 }
 
+// A folder of the test's own: ctest runs the tests as processes side by
+// side, and scratch() empties its folder first.
 std::string scratch_file() {
-    static const std::string dir = texkit_test::scratch("exrheader");
+    static const std::string dir = texkit_test::scratch(
+        std::string("exrheader_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     return dir + "/parts.exr";
 }
 

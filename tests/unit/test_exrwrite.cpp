@@ -19,13 +19,9 @@
 #include <iterator>
 
 using namespace texkit;
+using texkit_test::file_bytes;
 
 namespace {
-
-std::string file_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-}
 
 // What a command prints, without its first `skip` lines (which name the file).
 std::string output_of(const std::string& cmd, int skip) {

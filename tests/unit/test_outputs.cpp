@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string text_of(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 // The files of dir, without its temporaries' folder entries.
@@ -49,9 +42,9 @@ TEST(Outputs, CommitRenamesEveryFileAndWritesTheDepfileOfFiles) {
     EXPECT_FALSE(fs::exists(dir + "/a.txt"));  // nothing in place before the commit
     EXPECT_FALSE(fs::exists(dir + "/run.d"));
     out.commit();
-    EXPECT_EQ(text_of(dir + "/a.txt"), "ay");
-    EXPECT_EQ(text_of(dir + "/b.txt"), "bee");
-    EXPECT_EQ(text_of(dir + "/run.d"),
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/a.txt"), "ay");
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/b.txt"), "bee");
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/run.d"),
               dir + "/a.txt " + dir + "/b.txt: " + dir + "/in.png\n" + dir + "/in.png:\n");
     EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.txt", "b.txt", "in.png", "run.d"}));
 }
@@ -99,7 +92,7 @@ TEST(Outputs, UpToDateWhenTheRecordingFileCarriesTheProvenanceAndTheOthersExist)
     EXPECT_FALSE(fs::exists(dir + "/out.d"));
     write(side, "a level");
     EXPECT_TRUE(out.up_to_date(true));
-    EXPECT_EQ(text_of(dir + "/out.d"), tex + " " + side + ": " + in + "\n" + in + ":\n");  // renewed
+    EXPECT_EQ(texkit_test::file_bytes(dir + "/out.d"), tex + " " + side + ": " + in + "\n" + in + ":\n");  // renewed
 
     // Every file records it unless one is named: the side file carries none.
     RunOutputs each({tex, side}, "");

@@ -21,11 +21,6 @@ namespace {
 
 using Bytes = std::vector<unsigned char>;
 
-Bytes file_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    return Bytes(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
-
 uint32_t be32(const unsigned char* p) {
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
 }
@@ -37,7 +32,7 @@ struct Chunk {
 
 // The chunks of a PNG file, each checked against its CRC.
 std::vector<Chunk> read_chunks(const std::string& path) {
-    const Bytes b = file_bytes(path);
+    const Bytes b = texkit_test::file_octets(path);
     std::vector<Chunk> chunks;
     EXPECT_GE(b.size(), 8u) << path;
     size_t p = 8;
@@ -213,10 +208,10 @@ TEST(PngWrite, SameBytesWhateverTheThreadCount) {
     PngWriteOptions opts;
     opts.band_rows = 2;
     opts.threads = 1;
-    const Bytes one = file_bytes(mine(dir, "t1.png", spec, codes, opts));
+    const Bytes one = texkit_test::file_octets(mine(dir, "t1.png", spec, codes, opts));
     for (int threads : {2, 7, 0}) {
         opts.threads = threads;
-        EXPECT_EQ(file_bytes(mine(dir, "tn.png", spec, codes, opts)), one) << threads << " threads";
+        EXPECT_EQ(texkit_test::file_octets(mine(dir, "tn.png", spec, codes, opts)), one) << threads << " threads";
     }
 }
 
@@ -226,7 +221,7 @@ TEST(PngWrite, RowsGivenInAnyCountGiveTheSameBytes) {
     const Bytes codes = test_codes(spec, 4);
     PngWriteOptions opts;
     opts.band_rows = 3;
-    const Bytes whole = file_bytes(mine(dir, "whole.png", spec, codes, opts));
+    const Bytes whole = texkit_test::file_octets(mine(dir, "whole.png", spec, codes, opts));
     const std::string path = dir + "/parts.png";
     PngWriter w(path, path, spec, opts);
     int y = 0;
@@ -236,7 +231,7 @@ TEST(PngWrite, RowsGivenInAnyCountGiveTheSameBytes) {
     }
     w.write_rows(spec.height - y, codes.data() + size_t(y) * spec.scanline_bytes());
     w.finish();
-    EXPECT_EQ(file_bytes(path), whole);
+    EXPECT_EQ(texkit_test::file_octets(path), whole);
 }
 
 TEST(PngWrite, HeaderChunksAreThoseOfOpenImageIO) {
@@ -288,8 +283,8 @@ TEST(PngWrite, PhotoLikeImageWithinTwoPercentOfOpenImageIO) {
     const texkit::ImageSpec spec = png_spec(1024, 768, 3, texkit::TypeDesc::UINT8);
     const Bytes codes = photo_like(spec.width, spec.height);
     write_with_oiio(dir + "/oiio.png", spec, codes.data());
-    const size_t theirs = file_bytes(dir + "/oiio.png").size();
-    const size_t ours = file_bytes(mine(dir, "ours.png", spec, codes)).size();
+    const size_t theirs = texkit_test::file_octets(dir + "/oiio.png").size();
+    const size_t ours = texkit_test::file_octets(mine(dir, "ours.png", spec, codes)).size();
     EXPECT_LE(double(ours), 1.02 * double(theirs)) << ours << " bytes against " << theirs;
     // Not a trivially compressible image: the test means something.
     EXPECT_GT(double(theirs), 0.2 * double(spec.image_bytes()));

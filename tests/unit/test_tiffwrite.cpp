@@ -18,6 +18,7 @@
 #include <iterator>
 
 using namespace texkit;
+using texkit_test::file_bytes;
 
 namespace {
 
@@ -70,11 +71,6 @@ std::string write_case(const std::string& dir, const Case& c, const char* writer
     write_texture(path, path, levels, cfg, o);
     unsetenv("TEXKIT_TIFF_WRITER");
     return path;
-}
-
-std::string file_bytes(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
 // Every subimage's and MIP level's spec, as OpenImageIO reports it, and its pixels.
