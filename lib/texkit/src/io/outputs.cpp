@@ -33,17 +33,10 @@ AtomicFile& RunOutputs::open(const std::string& path) {
 }
 
 void RunOutputs::commit() {
-    std::unique_ptr<AtomicFile> dep;
-    if (!depfile_.empty()) {
-        dep = std::make_unique<AtomicFile>(depfile_);
-        write_text_file(dep->temp_path(), depfile_, depfile_text(files_, inputs_));
-    }
     std::vector<AtomicFile*> files;
     for (const auto& f : open_)
         files.push_back(f.get());
-    commit_all(files);
-    if (dep)
-        dep->commit();
+    commit_with_depfile(files, depfile_, files_, inputs_);
 }
 
 }  // namespace texkit

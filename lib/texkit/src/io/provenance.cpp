@@ -57,18 +57,6 @@ bool up_to_date(const std::string& output, const std::vector<std::string>& input
     }
 }
 
-bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
-                          const std::vector<std::string>& deps, const Provenance& p,
-                          const std::string& depfile) {
-    if (!update)
-        return false;
-    for (const auto& f : outputs)
-        if (!up_to_date(f, deps, p))
-            return false;
-    mark_up_to_date(outputs, depfile, deps);
-    return true;
-}
-
 void mark_up_to_date(const std::vector<std::string>& outputs, const std::string& depfile,
                      const std::vector<std::string>& deps) {
     for (const auto& f : outputs)

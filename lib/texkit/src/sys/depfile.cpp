@@ -26,16 +26,13 @@ std::string make_escape(const std::string& path) {
 
 void commit_with_depfile(AtomicFile& output, const std::string& depfile,
                          const std::vector<std::string>& deps) {
-    commit_with_depfile(std::vector<AtomicFile*>{&output}, depfile, deps);
+    commit_with_depfile(std::vector<AtomicFile*>{&output}, depfile, {output.final_path()}, deps);
 }
 
 void commit_with_depfile(const std::vector<AtomicFile*>& outputs, const std::string& depfile,
-                         const std::vector<std::string>& deps) {
+                         const std::vector<std::string>& targets, const std::vector<std::string>& deps) {
     std::unique_ptr<AtomicFile> dep;
     if (!depfile.empty()) {
-        std::vector<std::string> targets;
-        for (const AtomicFile* f : outputs)
-            targets.push_back(f->final_path());
         dep = std::make_unique<AtomicFile>(depfile);
         write_text_file(dep->temp_path(), depfile, depfile_text(targets, deps));
     }

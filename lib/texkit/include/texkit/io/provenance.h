@@ -45,12 +45,6 @@ void add_config_dependency(std::vector<std::string>& deps, const ColorConfig& co
 bool up_to_date(const std::string& output, const std::vector<std::string>& inputs,
                 const Provenance& p);
 
-// -u: true when update is set and every output is up to date with deps and
-// p; then mark_up_to_date(), and the caller stops.
-bool skip_when_up_to_date(bool update, const std::vector<std::string>& outputs,
-                          const std::vector<std::string>& deps, const Provenance& p,
-                          const std::string& depfile);
-
 // -u found the outputs up to date: their times are set to now (a rule that
 // make ran because a prerequisite is newer than them is then done, and is
 // not run again at the next make), and the depfile (when named) is written

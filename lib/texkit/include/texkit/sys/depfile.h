@@ -11,9 +11,10 @@ class AtomicFile;
 // written to a temporary first, so that either both appear or neither.
 void commit_with_depfile(AtomicFile& output, const std::string& depfile,
                          const std::vector<std::string>& deps);
-// The same for several outputs (commit_all), listed as the depfile's targets.
+// The same for several outputs (commit_all), the depfile's targets named
+// (a run's declared outputs, whatever order they were written in).
 void commit_with_depfile(const std::vector<AtomicFile*>& outputs, const std::string& depfile,
-                         const std::vector<std::string>& deps);
+                         const std::vector<std::string>& targets, const std::vector<std::string>& deps);
 
 // Writes a depfile now, atomically (for runs that -u found up to date).
 void write_depfile(const std::string& depfile, const std::vector<std::string>& targets,
