@@ -37,3 +37,14 @@ texkit_bench(tiffdecode tiffdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
 texkit_bench(exrdecode exrdecode.cpp texkit::texkit OpenImageIO::OpenImageIO)
 # Ear clipping of one face of N corners (the default face-vertices limit).
 texkit_bench(earclip earclip.cpp texkit::texkit)
+# Issue 20's peers as a user would write them, with nothing of texkit's or
+# OpenImageIO's in the process: the checker plane (a C program: libpng,
+# OSMesa) and a directional depth map of an OBJ (tinyobjloader, OSMesa,
+# OpenEXR). bench/plain_peers.sh runs them beside texrender and shadowbake.
+enable_language(C)
+pkg_check_modules(PNG_BENCH REQUIRED IMPORTED_TARGET libpng)
+add_executable(texkit_bench_plain_glplane plain_glplane.c)
+target_link_libraries(texkit_bench_plain_glplane PRIVATE PkgConfig::OSMESA_BENCH PkgConfig::PNG_BENCH m)
+target_compile_options(texkit_bench_plain_glplane PRIVATE -O2 -Wall -Wextra)
+set_target_properties(texkit_bench_plain_glplane PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+texkit_bench(plain_gldepth plain_gldepth.cpp tinyobjloader::tinyobjloader OpenEXR::OpenEXR PkgConfig::OSMESA_BENCH)

@@ -175,7 +175,7 @@ BakeJob prepare(const ShadowbakeOptions& o, const Log& log, ShadowbakeResult& r)
     // What a shadow depends on: what a depth render reads, the scene and its
     // meshes; not the materials, textures or maps it names (often this
     // very output).
-    job.out.set_inputs(scene_files(scene_for_render(job.scene, Aov::Depth, {})));
+    job.out.set_inputs(scene_geometry_files(job.scene));  // = scene_files of its Aov::Depth view, uncopied
     // -u compares only what the bake reads of them (scenehash.h): an edit
     // of the camera or of a material does not re-bake.
     job.out.set_provenance(

@@ -63,17 +63,17 @@ void require_assets(const Scene& sc) {
 
 }  // namespace
 
-Scene scene_for_render(const Scene& scene, Aov aov, const std::vector<std::string>& exclude) {
-    Scene sc = scene;
-    for (const std::string& name : exclude) {
-        // Every object of the name (an OBJ becomes one a material).
-        const auto before = sc.objects.size();
-        sc.objects.erase(std::remove_if(sc.objects.begin(), sc.objects.end(),
-                                        [&](const SceneObject& o) { return o.name == name; }),
-                         sc.objects.end());
-        if (sc.objects.size() == before)
-            throw UsageError("--exclude", no_object_named(scene, name));
-    }
+Scene scene_for_render(Scene sc, Aov aov, const std::vector<std::string>& exclude) {
+    // Every name first, against the whole scene (its suggestions), then
+    // every object of the names (an OBJ becomes one a material).
+    for (const std::string& name : exclude)
+        if (std::none_of(sc.objects.begin(), sc.objects.end(), [&](const SceneObject& o) { return o.name == name; }))
+            throw UsageError("--exclude", no_object_named(sc, name));
+    sc.objects.erase(std::remove_if(sc.objects.begin(), sc.objects.end(),
+                                    [&](const SceneObject& o) {
+                                        return std::find(exclude.begin(), exclude.end(), o.name) != exclude.end();
+                                    }),
+                     sc.objects.end());
     drop_unread_assets(sc, aov);
     return sc;
 }

@@ -75,8 +75,9 @@ Image render_cube_faces(const Scene& scene, const Imath::V3d& at, int size,
 // files that aov does not read. A depth, normal or uv render reads only
 // the geometry (the scene, its OBJ files), a miplevel render the colour
 // textures too, a beauty render everything. So scene_files() of it is what
-// the render reads: its depfile, its -u inputs, its provenance.
-Scene scene_for_render(const Scene& scene, Aov aov, const std::vector<std::string>& exclude);
+// the render reads: its depfile, its -u inputs, its provenance. (By value:
+// a caller done with its scene moves it in, and its meshes are not copied.)
+Scene scene_for_render(Scene scene, Aov aov, const std::vector<std::string>& exclude);
 
 // load_scene() for a render of aov without exclude: the files the render
 // does not read need not exist (the cube map that the excluded mirror
