@@ -6,6 +6,7 @@
 #include "cli_detail.h"
 
 #include "texkit/sys/atomic.h"
+#include "texkit/sys/bigpages.h"
 #include "texkit/imaging/color.h"
 #include "texkit/core/error.h"
 #include "texkit/core/parallel.h"
@@ -120,7 +121,6 @@ int print_verbose_version(const std::string& name) {
 
 }  // namespace
 
-
 int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
              const std::function<void()>& body) {
     return run_tool(name, app, argc, argv, nullptr, body);
@@ -128,6 +128,7 @@ int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
 
 int run_tool(const std::string& name, CLI::App& app, int argc, char** argv,
              const std::function<void()>& check, const std::function<void()>& body) {
+    use_big_pages();       // before the first big buffer (bigpages.h)
     stderr_is_terminal();  // settled before any codec is kept quiet (progress.h)
     app.set_version_flag("--version", std::string(name) + " (texkit) " + kVersion);
     if (argc <= 1) {
