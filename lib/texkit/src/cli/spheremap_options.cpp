@@ -8,6 +8,30 @@
 
 namespace texkit {
 
+namespace {
+
+// --prefilter, --sh, --dfg-table (env/prefilter.h).
+void add_prefilter_options(CLI::App& app, SpheremapOptions& o) {
+    app.add_option_function<std::string>(
+           "--prefilter",
+           [&o](const std::string& w) { o.prefilter = parse_word(kEnvPrefilterWords, w, "--prefilter"); },
+                   "For rough materials: ggx, a MIP chain whose level k is the environment under the "
+                   "GGX lobe of roughness k/(levels-1), level 0 the mirror (a tiled .exr, .tif or .tx; "
+                   "--size a power of two); lambert, the irradiance E(n); none (default)")
+        ->check(one_of(words_of(kEnvPrefilterWords)))
+        ->group("Prefilter");
+    app.add_option("--sh", o.sh,
+                   "Also write the 9 spherical-harmonic coefficients of each channel (bands 0-2) to "
+                   "this .json file, and into the map as texkit:sh")
+        ->group("Prefilter");
+    app.add_option("--dfg-table", o.dfg_table,
+                   "Instead of a map: the split sum's DFG table, N x N texels (n.v across, roughness "
+                   "down; R the scale and G the bias on F0), to -o (.exr or .tif); no INPUT")
+        ->group("Prefilter");
+}
+
+}  // namespace
+
 void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layout) {
     app.add_option("-o,--output", o.output, "Output map: .exr, .tif, .tiff or .png; - for standard output")->required();
     app.add_option("--layout", layout, "What to write: sphere (default), latlong, cube")
@@ -51,6 +75,8 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
                    "Colour space to write (default: linear for half/float, sRGB for uint8/uint16)")
         ->check(colour_space())
         ->group("Output");
+    if (!o.cube_only)
+        add_prefilter_options(app, o);
     if (!o.cube_only) {
         app.add_option("--scene", o.scene,
                        "Instead of INPUT: a texrender scene (texrender(5)), seen from --at: the map "

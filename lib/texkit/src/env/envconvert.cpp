@@ -1,4 +1,5 @@
 #include "texkit/env/envconvert.h"
+#include "texkit/env/prefilter.h"
 
 #include "texkit/core/parse.h"
 #include "texkit/core/parallel.h"
@@ -119,8 +120,9 @@ namespace {
 
 // One output texel (x, y) into dst: n x n lookups over its footprint, and
 // for a sphere map its covered fraction as alpha.
-void render_texel(const EnvironmentMap& env, const TexelDirections& dirs, int x, int y, int n,
-                  bool alpha, int nc, float* dst, std::vector<float>& v, std::vector<double>& sum) {
+// With a filter, one value at the texel's centre in place of the lookups.
+void render_texel(const EnvironmentMap& env, const DirectionFilter* filter, const TexelDirections& dirs, int x,
+                  int y, int n, bool alpha, int nc, float* dst, std::vector<float>& v, std::vector<double>& sum) {
     const int ne = env.nchannels();
     // The texel's angular size, from the mapping itself.
     Imath::V3d c, cx, cy;
@@ -140,7 +142,10 @@ void render_texel(const EnvironmentMap& env, const TexelDirections& dirs, int x,
             if (!dirs.at(x, y, (i + 0.5) / n, (j + 0.5) / n, d))
                 continue;
             ++inside;
-            env.lookup_lod(d, lod, v.data());
+            if (filter)
+                filter->value(d, v.data());
+            else
+                env.lookup_lod(d, lod, v.data());
             for (int k = 0; k < ne; ++k)
                 sum[size_t(k)] += v[size_t(k)];
         }
@@ -163,7 +168,10 @@ void render_texel(const EnvironmentMap& env, const TexelDirections& dirs, int x,
                     first = d;
         coverage = in / double(kFine * kFine);
         if (inside == 0 && in > 0) {
-            env.lookup_lod(first, lod, v.data());
+            if (filter)
+                filter->value(first, v.data());
+            else
+                env.lookup_lod(first, lod, v.data());
             for (int k = 0; k < ne; ++k)
                 sum[size_t(k)] = v[size_t(k)];
             inside = 1;
@@ -173,6 +181,34 @@ void render_texel(const EnvironmentMap& env, const TexelDirections& dirs, int x,
         dst[k] = inside ? float(sum[size_t(k)] / inside * coverage) : 0.0f;
     if (alpha)
         dst[nc - 1] = float(coverage);
+}
+
+// Rows [y0, y1) of a lat-long or cube map through a filter, a tile of t x t
+// texels at a time (the filter shares its work within a tile): each texel
+// the filter's value at its centre.
+void render_filtered_tiles(const DirectionFilter& filter, const TexelDirections& dirs, int w, int t, int64_t y0,
+                           int64_t y1, int64_t ybegin, int nc, float* pixels) {
+    std::vector<Imath::V3d> d;
+    std::vector<float> v;
+    for (int64_t ty = y0; ty < y1; ty += t)
+        for (int tx = 0; tx < w; tx += t) {
+            d.clear();
+            const int64_t ey = std::min<int64_t>(y1, ty + t);
+            const int ex = std::min(w, tx + t);
+            for (int64_t y = ty; y < ey; ++y)
+                for (int x = tx; x < ex; ++x) {
+                    Imath::V3d dir(0, 0, 1);
+                    dirs.at(x, int(y), 0.5, 0.5, dir);  // (always a direction outside a sphere map)
+                    d.push_back(dir);
+                }
+            v.resize(d.size() * size_t(nc));
+            filter.values(d.data(), int(d.size()), v.data());
+            size_t k = 0;
+            for (int64_t y = ty; y < ey; ++y)
+                for (int x = tx; x < ex; ++x, ++k)
+                    std::copy(&v[k * size_t(nc)], &v[k * size_t(nc)] + nc,
+                              pixels + (size_t(y - ybegin) * size_t(w) + size_t(x)) * size_t(nc));
+        }
 }
 
 // The output's shape for the options: sizes, channels and names.
@@ -213,7 +249,7 @@ void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions&
     const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
     const bool alpha = o.layout == EnvLayout::Sphere;
     const int nc = env.nchannels() + (alpha ? 1 : 0);
-    const int n = std::max(1, o.samples);
+    const int n = o.filter ? 1 : std::max(1, o.samples);
     const int ne = env.nchannels();
     const TexelDirections dirs(o, w, h);
     std::mutex progress_mutex;  // o.progress is called one call at a time
@@ -222,9 +258,12 @@ void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions&
         [&](int64_t y0, int64_t y1) {
             std::vector<float> v(static_cast<size_t>(ne));
             std::vector<double> sum(static_cast<size_t>(ne));
-            for (int64_t yy = y0; yy < y1; ++yy)
+            const bool tiled = o.filter && !alpha;  // (tiles of 4 x 4 texels, fewer on a smaller face)
+            if (tiled)
+                render_filtered_tiles(*o.filter, dirs, w, std::min(4, o.size), y0, y1, ybegin, nc, pixels);
+            for (int64_t yy = tiled ? y1 : y0; yy < y1; ++yy)
                 for (int x = 0; x < w; ++x) {
-                    render_texel(env, dirs, x, int(yy), n, alpha, nc,
+                    render_texel(env, o.filter, dirs, x, int(yy), n, alpha, nc,
                                  pixels + (size_t(yy - ybegin) * w + size_t(x)) * size_t(nc), v,
                                  sum);
                 }

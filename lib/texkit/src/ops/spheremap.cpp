@@ -1,5 +1,7 @@
 #include "texkit/ops/spheremap.h"
 
+#include "spheremap_prefilter.h"
+
 #include "texkit/sys/atomic.h"
 #include "texkit/core/parse.h"
 #include "texkit/sys/pipes.h"
@@ -40,6 +42,10 @@ std::string SpheremapOptions::canonical() const {
       << " outcolorspace=" << (out_colorspace.empty() ? "auto" : out_colorspace);
     if (mip)
         s << " mip=1";
+    if (prefilter != EnvPrefilter::None)
+        s << " prefilter=" << word_of(kEnvPrefilterWords, prefilter);
+    if (!sh.empty())
+        s << " sh=1";
     return s.str();
 }
 
@@ -59,6 +65,7 @@ struct SpheremapPlan {
 
 // 1. The options on their own, up to the output type.
 SpheremapPlan check_options(const SpheremapOptions& o) {
+    check_prefilter_options(o);
     if (o.input.empty() && o.scene.empty())
         throw UsageError("INPUT", "no input environment named (or a --scene)");
     if (!o.input.empty() && !o.scene.empty())
@@ -76,16 +83,20 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
         throw UsageError("-o", "no output named");
     // Six face files when a cube goes to a % pattern, as exrenvmap writes them.
     plan.six = o.layout == EnvLayout::Cube && is_face_pattern(o.output);
-    plan.out = RunOutputs(plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output},
-                          o.common.depfile);
+    std::vector<std::string> files = plan.six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    if (!o.sh.empty())
+        files.push_back(o.sh);
+    plan.out = RunOutputs(files, o.common.depfile);
     if (is_face_pattern(o.output) && !plan.six)
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
     if (o.mip && plan.six)
         throw UsageError("--mip", "writes one texture; a % pattern names six face files");
-    if (o.mip)
-        texture_format_for(o.output);
-    else
-        check_flat_format(o.output);
+    if (o.prefilter != EnvPrefilter::Ggx) {  // (a chain's texture: check_prefilter_options)
+        if (o.mip)
+            texture_format_for(o.output);
+        else
+            check_flat_format(o.output);
+    }
     if (o.size < 1 || o.size > 16384)
         throw UsageError("--size", "must be between 1 and 16384");
     if (o.samples < 1 || o.samples > 16)
@@ -139,6 +150,12 @@ void check_output_size(const SpheremapOptions& o) {
                                        std::to_string(h) + " map, over the --max-gib limit");
 }
 
+// The file that records the provenance for -u: every map does ("");
+// with --sh, the first (the JSON records none).
+std::string recorder(const SpheremapOptions& o, const SpheremapPlan& plan) {
+    return o.sh.empty() ? "" : plan.out.files()[0];
+}
+
 std::vector<std::string> dependencies(const std::vector<std::string>& files,
                                       const ColorConfig& config) {
     std::vector<std::string> deps = files;
@@ -152,7 +169,7 @@ bool scene_up_to_date(const SpheremapOptions& o, const ColorConfig& config,
                       SpheremapPlan& plan, const std::string& options,
                       const std::string& scene_hash) {
     plan.out.set_inputs(dependencies(plan.inputs, config));
-    plan.out.set_provenance(Provenance{o.tool, kVersion, options, scene_hash});
+    plan.out.set_provenance(Provenance{o.tool, kVersion, options, scene_hash}, recorder(o, plan));
     return plan.out.up_to_date(o.common.update);
 }
 
@@ -344,6 +361,11 @@ void write_map(const SpheremapOptions& o, const ColorConfig& config, SpheremapPl
 }  // namespace
 
 void run_spheremap(const SpheremapOptions& o, const Log& log) {
+    if (o.dfg_table) {
+        check_prefilter_options(o);
+        run_dfg_table(o, log);
+        return;
+    }
     // 1. Checks before any work.
     SpheremapPlan plan = check_options(o);
     ColorConfig config(o.common.colorconfig);
@@ -371,7 +393,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     const ViewFrame in_view = input_view(o, in);
     const Provenance prov{o.tool, kVersion, options + (in.view.empty() ? "" : " inview=" + in.view),
                           plan.scene ? scene_hash : hash_pixels(in.image)};
-    plan.out.set_provenance(prov);
+    plan.out.set_provenance(prov, recorder(o, plan));
     if (plan.out.up_to_date(o.common.update)) {
         log.info(o.output + ": up to date");
         return;
@@ -380,13 +402,31 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
 
     // 3. The map, rendered as it is written (4), with what a reader needs
     // to know.
-    const ParamValueList attrs = map_attributes(o, plan, in, prov);
+    ParamValueList attrs = map_attributes(o, plan, in, prov);
     const EnvironmentMap env = make_environment(o, in, in_view);
-    const EnvConvertOptions co = map_options(o, plan.view, progress);
+    EnvConvertOptions co = map_options(o, plan.view, progress);
+    const std::unique_ptr<SphereCells> cells = prefilter_cells(o, env);
+    if (!o.sh.empty())
+        write_sh(o, *cells, plan.out, attrs);
+    if (o.prefilter == EnvPrefilter::Ggx) {
+        write_ggx_chain(o, config, env, *cells, co, plan.type, plan.out_cs, attrs, plan.out, log);
+        plan.out.commit();
+        log.info(o.output + ": a GGX chain of " + word_of(kEnvLayoutWords, o.layout) + " maps from " +
+                 std::to_string(o.size));
+        return;
+    }
+    std::unique_ptr<ZonalFilter> irradiance;
+    if (o.prefilter == EnvPrefilter::Lambert) {
+        irradiance = std::make_unique<ZonalFilter>(*cells, ZonalLobe::Lambert);
+        co.filter = irradiance.get();
+        attrs.attribute("texkit:prefilter", "lambert");
+    }
     write_map(o, config, plan, EnvironmentRows(env, co), attrs, log);
 }
 
 void check_spheremap_options(const SpheremapOptions& o) {
+    if (o.dfg_table)
+        return check_prefilter_options(o);
     check_options(o);
     check_output_size(o);
 }

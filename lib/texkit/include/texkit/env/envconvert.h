@@ -23,6 +23,8 @@
 
 namespace texkit {
 
+class DirectionFilter;  // prefilter.h
+
 // The eye-space frame of a sphere map: the viewer looks along `look` with
 // `up` toward +y (DESIGN.md: eye space looks down -z). Defaults: the
 // identity frame, looking down -z with +y up.
@@ -43,6 +45,10 @@ struct EnvConvertOptions {
     int size = 512;      // sphere: size x size; lat-long: 2 size x size; cube: size x 6 size
     ViewFrame view;      // sphere maps only
     int samples = 2;     // n: n x n sub-texel samples per texel
+    // A prefiltered map (prefilter.h): each texel is the filter's value at
+    // its centre direction (the lobe is wider than the texel), not n x n
+    // footprint lookups. Not owned; nullptr for the mirror's map.
+    const DirectionFilter* filter = nullptr;
     int threads = 0;
     // Called now and then with the rows done so far (from worker threads,
     // one call at a time).

@@ -13,6 +13,7 @@
 #include "texkit/core/options.h"
 #include "texkit/sys/log.h"
 #include "texkit/env/envconvert.h"
+#include "texkit/env/prefilter.h"
 
 #include "texkit/core/spec.h"
 
@@ -37,6 +38,11 @@ struct SpheremapOptions {
     std::string colorspace;      // the input's, overriding its file
     std::string out_colorspace;  // "" = linear for half/float, sRGB for integers
     bool mip = false;            // a lat-long or cube map as a tiled MIP-mapped texture, as mipgen makes it
+    // Prefiltered for rough materials (env/prefilter.h): a GGX chain (level
+    // k at roughness k / (levels - 1), a tiled texture), or irradiance.
+    EnvPrefilter prefilter = EnvPrefilter::None;
+    std::string sh;              // the 9 SH coefficients a channel, as JSON (and texkit:sh in the map)
+    int dfg_table = 0;           // > 0: no environment; the DFG table of this size to -o
     CommonOptions common;
     std::string canonical() const;
 };

@@ -1,0 +1,183 @@
+// spheremap's prefiltered outputs (spheremap_prefilter.h).
+#include "spheremap_prefilter.h"
+
+#include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
+#include "texkit/io/provenance.h"
+#include "texkit/sys/files.h"
+#include "texkit/version.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace texkit {
+
+namespace {
+
+// The DFG table's half vectors a texel: its error against a brute-force
+// integration stays under 1e-3 at grazing n.v too (tests/unit/test_prefilter.cpp).
+constexpr int kDfgSamples = 16384;
+
+bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
+
+int chain_levels(int size) {
+    int levels = 1;
+    while ((size >> levels) >= 1)
+        ++levels;
+    return levels;
+}
+
+// Face f of a level of the stacked cube (size x 6 size).
+Image face_of(const Image& cube, int f) {
+    const int n = cube.width;
+    Image face = Image::uninitialized(n, n, cube.nchannels);
+    face.channelnames = cube.channelnames;
+    face.alpha_channel = cube.alpha_channel;
+    std::copy(cube.row(f * n), cube.row(f * n) + size_t(n) * size_t(n) * size_t(cube.nchannels), face.row(0));
+    return face;
+}
+
+// The levels, each rendered whole as the writers take it.
+std::vector<Image> chain(const EnvironmentMap& env, const SphereCells& cells, const EnvConvertOptions& co,
+                         const std::vector<double>& roughness, const Log& log) {
+    std::vector<Image> levels;
+    for (size_t k = 0; k < roughness.size(); ++k) {
+        EnvConvertOptions lk = co;
+        lk.size = co.size >> k;
+        std::unique_ptr<ZonalFilter> filter;
+        if (k > 0) {
+            filter = std::make_unique<ZonalFilter>(cells, ZonalLobe::Ggx, roughness[k]);
+            lk.filter = filter.get();
+        }
+        levels.push_back(render_environment(env, lk));
+        log.info("level " + std::to_string(k) + ": roughness " + std::to_string(roughness[k]) + ", " +
+                    std::to_string(levels.back().width) + "x" + std::to_string(levels.back().height));
+    }
+    return levels;
+}
+
+std::string json_number(double v) {
+    std::ostringstream s;
+    s << std::setprecision(9) << v;
+    return s.str();
+}
+
+}  // namespace
+
+void check_prefilter_options(const SpheremapOptions& o) {
+    if (o.dfg_table) {
+        if (!o.input.empty() || !o.scene.empty())
+            throw UsageError("--dfg-table", "makes the table alone; it reads no INPUT or --scene");
+        if (o.dfg_table < 1 || o.dfg_table > 4096)
+            throw UsageError("--dfg-table", "the table's size must be between 1 and 4096");
+        if (o.prefilter != EnvPrefilter::None || !o.sh.empty() || o.mip)
+            throw UsageError("--dfg-table", "makes the table alone; drop --prefilter, --sh and --mip");
+        const std::string ext = extension_of(o.output);
+        if (ext != "exr" && ext != "tif" && ext != "tiff")
+            throw UsageError("-o", "the DFG table is two float channels: name an .exr or .tif");
+        return;
+    }
+    if (!o.sh.empty() && extension_of(o.sh) != "json")
+        throw UsageError("--sh", "writes JSON: name a .json file (got '" + o.sh + "')");
+    if (o.prefilter == EnvPrefilter::Ggx) {
+        if (o.mip)
+            throw UsageError("--mip", "a GGX chain is MIP-mapped already: drop --mip");
+        if (!power_of_two(o.size))
+            throw UsageError("--size", "a GGX chain halves to 1 texel: give a power of two (got " +
+                                           std::to_string(o.size) + ")");
+        texture_format_for(is_face_pattern(o.output) ? cube_face_files(o.output)[0] : o.output);
+    }
+}
+
+void run_dfg_table(const SpheremapOptions& o, const Log& log) {
+    RunOutputs out({o.output}, o.common.depfile);
+    const std::string options = "dfg=" + std::to_string(o.dfg_table) + " samples=" + std::to_string(kDfgSamples);
+    out.set_provenance(Provenance{o.tool, kVersion, options, "none"});
+    if (out.up_to_date(o.common.update)) {
+        log.info(o.output + ": up to date");
+        return;
+    }
+    const Image table = dfg_table(o.dfg_table, kDfgSamples, o.common.threads);
+    ParamValueList attrs;
+    attrs.attribute("texkit:dfg", "columns n.v, rows (from the top) roughness; R scale, G bias on F0 "
+                                  "(GGX, height-correlated Smith, Schlick)");
+    out.provenance().add_to(attrs);
+    const ColorConfig config(o.common.colorconfig);
+    write_flat(out.open(o.output).temp_path(), o.output, table, config, TypeDesc::FLOAT, "", true, attrs,
+               o.common.threads);
+    out.commit();
+    log.info(o.output + ": the DFG table, " + std::to_string(o.dfg_table) + "x" + std::to_string(o.dfg_table));
+}
+
+std::unique_ptr<SphereCells> prefilter_cells(const SpheremapOptions& o, const EnvironmentMap& env) {
+    if (o.prefilter == EnvPrefilter::None && o.sh.empty())
+        return nullptr;
+    // (A cosine lobe is wide: 128 rows of cells keep irradiance and the
+    // harmonics within their tests' tolerances.)
+    const int rows = sphere_cell_rows(env, o.prefilter == EnvPrefilter::Ggx ? 1024 : 128);
+    return std::make_unique<SphereCells>(env, rows, o.common.threads);
+}
+
+void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& out, ParamValueList& attrs) {
+    const SphericalHarmonics9 sh = project_sh9(cells);
+    std::vector<float> values(sh.coefficients.begin(), sh.coefficients.end());
+    attrs.attribute("texkit:sh", TypeDesc(TypeDesc::FLOAT, int(values.size())), values.data());
+    std::ostringstream j;
+    j << "{\n  \"source\": \"" << (o.scene.empty() ? o.input : o.scene) << "\",\n"
+      << "  \"basis\": \"real spherical harmonics, bands 0-2 (Ramamoorthi and Hanrahan 2001), "
+         "texkit's world axes (+y up)\",\n"
+      << "  \"order\": [\"0,0\", \"1,-1\", \"1,0\", \"1,1\", \"2,-2\", \"2,-1\", \"2,0\", \"2,1\", \"2,2\"],\n"
+      << "  \"irradiance\": \"E(n) = (1/pi) sum_l A_l sum_m L_lm Y_lm(n), A = pi, 2pi/3, pi/4\",\n"
+      << "  \"channels\": " << sh.nchannels << ",\n  \"coefficients\": [";
+    for (int k = 0; k < 9; ++k) {
+        j << (k ? ",\n    [" : "\n    [");
+        for (int c = 0; c < sh.nchannels; ++c)
+            j << (c ? ", " : "") << json_number(sh.coefficients[9 * size_t(c) + size_t(k)]);
+        j << "]";
+    }
+    j << "\n  ]\n}\n";
+    std::ofstream f(out.open(o.sh).temp_path(), std::ios::binary);
+    f << j.str();
+    if (!f.flush())
+        throw Error(o.sh, "cannot be written");
+}
+
+void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const EnvironmentMap& env,
+                     const SphereCells& cells, const EnvConvertOptions& co, TypeDesc type,
+                     const std::string& colorspace, ParamValueList attrs, RunOutputs& out, const Log& log) {
+    const std::vector<double> roughness = ggx_chain_roughness(chain_levels(o.size));
+    const std::vector<float> r(roughness.begin(), roughness.end());
+    attrs.attribute("texkit:prefilter", "ggx");
+    attrs.attribute("texkit:roughness", TypeDesc(TypeDesc::FLOAT, int(r.size())), r.data());
+    const std::vector<Image> levels = chain(env, cells, co, roughness, log);
+    TextureWriteOptions wo;
+    wo.type = type;
+    wo.colorspace = colorspace;
+    wo.threads = o.common.threads;
+    if (!is_face_pattern(o.output)) {
+        wo.format = texture_format_for(o.output);
+        wo.attributes = attrs;
+        TextureWriter writer(out.open(o.output).temp_path(), o.output, config, wo);
+        for (const Image& l : levels)
+            writer.add_level(ImageRows(l));
+        writer.close();
+        return;
+    }
+    // Six face files, as write_cube names them, each a chain of its own.
+    const std::vector<std::string> names = cube_face_files(o.output);
+    attrs.attribute("textureformat", "Plain Texture");
+    attrs.attribute("wrapmodes", "clamp,clamp");
+    for (size_t f = 0; f < 6; ++f) {
+        wo.format = texture_format_for(names[f]);
+        wo.attributes = attrs;
+        wo.attributes.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
+        TextureWriter writer(out.open(names[f]).temp_path(), names[f], config, wo);
+        for (const Image& l : levels)
+            writer.add_level(ImageRows(face_of(l, int(f))));
+        writer.close();
+    }
+}
+
+}  // namespace texkit
