@@ -39,6 +39,26 @@ Image face_of(const Image& cube, int f) {
     return face;
 }
 
+// A level ROUND_DOWN half the size of img (a tiled file's next level), each
+// texel the mean of the texels it covers.
+Image halve(const Image& img) {
+    const int w = std::max(1, img.width / 2), h = std::max(1, img.height / 2), nc = img.nchannels;
+    const int fx = img.width / w, fy = img.height / h;
+    Image out(w, h, nc);
+    out.channelnames = img.channelnames;
+    out.alpha_channel = img.alpha_channel;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < nc; ++c) {
+                double sum = 0;
+                for (int j = 0; j < fy; ++j)
+                    for (int i = 0; i < fx; ++i)
+                        sum += img.row(y * fy + j)[size_t(x * fx + i) * size_t(nc) + size_t(c)];
+                out.row(y)[size_t(x) * size_t(nc) + size_t(c)] = float(sum / (fx * fy));
+            }
+    return out;
+}
+
 // The levels, each rendered whole as the writers take it.
 std::vector<Image> chain(const EnvironmentMap& env, const SphereCells& cells, const EnvConvertOptions& co,
                          const std::vector<double>& roughness, const Log& log) {
@@ -55,6 +75,10 @@ std::vector<Image> chain(const EnvironmentMap& env, const SphereCells& cells, co
         log.info("level " + std::to_string(k) + ": roughness " + std::to_string(roughness[k]) + ", " +
                     std::to_string(levels.back().width) + "x" + std::to_string(levels.back().height));
     }
+    // A file's chain runs to 1x1: a cube strip's past its 1x6 level (and a
+    // lat-long map's past 2x1), the box means of the last one.
+    while (levels.back().width > 1 || levels.back().height > 1)
+        levels.push_back(halve(levels.back()));
     return levels;
 }
 
@@ -174,8 +198,8 @@ void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const
         wo.attributes = attrs;
         wo.attributes.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
         TextureWriter writer(out.open(names[f]).temp_path(), names[f], config, wo);
-        for (const Image& l : levels)
-            writer.add_level(ImageRows(face_of(l, int(f))));
+        for (size_t k = 0; k < roughness.size(); ++k)  // (a face's own chain ends at 1x1)
+            writer.add_level(ImageRows(face_of(levels[k], int(f))));
         writer.close();
     }
 }
