@@ -11,3 +11,9 @@ texkit_target_settings(texkit_glref)
 add_executable(texkit_reflection_truth reflection_truth.cpp)
 target_link_libraries(texkit_reflection_truth PRIVATE texkit::texkit OpenImageIO::OpenImageIO)
 texkit_target_settings(texkit_reflection_truth)
+
+# The truth of a rough sphere lit by its environment, and the PSNR of
+# texrender's images against it (issue 23).
+add_executable(texkit_ibl_truth ibl_truth.cpp)
+target_link_libraries(texkit_ibl_truth PRIVATE texkit::texkit OpenImageIO::OpenImageIO)
+texkit_target_settings(texkit_ibl_truth)

@@ -47,14 +47,16 @@ struct RegionRms {
     long long disc_pixels = 0, rim_pixels = 0;
 };
 
-// The truth for the scene's object `index`, a sphere (uniform scale) with an
-// environment; k x k sub-rays a pixel.
-inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index, const texkit::ColorConfig& config,
-                                        int k = 16, double rim = 0.9) {
+// The truth for the scene's object `index`, a sphere (uniform scale): k x k
+// sub-rays a pixel, each that hits it shaded by shade(n, dir) (the unit
+// normal there and the ray's unit direction, world space), each that misses
+// the background.
+template <class Shade>
+ReflectionTruth sphere_truth(const texkit::Scene& scene, size_t index, int k, double rim, const Shade& shade) {
     using Imath::V3d;
     const texkit::SceneObject& o = scene.objects.at(index);
-    if (o.kind != texkit::SceneObject::Kind::Sphere || o.material.environment.empty())
-        throw texkit::Error(scene.path, "object " + std::to_string(index) + " is not a sphere with an environment");
+    if (o.kind != texkit::SceneObject::Kind::Sphere)
+        throw texkit::Error(scene.path, "object " + std::to_string(index) + " is not a sphere");
     // (An orthographic camera's rays are parallel, but texrender and
     // GL_SPHERE_MAP reflect the direction from the eye point: not compared.)
     if (scene.camera.orthographic)
@@ -68,11 +70,6 @@ inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index
     if (std::abs(ay.length() - ax.length()) > 1e-9 * ax.length() ||
         std::abs(az.length() - ax.length()) > 1e-9 * ax.length())
         throw texkit::Error(scene.path, "the sphere's scale is not uniform");
-    // The environment's level 0, read as texkit_glref reads it.
-    const texkit::EnvironmentInput in =
-        texkit::read_environment(o.material.environment, "", false, config, texkit::ReadOptions{});
-    const PlainEnvironment env(rgb_of(in.image), in.layout);
-    const bool eye_space = in.layout == texkit::EnvLayout::Sphere;
     const int w = scene.image.width, h = scene.image.height;
     // The eye frame (gluLookAt's): -z along the view, x = up x z, y = z x x.
     const texkit::SceneCamera& sc = scene.camera;
@@ -115,12 +112,7 @@ inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index
                         continue;
                     }
                     ++hits;
-                    const V3d n = (org + dir * dist - centre).normalized();
-                    const V3d r = dir - n * (2 * n.dot(dir));
-                    const V3d d = eye_space ? V3d(r.dot(cx), r.dot(cy), r.dot(cz)) : r;
-                    float ev[3];
-                    env.lookup(Imath::V3f(float(d.x), float(d.y), float(d.z)), ev);
-                    sum += V3d(ev[0], ev[1], ev[2]);
+                    sum += shade((org + dir * dist - centre).normalized(), dir);
                 }
             sum /= double(k * k);
             float* p = t.image.at(x, y);
@@ -134,6 +126,32 @@ inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index
             }
         }
     return t;
+}
+
+// The mirror's truth for the scene's object `index`, a sphere with an
+// environment; k x k sub-rays a pixel.
+inline ReflectionTruth reflection_truth(const texkit::Scene& scene, size_t index, const texkit::ColorConfig& config,
+                                        int k = 16, double rim = 0.9) {
+    using Imath::V3d;
+    const texkit::SceneObject& o = scene.objects.at(index);
+    if (o.kind != texkit::SceneObject::Kind::Sphere || o.material.environment.empty())
+        throw texkit::Error(scene.path, "object " + std::to_string(index) + " is not a sphere with an environment");
+    // The environment's level 0, read as texkit_glref reads it.
+    const texkit::EnvironmentInput in =
+        texkit::read_environment(o.material.environment, "", false, config, texkit::ReadOptions{});
+    const PlainEnvironment env(rgb_of(in.image), in.layout);
+    const bool eye_space = in.layout == texkit::EnvLayout::Sphere;
+    const texkit::SceneCamera& sc = scene.camera;
+    const V3d cz = (sc.position - sc.look_at).normalized();
+    const V3d cx = sc.up.cross(cz).normalized();
+    const V3d cy = cz.cross(cx);
+    return sphere_truth(scene, index, k, rim, [&](const V3d& n, const V3d& dir) {
+        const V3d r = dir - n * (2 * n.dot(dir));
+        const V3d d = eye_space ? V3d(r.dot(cx), r.dot(cy), r.dot(cz)) : r;
+        float ev[3];
+        env.lookup(Imath::V3f(float(d.x), float(d.y), float(d.z)), ev);
+        return V3d(ev[0], ev[1], ev[2]);
+    });
 }
 
 // The RMS error of img (RGB or more, the first three channels) against the

@@ -49,10 +49,6 @@ void EnvironmentMap::build(const Image& img, Image* owned, const MipOptions& mip
     if (layout_ == EnvLayout::LatLong) {
         o.wrap = {Wrap::Periodic, Wrap::Clamp};
         latlong_ = build_pyramid(level0(), o);
-        texel_angle_ = kPi / std::max(1, h - 1);  // one texel of latitude
-        for (const Image& l : latlong_)
-            scale_.emplace_back(w > 1 ? double(l.width - 1) / (w - 1) : 0.0,
-                                h > 1 ? double(l.height - 1) / (h - 1) : 0.0);
     } else if (layout_ == EnvLayout::Cube) {
         if (h != 6 * w)
             throw Error("", "a cube map is one image of width W and height 6W, this one is " +
@@ -60,14 +56,52 @@ void EnvironmentMap::build(const Image& img, Image* owned, const MipOptions& mip
         o.wrap = {Wrap::Clamp, Wrap::Clamp};
         for (int f = 0; f < 6; ++f)
             faces_[size_t(f)] = build_pyramid(face_image(img, f), o);
-        texel_angle_ = 2.0 / std::max(1, w - 1);  // at a face's centre, tan ~ angle
     } else {
         o.wrap = {Wrap::Clamp, Wrap::Clamp};
         latlong_ = build_pyramid(level0(), o);
+    }
+    set_scales_and_angle();
+}
+
+// Level 0's texel angle, and a lat-long map's level-0 -> level-l scales.
+void EnvironmentMap::set_scales_and_angle() {
+    if (layout_ == EnvLayout::Cube) {
+        const int w = faces_[0][0].width;
+        texel_angle_ = 2.0 / std::max(1, w - 1);  // at a face's centre, tan ~ angle
+        return;
+    }
+    const int w = latlong_[0].width, h = latlong_[0].height;
+    if (layout_ == EnvLayout::LatLong) {
+        texel_angle_ = kPi / std::max(1, h - 1);  // one texel of latitude
+        for (const Image& l : latlong_)
+            scale_.emplace_back(w > 1 ? double(l.width - 1) / (w - 1) : 0.0,
+                                h > 1 ? double(l.height - 1) / (h - 1) : 0.0);
+    } else {
         // Near the centre one texel turns the normal by 2/w and the
         // reflection by twice that.
         texel_angle_ = 4.0 / std::max(1, w);
     }
+}
+
+EnvironmentMap EnvironmentMap::with_levels(std::vector<Image> levels, EnvLayout layout) {
+    if (levels.empty())
+        throw Error("", "an environment of no levels");
+    EnvironmentMap m;
+    m.layout_ = layout;
+    m.nchannels_ = levels[0].nchannels;
+    if (layout == EnvLayout::Cube) {
+        for (const Image& l : levels) {
+            if (l.height != 6 * l.width)
+                throw Error("", "a cube map's level is W x 6W, this one is " + std::to_string(l.width) + "x" +
+                                    std::to_string(l.height));
+            for (int f = 0; f < 6; ++f)
+                m.faces_[size_t(f)].push_back(face_image(l, f));
+        }
+    } else {
+        m.latlong_ = std::move(levels);
+    }
+    m.set_scales_and_angle();
+    return m;
 }
 
 void EnvironmentMap::bilinear_latlong(int lod, const Imath::V2d& p0, float* out) const {

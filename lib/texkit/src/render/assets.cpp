@@ -39,7 +39,9 @@ SceneAssets::SceneAssets(const Scene& scene, const ColorConfig& config, const As
         a.texture = texture(m.texture, AssetKind::Colour);
         a.bump = !m.normal_map.empty() ? texture(m.normal_map, AssetKind::NormalMap)
                                        : texture(m.bump_slopes, AssetKind::BumpSlopes);
-        a.environment = environment(m.environment);
+        a.environment = m.physical && m.roughness > 0 ? chain(m.environment) : environment(m.environment);
+        if (m.physical)
+            irradiance(m.irradiance, a);
         a.shadow_texture = shadow_texture(o);
         materials_.push_back(a);
     }
@@ -72,7 +74,8 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
 std::string SceneAssets::json_path(const std::string& file) const {
     for (const SceneObject& o : scene_.objects) {
         const SceneMaterial& m = o.material;
-        for (const std::string* f : {&m.texture, &m.normal_map, &m.bump_slopes, &m.environment, &m.shadow_texture})
+        for (const std::string* f :
+             {&m.texture, &m.normal_map, &m.bump_slopes, &m.environment, &m.shadow_texture, &m.irradiance})
             if (*f == file)
                 return m.json_path.empty() ? file : m.json_path;
     }

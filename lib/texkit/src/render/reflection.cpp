@@ -55,6 +55,15 @@ constexpr int kMinorLookups = 2, kLookups = 32;
 // the environment that a linear step overshoots. Composited by reflectivity.
 V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& normal, const V3d& color) const {
     const SceneMaterial& mat = d.object->material;
+    const V3d E = mirror_radiance(d, f, normal, *d.assets->environment, -1);
+    return color * (1 - mat.reflectivity) + E * mat.reflectivity;
+}
+
+// The environment along the pixel's reflection, as above; a min_lod >= 0
+// (a GGX chain's level for the roughness) makes it one lookup at that level
+// or at the footprint's, whichever is coarser.
+V3d FragmentShader::mirror_radiance(const Triangle& d, const Fragment& f, const V3d& normal, const Environment& env,
+                                    double min_lod) const {
     V3d P, Px, Py, Nx, Ny;
     for (int k = 0; k < 3; ++k) {
         double dx, dy;
@@ -68,7 +77,6 @@ V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& n
         Nx[k] = dx;
         Ny[k] = dy;
     }
-    const Environment& env = *d.assets->environment;
     const EnvironmentMap& map = *env.map;
     auto to_map = [&](const V3d& r) { return env.eye_space ? camera_.to_eye(r) : r; };
     const Reflection rx = reflect_view(camera_.pos, P, normal, Px, Nx);
@@ -90,9 +98,13 @@ V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& n
         n1 = int(std::clamp(std::ceil(major / std::max(minor / n2, 1.0)), 1.0, double(kLookups / n2)));
         cell = std::max(minor / n2, major / n1);
     }
-    const double lod = map.lod_for_texels(cell);
     const int ec = map.nchannels();
     float* ev = f.texel(2 * ec);
+    if (min_lod >= 0) {
+        map.lookup_lod(dir, std::max(min_lod, map.lod_for_texels(std::isfinite(major) ? major : 1e30)), ev);
+        return ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
+    }
+    const double lod = map.lod_for_texels(cell);
     if (n1 * n2 == 1) {
         map.lookup_lod(dir, lod, ev);
     } else {
@@ -116,8 +128,7 @@ V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& n
                     ev[c] += probe[c] * weight;
             }
     }
-    const V3d E = ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
-    return color * (1 - mat.reflectivity) + E * mat.reflectivity;
+    return ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
 }
 
 }  // namespace texkit

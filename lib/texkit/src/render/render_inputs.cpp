@@ -23,6 +23,7 @@ void drop_unread_assets(Scene& sc, Aov aov) {
         m.normal_map.clear();
         m.bump_slopes.clear();
         m.environment.clear();
+        m.irradiance.clear();
         m.shadow_texture.clear();
     }
     for (SceneLight& l : sc.lights)
@@ -57,6 +58,7 @@ void require_assets(const Scene& sc) {
         require(m.normal_map, at + ".normal_map");
         require(m.bump_slopes, at + ".bump_slopes");
         require(m.environment, at + ".environment");
+        require(m.irradiance, at + ".irradiance");
         require(m.shadow_texture, at + ".shadow_texture");
     }
 }

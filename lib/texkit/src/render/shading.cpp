@@ -120,7 +120,7 @@ void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, Fragme
     const bool any_shadow = assets_.any_shadow() || d.assets->shadow_texture;
     // (The normal only where something uses it.)
     const bool wants_normal = aov_ == Aov::Normal || mat.shading == Shading::Phong || d.assets->bump ||
-                              d.assets->environment || any_shadow;
+                              d.assets->environment || any_shadow || mat.physical;
     V3d normal = wants_normal ? f.attr(d, [](const Corner& v) { return to_d(v.normal); }) : V3d(0, 0, 1);
     if (aov_ == Aov::Normal) {
         normal = normal.length() > 0 ? normal.normalized() : normal;
@@ -141,7 +141,9 @@ void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, Fragme
         ++counts.textured;
         color = textured(d, f, color, &lod);
     }
-    if (d.assets->environment && mat.reflectivity > 0)
+    if (mat.physical)
+        color = physical(d, f, normal, color);
+    else if (d.assets->environment && mat.reflectivity > 0)
         color = reflected(d, f, normal, color);
     if (aov_ == Aov::MipLevel) {
         px[0] = lod;

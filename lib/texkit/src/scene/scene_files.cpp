@@ -20,6 +20,7 @@ std::vector<std::string> scene_files(const Scene& scene) {
         add(o.material.normal_map);
         add(o.material.bump_slopes);
         add(o.material.shadow_texture);
+        add(o.material.irradiance);
         if (is_face_pattern(o.material.environment))
             for (const auto& f : cube_face_files(o.material.environment))
                 add(f);

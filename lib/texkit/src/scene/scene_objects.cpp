@@ -50,7 +50,15 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
     if (!m.texture.empty())
         m.texture_path = n.path("texture");
     m.environment = asset("environment");
+    m.physical = n.has("roughness") || n.has("specular_color") || n.has("irradiance");
+    if (m.physical && n.has("reflectivity"))
+        n.fail("composites a mirror by weight; with roughness, specular_color or irradiance the split sum "
+               "weighs the reflection (F0 A + B): drop reflectivity",
+               "reflectivity");
     m.reflectivity = n.number("reflectivity", m.environment.empty() ? 0.0 : 1.0, 0, 1);
+    m.roughness = n.number("roughness", m.roughness, 0, 1);
+    m.specular_color = n.color("specular_color", m.specular_color);
+    m.irradiance = asset("irradiance");
     m.normal_map = asset("normal_map");
     m.bump_slopes = asset("bump_slopes");
     if (!m.normal_map.empty() && !m.bump_slopes.empty())

@@ -77,6 +77,8 @@ void add_material(Canon& c, const SceneMaterial& m) {
     c.word("environment", m.environment).num("reflectivity", m.reflectivity);
     c.word("normal_map", m.normal_map).word("bump_slopes", m.bump_slopes).num("bump_scale", m.bump_scale);
     c.word("shadow_texture", m.shadow_texture).num("shadow_light", m.shadow_light);
+    if (m.physical)  // (only then: the hashes of scenes without them stay as they were)
+        c.num("roughness", m.roughness).vec("specular_color", m.specular_color).word("irradiance", m.irradiance);
 }
 
 // The image files a scene's render reads: scene_files without the scene,

@@ -30,6 +30,11 @@ public:
     // img itself, not a copy (spheremap's peak memory).
     EnvironmentMap(Image&& img, EnvLayout layout, const MipOptions& mip = {});
 
+    // Levels given, not built: a prefiltered chain (spheremap --prefilter
+    // ggx, prefilter.h), each the ROUND_DOWN half of the one before (a
+    // cube's W_k x 6 W_k), linear. Lookups blend the given levels.
+    static EnvironmentMap with_levels(std::vector<Image> levels, EnvLayout layout);
+
     // A sphere map made for another view (spheremap --view): the world
     // directions of its eye-space axes (default: the identity frame).
     void set_sphere_frame(const Imath::V3d& x, const Imath::V3d& y, const Imath::V3d& z);
@@ -66,14 +71,16 @@ public:
     double lod_for_texels(double texels) const;
 
 private:
-    EnvLayout layout_;
+    EnvLayout layout_ = EnvLayout::LatLong;
     int nchannels_ = 0;
     double texel_angle_ = 0;
     Pyramid latlong_;  // also the sphere map's levels
     std::array<Pyramid, 6> faces_;
     std::vector<Imath::V2d> scale_;
     Imath::V3d frame_x_{1, 0, 0}, frame_y_{0, 1, 0}, frame_z_{0, 0, 1};  // level-0 pixel position -> level l's
+    EnvironmentMap() = default;
     void build(const Image& img, Image* owned, const MipOptions& mip);
+    void set_scales_and_angle();
     void probe(int lod, const Imath::V3d& dir, float* out) const;
     void bilinear_latlong(int lod, const Imath::V2d& pixel0, float* out) const;
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;

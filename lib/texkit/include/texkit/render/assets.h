@@ -9,6 +9,7 @@
 
 #include "texkit/imaging/color.h"
 #include "texkit/env/envsample.h"
+#include "texkit/env/prefilter.h"
 #include "texkit/io/imageio.h"
 #include "texkit/imaging/mipmap.h"
 #include "texkit/imaging/sampler.h"
@@ -34,6 +35,10 @@ struct Texture {
 struct Environment {
     std::unique_ptr<EnvironmentMap> map;
     bool eye_space = false;
+    // A GGX chain's (spheremap --prefilter ggx): the roughness of each of
+    // map's levels, which are the file's; empty for a mirror map, whose
+    // levels are box-filtered here.
+    std::vector<double> roughness;
 };
 
 // What one object's material reads (null: none).
@@ -42,6 +47,10 @@ struct MaterialAssets {
     const Texture* bump = nullptr;  // normal map or slopes, read as data
     const Environment* environment = nullptr;
     const Texture* shadow_texture = nullptr;  // one channel of data
+    // A physical material's diffuse light (scene.h): an irradiance map, or
+    // spherical harmonics (prefilter.h).
+    const Environment* irradiance = nullptr;
+    const SphericalHarmonics9* sh = nullptr;
 };
 
 struct AssetOptions {
@@ -73,6 +82,10 @@ private:
     void check_sphere_view(const std::string& path, const std::string& view);
     void warn(const std::string& line);
     const Environment* environment(const std::string& path);
+    // ibl_assets.cpp: a GGX chain with its levels, an irradiance map or SH file.
+    const Environment* chain(const std::string& path);
+    void irradiance(const std::string& path, MaterialAssets& a);
+    const SphericalHarmonics9* sh_file(const std::string& path);
     const Texture* shadow_texture(const SceneObject& o);
     std::string json_path(const std::string& file) const;
 
@@ -80,7 +93,8 @@ private:
     const ColorConfig& config_;
     AssetOptions opts_;
     std::map<std::string, std::unique_ptr<Texture>> textures_;
-    std::map<std::string, std::unique_ptr<Environment>> environments_;
+    std::map<std::string, std::unique_ptr<Environment>> environments_, chains_;
+    std::map<std::string, std::unique_ptr<SphericalHarmonics9>> sh_;
     std::vector<std::unique_ptr<ShadowMap>> shadow_maps_;
     std::vector<const ShadowMap*> shadow_ptrs_;
     std::vector<MaterialAssets> materials_;

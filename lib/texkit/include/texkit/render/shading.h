@@ -127,6 +127,12 @@ private:
     Imath::V3d textured(const Triangle& d, const Fragment& f, const Imath::V3d& color, float* lod) const;
     Imath::V3d reflected(const Triangle& d, const Fragment& f, const Imath::V3d& normal,
                          const Imath::V3d& color) const;
+    Imath::V3d mirror_radiance(const Triangle& d, const Fragment& f, const Imath::V3d& normal,
+                               const Environment& env, double min_lod) const;
+    // A physical material's environment light (ibl_shading.cpp): the split
+    // sum's reflection and the irradiance, added to color.
+    Imath::V3d physical(const Triangle& d, const Fragment& f, const Imath::V3d& normal,
+                        const Imath::V3d& color) const;
     ShadowContext shadow_context(const Triangle& d, const Fragment& f) const;
 
     const Scene& scene_;

@@ -53,6 +53,17 @@ struct SceneMaterial {
     // composited by weight: C = (1 - r) C + r E.
     std::string environment;
     double reflectivity = 0;
+    // Rough materials lit by their environment (issue 23, the split sum):
+    // the reflection is the environment's GGX chain (spheremap --prefilter
+    // ggx) at this perceptual roughness, or the footprint's level if that
+    // is coarser, weighted by F0 A + B (the DFG table); diffuse light is the
+    // albedo times the irradiance of an irradiance map or SH file
+    // (spheremap --prefilter lambert, --sh). physical: any of roughness,
+    // specular_color and irradiance given (then no reflectivity).
+    bool physical = false;
+    double roughness = 0;
+    Imath::V3f specular_color{0.04f, 0.04f, 0.04f};  // F0
+    std::string irradiance;
     // Bump mapping (12.1.3): a tangent-space normal map, or bumpnormal's
     // slopes (b_s, b_t), with a scale.
     std::string normal_map;
