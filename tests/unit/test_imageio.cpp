@@ -267,3 +267,42 @@ TEST(ImageIO, ChannelsAfterRgbAreDataBothWays) {
     EXPECT_EQ(back[4], 51);
     EXPECT_EQ(back[0], 128);
 }
+
+TEST(ImageIO, ColourIsConvertedOnlyBetweenLinearAndAColourSpace) {
+    ColorConfig cfg;
+    EXPECT_TRUE(converts_colour(cfg, "sRGB", false));
+    EXPECT_FALSE(converts_colour(cfg, "sRGB", true));  // data: never
+    EXPECT_FALSE(converts_colour(cfg, "", false));
+    EXPECT_FALSE(converts_colour(cfg, cfg.linear(), false));
+    EXPECT_FALSE(converts_colour(cfg, "raw", false));  // a data space
+}
+
+// The decision is the writers' one: a flat PNG, a TIFF texture, and what
+// each stores of linear 0.5 in sRGB (188), as data or in linear (128).
+TEST(ImageIO, EveryWriterConvertsColourTheSameWay) {
+    const std::string dir = texkit_test::scratch("imageio_converts");
+    ColorConfig cfg;
+    Image half(1, 1, 3);
+    std::fill(half.pixels.begin(), half.pixels.end(), 0.5f);
+    auto stored = [&](const std::string& path) {
+        auto in = OIIO::ImageInput::open(path);
+        uint8_t px[3] = {};
+        EXPECT_TRUE(in && in->read_image(0, 0, 0, 3, texkit::to_oiio(texkit::TypeDesc::UINT8), px));
+        return int(px[0]);
+    };
+    struct Case {
+        std::string colorspace;
+        bool data;
+        int code;
+    };
+    for (const Case& c : {Case{"sRGB", false, 188}, Case{"sRGB", true, 128}, Case{cfg.linear(), false, 128}}) {
+        const std::string flat = dir + "/f.png", tex = dir + "/t.tx";
+        write_flat(flat, flat, half, cfg, texkit::TypeDesc::UINT8, c.colorspace, c.data);
+        TextureWriteOptions o;
+        o.colorspace = c.colorspace;
+        o.data = c.data;
+        write_texture(tex, tex, {half}, cfg, o);
+        EXPECT_EQ(stored(flat), c.code) << c.colorspace << " data=" << c.data;
+        EXPECT_EQ(stored(tex), c.code) << c.colorspace << " data=" << c.data;
+    }
+}

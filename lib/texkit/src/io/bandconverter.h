@@ -20,14 +20,15 @@ namespace texkit::imageio {
 // Turns rows [y0, y1) of a linear, premultiplied image into what the file
 // stores: integer codes through an Encoder, or floats (converted by OCIO when
 // the file's space is not linear). Returns a pointer to the band, which may
-// be the image's own memory when nothing needs converting.
+// be the image's own memory when nothing needs converting. Whether the
+// colour is converted to `to` is converts_colour()'s to say.
 class BandConverter {
 public:
-    BandConverter(const ColorConfig& config, const std::string& to, bool convert,
+    BandConverter(const ColorConfig& config, const std::string& to, bool data,
                   TypeDesc type, bool unassociated, int threads)
-        : config_(config), to_(to), convert_(convert), type_(type),
+        : config_(config), to_(to), convert_(converts_colour(config, to, data)), type_(type),
           unassociated_(unassociated), threads_(threads),
-          encoder_(config, convert ? to : std::string()) {}
+          encoder_(config, convert_ ? to : std::string()) {}
 
     // Rows [y0, y1) of img as the file stores them; img is told that the
     // writer is done with the rows before y1 (RowSource::done_before()).

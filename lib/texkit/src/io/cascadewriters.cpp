@@ -137,11 +137,6 @@ private:
     std::vector<std::map<int, TileRow>> pending_;  // level -> tile row being filled
 };
 
-bool convert_for(const ColorConfig& config, const TextureWriteOptions& o) {
-    return !o.data && !o.colorspace.empty() && !config.is_data(o.colorspace) &&
-           o.colorspace != config.linear();
-}
-
 // What both cascade writers keep: the levels' shapes, the converter, the
 // gathered rows and the held tiles of the smaller levels (tile row ->
 // handles, per level).
@@ -158,7 +153,7 @@ struct CascadeCommon {
     CascadeCommon(const std::string& path, const std::string& fp, const ColorConfig& config,
                   const TextureWriteOptions& o, const std::vector<LevelSize>& s, const RowSource& shape)
         : final_path(fp), opts(o), sizes(s),
-          conv(config, o.colorspace, convert_for(config, o), o.type, false, o.threads),
+          conv(config, o.colorspace, o.data, o.type, false, o.threads),
           gather(s, o.tile_h, shape), held(folder_of(path), fp), tiles(s.size()) {
         for (const LevelSize& size : s)
             shapes.push_back(std::make_unique<LevelShape>(shape, size));

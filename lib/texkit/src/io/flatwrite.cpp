@@ -48,9 +48,7 @@ void write_flat(const std::string& path, const std::string& final_path, const Ro
         spec.attribute(p.name(), p.type(), p.data());
     if (fmt == "tiff")
         pack_description(spec, attributes);
-    const bool convert = !data && !colorspace.empty() && !config.is_data(colorspace) &&
-                         colorspace != config.linear();
-    BandConverter conv(config, colorspace, convert, type, unassociated, threads);
+    BandConverter conv(config, colorspace, data, type, unassociated, threads);
     // PNG: texkit's parallel encoder (pngwrite.h), band by band as the rows
     // are converted, every write checked. A 2- or 4-channel image without
     // alpha stays with OpenImageIO, which divides it by its last channel.

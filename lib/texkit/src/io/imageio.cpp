@@ -115,6 +115,10 @@ std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config) {
     return config.resolve("sRGB");
 }
 
+bool converts_colour(const ColorConfig& config, const std::string& colorspace, bool data) {
+    return !data && !colorspace.empty() && !config.is_data(colorspace) && colorspace != config.linear();
+}
+
 ImageSpec read_spec(const std::string& path, int subimage) {
     check_input_file(path);
     QuietStderr quiet;
@@ -153,8 +157,8 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
                                       "--colorspace NAME");
         }
         if (config.is_data(r.from))
-            r.from.clear();
-        r.convert = !r.from.empty() && r.from != config.linear();
+            r.from.clear();  // (SourceInfo::colorspace is "" for data)
+        r.convert = converts_colour(config, r.from, false);
     }
     r.unassociated = r.spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
     // Data (heights, normals, masks) is filtered channel by channel, never

@@ -196,9 +196,7 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     if (m.format == "tiff" && (opts.tile_w % 16 || opts.tile_h % 16))
         throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
                                        std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
-    const bool convert = !opts.data && !opts.colorspace.empty() &&
-                         !config.is_data(opts.colorspace) && opts.colorspace != config.linear();
-    m.conv = std::make_unique<BandConverter>(config, opts.colorspace, convert, opts.type, false,
+    m.conv = std::make_unique<BandConverter>(config, opts.colorspace, opts.data, opts.type, false,
                                              opts.threads);
 }
 

@@ -127,6 +127,11 @@ ImageSpec read_spec(const std::string& path, int subimage = 0);
 // else sRGB for integer pixels and linear for floating point.
 std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config);
 
+// Whether pixels in colorspace are converted from linear (writing) or to it
+// (reading): never for data, nor with no colour space, a data space of the
+// config (raw) or linear itself. Every reader and writer asks this.
+bool converts_colour(const ColorConfig& config, const std::string& colorspace, bool data);
+
 // The pixel type for a flat output: -d's word, else half for .exr, uint8
 // for .png, float otherwise (TIFF's half becomes float). Throws UsageError
 // ("-d") for a type the format lacks.
