@@ -306,3 +306,39 @@ TEST(ImageIO, EveryWriterConvertsColourTheSameWay) {
         EXPECT_EQ(stored(tex), c.code) << c.colorspace << " data=" << c.data;
     }
 }
+
+TEST(ImageIO, ATextureLayoutIsCheckedAndFillsTheWritersOptions) {
+    EXPECT_NO_THROW(check_texture_layout({"tiff", 64, 32, "lzw"}));
+    EXPECT_NO_THROW(check_texture_layout({"openexr", 8, 8, "piz"}));  // OpenEXR's tiles are any size
+    auto refusal = [](const TextureLayout& l) {
+        try {
+            check_texture_layout(l);
+        } catch (const UsageError& e) {
+            return std::string(e.what());
+        }
+        return std::string("none");
+    };
+    EXPECT_NE(refusal({"tiff", 24, 24, "zip"}).find("TIFF tiles must be multiples of 16, not 24x24"),
+              std::string::npos);
+    EXPECT_NE(refusal({"openexr", 0, 64, "zip"}).find("between 1 and 4096, not 0x64"), std::string::npos);
+    EXPECT_NE(refusal({"tiff", 64, 64, "piz"}).find("'piz' is not a TIFF compression"), std::string::npos);
+
+    const TextureWriteOptions wo =
+        texture_write_options({"tiff", 32, 16, "lzw"}, texkit::TypeDesc::UINT16, "sRGB", false, 3);
+    EXPECT_EQ(wo.format, "tiff");
+    EXPECT_EQ(wo.tile_w, 32);
+    EXPECT_EQ(wo.tile_h, 16);
+    EXPECT_EQ(wo.compression, "lzw");
+    EXPECT_EQ(wo.type, texkit::TypeDesc::UINT16);
+    EXPECT_EQ(wo.colorspace, "sRGB");
+    EXPECT_FALSE(wo.data);
+    EXPECT_EQ(wo.threads, 3);
+    EXPECT_EQ(wo.attributes.size(), 0u);
+    // The defaults are TextureWriteOptions' own.
+    const TextureWriteOptions d = texture_write_options({"openexr"}, texkit::TypeDesc::HALF, "", true, 0);
+    const TextureWriteOptions plain;
+    EXPECT_EQ(d.tile_w, plain.tile_w);
+    EXPECT_EQ(d.tile_h, plain.tile_h);
+    EXPECT_EQ(d.compression, plain.compression);
+    EXPECT_TRUE(d.data);
+}

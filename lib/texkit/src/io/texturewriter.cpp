@@ -56,6 +56,37 @@ void check_compression(const std::string& format, const std::string& c) {
                                               " compression (use " + words + ")");
 }
 
+namespace {
+
+void check_tiles(const std::string& format, int tile_w, int tile_h) {
+    if (tile_w < 1 || tile_h < 1 || tile_w > 4096 || tile_h > 4096)
+        throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
+                                       std::to_string(tile_w) + "x" + std::to_string(tile_h));
+    if (format == "tiff" && (tile_w % 16 || tile_h % 16))
+        throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
+                                       std::to_string(tile_w) + "x" + std::to_string(tile_h));
+}
+
+}  // namespace
+
+void check_texture_layout(const TextureLayout& layout) {
+    check_compression(layout.format, layout.compression);
+    check_tiles(layout.format, layout.tile_w, layout.tile_h);
+}
+
+TextureWriteOptions texture_write_options(const TextureLayout& layout, TypeDesc type,
+                                          const std::string& colorspace, bool data, int threads) {
+    TextureWriteOptions wo;
+    wo.type = type;
+    wo.colorspace = colorspace;
+    wo.data = data;
+    wo.tile_w = layout.tile_w;
+    wo.tile_h = layout.tile_h;
+    wo.compression = layout.compression;
+    wo.format = layout.format;
+    wo.threads = threads;
+    return wo;
+}
 
 std::string texture_format_for(const std::string& path) {
     std::string ext = extension_of(path);
@@ -190,12 +221,7 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     if (m.format == "openexr" && is_integer_type(opts.type))
         throw UsageError(final_path, "OpenEXR holds half or float, not " + to_string(opts.type) +
                                          "; use -d half|float or a .tif/.tx output");
-    if (opts.tile_w < 1 || opts.tile_h < 1 || opts.tile_w > 4096 || opts.tile_h > 4096)
-        throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
-                                       std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
-    if (m.format == "tiff" && (opts.tile_w % 16 || opts.tile_h % 16))
-        throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
-                                       std::to_string(opts.tile_w) + "x" + std::to_string(opts.tile_h));
+    check_tiles(m.format, opts.tile_w, opts.tile_h);
     m.conv = std::make_unique<BandConverter>(config, opts.colorspace, opts.data, opts.type, false,
                                              opts.threads);
 }

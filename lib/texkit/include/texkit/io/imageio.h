@@ -155,6 +155,26 @@ struct TextureWriteOptions {
     int threads = 0;
 };
 
+// How a texture's file is laid out, as --tile, --compression and the
+// output's name say (mipgen, bumpnormal --mip; spheremap --mip takes the
+// defaults).
+struct TextureLayout {
+    std::string format;  // "openexr" or "tiff" (texture_format_for)
+    int tile_w = 64, tile_h = 64;
+    std::string compression = "zip";
+};
+
+// Throws UsageError for a compression the format lacks (check_compression,
+// "--compression"), tiles outside 1 to 4096 or, in a TIFF, not multiples of
+// 16 ("--tile").
+void check_texture_layout(const TextureLayout& layout);
+
+// The writer's options for a texture laid out as layout, of pixels of type
+// in colorspace (none for data), on threads; its attributes are the
+// caller's to add.
+TextureWriteOptions texture_write_options(const TextureLayout& layout, TypeDesc type,
+                                          const std::string& colorspace, bool data, int threads);
+
 // Every compression either texture format takes (TIFF's and OpenEXR's), for
 // the command line; check_compression() then checks it against the format.
 std::vector<std::string> compression_words();
