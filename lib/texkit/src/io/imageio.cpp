@@ -82,8 +82,8 @@ void refuse_nonfinite(const std::string& path, const Image& img, const ReadOptio
 
 }  // namespace
 
-// texkit attributes that a TIFF carries in its ImageDescription, one
-// "name=value" a line, become attributes again.
+namespace imageio {
+
 void merge_description_attributes(ImageSpec& spec) {
     const std::string desc = spec.get_string_attribute("ImageDescription");
     size_t pos = 0;
@@ -99,6 +99,10 @@ void merge_description_attributes(ImageSpec& spec) {
         pos = end + 1;
     }
 }
+
+}  // namespace imageio
+
+using imageio::merge_description_attributes;
 
 std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config) {
     // texkit's own record first: OpenEXR files read back as "Linear"

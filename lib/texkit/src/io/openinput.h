@@ -1,6 +1,6 @@
-// Private to the readers (imageio.cpp, sourcecodes.cpp, decoder.cpp): a
-// file opened for reading, its header read and checked, its colour decided
-// (imageio.cpp).
+// Private to the readers (imageio.cpp, sourcecodes.cpp, decoder.cpp,
+// inputs.cpp): a file opened for reading, its header read and checked, its
+// colour decided (imageio.cpp).
 #pragma once
 
 #include "texkit/io/codec.h"
@@ -26,6 +26,10 @@ struct OpenedInput {
 // Error(path, ...), or UsageError("--colorspace", ...) for a name the
 // config does not know.
 OpenedInput open_input(const std::string& path, const ColorConfig& config, const ReadOptions& opts);
+
+// texkit attributes that a TIFF carries in its ImageDescription, one
+// "name=value" a line, made attributes again (what read_spec() gives).
+void merge_description_attributes(ImageSpec& spec);
 
 // What the file said about itself into *info (nothing when info is null);
 // counts its MIP levels.
