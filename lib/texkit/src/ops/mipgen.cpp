@@ -108,17 +108,11 @@ MipgenPlan check_options(const MipgenOptions& o) {
     if (o.output.empty())
         throw UsageError("-o", "no output named");
     MipgenPlan plan;
-    plan.format = texture_format_for(o.output);
-    check_compression(plan.format, o.compression);
-    if (o.tile_w <= 0 || o.tile_h <= 0 || o.tile_w > 4096 || o.tile_h > 4096)
-        throw UsageError("--tile", "tile sizes must be between 1 and 4096, not " +
-                                       std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
-    if (plan.format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
-        throw UsageError("--tile", "TIFF tiles must be multiples of 16, not " +
-                                       std::to_string(o.tile_w) + "x" + std::to_string(o.tile_h));
+    plan.layout = {texture_format_for(o.output), o.tile_w, o.tile_h, o.compression};
+    check_texture_layout(plan.layout);
     if (!o.datatype.empty()) {
         plan.type = parse_datatype(o.datatype);
-        if (plan.format == "openexr" && is_integer_type(plan.type))
+        if (plan.layout.format == "openexr" && is_integer_type(plan.type))
             throw UsageError("-d", "OpenEXR holds half or float, not " + o.datatype +
                                        "; use -d half|float, or write .tif/.tx");
     }
@@ -151,20 +145,22 @@ void check_colour_spaces(const MipgenOptions& o, const ColorConfig& config, Mipg
 MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     using namespace mipgen_detail;
     // 1. Everything that can be checked before reading a pixel, and what
-    // the input is: an environment's layout settles the wraps.
+    // the input is: its header, its kind (an environment's layout settles
+    // the wraps), how it is read.
     MipgenPlan plan = check_options(opts);
     ColorConfig config(opts.common.colorconfig);
     check_colour_spaces(opts, config, plan);
     refuse_overwriting_inputs(plan.outputs, {opts.input});
     MipgenOptions o = opts;
-    const ImageSpec in = settle_input_kind(o, log);
+    const RunInput in(o.input, read_options(o, plan.data));
+    settle_input_kind(o, in, log);
 
     // 2. Read; -u stops here when the output is up to date.
     Progress progress("mipgen", o.common);
     Laps laps;
-    if (auto r = run_cascade(o, config, plan, progress, laps, log))
+    if (auto r = run_cascade(o, in, config, plan, progress, laps, log))
         return *r;
-    MipgenSource src = read_source(o, in, config, plan.data, progress, laps, log);
+    MipgenSource src = read_source(o, in, config, progress, laps, log);
     const Provenance prov = make_provenance(o, config, src);
     // (-u: the texture records the provenance; the level images and the
     // contact sheet need only exist.)
@@ -181,7 +177,7 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
 
     // 4. Output type and colour space.
     settle_output_type(o, config, src.info, plan, log);
-    TextureWriteOptions wo = texture_options(o, plan);
+    TextureWriteOptions wo = texture_options(o, plan, in);
     if (!src.clamp.empty())
         wo.attributes.attribute("texkit:clamp", clamp_words(src.clamp));
     prov.add_to(wo.attributes);
@@ -191,8 +187,7 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     log.info(laps.lap("filtered and wrote the levels"));
 
     // 6. The per-level views, 7. the depfile, and everything committed.
-    write_level_views(o, config, plan, src, levels, level_names, recorded_datetime(o.input),
-                      out);
+    write_level_views(o, config, plan, src, levels, level_names, in.datetime(), out);
     out.commit();
     progress.finish();
 

@@ -20,7 +20,7 @@ namespace {
 // output that a parallel writer covers (CascadeWriter::supports). Everything else is made in memory
 // (write_levels), with the same pixels.
 bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
-    return (plan.format == "tiff" || plan.format == "openexr") && o.resize == ResizeMode::None && cascade_fits_kind(o) &&
+    return (plan.layout.format == "tiff" || plan.layout.format == "openexr") && o.resize == ResizeMode::None && cascade_fits_kind(o) &&
            !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
 }
 
@@ -65,27 +65,21 @@ void pump_bands(SourceCodes& src, CascadeWriter& writer, MipCascade& cascade, in
 
 }  // namespace
 
-std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfig& config,
-                                        MipgenPlan plan, Progress& progress, Laps& laps,
-                                        const Log& log) {
+std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const RunInput& in,
+                                        const ColorConfig& config, MipgenPlan plan,
+                                        Progress& progress, Laps& laps, const Log& log) {
     if (!cascade_applies(o, plan))
         return std::nullopt;
-    const ReadOptions ro = read_options(o, plan.data);
     const int band_rows = o.tile_h * std::max(1, 256 / o.tile_h);
     SourceInfo info;
     progress.update("reading", 0, 1);
-    // A file of several subimages gets read_source()'s warning; a file that
-    // cannot be read, the stream's error below.
-    try {
-        if (count_subimages(o.input) > 1)
-            return std::nullopt;
-    } catch (const Error&) {
-    }
-    std::unique_ptr<SourceCodes> src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
+    if (in.subimages() > 1)
+        return std::nullopt;  // read_source() warns of it
+    std::unique_ptr<SourceCodes> src = in.stream(config, &info, band_rows);
     if (!src)
         return std::nullopt;
     settle_output_type(o, config, info, plan, log);
-    TextureWriteOptions wo = texture_options(o, plan);
+    TextureWriteOptions wo = texture_options(o, plan, in);
     const ChannelRange clamp = clamps(o) ? zero_and_up(src->nchannels()) : ChannelRange{};
     if (!clamp.empty())
         wo.attributes.attribute("texkit:clamp", clamp_words(clamp));
@@ -97,7 +91,7 @@ std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfi
         out.set_provenance(make_provenance(o, config, stream_hash(*src)));
         if (out.up_to_date(true))
             return report_up_to_date(o, log);
-        src = SourceCodes::stream(o.input, config, ro, &info, band_rows);
+        src = in.stream(config, &info, band_rows);
     }
     progress.update("reading", 1, 1);
     const std::vector<LevelSize> sizes = level_sizes(info.width, info.height);

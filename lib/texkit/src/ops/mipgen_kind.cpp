@@ -33,8 +33,8 @@ std::string recorded_env(const ImageSpec& spec) {
 // A depth shadow map's texels are depths (and its empty ones infinitely
 // far, by design): averaged they mean nothing, and no --fixnan repairs
 // them.
-void refuse_shadow_map(const MipgenOptions& o, const ImageSpec& spec) {
-    const RecordedKind k = recorded_kind(spec);
+void refuse_shadow_map(const MipgenOptions& o, const RunInput& in) {
+    const RecordedKind& k = in.kind();
     if (k.kind != AssetKind::ShadowMap)
         return;
     throw Error(o.input, "is a depth shadow map (" + k.evidence +
@@ -46,14 +46,9 @@ void refuse_shadow_map(const MipgenOptions& o, const ImageSpec& spec) {
 
 }  // namespace
 
-ImageSpec settle_input_kind(MipgenOptions& o, const Log& log) {
-    ImageSpec spec;
-    try {
-        spec = read_spec(o.input);
-    } catch (const Error&) {
-        return spec;  // the read proper says what is wrong with the file
-    }
-    refuse_shadow_map(o, spec);
+void settle_input_kind(MipgenOptions& o, const RunInput& in, const Log& log) {
+    const ImageSpec& spec = in.spec();
+    refuse_shadow_map(o, in);
     const std::string recorded = recorded_env(spec);
     if (o.env.empty())
         o.env = recorded;
@@ -77,7 +72,6 @@ ImageSpec settle_input_kind(MipgenOptions& o, const Log& log) {
         o.mip.wrap = {Wrap::Periodic, Wrap::Clamp};
     else if (!o.wrap_given && (o.env == "cube" || o.env == "sphere"))
         o.mip.wrap = {Wrap::Clamp, Wrap::Clamp};
-    return spec;
 }
 
 void add_kind_attributes(const MipgenOptions& o, const ImageSpec& in, ParamValueList& attrs) {
@@ -95,15 +89,15 @@ void add_kind_attributes(const MipgenOptions& o, const ImageSpec& in, ParamValue
             attrs.attribute(name, p->type(), p->data());
 }
 
-void check_normal_map(const MipgenOptions& o, const ImageSpec& in, const Image& level0, const Log& log) {
+void check_normal_map(const MipgenOptions& o, const RunInput& in, const Image& level0, const Log& log) {
     if (!o.mip.normal_map)
         return;
-    const std::string contradiction = kind_contradiction(o.input, in, AssetKind::NormalMap);
+    const std::string contradiction = in.contradiction(AssetKind::NormalMap);
     if (!contradiction.empty()) {
         log.warn(contradiction + " (--normal-map)");
         return;
     }
-    if (recorded_kind(in).kind == AssetKind::NormalMap)
+    if (in.kind().kind == AssetKind::NormalMap)
         return;
     const double score = normal_map_score(level0);
     if (score < 0.75)

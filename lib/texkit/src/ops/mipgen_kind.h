@@ -8,20 +8,19 @@
 #include "texkit/ops/mipgen.h"
 
 #include "texkit/core/spec.h"
+#include "texkit/io/inputs.h"
 
 namespace texkit {
 
-// Reads INPUT's attributes (when it can: a file it cannot read is the
-// reader's to report) and settles o.env and, unless --wrap/--swrap/--twrap
+// From what INPUT records, settles o.env and, unless --wrap/--swrap/--twrap
 // say otherwise, the environment's wraps; throws for a depth shadow map.
-// Returns INPUT's spec (empty when unreadable).
-ImageSpec settle_input_kind(MipgenOptions& o, const Log& log);
+void settle_input_kind(MipgenOptions& o, const RunInput& in, const Log& log);
 
 // textureformat, wrapmodes and the environment's own tags, for the texture.
 void add_kind_attributes(const MipgenOptions& o, const ImageSpec& in, ParamValueList& attrs);
 
 // One warning when --normal-map is given what does not look like normals.
-void check_normal_map(const MipgenOptions& o, const ImageSpec& in, const Image& level0, const Log& log);
+void check_normal_map(const MipgenOptions& o, const RunInput& in, const Image& level0, const Log& log);
 
 // Level size from src with o's filter and wraps; a cube (W x 6W) face by face.
 Image next_level(const RowSource& src, LevelSize size, const MipgenOptions& o);

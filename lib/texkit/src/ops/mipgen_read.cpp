@@ -44,18 +44,12 @@ ReadOptions read_options(const MipgenOptions& o, bool data) {
 }
 
 
-MipgenSource read_source(const MipgenOptions& o, const ImageSpec& in, const ColorConfig& config,
-                         bool data, Progress& progress, Laps& laps, const Log& log) {
-    const ReadOptions ro = read_options(o, data);
+MipgenSource read_source(const MipgenOptions& o, const RunInput& in, const ColorConfig& config,
+                         Progress& progress, Laps& laps, const Log& log) {
+    const bool data = in.read_options().data;
     MipgenSource src;
-    int subimages = 1;
-    try {
-        subimages = count_subimages(o.input);
-    } catch (const Error&) {
-        // the read below says what is wrong with the file
-    }
-    if (subimages > 1)
-        log.warn(o.input + ": holds " + std::to_string(subimages) +
+    if (in.subimages() > 1)
+        log.warn(o.input + ": holds " + std::to_string(in.subimages()) +
                  " subimages (a point light's shadow map?); only the first is pyramided: write six % files "
                  "and pyramid each");
     progress.update("reading", 0, 1);
@@ -63,9 +57,9 @@ MipgenSource read_source(const MipgenOptions& o, const ImageSpec& in, const Colo
     // change it (no resize, no renormalising): a quarter of the memory of
     // float, and its codes can be written back as they are.
     if (o.resize == ResizeMode::None && !o.mip.normal_map)
-        src.codes = SourceCodes::read(o.input, config, ro, &src.info);
+        src.codes = in.codes(config, &src.info);
     if (!src.codes)
-        src.img = read_image(o.input, config, ro, &src.info);
+        src.img = in.image(config, &src.info);
     progress.update("reading", 1, 1);
     const SourceInfo& info = src.info;
     log.info(o.input + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +

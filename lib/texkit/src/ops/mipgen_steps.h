@@ -5,6 +5,7 @@
 
 #include "texkit/sys/atomic.h"
 #include "texkit/io/imageio.h"
+#include "texkit/io/inputs.h"
 #include "texkit/ops/mipgen.h"
 #include "texkit/sys/progress.h"
 #include "texkit/io/outputs.h"
@@ -22,8 +23,8 @@ namespace texkit::mipgen_detail {
 // What the checks settle before a pixel is read. type and out_cs are the
 // options' until settle_output_type() completes them from the source.
 struct MipgenPlan {
-    std::string format;                // "openexr" or "tiff"
-    TypeDesc type;               // -d, else unknown until settled
+    TextureLayout layout;              // the format ("openexr" or "tiff"), --tile, --compression
+    TypeDesc type;                     // -d, else unknown until settled
     std::string out_cs;                // --out-colorspace, else "" until settled
     bool data = false;                 // --data or --normal-map: no colour conversion
     std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
@@ -56,8 +57,10 @@ struct MipgenSource {
     int height() const { return codes ? codes->height() : img.height; }
 };
 
-MipgenSource read_source(const MipgenOptions& o, const ImageSpec& in, const ColorConfig& config,
-                         bool data, Progress& progress, Laps& laps, const Log& log);
+// 2. Level 0 read (in.read_options()), in its codes when nothing has to
+// change it.
+MipgenSource read_source(const MipgenOptions& o, const RunInput& in, const ColorConfig& config,
+                         Progress& progress, Laps& laps, const Log& log);
 
 // 3. Level 0 as it will be filtered: NaN and Inf refused or repaired,
 // resized to a power of two (--resize), normals renormalised.
@@ -110,15 +113,15 @@ MipgenResult report_up_to_date(const MipgenOptions& o, const Log& log);
 // metadata.
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log);
-TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan);
+TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan, const RunInput& in);
 
 // 7. What was made, logged.
 MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vector<LevelSize>& sizes,
                   const Log& log);
 
 // The whole run as a cascade of bands, when it applies (else nullopt).
-std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const ColorConfig& config,
-                                        MipgenPlan plan, Progress& progress, Laps& laps,
-                                        const Log& log);
+std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const RunInput& in,
+                                        const ColorConfig& config, MipgenPlan plan,
+                                        Progress& progress, Laps& laps, const Log& log);
 
 }  // namespace texkit::mipgen_detail

@@ -119,12 +119,12 @@ std::vector<std::string> level_files(const MipgenOptions& o, const MipgenPlan& p
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log) {
     if (o.datatype.empty())
-        plan.type = default_type(info.type, plan.format);
+        plan.type = default_type(info.type, plan.layout.format);
     if (plan.out_cs.empty() && !plan.data)
         plan.out_cs = is_integer_type(plan.type) ? info.colorspace : config.linear();
     if (plan.data)
         plan.out_cs.clear();
-    if (plan.format == "tiff" && plan.type.basetype == TypeDesc::HALF) {
+    if (plan.layout.format == "tiff" && plan.type.basetype == TypeDesc::HALF) {
         // libtiff has no half: OpenImageIO would silently write float.
         if (!o.datatype.empty())
             log.warn(o.output + ": TIFF cannot hold half floats; writing float (use .exr for half)");
@@ -138,20 +138,12 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
 
 // The texture's layout and metadata: what a reader needs to know, and the
 // provenance.
-TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan) {
+TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan, const RunInput& input) {
     const bool data = plan.data;
-    TextureWriteOptions wo;
-    wo.type = plan.type;
-    wo.colorspace = plan.out_cs;
-    wo.data = data;
-    wo.tile_w = o.tile_w;
-    wo.tile_h = o.tile_h;
-    wo.compression = o.compression;
-    wo.format = plan.format;
-    wo.threads = o.common.threads;
-    const ImageSpec in = read_spec(o.input);
+    TextureWriteOptions wo = texture_write_options(plan.layout, plan.type, plan.out_cs, data, o.common.threads);
+    const ImageSpec& in = input.spec();
     add_kind_attributes(o, in, wo.attributes);
-    add_datetime(wo.attributes, o.output, in.get_string_attribute("DateTime"));
+    add_datetime(wo.attributes, o.output, input.datetime());
     wo.attributes.attribute("oiio:ColorSpace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:colorspace", data ? std::string("raw") : plan.out_cs);
     wo.attributes.attribute("texkit:filter", to_string(o.mip.filter));
