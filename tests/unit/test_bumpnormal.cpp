@@ -25,3 +25,39 @@ TEST(Bumpnormal, OptionsPrintShortestNumbers) {
     const size_t at = t.find(" scale=") + 7;
     EXPECT_EQ(std::stof(t.substr(at, t.find(' ', at) - at)), 1.0f / 3.0f) << t;
 }
+
+// --mip's texture is laid out as mipgen's (TextureLayout): its tiles and
+// compression are checked with the options, not once the levels are made.
+TEST(Bumpnormal, MipTilesAndCompressionAreCheckedWithTheOptions) {
+    BumpnormalOptions o;
+    o.procedural = "fbm";
+    o.width = o.height = 8;
+    o.output = "n.tx";
+    o.mip = true;
+    auto refusal = [&] {
+        try {
+            check_bumpnormal_options(o);
+        } catch (const UsageError& e) {
+            return e.message();
+        }
+        return std::string();
+    };
+    EXPECT_EQ(refusal(), "");
+    o.tile_w = o.tile_h = 24;
+    EXPECT_EQ(refusal(), "--tile: TIFF tiles must be multiples of 16, not 24x24");
+    o.tile_w = 0;
+    EXPECT_EQ(refusal(), "--tile: tile sizes must be between 1 and 4096, not 0x24");
+    o.output = "n.exr";
+    o.tile_w = o.tile_h = 8;  // OpenEXR's tiles need not be multiples of 16
+    o.compression = "piz";
+    EXPECT_EQ(refusal(), "");
+    o.output = "n.tx";
+    o.tile_w = o.tile_h = 64;
+    EXPECT_NE(refusal().find("--compression: 'piz' is not a TIFF compression"), std::string::npos);
+    o.mip = false;  // a flat TIFF: its compression only
+    o.output = "n.tif";
+    o.tile_w = 0;
+    EXPECT_NE(refusal().find("--compression: 'piz' is not a TIFF compression"), std::string::npos);
+    o.compression = "zip";
+    EXPECT_EQ(refusal(), "");
+}

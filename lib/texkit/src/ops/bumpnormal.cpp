@@ -5,6 +5,7 @@
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
 #include "texkit/io/imageio.h"
+#include "texkit/io/inputs.h"
 #include "texkit/imaging/mipmap.h"
 #include "texkit/sys/progress.h"
 #include "texkit/io/outputs.h"
@@ -17,6 +18,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace texkit {
@@ -88,8 +90,8 @@ bool is_int(TypeDesc t) {
 struct BumpnormalPlan {
     RunOutputs out;                   // -o, its input (INPUT, or none for --procedural), its provenance
     ProceduralSpec spec;              // --procedural, parsed
-    std::string format;               // "png", "openexr" or "tiff"
-    TypeDesc type;              // the output's pixel type
+    TextureLayout layout;             // the format ("png", "openexr" or "tiff"); --mip's tiles, compression
+    TypeDesc type;                    // the output's pixel type
 };
 
 // 1. The height's source: an image or --procedural (with --size), never
@@ -114,15 +116,16 @@ BumpnormalPlan check_source(const BumpnormalOptions& o) {
 
 // 1. (cont.) The output: format, pixel type, tiles, scale and compression.
 void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
+    std::string format;
     if (o.mip) {
-        plan.format = texture_format_for(o.output);
+        format = texture_format_for(o.output);
     } else {
         check_flat_format(o.output);
-        plan.format = has_extension(o.output, {"png"}) ? "png"
-                      : has_extension(o.output, {"exr"}) ? "openexr"
-                                                         : "tiff";
+        format = has_extension(o.output, {"png"})   ? "png"
+                 : has_extension(o.output, {"exr"}) ? "openexr"
+                                                    : "tiff";
     }
-    const std::string& format = plan.format;
+    plan.layout = {format, o.tile_w, o.tile_h, o.compression};
     // Defaults: 8-bit normals (half where the format holds no integers), float
     // slopes and heights.
     TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
@@ -141,26 +144,34 @@ void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
     if (format == "tiff" && type.basetype == TypeDesc::HALF)
         type = TypeDesc::FLOAT;  // libtiff has no half
     plan.type = type;
-    if (o.mip && format == "tiff" && (o.tile_w % 16 || o.tile_h % 16))
-        throw UsageError("--tile", "TIFF tiles must be multiples of 16");
     if (!std::isfinite(o.slopes.scale) || o.slopes.scale == 0.0f ||
         std::abs(o.slopes.scale) > 1.0e6f)
         throw UsageError("--scale", "must be a number other than 0, at most 1e6 in size");
-    if (format == "tiff" || format == "openexr")
+    if (o.mip)
+        check_texture_layout(plan.layout);  // its compression and tiles
+    else if (format == "tiff" || format == "openexr")
         check_compression(format, o.compression);
     else if (o.compression != "zip")
         throw UsageError("--compression", "PNG takes no compression choice");
 }
 
-// 2. The height field of an image: one channel, read as data.
-Image read_height(const BumpnormalOptions& o) {
-    ColorConfig config("", false);  // heights are data: no colour config is needed
+// 2. The height image, read as data within the limits (none for
+// --procedural).
+std::optional<RunInput> height_input(const BumpnormalOptions& o) {
+    if (o.input.empty())
+        return std::nullopt;
     ReadOptions ro;
     ro.limits = o.common.limits;
     ro.data = true;  // heights are data: never colour-converted
     ro.threads = o.common.threads;
+    return RunInput(o.input, ro);
+}
+
+// 2. (cont.) Its height field: one channel.
+Image read_height(const BumpnormalOptions& o, const RunInput& in) {
+    ColorConfig config("", false);  // heights are data: no colour config is needed
     SourceInfo info;
-    Image img = read_image(o.input, config, ro, &info);
+    Image img = in.image(config, &info);
     const bool grey = img.nchannels == 1 &&
                       (o.channel == HeightChannel::Luminance || o.channel == HeightChannel::R);
     Image height = grey ? std::move(img) : extract_height(img, o.channel, o.input);
@@ -254,9 +265,9 @@ Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, TypeDesc ty
 // 4. What a reader needs to know: data, the kind, the kernel, the normal
 // convention and the provenance.
 ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& so,
-                                      const Provenance& prov) {
+                                const std::optional<RunInput>& in, const Provenance& prov) {
     ParamValueList attrs;
-    add_datetime(attrs, o.output, recorded_datetime(o.input));
+    add_datetime(attrs, o.output, in ? in->datetime() : "");
     attrs.attribute("textureformat", "Plain Texture");
     attrs.attribute("wrapmodes", to_string(so.wrap));
     attrs.attribute("oiio:ColorSpace", "raw");
@@ -273,14 +284,7 @@ ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& 
 void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
                        const SlopeOptions& so, Image out, const ParamValueList& attrs,
                        const AtomicFile& main, const ColorConfig& raw_config, Progress& progress) {
-    TextureWriteOptions wo;
-    wo.type = plan.type;
-    wo.data = true;
-    wo.tile_w = o.tile_w;
-    wo.tile_h = o.tile_h;
-    wo.compression = o.compression;
-    wo.format = plan.format;
-    wo.threads = o.common.threads;
+    TextureWriteOptions wo = texture_write_options(plan.layout, plan.type, "", true, o.common.threads);
     wo.attributes = attrs;
     // Slopes carry moments (b3 >= b1^2 ...) that a kernel with negative
     // lobes would break: they are box-filtered, as LEAN-style moment maps
@@ -306,7 +310,7 @@ void write_asset(const BumpnormalOptions& o, BumpnormalPlan& plan, const SlopeOp
         write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config, progress);
         progress.update("writing", 1, 1);
     } else {
-        if (plan.format == "tiff" || plan.format == "openexr")
+        if (plan.layout.format == "tiff" || plan.layout.format == "openexr")
             attrs.attribute("compression", o.compression);
         const NormalRows normals(height, so, o.directx);
         const ImageRows image(out);
@@ -327,8 +331,9 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     // 2. The height field; -u stops here when the output is up to date.
     Progress progress("bumpnormal", o.common);
     progress.update(o.input.empty() ? "height rows" : "reading", 0, 1);
-    const Image height = o.input.empty() ? procedural_height(o, plan.spec, progress) : read_height(o);
-    if (!o.input.empty())
+    const std::optional<RunInput> in = height_input(o);
+    const Image height = in ? read_height(o, *in) : procedural_height(o, plan.spec, progress);
+    if (in)
         progress.update("reading", 1, 1);
     const Provenance prov{"bumpnormal", kVersion, o.canonical(), hash_pixels(height)};
     plan.out.set_provenance(prov);
@@ -341,7 +346,7 @@ BumpnormalResult run_bumpnormal(const BumpnormalOptions& o, const Log& log) {
     Image out = make_asset(o, so, plan.type, height, log);
 
     // 4. Write it, with what a reader needs to know.
-    write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, prov), progress);
+    write_asset(o, plan, so, height, std::move(out), asset_attributes(o, so, in, prov), progress);
     warn_if_steep(o, height, log);  // (of a map written: a failed write says only its error)
     BumpnormalResult r;
     r.width = height.width;
