@@ -1,5 +1,6 @@
 #include "texkit/env/envinput.h"
 #include "texkit/core/error.h"
+#include "texkit/io/imageio.h"
 
 #include "helpers.h"
 
@@ -108,4 +109,51 @@ TEST(EnvInput, CrossCentreIsMinusZ) {
 TEST(EnvInput, WrongCrossSizeThrows) {
     EXPECT_THROW(cube_from_cross(Image(10, 9, 1), CrossLayout::Horizontal), Error);
     EXPECT_THROW(cube_from_cross(Image(12, 12, 1), CrossLayout::Vertical), Error);
+}
+
+namespace {
+
+void write_env(const std::string& path, int w, int h, const ParamValueList& attrs) {
+    Image img(w, h, 3);
+    std::fill(img.pixels.begin(), img.pixels.end(), 0.25f);
+    write_flat(path, path, img, ColorConfig(), TypeDesc::FLOAT, "", true, attrs);
+}
+
+}  // namespace
+
+// Each file is a RunInput: its header gives the kind warned about and the
+// date its map carries, and the limits are checked before its pixels.
+TEST(EnvInput, EachFileIsOneInputWithItsKindDateAndLimits) {
+    const std::string dir = texkit_test::scratch("envinput_inputs");
+    ParamValueList attrs;
+    attrs.attribute("DateTime", "2023:11:14 22:13:20");
+    attrs.attribute("texkit:kind", "normal");
+    write_env(dir + "/sky.tif", 8, 4, attrs);
+    const ColorConfig config;
+    const EnvironmentInput env = read_environment(dir + "/sky.tif", "", false, config, ReadOptions{});
+    EXPECT_EQ(env.layout, EnvLayout::LatLong);
+    EXPECT_EQ(env.datetime, "2023:11:14 22:13:20");
+    ASSERT_EQ(env.warnings.size(), 1u);
+    EXPECT_EQ(env.warnings[0], dir + "/sky.tif: is a normal map (texkit:kind=normal), used as an environment "
+                                     "map (read as a lat-long map)");
+    ReadOptions small;
+    small.limits.max_side = 4;
+    try {
+        read_environment(dir + "/sky.tif", "", false, config, small);
+        ADD_FAILURE() << "read over the limits";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), dir + "/sky.tif");
+        EXPECT_NE(std::string(e.what()).find("--max-side"), std::string::npos);
+    }
+
+    // Six faces: the first one's date speaks for them.
+    for (const std::string& face : cube_face_files(dir + "/room_%.tif")) {
+        ParamValueList dated;
+        dated.attribute("DateTime", face == dir + "/room_+X.tif" ? "2001:01:01 00:00:00" : "2002:02:02 00:00:00");
+        write_env(face, 4, 4, dated);
+    }
+    const EnvironmentInput cube = read_environment(dir + "/room_%.tif", "", false, config, ReadOptions{});
+    EXPECT_EQ(cube.layout, EnvLayout::Cube);
+    EXPECT_EQ(cube.image.height, 24);
+    EXPECT_EQ(cube.datetime, "2001:01:01 00:00:00");
 }

@@ -1,6 +1,7 @@
 #include "texkit/env/envinput.h"
 
 #include "texkit/io/assetkind.h"
+#include "texkit/io/inputs.h"
 
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
@@ -121,15 +122,16 @@ bool empty_parts_are_empty(const Image& img, EnvForm form) {
 
 // The one warning of a guessed form, or of a recorded kind or layout that
 // is not what the file is read as.
-void warn_about_form(const std::string& input, const ImageSpec& spec, const std::string& form_word,
-                     const DetectedForm& detected, const std::string& hint, EnvironmentInput& env) {
-    const std::string kind = kind_contradiction(input, spec, AssetKind::Environment);
+void warn_about_form(const RunInput& file, const std::string& form_word, const DetectedForm& detected,
+                     const std::string& hint, EnvironmentInput& env) {
+    const std::string& input = file.path();
+    const std::string kind = file.contradiction(AssetKind::Environment);
     const std::string words = form_words(env.form);
     if (!kind.empty()) {
         env.warnings.push_back(kind + " (read as " + words + ")");
         return;
     }
-    const std::string recorded = spec.get_string_attribute("texkit:envmap");
+    const std::string recorded = file.spec().get_string_attribute("texkit:envmap");
     if (!form_word.empty() && !recorded.empty() && recorded != (env.form == EnvForm::LatLong ? "latlong"
                                                                 : env.form == EnvForm::Sphere ? "sphere"
                                                                                                : "cube")) {
@@ -256,13 +258,16 @@ namespace {
 
 // The six faces a % pattern names, each square, all alike: the odd one out
 // is the one named (the size and channel count most faces have is taken as
-// meant).
+// meant). datetime: what the first face records, which speaks for all.
 std::vector<Image> read_faces(const std::vector<std::string>& files, const ColorConfig& config,
-                              const ReadOptions& ro) {
+                              const ReadOptions& ro, std::string& datetime) {
     std::vector<Image> faces;
     for (size_t f = 0; f < 6; ++f) {
         const std::string& file = files[f];
-        faces.push_back(read_image(file, config, ro));
+        const RunInput in(file, ro);
+        faces.push_back(in.image(config));
+        if (f == 0)
+            datetime = in.datetime();
         const Image& face = faces.back();
         if (face.width != face.height)
             throw Error(file, "is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
@@ -297,7 +302,7 @@ EnvironmentInput read_face_files(const std::string& input, const std::string& fo
     if (!form_word.empty() && form_word != "cube")
         throw UsageError("--input-layout", "a % pattern names six cube faces, not a " + form_word);
     env.files = cube_face_files(input);
-    const std::vector<Image> faces = read_faces(env.files, config, ro);
+    const std::vector<Image> faces = read_faces(env.files, config, ro, env.datetime);
     const int n = faces[0].width;
     env.image = shaped_like(faces[0], n, 6 * n);
     for (size_t f = 0; f < 6; ++f)
@@ -374,14 +379,16 @@ EnvironmentInput read_environment(const std::string& input, const std::string& f
                                   const ReadOptions& ro, const std::string& layout_hint) {
     if (is_face_pattern(input))
         return read_face_files(input, form_word, config, ro);
+    const RunInput file(input, ro);
     EnvironmentInput env;
     env.files = {input};
-    env.image = read_image(input, config, ro);
-    const ImageSpec spec = read_spec(input);
+    env.image = file.image(config);
+    env.datetime = file.datetime();
+    const ImageSpec& spec = file.spec();
     const DetectedForm detected = form_word.empty() ? detect_form(spec, input)
                                                     : DetectedForm{parse_word(kEnvFormWords, form_word, "--input-layout"), ""};
     env.form = detected.form;
-    warn_about_form(input, spec, form_word, detected, layout_hint, env);
+    warn_about_form(file, form_word, detected, layout_hint, env);
     if (env.form == EnvForm::Sphere)
         env.view = spec.get_string_attribute("texkit:view");
     if (cube_only && (env.form == EnvForm::LatLong || env.form == EnvForm::Sphere))

@@ -266,7 +266,7 @@ ParamValueList map_attributes(const SpheremapOptions& o, const SpheremapPlan& pl
     const ViewFrame& view = plan.view;
     ParamValueList attrs;
     // A scene records no date; an image may (a cube's first face speaks for it).
-    add_datetime(attrs, o.output, plan.scene ? "" : recorded_datetime(in.files[0]));
+    add_datetime(attrs, o.output, in.datetime);
     if (o.layout == EnvLayout::LatLong)
         attrs.attribute("textureformat", "LatLong Environment");
     else if (o.layout == EnvLayout::Cube)
@@ -304,11 +304,9 @@ void write_pyramid(const std::string& temp, const SpheremapOptions& o, const Col
             std::copy(r, r + size_t(out.width()) * size_t(out.nchannels()), level0.row(y));
         }
     }
-    TextureWriteOptions wo;
-    wo.type = plan.type;
-    wo.colorspace = plan.out_cs;
-    wo.format = texture_format_for(o.output);
-    wo.threads = o.common.threads;
+    // (TextureLayout's defaults, mipgen's: 64 x 64 tiles, zip)
+    TextureWriteOptions wo = texture_write_options({texture_format_for(o.output)}, plan.type, plan.out_cs,
+                                                   false, o.common.threads);
     const std::vector<Image> levels = environment_pyramid(std::move(level0), o.layout, o.common.threads, attrs);
     wo.attributes = attrs;
     TextureWriter writer(temp, o.output, config, wo);

@@ -50,13 +50,14 @@ struct EnvironmentInput {
     EnvForm form = EnvForm::LatLong;
     std::vector<std::string> files;  // what was read
     std::string view;                // a sphere map's texkit:view ("" = the default)
+    std::string datetime;            // the DateTime its (first) file records, "" for none
     // One line each (no tool prefix): a form guessed from the shape, a
     // recorded kind or layout that is not what the file is read as.
     std::vector<std::string> warnings;
 };
 
-// Reads INPUT (a file or a % pattern). form_word: "" to detect, or one of
-// kEnvFormWords. cube_only refuses lat-long and sphere maps (cubemap2sphere).
+// Reads INPUT (a file or a % pattern), each file a RunInput (inputs.h) read
+// with ro. form_word: "" to detect, or one of kEnvFormWords. cube_only refuses lat-long and sphere maps (cubemap2sphere).
 // Throws Error(file, ...) naming the file at fault, UsageError for a bad
 // form_word.
 // layout_hint ends a guessed form's warning: what the user can do.
