@@ -16,8 +16,8 @@ using namespace texkit;
 namespace {
 
 // A linear float MIP texture of n levels (8 x 8 and down) with wrap modes
-// wrap.
-std::string write_levels(const std::string& path, int n, const std::string& wrap) {
+// wrap, recording texkit:kind=kind unless kind is "".
+std::string write_levels(const std::string& path, int n, const std::string& wrap, const std::string& kind = "") {
     std::vector<Image> levels;
     for (int k = 0, s = 8; k < n; ++k, s /= 2)
         levels.push_back(texkit_test::noise_image(s, s, 3, unsigned(k + 1)));
@@ -26,6 +26,8 @@ std::string write_levels(const std::string& path, int n, const std::string& wrap
     o.colorspace = "linear";
     o.tile_w = o.tile_h = 16;
     o.attributes.attribute("wrapmodes", wrap);
+    if (!kind.empty())
+        o.attributes.attribute("texkit:kind", kind);
     write_texture(path, path, levels, ColorConfig(""), o);
     return path;
 }
@@ -117,5 +119,35 @@ TEST(Assets, AFileThatFailsNamesItsJsonPath) {
     } catch (const Error& e) {
         EXPECT_EQ(e.subject(), s.path);
         EXPECT_EQ(std::string(e.what()).rfind("objects[1].material: ", 0), 0u) << e.what();
+    }
+}
+
+// Each texture's header, read once with its levels, says what it records
+// (a warning for each use it does not fit, none for the one it does), and
+// its limits are checked before its pixels.
+TEST(Assets, TheHeaderGivesTheKindAndTheLimitsComeFirst) {
+    const std::string dir = texkit_test::scratch("assets_header");
+    const std::string tex = write_levels(dir + "/n.exr", 2, "periodic", "normal");
+    Scene s;
+    s.path = dir + "/scene.json";
+    s.objects = {textured(tex, 0), SceneObject{}};
+    s.objects[1].material.normal_map = tex;
+    const SceneAssets a(s, ColorConfig(""), AssetOptions{});
+    ASSERT_NE(a.material(0).texture, nullptr);
+    EXPECT_EQ(a.material(0).texture->header.get_string_attribute("texkit:kind"), "normal");
+    EXPECT_EQ(a.material(0).texture->header.width, 8);
+    EXPECT_EQ(count_containing(a.warnings(), tex + ": is a normal map (texkit:kind=normal), used as a colour texture"),
+              1);
+    EXPECT_EQ(count_containing(a.warnings(), "used as a normal map"), 0);
+
+    AssetOptions small;
+    small.limits.max_side = 4;
+    try {
+        const SceneAssets b(s, ColorConfig(""), small);
+        FAIL() << "no error for a texture over the limits";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), s.path);
+        EXPECT_EQ(std::string(e.what()).rfind("objects[0].material: " + tex + ": is 8x8, over the limit of 4", 0), 0u)
+            << e.what();
     }
 }

@@ -1,6 +1,7 @@
 #include "texkit/render/assets.h"
 
 #include "texkit/io/assetkind.h"
+#include "texkit/io/inputs.h"
 #include "texkit/env/envconvert.h"
 
 #include "texkit/env/envinput.h"
@@ -52,7 +53,7 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
     if (m.shadow_texture.empty())
         return nullptr;
     const Texture* t = texture(m.shadow_texture, AssetKind::ShadowTexture);
-    const ImageSpec spec = read_spec(m.shadow_texture);
+    const ImageSpec& spec = t->header;
     if (spec.get_string_attribute("textureformat") == "Shadow" || t->levels[0].nchannels != 1)
         throw Error(scene_.path, m.shadow_texture_path + ": '" + m.shadow_texture +
                                      "' is not a shadow texture (one channel of the light's fraction, from "
@@ -100,11 +101,13 @@ const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
     ro.data = data;
     ro.limits = opts_.limits;
     try {
-        t->levels = read_pyramid(path, config_, ro);
+        const RunInput file(path, ro);
+        t->levels = file.pyramid(config_);
+        t->header = file.spec();
     } catch (const Error& e) {
         throw Error(scene_.path, json_path(path) + ": " + e.message());
     }
-    const std::string wm = read_spec(path).get_string_attribute("wrapmodes", "periodic,periodic");
+    const std::string wm = t->header.get_string_attribute("wrapmodes", "periodic,periodic");
     try {
         t->wrap = parse_wrapmodes(wm);
     } catch (const std::exception&) {
@@ -119,7 +122,7 @@ const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
 // A warning where the file records another kind than its use, or, for a
 // normal map that records nothing, where its texels are not normals.
 void SceneAssets::check_kind(const std::string& path, AssetKind use, const Texture& t) {
-    const ImageSpec spec = read_spec(path);
+    const ImageSpec& spec = t.header;
     const std::string contradiction = kind_contradiction(path, spec, use);
     if (!contradiction.empty()) {
         warn(contradiction);

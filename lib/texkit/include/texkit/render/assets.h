@@ -23,10 +23,12 @@
 
 namespace texkit {
 
-// A MIP texture (every level of mipgen's file, linear) and its wrap modes.
+// A MIP texture (every level of mipgen's file, linear), its wrap modes and
+// its file's header (what it records: its kind, a shadow texture's light).
 struct Texture {
     Pyramid levels;
     WrapModes wrap;
+    ImageSpec header;
 };
 
 // An environment map and how it is looked up: a sphere map with eye-space
