@@ -102,14 +102,4 @@ void add_datetime(ParamValueList& attrs, const std::string& output,
         attrs.attribute("DateTime", date);
 }
 
-std::string recorded_datetime(const std::string& image) {
-    if (image.empty() || image == "-")
-        return "";  // standard input is read once, by the run itself
-    try {
-        return read_spec(image).get_string_attribute("DateTime");
-    } catch (const std::exception&) {
-        return "";
-    }
-}
-
 }  // namespace texkit

@@ -66,8 +66,5 @@ std::string output_datetime(const std::string& recorded = "");
 // OpenImageIO would write the clock's into them.
 void add_datetime(ParamValueList& attrs, const std::string& output,
                   const std::string& recorded = "");
-// The DateTime an image file records, "" when it has none (or cannot be
-// read: the run's own read reports that).
-std::string recorded_datetime(const std::string& image);
 
 }  // namespace texkit
