@@ -267,3 +267,78 @@ TEST(ImageIO, ChannelsAfterRgbAreDataBothWays) {
     EXPECT_EQ(back[4], 51);
     EXPECT_EQ(back[0], 128);
 }
+
+TEST(ImageIO, ColourIsConvertedOnlyBetweenLinearAndAColourSpace) {
+    ColorConfig cfg;
+    EXPECT_TRUE(converts_colour(cfg, "sRGB", false));
+    EXPECT_FALSE(converts_colour(cfg, "sRGB", true));  // data: never
+    EXPECT_FALSE(converts_colour(cfg, "", false));
+    EXPECT_FALSE(converts_colour(cfg, cfg.linear(), false));
+    EXPECT_FALSE(converts_colour(cfg, "raw", false));  // a data space
+}
+
+// The decision is the writers' one: a flat PNG, a TIFF texture, and what
+// each stores of linear 0.5 in sRGB (188), as data or in linear (128).
+TEST(ImageIO, EveryWriterConvertsColourTheSameWay) {
+    const std::string dir = texkit_test::scratch("imageio_converts");
+    ColorConfig cfg;
+    Image half(1, 1, 3);
+    std::fill(half.pixels.begin(), half.pixels.end(), 0.5f);
+    auto stored = [&](const std::string& path) {
+        auto in = OIIO::ImageInput::open(path);
+        uint8_t px[3] = {};
+        EXPECT_TRUE(in && in->read_image(0, 0, 0, 3, texkit::to_oiio(texkit::TypeDesc::UINT8), px));
+        return int(px[0]);
+    };
+    struct Case {
+        std::string colorspace;
+        bool data;
+        int code;
+    };
+    for (const Case& c : {Case{"sRGB", false, 188}, Case{"sRGB", true, 128}, Case{cfg.linear(), false, 128}}) {
+        const std::string flat = dir + "/f.png", tex = dir + "/t.tx";
+        write_flat(flat, flat, half, cfg, texkit::TypeDesc::UINT8, c.colorspace, c.data);
+        TextureWriteOptions o;
+        o.colorspace = c.colorspace;
+        o.data = c.data;
+        write_texture(tex, tex, {half}, cfg, o);
+        EXPECT_EQ(stored(flat), c.code) << c.colorspace << " data=" << c.data;
+        EXPECT_EQ(stored(tex), c.code) << c.colorspace << " data=" << c.data;
+    }
+}
+
+TEST(ImageIO, ATextureLayoutIsCheckedAndFillsTheWritersOptions) {
+    EXPECT_NO_THROW(check_texture_layout({"tiff", 64, 32, "lzw"}));
+    EXPECT_NO_THROW(check_texture_layout({"openexr", 8, 8, "piz"}));  // OpenEXR's tiles are any size
+    auto refusal = [](const TextureLayout& l) {
+        try {
+            check_texture_layout(l);
+        } catch (const UsageError& e) {
+            return std::string(e.what());
+        }
+        return std::string("none");
+    };
+    EXPECT_NE(refusal({"tiff", 24, 24, "zip"}).find("TIFF tiles must be multiples of 16, not 24x24"),
+              std::string::npos);
+    EXPECT_NE(refusal({"openexr", 0, 64, "zip"}).find("between 1 and 4096, not 0x64"), std::string::npos);
+    EXPECT_NE(refusal({"tiff", 64, 64, "piz"}).find("'piz' is not a TIFF compression"), std::string::npos);
+
+    const TextureWriteOptions wo =
+        texture_write_options({"tiff", 32, 16, "lzw"}, texkit::TypeDesc::UINT16, "sRGB", false, 3);
+    EXPECT_EQ(wo.format, "tiff");
+    EXPECT_EQ(wo.tile_w, 32);
+    EXPECT_EQ(wo.tile_h, 16);
+    EXPECT_EQ(wo.compression, "lzw");
+    EXPECT_EQ(wo.type, texkit::TypeDesc::UINT16);
+    EXPECT_EQ(wo.colorspace, "sRGB");
+    EXPECT_FALSE(wo.data);
+    EXPECT_EQ(wo.threads, 3);
+    EXPECT_EQ(wo.attributes.size(), 0u);
+    // The defaults are TextureWriteOptions' own.
+    const TextureWriteOptions d = texture_write_options({"openexr"}, texkit::TypeDesc::HALF, "", true, 0);
+    const TextureWriteOptions plain;
+    EXPECT_EQ(d.tile_w, plain.tile_w);
+    EXPECT_EQ(d.tile_h, plain.tile_h);
+    EXPECT_EQ(d.compression, plain.compression);
+    EXPECT_TRUE(d.data);
+}

@@ -82,8 +82,8 @@ void refuse_nonfinite(const std::string& path, const Image& img, const ReadOptio
 
 }  // namespace
 
-// texkit attributes that a TIFF carries in its ImageDescription, one
-// "name=value" a line, become attributes again.
+namespace imageio {
+
 void merge_description_attributes(ImageSpec& spec) {
     const std::string desc = spec.get_string_attribute("ImageDescription");
     size_t pos = 0;
@@ -100,6 +100,10 @@ void merge_description_attributes(ImageSpec& spec) {
     }
 }
 
+}  // namespace imageio
+
+using imageio::merge_description_attributes;
+
 std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config) {
     // texkit's own record first: OpenEXR files read back as "Linear"
     // whatever OpenImageIO was told, and TIFF keeps only sRGB.
@@ -113,6 +117,10 @@ std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config) {
     if (spec.format.is_floating_point())
         return config.linear();
     return config.resolve("sRGB");
+}
+
+bool converts_colour(const ColorConfig& config, const std::string& colorspace, bool data) {
+    return !data && !colorspace.empty() && !config.is_data(colorspace) && colorspace != config.linear();
 }
 
 ImageSpec read_spec(const std::string& path, int subimage) {
@@ -153,8 +161,8 @@ OpenedInput open_input(const std::string& path, const ColorConfig& config,
                                       "--colorspace NAME");
         }
         if (config.is_data(r.from))
-            r.from.clear();
-        r.convert = !r.from.empty() && r.from != config.linear();
+            r.from.clear();  // (SourceInfo::colorspace is "" for data)
+        r.convert = converts_colour(config, r.from, false);
     }
     r.unassociated = r.spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
     // Data (heights, normals, masks) is filtered channel by channel, never

@@ -127,6 +127,11 @@ ImageSpec read_spec(const std::string& path, int subimage = 0);
 // else sRGB for integer pixels and linear for floating point.
 std::string file_colorspace(const ImageSpec& spec, const ColorConfig& config);
 
+// Whether pixels in colorspace are converted from linear (writing) or to it
+// (reading): never for data, nor with no colour space, a data space of the
+// config (raw) or linear itself. Every reader and writer asks this.
+bool converts_colour(const ColorConfig& config, const std::string& colorspace, bool data);
+
 // The pixel type for a flat output: -d's word, else half for .exr, uint8
 // for .png, float otherwise (TIFF's half becomes float). Throws UsageError
 // ("-d") for a type the format lacks.
@@ -149,6 +154,26 @@ struct TextureWriteOptions {
     ParamValueList attributes;  // written into every level
     int threads = 0;
 };
+
+// How a texture's file is laid out, as --tile, --compression and the
+// output's name say (mipgen, bumpnormal --mip; spheremap --mip takes the
+// defaults).
+struct TextureLayout {
+    std::string format;  // "openexr" or "tiff" (texture_format_for)
+    int tile_w = 64, tile_h = 64;
+    std::string compression = "zip";
+};
+
+// Throws UsageError for a compression the format lacks (check_compression,
+// "--compression"), tiles outside 1 to 4096 or, in a TIFF, not multiples of
+// 16 ("--tile").
+void check_texture_layout(const TextureLayout& layout);
+
+// The writer's options for a texture laid out as layout, of pixels of type
+// in colorspace (none for data), on threads; its attributes are the
+// caller's to add.
+TextureWriteOptions texture_write_options(const TextureLayout& layout, TypeDesc type,
+                                          const std::string& colorspace, bool data, int threads);
 
 // Every compression either texture format takes (TIFF's and OpenEXR's), for
 // the command line; check_compression() then checks it against the format.
