@@ -176,10 +176,8 @@ void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const
     attrs.attribute("texkit:prefilter", "ggx");
     attrs.attribute("texkit:roughness", TypeDesc(TypeDesc::FLOAT, int(r.size())), r.data());
     const std::vector<Image> levels = chain(env, cells, co, roughness, log);
-    TextureWriteOptions wo;
-    wo.type = type;
-    wo.colorspace = colorspace;
-    wo.threads = o.common.threads;
+    TextureLayout layout;
+    TextureWriteOptions wo = texture_write_options(layout, type, colorspace, false, o.common.threads);
     if (!is_face_pattern(o.output)) {
         wo.format = texture_format_for(o.output);
         wo.attributes = attrs;

@@ -164,7 +164,7 @@ private:
     void choose(const Imath::V3d& centre, double spread, Chosen& chosen) const;
 };
 
-// The 9 coefficients of each channel, coefficient-major:
+// The 9 coefficients of each channel, a channel after another:
 // coefficients[9 * c + k] for channel c, basis function k (the order above).
 struct SphericalHarmonics9 {
     int nchannels = 0;
