@@ -59,10 +59,10 @@ faces = $(foreach f,+X -X +Y -Y +Z -Z,$(subst %,$(f),$(1)))
 levels = $(foreach k,$(2),$(subst %d,$(k),$(1)))
 
 RENDERS := $(addprefix $(OUT)/,scene.png scene_levels.png checker_plane.png checker_plane_levels.png \
-  bump.png reflect_sphere.png reflect_cube.png room.png ex12_2.png ex12_2_baked.png \
+  bump.png reflect_sphere.png reflect_cube.png rough_spheres.png room.png ex12_2.png ex12_2_baked.png \
   ex12_6_uv.exr ex12_6_depth.exr ex12_9.exr ex12_11_levels.exr ex12_11_levels.png)
 ASSETS := $(addprefix $(OUT)/,bricks.tx checker.tx checkerboard.tx odd.tx rock_normal.tx rock_slopes.exr \
-  marble_normal.tx sky_cube.exr sky_sphere.exr sky_sphere.png st_sphere.exr room_sphere.png \
+  marble_normal.tx sky_cube.exr sky_ggx.exr sky_irradiance.exr sky_sphere.exr sky_sphere.png st_sphere.exr room_sphere.png \
   scene_shadow.exr ex12_2_spot.exr ex12_2_floor_shadow.tx room_+X.exr room_lamp_+X.exr)
 
 all: $(ASSETS) $(RENDERS)
@@ -146,6 +146,12 @@ $(OUT)/marble_normal.tx: $(OUT)/marble_height.exr
 # sphere map.
 $(OUT)/sky_cube.exr: $(SRC)/sky.exr
 	$(RUN) spheremap $< --input-layout latlong -o $@ --layout cube --size 128 -u --depfile $@.d
+# The sky prefiltered for rough materials (issue 23): its GGX chain (level k
+# at roughness k/4, to the 8 x 8 level) and its irradiance.
+$(OUT)/sky_ggx.exr: $(SRC)/sky.exr
+	$(RUN) spheremap $< --input-layout latlong -o $@ --layout cube --size 128 --prefilter ggx -u --depfile $@.d
+$(OUT)/sky_irradiance.exr: $(SRC)/sky.exr
+	$(RUN) spheremap $< --input-layout latlong -o $@ --layout cube --size 16 --prefilter lambert -u --depfile $@.d
 $(OUT)/sky_sphere.png: $(SRC)/sky.exr
 	$(RUN) spheremap $< --input-layout latlong -o $@ --size 256 -u --depfile $@.d
 $(OUT)/sky_sphere.exr: $(OUT)/sky_cube.exr
@@ -195,6 +201,10 @@ $(OUT)/reflect_sphere.png: reflect_sphere.json | $(call named,reflect_sphere.jso
 	$(RUN) texrender $< -o $@ -u --depfile $@.d
 $(OUT)/reflect_cube.png: reflect_cube.json | $(call named,reflect_cube.json)
 	$(RUN) texrender $< -o $@ -u --depfile $@.d
+# Five copper-brown balls from roughness 0 (the mirror) to 1 under the sky:
+# its GGX chain weighted by the DFG table, and its irradiance.
+$(OUT)/rough_spheres.png: rough_spheres.json | $(call named,rough_spheres.json)
+	$(RUN) texrender $< -o $@ -u --depfile $@.d
 # 12.1.5: the cube map of the room from the ball's centre, without the ball
 # (six faces), which the ball then reflects; and those faces as a sphere
 # map seen from the default view.
@@ -238,7 +248,7 @@ $(OUT)/ex12_11_levels.png: exercise_12_11.json | $(call named,exercise_12_11.jso
 # is (normals, slopes and (s, t) as colours, depths from near black to far
 # white over the range given, visibility as grey); cube maps as horizontal
 # crosses (envmap.h's).
-GALLERY_COPIES := scene scene_levels checker_plane checker_plane_levels bump reflect_sphere reflect_cube \
+GALLERY_COPIES := scene scene_levels checker_plane checker_plane_levels bump reflect_sphere reflect_cube rough_spheres \
   room sky_sphere room_sphere
 GALLERY_MADE := ex12_2 ex12_2_baked bricks_sheet checker_sheet odd_sheet rock_normal_sheet rock_normal \
   rock_slopes marble_height marble_normal sky sky_sphere_view sky_cross room_cross st_sphere \

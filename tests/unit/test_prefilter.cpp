@@ -36,10 +36,15 @@ Imath::V3d value_of(const DirectionFilter& f, const Imath::V3d& d) {
 }
 
 TEST(Prefilter, ChainRoughnessRunsFromTheMirrorToOne) {
-    const std::vector<double> r = ggx_chain_roughness(9);
+    // 256 down to 1: nine levels, six of them of 8 texels or more.
+    EXPECT_EQ(ggx_chain_levels(256), 9);
+    EXPECT_EQ(ggx_chain_spread(256), 6);
+    EXPECT_EQ(ggx_chain_spread(4), 2);
+    const std::vector<double> r = ggx_chain_roughness(9, 6);
     ASSERT_EQ(r.size(), 9u);
     EXPECT_EQ(r[0], 0.0);
-    EXPECT_DOUBLE_EQ(r[4], 0.5);
+    EXPECT_DOUBLE_EQ(r[1], 0.2);
+    EXPECT_DOUBLE_EQ(r[5], 1.0);
     EXPECT_DOUBLE_EQ(r[8], 1.0);
 }
 
@@ -121,7 +126,7 @@ TEST(Prefilter, GgxLevelsMatchTheBruteForceTruth) {
     const EnvironmentMap env = latlong_map(sky);
     const SphereCells cells(env, sphere_cell_rows(env));
     const std::vector<Imath::V3d> dirs = fibonacci_directions(150);
-    const std::vector<double> rough = ggx_chain_roughness(7);
+    const std::vector<double> rough = ggx_chain_roughness(7, 7);
     for (size_t k = 1; k < rough.size(); ++k) {
         const ZonalFilter f(cells, ZonalLobe::Ggx, rough[k]);
         std::vector<Imath::V3d> e, t;
@@ -275,7 +280,7 @@ double seam_ratio(const Image& cube, bool local = false) {
 TEST(Prefilter, ACubeChainHasNoSeams) {
     const EnvironmentMap env = latlong_map(sky_latlong(128));
     const SphereCells cells(env, sphere_cell_rows(env));
-    const std::vector<double> rough = ggx_chain_roughness(6);  // 32, 16, 8, 4, 2, 1
+    const std::vector<double> rough = ggx_chain_roughness(6, 6);  // 32, 16, 8, 4, 2, 1
     for (size_t k = 1; k + 2 < rough.size(); ++k) {  // (faces of 4 texels and more)
         const ZonalFilter f(cells, ZonalLobe::Ggx, rough[k]);
         EnvConvertOptions co;

@@ -9,7 +9,8 @@ make_sky sky.exr 256
 spheremap sky.exr --input-layout latlong -o chain.exr --layout cube --size 32 --prefilter ggx --depfile chain.d
 iinfo -v chain.exr >info.txt
 grep -q "MIP-map levels: 32x192 16x96 8x48 4x24 2x12 1x6 1x3 1x1" info.txt || { cat info.txt; fail "not a chain from 32x192 down to 1x1"; }
-grep -q 'texkit:roughness: 0, 0.2, 0.4, 0.6, 0.8, 1$' info.txt || { grep roughness info.txt; fail "texkit:roughness is not 0 .. 1 in fifths"; }
+# (Roughness 1 at the 8 x 8 level; the smaller ones repeat it.)
+grep -q 'texkit:roughness: 0, 0.5, 1, 1, 1, 1$' info.txt || { grep roughness info.txt; fail "texkit:roughness is not 0, 0.5, 1 to 8x8"; }
 grep -q 'texkit:prefilter: "ggx"' info.txt || fail "no texkit:prefilter"
 grep -q 'envmap: "cube"\|textureformat: "CubeFace Environment"' info.txt || fail "not recorded as a cube map"
 # Level 0 is the mirror map spheremap makes without --prefilter.
@@ -18,8 +19,8 @@ oiiotool chain.exr --selectmip 0 -o level0.exr
 idiff_ok mirror.exr level0.exr -fail 1e-6
 # Rougher levels are blurrier: the sun's peak falls level by level.
 peak() { oiiotool chain.exr --selectmip "$1" --printstats 2>&1 | awk '/Stats Max:/ {print $3; exit}'; }
-p1=$(peak 1); p3=$(peak 3)
-awk -v a="$p1" -v b="$p3" 'BEGIN {exit !(a > b)}' || fail "level 3's peak $p3 is not below level 1's $p1"
+p1=$(peak 1); p2=$(peak 2)
+awk -v a="$p1" -v b="$p2" 'BEGIN {exit !(a > b)}' || fail "level 2's peak $p2 is not below level 1's $p1"
 # The depfile names the map.
 grep -q "^chain.exr:" chain.d || { cat chain.d; fail "depfile"; }
 

@@ -16,7 +16,7 @@ void add_prefilter_options(CLI::App& app, SpheremapOptions& o) {
            "--prefilter",
            [&o](const std::string& w) { o.prefilter = parse_word(kEnvPrefilterWords, w, "--prefilter"); },
                    "For rough materials: ggx, a MIP chain whose level k is the environment under the "
-                   "GGX lobe of roughness k/(levels-1), level 0 the mirror (a tiled .exr, .tif or .tx; "
+                   "GGX lobe of roughness k/(L-1) over its L levels of 8 texels or more, level 0 the mirror (a tiled .exr, .tif or .tx; "
                    "--size a power of two); lambert, the irradiance E(n); none (default)")
         ->check(one_of(words_of(kEnvPrefilterWords)))
         ->group("Prefilter");

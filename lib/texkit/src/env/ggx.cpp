@@ -31,11 +31,26 @@ double ggx_d(double n_dot_h, double alpha) {
     return a2 / (kPi * d * d);
 }
 
-std::vector<double> ggx_chain_roughness(int levels) {
-    std::vector<double> r(size_t(std::max(levels, 1)), 0.0);
-    for (int k = 1; k < levels; ++k)
-        r[size_t(k)] = double(k) / (levels - 1);
+std::vector<double> ggx_chain_roughness(int levels, int spread) {
+    spread = std::clamp(spread, 2, std::max(2, levels));
+    std::vector<double> r(size_t(std::max(levels, 1)), 1.0);
+    for (int k = 0; k < std::min(levels, spread); ++k)
+        r[size_t(k)] = double(k) / (spread - 1);
     return r;
+}
+
+int ggx_chain_levels(int size) {
+    int levels = 1;
+    while ((size >> levels) >= 1)
+        ++levels;
+    return levels;
+}
+
+int ggx_chain_spread(int size) {
+    int spread = 0;
+    while ((size >> spread) >= 8)
+        ++spread;
+    return std::max(2, spread);
 }
 
 Imath::V2d hammersley(unsigned i, unsigned n) {

@@ -22,13 +22,6 @@ constexpr int kDfgSamples = 16384;
 
 bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
-int chain_levels(int size) {
-    int levels = 1;
-    while ((size >> levels) >= 1)
-        ++levels;
-    return levels;
-}
-
 // Face f of a level of the stacked cube (size x 6 size).
 Image face_of(const Image& cube, int f) {
     const int n = cube.width;
@@ -171,7 +164,7 @@ void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& o
 void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const EnvironmentMap& env,
                      const SphereCells& cells, const EnvConvertOptions& co, TypeDesc type,
                      const std::string& colorspace, ParamValueList attrs, RunOutputs& out, const Log& log) {
-    const std::vector<double> roughness = ggx_chain_roughness(chain_levels(o.size));
+    const std::vector<double> roughness = ggx_chain_roughness(ggx_chain_levels(o.size), ggx_chain_spread(o.size));
     const std::vector<float> r(roughness.begin(), roughness.end());
     attrs.attribute("texkit:prefilter", "ggx");
     attrs.attribute("texkit:roughness", TypeDesc(TypeDesc::FLOAT, int(r.size())), r.data());

@@ -26,8 +26,8 @@ std::unique_ptr<SphereCells> prefilter_cells(const SpheremapOptions& o, const En
 // --sh FILE: the coefficients as texkit:sh in attrs, and FILE into out.
 void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& out, ParamValueList& attrs);
 
-// --prefilter ggx: level 0 the mirror (co as it is), level k at roughness
-// k / (levels - 1), each a level of one tiled texture (six for a %
+// --prefilter ggx: level 0 the mirror (co as it is), level k at
+// ggx_chain_roughness's roughness, each a level of one tiled texture (six for a %
 // pattern), into out's temporaries; the caller commits.
 void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const EnvironmentMap& env,
                      const SphereCells& cells, const EnvConvertOptions& co, TypeDesc type,

@@ -73,9 +73,16 @@ public:
 // GGX's D(h) for cos(theta_h) and alpha = roughness^2.
 double ggx_d(double n_dot_h, double alpha);
 
-// The perceptual roughness of each level of a chain of `levels` levels:
-// level k at k / (levels - 1), level 0 the mirror.
-std::vector<double> ggx_chain_roughness(int levels);
+// The perceptual roughness of each level of a chain of `levels` levels,
+// the first `spread` of them from the mirror to 1 (level k at
+// k / (spread - 1)) and the rest at 1: a chain's levels below 8 texels a
+// side are too coarse for a lobe (a 1 x 1 face is one texel of six), so
+// roughness 1 stops at the 8 x 8 level and the smaller ones repeat it.
+std::vector<double> ggx_chain_roughness(int levels, int spread);
+// The levels of a chain from size down to 1, and how many of them are at
+// least 8 texels a side (at least 2).
+int ggx_chain_levels(int size);
+int ggx_chain_spread(int size);
 
 // The i-th of n points of the Hammersley set in [0, 1)^2: ((i + 1/2) / n,
 // the base-2 radical inverse of i). (The DFG table's samples.)
