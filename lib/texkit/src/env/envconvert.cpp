@@ -121,9 +121,9 @@ namespace {
 // One output texel (x, y) into dst: n x n lookups over its footprint, and
 // for a sphere map its covered fraction as alpha.
 // With a filter, one value at the texel's centre in place of the lookups.
-void render_texel(const EnvironmentMap& env, const DirectionFilter* filter, const TexelDirections& dirs, int x,
+void render_texel(const EnvironmentMap* env, const DirectionFilter* filter, const TexelDirections& dirs, int x,
                   int y, int n, bool alpha, int nc, float* dst, std::vector<float>& v, std::vector<double>& sum) {
-    const int ne = env.nchannels();
+    const int ne = filter ? filter->nchannels() : env->nchannels();
     // The texel's angular size, from the mapping itself.
     Imath::V3d c, cx, cy;
     double fp = 0;
@@ -133,7 +133,7 @@ void render_texel(const EnvironmentMap& env, const DirectionFilter* filter, cons
         if (dirs.at(x, y, 0.5, 1.0, cy))
             fp = std::max(fp, 2 * angle_between(c, cy));
     }
-    const double lod = env.lod_for(fp / n);
+    const double lod = filter ? 0.0 : env->lod_for(fp / n);
     std::fill(sum.begin(), sum.end(), 0.0);
     int inside = 0;
     for (int j = 0; j < n; ++j)
@@ -145,7 +145,7 @@ void render_texel(const EnvironmentMap& env, const DirectionFilter* filter, cons
             if (filter)
                 filter->value(d, v.data());
             else
-                env.lookup_lod(d, lod, v.data());
+                env->lookup_lod(d, lod, v.data());
             for (int k = 0; k < ne; ++k)
                 sum[size_t(k)] += v[size_t(k)];
         }
@@ -171,7 +171,7 @@ void render_texel(const EnvironmentMap& env, const DirectionFilter* filter, cons
             if (filter)
                 filter->value(first, v.data());
             else
-                env.lookup_lod(first, lod, v.data());
+                env->lookup_lod(first, lod, v.data());
             for (int k = 0; k < ne; ++k)
                 sum[size_t(k)] = v[size_t(k)];
             inside = 1;
@@ -212,13 +212,13 @@ void render_filtered_tiles(const DirectionFilter& filter, const TexelDirections&
 }
 
 // The output's shape for the options: sizes, channels and names.
-Image output_shape(const EnvironmentMap& env, const EnvConvertOptions& o, bool allocate) {
+Image output_shape(int channels, const EnvConvertOptions& o, bool allocate) {
     if (o.size < 1)
         throw UsageError("--size", "must be at least 1");
     const int w = o.layout == EnvLayout::LatLong ? 2 * o.size : o.size;
     const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
     const bool alpha = o.layout == EnvLayout::Sphere;
-    const int nc = env.nchannels() + (alpha ? 1 : 0);
+    const int nc = channels + (alpha ? 1 : 0);
     Image out = allocate ? Image::uninitialized(w, h, nc) : Image();
     out.width = w, out.height = h, out.nchannels = nc;
     if (alpha) {
@@ -236,21 +236,18 @@ Image output_shape(const EnvironmentMap& env, const EnvConvertOptions& o, bool a
 
 }  // namespace
 
-Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) {
-    Image out = output_shape(env, o, true);
-    std::atomic<int> rows_done{0};
-    render_environment_rows(env, o, 0, out.height, out.pixels.data(), &rows_done);
-    return out;
-}
+namespace {
 
-void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions& o, int ybegin,
-                             int yend, float* pixels, std::atomic<int>* rows_done) {
+// Rows [ybegin, yend) through env's lookups, or through o.filter (then env
+// may be null).
+void render_rows(const EnvironmentMap* env, const EnvConvertOptions& o, int ybegin, int yend, float* pixels,
+                 std::atomic<int>* rows_done) {
     const int w = o.layout == EnvLayout::LatLong ? 2 * o.size : o.size;
     const int h = o.layout == EnvLayout::Cube ? 6 * o.size : o.size;
     const bool alpha = o.layout == EnvLayout::Sphere;
-    const int nc = env.nchannels() + (alpha ? 1 : 0);
+    const int ne = o.filter ? o.filter->nchannels() : env->nchannels();
+    const int nc = ne + (alpha ? 1 : 0);
     const int n = o.filter ? 1 : std::max(1, o.samples);
-    const int ne = env.nchannels();
     const TexelDirections dirs(o, w, h);
     std::mutex progress_mutex;  // o.progress is called one call at a time
     texkit::parallel_for_chunked(
@@ -276,9 +273,32 @@ void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions&
         parallel_options(o.threads));
 }
 
+}  // namespace
+
+Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& o) {
+    Image out = output_shape(env.nchannels(), o, true);
+    std::atomic<int> rows_done{0};
+    render_rows(&env, o, 0, out.height, out.pixels.data(), &rows_done);
+    return out;
+}
+
+Image render_filtered(const EnvConvertOptions& o) {
+    if (!o.filter)
+        throw Error("", "render_filtered needs a filter");
+    Image out = output_shape(o.filter->nchannels(), o, true);
+    std::atomic<int> rows_done{0};
+    render_rows(nullptr, o, 0, out.height, out.pixels.data(), &rows_done);
+    return out;
+}
+
+void render_environment_rows(const EnvironmentMap& env, const EnvConvertOptions& o, int ybegin, int yend,
+                             float* pixels, std::atomic<int>* rows_done) {
+    render_rows(&env, o, ybegin, yend, pixels, rows_done);
+}
+
 EnvironmentRows::EnvironmentRows(const EnvironmentMap& env, const EnvConvertOptions& opts,
                                  int band_rows)
-    : env_(env), opts_(opts), shape_(output_shape(env, opts, false)),
+    : env_(env), opts_(opts), shape_(output_shape(opts.filter ? opts.filter->nchannels() : env.nchannels(), opts, false)),
       band_rows_(std::max(1, band_rows)) {}
 
 const float* EnvironmentRows::row(int y, std::vector<float>&) const {

@@ -401,13 +401,16 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
     // 3. The map, rendered as it is written (4), with what a reader needs
     // to know.
     ParamValueList attrs = map_attributes(o, plan, in, prov);
-    const EnvironmentMap env = make_environment(o, in, in_view);
+    auto env = std::make_unique<EnvironmentMap>(make_environment(o, in, in_view));
     EnvConvertOptions co = map_options(o, plan.view, progress);
-    const std::unique_ptr<SphereCells> cells = prefilter_cells(o, env);
+    std::unique_ptr<SphereCells> cells;
+    if (!o.sh.empty() || o.prefilter == EnvPrefilter::Lambert)
+        cells = prefilter_cells(o, *env);
     if (!o.sh.empty())
         write_sh(o, *cells, plan.out, attrs);
     if (o.prefilter == EnvPrefilter::Ggx) {
-        write_ggx_chain(o, config, env, *cells, co, plan.type, plan.out_cs, attrs, plan.out, log);
+        write_ggx_chain(o, config, std::move(env), std::move(cells), co, plan.type, plan.out_cs, attrs, plan.out,
+                        log);
         plan.out.commit();
         log.info(o.output + ": a GGX chain of " + word_of(kEnvLayoutWords, o.layout) + " maps from " +
                  std::to_string(o.size));
@@ -419,7 +422,7 @@ void run_spheremap(const SpheremapOptions& o, const Log& log) {
         co.filter = irradiance.get();
         attrs.attribute("texkit:prefilter", "lambert");
     }
-    write_map(o, config, plan, EnvironmentRows(env, co), attrs, log);
+    write_map(o, config, plan, EnvironmentRows(*env, co), attrs, log);
 }
 
 void check_spheremap_options(const SpheremapOptions& o) {

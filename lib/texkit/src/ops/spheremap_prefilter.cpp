@@ -22,15 +22,27 @@ constexpr int kDfgSamples = 16384;
 
 bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
-// Face f of a level of the stacked cube (size x 6 size).
-Image face_of(const Image& cube, int f) {
-    const int n = cube.width;
-    Image face = Image::uninitialized(n, n, cube.nchannels);
-    face.channelnames = cube.channelnames;
-    face.alpha_channel = cube.alpha_channel;
-    std::copy(cube.row(f * n), cube.row(f * n) + size_t(n) * size_t(n) * size_t(cube.nchannels), face.row(0));
-    return face;
-}
+// Rows [y0, y0 + height) of a source that a writer takes in bands from
+// the top: asked to prepare a band, it tells the source that the rows
+// before it are done (a streamed level 0 then holds a band or two).
+class ChainRows final : public RowSource {
+public:
+    ChainRows(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
+    int width() const override { return src_.width(); }
+    int height() const override { return height_; }
+    int nchannels() const override { return src_.nchannels(); }
+    int alpha_channel() const override { return src_.alpha_channel(); }
+    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
+    const float* row(int y, std::vector<float>& scratch) const override { return src_.row(y0_ + y, scratch); }
+    void prepare(int y0, int y1) const override {
+        src_.done_before(y0_ + y0, kWriter);
+        src_.prepare(y0_ + y0, y0_ + y1);
+    }
+
+private:
+    const RowSource& src_;
+    int y0_, height_;
+};
 
 // A level ROUND_DOWN half the size of img (a tiled file's next level), each
 // texel the mean of the texels it covers.
@@ -50,29 +62,6 @@ Image halve(const Image& img) {
                 out.row(y)[size_t(x) * size_t(nc) + size_t(c)] = float(sum / (fx * fy));
             }
     return out;
-}
-
-// The levels, each rendered whole as the writers take it.
-std::vector<Image> chain(const EnvironmentMap& env, const SphereCells& cells, const EnvConvertOptions& co,
-                         const std::vector<double>& roughness, const Log& log) {
-    std::vector<Image> levels;
-    for (size_t k = 0; k < roughness.size(); ++k) {
-        EnvConvertOptions lk = co;
-        lk.size = co.size >> k;
-        std::unique_ptr<ZonalFilter> filter;
-        if (k > 0) {
-            filter = std::make_unique<ZonalFilter>(cells, ZonalLobe::Ggx, roughness[k]);
-            lk.filter = filter.get();
-        }
-        levels.push_back(render_environment(env, lk));
-        log.info("level " + std::to_string(k) + ": roughness " + std::to_string(roughness[k]) + ", " +
-                    std::to_string(levels.back().width) + "x" + std::to_string(levels.back().height));
-    }
-    // A file's chain runs to 1x1: a cube strip's past its 1x6 level (and a
-    // lat-long map's past 2x1), the box means of the last one.
-    while (levels.back().width > 1 || levels.back().height > 1)
-        levels.push_back(halve(levels.back()));
-    return levels;
 }
 
 std::string json_number(double v) {
@@ -129,10 +118,11 @@ void run_dfg_table(const SpheremapOptions& o, const Log& log) {
 }
 
 std::unique_ptr<SphereCells> prefilter_cells(const SpheremapOptions& o, const EnvironmentMap& env) {
-    if (o.prefilter == EnvPrefilter::None && o.sh.empty())
-        return nullptr;
     // (A cosine lobe is wide: 128 rows of cells keep irradiance and the
-    // harmonics within their tests' tolerances.)
+    // harmonics within their tests' tolerances. A chain's cells are as fine
+    // as the environment's texels, to 1024 rows: coarser ones that the
+    // filter's own criterion allows for the lobe of level 1 still move a
+    // sun's peak there by 5%.)
     const int rows = sphere_cell_rows(env, o.prefilter == EnvPrefilter::Ggx ? 1024 : 128);
     return std::make_unique<SphereCells>(env, rows, o.common.threads);
 }
@@ -161,38 +151,61 @@ void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& o
         throw Error(o.sh, "cannot be written");
 }
 
-void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const EnvironmentMap& env,
-                     const SphereCells& cells, const EnvConvertOptions& co, TypeDesc type,
+void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, std::unique_ptr<EnvironmentMap> env,
+                     std::unique_ptr<SphereCells> cells, const EnvConvertOptions& co, TypeDesc type,
                      const std::string& colorspace, ParamValueList attrs, RunOutputs& out, const Log& log) {
     const std::vector<double> roughness = ggx_chain_roughness(ggx_chain_levels(o.size), ggx_chain_spread(o.size));
     const std::vector<float> r(roughness.begin(), roughness.end());
     attrs.attribute("texkit:prefilter", "ggx");
     attrs.attribute("texkit:roughness", TypeDesc(TypeDesc::FLOAT, int(r.size())), r.data());
-    const std::vector<Image> levels = chain(env, cells, co, roughness, log);
-    TextureLayout layout;
-    TextureWriteOptions wo = texture_write_options(layout, type, colorspace, false, o.common.threads);
-    if (!is_face_pattern(o.output)) {
-        wo.format = texture_format_for(o.output);
-        wo.attributes = attrs;
-        TextureWriter writer(out.open(o.output).temp_path(), o.output, config, wo);
-        for (const Image& l : levels)
-            writer.add_level(ImageRows(l));
-        writer.close();
-        return;
+    // One writer, or six (a % pattern's faces, as write_cube names them),
+    // each taking every level as it is made.
+    const bool six = is_face_pattern(o.output);
+    const std::vector<std::string> names = six ? cube_face_files(o.output) : std::vector<std::string>{o.output};
+    if (six) {
+        attrs.attribute("textureformat", "Plain Texture");
+        attrs.attribute("wrapmodes", "clamp,clamp");
     }
-    // Six face files, as write_cube names them, each a chain of its own.
-    const std::vector<std::string> names = cube_face_files(o.output);
-    attrs.attribute("textureformat", "Plain Texture");
-    attrs.attribute("wrapmodes", "clamp,clamp");
-    for (size_t f = 0; f < 6; ++f) {
+    std::vector<std::unique_ptr<TextureWriter>> writers;
+    for (size_t f = 0; f < names.size(); ++f) {
+        TextureWriteOptions wo = texture_write_options(TextureLayout{}, type, colorspace, false, o.common.threads);
         wo.format = texture_format_for(names[f]);
         wo.attributes = attrs;
-        wo.attributes.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
-        TextureWriter writer(out.open(names[f]).temp_path(), names[f], config, wo);
-        for (size_t k = 0; k < roughness.size(); ++k)  // (a face's own chain ends at 1x1)
-            writer.add_level(ImageRows(face_of(levels[k], int(f))));
-        writer.close();
+        if (six)
+            wo.attributes.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));
+        writers.push_back(std::make_unique<TextureWriter>(out.open(names[f]).temp_path(), names[f], config, wo));
     }
+    auto add = [&](const RowSource& level) {
+        const int face = six ? level.height() / 6 : level.height();
+        for (size_t f = 0; f < writers.size(); ++f)
+            writers[f]->add_level(ChainRows(level, int(f) * face, face));
+    };
+    // Level 0, the mirror, streamed a band at a time; then the cells, and
+    // the environment's pyramid is let go: the rougher levels need only the
+    // cells (the peak memory of a big lat-long chain).
+    add(EnvironmentRows(*env, co));
+    if (!cells)
+        cells = prefilter_cells(o, *env);
+    env.reset();
+    Image last;
+    for (size_t k = 1; k < roughness.size(); ++k) {
+        const ZonalFilter filter(*cells, ZonalLobe::Ggx, roughness[k]);
+        EnvConvertOptions lk = co;
+        lk.size = co.size >> k;
+        lk.filter = &filter;
+        last = render_filtered(lk);
+        add(ImageRows(last));
+        log.info("level " + std::to_string(k) + ": roughness " + std::to_string(roughness[k]) + ", " +
+                 std::to_string(last.width) + "x" + std::to_string(last.height));
+    }
+    // A single file's chain runs to 1x1: a cube strip's past its 1x6 level
+    // (and a lat-long map's past 2x1), the box means of the last one.
+    while (!six && (last.width > 1 || last.height > 1)) {
+        last = halve(last);
+        add(ImageRows(last));
+    }
+    for (auto& w : writers)
+        w->close();
 }
 
 }  // namespace texkit

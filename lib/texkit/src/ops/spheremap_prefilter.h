@@ -19,8 +19,7 @@ void check_prefilter_options(const SpheremapOptions& o);
 // --dfg-table N -o FILE: the whole run (no environment is read).
 void run_dfg_table(const SpheremapOptions& o, const Log& log);
 
-// What --prefilter and --sh need of the environment: its cells (none when
-// neither is asked for).
+// What --prefilter and --sh need of the environment: its cells.
 std::unique_ptr<SphereCells> prefilter_cells(const SpheremapOptions& o, const EnvironmentMap& env);
 
 // --sh FILE: the coefficients as texkit:sh in attrs, and FILE into out.
@@ -29,8 +28,10 @@ void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& o
 // --prefilter ggx: level 0 the mirror (co as it is), level k at
 // ggx_chain_roughness's roughness, each a level of one tiled texture (six for a %
 // pattern), into out's temporaries; the caller commits.
-void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, const EnvironmentMap& env,
-                     const SphereCells& cells, const EnvConvertOptions& co, TypeDesc type,
+// env is let go once level 0 and the cells are made (cells: made here
+// when null).
+void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, std::unique_ptr<EnvironmentMap> env,
+                     std::unique_ptr<SphereCells> cells, const EnvConvertOptions& co, TypeDesc type,
                      const std::string& colorspace, ParamValueList attrs, RunOutputs& out, const Log& log);
 
 }  // namespace texkit

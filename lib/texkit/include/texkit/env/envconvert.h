@@ -58,6 +58,9 @@ struct EnvConvertOptions {
 // The output image: the environment's channels, plus alpha for sphere maps.
 // Deterministic: every texel is a pure function of its position.
 Image render_environment(const EnvironmentMap& env, const EnvConvertOptions& opts);
+// The same image through opts.filter alone (a prefiltered level needs no
+// lookups of the environment's own).
+Image render_filtered(const EnvConvertOptions& opts);
 
 // Rows [y0, y1) of that image into pixels (y1 - y0 rows); rows_done counts
 // the rows rendered, for opts.progress.

@@ -145,12 +145,13 @@ int sphere_cell_rows(const EnvironmentMap& env, int at_most = 1024);
 // direction's cells are at least as fine as its own), then sums each
 // direction over them: the tiling decides the result, not the threads.
 enum class ZonalLobe { Ggx, Lambert };
+inline constexpr double kZonalTolerance = 0.15;
 class ZonalFilter final : public DirectionFilter {
 public:
     // tolerance 0.15 keeps a GGX chain within 1% of the brute-force truth
     // (RMS; 2% at its worst direction) on the samples' sky with its sun
     // (tests/unit/test_prefilter.cpp).
-    ZonalFilter(const SphereCells& cells, ZonalLobe lobe, double roughness = 1, double tolerance = 0.15);
+    ZonalFilter(const SphereCells& cells, ZonalLobe lobe, double roughness = 1, double tolerance = kZonalTolerance);
     int nchannels() const override { return cells_.nchannels(); }
     void value(const Imath::V3d& dir, float* out) const override { values(&dir, 1, out); }
     void values(const Imath::V3d* dirs, int n, float* out) const override;
