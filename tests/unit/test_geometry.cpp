@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 using namespace texkit;
@@ -77,6 +78,36 @@ TEST(Geometry, BuiltInMeshes) {
     Scene s;
     s.objects = {o};
     EXPECT_EQ(count_triangles(s), 16u * 16u);
+}
+
+// count_triangles is what make_mesh makes, object by object: 2 for a
+// plane, 12 for a cube, 2 nu max(2, nu / 2) for a sphere of nu segments
+// (odd or few as well), a third of a triangle object's corners.
+TEST(Geometry, CountTrianglesIsWhatMakeMeshMakes) {
+    auto made = [](const SceneObject& o) {
+        Scene s;
+        s.objects = {o};
+        return std::make_pair(count_triangles(s), make_mesh(o).tri.size() / 3);
+    };
+    SceneObject o;
+    o.kind = SceneObject::Kind::Plane;
+    EXPECT_EQ(made(o), std::make_pair(size_t(2), size_t(2)));
+    o.kind = SceneObject::Kind::Cube;
+    EXPECT_EQ(made(o), std::make_pair(size_t(12), size_t(12)));
+    o.kind = SceneObject::Kind::Sphere;
+    for (int segments : {3, 4, 7, 16, 33}) {
+        o.segments = segments;
+        const auto [counted, meshed] = made(o);
+        EXPECT_EQ(counted, meshed) << segments << " segments";
+    }
+    o.kind = SceneObject::Kind::Triangles;
+    o.positions = {V3d(0, 0, 0), V3d(1, 0, 0), V3d(0, 1, 0), V3d(0, 0, 1), V3d(1, 0, 1), V3d(0, 1, 1)};
+    EXPECT_EQ(made(o), std::make_pair(size_t(2), size_t(2)));
+    Scene s;
+    SceneObject plane, cube;
+    cube.kind = SceneObject::Kind::Cube;
+    s.objects = {plane, cube, plane};
+    EXPECT_EQ(count_triangles(s), 16u);
 }
 
 // world_bounds: the mesh's positions under the object's transform.

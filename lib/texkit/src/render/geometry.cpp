@@ -222,9 +222,15 @@ std::vector<Vertex> clip_polygon(std::vector<Vertex> poly) {
 size_t count_triangles(const Scene& scene) {
     size_t n = 0;
     for (const SceneObject& o : scene.objects)
-        n += o.kind == SceneObject::Kind::Triangles ? o.positions.size() / 3
-             : o.kind == SceneObject::Kind::Sphere  ? size_t(o.segments) * size_t(o.segments)
-                                                    : 12;
+        switch (o.kind) {
+        case SceneObject::Kind::Plane: n += 2; break;
+        case SceneObject::Kind::Cube: n += 12; break;
+        case SceneObject::Kind::Sphere:  // make_mesh's nu x nv quads
+            n += 2 * size_t(o.segments) * size_t(std::max(2, o.segments / 2));
+            break;
+        case SceneObject::Kind::Obj:
+        case SceneObject::Kind::Triangles: n += o.positions.size() / 3; break;
+        }
     return n;
 }
 
