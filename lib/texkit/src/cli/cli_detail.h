@@ -1,5 +1,5 @@
 // What the cli layer's files share (validators.cpp, options.cpp,
-// messages.cpp, run_tool.cpp). Private to them.
+// messages.cpp, run_tool.cpp, completion.cpp). Private to them.
 #pragma once
 
 #include <CLI/CLI.hpp>

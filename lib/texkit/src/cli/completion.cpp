@@ -3,11 +3,14 @@
 // or wrap_mode(), colour spaces from the config, files for the other values
 // and the operands, nothing after an option that takes a number.
 #include "texkit/cli/cli.h"
+#include "cli_detail.h"
 #include "texkit/version.h"
 
 #include <map>
 
 namespace texkit {
+
+using cli_detail::join;
 
 namespace {
 
@@ -25,13 +28,6 @@ Complete what_follows(CLI::Option* opt) {
         return Complete::Words;
     const std::string t = base_type_of(opt);
     return t == "INT" || t == "UINT" || t == "FLOAT" || t == "KEY=N" ? Complete::Nothing : Complete::Files;
-}
-
-std::string join_words(const std::vector<std::string>& words, const std::string& sep) {
-    std::string s;
-    for (const auto& w : words)
-        s += (s.empty() ? "" : sep) + w;
-    return s;
 }
 
 std::vector<std::string> names_of(const CLI::Option* opt) {
@@ -64,11 +60,11 @@ std::string bash_completion(CLI::App& app, const std::string& tool) {
             continue;  // a flag
         switch (what_follows(opt)) {
         case Complete::Words:
-            word_cases.emplace_back(join_words(names, "|"), join_words(option_words(opt), " "));
+            word_cases.emplace_back(join(names, "|"), join(option_words(opt), " "));
             break;
-        case Complete::ColourSpaces: by_action["colour"].push_back(join_words(names, "|")); break;
-        case Complete::Nothing: by_action["nothing"].push_back(join_words(names, "|")); break;
-        case Complete::Files: by_action["files"].push_back(join_words(names, "|")); break;
+        case Complete::ColourSpaces: by_action["colour"].push_back(join(names, "|")); break;
+        case Complete::Nothing: by_action["nothing"].push_back(join(names, "|")); break;
+        case Complete::Files: by_action["files"].push_back(join(names, "|")); break;
         }
     }
     std::string s = "# bash completion for " + tool + " (texkit " + kVersion + "), made by `" + tool +
@@ -94,17 +90,17 @@ std::string bash_completion(CLI::App& app, const std::string& tool) {
     for (const auto& [options, words] : word_cases)
         s += case_branch(options, "COMPREPLY=($(compgen -W '" + words + "' -- \"$cur\"))");
     if (by_action.count("colour"))
-        s += case_branch(join_words(by_action["colour"], "|"),
+        s += case_branch(join(by_action["colour"], "|"),
                          "local IFS=$'\\n'\n            COMPREPLY=($(compgen -W \"$(" + fn +
                              "_colorspaces)\" -- \"$cur\"))");
     if (by_action.count("nothing"))
-        s += case_branch(join_words(by_action["nothing"], "|"), "COMPREPLY=()");
+        s += case_branch(join(by_action["nothing"], "|"), "COMPREPLY=()");
     if (by_action.count("files"))
-        s += case_branch(join_words(by_action["files"], "|"),
+        s += case_branch(join(by_action["files"], "|"),
                          "COMPREPLY=($(compgen -f -- \"$cur\"))\n            compopt -o filenames 2>/dev/null");
     s += "    esac\n"
          "    if [[ $cur == -* ]]; then\n"
-         "        COMPREPLY=($(compgen -W '" + join_words(every, " ") + "' -- \"$cur\"))\n"
+         "        COMPREPLY=($(compgen -W '" + join(every, " ") + "' -- \"$cur\"))\n"
          "        return 0\n"
          "    fi\n"
          "    COMPREPLY=($(compgen -f -- \"$cur\"))\n"
