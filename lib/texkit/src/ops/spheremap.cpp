@@ -4,6 +4,7 @@
 #include "texkit/core/parse.h"
 #include "texkit/sys/pipes.h"
 #include "texkit/env/envinput.h"
+#include "texkit/env/envoutput.h"
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
 #include "texkit/io/imageio.h"

@@ -2,6 +2,7 @@
 
 #include "texkit/sys/atomic.h"
 #include "texkit/env/envinput.h"
+#include "texkit/env/envoutput.h"
 #include "texkit/core/error.h"
 #include "texkit/core/parse.h"
 #include "texkit/sys/files.h"

@@ -11,7 +11,6 @@
 #pragma once
 
 #include "texkit/env/envmap.h"
-#include "texkit/env/envoutput.h"  // write_cube, which this header declared before
 #include "texkit/core/image.h"
 #include "texkit/io/imageio.h"
 
