@@ -2,7 +2,7 @@
 # LLVMFuzzerTestOneInput; it is built twice:
 #   texkit_replay_TARGET  with any compiler, with replay.cpp's main(), on every
 #                         build with tests: ctest runs the seeds, the
-#                         minimised crashes and tests/corrupt/ through it;
+#                         minimised crashes and tests/cli/corrupt/corpus/ through it;
 #   texkit_fuzz_TARGET    with -DTEXKIT_FUZZ=ON (clang): libFuzzer's main,
 #                         address and undefined-behaviour sanitizers.
 set(TEXKIT_FUZZ_TARGETS scene obj image bake)
@@ -11,7 +11,7 @@ add_library(texkit_fuzz_common STATIC fuzz_common.cpp)
 target_link_libraries(texkit_fuzz_common PUBLIC texkit::texkit)
 texkit_target_settings(texkit_fuzz_common)
 
-# Which files of the bad-file corpus (tests/corrupt/) each target reads.
+# Which files of the bad-file corpus (tests/cli/corrupt/corpus/) each target reads.
 set(TEXKIT_NOT_IMAGES json,obj,mtl,sh,py,md,txt)
 set(TEXKIT_CORRUPT_FILTER_scene --ext json)
 set(TEXKIT_CORRUPT_FILTER_obj --ext obj)
@@ -28,7 +28,7 @@ foreach(t ${TEXKIT_FUZZ_TARGETS})
     add_test(NAME fuzz.replay.${t}
       COMMAND texkit_replay_${t}
         ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${t}
-        ${TEXKIT_CORRUPT_FILTER_${t}} ${PROJECT_SOURCE_DIR}/tests/corrupt)
+        ${TEXKIT_CORRUPT_FILTER_${t}} ${PROJECT_SOURCE_DIR}/tests/cli/corrupt/corpus)
     set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS corpus TIMEOUT 600
       ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
   endif()

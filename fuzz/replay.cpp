@@ -5,8 +5,9 @@
 // --ext keeps only the files of those extensions under the folders that
 // follow it, --not-ext drops them; a file named itself is always run. A finding
 // crashes the driver as it crashes the fuzzer; ctest runs it on the seeds,
-// the minimised crashes and the bad-file corpus (tests/corrupt/). No input at
-// all (every path empty or missing, or filtered out) is a failure: exit 1.
+// the minimised crashes and the bad-file corpus (tests/cli/corrupt/corpus/).
+// No input at all (every path empty or missing, or filtered out) is a
+// failure: exit 1.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>

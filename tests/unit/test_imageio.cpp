@@ -70,7 +70,7 @@ TEST(ImageIO, AlphaIsPremultipliedAfterTheColourConversion) {
 // OpenImageIO 2.4's GIF reader calls channel 4 of 4 the alpha: taken as
 // it is, the colour conversion divided each pixel by the next one's red.
 TEST(ImageIO, AlphaOfAGifIsItsFourthChannel) {
-    const std::string path = std::string(TEXKIT_SOURCE_DIR) + "/tests/corrupt/gif_whole.gif";
+    const std::string path = std::string(TEXKIT_SOURCE_DIR) + "/tests/cli/corrupt/corpus/gif_whole.gif";
     auto theirs = OIIO::ImageInput::open(path);
     ASSERT_TRUE(theirs);
     const OIIO::ImageSpec& spec = theirs->spec();

@@ -1,10 +1,10 @@
 # Helpers of the bad-file corpus tests (sourced after lib.sh; not a case).
-# The corpus is made afresh into ./corpus by tests/corrupt/make_corpus.py
-# (generator.sh checks that it makes the committed files), with the FIFOs
-# the scenes name beside it.
+# The corpus is made afresh into ./corpus (the scratch folder's) by
+# corpus/make_corpus.py, beside this file (generator.sh checks that it makes
+# the committed files), with the FIFOs the scenes name beside it.
 
 make_corpus() {
-  python3 "$TEXKIT_SRC/tests/corrupt/make_corpus.py" corpus >/dev/null
+  python3 "$TEXKIT_SRC/tests/cli/corrupt/corpus/make_corpus.py" corpus >/dev/null
   mkfifo corpus/fifo.tx corpus/fifo.obj
   mkdir -p out
 }
@@ -47,7 +47,7 @@ refuses() {
 
 # corpus_unchanged: every corpus file still has the bytes it was made with.
 corpus_unchanged() {
-  python3 "$TEXKIT_SRC/tests/corrupt/make_corpus.py" pristine >/dev/null
+  python3 "$TEXKIT_SRC/tests/cli/corrupt/corpus/make_corpus.py" pristine >/dev/null
   for f in pristine/*; do
     cmp -s "$f" "corpus/$(basename "$f")" || fail "corpus/$(basename "$f") was changed by a tool"
   done
