@@ -131,6 +131,28 @@ colour_only() {
   iinfo -v "$1" | grep -q "channel list: R, G, B, A$" && echo "--ch R,G,B" || true
 }
 
+# value FILE X Y [N]: the first N channels (default 1) of FILE's pixel at
+# (X, Y), as oiiotool --printstats prints them ("0.080000 0.080000 ...").
+value() {
+  oiiotool "$1" --cut "1x1+$2+$3" --printstats |
+    awk -v n="${4:-1}" '/Avg/ {s = $3; for (i = 1; i < n; i++) s = s " " $(3 + i); print s}'
+}
+
+# mirror_sphere_scene FILE ENV SEGMENTS: a texrender scene (200 x 200) of a
+# mirror sphere of radius 1 and SEGMENTS segments, Phong-shaded, reflecting
+# the environment map ENV, seen from 3 units away on +z (the scene
+# tests/reference's glref and texkit_reflection_truth render too).
+mirror_sphere_scene() {
+  cat >"$1" <<JSON
+{
+  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+  "image": {"width": 200, "height": 200},
+  "objects": [{"type": "sphere", "scale": [2, 2, 2], "segments": $3,
+               "material": {"environment": "$2", "shading": "phong"}}]
+}
+JSON
+}
+
 # make_sky FILE W: a smooth W x W/2 float lat-long environment with no seam:
 # a sky gradient from top to bottom (the same along every row, so the poles
 # and the seam are consistent) and a soft warm "sun" left of centre (on +x,
@@ -215,6 +237,20 @@ check_man_matches_help() {
   done <man_long.txt
 
   [ "$problems" -eq 0 ] || fail "$problems difference(s) between '$tool --help' and $man"
+}
+
+# expect_usage_help_version TOOL WORD [WHAT]: the contract's first lines.
+# TOOL alone prints its usage on stderr (exit 2); --help exits 0 and names
+# WORD (else the case fails saying "--help WHAT", by default "lists no
+# WORD"); --version exits 0 with "TOOL (texkit) VERSION".
+expect_usage_help_version() {
+  local tool=$1 word=$2 what=${3:-lists no $2}
+  expect_exit 2 "$tool"
+  grep -q "Usage:" err.txt || fail "no usage"
+  expect_exit 0 "$tool" --help
+  grep -q -- "$word" out.txt || fail "--help $what"
+  expect_exit 0 "$tool" --version
+  grep -Eq "^$tool \(texkit\) [0-9.]+$" out.txt || fail "--version"
 }
 
 # expect_usage_error TOOL ARGS...: TOOL ARGS exits 2 with exactly one line

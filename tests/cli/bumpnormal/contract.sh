@@ -2,12 +2,7 @@
 # nothing, bad inputs exit 1 with one line, an output that is the input is
 # refused.
 source "$TEXKIT_CLI_LIB"
-expect_exit 2 bumpnormal
-grep -q "Usage:" err.txt || fail "no usage"
-expect_exit 0 bumpnormal --help
-grep -q -- "--procedural" out.txt || fail "--help lists no --procedural"
-expect_exit 0 bumpnormal --version
-grep -Eq "^bumpnormal \(texkit\) [0-9.]+$" out.txt || fail "--version"
+expect_usage_help_version bumpnormal --procedural
 oiiotool --pattern fill:left=0:right=1 32x32 1 -d uint8 -o h.png
 UNWANTED_OUTPUTS="out.png out.exr out.tx out.d"
 bad() { expect_usage_error bumpnormal "$@"; }

@@ -2,12 +2,7 @@
 # nothing; a missing or mismatched face, or an input that is not a cube map,
 # exits 1 with one line naming the file.
 source "$TEXKIT_CLI_LIB"
-expect_exit 2 cubemap2sphere
-grep -q "Usage:" err.txt || fail "no usage"
-expect_exit 0 cubemap2sphere --help
-grep -q -- "%" out.txt || fail "--help says nothing of % patterns"
-expect_exit 0 cubemap2sphere --version
-grep -Eq "^cubemap2sphere \(texkit\) [0-9.]+$" out.txt || fail "--version"
+expect_usage_help_version cubemap2sphere % "says nothing of % patterns"
 for f in +X -X +Y -Y +Z -Z; do
   oiiotool --pattern constant:color=0.5,0.5,0.5 16x16 3 -d half -o "face_$f.exr"
 done

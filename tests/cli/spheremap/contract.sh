@@ -2,12 +2,7 @@
 # nothing; bad inputs exit 1 with one line; an output that is the input is
 # refused.
 source "$TEXKIT_CLI_LIB"
-expect_exit 2 spheremap
-grep -q "Usage:" err.txt || fail "no usage"
-expect_exit 0 spheremap --help
-grep -q -- "--view" out.txt || fail "--help lists no --view"
-expect_exit 0 spheremap --version
-grep -Eq "^spheremap \(texkit\) [0-9.]+$" out.txt || fail "--version"
+expect_usage_help_version spheremap --view
 oiiotool --pattern constant:color=0.5,0.5,0.5 64x32 3 -d half -o env.exr
 UNWANTED_OUTPUTS="out.exr out.png out.tif out.d"
 bad() { expect_usage_error spheremap "$@"; }

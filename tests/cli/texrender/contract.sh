@@ -3,12 +3,7 @@
 # path; no output may overwrite the scene or an asset it reads; -u and
 # --depfile as the other tools; an interrupted render leaves nothing.
 source "$TEXKIT_CLI_LIB"
-expect_exit 2 texrender
-grep -q "Usage:" err.txt || fail "no usage"
-expect_exit 0 texrender --help
-grep -q -- "--cubemap-at" out.txt || fail "--help lists no --cubemap-at"
-expect_exit 0 texrender --version
-grep -Eq "^texrender \(texkit\) [0-9.]+$" out.txt || fail "--version"
+expect_usage_help_version texrender --cubemap-at
 oiiotool --pattern checker:width=4:height=4 16x16 3 -d uint8 -o tex.png
 mipgen tex.png -o tex.tx
 cat >scene.json <<'JSON'

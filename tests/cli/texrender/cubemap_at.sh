@@ -24,7 +24,7 @@ iinfo -v cube.exr | grep -q 'textureformat: "CubeFace Environment"' || fail "no 
 expected=("1.000000 0.000000 0.000000" "0.000000 1.000000 0.000000" "0.000000 0.000000 1.000000"
           "1.000000 1.000000 0.000000" "0.000000 1.000000 1.000000" "1.000000 0.000000 1.000000")
 for f in 0 1 2 3 4 5; do
-  got=$(oiiotool cube.exr --cut 1x1+16+$((f * 33 + 16)) --printstats | awk '/Avg/ {print $3, $4, $5}')
+  got=$(value cube.exr 16 $((f * 33 + 16)) 3)
   [ "$got" = "${expected[$f]}" ] || fail "face $f centre is $got, expected ${expected[$f]}"
 done
 oiiotool cube.exr --cut 1x1+16+8 --printstats | grep -q "Avg: 1.000000 1.000000 1.000000" ||

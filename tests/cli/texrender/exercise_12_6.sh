@@ -37,13 +37,13 @@ done
 # s and t at some covered centres: (0.5, 0.5), (2.5, 4.5), (3.5, 6.5).
 for p in "0 0" "2 4" "3 6"; do
   set -- $p
-  got=$(oiiotool first_uv.exr --cut 1x1+$1+$((15 - $2)) --printstats | awk '/Avg/ {print $3, $4}')
+  got=$(value first_uv.exr $1 $((15 - $2)) 2)
   want=$(awk -v x="$1.5" -v y="$2.5" 'BEGIN {printf "%.6f %.6f", x / 6 + y / 16, y / 8}')
   [ "$got" = "$want" ] || fail "(s, t) at ($1.5, $2.5) is $got, by hand $want"
 done
 # The z-buffer: at (3.5, 3.5) the second triangle, depth 5 + 0.436.
-got=$(oiiotool both_depth.exr --cut 1x1+3+12 --printstats | awk '/Avg/ {print $3}')
+got=$(value both_depth.exr 3 12)
 awk -v g="$got" 'BEGIN {exit !(g > 5.43636 && g < 5.43637)}' || fail "depth at (3.5, 3.5) is $got, not 5.436364"
 # At (1.5, 0.5) only the first: depth 5 + 0.4 + 0.05 * 0.5.
-got=$(oiiotool both_depth.exr --cut 1x1+1+15 --printstats | awk '/Avg/ {print $3}')
+got=$(value both_depth.exr 1 15)
 awk -v g="$got" 'BEGIN {exit !(g > 5.42499 && g < 5.42501)}' || fail "depth at (1.5, 0.5) is $got, not 5.425"

@@ -50,14 +50,7 @@ oiiotool sky_hdr.exr --mulc 0.45 -o sky.exr
 spheremap sky.exr -o sky_sphere.exr --size 256
 spheremap sky.exr -o sky_cube.exr --layout cube --size 128
 for env in sky_sphere sky_cube; do
-  cat >"mirror_$env.json" <<JSON
-{
-  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
-  "image": {"width": 200, "height": 200},
-  "objects": [{"type": "sphere", "scale": [2, 2, 2], "segments": 64,
-               "material": {"environment": "$env.exr", "shading": "phong"}}]
-}
-JSON
+  mirror_sphere_scene "mirror_$env.json" "$env.exr" 64
   "$glref" "mirror_$env.json" "gl_$env.exr" || fail "glref $env"
   texrender "mirror_$env.json" -o "tr_$env.exr" -d float
   psnr_at_least "gl_$env.exr" "tr_$env.exr" 35

@@ -55,9 +55,8 @@ JSON
 done
 # The comparison could not pass without shadows: the floor at (220, 126), in
 # the shadows of both lights, is ambient only (0.12 x 0.8) on both sides ...
-value() { oiiotool "$1" --cut 1x1+220+126 --printstats | awk '/Avg/ {print $3}'; }
 for f in gl_both.exr tr_both.exr; do
-  v=$(value "$f")
+  v=$(value "$f" 220 126)
   awk -v v="$v" 'BEGIN {exit !(v > 0.088 && v < 0.104)}' || fail "$f: the floor in both shadows is $v, not 0.096"
 done
 # ... and texrender without the maps is far from GL with them.

@@ -32,14 +32,7 @@ spheremap checker.exr -o env_cube.exr --layout cube --size 128
 # The absolute bounds on texrender's RMS error: disc, rim.
 declare -A max_disc=([env_sphere]=0.0092 [env_cube]=0.0113) max_rim=([env_sphere]=0.0140 [env_cube]=0.0165)
 for env in env_sphere env_cube; do
-  cat >"mirror_$env.json" <<JSON
-{
-  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
-  "image": {"width": 200, "height": 200},
-  "objects": [{"type": "sphere", "scale": [2, 2, 2], "segments": 128,
-               "material": {"environment": "$env.exr", "shading": "phong"}}]
-}
-JSON
+  mirror_sphere_scene "mirror_$env.json" "$env.exr" 128
   "$glref" "mirror_$env.json" "gl_$env.exr" || fail "glref $env"
   texrender "mirror_$env.json" -o "tr_$env.exr" -d float
   "$truth" "mirror_$env.json" "truth_$env.exr" "tr_$env.exr" "gl_$env.exr" >"rms_$env.txt" ||

@@ -9,7 +9,6 @@
 #    of a box standing on the floor starts at the box.
 #  - Moment maps (EVSM), pyramided by mipgen, shadow like the depth map.
 source "$TEXKIT_CLI_LIB"
-value() { oiiotool "$1" --cut 1x1+$2+$3 --printstats | awk '/Avg/ {print $3}'; }
 walls='{"type": "plane", "scale": [4, 1, 4], "translate": [0, -2, 0]},
  {"type": "plane", "scale": [4, 1, 4], "rotate": [180, 0, 0], "translate": [0, 2, 0]},
  {"type": "plane", "scale": [4, 1, 4], "rotate": [0, 0, -90], "translate": [-2, 0, 0]},

@@ -22,15 +22,14 @@ cat >top.json <<JSON
  "objects": $objects}
 JSON
 texrender top.json -o top.exr -d float
-value() { oiiotool top.exr --cut 1x1+$1+$2 --printstats | awk '/Avg/ {print $3}'; }
-shadowed=$(value 85 60)
-lit=$(value 35 60)
+shadowed=$(value top.exr 85 60)
+lit=$(value top.exr 35 60)
 awk -v v="$shadowed" 'BEGIN {exit !(v > 0.079 && v < 0.081)}' || fail "x = 1.25 is $shadowed, not in shadow (0.08)"
 awk -v v="$lit" 'BEGIN {exit !(v > 0.64 && v < 0.65)}' || fail "x = -1.25 is $lit, not lit (0.646)"
 # Without the shadow map both are lit.
 sed 's/, "shadow": "shadow.exr"//' top.json >noshadow.json
 texrender noshadow.json -o open.exr -d float
-v=$(oiiotool open.exr --cut 1x1+85+60 --printstats | awk '/Avg/ {print $3}')
+v=$(value open.exr 85 60)
 awk -v v="$v" 'BEGIN {exit !(v > 0.64 && v < 0.65)}' || fail "without a shadow map x = 1.25 is $v"
 # A file that is not a shadow map: one line naming the JSON path.
 oiiotool --pattern constant:color=1 8x8 1 -d float -o plain.exr
