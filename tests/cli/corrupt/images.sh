@@ -1,7 +1,8 @@
-# The bad-file corpus (issue 12), images: damaged and hostile EXR, PNG,
-# TIFF, JPEG, HDR, TGA, BMP and GIF files and images with NaN or Inf pixels,
-# each run through every tool that reads images (corpus.bash: exit 1 or 2,
-# one line naming the file, no output, no temporary, the input unchanged).
+# The bad-file corpus (issue 12), images: damaged and hostile PNG, TIFF,
+# JPEG, HDR, TGA, BMP and GIF files, each run through every tool that reads
+# images (corpus.bash: exit 1 or 2, one line naming the file, no output, no
+# temporary, the input unchanged). The EXR files and the images with NaN or
+# Inf pixels are images_exr.sh's.
 # The files cut short (*_cut_40, *_cut_98: 40% of the bytes kept, or all but
 # 2%) are cut from *_whole, which every tool must read: the refusal is the
 # cut's, not the file's.
@@ -9,7 +10,7 @@ source "$TEXKIT_CLI_LIB"
 source "$TEXKIT_SRC/tests/cli/corrupt/corpus.bash"
 make_corpus
 RUNS=0
-for f in $(cd corpus && ls exr_* nan_* png_* tif_* jpg_* hdr_* tga_* bmp_* gif_* | grep -v _whole); do
+for f in $(cd corpus && ls png_* tif_* jpg_* hdr_* tga_* bmp_* gif_* | grep -v _whole); do
   image_tools "$f"
 done
 for f in $(cd corpus && ls *_whole.*); do
@@ -18,5 +19,5 @@ for f in $(cd corpus && ls *_whole.*); do
   rm -f out/whole.tx out/whole.png
 done
 corpus_unchanged
-[ "$RUNS" -ge 150 ] || fail "only $RUNS runs"
+[ "$RUNS" -ge 95 ] || fail "only $RUNS runs"
 echo "$RUNS runs refused their input"
