@@ -1,7 +1,6 @@
 // The tools' operator new (bigpages.h).
 #include "texkit/sys/bigpages.h"
 
-#include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -24,7 +23,9 @@ namespace texkit {
 
 bool use_big_pages() {
 #if TEXKIT_BIG_PAGES
-    mallopt(M_MMAP_THRESHOLD, int(kBigAllocation));
+    // (malloc's mmap threshold stays dynamic: fixed at kBigAllocation, every
+    // band buffer of a streamed level was a fresh mapping to fault in again,
+    // and mipgen's 8K run took 9% longer instead of 4% less.)
     return true;
 #else
     return false;

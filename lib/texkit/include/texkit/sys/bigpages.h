@@ -6,11 +6,12 @@
 // with glibc's hugetlb tunable (bench/README.md, "Huge pages").
 //
 // Linking this module replaces the global operator new: an allocation of
-// kBigAllocation bytes or more is a fresh mmap (malloc's threshold is fixed
-// there) advised MADV_HUGEPAGE before anything touches it, so the kernel
-// backs it with 2 MiB pages where it can ("madvise" mode, Debian's
-// default). Smaller ones are malloc's as before. Nothing else changes: the
-// same bytes come out. Not under the sanitizers, which own operator new.
+// kBigAllocation bytes or more is advised MADV_HUGEPAGE as malloc returns
+// it, before anything touches it, so the kernel backs its pages with 2 MiB
+// ones where it can ("madvise" mode, Debian's default): a fresh mapping at
+// once, memory malloc reuses where it next faults in. Smaller ones are
+// malloc's as before. Nothing else changes: the same bytes come out. Not
+// under the sanitizers, which own operator new.
 #pragma once
 
 #include <cstddef>
@@ -19,10 +20,8 @@ namespace texkit {
 
 constexpr std::size_t kBigAllocation = std::size_t(4) << 20;
 
-// Fixes malloc's mmap threshold at kBigAllocation (its dynamic threshold
-// would serve big blocks from the heap after the first free). run_tool
-// calls it first; calling it links the module into a tool. True when the
-// replacement operator new is in force (false under a sanitizer).
+// run_tool calls it first: calling it links the module into a tool. True
+// when the replacement operator new is in force (false under a sanitizer).
 bool use_big_pages();
 
 }  // namespace texkit
