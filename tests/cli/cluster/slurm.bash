@@ -125,6 +125,10 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/builtin
+# Batch jobs (a job array's tasks) launched as soon as a CPU frees, not
+# up to 3 s later (batch_sched_delay's default), and scheduled on every
+# event (sched_min_interval 0).
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 ReturnToService=2
 MpiDefault=none
 JobAcctGatherType=jobacct_gather/none
