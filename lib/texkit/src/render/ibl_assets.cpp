@@ -52,6 +52,9 @@ Pyramid stacked_faces(const std::vector<Pyramid>& faces, size_t levels) {
         strip.channelnames = f0.channelnames;
         for (int f = 0; f < 6; ++f) {
             const Image& face = faces[size_t(f)][k];
+            if (face.width != f0.width || face.height != f0.height || face.nchannels != f0.nchannels ||
+                face.width != face.height)
+                throw Error("", "its six faces are not square levels of one size and channel count");
             std::copy(face.pixels.begin(), face.pixels.end(), strip.row(f * f0.height));
         }
         out.push_back(std::move(strip));
@@ -90,9 +93,9 @@ const Environment* SceneAssets::chain(const std::string& path) {
                                          "with spheremap --prefilter ggx, or give the material roughness 0");
     const bool six = files.size() == 6;
     const EnvLayout layout = chain_layout(spec, six);
-    Pyramid levels = six ? stacked_faces(pyramids, e->roughness.size()) : std::move(pyramids[0]);
-    levels.resize(e->roughness.size());  // (a strip's box means past its 1x6 level are not the chain's)
     try {
+        Pyramid levels = six ? stacked_faces(pyramids, e->roughness.size()) : std::move(pyramids[0]);
+        levels.resize(e->roughness.size());  // (a strip's box means past its 1x6 level are not the chain's)
         e->map = std::make_unique<EnvironmentMap>(EnvironmentMap::with_levels(std::move(levels), layout));
     } catch (const Error& err) {
         throw Error(scene_.path, json_path(path) + ": '" + path + "': " + err.message());
