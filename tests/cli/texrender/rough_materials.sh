@@ -36,6 +36,17 @@ psnr_over sh_0.5.json sh_0.5.exr 30
 # Rougher is not the same image: the chain's levels are used.
 cmp -s map_0.2.exr map_0.8.exr && fail "roughness changes nothing"
 
+# A chain as six face files (spheremap's % pattern) is the same chain.
+spheremap sky.exr --input-layout latlong -o 'face_%.exr' --layout cube --size 64 --prefilter ggx -d float
+sed 's/chain.exr/face_%.exr/' map_0.5.json >faces_0.5.json
+texrender faces_0.5.json -o faces_0.5.exr -d float
+idiff_ok map_0.5.exr faces_0.5.exr -fail 0
+# ... and one face of another size is refused, naming the pattern.
+spheremap sky.exr --input-layout latlong -o 'other_%.exr' --layout cube --size 128 --prefilter ggx -d float
+cp other_-Y.exr face_-Y.exr
+expect_exit 1 texrender faces_0.5.json -o bad.exr
+grep -q "face_%.exr.*six faces are not square levels of one size" err.txt || { cat err.txt; fail "mismatched faces"; }
+
 # Roughness 0, F0 1, no diffuse: exactly today's mirror of reflectivity 1.
 cat >mirror.json <<'JSON'
 {"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
