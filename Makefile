@@ -93,6 +93,8 @@ bench: build
 	bash bench/spheremap_vs_exrenvmap.sh
 	bash bench/texrender_vs_llvmpipe.sh
 	bash bench/shadowbake_vs_llvmpipe.sh
+	bash bench/plain_peers.sh
+	bash bench/spheremap_prefilter.sh
 
 # The tools into $(PREFIX)/bin, their man pages (section 1 and texrender.5)
 # into $(PREFIX)/share/man, their bash completion into
