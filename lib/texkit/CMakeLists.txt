@@ -58,7 +58,7 @@ texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg
   DEPENDS imaging sys
   PRIVATE PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
           OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
-texkit_layer(env "environment mappings, lookups, conversions and inputs"
+texkit_layer(env "environment mappings, lookups, conversions, inputs and prefiltering (GGX, irradiance, SH, DFG)"
   DEPENDS io PRIVATE OpenEXR::OpenEXR)
 texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
   DEPENDS env PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
