@@ -23,6 +23,9 @@ bad in.png -o out.tx --levels-out 'out_%s.png'
 bad in.png -o out.png
 bad in.png -o out.tx --colorspace NoSuchSpace
 bad in.png -o out.tx --out-colorspace NoSuchSpace
+# Data takes no colour space (it would be ignored).
+bad in.png -o out.tx --normal-map --colorspace sRGB
+bad in.png -o out.tx --data --out-colorspace sRGB
 bad in.png -o out.tx --threads -1
 bad in.png -o out.tx --max-side 0
 bad in.png -o out.tx --colorconfig missing.ocio

@@ -121,6 +121,13 @@ MipgenPlan check_options(const MipgenOptions& o) {
     if (!o.contact_sheet.empty())
         check_flat_format(o.contact_sheet);
     plan.data = o.data || o.mip.normal_map;
+    // (Data is converted by no colour space: a space named with it would be
+    // ignored, silently, which a user takes for a conversion made.)
+    if (plan.data && (!o.colorspace.empty() || !o.out_colorspace.empty())) {
+        const char* option = o.colorspace.empty() ? "--out-colorspace" : "--colorspace";
+        throw UsageError(option, std::string(o.mip.normal_map ? "--normal-map" : "--data") +
+                                     " textures are data, which no colour space converts: drop " + option);
+    }
     plan.outputs = {o.output, o.contact_sheet, o.common.depfile};
     return plan;
 }
