@@ -145,18 +145,22 @@ Image render_scene(const Scene& sc, const ColorConfig& config, const RenderOptio
 
     const std::vector<DrawTriangle>& tris = list.triangles;
     const Bins bins = bin_triangles(tris.size(), H, [&](size_t i) -> const TriangleSetup& { return tris[i].setup; });
-    SampleBuffer buf(W, H, opts.aov, sc.image.background);
+    const bool rgba = opts.alpha && opts.aov == Aov::Beauty;
+    SampleBuffer buf(W, H, opts.aov, sc.image.background, rgba);
     BandProgress progress(opts, H, ns);
     DrawOptions draw;
     draw.threads = opts.threads;
     if (opts.progress)
         draw.band_done = [&](int y0, int y1, const FragmentCounts&) { progress.band_done(y0, y1); };
     add_to_stats(opts, tris.size(), draw_bins(bins, FrameShader{shader, list}, buf, draw));
-    if (!opts.alpha || opts.aov != Aov::Beauty)
+    if (!rgba)
         return resolve(std::move(buf.samples), ns, opts.aov);
-    Image coverage = sample_coverage(buf, sc.image.has_background, opts.threads);
-    return with_alpha(resolve(std::move(buf.samples), ns, opts.aov), resolve(std::move(coverage), ns, Aov::Beauty),
-                      opts.threads);
+    // The coverage into the samples' alpha slot, then resolved with the
+    // colour (each channel by itself: the values with_alpha made of the two).
+    fill_coverage(buf, sc.image.has_background, opts.threads);
+    Image out = resolve(std::move(buf.samples), ns, opts.aov);
+    out.alpha_channel = 3;
+    return out;
 }
 
 Image render_depth(const Scene& sc, const SceneCamera& camera, int width, int height,

@@ -8,13 +8,16 @@
 
 namespace texkit {
 
-SampleBuffer::SampleBuffer(int width, int height, Aov aov, const Imath::V3f& background)
+SampleBuffer::SampleBuffer(int width, int height, Aov aov, const Imath::V3f& background, bool alpha_slot)
     // Uninitialised: each band clears its own rows, in parallel, before it
     // draws (one pass over the memory, not three).
-    : samples(Image::uninitialized(width, height, aov_channels(aov))), z(new float[size_t(width) * height]) {
+    : samples(Image::uninitialized(width, height, aov_channels(aov) + (alpha_slot && aov == Aov::Beauty ? 1 : 0))),
+      z(new float[size_t(width) * height]) {
     const int nc = samples.nchannels;
     if (nc == 3)
         samples.channelnames = {"R", "G", "B"};
+    if (nc == 4)
+        samples.channelnames = {"R", "G", "B", "A"};  // (the alpha once fill_coverage has made it)
     if (aov == Aov::Depth)
         samples.channelnames = {"Z"};
     else if (aov == Aov::Uv)
@@ -85,6 +88,19 @@ Image sample_coverage(const SampleBuffer& buf, bool opaque, int threads) {
         },
         parallel_options(threads));
     return out;
+}
+
+void fill_coverage(SampleBuffer& buf, bool opaque, int threads) {
+    Image& s = buf.samples;
+    const size_t w = size_t(s.width);
+    texkit::parallel_for_chunked(
+        0, s.height, 0,
+        [&](int64_t y0, int64_t y1) {
+            for (size_t i = size_t(y0) * w; i < size_t(y1) * w; ++i)
+                s.pixels[i * 4 + 3] = opaque || buf.z[i] < std::numeric_limits<float>::infinity() ? 1.0f : 0.0f;
+        },
+        parallel_options(threads));
+    s.alpha_channel = 3;
 }
 
 Image with_alpha(const Image& rgb, const Image& coverage, int threads) {

@@ -23,9 +23,11 @@ namespace texkit {
 struct SampleBuffer {
     Image samples;  // width x height samples, the AOV's channels
     std::unique_ptr<float[]> z;
-    float clear[3] = {0, 0, 0};  // the background: scene colour, -1 levels, infinite depth
+    float clear[4] = {0, 0, 0, 0};  // the background: scene colour, -1 levels, infinite depth
 
-    SampleBuffer(int width, int height, Aov aov, const Imath::V3f& background);
+    // alpha_slot: a fourth channel after a beauty's RGB, for the coverage
+    // (fill_coverage), so that the RGBA image needs no copy of its own.
+    SampleBuffer(int width, int height, Aov aov, const Imath::V3f& background, bool alpha_slot = false);
     // Clears rows y0 .. y1 (inclusive) to the background and infinite depth.
     void clear_rows(int y0, int y1);
     float& depth(int x, int y) { return z[size_t(y) * size_t(samples.width) + size_t(x)]; }
@@ -39,6 +41,9 @@ Image resolve(Image samples, int n, Aov aov);
 Image sample_coverage(const SampleBuffer& buf, bool opaque, int threads = 0);
 // RGB and a coverage of the same size as one RGBA image (A its alpha).
 Image with_alpha(const Image& rgb, const Image& coverage, int threads = 0);
+// The same in place, in a buffer made with its alpha slot: the samples'
+// coverage into channel 3, which becomes the alpha (sample_coverage's values).
+void fill_coverage(SampleBuffer& buf, bool opaque, int threads = 0);
 
 // The miplevel AOV as a picture (for 8- and 16-bit files): each level its
 // own colour, blended between levels (0 blue, 1 cyan, 2 green, 3 yellow,
