@@ -59,7 +59,7 @@ texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg
   PRIVATE PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
           OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
 texkit_layer(env "environment mappings, lookups, conversions, inputs and prefiltering (GGX, irradiance, SH, DFG)"
-  DEPENDS io PRIVATE OpenEXR::OpenEXR)
+  DEPENDS io PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
   DEPENDS env PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 texkit_layer(shadow "shadow maps: their file convention (a point light's a cube), moments and filtered lookups"

@@ -301,3 +301,21 @@ TEST(Prefilter, ACubeChainHasNoSeams) {
 }
 
 }  // namespace
+
+namespace {
+
+// The SH file round-trips, whatever the source's name holds (a quote, a
+// backslash), and anything else is refused.
+TEST(Prefilter, ShJsonRoundTrips) {
+    SphericalHarmonics9 sh;
+    sh.nchannels = 3;
+    for (int i = 0; i < 27; ++i)
+        sh.coefficients.push_back(0.125 * i - 1);
+    const SphericalHarmonics9 back = parse_sh9_json(sh9_json(sh, "a \"sky\"\\b.exr"));
+    EXPECT_EQ(back.nchannels, 3);
+    EXPECT_EQ(back.coefficients, sh.coefficients);
+    EXPECT_THROW(parse_sh9_json("{\"channels\": 3}"), Error);
+    EXPECT_THROW(parse_sh9_json("not json"), Error);
+}
+
+}  // namespace

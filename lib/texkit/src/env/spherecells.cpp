@@ -5,6 +5,8 @@
 #include "texkit/core/error.h"
 #include "texkit/core/parallel.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -164,6 +166,49 @@ void sh9_irradiance(const SphericalHarmonics9& sh, const Imath::V3d& dir, float*
             e += kBandScale[b] * sh.coefficients[9 * size_t(c) + size_t(b)] * y[size_t(b)];
         out[c] = float(e);
     }
+}
+
+std::string sh9_json(const SphericalHarmonics9& sh, const std::string& source) {
+    nlohmann::ordered_json j;
+    j["source"] = source;
+    j["basis"] = "real spherical harmonics, bands 0-2 (Ramamoorthi and Hanrahan 2001), texkit's world axes (+y up)";
+    j["order"] = {"0,0", "1,-1", "1,0", "1,1", "2,-2", "2,-1", "2,0", "2,1", "2,2"};
+    j["irradiance"] = "E(n) = (1/pi) sum_l A_l sum_m L_lm Y_lm(n), A = pi, 2pi/3, pi/4";
+    j["channels"] = sh.nchannels;
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (int k = 0; k < 9; ++k) {
+        nlohmann::ordered_json row = nlohmann::ordered_json::array();
+        for (int c = 0; c < sh.nchannels; ++c)
+            row.push_back(sh.coefficients[9 * size_t(c) + size_t(k)]);
+        rows.push_back(row);
+    }
+    j["coefficients"] = rows;
+    return j.dump(2) + "\n";
+}
+
+SphericalHarmonics9 parse_sh9_json(const std::string& text) {
+    const char* what = "not a spherical-harmonics file of spheremap --sh (9 rows of \"coefficients\", one value "
+                       "a channel)";
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (!j.is_object() || !j.contains("channels") || !j["channels"].is_number_integer() ||
+        !j.contains("coefficients") || !j["coefficients"].is_array() || j["coefficients"].size() != 9)
+        throw Error("", what);
+    SphericalHarmonics9 sh;
+    sh.nchannels = j["channels"].get<int>();
+    if (sh.nchannels < 1 || sh.nchannels > 16)
+        throw Error("", what);
+    sh.coefficients.resize(9 * size_t(sh.nchannels));
+    for (size_t k = 0; k < 9; ++k) {
+        const nlohmann::json& row = j["coefficients"][k];
+        if (!row.is_array() || row.size() != size_t(sh.nchannels))
+            throw Error("", what);
+        for (int c = 0; c < sh.nchannels; ++c) {
+            if (!row[size_t(c)].is_number())
+                throw Error("", what);
+            sh.coefficients[9 * size_t(c) + k] = row[size_t(c)].get<double>();
+        }
+    }
+    return sh;
 }
 
 }  // namespace texkit

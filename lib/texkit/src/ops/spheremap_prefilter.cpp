@@ -9,8 +9,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 
 namespace texkit {
 
@@ -62,12 +60,6 @@ Image halve(const Image& img) {
                 out.row(y)[size_t(x) * size_t(nc) + size_t(c)] = float(sum / (fx * fy));
             }
     return out;
-}
-
-std::string json_number(double v) {
-    std::ostringstream s;
-    s << std::setprecision(9) << v;
-    return s.str();
 }
 
 }  // namespace
@@ -131,22 +123,8 @@ void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& o
     const SphericalHarmonics9 sh = project_sh9(cells);
     std::vector<float> values(sh.coefficients.begin(), sh.coefficients.end());
     attrs.attribute("texkit:sh", TypeDesc(TypeDesc::FLOAT, int(values.size())), values.data());
-    std::ostringstream j;
-    j << "{\n  \"source\": \"" << (o.scene.empty() ? o.input : o.scene) << "\",\n"
-      << "  \"basis\": \"real spherical harmonics, bands 0-2 (Ramamoorthi and Hanrahan 2001), "
-         "texkit's world axes (+y up)\",\n"
-      << "  \"order\": [\"0,0\", \"1,-1\", \"1,0\", \"1,1\", \"2,-2\", \"2,-1\", \"2,0\", \"2,1\", \"2,2\"],\n"
-      << "  \"irradiance\": \"E(n) = (1/pi) sum_l A_l sum_m L_lm Y_lm(n), A = pi, 2pi/3, pi/4\",\n"
-      << "  \"channels\": " << sh.nchannels << ",\n  \"coefficients\": [";
-    for (int k = 0; k < 9; ++k) {
-        j << (k ? ",\n    [" : "\n    [");
-        for (int c = 0; c < sh.nchannels; ++c)
-            j << (c ? ", " : "") << json_number(sh.coefficients[9 * size_t(c) + size_t(k)]);
-        j << "]";
-    }
-    j << "\n  ]\n}\n";
     std::ofstream f(out.open(o.sh).temp_path(), std::ios::binary);
-    f << j.str();
+    f << sh9_json(sh, o.scene.empty() ? o.input : o.scene);
     if (!f.flush())
         throw Error(o.sh, "cannot be written");
 }

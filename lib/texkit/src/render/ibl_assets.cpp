@@ -120,24 +120,12 @@ const SphericalHarmonics9* SceneAssets::sh_file(const std::string& path) {
         return it->second.get();
     std::ifstream in(path, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), {});
-    const size_t channels = text.find("\"channels\""), coefficients = text.find("\"coefficients\"");
-    auto sh = std::make_unique<SphericalHarmonics9>();
-    std::vector<double> v;
-    if (channels != std::string::npos && coefficients != std::string::npos) {
-        const std::vector<double> c = numbers_of(text.substr(channels + 10, 16));
-        sh->nchannels = c.empty() ? 0 : int(c[0]);
-        v = numbers_of(text.substr(coefficients + 14));
+    std::unique_ptr<SphericalHarmonics9> sh;
+    try {
+        sh = std::make_unique<SphericalHarmonics9>(parse_sh9_json(text));
+    } catch (const Error& e) {
+        throw Error(scene_.path, json_path(path) + ": '" + path + "' is " + e.message());
     }
-    if (sh->nchannels < 1 || sh->nchannels > 16 || v.size() != 9 * size_t(sh->nchannels))
-        throw Error(scene_.path, json_path(path) + ": '" + path +
-                                     "' is not a spherical-harmonics file of spheremap --sh (9 rows of "
-                                     "\"coefficients\", one value a channel)");
-    // The file is coefficient-major by row (9 rows of channels); the
-    // struct holds each channel's 9 together.
-    sh->coefficients.resize(v.size());
-    for (int k = 0; k < 9; ++k)
-        for (int c = 0; c < sh->nchannels; ++c)
-            sh->coefficients[9 * size_t(c) + size_t(k)] = v[size_t(k) * size_t(sh->nchannels) + size_t(c)];
     return (sh_[path] = std::move(sh)).get();
 }
 

@@ -183,6 +183,11 @@ std::array<double, 9> sh9_basis(const Imath::V3d& unit_dir);
 SphericalHarmonics9 project_sh9(const SphereCells& cells);
 // E(n) from the coefficients (nchannels floats).
 void sh9_irradiance(const SphericalHarmonics9& sh, const Imath::V3d& n, float* out);
+// spheremap --sh's file: the basis described, "channels", and 9 rows of
+// "coefficients" (one value a channel); source names the environment. The
+// reader throws Error("", what is wrong) for anything else.
+std::string sh9_json(const SphericalHarmonics9& sh, const std::string& source);
+SphericalHarmonics9 parse_sh9_json(const std::string& text);
 
 // The DFG table, n x n texels of two channels (A, B): column x at
 // n.v = (x + 1/2) / n, row y (from the top) at roughness (y + 1/2) / n;
