@@ -9,29 +9,6 @@
 
 namespace texkit {
 
-namespace {
-
-// Rows [y0, y0 + height) of another source: one cube face of the N x 6N rows.
-class RowsWindow final : public RowSource {
-public:
-    RowsWindow(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
-    int width() const override { return src_.width(); }
-    int height() const override { return height_; }
-    int nchannels() const override { return src_.nchannels(); }
-    int alpha_channel() const override { return src_.alpha_channel(); }
-    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
-    const float* row(int y, std::vector<float>& scratch) const override {
-        return src_.row(y0_ + y, scratch);
-    }
-    void done_before(int y, Consumer who) const override { src_.done_before(y0_ + y, who); }
-
-private:
-    const RowSource& src_;
-    int y0_, height_;
-};
-
-}  // namespace
-
 void write_cube(const Image& cube, const std::string& output, const ColorConfig& config,
                 TypeDesc type, const std::string& colorspace, ParamValueList attrs,
                 RunOutputs& out, int threads) {

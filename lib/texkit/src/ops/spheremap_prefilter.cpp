@@ -20,28 +20,6 @@ constexpr int kDfgSamples = 16384;
 
 bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
-// Rows [y0, y0 + height) of a source that a writer takes in bands from
-// the top: asked to prepare a band, it tells the source that the rows
-// before it are done (a streamed level 0 then holds a band or two).
-class ChainRows final : public RowSource {
-public:
-    ChainRows(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
-    int width() const override { return src_.width(); }
-    int height() const override { return height_; }
-    int nchannels() const override { return src_.nchannels(); }
-    int alpha_channel() const override { return src_.alpha_channel(); }
-    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
-    const float* row(int y, std::vector<float>& scratch) const override { return src_.row(y0_ + y, scratch); }
-    void prepare(int y0, int y1) const override {
-        src_.done_before(y0_ + y0, kWriter);
-        src_.prepare(y0_ + y0, y0_ + y1);
-    }
-
-private:
-    const RowSource& src_;
-    int y0_, height_;
-};
-
 // A level ROUND_DOWN half the size of img (a tiled file's next level), each
 // texel the mean of the texels it covers.
 Image halve(const Image& img) {
@@ -156,9 +134,10 @@ void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, std::
     auto add = [&](const RowSource& level) {
         const int face = six ? level.height() / 6 : level.height();
         for (size_t f = 0; f < writers.size(); ++f)
-            writers[f]->add_level(ChainRows(level, int(f) * face, face));
+            writers[f]->add_level(RowsWindow(level, int(f) * face, face));
     };
-    // Level 0, the mirror, streamed a band at a time; then the cells, and
+    // Level 0, the mirror, streamed a band at a time (the writer releases
+    // each band it is past: BandConverter::band); then the cells, and
     // the environment's pyramid is let go: the rougher levels need only the
     // cells (the peak memory of a big lat-long chain).
     add(EnvironmentRows(*env, co));

@@ -66,4 +66,23 @@ private:
     const Image& img_;
 };
 
+// Rows [y0, y0 + height) of another source (a cube face of an N x 6N
+// strip): rows, preparation and release passed on, shifted.
+class RowsWindow final : public RowSource {
+public:
+    RowsWindow(const RowSource& src, int y0, int height) : src_(src), y0_(y0), height_(height) {}
+    int width() const override { return src_.width(); }
+    int height() const override { return height_; }
+    int nchannels() const override { return src_.nchannels(); }
+    int alpha_channel() const override { return src_.alpha_channel(); }
+    const std::vector<std::string>& channelnames() const override { return src_.channelnames(); }
+    const float* row(int y, std::vector<float>& scratch) const override { return src_.row(y0_ + y, scratch); }
+    void prepare(int y0, int y1) const override { src_.prepare(y0_ + y0, y0_ + y1); }
+    void done_before(int y, Consumer who) const override { src_.done_before(y0_ + y, who); }
+
+private:
+    const RowSource& src_;
+    int y0_, height_;
+};
+
 }  // namespace texkit
