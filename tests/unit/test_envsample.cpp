@@ -129,3 +129,25 @@ TEST(EnvSample, TexelChangeIsTheDerivativeOfTheMapPosition) {
     EXPECT_NEAR(sphere.texel_change(rim_dir, radial * turn).length(),
                 turn / (4.0 / 256) * std::cos(th / 2), 1e-9);
 }
+
+TEST(EnvSample, ACoarserMapLooksUpAsTheLevelsItTook) {
+    for (EnvLayout layout : {EnvLayout::LatLong, EnvLayout::Cube}) {
+        const Image img =
+            layout == EnvLayout::Cube ? texkit_test::smooth_cube(64) : texkit_test::smooth_latlong(256, 128);
+        EnvironmentMap env(img, layout);
+        const EnvironmentMap whole(img, layout);
+        const EnvironmentMap coarse = std::move(env).coarser(2);
+        // Level 2's own texels: 4 of level 0's, or a little more ((w - 1) / (w/4 - 1)).
+        EXPECT_GE(coarse.texel_angle(), whole.texel_angle() * 4);
+        EXPECT_LT(coarse.texel_angle(), whole.texel_angle() * 4.3);
+        for (const V3d& d : directions(500))
+            for (double lod : {0.0, 0.5, 1.75}) {
+                float a, b;
+                whole.lookup_lod(d, lod + 2, &a);
+                coarse.lookup_lod(d, lod, &b);
+                ASSERT_NEAR(a, b, 1e-6) << d << " lod " << lod;
+            }
+    }
+    EnvironmentMap env(texkit_test::smooth_latlong(16, 8), EnvLayout::LatLong);
+    EXPECT_THROW((void)std::move(env).coarser(9), Error);
+}

@@ -104,6 +104,30 @@ EnvironmentMap EnvironmentMap::with_levels(std::vector<Image> levels, EnvLayout 
     return m;
 }
 
+EnvironmentMap EnvironmentMap::coarser(int k) && {
+    const Pyramid& levels0 = layout_ == EnvLayout::Cube ? faces_[0] : latlong_;
+    if (k < 0 || k >= int(levels0.size()))
+        throw Error("", "an environment of " + std::to_string(levels0.size()) + " levels has no level " +
+                            std::to_string(k));
+    EnvironmentMap m;
+    m.layout_ = layout_;
+    m.nchannels_ = nchannels_;
+    m.frame_x_ = frame_x_, m.frame_y_ = frame_y_, m.frame_z_ = frame_z_;
+    auto tail = [k](Pyramid& p) {
+        Pyramid t(std::make_move_iterator(p.begin() + k), std::make_move_iterator(p.end()));
+        p.clear();
+        return t;
+    };
+    if (layout_ == EnvLayout::Cube)
+        for (size_t f = 0; f < 6; ++f)
+            m.faces_[f] = tail(faces_[f]);
+    else
+        m.latlong_ = tail(latlong_);
+    scale_.clear();
+    m.set_scales_and_angle();
+    return m;
+}
+
 void EnvironmentMap::bilinear_latlong(int lod, const Imath::V2d& p0, float* out) const {
     // Level coordinates: the same longitudes over [0, w-1] at every level.
     const Image& level = latlong_[size_t(lod)];

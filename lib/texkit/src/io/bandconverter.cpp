@@ -81,7 +81,7 @@ ImageSpec make_spec(const RowSource& img, TypeDesc type) {
 
 void write_exr_bands(ExrChunkWriter& exr, int part, int level, const RowSource& img,
                      BandConverter& conv) {
-    write_exr_bands(exr, part, level, img.height(), [&](int y0, int y1) {
+    write_exr_bands(exr, part, level, img.height(), size_t(img.width()) * size_t(img.nchannels()), [&](int y0, int y1) {
         return static_cast<const float*>(conv.band(img, y0, y1));
     });
 }

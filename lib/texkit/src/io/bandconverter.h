@@ -58,14 +58,17 @@ void pack_description(ImageSpec& spec, const ParamValueList& attributes);
 // The spec of a file that holds img's layout in type.
 ImageSpec make_spec(const RowSource& img, TypeDesc type);
 
-// One level of an OpenEXR part in bands of whole chunks (about 256 rows),
-// so that only a band is converted at a time; ExrChunkWriter compresses a
-// band while the next one is made.
-// band(y0, y1) gives the rows as floats.
+// One level of an OpenEXR part in bands of whole chunks (at most 256 rows
+// and about 4 MiB of floats, at least one chunk), so that only a band is
+// converted at a time; ExrChunkWriter compresses a band while the next one
+// is made. (Each chunk is compressed alone: the bands change no byte.)
+// band(y0, y1) gives the rows as floats, row_floats of them a row.
 template <class Band>
-void write_exr_bands(ExrChunkWriter& exr, int part, int level, int height, Band band) {
+void write_exr_bands(ExrChunkWriter& exr, int part, int level, int height, size_t row_floats, Band band) {
+    constexpr size_t kBandFloats = size_t(1) << 20;
     const int chunk = exr.chunk_rows(part);
-    const int rows = std::max(chunk, 256 / chunk * chunk);
+    const int by_size = int(std::min<size_t>(256, kBandFloats / std::max<size_t>(1, row_floats)));
+    const int rows = std::max(chunk, by_size / chunk * chunk);
     for (int y0 = 0; y0 < height; y0 += rows) {
         const int y1 = std::min(height, y0 + rows);
         exr.add_rows(part, level, y0, y1, band(y0, y1));

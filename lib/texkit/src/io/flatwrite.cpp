@@ -112,7 +112,8 @@ void write_data_subimages(const std::string& path, const std::string& final_path
     if (fmt == "openexr")
         if (auto exr = ExrChunkWriter::create(path, final_path, specs, 0)) {
             for (size_t i = 0; i < images.size(); ++i)
-                write_exr_bands(*exr, int(i), 0, images[i]->height, [&](int y0, int) {
+                write_exr_bands(*exr, int(i), 0, images[i]->height,
+                                size_t(images[i]->width) * size_t(images[i]->nchannels), [&](int y0, int) {
                     return images[i]->row(y0);
                 });
             exr->finish();

@@ -87,14 +87,29 @@ void run_dfg_table(const SpheremapOptions& o, const Log& log) {
     log.info(o.output + ": the DFG table, " + std::to_string(o.dfg_table) + "x" + std::to_string(o.dfg_table));
 }
 
+namespace {
+
+// The rows of the cells (a cosine lobe is wide: 128 rows keep irradiance
+// and the harmonics within their tests' tolerances; a chain's cells are as
+// fine as the environment's texels, to 1024 rows: coarser ones that the
+// filter's own criterion allows for the lobe of level 1 still move a sun's
+// peak there by 5%).
+int prefilter_cell_rows(const SpheremapOptions& o, const EnvironmentMap& env) {
+    return sphere_cell_rows(env, o.prefilter == EnvPrefilter::Ggx ? 1024 : 128);
+}
+
+// The finest level of env that cells of these rows look up: the coarsest
+// whose texels are no larger than a cell (within 1%: a 2048-row map's cells
+// of 1024 rows take its level 1, not 0.07% of level 0 with it).
+int cell_source_level(const EnvironmentMap& env, int rows) {
+    constexpr double kPi = 3.14159265358979323846;
+    return int(std::floor(env.lod_for(kPi / rows) + 0.01));
+}
+
+}  // namespace
+
 std::unique_ptr<SphereCells> prefilter_cells(const SpheremapOptions& o, const EnvironmentMap& env) {
-    // (A cosine lobe is wide: 128 rows of cells keep irradiance and the
-    // harmonics within their tests' tolerances. A chain's cells are as fine
-    // as the environment's texels, to 1024 rows: coarser ones that the
-    // filter's own criterion allows for the lobe of level 1 still move a
-    // sun's peak there by 5%.)
-    const int rows = sphere_cell_rows(env, o.prefilter == EnvPrefilter::Ggx ? 1024 : 128);
-    return std::make_unique<SphereCells>(env, rows, o.common.threads);
+    return std::make_unique<SphereCells>(env, prefilter_cell_rows(o, env), o.common.threads);
 }
 
 void write_sh(const SpheremapOptions& o, const SphereCells& cells, RunOutputs& out, ParamValueList& attrs) {
@@ -137,12 +152,19 @@ void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, std::
             writers[f]->add_level(RowsWindow(level, int(f) * face, face));
     };
     // Level 0, the mirror, streamed a band at a time (the writer releases
-    // each band it is past: BandConverter::band); then the cells, and
-    // the environment's pyramid is let go: the rougher levels need only the
-    // cells (the peak memory of a big lat-long chain).
+    // each band it is past: BandConverter::band). Then the environment's
+    // levels finer than the cells are let go before the cells are made
+    // from the rest, and those go too: the rougher levels need only the
+    // cells (the peak memory of a big lat-long chain: a 4096 x 2048 source
+    // and its level 1 are never held beside the cells).
     add(EnvironmentRows(*env, co));
-    if (!cells)
-        cells = prefilter_cells(o, *env);
+    if (!cells) {
+        const int rows = prefilter_cell_rows(o, *env);
+        const int finest = cell_source_level(*env, rows);
+        const EnvironmentMap coarse = std::move(*env).coarser(finest);
+        env.reset();
+        cells = std::make_unique<SphereCells>(coarse, rows, o.common.threads);
+    }
     env.reset();
     Image last;
     for (size_t k = 1; k < roughness.size(); ++k) {

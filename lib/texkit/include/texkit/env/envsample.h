@@ -35,6 +35,12 @@ public:
     // cube's W_k x 6 W_k), linear. Lookups blend the given levels.
     static EnvironmentMap with_levels(std::vector<Image> levels, EnvLayout layout);
 
+    // The same environment from level k down, its levels moved out of this
+    // one (which is left empty): level k becomes level 0, and texel_angle()
+    // is its own. (spheremap's GGX chain lets the finest levels go once its
+    // mirror level is written.)
+    EnvironmentMap coarser(int k) &&;
+
     // A sphere map made for another view (spheremap --view): the world
     // directions of its eye-space axes (default: the identity frame).
     void set_sphere_frame(const Imath::V3d& x, const Imath::V3d& y, const Imath::V3d& z);
