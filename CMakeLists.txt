@@ -52,6 +52,10 @@ pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # JPEG decoding through libjpeg-turbo (jpegread.cpp; issue 20).
 pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
+# The gpu layer (issue 24): KTX2's Zstandard supercompression, and ASTC
+# blocks through ARM's libastcenc.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(astcenc CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

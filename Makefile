@@ -33,7 +33,7 @@ DEB_PACKAGES = build-essential cmake pkg-config \
   libopenexr-dev openexr libimath-dev libcli11-dev libgtest-dev \
   nlohmann-json3-dev libtinyobjloader-dev \
   libtiff-dev libdeflate-dev zlib1g-dev libspng-dev libjpeg62-turbo-dev libisal-dev libtiff-tools pngcheck \
-  libnvtt-bin libosmesa6-dev time clang slurm-wlm munge
+  libzstd-dev libastcenc-dev astcenc libnvtt-bin libosmesa6-dev time clang slurm-wlm munge
 
 .PHONY: all deps build test test-sanitize fuzz demo bench install clean
 

@@ -58,6 +58,8 @@ texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg
   DEPENDS imaging sys
   PRIVATE PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
           OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
+texkit_layer(gpu "GPU textures: BC1-BC7 and BC6H blocks, ASTC through libastcenc, the KTX2 and DDS containers"
+  DEPENDS io PRIVATE astcenc::astcenc PkgConfig::ZSTD)
 texkit_layer(env "environment mappings, lookups, conversions, inputs and prefiltering (GGX, irradiance, SH, DFG)"
   DEPENDS io PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
@@ -65,7 +67,7 @@ texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
 texkit_layer(shadow "shadow maps: their file convention (a point light's a cube), moments and filtered lookups"
   DEPENDS env)
 texkit_layer(render "assets, geometry, the rasteriser, shading and resolve"
-  DEPENDS scene shadow)
+  DEPENDS scene shadow gpu)
 texkit_layer(bake "the scene seen from a light: its cameras and maps, area lights, the shadow-texture bake"
   DEPENDS render)
 texkit_layer(ops "the tools' operations: run_mipgen, run_bumpnormal, run_spheremap, run_shadowbake, run_texrender"
