@@ -54,12 +54,12 @@ texkit_layer(sys "files, atomic outputs, pipes, depfiles, progress and log lines
   DEPENDS core)
 texkit_layer(imaging "colour (OpenColorIO), filters, wraps, pyramids and cascades, samplers, bump, noise"
   DEPENDS core PUBLIC OpenColorIO::OpenColorIO)
-texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg, OpenImageIO's plugin, provenance"
-  DEPENDS imaging sys
-  PRIVATE PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
+texkit_layer(gpu "GPU block formats: BC1-BC5, BC6H and BC7 (texkit's own), ASTC (libastcenc), level by level"
+  DEPENDS core PRIVATE astcenc::astcenc)
+texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg, ktx2, dds, OpenImageIO's plugin, provenance"
+  DEPENDS imaging sys gpu
+  PRIVATE PkgConfig::ZSTD PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
           OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
-texkit_layer(gpu "GPU textures: BC1-BC7 and BC6H blocks, ASTC through libastcenc, the KTX2 and DDS containers"
-  DEPENDS io PRIVATE astcenc::astcenc PkgConfig::ZSTD)
 texkit_layer(env "environment mappings, lookups, conversions, inputs and prefiltering (GGX, irradiance, SH, DFG)"
   DEPENDS io PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
@@ -67,7 +67,7 @@ texkit_layer(scene "scenes (JSON) and OBJ meshes with their materials"
 texkit_layer(shadow "shadow maps: their file convention (a point light's a cube), moments and filtered lookups"
   DEPENDS env)
 texkit_layer(render "assets, geometry, the rasteriser, shading and resolve"
-  DEPENDS scene shadow gpu)
+  DEPENDS scene shadow)
 texkit_layer(bake "the scene seen from a light: its cameras and maps, area lights, the shadow-texture bake"
   DEPENDS render)
 texkit_layer(ops "the tools' operations: run_mipgen, run_bumpnormal, run_spheremap, run_shadowbake, run_texrender"

@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
                "See mipgen(1) for the details.");
     app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads); - for standard input")
         ->required();
-    app.add_option("-o,--output", o.output, "Output texture: .exr, .tif, .tiff or .tx; - for standard output")->required();
+    app.add_option("-o,--output", o.output,
+                   "Output texture: .exr, .tif, .tiff or .tx, or a GPU texture .ktx2 or .dds (with --encode); "
+                   "- for standard output")
+        ->required();
 
     app.add_option("--filter", filter,
                    std::string("Filter for the levels: ") + filter_words() + " (default " +
@@ -87,6 +90,14 @@ int main(int argc, char** argv) {
                    "TIFF: none, zip, lzw, packbits; OpenEXR: none, rle, zip, zips, piz, pxr24, "
                    "b44, b44a, dwaa, dwab (default zip)")
         ->check(one_of(compression_words()))
+        ->group("Output");
+    app.add_option("--encode", o.encode,
+                   "GPU blocks of a .ktx2 or .dds output: bc1, bc3, bc7 (sRGB for colour), bc4, bc5 "
+                   "(linear; bc5 keeps a normal map's x and y), bc6h (HDR), astc:WxH[:PRESET] "
+                   "(.ktx2 only; PRESET fastest, fast, medium, thorough, exhaustive)")
+        ->group("Output");
+    app.add_option("--zstd", o.zstd, "Supercompress a .ktx2's levels with Zstandard at this level (1-22)")
+        ->check(whole_number(1, 22))
         ->group("Output");
     app.add_option("--levels-out", o.levels_out,
                    "Also write each level as a file of its own; %d (or %0Nd) in the pattern is "

@@ -26,6 +26,8 @@ std::string format_by_magic(const unsigned char* b, size_t n) {
         return "gif";
     if (is("8BPS", 4))
         return "psd";
+    if (is("\xabKTX 20\xbb\r\n\x1a\n", 12))
+        return "ktx2";
     if (is("DDS ", 4))
         return "dds";
     if (is("RIFF", 4) && is("WEBP", 4, 8))

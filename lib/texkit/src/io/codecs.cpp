@@ -3,6 +3,7 @@
 
 #include "texkit/core/error.h"
 #include "texkit/io/exrread.h"
+#include "texkit/io/gputexture.h"
 #include "texkit/io/hdr.h"
 #include "texkit/io/jpegread.h"
 #include "texkit/io/oiioplugin.h"
@@ -97,6 +98,9 @@ std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unass
         return in;
     if (auto in = open_hdr_input(path))
         return in;
+    if (format == "ktx2" || format == "dds")
+        if (auto in = open_gpu_input(path))
+            return in;
     const OiioPlugin& plugin = require_oiio_plugin(
         path, declined.empty() ? "in a format (or a variant) texkit does not read itself"
                                : "an OpenEXR file that texkit's own reader leaves to OpenImageIO (" + declined + ")");

@@ -5,6 +5,7 @@
 #include "texkit/io/imageio.h"
 
 #include "bandconverter.h"
+#include "gpuwriter.h"
 #include "texturelevel.h"
 
 #include "texkit/core/error.h"
@@ -70,8 +71,25 @@ void check_tiles(const std::string& format, int tile_w, int tile_h) {
 }  // namespace
 
 void check_texture_layout(const TextureLayout& layout) {
-    check_compression(layout.format, layout.compression);
-    check_tiles(layout.format, layout.tile_w, layout.tile_h);
+    if (!is_gpu_format(layout.format)) {
+        if (!layout.encode.empty())
+            throw UsageError("--encode", "makes GPU textures: name a .ktx2 or .dds output");
+        if (layout.zstd)
+            throw UsageError("--zstd", "supercompresses KTX2 textures: name a .ktx2 output");
+        check_compression(layout.format, layout.compression);
+        check_tiles(layout.format, layout.tile_w, layout.tile_h);
+        return;
+    }
+    if (layout.encode.empty())
+        throw UsageError("--encode", "a ." + layout.format + " texture is GPU blocks: say which, e.g. --encode bc7 "
+                                     "(bc1, bc3, bc4, bc5, bc6h, bc7, astc:WxH[:PRESET])");
+    const BlockFormat f = parse_block_format(layout.encode);
+    if (layout.format == "dds" && f.codec == BlockCodec::Astc)
+        throw UsageError("--encode", "DDS carries BC formats: write ASTC as .ktx2");
+    if (layout.zstd < 0 || layout.zstd > 22)
+        throw UsageError("--zstd", "Zstandard levels run from 1 to 22 (0: none)");
+    if (layout.zstd && layout.format == "dds")
+        throw UsageError("--zstd", "DDS has no supercompression: write .ktx2");
 }
 
 TextureWriteOptions texture_write_options(const TextureLayout& layout, TypeDesc type,
@@ -85,6 +103,9 @@ TextureWriteOptions texture_write_options(const TextureLayout& layout, TypeDesc 
     wo.compression = layout.compression;
     wo.format = layout.format;
     wo.threads = threads;
+    if (is_gpu_format(layout.format) && !layout.encode.empty())
+        wo.blocks = parse_block_format(layout.encode);
+    wo.zstd = layout.zstd;
     return wo;
 }
 
@@ -94,9 +115,11 @@ std::string texture_format_for(const std::string& path) {
         return "openexr";
     if (ext == "tif" || ext == "tiff" || ext == "tx")
         return "tiff";
+    if (ext == "ktx2" || ext == "dds")
+        return ext;
     if (is_stdout(path))
-        throw UsageError("--format", ext + " is not a texture format; use --format exr, tif or tx");
-    throw UsageError(path, "cannot tell the texture format from the name; use .exr, .tif or .tx");
+        throw UsageError("--format", ext + " is not a texture format; use --format exr, tif, tx, ktx2 or dds");
+    throw UsageError(path, "cannot tell the texture format from the name; use .exr, .tif, .tx, .ktx2 or .dds");
 }
 
 namespace imageio {
@@ -179,6 +202,7 @@ struct TextureWriter::Impl {
     std::unique_ptr<TiledTiffWriter> tiff;  // TIFF with tiles deflated in parallel
     std::unique_ptr<BandConverter> conv;
     std::unique_ptr<ExrChunkWriter> exr;  // OpenEXR's parallel path (exrwrite.h)
+    std::unique_ptr<imageio::GpuLevelWriter> gpu;  // KTX2 and DDS (gputexture.h)
     int nlevels = 0;
     bool closed = false;
     Impl(const ColorConfig& c) : config(c) {}
@@ -218,6 +242,10 @@ TextureWriter::TextureWriter(const std::string& path, const std::string& final_p
     m.final_path = final_path;
     m.opts = opts;
     m.format = opts.format.empty() ? texture_format_for(final_path) : opts.format;
+    if (is_gpu_format(m.format)) {
+        m.gpu = std::make_unique<imageio::GpuLevelWriter>(path, final_path, config, opts);
+        return;
+    }
     if (m.format == "openexr" && is_integer_type(opts.type))
         throw UsageError(final_path, "OpenEXR holds half or float, not " + to_string(opts.type) +
                                          "; use -d half|float or a .tif/.tx output");
@@ -233,6 +261,11 @@ TextureWriter::~TextureWriter() {
 
 void TextureWriter::add_level(const RowSource& img) {
     Impl& m = *impl_;
+    if (m.gpu) {
+        m.gpu->add_level(img);
+        ++m.nlevels;
+        return;
+    }
     const TextureWriteOptions& opts = m.opts;
     ImageSpec spec = texture_level_spec(img, opts, m.format, m.nlevels == 0);
     if (m.format == "openexr" && m.write_exr_level(spec, img))
@@ -268,6 +301,10 @@ void TextureWriter::close() {
     if (m.nlevels == 0)
         throw Error(m.final_path, "nothing to write");
     m.closed = true;
+    if (m.gpu) {
+        m.gpu->close();
+        return;
+    }
     if (m.tiff) {
         m.tiff->close();
         return;

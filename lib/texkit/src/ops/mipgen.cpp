@@ -90,6 +90,8 @@ std::string MipgenOptions::canonical() const {
       << " tile=" << tile_w << "x" << tile_h << " compression=" << compression
       << " resize=" << to_string(resize) << " fixnan=" << to_string(fixnan)
       << " env=" << (env.empty() ? "none" : env);
+    if (!encode.empty())
+        s << " encode=" << parse_block_format(encode).word() << " zstd=" << zstd;
     return s.str();
 }
 
@@ -108,8 +110,10 @@ MipgenPlan check_options(const MipgenOptions& o) {
     if (o.output.empty())
         throw UsageError("-o", "no output named");
     MipgenPlan plan;
-    plan.layout = {texture_format_for(o.output), o.tile_w, o.tile_h, o.compression};
+    plan.layout = {texture_format_for(o.output), o.tile_w, o.tile_h, o.compression, o.encode, o.zstd};
     check_texture_layout(plan.layout);
+    if (is_gpu_format(plan.layout.format) && !o.datatype.empty())
+        throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
     if (!o.datatype.empty()) {
         plan.type = parse_datatype(o.datatype);
         if (plan.layout.format == "openexr" && is_integer_type(plan.type))

@@ -118,6 +118,10 @@ std::vector<std::string> level_files(const MipgenOptions& o, const MipgenPlan& p
 // source.
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log) {
+    if (is_gpu_format(plan.layout.format)) {
+        settle_gpu_type(o, config, plan);
+        return;
+    }
     if (o.datatype.empty())
         plan.type = default_type(info.type, plan.layout.format);
     if (plan.out_cs.empty() && !plan.data)
@@ -134,6 +138,24 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
         plan.out_cs == config.linear())
         log.warn(o.output + ": 8-bit linear output bands in the darks; "
                             "consider --out-colorspace sRGB");
+}
+
+// A GPU texture: 8-bit codes, sRGB for colour in a format with an _SRGB
+// variant and linear otherwise, or linear floats for half blocks (bc6h, HDR
+// ASTC, chosen for a float source... by --encode bc6h, or astc of a half or
+// float output: see below).
+void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, MipgenPlan& plan) {
+    const BlockFormat f = parse_block_format(o.encode);
+    const bool half = f.codec == BlockCodec::Bc6h || f.hdr;
+    plan.type = half ? TypeDesc::FLOAT : TypeDesc::UINT8;
+    if (plan.data)
+        return;
+    const std::string want = f.can_be_srgb() && !half ? config.resolve("sRGB") : config.linear();
+    if (!plan.out_cs.empty() && plan.out_cs != want)
+        throw UsageError("--out-colorspace", o.encode + " blocks hold " +
+                                                 (want == config.linear() ? "linear" : "sRGB") +
+                                                 " values: drop --out-colorspace or name " + want);
+    plan.out_cs = want;
 }
 
 // The texture's layout and metadata: what a reader needs to know, and the

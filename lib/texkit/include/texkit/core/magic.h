@@ -8,7 +8,7 @@
 namespace texkit {
 
 // The format a file's first bytes say it is, as an extension ("png", "exr",
-// "tif", "jpg", "hdr", "pfm", "bmp", "gif", "pnm", "psd", "dds", "webp"),
+// "tif", "jpg", "hdr", "pfm", "bmp", "gif", "pnm", "psd", "dds", "ktx2", "webp"),
 // else "".
 std::string format_by_magic(const unsigned char* bytes, size_t n);
 

@@ -18,6 +18,7 @@
 #include "texkit/io/codec.h"
 
 #include "texkit/core/spec.h"
+#include "texkit/gpu/blockformat.h"
 
 #include <cstdint>
 #include <memory>
@@ -153,20 +154,32 @@ struct TextureWriteOptions {
     std::string format;            // OIIO format name; "" from the extension
     ParamValueList attributes;  // written into every level
     int threads = 0;
+    // GPU textures ("ktx2", "dds"; gputexture.h): the blocks, the BC
+    // encoders' quality, KTX2's Zstandard level (0: none).
+    BlockFormat blocks;
+    int block_quality = 1;
+    int zstd = 0;
 };
 
 // How a texture's file is laid out, as --tile, --compression and the
 // output's name say (mipgen, bumpnormal --mip; spheremap --mip takes the
 // defaults).
 struct TextureLayout {
-    std::string format;  // "openexr" or "tiff" (texture_format_for)
+    std::string format;  // "openexr", "tiff", "ktx2" or "dds" (texture_format_for)
     int tile_w = 64, tile_h = 64;
-    std::string compression = "zip";
+    std::string compression = "zip";  // TIFF's and OpenEXR's
+    std::string encode = "";          // a GPU texture's blocks (--encode; blockformat.h)
+    int zstd = 0;                     // KTX2's Zstandard level (--zstd), 0 none
 };
+
+// Whether a texture format is a GPU container (KTX2, DDS: gputexture.h).
+inline bool is_gpu_format(const std::string& format) { return format == "ktx2" || format == "dds"; }
 
 // Throws UsageError for a compression the format lacks (check_compression,
 // "--compression"), tiles outside 1 to 4096 or, in a TIFF, not multiples of
-// 16 ("--tile").
+// 16 ("--tile"); a GPU texture without --encode, a block format its
+// container lacks (ASTC in DDS), --zstd outside 0..22 or on a DDS, and
+// --encode on a TIFF or OpenEXR.
 void check_texture_layout(const TextureLayout& layout);
 
 // The writer's options for a texture laid out as layout, of pixels of type

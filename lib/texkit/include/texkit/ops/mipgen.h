@@ -39,6 +39,8 @@ struct MipgenOptions {
     std::string datatype;         // uint8|uint16|half|float; "" = the input's
     int tile_w = 64, tile_h = 64;
     std::string compression = "zip";
+    std::string encode;           // a GPU texture's blocks (.ktx2, .dds): blockformat.h's word
+    int zstd = 0;                 // KTX2's Zstandard level, 0 none
     ResizeMode resize = ResizeMode::None;
     FixNan fixnan = FixNan::None;
     std::string levels_out;       // pattern with %d (or %0Nd) for the level

@@ -1,0 +1,22 @@
+// ASTC blocks through ARM's libastcenc (Debian libastcenc-dev, 4.2): LDR
+// (8-bit codes, sRGB or linear) and HDR (linear half floats), any 2D block
+// footprint, with the library's quality presets (blockformat.h). texkit
+// calls the library on its own threads, one context a call: the same
+// bytes whatever the thread count (each block is compressed alone).
+#pragma once
+
+#include "texkit/gpu/blockformat.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace texkit {
+
+// RGBA texels (4 a texel, rows top first): 8-bit codes for LDR, floats for HDR.
+std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
+                                 int threads);
+// Decodes into rgba8 (LDR) or rgba32 (HDR), w x h x 4.
+void astc_decode(const BlockFormat& f, const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8,
+                 float* rgba32, int threads);
+
+}  // namespace texkit

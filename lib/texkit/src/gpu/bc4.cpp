@@ -1,0 +1,134 @@
+// BC4 single-channel blocks, and BC5's two (bcn.h).
+#include "texkit/gpu/bcn.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace texkit {
+
+namespace {
+
+using Values = std::array<int, 8>;
+
+// The palette a decoder makes of value0 and value1, by index.
+Values palette_of(int v0, int v1) {
+    Values p{};
+    p[0] = v0, p[1] = v1;
+    if (v0 > v1) {
+        for (int i = 1; i < 7; ++i)
+            p[size_t(1 + i)] = ((7 - i) * v0 + i * v1 + 1) / 7;
+    } else {
+        for (int i = 1; i < 5; ++i)
+            p[size_t(1 + i)] = ((5 - i) * v0 + i * v1 + 1) / 5;
+        p[6] = 0, p[7] = 255;
+    }
+    return p;
+}
+
+// The error of the palette of (v0, v1) on the texels, and its indices.
+int assign(const uint8_t v[16], int v0, int v1, uint8_t idx[16]) {
+    const Values p = palette_of(v0, v1);
+    int total = 0;
+    for (int i = 0; i < 16; ++i) {
+        int best = 1 << 30, bi = 0;
+        for (int k = 0; k < 8; ++k) {
+            const int d = v[i] - p[size_t(k)];
+            if (d * d < best)
+                best = d * d, bi = k;
+        }
+        idx[i] = uint8_t(bi);
+        total += best;
+    }
+    return total;
+}
+
+struct Fit {
+    int v0 = 0, v1 = 0, err = 1 << 30;
+    uint8_t idx[16] = {};
+};
+
+void consider(const uint8_t v[16], int v0, int v1, Fit& best) {
+    uint8_t idx[16];
+    const int e = assign(v, v0, v1, idx);
+    if (e < best.err) {
+        best.v0 = v0, best.v1 = v1, best.err = e;
+        std::memcpy(best.idx, idx, 16);
+    }
+}
+
+// The eight-value palette: a window of endpoints around the extremes (its
+// interpolants truncate, so the best endpoints sit just past them).
+void search_eight(const uint8_t v[16], int lo, int hi, int radius, Fit& best) {
+    for (int a = std::max(hi - radius, 1); a <= std::min(hi + radius, 255); ++a)
+        for (int b = std::max(lo - radius, 0); b <= std::min(lo + radius, a - 1); ++b)
+            consider(v, a, b, best);
+}
+
+// The six-value palette with 0 and 255, over the texels strictly between.
+void search_six(const uint8_t v[16], int radius, Fit& best) {
+    int lo = 255, hi = 0;
+    for (int i = 0; i < 16; ++i)
+        if (v[i] != 0 && v[i] != 255)
+            lo = std::min(lo, int(v[i])), hi = std::max(hi, int(v[i]));
+    if (lo > hi) {
+        consider(v, 0, 255, best);
+        return;
+    }
+    for (int a = std::max(lo - radius, 0); a <= std::min(lo + radius, 255); ++a)
+        for (int b = std::max(hi - radius, a); b <= std::min(hi + radius, 255); ++b)
+            consider(v, a, b, best);
+}
+
+void encode_values(const uint8_t* src, int stride, uint8_t out[8], int quality) {
+    uint8_t v[16];
+    int lo = 255, hi = 0;
+    bool extremes = false;
+    for (int i = 0; i < 16; ++i) {
+        v[i] = src[i * stride];
+        lo = std::min(lo, int(v[i])), hi = std::max(hi, int(v[i]));
+        extremes = extremes || v[i] == 0 || v[i] == 255;
+    }
+    Fit best;
+    if (lo == hi) {
+        consider(v, hi, hi, best);  // every index 0
+    } else {
+        const int radius = quality >= 1 ? 2 : 0;
+        search_eight(v, lo, hi, radius, best);
+        if (extremes && best.err > 0)
+            search_six(v, radius, best);
+    }
+    uint64_t bits = 0;
+    for (int i = 0; i < 16; ++i)
+        bits |= uint64_t(best.idx[i]) << (3 * i);
+    out[0] = uint8_t(best.v0), out[1] = uint8_t(best.v1);
+    for (int b = 0; b < 6; ++b)
+        out[2 + b] = uint8_t(bits >> (8 * b));
+}
+
+void decode_values(const uint8_t in[8], uint8_t* dst, int stride) {
+    const Values p = palette_of(in[0], in[1]);
+    uint64_t bits = 0;
+    for (int b = 0; b < 6; ++b)
+        bits |= uint64_t(in[2 + b]) << (8 * b);
+    for (int i = 0; i < 16; ++i)
+        dst[i * stride] = uint8_t(p[size_t((bits >> (3 * i)) & 7)]);
+}
+
+}  // namespace
+
+void encode_bc4_block(const uint8_t v[16], uint8_t out[8], int quality) { encode_values(v, 1, out, quality); }
+
+void decode_bc4_block(const uint8_t in[8], uint8_t v[16]) { decode_values(in, v, 1); }
+
+void encode_bc5_block(const uint8_t rg[32], uint8_t out[16], int quality) {
+    encode_values(rg, 2, out, quality);
+    encode_values(rg + 1, 2, out + 8, quality);
+}
+
+void decode_bc5_block(const uint8_t in[16], uint8_t rg[32]) {
+    decode_values(in, rg, 2);
+    decode_values(in + 8, rg + 1, 2);
+}
+
+}  // namespace texkit
