@@ -17,3 +17,9 @@ texkit_target_settings(texkit_reflection_truth)
 add_executable(texkit_ibl_truth ibl_truth.cpp)
 target_link_libraries(texkit_ibl_truth PRIVATE texkit::texkit OpenImageIO::OpenImageIO)
 texkit_target_settings(texkit_ibl_truth)
+
+# A GPU texture's levels as texkit decodes them, written as an OpenEXR
+# pyramid: what texrender's KTX2 and DDS assets are compared with (issue 24).
+add_executable(texkit_gpu_decode gpu_decode.cpp)
+target_link_libraries(texkit_gpu_decode PRIVATE texkit::texkit)
+texkit_target_settings(texkit_gpu_decode)

@@ -21,24 +21,35 @@ GpuLevelWriter::GpuLevelWriter(std::string path, std::string final_path, const C
     tex_.format = opts.blocks;
     tex_.format.srgb = tex_.format.can_be_srgb() && converts_colour(config, opts.colorspace, opts.data);
     for (const auto& p : opts.attributes)
-        if (starts_with(p.name(), "texkit:"))
+        if (starts_with(p.name(), "texkit:") || p.name() == "wrapmodes")
             tex_.attributes.attribute(p.name(), p.get_string());
+    cube_ = opts.attributes.get_string("textureformat") == "CubeFace Environment";
 }
 
 void GpuLevelWriter::add_level(const RowSource& img) {
-    const BlockFormat& f = tex_.format;
+    // A cube map (W x 6W, the faces top to bottom) is six faces of W x W.
+    const int faces = cube_ && img.height() == 6 * img.width() ? 6 : 1, face_h = img.height() / faces;
+    if (tex_.faces == 6 && faces == 1 && tex_.level_width(int(tex_.levels.size()) - 1) == 1)
+        return;  // a strip's levels past its 1 x 1 faces (1 x 3, 1 x 1): a GPU cube map ends there
     if (tex_.levels.empty()) {
-        tex_.width = img.width(), tex_.height = img.height();
-    } else if (img.width() != tex_.level_width(int(tex_.levels.size())) ||
-               img.height() != tex_.level_height(int(tex_.levels.size()))) {
+        tex_.width = img.width(), tex_.height = face_h, tex_.faces = faces;
+    } else if (faces != tex_.faces || img.width() != tex_.level_width(int(tex_.levels.size())) ||
+               face_h != tex_.level_height(int(tex_.levels.size()))) {
         throw Error(final_path_, "a level of " + std::to_string(img.width()) + "x" + std::to_string(img.height()) +
                                      " is not the half of the one before");
     }
+    std::vector<uint8_t> level;
+    for (int face = 0; face < faces; ++face)
+        add_face(img, face * face_h, face_h, level);
+    tex_.levels.push_back(std::move(level));
+}
+
+void GpuLevelWriter::add_face(const RowSource& img, int top, int rows_of_face, std::vector<uint8_t>& level) {
+    const BlockFormat& f = tex_.format;
     // Bands of whole block rows: blocks never straddle two bands.
     const int band = f.block_h * std::max(1, 256 / f.block_h), nc = img.nchannels();
-    std::vector<uint8_t> level;
-    for (int y0 = 0; y0 < img.height(); y0 += band) {
-        const int y1 = std::min(img.height(), y0 + band);
+    for (int y0 = top; y0 < top + rows_of_face; y0 += band) {
+        const int y1 = std::min(top + rows_of_face, y0 + band);
         const void* rows = conv_.band(img, y0, y1);
         const BlockLevel blocks =
             half_blocks(f) ? encode_level_floats(f, static_cast<const float*>(rows), img.width(), y1 - y0, nc,
@@ -47,7 +58,6 @@ void GpuLevelWriter::add_level(const RowSource& img) {
                                                 opts_.block_quality, opts_.threads);
         level.insert(level.end(), blocks.bytes.begin(), blocks.bytes.end());
     }
-    tex_.levels.push_back(std::move(level));
 }
 
 void GpuLevelWriter::close() {

@@ -182,7 +182,7 @@ void read_kvd(const gpubytes::Reader& r, uint64_t at, uint64_t length, GpuTextur
             throw Error(r.path(), "has a key/value entry that runs past its key/value data");
         const std::string entry(reinterpret_cast<const char*>(p + i + 4), n);
         const size_t nul = entry.find('\0');
-        if (nul != std::string::npos && starts_with(entry, "texkit:")) {
+        if (nul != std::string::npos && (starts_with(entry, "texkit:") || starts_with(entry, std::string("wrapmodes\0", 10)))) {
             std::string value = entry.substr(nul + 1);
             if (!value.empty() && value.back() == '\0')
                 value.pop_back();

@@ -1,5 +1,7 @@
 #include "texkit/io/provenance.h"
 
+#include "texkit/io/gputexture.h"
+
 #include "texkit/core/error.h"
 #include "texkit/io/imageio.h"
 #include "texkit/sys/files.h"
@@ -48,6 +50,10 @@ bool up_to_date(const std::string& output, const std::vector<std::string>& input
     }
     try {
         ImageSpec spec = read_spec(output);
+        // (A DDS file keeps only the provenance's fingerprint: gputexture.h.)
+        const std::string fingerprint = spec.get_string_attribute("texkit:provenancefingerprint");
+        if (!fingerprint.empty())
+            return fingerprint == provenance_fingerprint(p.tool, p.version, p.options, p.source_hash);
         return spec.get_string_attribute("texkit:tool") == p.tool &&
                spec.get_string_attribute("texkit:version") == p.version &&
                spec.get_string_attribute("texkit:options") == p.options &&

@@ -28,6 +28,7 @@ struct MipgenPlan {
     std::string out_cs;                // --out-colorspace, else "" until settled
     bool data = false;                 // --data or --normal-map: no colour conversion
     std::vector<std::string> outputs;  // the texture, the contact sheet, the depfile
+    BlockFormat blocks;                // a GPU texture's (settle_gpu_type)
 };
 
 // Wall-clock laps for the log: "read in 0.12 s".
@@ -111,7 +112,7 @@ MipgenResult report_up_to_date(const MipgenOptions& o, const Log& log);
 
 // 4. The output type and colour space, and the texture's layout and
 // metadata.
-void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, MipgenPlan& plan);
+void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan);
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log);
 TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan, const RunInput& in);

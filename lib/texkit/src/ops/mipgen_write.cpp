@@ -119,7 +119,7 @@ std::vector<std::string> level_files(const MipgenOptions& o, const MipgenPlan& p
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log) {
     if (is_gpu_format(plan.layout.format)) {
-        settle_gpu_type(o, config, plan);
+        settle_gpu_type(o, config, info, plan);
         return;
     }
     if (o.datatype.empty())
@@ -141,12 +141,14 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
 }
 
 // A GPU texture: 8-bit codes, sRGB for colour in a format with an _SRGB
-// variant and linear otherwise, or linear floats for half blocks (bc6h, HDR
-// ASTC, chosen for a float source... by --encode bc6h, or astc of a half or
-// float output: see below).
-void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, MipgenPlan& plan) {
-    const BlockFormat f = parse_block_format(o.encode);
-    const bool half = f.codec == BlockCodec::Bc6h || f.hdr;
+// variant and linear otherwise, or linear floats for half blocks (bc6h, and
+// ASTC of a half or float source, which gets HDR ASTC).
+void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan) {
+    BlockFormat& f = plan.blocks;
+    f = parse_block_format(o.encode);
+    f.hdr = f.codec == BlockCodec::Bc6h ||
+            (f.codec == BlockCodec::Astc && !is_integer_type(info.type) && !plan.data);
+    const bool half = f.hdr;
     plan.type = half ? TypeDesc::FLOAT : TypeDesc::UINT8;
     if (plan.data)
         return;
@@ -163,6 +165,7 @@ void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, MipgenPl
 TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan, const RunInput& input) {
     const bool data = plan.data;
     TextureWriteOptions wo = texture_write_options(plan.layout, plan.type, plan.out_cs, data, o.common.threads);
+    wo.blocks = plan.blocks;
     const ImageSpec& in = input.spec();
     add_kind_attributes(o, in, wo.attributes);
     add_datetime(wo.attributes, o.output, input.datetime());
@@ -285,8 +288,11 @@ MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vec
     r.nlevels = int(sizes.size());
     r.width = sizes[0].width;
     r.height = sizes[0].height;
-    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + to_string(plan.type) +
-             ", " + (plan.data ? std::string("data") : plan.out_cs));
+    const std::string what = is_gpu_format(plan.layout.format)
+                                 ? plan.blocks.word() + (plan.blocks.hdr ? " (HDR)" : "") + " blocks"
+                                 : to_string(plan.type);
+    log.info(o.output + ": " + std::to_string(r.nlevels) + " levels, " + what + ", " +
+             (plan.data ? std::string("data") : plan.out_cs));
     return r;
 }
 

@@ -9,8 +9,9 @@
 // the data format descriptor of the format (one basic block, as
 // KTX-Software's createDFDCompressed writes it: colour model, BT.709
 // primaries, sRGB or linear transfer, straight alpha, the block's samples),
-// and key/value data: KTXorientation "rd" (rows top first), KTXwriter, and
-// every texkit:* attribute as a string (the provenance that -u compares).
+// and key/value data: KTXorientation "rd" (rows top first), KTXwriter,
+// wrapmodes (OpenImageIO's word, for texrender) and every texkit:*
+// attribute as a string (the provenance that -u compares).
 // Zstandard supercompression (scheme 2) compresses each level alone.
 //
 // DDS: "DDS ", the 124-byte header (caps, mip count, linear size of level
@@ -21,7 +22,8 @@
 // face by face, each face's levels largest first. DDS has no place for
 // text: texkit keeps a fingerprint of its provenance in the header's
 // reserved words ("TXKT" and 8 bytes), read back as
-// texkit:provenancefingerprint.
+// texkit:provenancefingerprint. (Nor for wrap modes: a DDS asset takes
+// its material's.)
 #pragma once
 
 #include "texkit/core/spec.h"
@@ -39,7 +41,7 @@ struct GpuTexture {
     int faces = 1;
     std::vector<std::vector<uint8_t>> levels;  // each: its faces' blocks, face after face
     bool premultiplied = false;                // the alpha convention of the codes
-    ParamValueList attributes;                 // texkit:* (strings)
+    ParamValueList attributes;                 // texkit:* and wrapmodes (strings)
 
     int level_width(int l) const { return std::max(1, width >> l); }
     int level_height(int l) const { return std::max(1, height >> l); }

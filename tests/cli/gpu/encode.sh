@@ -1,0 +1,68 @@
+# mipgen --encode (issue 24): every block format into KTX2 and DDS, near
+# the source, the same bytes whatever the threads, -u by content, and the
+# refusals of what a container cannot hold.
+source "$TEXKIT_CLI_LIB"
+decode=$(dirname "$TEXKIT_GLREF")/texkit_gpu_decode  # built beside texkit_glref
+oiiotool --pattern fill:topleft=0.9,0.2,0.1:topright=0.1,0.8,0.2:bottomleft=0.2,0.3,0.9:bottomright=0.9,0.9,0.8 96x80 3 \
+  --pattern noise:type=gaussian:mean=0:stddev=0.03:seed=4 96x80 3 --add -d uint8 -o in.png
+# Level 0 of each, decoded by texkit, against the source (sRGB codes for the
+# colour formats, so the comparison is in the file's own space).
+for enc in bc1 bc3 bc7 astc:6x6 astc:4x4:fast; do
+  for ext in ktx2 dds; do
+    [ "$ext" = dds ] && [[ $enc == astc* ]] && continue
+    out="t_${enc//:/_}.$ext"
+    mipgen in.png -o "$out" --encode "$enc"
+    "$decode" "$out" dec.exr
+    [ "$(iinfo -v dec.exr | grep -c 'MIP-map levels: 96x80 48x40 24x20 12x10 6x5 3x2 1x1')" -eq 1 ] ||
+      { iinfo -v dec.exr; fail "$out: not the 7 levels of 96x80"; }
+    oiiotool dec.exr --colorconvert linear sRGB -d uint8 -o dec0.png
+    psnr_at_least in.png dec0.png 32
+  done
+done
+# The same bytes on one thread and on two.
+mipgen in.png -o one.ktx2 --encode bc1 --threads 1
+mipgen in.png -o two.ktx2 --encode bc1 --threads 2
+same_bytes one.ktx2 two.ktx2
+mipgen in.png -o one.ktx2 --encode astc:6x6 --threads 1
+mipgen in.png -o two.ktx2 --encode astc:6x6 --threads 2
+same_bytes one.ktx2 two.ktx2
+# Zstandard: smaller, and the same levels.
+mipgen in.png -o z.ktx2 --encode bc1 --zstd 19
+"$decode" z.ktx2 z.exr
+"$decode" one.ktx2 one.exr 2>/dev/null || true
+mipgen in.png -o plain.ktx2 --encode bc1
+"$decode" plain.ktx2 plain.exr
+idiff_ok plain.exr z.exr -fail 0 -a
+[ "$(stat -c %s z.ktx2)" -lt "$(stat -c %s plain.ktx2)" ] || fail "zstd did not shrink the file"
+# -u by content: the KTX2 records the provenance, the DDS its fingerprint.
+for out in u.ktx2 u.dds; do
+  mipgen in.png -o "$out" --encode bc3
+  mipgen in.png -o "$out" --encode bc3 -u -v 2>err.txt
+  grep -q "up to date" err.txt || { cat err.txt; fail "$out: -u rebuilt an up-to-date texture"; }
+  mipgen in.png -o "$out" --encode bc7 -u -v 2>err.txt
+  grep -q "up to date" err.txt && fail "$out: -u kept a texture of other blocks"
+done
+# A normal map in BC5 keeps x and y; texkit's reader rebuilds z.
+oiiotool --pattern fill:topleft=0.8,0.5,0.9:bottomright=0.3,0.6,0.92 64x64 3 -d uint8 -o n_raw.png
+mipgen n_raw.png -o n.tx --normal-map
+mipgen n_raw.png -o n.ktx2 --normal-map --encode bc5
+"$decode" n.ktx2 n.exr
+[ "$(iinfo -v n.exr | grep -c 'channel list: R, G, B$')" -eq 1 ] || fail "a BC5 normal map does not read as three channels"
+psnr_at_least n.tx n.exr 38
+# Refusals: one line each, naming the option, no file left.
+expect_exit 2 mipgen in.png -o x.tx --encode bc1
+expect_one_line_error mipgen "--encode"
+expect_exit 2 mipgen in.png -o x.ktx2
+expect_one_line_error mipgen "--encode"
+expect_exit 2 mipgen in.png -o x.dds --encode astc:6x6
+expect_one_line_error mipgen "--encode"
+expect_exit 2 mipgen in.png -o x.dds --encode bc1 --zstd 3
+expect_one_line_error mipgen "--zstd"
+expect_exit 2 mipgen in.png -o x.ktx2 --encode bc2
+expect_one_line_error mipgen "--encode"
+expect_exit 2 mipgen in.png -o x.ktx2 --encode bc1 -d half
+expect_one_line_error mipgen "-d"
+expect_exit 2 mipgen in.png -o x.ktx2 --encode bc1 --out-colorspace Rec709
+expect_one_line_error mipgen "--out-colorspace"
+expect_no_file x.tx x.ktx2 x.dds
+expect_no_temporaries

@@ -1,0 +1,38 @@
+// texkit_gpu_decode IN.ktx2|IN.dds OUT.exr: the levels of a GPU texture as
+// texkit's reader decodes them (io/gputexture.h), written as a float
+// OpenEXR pyramid of the same levels in linear light, with the texture's
+// texkit:* attributes: the "same asset decoded" that texrender's KTX2
+// rendering is compared with (tests/cli/texrender/gpu_assets.sh).
+#include "texkit/core/error.h"
+#include "texkit/imaging/color.h"
+#include "texkit/io/imageio.h"
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    using namespace texkit;
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: texkit_gpu_decode IN.ktx2|IN.dds OUT.exr\n");
+        return 2;
+    }
+    try {
+        const ColorConfig config;
+        const ImageSpec spec = read_spec(argv[1]);
+        ReadOptions ro;
+        ro.data = spec.get_string_attribute("oiio:ColorSpace") == "raw";
+        const Pyramid levels = read_pyramid(argv[1], config, ro);
+        TextureWriteOptions wo;
+        wo.type = TypeDesc::FLOAT;
+        wo.colorspace = config.linear();
+        wo.data = ro.data;
+        wo.format = "openexr";
+        for (const auto& p : spec.extra_attribs)
+            if (p.name().rfind("texkit:", 0) == 0 || p.name() == "wrapmodes" || p.name() == "textureformat")
+                wo.attributes.attribute(p.name(), p.type(), p.data());
+        write_texture(argv[2], argv[2], levels, config, wo);
+    } catch (const Error& e) {
+        std::fprintf(stderr, "texkit_gpu_decode: %s\n", e.message().c_str());
+        return 1;
+    }
+    return 0;
+}
