@@ -100,4 +100,21 @@ void pack_bc6h_block(const Bc6hBlock& block, uint8_t out[16]);
 // endpoint bits), before unquantisation: A0 B0 (region 0), A1 B1 (region 1).
 void bc6h_endpoints(const Bc6hBlock& block, int endpoints[4][3]);
 
+// ---- The encoder's stages (bc6h_fit.cpp), for bc6h_encode.cpp and tests ----
+// Texels are u[channel][texel] in the unquantised 16-bit space (a half with
+// bit pattern q wants u = (q + 1/2) * 64 / 31); `members` has bit t set for
+// each texel t taken. Ends are clamped to [0, 65535].
+
+// The segment through the members along their principal axis, from the
+// least to the greatest projection (a = b = their mean when they are alike).
+void bc6h_fit_line(const float u[3][16], uint16_t members, float a[3], float b[3]);
+// The ends that interpolate the members best (least squares, per channel)
+// for their indices idx[t] into weights (kBc6hWeights3 or 4); a and b are
+// left as they are when all the members' weights are alike.
+void bc6h_refit(const float u[3][16], uint16_t members, const uint8_t idx[16], const int* weights, float a[3],
+                float b[3]);
+// Each partition's estimated squared error in u: per region, the scatter off
+// its principal axis plus the scatter along it over 7 index steps.
+void bc6h_estimate_partitions(const float u[3][16], float est[32]);
+
 }  // namespace texkit
