@@ -169,9 +169,9 @@ void palette(const int c[4][3], int regions, int bits, int pal[2][3][16]) {
         }
 }
 
-// Each texel's nearest palette entry; the total squared error. In float
-// (exact below 2^24, which is all that matters for choosing), over the
-// texels in lanes.
+// Each texel's nearest palette entry, chosen in float over the texels in
+// lanes (exact below 2^24, which is all that matters for choosing); the
+// total squared error, exact.
 uint64_t assign_indices(const Target& t, const int pal[2][3][16], int n, uint16_t regions, uint8_t idx[16]) {
     float best[16], in1[16], q[3][16];
     int best_k[16];
@@ -199,8 +199,11 @@ uint64_t assign_indices(const Target& t, const int pal[2][3][16], int n, uint16_
     }
     uint64_t total = 0;
     for (int i = 0; i < 16; ++i) {
-        total += uint64_t(best[i]);
         idx[i] = uint8_t(best_k[i]);
+        for (int c = 0; c < 3; ++c) {
+            const int64_t d = pal[in1[i] > 0.0f ? 1 : 0][c][best_k[i]] - t.q[c][i];
+            total += uint64_t(d * d);
+        }
     }
     return total;
 }
