@@ -564,6 +564,28 @@ TEST(Bc6hEncode, DeltasThatDoNotFitFallBackToMode11) {
     }
 }
 
+TEST(Bc6hEncode, DeltasWrapAsTheDecoderAddsThem) {
+    // Red at 0 and at 65504, green and blue constant. A decoder adds a delta
+    // to w modulo 2^bits, so 16-bit ends 1 and 65535 are a delta of -2 apart:
+    // mode 14 fits, and every texel comes back exactly (1 and 65535 scale to
+    // the halves 0 and 0x7BFF). Without the wrap only mode 11 would fit, and
+    // green and blue would lose their low bits.
+    float rgb[48], back[48];
+    for (int t = 0; t < 16; ++t) {
+        rgb[3 * t + 0] = t % 3 ? 0.0f : 65504.0f;
+        rgb[3 * t + 1] = 0.3f;
+        rgb[3 * t + 2] = 7.7f;
+    }
+    uint8_t block[16];
+    encode_bc6h_block(rgb, block);
+    Bc6hBlock b;
+    ASSERT_TRUE(unpack_bc6h_block(block, b));
+    EXPECT_EQ(b.mode, 14);
+    decode_bc6h_block(block, back);
+    for (int i = 0; i < 48; ++i)
+        EXPECT_EQ(back[i], float(half(rgb[i]))) << i;
+}
+
 TEST(Bc6hEncode, SkyMeetsTheTonemappedPsnrGoal) {
     // Issue 24's goal: >= 40 dB at each exposure from -2 to +2, on a sky of
     // smooth gradients (~0.1 to ~1) with a sun of ~50.
