@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace texkit {
 
@@ -363,12 +364,16 @@ void encode_bc6h_block(const float rgb[48], uint8_t out[16], const Bc6hOptions& 
     if (!(p.may_skip && float(best.err) <= kTwoRegionFloor)) {
         float est[32];
         bc6h_estimate_partitions(t.u, est);
-        int order[32];
-        for (int i = 0; i < 32; ++i)
-            order[i] = i;
-        std::stable_sort(order, order + 32, [&](int x, int y) { return est[x] < est[y]; });
-        for (int k = 0; k < p.partitions; ++k)
-            search(t, 2, order[k], p, best);
+        for (int k = 0; k < p.partitions; ++k) {
+            // The next best estimate (the lower number on a tie), then
+            // passed over.
+            int next = 0;
+            for (int j = 1; j < 32; ++j)
+                if (est[j] < est[next])
+                    next = j;
+            search(t, 2, next, p, best);
+            est[next] = std::numeric_limits<float>::infinity();
+        }
     }
     if (p.perturb)
         perturb(t, best);

@@ -11,44 +11,45 @@ namespace {
 
 float clamp_u(float u) { return u > 0.0f ? std::min(u, 65535.0f) : 0.0f; }  // NaN to 0
 
-// The largest eigenvalue of a symmetric 3x3 matrix (a lower bound: power
-// iteration from its largest column, then the Rayleigh quotient).
-float largest_eigenvalue(const float m[3][3]) {
+// For each partition (bit t of in1[t][p]: texel t in region 1), as floats
+// to multiply by.
+struct Selectors {
+    float in1[16][32];
+    float count1[32];
+};
+constexpr Selectors make_selectors() {
+    Selectors s{};
+    for (int p = 0; p < 32; ++p)
+        for (int t = 0; t < 16; ++t) {
+            s.in1[t][p] = (kBc6hPartitions[p] >> t) & 1 ? 1.0f : 0.0f;
+            s.count1[p] += s.in1[t][p];
+        }
+    return s;
+}
+constexpr Selectors kSelectors = make_selectors();
+
+// The principal axis (unit length) of a covariance matrix: power iteration
+// from its largest column; (1, 1, 1) / sqrt(3) when it is all zero.
+void principal_axis(const float m[3][3], float v[3]) {
     int k = 0;
     for (int c = 1; c < 3; ++c)
         if (m[c][c] > m[k][k])
             k = c;
-    float v[3] = {m[0][k], m[1][k], m[2][k]};
-    for (int it = 0; it < 3; ++it) {
+    for (int r = 0; r < 3; ++r)
+        v[r] = m[r][k];
+    for (int it = 0; it < 4; ++it) {
         float w[3];
         for (int r = 0; r < 3; ++r)
             w[r] = m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2];
         const float s = std::max(std::fabs(w[0]), std::max(std::fabs(w[1]), std::fabs(w[2])));
         if (!(s > 0.0f))
-            return 0.0f;
+            break;
         for (int r = 0; r < 3; ++r)
             v[r] = w[r] / s;
     }
-    float vmv = 0.0f;
+    const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     for (int r = 0; r < 3; ++r)
-        vmv += v[r] * (m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2]);
-    return vmv / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-// The estimated squared error (in u) of a region from its sums: of the
-// centred values (s[0..2]) and their products (s[3..8]: 00 01 02 11 12 22).
-float region_cost(const float s[9], int n, float steps) {
-    if (n == 0)
-        return 0.0f;
-    const float mean[3] = {s[0] / float(n), s[1] / float(n), s[2] / float(n)};
-    const int pair[3][3] = {{3, 4, 5}, {4, 6, 7}, {5, 7, 8}};
-    float m[3][3];
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-            m[r][c] = s[pair[r][c]] - float(n) * mean[r] * mean[c];
-    const float trace = m[0][0] + m[1][1] + m[2][2];
-    const float axis = std::min(std::max(largest_eigenvalue(m), 0.0f), trace);
-    return (trace - axis) + axis / (steps * steps);
+        v[r] = len > 0.0f ? v[r] / len : 0.57735027f;
 }
 
 }  // namespace
@@ -72,26 +73,10 @@ void bc6h_fit_line(const float u[3][16], uint16_t members, float a[3], float b[3
             for (int r = 0; r < 3; ++r)
                 for (int c = 0; c < 3; ++c)
                     cov[r][c] += (u[r][i] - mean[r]) * (u[c][i] - mean[c]);
-    int k = 0;
-    for (int c = 1; c < 3; ++c)
-        if (cov[c][c] > cov[k][k])
-            k = c;
-    if (!(cov[k][k] > 1e-6f))
+    if (!(std::max(cov[0][0], std::max(cov[1][1], cov[2][2])) > 1e-6f))
         return;  // all alike
-    float v[3] = {cov[0][k], cov[1][k], cov[2][k]};
-    for (int it = 0; it < 4; ++it) {
-        float w[3];
-        for (int r = 0; r < 3; ++r)
-            w[r] = cov[r][0] * v[0] + cov[r][1] * v[1] + cov[r][2] * v[2];
-        const float m = std::max(std::fabs(w[0]), std::max(std::fabs(w[1]), std::fabs(w[2])));
-        if (!(m > 0.0f))
-            break;
-        for (int r = 0; r < 3; ++r)
-            v[r] = w[r] / m;
-    }
-    const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    for (int c = 0; c < 3; ++c)
-        v[c] /= len;
+    float v[3];
+    principal_axis(cov, v);
     float lo = 0.0f, hi = 0.0f;
     for (int i = 0; i < 16; ++i)
         if ((members >> i) & 1) {
@@ -130,8 +115,13 @@ void bc6h_refit(const float u[3][16], uint16_t members, const uint8_t idx[16], c
     }
 }
 
-// Each partition's estimated error, in u.
-void bc6h_estimate_partitions(const float u[3][16], float est[32]) {
+namespace {
+
+// The sums over each partition's regions of the texels' values and products
+// (centred on the block's mean: 0 1 2, 00 01 02 11 12 22), in lanes: region 0
+// of partition p in lane p, region 1 in lane 32 + p; and the block's
+// covariance.
+void region_sums(const float u[3][16], float s[9][64], float n[64], float cov[3][3]) {
     float mean[3];
     for (int c = 0; c < 3; ++c) {
         mean[c] = 0.0f;
@@ -139,33 +129,59 @@ void bc6h_estimate_partitions(const float u[3][16], float est[32]) {
             mean[c] += u[c][i];
         mean[c] *= 1.0f / 16.0f;
     }
-    float v[9][16], total[9];
+    float v[9][16], total[9] = {}, in1[9][32] = {};
     for (int i = 0; i < 16; ++i) {
         const float x = u[0][i] - mean[0], y = u[1][i] - mean[1], z = u[2][i] - mean[2];
         const float row[9] = {x, y, z, x * x, x * y, x * z, y * y, y * z, z * z};
-        for (int j = 0; j < 9; ++j)
-            v[j][i] = row[j];
-    }
-    for (int j = 0; j < 9; ++j) {
-        total[j] = 0.0f;
-        for (int i = 0; i < 16; ++i)
-            total[j] += v[j][i];
-    }
-    for (int p = 0; p < 32; ++p) {
-        float sel[16], s1[9], s0[9];
-        int n1 = 0;
-        for (int i = 0; i < 16; ++i) {
-            sel[i] = float((kBc6hPartitions[p] >> i) & 1);
-            n1 += (kBc6hPartitions[p] >> i) & 1;
-        }
         for (int j = 0; j < 9; ++j) {
-            s1[j] = 0.0f;
-            for (int i = 0; i < 16; ++i)
-                s1[j] += sel[i] * v[j][i];
-            s0[j] = total[j] - s1[j];
+            v[j][i] = row[j];
+            total[j] += row[j];
         }
-        est[p] = region_cost(s0, 16 - n1, 7.0f) + region_cost(s1, n1, 7.0f);
     }
+    for (int i = 0; i < 16; ++i)
+        for (int j = 0; j < 9; ++j)
+            for (int p = 0; p < 32; ++p)
+                in1[j][p] += kSelectors.in1[i][p] * v[j][i];
+    for (int j = 0; j < 9; ++j)
+        for (int p = 0; p < 32; ++p) {
+            s[j][p] = total[j] - in1[j][p];
+            s[j][32 + p] = in1[j][p];
+        }
+    for (int p = 0; p < 32; ++p) {
+        n[p] = 16.0f - kSelectors.count1[p];
+        n[32 + p] = kSelectors.count1[p];
+    }
+    const float block[3][3] = {{total[3], total[4], total[5]}, {total[4], total[6], total[7]}, {total[5], total[7], total[8]}};
+    std::copy(&block[0][0], &block[0][0] + 9, &cov[0][0]);
+}
+
+}  // namespace
+
+// Each partition's estimated error, in u. A region's scatter along its axis
+// is estimated from power iteration started on the block's axis (the same
+// for all 64 regions, so that they go in lanes).
+void bc6h_estimate_partitions(const float u[3][16], float est[32]) {
+    float s[9][64], n[64], cov[3][3], a[3], cost[64];
+    region_sums(u, s, n, cov);
+    principal_axis(cov, a);
+    for (int l = 0; l < 64; ++l) {
+        const float inv = 1.0f / n[l];
+        const float mx = s[0][l] * inv, my = s[1][l] * inv, mz = s[2][l] * inv;
+        const float c00 = s[3][l] - n[l] * mx * mx, c01 = s[4][l] - n[l] * mx * my, c02 = s[5][l] - n[l] * mx * mz;
+        const float c11 = s[6][l] - n[l] * my * my, c12 = s[7][l] - n[l] * my * mz, c22 = s[8][l] - n[l] * mz * mz;
+        const float trace = c00 + c11 + c22, it = 1.0f / std::max(trace, 1e-30f);
+        const float v0 = (c00 * a[0] + c01 * a[1] + c02 * a[2]) * it, v1 = (c01 * a[0] + c11 * a[1] + c12 * a[2]) * it,
+                    v2 = (c02 * a[0] + c12 * a[1] + c22 * a[2]) * it;
+        const float w0 = (c00 * v0 + c01 * v1 + c02 * v2) * it, w1 = (c01 * v0 + c11 * v1 + c12 * v2) * it,
+                    w2 = (c02 * v0 + c12 * v1 + c22 * v2) * it;
+        const float x0 = c00 * w0 + c01 * w1 + c02 * w2, x1 = c01 * w0 + c11 * w1 + c12 * w2,
+                    x2 = c02 * w0 + c12 * w1 + c22 * w2;
+        const float rayleigh = (w0 * x0 + w1 * x1 + w2 * x2) / std::max(w0 * w0 + w1 * w1 + w2 * w2, 1e-30f);
+        const float along = std::min(std::max(rayleigh, 0.0f), std::max(trace, 0.0f));
+        cost[l] = (trace - along) + along * (1.0f / 49.0f);  // 7 index steps
+    }
+    for (int p = 0; p < 32; ++p)
+        est[p] = cost[p] + cost[32 + p];
 }
 
 }  // namespace texkit

@@ -114,7 +114,8 @@ void bc6h_fit_line(const float u[3][16], uint16_t members, float a[3], float b[3
 void bc6h_refit(const float u[3][16], uint16_t members, const uint8_t idx[16], const int* weights, float a[3],
                 float b[3]);
 // Each partition's estimated squared error in u: per region, the scatter off
-// its principal axis plus the scatter along it over 7 index steps.
+// its principal axis plus the scatter along it over 7 index steps (the axis
+// by power iteration from the whole block's axis: an estimate, for ranking).
 void bc6h_estimate_partitions(const float u[3][16], float est[32]);
 
 }  // namespace texkit
