@@ -31,13 +31,14 @@
 namespace texkit {
 
 struct Bc6hOptions {
-    // 0 fast: one partition tried in full, one refinement.
-    // 1 normal (the default): the best three partitions by estimate, two
-    //   refinements; the two-region search is skipped where the one-region
-    //   result is already below what two regions could reach.
+    // 0 fast: the best partition by estimate tried in full, one refinement.
+    // 1 normal (the default): the best three partitions, two refinements.
+    //   Both skip the two-region search where the one-region result is
+    //   already below what two regions could reach.
     // 2 slow: the best twelve partitions, every mode level that fits, four
     //   refinements and an endpoint search by single steps; never worse than
     //   quality 1 in the encoder's error (it searches a superset).
+    // Other values are taken as the nearest of these.
     int quality = 1;
 };
 
