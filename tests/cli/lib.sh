@@ -119,7 +119,10 @@ psnr_at_least() {
   local diff psnr
   diff=$(oiiotool "$1" $(colour_only "$1") "$2" $(colour_only "$2") --diff 2>&1 || true)
   psnr=$(awk '/Peak SNR/ {print $4}' <<<"$diff")
-  [ -n "$psnr" ] || { [ "$(awk '/RMS error/ {print $4}' <<<"$diff")" = 0 ] && return 0; fail "no PSNR for $1 vs $2: $diff"; }
+  # (Identical images: oiiotool prints PASS and no figures.)
+  [ -n "$psnr" ] || { [ "$(awk '/RMS error/ {print $4}' <<<"$diff")" = 0 ] && return 0
+    grep -qx "PASS" <<<"$diff" && { echo "$2 vs $1: identical"; return 0; }
+    fail "no PSNR for $1 vs $2: $diff"; }
   awk -v p="$psnr" -v m="$3" 'BEGIN {exit !(p >= m)}' ||
     fail "$2 vs $1: PSNR $psnr dB, below $3 dB"
   echo "$2 vs $1: PSNR $psnr dB (at least $3)"

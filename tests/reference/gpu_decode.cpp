@@ -26,9 +26,12 @@ int main(int argc, char** argv) {
         wo.colorspace = config.linear();
         wo.data = ro.data;
         wo.format = "openexr";
+        // (Its pixels are linear now, whatever space the blocks were in.)
         for (const auto& p : spec.extra_attribs)
-            if (p.name().rfind("texkit:", 0) == 0 || p.name() == "wrapmodes" || p.name() == "textureformat")
+            if ((p.name().rfind("texkit:", 0) == 0 && p.name() != "texkit:colorspace") || p.name() == "wrapmodes" ||
+                p.name() == "textureformat")
                 wo.attributes.attribute(p.name(), p.type(), p.data());
+        wo.attributes.attribute("texkit:colorspace", ro.data ? std::string("raw") : config.linear());
         write_texture(argv[2], argv[2], levels, config, wo);
     } catch (const Error& e) {
         std::fprintf(stderr, "texkit_gpu_decode: %s\n", e.message().c_str());

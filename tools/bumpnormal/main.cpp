@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
         ->expected(2)
         ->check(whole_number(16, 4096))
         ->group("Output");
+    app.add_option("--encode", o.encode,
+                   "GPU blocks of a .ktx2 or .dds normal map (with --mip): bc5 (the default there: x and y, "
+                   "z rebuilt by the reader), bc1, bc3, bc7, astc:WxH[:PRESET] (.ktx2 only)")
+        ->group("Output");
     app.add_option("--compression", o.compression,
                    "Compression of a TIFF or OpenEXR output, e.g. none, zip (default), piz")
         ->check(one_of(compression_words()))

@@ -53,7 +53,10 @@ for enc in bc1 bc3 bc4 bc5; do
   iinfo -v "l_$enc.dds" >info.txt || { cat info.txt; fail "iinfo cannot read l_$enc.dds"; }
   grep -q "MIP-map levels: 40x24 20x12 10x6 5x3 2x1 1x1" info.txt || { cat info.txt; fail "l_$enc.dds: levels"; }
   "$decode" "l_$enc.dds" "texkit_$enc.exr"
-  oiiotool "l_$enc.dds" -d float -o "oiio_$enc.exr"
-  oiiotool "texkit_$enc.exr" -d float -o "texkit0_$enc.exr"
-  idiff_ok "oiio_$enc.exr" "texkit0_$enc.exr" -fail 1e-6
+  for level in 0 1 2 3 4 5; do
+    # (OpenImageIO gives BC1 an alpha of 1, which texkit's reader leaves out.)
+    oiiotool "l_$enc.dds" --selectmip "$level" $([ "$enc" = bc1 ] && echo "--ch R,G,B") -d float -o oiio.exr
+    oiiotool "texkit_$enc.exr" --selectmip "$level" -d float -o ours.exr
+    idiff_ok oiio.exr ours.exr -fail 1e-6
+  done
 done

@@ -67,6 +67,10 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
                  "Write the map as a tiled MIP-mapped texture (.exr, .tif, .tx), "
                  "its levels made as mipgen makes an environment's")
         ->group("Output");
+    app.add_option("--encode", o.encode,
+                   "GPU blocks of a .ktx2 or .dds map, with --mip or --prefilter ggx: bc6h (HDR), "
+                   "astc:WxH[:PRESET] (HDR ASTC, .ktx2 only), or an 8-bit one (bc1, bc3, bc7; sRGB)")
+        ->group("Output");
     app.add_option("--colorspace", o.colorspace,
                    "Colour space of INPUT, overriding what its file says")
         ->check(colour_space())

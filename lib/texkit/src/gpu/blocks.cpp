@@ -4,6 +4,7 @@
 #include "texkit/core/error.h"
 #include "texkit/core/parallel.h"
 #include "texkit/gpu/astc.h"
+#include "texkit/gpu/bc6h.h"
 #include "texkit/gpu/bcn.h"
 
 #include <algorithm>
@@ -110,10 +111,14 @@ BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w,
 BlockLevel encode_level_floats(const BlockFormat& f, const float* values, int w, int h, int nc, int quality,
                                int threads) {
     refuse_hdr_mismatch(f, true);
-    (void)quality;
     if (f.codec == BlockCodec::Astc)
         return {w, h, astc_encode(f, nullptr, rgba_of<float>(values, w, h, nc, 1.0f).data(), w, h, threads)};
-    throw Error("", f.word() + " is not in this build yet");
+    const Bc6hOptions options{quality};
+    return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
+        float texels[48];
+        gather<float>(values, w, h, nc, bx, by, 3, 1.0f, texels);
+        encode_bc6h_block(texels, out, options);
+    });
 }
 
 std::vector<uint8_t> decode_level_codes(const BlockFormat& f, const BlockLevel& level, int threads) {
@@ -155,7 +160,18 @@ std::vector<float> decode_level_floats(const BlockFormat& f, const BlockLevel& l
         astc_decode(f, level.bytes.data(), level.bytes.size(), w, h, nullptr, out.data(), threads);
         return out;
     }
-    throw Error("", f.word() + " is not in this build yet");
+    const int bw = f.blocks_x(w), bh = f.blocks_y(h);
+    parallel_for(
+        0, bh,
+        [&](int64_t by) {
+            for (int bx = 0; bx < bw; ++bx) {
+                float texels[48];
+                decode_bc6h_block(&level.bytes[(size_t(by) * size_t(bw) + size_t(bx)) * 16], texels);
+                scatter<float>(texels, 3, w, h, bx, int(by), out.data());
+            }
+        },
+        parallel_options(threads));
+    return out;
 }
 
 }  // namespace texkit

@@ -17,9 +17,9 @@ bool half_format(const BlockFormat& f) { return f.codec == BlockCodec::Bc6h || (
 class GpuInput final : public CodecInput {
 public:
     GpuInput(std::string path, GpuTexture t) : path_(std::move(path)), tex_(std::move(t)) {
-        normal_ = tex_.format.codec == BlockCodec::Bc5 && tex_.attributes.get_int("texkit:normalmap") == 1;
-        if (tex_.attributes.get_string("texkit:normalmap") == "1")
-            normal_ = tex_.format.codec == BlockCodec::Bc5;
+        // (mipgen records texkit:normalmap 1, bumpnormal opengl or directx.)
+        const std::string normal = tex_.attributes.get_string("texkit:normalmap");
+        normal_ = tex_.format.codec == BlockCodec::Bc5 && !normal.empty() && normal != "0";
         decoded_.resize(tex_.levels.size());
         seek_subimage(0, 0);
     }

@@ -35,6 +35,8 @@ std::string BumpnormalOptions::canonical() const {
       << " mip=" << (mip ? 1 : 0) << " compression=" << compression;
     if (mip)
         s << " tile=" << tile_w << "x" << tile_h;
+    if (!encode.empty())
+        s << " encode=" << parse_block_format(encode).word();
     return s.str();
 }
 
@@ -114,6 +116,22 @@ BumpnormalPlan check_source(const BumpnormalOptions& o) {
     return plan;
 }
 
+// A GPU texture (KTX2, DDS): a normal map's MIP levels in 8-bit blocks
+// (BC5 keeps x and y; texkit's reader rebuilds z).
+void check_gpu_output(const BumpnormalOptions& o, const std::string& format) {
+    if (!is_gpu_format(format))
+        throw UsageError("--encode", "makes GPU textures: name a .ktx2 or .dds output, with --mip");
+    if (!o.mip)
+        throw UsageError(o.output, "a GPU texture holds its MIP levels: add --mip");
+    if (o.kind != BumpKind::Normal)
+        throw UsageError(o.output, "GPU blocks hold normal maps here, not slopes or heights; write .exr or .tif");
+    if (!o.datatype.empty())
+        throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
+    const BlockFormat f = parse_block_format(o.encode.empty() ? "bc5" : o.encode);
+    if (f.codec == BlockCodec::Bc4 || f.codec == BlockCodec::Bc6h || f.hdr)
+        throw UsageError("--encode", "a normal map needs two or more 8-bit channels: use bc5 (or bc1, bc3, bc7, astc)");
+}
+
 // 1. (cont.) The output: format, pixel type, tiles, scale and compression.
 void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
     std::string format;
@@ -125,11 +143,15 @@ void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
                  : has_extension(o.output, {"exr"}) ? "openexr"
                                                     : "tiff";
     }
-    plan.layout = {format, o.tile_w, o.tile_h, o.compression};
+    plan.layout = {format, o.tile_w, o.tile_h, o.compression,
+                   is_gpu_format(format) && o.encode.empty() ? std::string("bc5") : o.encode, 0};
+    if (is_gpu_format(format) || !o.encode.empty())
+        check_gpu_output(o, format);
     // Defaults: 8-bit normals (half where the format holds no integers), float
     // slopes and heights.
-    TypeDesc type = !o.datatype.empty() ? parse_datatype(o.datatype)
-                          : o.kind != BumpKind::Normal ? TypeDesc::FLOAT
+    TypeDesc type = !o.datatype.empty()  ? parse_datatype(o.datatype)
+                    : is_gpu_format(format) ? TypeDesc::UINT8
+                    : o.kind != BumpKind::Normal ? TypeDesc::FLOAT
                           : format == "openexr"        ? TypeDesc::HALF
                                                        : TypeDesc::UINT8;
     if (!holds_float(o.output) && !is_int(type))

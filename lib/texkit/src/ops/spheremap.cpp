@@ -47,6 +47,8 @@ std::string SpheremapOptions::canonical() const {
         s << " prefilter=" << word_of(kEnvPrefilterWords, prefilter);
     if (!sh.empty())
         s << " sh=1";
+    if (!encode.empty())
+        s << " encode=" << parse_block_format(encode).word();
     return s.str();
 }
 
@@ -92,7 +94,10 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
         throw UsageError("-o", "a % pattern names six cube faces; use it with --layout cube");
     if (o.mip && plan.six)
         throw UsageError("--mip", "writes one texture; a % pattern names six face files");
-    if (o.prefilter != EnvPrefilter::Ggx) {  // (a chain's texture: check_prefilter_options)
+    const bool gpu = !plan.six && (has_extension(o.output, {"ktx2", "dds"}) || !o.encode.empty());
+    if (gpu)
+        check_gpu_map(o);
+    else if (o.prefilter != EnvPrefilter::Ggx) {  // (a chain's texture: check_prefilter_options)
         if (o.mip)
             texture_format_for(o.output);
         else
@@ -103,7 +108,7 @@ SpheremapPlan check_options(const SpheremapOptions& o) {
     if (o.samples < 1 || o.samples > 16)
         throw UsageError("--samples", "must be between 1 and 16");
     plan.view = parse_view(o.view);
-    plan.type = flat_output_type(o.output, o.datatype);
+    plan.type = gpu ? gpu_map_type(o) : flat_output_type(o.output, o.datatype);
     return plan;
 }
 
@@ -325,6 +330,7 @@ void write_pyramid(const std::string& temp, const SpheremapOptions& o, const Col
     // (TextureLayout's defaults, mipgen's: 64 x 64 tiles, zip)
     TextureWriteOptions wo = texture_write_options({texture_format_for(o.output)}, plan.type, plan.out_cs,
                                                    false, o.common.threads);
+    set_gpu_blocks(o, plan.type, wo);
     const std::vector<Image> levels = environment_pyramid(std::move(level0), o.layout, o.common.threads, attrs);
     wo.attributes = attrs;
     TextureWriter writer(temp, o.output, config, wo);

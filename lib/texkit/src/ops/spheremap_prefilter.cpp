@@ -42,6 +42,32 @@ Image halve(const Image& img) {
 
 }  // namespace
 
+// 1. (cont.) A GPU texture (KTX2, DDS): a map with its levels, in blocks.
+void check_gpu_map(const SpheremapOptions& o) {
+    TextureLayout layout{texture_format_for(o.output)};
+    layout.encode = o.encode;
+    check_texture_layout(layout);  // --encode given, and its container takes it
+    if (!o.mip && o.prefilter != EnvPrefilter::Ggx)
+        throw UsageError(o.output, "a GPU texture holds its MIP levels: add --mip (or --prefilter ggx)");
+    if (!o.datatype.empty())
+        throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
+}
+
+// Float for half blocks (bc6h, and ASTC, which an environment gets as HDR
+// ASTC), else 8-bit codes.
+TypeDesc gpu_map_type(const SpheremapOptions& o) {
+    const BlockFormat f = parse_block_format(o.encode);
+    return f.codec == BlockCodec::Bc6h || f.codec == BlockCodec::Astc ? TypeDesc::FLOAT : TypeDesc::UINT8;
+}
+
+// The blocks of a GPU map, as the writer takes them.
+void set_gpu_blocks(const SpheremapOptions& o, TypeDesc type, TextureWriteOptions& wo) {
+    if (o.encode.empty())
+        return;
+    wo.blocks = parse_block_format(o.encode);
+    wo.blocks.hdr = type.basetype == TypeDesc::FLOAT;
+}
+
 void check_prefilter_options(const SpheremapOptions& o) {
     if (o.dfg_table) {
         if (!o.input.empty() || !o.scene.empty())
@@ -141,6 +167,7 @@ void write_ggx_chain(const SpheremapOptions& o, const ColorConfig& config, std::
     for (size_t f = 0; f < names.size(); ++f) {
         TextureWriteOptions wo = texture_write_options(TextureLayout{}, type, colorspace, false, o.common.threads);
         wo.format = texture_format_for(names[f]);
+        set_gpu_blocks(o, type, wo);
         wo.attributes = attrs;
         if (six)
             wo.attributes.attribute("texkit:face", word_of(kCubeFaceWords, CubeFace(f)));

@@ -6,6 +6,7 @@
 #include "texkit/env/prefilter.h"
 #include "texkit/imaging/color.h"
 #include "texkit/io/outputs.h"
+#include "texkit/io/imageio.h"
 #include "texkit/ops/spheremap.h"
 #include "texkit/sys/progress.h"
 
@@ -14,6 +15,14 @@
 namespace texkit {
 
 // --prefilter, --sh and --dfg-table on their own (UsageError).
+// A GPU texture (KTX2, DDS) of a map: --encode given and taken by its
+// container, and levels to hold (--mip or --prefilter ggx).
+void check_gpu_map(const SpheremapOptions& o);
+// Its pixel type (float for bc6h and HDR ASTC, else 8-bit codes), and the
+// blocks a writer of that type takes.
+TypeDesc gpu_map_type(const SpheremapOptions& o);
+void set_gpu_blocks(const SpheremapOptions& o, TypeDesc type, TextureWriteOptions& wo);
+
 void check_prefilter_options(const SpheremapOptions& o);
 
 // --dfg-table N -o FILE: the whole run (no environment is read).

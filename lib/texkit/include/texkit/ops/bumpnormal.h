@@ -43,6 +43,7 @@ struct BumpnormalOptions {
     bool mip = false;         // a tiled MIP texture instead of one image
     int tile_w = 64, tile_h = 64;
     std::string compression = "zip";
+    std::string encode;       // a GPU texture's blocks (.ktx2, .dds, with --mip): bc5, ...
     CommonOptions common;
 
     // What shapes the output (recorded as texkit:options, compared by -u).

@@ -38,6 +38,7 @@ struct SpheremapOptions {
     std::string colorspace;      // the input's, overriding its file
     std::string out_colorspace;  // "" = linear for half/float, sRGB for integers
     bool mip = false;            // a lat-long or cube map as a tiled MIP-mapped texture, as mipgen makes it
+    std::string encode;          // a GPU texture's blocks (.ktx2, .dds; with --mip or --prefilter ggx)
     // Prefiltered for rough materials (env/prefilter.h): a GGX chain (level
     // k at roughness k / (levels - 1), a tiled texture), or irradiance.
     EnvPrefilter prefilter = EnvPrefilter::None;
