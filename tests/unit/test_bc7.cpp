@@ -69,15 +69,22 @@ std::vector<uint8_t> varied_image() {
             uint8_t* p = &img[4 * (size_t(y) * w + x)];
             int r = 0, g = 0, b = 0, a = 255;
             switch (region % 8) {
-            case 0: r = 16 * lx, g = 16 * ly, b = 128 + 4 * (lx - ly); break;  // gradients
-            case 1: r = u(rng), g = u(rng), b = u(rng); break;                 // noise
+            case 0:
+                if (region == 8) {  // each block a ramp of 16 steps along one line of colours
+                    const int k = 4 * (ly % 4) + lx % 4;
+                    r = 20 + 13 * k, g = 200 - 11 * k, b = 50 + 7 * k;
+                } else {  // a plane of colours
+                    r = 16 * lx, g = 16 * ly, b = 128 + 4 * (lx - ly);
+                }
+                break;
+            case 1: r = 90 + u(rng) % 40, g = 140 + u(rng) % 40, b = 60 + u(rng) % 40; break;  // noise
             case 2: {  // sharp edges: two colours across a diagonal, three in stripes
                 const int k = (lx + 2 * ly) % 12;
                 r = k < 4 ? 230 : k < 8 ? 20 : 120, g = k < 4 ? 40 : k < 8 ? 200 : 90, b = k < 8 ? 60 : 250;
                 break;
             }
             case 3: r = 200 - 5 * ly + u(rng) % 8, g = 60 + 9 * lx, b = 90, a = 17 * lx; break;  // alpha ramp
-            case 4: r = 100 + lx * 8, g = r / 2, b = 30, a = u(rng); break;                       // alpha noise
+            case 4: r = 100 + lx * 8, g = r / 2, b = 30, a = 100 + u(rng) % 60; break;            // alpha noise
             case 5:
                 if (region == 13) {  // two colours with alphas of their own, each a gradient
                     const bool left = lx % 4 < 2;
@@ -94,7 +101,7 @@ std::vector<uint8_t> varied_image() {
                 b = k == 1 ? 200 - 5 * lx : 60 + u(rng) % 6;
             }
             }
-            if (region >= 8 && region % 8 < 3)  // the lower half's opaque kinds, brighter and fainter
+            if (region > 8 && region % 8 < 3)  // the lower half's opaque kinds, brighter and fainter
                 r = (r + 255) / 2, g = (g * 3) / 4;
             p[0] = uint8_t(std::clamp(r, 0, 255)), p[1] = uint8_t(std::clamp(g, 0, 255));
             p[2] = uint8_t(std::clamp(b, 0, 255)), p[3] = uint8_t(std::clamp(a, 0, 255));
@@ -437,11 +444,11 @@ TEST(Bc7Encode, OpaqueBlocksStayOpaque) {
     }
 }
 
-// The floors (RGBA; the noise regions weigh most) are those measured (q0
-// 27.7, q1 29.2, q2 29.6 dB) less a margin.
+// PSNR (RGBA) over the varied image: the floors are those measured (q0
+// 37.3, q1 39.2, q2 40.4 dB) less half a decibel.
 TEST(Bc7Encode, VariedImageQuality) {
     double last = 0;
-    const double floors[3] = {27.2, 28.7, 29.2};
+    const double floors[3] = {36.8, 38.7, 39.8};
     for (int q = 0; q <= 2; ++q) {
         Bc7Options o;
         o.quality = q;
@@ -453,7 +460,7 @@ TEST(Bc7Encode, VariedImageQuality) {
 }
 
 TEST(Bc7Encode, EveryModeOfEachQualityIsChosen) {
-    const std::set<int> expected[3] = {{1, 5, 6}, {1, 2, 3, 4, 5, 6, 7}, {0, 1, 2, 3, 4, 5, 6, 7}};
+    const std::set<int> expected[3] = {{1, 5, 6}, {0, 1, 2, 3, 4, 5, 6, 7}, {0, 1, 2, 3, 4, 5, 6, 7}};
     for (int q = 0; q <= 2; ++q) {
         Bc7Options o;
         o.quality = q;

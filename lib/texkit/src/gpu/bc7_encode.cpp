@@ -13,22 +13,48 @@ namespace texkit::bc7 {
 namespace {
 
 // How hard each quality works: least-squares rounds, nearest-entry search,
-// and the partitions each partitioned mode fits (0: the mode is not tried).
+// and the partitions each partitioned mode fits, best estimates first (0:
+// the mode is not tried).
 struct Plan {
-    int iterations;
-    bool exhaustive;
-    int mode1, mode3, mode2, mode0, mode7;  // partitions fitted, best estimates first
-    bool rotations;                         // modes 4 and 5 with every rotation (and mode 4's both index sets)
-    bool mode4;
-    int good_enough;  // a squared error per texel under which no further mode is tried
+    int iterations = 1;
+    bool exhaustive = false, all_pbits = false;
+    int mode1 = 0, mode3 = 0, mode2 = 0, mode0 = 0, mode7 = 0;
+    bool mode4 = false;      // mode 4 (rotation 0, both index sets) for alpha
+    bool rotations = false;  // modes 4 and 5 with every rotation
+    int good_enough = 0;     // a squared error a texel under which no further mode is tried
+    int three_above = 0;     // and over which the three-subset modes are tried
 };
 
+// Chosen by measures on photos: mode 6 takes most blocks, mode 1 most of
+// the rest; trying every p-bit pair pays at quality 1 (+0.1 dB for a third
+// more time), the exhaustive search for the nearest palette entry and the
+// rotations of modes 4 and 5 (on opaque blocks) only at quality 2 (+0.1 dB
+// each, for twice the time); modes 2 and 0 pay only on the blocks that two
+// subsets leave far off.
 Plan plan_for(int quality, bool opaque) {
-    if (quality <= 0)
-        return opaque ? Plan{1, false, 1, 0, 0, 0, 0, false, false, 4} : Plan{1, false, 0, 0, 0, 0, 0, false, false, 4};
-    if (quality == 1)
-        return opaque ? Plan{2, false, 2, 1, 1, 0, 0, false, false, 2} : Plan{2, false, 0, 0, 0, 0, 2, false, true, 2};
-    return opaque ? Plan{4, true, 8, 6, 6, 4, 2, true, true, 0} : Plan{4, true, 0, 0, 0, 0, 8, true, true, 0};
+    Plan p;
+    if (quality <= 0) {
+        p.mode1 = opaque ? 1 : 0;
+        p.good_enough = 4;
+    } else if (quality == 1) {
+        p.iterations = 2;
+        p.all_pbits = true;
+        if (opaque)
+            p.mode1 = 2, p.mode3 = 1, p.mode2 = 1, p.mode0 = 1;
+        else
+            p.mode7 = 2, p.mode4 = true;
+        p.good_enough = 2;
+        p.three_above = 30;
+    } else {
+        p.iterations = 4;
+        p.exhaustive = p.all_pbits = true;
+        if (opaque)
+            p.mode1 = 8, p.mode3 = 6, p.mode2 = 6, p.mode0 = 4, p.mode7 = 2;
+        else
+            p.mode7 = 8;
+        p.mode4 = p.rotations = true;
+    }
+    return p;
 }
 
 struct Encoder {
@@ -66,6 +92,7 @@ struct Encoder {
         s.index_bits = m.index_bits;
         s.iterations = plan.iterations;
         s.exhaustive = plan.exhaustive;
+        s.all_pbits = plan.all_pbits;
         return s;
     }
 
@@ -232,7 +259,7 @@ void Encoder::run_opaque() {
     partitioned(1, two, 64, plan.mode1);
     partitioned(3, two, 64, plan.mode3);
     partitioned(7, two, 64, plan.mode7);
-    if (plan.mode2 + plan.mode0 == 0 || good_enough())
+    if (plan.mode2 + plan.mode0 == 0 || best_error <= 16 * plan.three_above)
         return;
     const PartitionEstimates three = estimate_partitions(px, 3, 3);
     partitioned(2, three, 64, plan.mode2);

@@ -16,23 +16,46 @@ struct Target {
 };
 
 // The code of `bits` bits (and p-bit p, or none for p < 0) whose 8-bit value
-// is nearest v, and that value.
-int quantize(float v, int bits, int p, int& value) {
-    const int top = (1 << bits) - 1;
+// is nearest each value of 0, 0.5, 1, ... 255 (the lower code on a tie), and
+// that value.
+struct Quantized {
+    uint8_t code[511], value[511];
+};
+constexpr Quantized quantized(int bits, int p) {
+    Quantized q{};
     const int width = p < 0 ? bits : bits + 1;
-    const float scaled = v * float((1 << width) - 1) / 255.0f;
-    int c = p < 0 ? int(scaled + 0.5f) : int((scaled - float(p)) * 0.5f + 0.5f);
-    c = std::clamp(c, 0, top);
-    int best = c, best_value = 0;
-    float best_d = 1e30f;
-    for (int k = std::max(0, c - 1); k <= std::min(top, c + 1); ++k) {
-        const int x = expand(p < 0 ? k : (k << 1) | p, width);
-        const float d = std::fabs(float(x) - v);
-        if (d < best_d)
-            best_d = d, best = k, best_value = x;
+    if (width > 8)
+        return q;
+    for (int v = 0; v < 511; ++v) {
+        int best = 0, best_d = 1 << 20;
+        for (int k = 0; k < (1 << bits); ++k) {
+            const int x = 2 * expand(p < 0 ? k : (k << 1) | p, width);
+            const int d = x > v ? x - v : v - x;
+            if (d < best_d)
+                best_d = d, best = k;
+        }
+        q.code[v] = uint8_t(best);
+        q.value[v] = uint8_t(expand(p < 0 ? best : (best << 1) | p, width));
     }
-    value = best_value;
-    return best;
+    return q;
+}
+struct QuantTables {
+    Quantized t[5][3];  // [bits - 4][p + 1]
+};
+constexpr QuantTables quant_tables() {
+    QuantTables q{};
+    for (int b = 4; b <= 8; ++b)
+        for (int p = -1; p <= 1; ++p)
+            q.t[b - 4][p + 1] = quantized(b, p);
+    return q;
+}
+constexpr QuantTables kQuant = quant_tables();
+
+inline int quantize(float v, int bits, int p, int& value) {
+    const Quantized& q = kQuant.t[bits - 4][p + 1];
+    const int i = int(2.0f * v + 0.5f);  // v is in [0, 255]
+    value = q.value[i];
+    return q.code[i];
 }
 
 template <int C>
@@ -219,7 +242,7 @@ struct Fitter {
     }
 
     // The p-bit pairs to try for a target: each endpoint's best by itself, or
-    // (exhaustive) every pair the mode allows. Returns their count.
+    // (all_pbits) every pair the mode allows. Returns their count.
     int pbit_choices(const Target& t, int (*pairs)[2]) const {
         if (spec.pbits == kNoPbit) {
             pairs[0][0] = pairs[0][1] = -1;
@@ -229,7 +252,7 @@ struct Fitter {
             pairs[0][0] = pairs[0][1] = 1;
             return 1;
         }
-        if (spec.exhaustive) {
+        if (spec.all_pbits) {
             const int count = spec.pbits == kSharedPbit ? 2 : 4;
             for (int i = 0; i < count; ++i)
                 pairs[i][0] = i & 1, pairs[i][1] = spec.pbits == kSharedPbit ? (i & 1) : (i >> 1);

@@ -44,7 +44,7 @@ inline constexpr uint8_t kWeights4[16] = {0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 4
 inline const uint8_t* weights(int index_bits) {
     return index_bits == 2 ? kWeights2 : index_bits == 3 ? kWeights3 : kWeights4;
 }
-inline int interpolate(int e0, int e1, int w) { return ((64 - w) * e0 + w * e1 + 32) >> 6; }
+constexpr int interpolate(int e0, int e1, int w) { return ((64 - w) * e0 + w * e1 + 32) >> 6; }
 
 // The partitions: for two subsets bit t of kPartitions2[p] is texel t's
 // subset; for three, bits 2t and 2t+1 of kPartitions3[p]. The anchors are
@@ -124,7 +124,7 @@ void pack(const Block& block, uint8_t out[16]);
 Block unpack(const uint8_t in[16]);
 void reconstruct(const Block& block, uint8_t rgba[64]);
 // A code of `bits` bits (p-bit included) widened to 8 bits.
-inline int expand(int code, int bits) { return (code << (8 - bits)) | (code >> (2 * bits - 8)); }
+constexpr int expand(int code, int bits) { return (code << (8 - bits)) | (code >> (2 * bits - 8)); }
 
 // The encoder. A block's texels as ints, with the weights of each channel's
 // squared error (1 each, or Bc7Options::perceptual's).
@@ -144,7 +144,8 @@ struct FitSpec {
     bool pbit_one = false;    // p-bits 1 (an opaque block's alpha 255 in modes 6 and 7)
     int index_bits = 2;
     int iterations = 1;       // least-squares refinements of the endpoints
-    bool exhaustive = false;  // every palette entry for each texel, every choice of p-bits
+    bool exhaustive = false;  // every palette entry for each texel (else the nearest along the line)
+    bool all_pbits = false;   // every choice of p-bits (else each endpoint's nearest)
 };
 
 // The fit of one subset: endpoint codes (channels from `first`), p-bits,

@@ -14,14 +14,22 @@
 // to transparent black (0, 0, 0, 0), as Direct3D does.
 //
 // The encoder writes every mode. An opaque block (every alpha 255) decodes
-// with alpha exactly 255: it is coded in modes 0, 1, 2, 3 (no alpha), or 4,
-// 5, 6, 7 with alpha endpoints 255; a block with alpha in modes 4, 5, 6 and
-// 7. A block of one colour is coded exactly (mode 5). The quality:
-//   0  fast: modes 6 and 1 (opaque) or 6 and 5 (alpha), one partition each
-//   1  normal (the default mipgen uses): opaque in modes 6, 1, 3 and 2 on
-//      the partitions a cheap estimate ranks best; alpha in 6, 5 and 7
-//   2  slow: every mode, more partitions, rotations, p-bit choices and
-//      refinement.
+// with alpha exactly 255: it is coded in modes 0 to 3 (which have no alpha)
+// or in 4 to 7 with alpha endpoints 255; a block with alpha in modes 4 to 7.
+// A block of one colour is coded exactly (mode 5). Each try is a full fit
+// (principal axis, then least squares on the indices), and the block keeps
+// the one of least squared error. The quality:
+//   0  fast: mode 6, and mode 1 on the partition that a cheap estimate
+//      ranks best (opaque) or mode 5 (alpha)
+//   1  normal (the default mipgen uses): opaque in modes 6, 1 (the two best
+//      partitions) and 3, and on blocks those leave far off 2 and 0; alpha
+//      in modes 6, 5, 4 and 7 (the two best partitions); every p-bit pair
+//   2  slow: every mode, more partitions, modes 4 and 5's rotations, the
+//      nearest palette entry by full search, more refinement.
+// Quality 0 and 1 stop early on a block already coded within a squared
+// error of 4 or 2 a texel. Options::perceptual weighs the channels' squared
+// errors 3 (R), 6 (G), 1 (B), 3 (A).
+//
 // The encoder is deterministic (the same block gives the same bytes on
 // every run and thread) and keeps no state: blocks may be encoded in
 // parallel.
@@ -33,7 +41,7 @@ namespace texkit {
 
 struct Bc7Options {
     int quality = 1;          // 0 fast, 1 normal, 2 slow (more partitions and refinement)
-    bool perceptual = false;  // weight the channels' errors: green most, then red, blue least
+    bool perceptual = false;  // weight the channels' errors: green most, then red and alpha, blue least
 };
 
 // One 4x4 block: 16 texels of RGBA8 codes, row by row.
