@@ -486,3 +486,22 @@ TEST(Bc7Encode, Deterministic) {
         }
     }
 }
+
+// Perceptual weights trade blue's error for green's.
+TEST(Bc7Encode, PerceptualFavoursGreenOverBlue) {
+    const std::vector<uint8_t> img = varied_image();
+    double se[2][4] = {};
+    for (int perceptual = 0; perceptual < 2; ++perceptual)
+        for (int i = 0; i < 256; ++i) {
+            const Texels t = block_of(img, 64, i % 16, i / 16);
+            Bc7Options o;
+            o.perceptual = perceptual;
+            Block b;
+            encode_bc7_block(t.data(), b.data(), o);
+            const Texels d = decode(b);
+            for (int k = 0; k < 64; ++k)
+                se[perceptual][k % 4] += double(d[k] - t[k]) * double(d[k] - t[k]);
+        }
+    EXPECT_LT(se[1][1], 0.9 * se[0][1]);  // green
+    EXPECT_GT(se[1][2], 1.1 * se[0][2]);  // blue
+}

@@ -14,19 +14,31 @@ int mode_of(uint8_t first_byte) {
 
 namespace {
 
-// 128 bits, written and read from bit 0 of byte 0 up.
+// 128 bits, written and read from bit 0 of byte 0 up (fields of up to 8 bits).
 struct Bits {
-    uint8_t bytes[16] = {};
+    uint64_t word[2] = {0, 0};
     int pos = 0;
     void put(unsigned value, int n) {
-        for (int i = 0; i < n; ++i, ++pos)
-            bytes[pos >> 3] = uint8_t(bytes[pos >> 3] | (((value >> i) & 1u) << (pos & 7)));
+        const uint64_t v = value & ((1u << n) - 1);
+        word[pos >> 6] |= v << (pos & 63);
+        if ((pos & 63) + n > 64)
+            word[1] |= v >> (64 - (pos & 63));
+        pos += n;
     }
     unsigned get(int n) {
-        unsigned v = 0;
-        for (int i = 0; i < n; ++i, ++pos)
-            v |= unsigned((bytes[pos >> 3] >> (pos & 7)) & 1) << i;
-        return v;
+        uint64_t v = word[pos >> 6] >> (pos & 63);
+        if ((pos & 63) + n > 64)
+            v |= word[1] << (64 - (pos & 63));
+        pos += n;
+        return unsigned(v & ((1u << n) - 1));
+    }
+    void from(const uint8_t in[16]) {
+        for (int i = 0; i < 16; ++i)
+            word[i >> 3] |= uint64_t(in[i]) << (8 * (i & 7));
+    }
+    void to(uint8_t out[16]) const {
+        for (int i = 0; i < 16; ++i)
+            out[i] = uint8_t(word[i >> 3] >> (8 * (i & 7)));
     }
 };
 
@@ -71,8 +83,7 @@ void pack(const Block& block, uint8_t out[16]) {
     bits.put(1u << block.mode, block.mode + 1);
     Block b = block;
     each_field(m, b, [&](int& v, int n) { bits.put(unsigned(v), n); });
-    for (int i = 0; i < 16; ++i)
-        out[i] = bits.bytes[i];
+    bits.to(out);
 }
 
 Block unpack(const uint8_t in[16]) {
@@ -81,8 +92,7 @@ Block unpack(const uint8_t in[16]) {
     if (b.mode < 0)
         return b;
     Bits bits;
-    for (int i = 0; i < 16; ++i)
-        bits.bytes[i] = in[i];
+    bits.from(in);
     bits.pos = b.mode + 1;
     each_field(kModes[b.mode], b, [&](int& v, int n) { v = int(bits.get(n)); });
     return b;
