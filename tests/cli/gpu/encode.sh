@@ -43,7 +43,7 @@ for out in u.ktx2 u.dds; do
   grep -q "up to date" err.txt && fail "$out: -u kept a texture of other blocks"
 done
 # A normal map in BC5 keeps x and y; texkit's reader rebuilds z.
-oiiotool --pattern fill:topleft=0.8,0.5,0.9:bottomright=0.3,0.6,0.92 64x64 3 -d uint8 -o n_raw.png
+bumpnormal --procedural perlin:freq=4 --size 64x64 --scale 0.2 -o n_raw.png
 mipgen n_raw.png -o n.tx --normal-map
 mipgen n_raw.png -o n.ktx2 --normal-map --encode bc5
 "$decode" n.ktx2 n.exr

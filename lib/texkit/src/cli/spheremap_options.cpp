@@ -68,7 +68,7 @@ void add_spheremap_options(CLI::App& app, SpheremapOptions& o, std::string& layo
                  "its levels made as mipgen makes an environment's")
         ->group("Output");
     app.add_option("--encode", o.encode,
-                   "GPU blocks of a .ktx2 or .dds map, with --mip or --prefilter ggx: bc6h (HDR), "
+                   "GPU blocks of a .ktx2 or .dds map with its levels (a MIP map or a GGX chain): bc6h (HDR), "
                    "astc:WxH[:PRESET] (HDR ASTC, .ktx2 only), or an 8-bit one (bc1, bc3, bc7; sRGB)")
         ->group("Output");
     app.add_option("--colorspace", o.colorspace,

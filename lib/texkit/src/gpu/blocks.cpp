@@ -5,6 +5,7 @@
 #include "texkit/core/parallel.h"
 #include "texkit/gpu/astc.h"
 #include "texkit/gpu/bc6h.h"
+#include "texkit/gpu/bc7.h"
 #include "texkit/gpu/bcn.h"
 
 #include <algorithm>
@@ -95,6 +96,7 @@ BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w,
     if (f.codec == BlockCodec::Astc)
         return {w, h, astc_encode(f, rgba_of<uint8_t>(codes, w, h, nc, 255).data(), nullptr, w, h, threads)};
     const int bnc = decoded_channels(f);
+    const Bc7Options bc7{quality};
     return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
         uint8_t texels[64];
         gather<uint8_t>(codes, w, h, nc, bx, by, bnc, 255, texels);
@@ -103,7 +105,8 @@ BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w,
         case BlockCodec::Bc3: encode_bc3_block(texels, out, quality); break;
         case BlockCodec::Bc4: encode_bc4_block(texels, out, quality); break;
         case BlockCodec::Bc5: encode_bc5_block(texels, out, quality); break;
-        default: throw Error("", f.word() + " is not in this build yet");
+        case BlockCodec::Bc7: encode_bc7_block(texels, out, bc7); break;
+        default: throw Error("", f.word() + " holds half floats, not 8-bit codes");
         }
     });
 }
@@ -142,7 +145,8 @@ std::vector<uint8_t> decode_level_codes(const BlockFormat& f, const BlockLevel& 
                 case BlockCodec::Bc3: decode_bc3_block(in, texels); break;
                 case BlockCodec::Bc4: decode_bc4_block(in, texels); break;
                 case BlockCodec::Bc5: decode_bc5_block(in, texels); break;
-                default: throw Error("", f.word() + " is not in this build yet");
+                case BlockCodec::Bc7: decode_bc7_block(in, texels); break;
+                default: throw Error("", f.word() + " holds half floats, not 8-bit codes");
                 }
                 scatter<uint8_t>(texels, bnc, w, h, bx, int(by), out.data());
             }
