@@ -48,3 +48,6 @@ target_link_libraries(texkit_bench_plain_glplane PRIVATE PkgConfig::OSMESA_BENCH
 target_compile_options(texkit_bench_plain_glplane PRIVATE -O2 -Wall -Wextra)
 set_target_properties(texkit_bench_plain_glplane PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 texkit_bench(plain_gldepth plain_gldepth.cpp tinyobjloader::tinyobjloader OpenEXR::OpenEXR PkgConfig::OSMESA_BENCH)
+# The quality figures of bench/gpu_vs_peers.sh (issue 24): PSNR, a normal
+# map's mean angle, tonemapped PSNR, all through OpenImageIO's readers.
+texkit_bench(gpu_quality gpu_quality.cpp OpenImageIO::OpenImageIO)

@@ -63,30 +63,59 @@ void on_threads(unsigned n, Job job) {
 
 }  // namespace
 
-std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
-                                 int threads) {
-    const unsigned n = unsigned(resolve_threads(threads));
-    Context ctx = make_context(f, 0, n);
-    void* slice = f.hdr ? static_cast<void*>(const_cast<float*>(rgba32)) : const_cast<uint8_t*>(rgba8);
-    astcenc_image image{unsigned(w), unsigned(h), 1, f.hdr ? ASTCENC_TYPE_F32 : ASTCENC_TYPE_U8, &slice};
+struct AstcCodec::Impl {
+    BlockFormat format;
+    unsigned threads = 1;
+    Context ctx;
+    bool used = false;  // a context between two images is reset first
+};
+
+AstcCodec::AstcCodec(const BlockFormat& f, int threads, bool decode_only) : impl_(std::make_unique<Impl>()) {
+    impl_->format = f;
+    impl_->threads = unsigned(resolve_threads(threads));
+    // (An encoding context never decodes blocks of another encoder: its
+    // tables may hold only what texkit emits, as astcenc's own CLI does.)
+    impl_->ctx = make_context(f, decode_only ? ASTCENC_FLG_DECOMPRESS_ONLY : ASTCENC_FLG_SELF_DECOMPRESS_ONLY, impl_->threads);
+}
+
+AstcCodec::~AstcCodec() = default;
+
+std::vector<uint8_t> AstcCodec::encode(const uint8_t* rgba8, const float* rgba32, int w, int h) {
+    Impl& m = *impl_;
+    if (m.used)
+        check(astcenc_compress_reset(m.ctx.get()), "reset");
+    m.used = true;
+    void* slice = m.format.hdr ? static_cast<void*>(const_cast<float*>(rgba32)) : const_cast<uint8_t*>(rgba8);
+    astcenc_image image{unsigned(w), unsigned(h), 1, m.format.hdr ? ASTCENC_TYPE_F32 : ASTCENC_TYPE_U8, &slice};
     const astcenc_swizzle swizzle{ASTCENC_SWZ_R, ASTCENC_SWZ_G, ASTCENC_SWZ_B, ASTCENC_SWZ_A};
-    std::vector<uint8_t> out(f.level_bytes(w, h));
-    on_threads(n, [&](unsigned i) {
-        return astcenc_compress_image(ctx.get(), &image, &swizzle, out.data(), out.size(), i);
+    std::vector<uint8_t> out(m.format.level_bytes(w, h));
+    on_threads(m.threads, [&](unsigned i) {
+        return astcenc_compress_image(m.ctx.get(), &image, &swizzle, out.data(), out.size(), i);
     });
     return out;
 }
 
+void AstcCodec::decode(const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8, float* rgba32) {
+    Impl& m = *impl_;
+    if (m.used)
+        check(astcenc_decompress_reset(m.ctx.get()), "reset");
+    m.used = true;
+    void* slice = m.format.hdr ? static_cast<void*>(rgba32) : static_cast<void*>(rgba8);
+    astcenc_image image{unsigned(w), unsigned(h), 1, m.format.hdr ? ASTCENC_TYPE_F32 : ASTCENC_TYPE_U8, &slice};
+    const astcenc_swizzle swizzle{ASTCENC_SWZ_R, ASTCENC_SWZ_G, ASTCENC_SWZ_B, ASTCENC_SWZ_A};
+    on_threads(m.threads, [&](unsigned i) {
+        return astcenc_decompress_image(m.ctx.get(), blocks, bytes, &image, &swizzle, i);
+    });
+}
+
+std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
+                                 int threads) {
+    return AstcCodec(f, threads, false).encode(rgba8, rgba32, w, h);
+}
+
 void astc_decode(const BlockFormat& f, const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8,
                  float* rgba32, int threads) {
-    const unsigned n = unsigned(resolve_threads(threads));
-    Context ctx = make_context(f, ASTCENC_FLG_DECOMPRESS_ONLY, n);
-    void* slice = f.hdr ? static_cast<void*>(rgba32) : static_cast<void*>(rgba8);
-    astcenc_image image{unsigned(w), unsigned(h), 1, f.hdr ? ASTCENC_TYPE_F32 : ASTCENC_TYPE_U8, &slice};
-    const astcenc_swizzle swizzle{ASTCENC_SWZ_R, ASTCENC_SWZ_G, ASTCENC_SWZ_B, ASTCENC_SWZ_A};
-    on_threads(n, [&](unsigned i) {
-        return astcenc_decompress_image(ctx.get(), blocks, bytes, &image, &swizzle, i);
-    });
+    AstcCodec(f, threads, true).decode(blocks, bytes, w, h, rgba8, rgba32);
 }
 
 }  // namespace texkit

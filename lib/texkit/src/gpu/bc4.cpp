@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 namespace texkit {
@@ -65,6 +66,24 @@ void search_eight(const uint8_t v[16], int lo, int hi, int radius, Fit& best) {
             consider(v, a, b, best);
 }
 
+// The least-squares endpoints of the eight-value palette for the fit's
+// indices (index k > 1 weighs value0 by (8 - k) / 7), rounded; false when
+// the indices do not separate them.
+bool least_squares_eight(const uint8_t v[16], const Fit& fit, int& v0, int& v1) {
+    double aa = 0, ab = 0, bb = 0, ax = 0, bx = 0;
+    for (int i = 0; i < 16; ++i) {
+        const int k = fit.idx[i];
+        const double a = k == 0 ? 1.0 : k == 1 ? 0.0 : (8 - k) / 7.0, b = 1 - a;
+        aa += a * a, ab += a * b, bb += b * b, ax += a * v[i], bx += b * v[i];
+    }
+    const double det = aa * bb - ab * ab;
+    if (std::abs(det) < 1e-9)
+        return false;
+    v0 = std::clamp(int(std::lround((bb * ax - ab * bx) / det)), 0, 255);
+    v1 = std::clamp(int(std::lround((aa * bx - ab * ax) / det)), 0, 255);
+    return v0 > v1;
+}
+
 // The six-value palette with 0 and 255, over the texels strictly between.
 void search_six(const uint8_t v[16], int radius, Fit& best) {
     int lo = 255, hi = 0;
@@ -95,6 +114,17 @@ void encode_values(const uint8_t* src, int stride, uint8_t out[8], int quality) 
     } else {
         const int radius = quality >= 1 ? 2 : 0;
         search_eight(v, lo, hi, radius, best);
+        // Then around the least-squares endpoints of those indices: with an
+        // outlier the best palette spans less than the block's range.
+        for (int round = 0; round < (quality >= 1 ? 2 : 0) && best.err > 0; ++round) {
+            int a = 0, b = 0;
+            const int before = best.err;
+            if (!least_squares_eight(v, best, a, b) || (a == best.v0 && b == best.v1))
+                break;
+            search_eight(v, b, a, 1, best);
+            if (best.err == before)
+                break;
+        }
         if (extremes && best.err > 0)
             search_six(v, radius, best);
     }

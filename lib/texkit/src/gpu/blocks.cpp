@@ -90,11 +90,23 @@ int decoded_channels(const BlockFormat& f) {
     }
 }
 
-BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w, int h, int nc, int quality,
-                              int threads) {
+LevelEncoder::LevelEncoder(const BlockFormat& f, int quality, int threads)
+    : f_(f), quality_(quality), threads_(threads) {}
+
+LevelEncoder::~LevelEncoder() = default;
+
+AstcCodec& LevelEncoder::astc() {
+    if (!astc_)
+        astc_ = std::make_unique<AstcCodec>(f_, threads_, false);
+    return *astc_;
+}
+
+BlockLevel LevelEncoder::codes(const uint8_t* codes, int w, int h, int nc) {
+    const BlockFormat& f = f_;
+    const int quality = quality_, threads = threads_;
     refuse_hdr_mismatch(f, false);
     if (f.codec == BlockCodec::Astc)
-        return {w, h, astc_encode(f, rgba_of<uint8_t>(codes, w, h, nc, 255).data(), nullptr, w, h, threads)};
+        return {w, h, astc().encode(rgba_of<uint8_t>(codes, w, h, nc, 255).data(), nullptr, w, h)};
     const int bnc = decoded_channels(f);
     const Bc7Options bc7{quality};
     return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
@@ -111,17 +123,28 @@ BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w,
     });
 }
 
-BlockLevel encode_level_floats(const BlockFormat& f, const float* values, int w, int h, int nc, int quality,
-                               int threads) {
+BlockLevel LevelEncoder::floats(const float* values, int w, int h, int nc) {
+    const BlockFormat& f = f_;
+    const int quality = quality_, threads = threads_;
     refuse_hdr_mismatch(f, true);
     if (f.codec == BlockCodec::Astc)
-        return {w, h, astc_encode(f, nullptr, rgba_of<float>(values, w, h, nc, 1.0f).data(), w, h, threads)};
+        return {w, h, astc().encode(nullptr, rgba_of<float>(values, w, h, nc, 1.0f).data(), w, h)};
     const Bc6hOptions options{quality};
     return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
         float texels[48];
         gather<float>(values, w, h, nc, bx, by, 3, 1.0f, texels);
         encode_bc6h_block(texels, out, options);
     });
+}
+
+BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w, int h, int nc, int quality,
+                              int threads) {
+    return LevelEncoder(f, quality, threads).codes(codes, w, h, nc);
+}
+
+BlockLevel encode_level_floats(const BlockFormat& f, const float* values, int w, int h, int nc, int quality,
+                               int threads) {
+    return LevelEncoder(f, quality, threads).floats(values, w, h, nc);
 }
 
 std::vector<uint8_t> decode_level_codes(const BlockFormat& f, const BlockLevel& level, int threads) {

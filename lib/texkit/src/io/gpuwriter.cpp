@@ -11,15 +11,23 @@ namespace {
 
 bool half_blocks(const BlockFormat& f) { return f.codec == BlockCodec::Bc6h || (f.codec == BlockCodec::Astc && f.hdr); }
 
+// The file's blocks: sRGB ones when colour is converted for a format that
+// has them.
+BlockFormat file_blocks(const ColorConfig& config, const TextureWriteOptions& opts) {
+    BlockFormat f = opts.blocks;
+    f.srgb = f.can_be_srgb() && converts_colour(config, opts.colorspace, opts.data);
+    return f;
+}
+
 }  // namespace
 
 GpuLevelWriter::GpuLevelWriter(std::string path, std::string final_path, const ColorConfig& config,
                                const TextureWriteOptions& opts)
     : path_(std::move(path)), final_path_(std::move(final_path)), opts_(opts),
-      conv_(config, opts.colorspace, opts.data, half_blocks(opts.blocks) ? TypeFloat : TypeUInt8, true, opts.threads) {
+      conv_(config, opts.colorspace, opts.data, half_blocks(opts.blocks) ? TypeFloat : TypeUInt8, true, opts.threads),
+      encoder_(file_blocks(config, opts), opts.block_quality, opts.threads) {
     format_ = opts.format.empty() ? texture_format_for(final_path_) : opts.format;
-    tex_.format = opts.blocks;
-    tex_.format.srgb = tex_.format.can_be_srgb() && converts_colour(config, opts.colorspace, opts.data);
+    tex_.format = file_blocks(config, opts);
     for (const auto& p : opts.attributes)
         if (starts_with(p.name(), "texkit:") || p.name() == "wrapmodes")
             tex_.attributes.attribute(p.name(), p.get_string());
@@ -46,16 +54,17 @@ void GpuLevelWriter::add_level(const RowSource& img) {
 
 void GpuLevelWriter::add_face(const RowSource& img, int top, int rows_of_face, std::vector<uint8_t>& level) {
     const BlockFormat& f = tex_.format;
-    // Bands of whole block rows: blocks never straddle two bands.
-    const int band = f.block_h * std::max(1, 256 / f.block_h), nc = img.nchannels();
+    // Bands of whole block rows: blocks never straddle two bands. (ASTC
+    // takes a face at once: libastcenc shares one call's blocks between
+    // the threads, and each call ends on its slowest one.)
+    const int band = f.codec == BlockCodec::Astc ? rows_of_face : f.block_h * std::max(1, 256 / f.block_h);
+    const int nc = img.nchannels();
     for (int y0 = top; y0 < top + rows_of_face; y0 += band) {
         const int y1 = std::min(top + rows_of_face, y0 + band);
         const void* rows = conv_.band(img, y0, y1);
-        const BlockLevel blocks =
-            half_blocks(f) ? encode_level_floats(f, static_cast<const float*>(rows), img.width(), y1 - y0, nc,
-                                                 opts_.block_quality, opts_.threads)
-                           : encode_level_codes(f, static_cast<const uint8_t*>(rows), img.width(), y1 - y0, nc,
-                                                opts_.block_quality, opts_.threads);
+        const BlockLevel blocks = half_blocks(f)
+                                      ? encoder_.floats(static_cast<const float*>(rows), img.width(), y1 - y0, nc)
+                                      : encoder_.codes(static_cast<const uint8_t*>(rows), img.width(), y1 - y0, nc);
         level.insert(level.end(), blocks.bytes.begin(), blocks.bytes.end());
     }
 }

@@ -7,6 +7,7 @@
 
 #include "bandconverter.h"
 
+#include "texkit/gpu/blocks.h"
 #include "texkit/io/gputexture.h"
 #include "texkit/io/imageio.h"
 
@@ -24,6 +25,7 @@ private:
     TextureWriteOptions opts_;
     BandConverter conv_;
     GpuTexture tex_;
+    LevelEncoder encoder_;
     bool cube_ = false;  // textureformat "CubeFace Environment": each level W x 6W, six faces
     void add_face(const RowSource& img, int top, int rows, std::vector<uint8_t>& level);
 };

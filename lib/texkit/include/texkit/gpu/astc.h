@@ -8,11 +8,29 @@
 #include "texkit/gpu/blockformat.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace texkit {
 
-// RGBA texels (4 a texel, rows top first): 8-bit codes for LDR, floats for HDR.
+// One libastcenc context, kept for every level of a texture (making one
+// costs more than encoding a small level): encode and decode take RGBA
+// texels (4 a texel, rows top first), 8-bit codes for LDR, floats for HDR.
+class AstcCodec {
+public:
+    AstcCodec(const BlockFormat& f, int threads, bool decode_only);
+    ~AstcCodec();
+    AstcCodec(const AstcCodec&) = delete;
+    AstcCodec& operator=(const AstcCodec&) = delete;
+    std::vector<uint8_t> encode(const uint8_t* rgba8, const float* rgba32, int w, int h);
+    void decode(const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8, float* rgba32);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The same, a context for one call.
 std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
                                  int threads);
 // Decodes into rgba8 (LDR) or rgba32 (HDR), w x h x 4.

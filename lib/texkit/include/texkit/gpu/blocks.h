@@ -18,6 +18,7 @@
 #include "texkit/gpu/blockformat.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace texkit {
@@ -27,8 +28,26 @@ struct BlockLevel {
     std::vector<uint8_t> bytes;  // blocks_x x blocks_y blocks
 };
 
+class AstcCodec;
+
 // quality: the BC encoders' (0 fast, 1 normal, 2 slow); ASTC takes the
-// format's preset.
+// format's preset. One encoder serves every level of a texture (it keeps
+// libastcenc's context).
+class LevelEncoder {
+public:
+    LevelEncoder(const BlockFormat& f, int quality, int threads);
+    ~LevelEncoder();
+    BlockLevel codes(const uint8_t* codes, int w, int h, int nc);
+    BlockLevel floats(const float* values, int w, int h, int nc);
+
+private:
+    BlockFormat f_;
+    int quality_, threads_;
+    std::unique_ptr<AstcCodec> astc_;
+    AstcCodec& astc();
+};
+
+// The same for one level.
 BlockLevel encode_level_codes(const BlockFormat& f, const uint8_t* codes, int w, int h, int nc, int quality,
                               int threads);
 BlockLevel encode_level_floats(const BlockFormat& f, const float* values, int w, int h, int nc, int quality,
