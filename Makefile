@@ -33,7 +33,7 @@ DEB_PACKAGES = build-essential cmake pkg-config \
   libopenexr-dev openexr libimath-dev libcli11-dev libgtest-dev \
   nlohmann-json3-dev libtinyobjloader-dev \
   libtiff-dev libdeflate-dev zlib1g-dev libspng-dev libjpeg62-turbo-dev libisal-dev libtiff-tools pngcheck \
-  libzstd-dev libastcenc-dev astcenc libnvtt-bin libosmesa6-dev time clang slurm-wlm munge
+  libzstd-dev libastcenc-dev astcenc libnvtt-bin assimp-testmodels libosmesa6-dev time clang slurm-wlm munge
 
 .PHONY: all deps build test test-sanitize fuzz demo bench install clean
 
@@ -95,6 +95,7 @@ bench: build
 	bash bench/shadowbake_vs_llvmpipe.sh
 	bash bench/plain_peers.sh
 	bash bench/spheremap_prefilter.sh
+	bash bench/gpu_vs_peers.sh
 
 # The tools into $(PREFIX)/bin, their man pages (section 1 and texrender.5)
 # into $(PREFIX)/share/man, their bash completion into
