@@ -101,10 +101,11 @@ TEST(Bcn, ConstantBlocksComeBackNearTheirColour) {
             rgba[4 * i] = r, rgba[4 * i + 1] = g, rgba[4 * i + 2] = b, rgba[4 * i + 3] = 255;
         encode_bc1_block(rgba, out);
         decode_bc1_block(out, back);
-        // 5 bits of red and blue and 6 of green, with the thirds between: within 3 codes.
+        // The single-colour fit: 5 bits of red and blue and 6 of green, with the
+        // thirds between, come within 2 codes of any colour.
         for (int i = 0; i < 16; ++i)
             for (int c = 0; c < 3; ++c)
-                ASSERT_LE(std::abs(int(back[4 * i + c]) - int(rgba[4 * i + c])), 3) << int(r) << "," << int(g) << "," << int(b);
+                ASSERT_LE(std::abs(int(back[4 * i + c]) - int(rgba[4 * i + c])), 2) << int(r) << "," << int(g) << "," << int(b);
         uint8_t v[16], b4[8], v2[16];
         std::fill(v, v + 16, r);
         encode_bc4_block(v, b4);

@@ -43,20 +43,22 @@ Palette palette_of(uint16_t c0, uint16_t c1, bool four) {
     return p;
 }
 
-// The block's texels as ints, and the error of the best palette entry of
-// each (sum of squared differences), the indices it picks.
+// The block's texels as ints, channel by channel, and the error of the
+// best palette entry of each (sum of squared differences), the indices it
+// picks.
 struct Texels {
-    int v[16][3];
+    int c[3][16];
 };
 
-// Stops early (returning at least `stop`) once the error reaches stop.
+// Stops early (returning at least `stop`) once the error reaches stop: the
+// endpoint search rejects most trials after a few texels.
 int assign(const Texels& t, const Palette& p, uint8_t idx[16], int stop = 1 << 30) {
     int total = 0;
     for (int i = 0; i < 16 && total < stop; ++i) {
         int best = 1 << 30, bi = 0;
         for (int k = 0; k < 4; ++k) {
-            const int dr = t.v[i][0] - p[size_t(k)][0], dg = t.v[i][1] - p[size_t(k)][1],
-                      db = t.v[i][2] - p[size_t(k)][2];
+            const int dr = t.c[0][i] - p[size_t(k)][0], dg = t.c[1][i] - p[size_t(k)][1],
+                      db = t.c[2][i] - p[size_t(k)][2];
             const int e = dr * dr + dg * dg + db * db;
             if (e < best)
                 best = e, bi = k;
@@ -91,12 +93,12 @@ Endpoints quantised(const double a[3], const double b[3]) {
 // projections.
 Endpoints principal_endpoints(const Texels& t) {
     double mean[3] = {0, 0, 0};
-    for (const auto& v : t.v)
+    for (int i = 0; i < 16; ++i)
         for (int c = 0; c < 3; ++c)
-            mean[c] += v[c] / 16.0;
+            mean[c] += t.c[c][i] / 16.0;
     double cov[6] = {0, 0, 0, 0, 0, 0};  // rr rg rb gg gb bb
-    for (const auto& v : t.v) {
-        const double r = v[0] - mean[0], g = v[1] - mean[1], b = v[2] - mean[2];
+    for (int i = 0; i < 16; ++i) {
+        const double r = t.c[0][i] - mean[0], g = t.c[1][i] - mean[1], b = t.c[2][i] - mean[2];
         cov[0] += r * r, cov[1] += r * g, cov[2] += r * b, cov[3] += g * g, cov[4] += g * b, cov[5] += b * b;
     }
     double axis[3] = {cov[0] + cov[1] + cov[2], cov[1] + cov[3] + cov[4], cov[2] + cov[4] + cov[5]};
@@ -112,8 +114,9 @@ Endpoints principal_endpoints(const Texels& t) {
     if (std::max({std::abs(axis[0]), std::abs(axis[1]), std::abs(axis[2])}) <= 1e-12)
         axis[0] = axis[1] = axis[2] = 1;
     double lo = 1e30, hi = -1e30;
-    for (const auto& v : t.v) {
-        const double d = (v[0] - mean[0]) * axis[0] + (v[1] - mean[1]) * axis[1] + (v[2] - mean[2]) * axis[2];
+    for (int i = 0; i < 16; ++i) {
+        const double d = (t.c[0][i] - mean[0]) * axis[0] + (t.c[1][i] - mean[1]) * axis[1] +
+                         (t.c[2][i] - mean[2]) * axis[2];
         lo = std::min(lo, d), hi = std::max(hi, d);
     }
     const double n2 = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
@@ -135,7 +138,7 @@ bool least_squares(const Texels& t, const uint8_t idx[16], Endpoints& out) {
         const double a = kW0[idx[i]], b = 1 - a;
         aa += a * a, ab += a * b, bb += b * b;
         for (int c = 0; c < 3; ++c)
-            ax[c] += a * t.v[i][c], bx[c] += b * t.v[i][c];
+            ax[c] += a * t.c[c][i], bx[c] += b * t.c[c][i];
     }
     const double det = aa * bb - ab * ab;
     if (std::abs(det) < 1e-9)
@@ -175,13 +178,60 @@ int refine_by_search(const Texels& t, Endpoints& best, int err, uint8_t idx[16],
     return err;
 }
 
+// For one 8-bit value, the 5- or 6-bit endpoints (a, b) whose palette
+// entry (2 a + b + 1) / 3 comes nearest it (stb_dxt's and libsquish's
+// single-colour fit): a block of one colour takes them, index 2.
+struct SingleFit {
+    uint8_t a[256], b[256];
+};
+
+SingleFit single_fit(int bits) {
+    SingleFit f{};
+    const int top = (1 << bits) - 1;
+    for (int v = 0; v < 256; ++v) {
+        int best = 1 << 30;
+        for (int a = 0; a <= top; ++a)
+            for (int b = 0; b <= top; ++b) {
+                const int ea = bits == 5 ? expand5(a) : expand6(a), eb = bits == 5 ? expand5(b) : expand6(b);
+                const int e = std::abs((2 * ea + eb + 1) / 3 - v) * 1024 + std::abs(ea - eb);  // then the nearer pair
+                if (e < best)
+                    best = e, f.a[v] = uint8_t(a), f.b[v] = uint8_t(b);
+            }
+    }
+    return f;
+}
+
+// The block of one colour: colour0 and colour1 of the single fits, every
+// index 2 (or 3 when colour1 > colour0 must swap them).
+bool encode_single_colour(const Texels& t, uint8_t out[8]) {
+    for (int c = 0; c < 3; ++c)
+        for (int i = 1; i < 16; ++i)
+            if (t.c[c][i] != t.c[c][0])
+                return false;
+    static const SingleFit five = single_fit(5), six = single_fit(6);
+    const int r = t.c[0][0], g = t.c[1][0], b = t.c[2][0];
+    uint16_t c0 = uint16_t(five.a[r] << 11 | six.a[g] << 5 | five.a[b]);
+    uint16_t c1 = uint16_t(five.b[r] << 11 | six.b[g] << 5 | five.b[b]);
+    uint32_t bits = 0xAAAAAAAAu;  // index 2 everywhere
+    if (c0 < c1)
+        std::swap(c0, c1), bits = 0xFFFFFFFFu;  // index 3: (c0 + 2 c1 + 1) / 3 of the swapped pair
+    else if (c0 == c1)
+        bits = 0;  // (a == b: index 0 is the colour itself)
+    const uint8_t block[8] = {uint8_t(c0),   uint8_t(c0 >> 8),  uint8_t(c1),        uint8_t(c1 >> 8),
+                              uint8_t(bits), uint8_t(bits >> 8), uint8_t(bits >> 16), uint8_t(bits >> 24)};
+    std::memcpy(out, block, 8);
+    return true;
+}
+
 // The colour block for 16 texels, always of the 4-colour palette (colour0
 // > colour1, or both equal and every index 0).
 void encode_colour(const uint8_t* rgba, int stride, uint8_t out[8], int quality) {
     Texels t;
     for (int i = 0; i < 16; ++i)
         for (int c = 0; c < 3; ++c)
-            t.v[i][c] = rgba[i * stride + c];
+            t.c[c][i] = rgba[i * stride + c];
+    if (encode_single_colour(t, out))
+        return;
     Endpoints best = principal_endpoints(t);
     uint8_t idx[16];
     int err = evaluate(t, best, idx);
