@@ -206,6 +206,13 @@ TEST(GpuTexture, TexkitsReaderGivesCodesColourSpaceAndARebuiltNormal) {
     EXPECT_NEAR(x * x + y * y + z * z, 1.0f, 1e-4f);
     EXPECT_TRUE(in->seek_subimage(0, 3));
     EXPECT_FALSE(in->seek_subimage(0, 4));
+    // A DDS keeps the normal map's flag in its reserved words: z is rebuilt too.
+    write_dds(dir + "/n.dds", dir + "/n.dds", t);
+    auto din = open_image_input(dir + "/n.dds", false);
+    ASSERT_EQ(din->spec().nchannels, 3);
+    std::vector<float> dpx(64 * 3);
+    ASSERT_TRUE(din->read_image(0, 0, 0, 3, TypeFloat, dpx.data()));
+    EXPECT_EQ(dpx, px);
     // An sRGB format says so; a linear one says what was recorded.
     GpuTexture c = make_texture("bc1", 8, 8, 4);
     c.format = parse_block_format("bc1");

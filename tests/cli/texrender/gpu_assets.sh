@@ -46,3 +46,14 @@ bump n.exr exr.json
 texrender gpu.json -o gpu.png
 texrender exr.json -o exr.png
 psnr_at_least exr.png gpu.png 45
+# The same normal map in a DDS (its reserved words say it is one, so z is
+# rebuilt; a DDS has no wrap modes, so the material's default applies to
+# both renders).
+bumpnormal --procedural perlin:freq=6 --size 128x128 --scale 0.15 -o n.dds --mip --encode bc5
+"$decode" n.dds n_dds.exr
+[ "$(iinfo -v n_dds.exr | grep -c 'channel list: R, G, B$')" -eq 1 ] || fail "a DDS BC5 normal map does not read as three channels"
+bump n.dds gpu.json
+bump n_dds.exr exr.json
+texrender gpu.json -o gpu.png
+texrender exr.json -o exr.png
+psnr_at_least exr.png gpu.png 45

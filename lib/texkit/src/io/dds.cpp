@@ -72,10 +72,14 @@ void write_dds(const std::string& path, const std::string& final_path, const Gpu
         fp = fingerprint_value(provenance_fingerprint(
             tool, t.attributes.get_string("texkit:version"), t.attributes.get_string("texkit:options"),
             t.attributes.get_string("texkit:sourcehash")));
-    put32(b, fp ? fourcc("TXKT") : 0);
+    // (and a flag word: 1 for a normal map, whose z a reader rebuilds).
+    const std::string normal = t.attributes.get_string("texkit:normalmap");
+    const uint32_t flags = !normal.empty() && normal != "0" ? 1u : 0u;
+    put32(b, fp || flags ? fourcc("TXKT") : 0);
     put32(b, uint32_t(fp));
     put32(b, uint32_t(fp >> 32));
-    for (int i = 3; i < 11; ++i)
+    put32(b, flags);
+    for (int i = 4; i < 11; ++i)
         put32(b, 0);
     const uint32_t legacy = legacy_fourcc(t.format);
     for (uint32_t v : {32u, kFourccFlag, legacy ? legacy : fourcc("DX10"), 0u, 0u, 0u, 0u, 0u})  // DDS_PIXELFORMAT
@@ -159,7 +163,10 @@ GpuTexture read_dds(const gpubytes::Reader& r, bool header_only) {
         const uint64_t fp = uint64_t(r.u32(36, "header")) | uint64_t(r.u32(40, "header")) << 32;
         char hex[17];
         std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fp));
-        t.attributes.attribute("texkit:provenancefingerprint", std::string(hex));
+        if (fp)
+            t.attributes.attribute("texkit:provenancefingerprint", std::string(hex));
+        if (r.u32(44, "header") & 1)
+            t.attributes.attribute("texkit:normalmap", "1");
     }
     t.levels.resize(nlevels);
     if (header_only)

@@ -21,8 +21,9 @@
 // older readers such as OpenImageIO 2.4 know) and the data,
 // face by face, each face's levels largest first. DDS has no place for
 // text: texkit keeps a fingerprint of its provenance in the header's
-// reserved words ("TXKT" and 8 bytes), read back as
-// texkit:provenancefingerprint. (Nor for wrap modes: a DDS asset takes
+// reserved words ("TXKT", 8 bytes, then a flag word whose bit 0 says a
+// normal map), read back as texkit:provenancefingerprint (and
+// texkit:normalmap 1). (Nor for wrap modes: a DDS asset takes
 // its material's.)
 #pragma once
 
