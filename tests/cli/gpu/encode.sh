@@ -66,3 +66,24 @@ expect_exit 2 mipgen in.png -o x.ktx2 --encode bc1 --out-colorspace Rec709
 expect_one_line_error mipgen "--out-colorspace"
 expect_no_file x.tx x.ktx2 x.dds
 expect_no_temporaries
+# Alpha: the blocks hold straight codes, and texkit's reader premultiplies
+# them once (a texel of alpha 0.3 must not come back 3.3 times too bright:
+# before the fix, 4.9 where 0.3 was meant). The tolerance is the blocks'
+# own error in linear light, which reaches 0.05 at the bright end.
+oiiotool --pattern fill:topleft=0.2,0.9,0.3,1:topright=0.9,0.9,0.9,0.3:bottomleft=0.9,0.2,0.2,0.3:bottomright=0.1,0.1,0.8,1 \
+  64x64 4 -d uint8 -o rgba.png
+mipgen rgba.png -o ref.exr
+for enc in bc3 bc7 astc:4x4; do
+  mipgen rgba.png -o "a_${enc//:/_}.ktx2" --encode "$enc"
+  mipgen "a_${enc//:/_}.ktx2" -o back.exr
+  oiiotool ref.exr --selectmip 0 -o ref0.exr
+  oiiotool back.exr --selectmip 0 -o back0.exr
+  idiff_ok ref0.exr back0.exr -fail 0.08
+done
+# A DDS cut short is an error naming it, not black texels from another reader.
+mipgen in.png -o cut_src.dds --encode bc7
+head -c 3000 cut_src.dds >cut.dds
+expect_exit 1 mipgen cut.dds -o cut_out.exr
+expect_one_line_error_path mipgen cut.dds
+grep -q "cut short" err.txt || { cat err.txt; fail "a cut DDS is not said to be cut short"; }
+expect_no_file cut_out.exr

@@ -122,7 +122,7 @@ BlockFormat format_of_dds(const gpubytes::Reader& r, bool& dx10) {
         else if (code == fourcc("ATI2") || code == fourcc("BC5U"))
             f.codec = BlockCodec::Bc5;
         else
-            throw Error(r.path(), "is a DDS file of a format texkit does not decode (it reads BC1, BC3, BC4, BC5, "
+            throw UnsupportedGpuFormat(r.path(), "is a DDS file of a format texkit does not decode (it reads BC1, BC3, BC4, BC5, "
                                   "BC6H and BC7 blocks)");
         return f;
     }
@@ -130,7 +130,7 @@ BlockFormat format_of_dds(const gpubytes::Reader& r, bool& dx10) {
     for (const BlockFormat& k : gpubytes::known_block_formats())
         if (k.dxgi_format() == dxgi && k.dxgi_format() != 0)
             return k;
-    throw Error(r.path(), "is a DDS file of DXGI format " + std::to_string(dxgi) +
+    throw UnsupportedGpuFormat(r.path(), "is a DDS file of DXGI format " + std::to_string(dxgi) +
                               ", not a block format texkit decodes (BC1, BC3, BC4, BC5, BC6H, BC7)");
 }
 
@@ -151,10 +151,10 @@ GpuTexture read_dds(const gpubytes::Reader& r, bool header_only) {
     if (dx10 && (r.u32(kHeaderEnd + 8, "DX10 header") & 0x4))
         t.faces = 6;
     if (dx10 && r.u32(kHeaderEnd + 4, "DX10 header") != 3)
-        throw Error(r.path(), "is a DDS file that is not a 2D texture (texkit reads 2D textures and cube maps)");
+        throw UnsupportedGpuFormat(r.path(), "is a DDS file that is not a 2D texture (texkit reads 2D textures and cube maps)");
     if ((t.faces == 6 && (caps2 & 0xFC00) != 0xFC00 && !dx10) ||
         (dx10 && r.u32(kHeaderEnd + 12, "DX10 header") != 1))
-        throw Error(r.path(), "is a DDS array or partial cube map, which texkit does not read");
+        throw UnsupportedGpuFormat(r.path(), "is a DDS array or partial cube map, which texkit does not read");
     if (t.width < 1 || t.height < 1 || t.width > 65536 || t.height > 65536 || nlevels > 17)
         throw Error(r.path(), "has a DDS header of impossible sizes");
     if (dx10)

@@ -62,8 +62,11 @@ bool GpuInput::seek_subimage(int subimage, int miplevel) {
     spec_ = ImageSpec(w, h, out_channels(), half_format(f) ? TypeHalf : TypeUInt8);
     if (out_channels() == 1)
         spec_.channelnames = {"Y"};
-    if (spec_.nchannels == 4)
+    if (spec_.nchannels == 4) {
         spec_.alpha_channel = 3;
+        if (!tex_.premultiplied)  // straight codes (texkit writes them so): premultiplied after reading
+            spec_.attribute("oiio:UnassociatedAlpha", 1);
+    }
     for (const auto& p : tex_.attributes)
         spec_.attribute(p.name(), p.type(), p.data());
     std::string cs = f.srgb ? "sRGB" : tex_.attributes.get_string("texkit:colorspace");
@@ -148,11 +151,12 @@ std::unique_ptr<ImageInput> open_gpu_input(const std::string& path) {
         return nullptr;
     if (ktx2)
         return std::make_unique<GpuInput>(path, read_gpu_texture(path));
-    // A DDS file texkit does not decode (uncompressed, legacy formats, a
-    // volume) is OpenImageIO's.
+    // A DDS file of a format texkit does not decode (uncompressed, legacy
+    // formats, a volume) is OpenImageIO's; one cut short or of impossible
+    // sizes is an error here.
     try {
         return std::make_unique<GpuInput>(path, read_gpu_texture(path));
-    } catch (const Error&) {
+    } catch (const UnsupportedGpuFormat&) {
         return nullptr;
     }
 }

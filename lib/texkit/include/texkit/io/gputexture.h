@@ -27,6 +27,7 @@
 // its material's.)
 #pragma once
 
+#include "texkit/core/error.h"
 #include "texkit/core/spec.h"
 #include "texkit/gpu/blockformat.h"
 
@@ -35,6 +36,14 @@
 #include <vector>
 
 namespace texkit {
+
+// A container's format, or layout, that texkit does not decode (a DDS of
+// uncompressed or legacy formats, a volume): a DDS reader may leave it to
+// OpenImageIO. Anything else wrong with a file is an Error.
+class UnsupportedGpuFormat : public Error {
+public:
+    using Error::Error;
+};
 
 struct GpuTexture {
     BlockFormat format;
