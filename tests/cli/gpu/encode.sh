@@ -87,3 +87,24 @@ expect_exit 1 mipgen cut.dds -o cut_out.exr
 expect_one_line_error_path mipgen cut.dds
 grep -q "cut short" err.txt || { cat err.txt; fail "a cut DDS is not said to be cut short"; }
 expect_no_file cut_out.exr
+# What a new user typed: other tools' names and the case get a hint; what
+# would lose data is refused (a normal map in one channel, an environment
+# in two) or said (alpha dropped, a range clamped).
+expect_exit 2 mipgen in.png -o x.ktx2 --encode BC7
+expect_one_line_error mipgen "did you mean bc7?"
+expect_exit 2 mipgen in.png -o x.ktx2 --encode dxt5
+expect_one_line_error mipgen "did you mean bc3?"
+expect_exit 2 mipgen n_raw.png -o x.ktx2 --normal-map --encode bc4
+expect_one_line_error mipgen "--encode"
+expect_exit 2 bumpnormal --procedural perlin:freq=4 --size 32x32 -o x.dds --encode bc5
+expect_one_line_error bumpnormal "add --mip"
+oiiotool --pattern fill:top=0.2,0.3,4:bottom=0.5,0.5,0.5 32x16 3 -d half -o sky.exr
+expect_exit 2 spheremap sky.exr --input-layout latlong -o x.ktx2 --layout cube --size 8 --mip --encode bc5
+expect_one_line_error spheremap "--encode"
+expect_exit 2 spheremap sky.exr --input-layout latlong -o x.ktx2 --layout cube --size 8 --mip --encode bc6h --out-colorspace sRGB
+expect_one_line_error spheremap "--out-colorspace"
+mipgen rgba.png -o w.dds --encode bc1 2>err.txt
+grep -q "drops the source's alpha" err.txt || { cat err.txt; fail "bc1 of an RGBA source says nothing of its alpha"; }
+mipgen sky.exr -o w.ktx2 --encode bc7 2>err.txt
+grep -q "clamped" err.txt || { cat err.txt; fail "bc7 of an HDR source says nothing of the clamp"; }
+expect_no_file x.ktx2 x.dds

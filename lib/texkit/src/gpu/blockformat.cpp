@@ -86,8 +86,25 @@ BlockFormat parse_block_format(const std::string& word) {
     for (const auto& t : kBlockCodecWords)
         if (head == t.word)
             f.codec = t.value, known = true;
-    if (!known)
-        throw UsageError("--encode", "'" + word + "' is not a block format: give " + accepted);
+    if (!known) {
+        // The names other tools use, and the case: say what texkit calls them.
+        std::string lower;
+        for (char c : head)
+            lower += char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+        const std::pair<const char*, const char*> kOther[] = {
+            {"dxt1", "bc1"}, {"dxt5", "bc3"}, {"ati1", "bc4"}, {"ati2", "bc5"}, {"3dc", "bc5"}};
+        std::string hint;
+        for (const auto& t : kBlockCodecWords)
+            if (lower == t.word)
+                hint = std::string(t.word);
+        for (const auto& [other, ours] : kOther)
+            if (lower == other)
+                hint = ours;
+        if (lower == "bc2" || lower == "dxt3")
+            throw UsageError("--encode", "'" + word + "' (BC2) is not written: bc3 or bc7 hold alpha");
+        throw UsageError("--encode", "'" + word + "' is not a block format" +
+                                         (hint.empty() ? ": give " + accepted : "; did you mean " + hint + "?"));
+    }
     if (f.codec != BlockCodec::Astc) {
         if (colon != std::string::npos)
             throw UsageError("--encode", "'" + word + "': only astc takes a block size (" + accepted + ")");

@@ -135,6 +135,8 @@ void check_gpu_output(const BumpnormalOptions& o, const std::string& format) {
 // 1. (cont.) The output: format, pixel type, tiles, scale and compression.
 void check_output(const BumpnormalOptions& o, BumpnormalPlan& plan) {
     std::string format;
+    if (!o.mip && has_extension(o.output, {"ktx2", "dds"}))
+        throw UsageError(o.output, "a GPU texture holds its MIP levels: add --mip");
     if (o.mip) {
         format = texture_format_for(o.output);
     } else {

@@ -114,6 +114,12 @@ MipgenPlan check_options(const MipgenOptions& o) {
     check_texture_layout(plan.layout);
     if (is_gpu_format(plan.layout.format) && !o.datatype.empty())
         throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
+    if (is_gpu_format(plan.layout.format) && o.mip.normal_map) {
+        const BlockCodec c = parse_block_format(o.encode).codec;
+        if (c == BlockCodec::Bc4 || c == BlockCodec::Bc6h)
+            throw UsageError("--encode", "a normal map needs two or more 8-bit channels: use bc5 (x and y; readers "
+                                         "rebuild z), or bc1, bc3, bc7, astc");
+    }
     if (!o.datatype.empty()) {
         plan.type = parse_datatype(o.datatype);
         if (plan.layout.format == "openexr" && is_integer_type(plan.type))

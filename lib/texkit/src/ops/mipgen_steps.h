@@ -112,7 +112,8 @@ MipgenResult report_up_to_date(const MipgenOptions& o, const Log& log);
 
 // 4. The output type and colour space, and the texture's layout and
 // metadata.
-void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan);
+void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan,
+                     const Log& log);
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log);
 TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& plan, const RunInput& in);

@@ -119,7 +119,7 @@ std::vector<std::string> level_files(const MipgenOptions& o, const MipgenPlan& p
 void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
                         const SourceInfo& info, MipgenPlan& plan, const Log& log) {
     if (is_gpu_format(plan.layout.format)) {
-        settle_gpu_type(o, config, info, plan);
+        settle_gpu_type(o, config, info, plan, log);
         return;
     }
     if (o.datatype.empty())
@@ -143,11 +143,29 @@ void settle_output_type(const MipgenOptions& o, const ColorConfig& config,
 // A GPU texture: 8-bit codes, sRGB for colour in a format with an _SRGB
 // variant and linear otherwise, or linear floats for half blocks (bc6h, and
 // ASTC of a half or float source, which gets HDR ASTC).
-void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan) {
+// What the blocks cannot keep of the source, said once: channels they drop,
+// alpha, a range past 1 in 8-bit blocks.
+void warn_gpu_losses(const MipgenOptions& o, const SourceInfo& info, const BlockFormat& f, bool data,
+                     const Log& log) {
+    const int keeps = f.codec == BlockCodec::Bc4 ? 1 : f.codec == BlockCodec::Bc5 ? 2 : 3;
+    const int colour = std::min(info.nchannels, 3) - (info.nchannels == 2 ? 1 : 0);
+    if (!o.mip.normal_map && colour > keeps)
+        log.warn(o.output + ": " + f.word() + " keeps " + std::to_string(keeps) + " of the source's " +
+                 std::to_string(colour) + " colour channels; bc1, bc7 or astc keep all three");
+    if (info.nchannels == 4 && (f.codec == BlockCodec::Bc1 || f.codec == BlockCodec::Bc6h))
+        log.warn(o.output + ": " + f.word() + " drops the source's alpha; bc3, bc7 or astc keep it");
+    if (!data && !is_integer_type(info.type) && !f.hdr)
+        log.warn(o.output + ": " + f.word() + " holds 8-bit codes: the source's values above 1 are clamped; "
+                 "bc6h or astc (HDR for a float source) keep its range");
+}
+
+void settle_gpu_type(const MipgenOptions& o, const ColorConfig& config, const SourceInfo& info, MipgenPlan& plan,
+                     const Log& log) {
     BlockFormat& f = plan.blocks;
     f = parse_block_format(o.encode);
     f.hdr = f.codec == BlockCodec::Bc6h ||
             (f.codec == BlockCodec::Astc && !is_integer_type(info.type) && !plan.data);
+    warn_gpu_losses(o, info, f, plan.data, log);
     const bool half = f.hdr;
     plan.type = half ? TypeDesc::FLOAT : TypeDesc::UINT8;
     if (plan.data)

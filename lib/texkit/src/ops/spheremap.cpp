@@ -121,6 +121,11 @@ std::string output_colorspace(const SpheremapOptions& o, const ColorConfig& conf
     if (out_cs.empty())
         throw UsageError("--out-colorspace", "'" + o.out_colorspace +
                                                  "' is not a colour space of the OCIO config");
+    // GPU blocks hold sRGB codes (8-bit) or linear halves, as mipgen's.
+    const std::string gpu = int_type ? config.resolve("sRGB") : config.linear();
+    if (!o.encode.empty() && out_cs != gpu)
+        throw UsageError("--out-colorspace", o.encode + " blocks hold " + (int_type ? "sRGB" : "linear") +
+                                                 " values: drop --out-colorspace or name " + gpu);
     return out_cs;
 }
 

@@ -44,11 +44,19 @@ Image halve(const Image& img) {
 
 // 1. (cont.) A GPU texture (KTX2, DDS): a map with its levels, in blocks.
 void check_gpu_map(const SpheremapOptions& o) {
+    if (o.encode.empty())
+        throw UsageError("--encode", "a ." + extension_of(o.output) + " map is GPU blocks: say which, e.g. "
+                                     "--encode bc6h (HDR; or astc:WxH in .ktx2, bc1, bc3, bc7 for 8-bit sRGB)");
     TextureLayout layout{texture_format_for(o.output)};
     layout.encode = o.encode;
-    check_texture_layout(layout);  // --encode given, and its container takes it
+    check_texture_layout(layout);  // and its container takes it
+    const BlockCodec c = parse_block_format(o.encode).codec;
+    if (c == BlockCodec::Bc4 || c == BlockCodec::Bc5)
+        throw UsageError("--encode", "an environment is colour: bc6h or astc keep its range; bc1, bc3, bc7 hold "
+                                     "it in 8-bit sRGB");
     if (!o.mip && o.prefilter != EnvPrefilter::Ggx)
-        throw UsageError(o.output, "a GPU texture holds its MIP levels: add --mip (or --prefilter ggx)");
+        throw UsageError(o.output, std::string("a GPU texture holds its MIP levels: add --mip") +
+                                       (o.tool == "spheremap" ? " (or --prefilter ggx)" : ""));
     if (!o.datatype.empty())
         throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
 }
