@@ -264,7 +264,7 @@ TEST(Codecs, CreateImageOutput) {
 
 TEST(Codecs, NativeCodecsNameEachFormatTexkitReadsItself) {
     const std::string s = native_codecs();
-    for (const char* f : {"png", "jpeg", "hdr", "tiff", "openexr"})
+    for (const char* f : {"png", "jpeg", "hdr", "tiff", "openexr", "ktx2", "dds"})
         EXPECT_NE(s.find(f), std::string::npos) << f << " in: " << s;
     EXPECT_EQ(s.find('\n'), std::string::npos);
 }

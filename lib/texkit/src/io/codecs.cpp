@@ -81,7 +81,9 @@ std::string native_codecs() {
            "hdr (read and write: texkit's RGBE codec), "
            "tiff (read: texkit's libtiff reader, the plugin for the variants it declines; "
            "write: tiled, texkit's libtiff writer), "
-           "openexr (read: texkit's chunk reader on OpenEXRCore; write: texkit's chunk writer on OpenEXRCore)";
+           "openexr (read: texkit's chunk reader on OpenEXRCore; write: texkit's chunk writer on OpenEXRCore), "
+           "ktx2 and dds (read and write: texkit's containers; BC1-BC7 and BC6H blocks texkit's own, ASTC "
+           "libastcenc; DDS of other formats: the plugin)";
 }
 
 std::unique_ptr<ImageInput> open_image_input(const std::string& path, bool unassociated) {
