@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
         o.mip.source = parse_mipsource(source);
         o.env = envlatl ? "latlong" : envcube ? "cube" : "";
         o.wrap_given = app.count("--wrap") + app.count("--swrap") + app.count("--twrap") > 0;
+        o.layout_given = app.count("--tile") + app.count("--compression") > 0;
         o.mip.wrap = parse_wrapmodes(wrap);
         if (!swrap.empty())
             o.mip.wrap.s = parse_wrap(swrap);

@@ -108,3 +108,5 @@ grep -q "drops the source's alpha" err.txt || { cat err.txt; fail "bc1 of an RGB
 mipgen sky.exr -o w.ktx2 --encode bc7 2>err.txt
 grep -q "clamped" err.txt || { cat err.txt; fail "bc7 of an HDR source says nothing of the clamp"; }
 expect_no_file x.ktx2 x.dds
+expect_exit 2 mipgen in.png -o x.ktx2 --encode bc7 --compression zip
+expect_one_line_error mipgen "--zstd"

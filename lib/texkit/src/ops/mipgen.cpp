@@ -114,6 +114,9 @@ MipgenPlan check_options(const MipgenOptions& o) {
     check_texture_layout(plan.layout);
     if (is_gpu_format(plan.layout.format) && !o.datatype.empty())
         throw UsageError("-d", "a GPU texture's blocks decide its type: drop -d");
+    if (is_gpu_format(plan.layout.format) && o.layout_given)
+        throw UsageError("--tile", "a GPU texture has no tiles nor TIFF's or OpenEXR's compression: drop --tile "
+                                   "and --compression (a .ktx2 takes --zstd)");
     if (is_gpu_format(plan.layout.format) && o.mip.normal_map) {
         const BlockCodec c = parse_block_format(o.encode).codec;
         if (c == BlockCodec::Bc4 || c == BlockCodec::Bc6h)

@@ -50,6 +50,7 @@ struct MipgenOptions {
     // are the layout's (periodic,clamp; clamp,clamp) unless wrap_given.
     std::string env;
     bool wrap_given = false;      // --wrap, --swrap or --twrap was given
+    bool layout_given = false;    // --tile or --compression was given (a GPU texture has neither)
     CommonOptions common;
 
     // The options that shape the output's pixels and layout, in a canonical
