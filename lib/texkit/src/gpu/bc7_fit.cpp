@@ -21,7 +21,7 @@ struct Target {
 struct Quantized {
     uint8_t code[511], value[511];
 };
-constexpr Quantized quantized(int bits, int p) {
+Quantized quantized(int bits, int p) {
     Quantized q{};
     const int width = p < 0 ? bits : bits + 1;
     if (width > 8)
@@ -42,17 +42,22 @@ constexpr Quantized quantized(int bits, int p) {
 struct QuantTables {
     Quantized t[5][3];  // [bits - 4][p + 1]
 };
-constexpr QuantTables quant_tables() {
+QuantTables quant_tables() {
     QuantTables q{};
     for (int b = 4; b <= 8; ++b)
         for (int p = -1; p <= 1; ++p)
             q.t[b - 4][p + 1] = quantized(b, p);
     return q;
 }
-constexpr QuantTables kQuant = quant_tables();
+// Made on the first use (not at every tool's start, and too long for
+// clang's constant evaluation).
+const QuantTables& quant() {
+    static const QuantTables q = quant_tables();
+    return q;
+}
 
 inline int quantize(float v, int bits, int p, int& value) {
-    const Quantized& q = kQuant.t[bits - 4][p + 1];
+    const Quantized& q = quant().t[bits - 4][p + 1];
     const int i = int(2.0f * v + 0.5f);  // v is in [0, 255]
     value = q.value[i];
     return q.code[i];
