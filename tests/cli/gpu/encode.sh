@@ -110,3 +110,16 @@ grep -q "clamped" err.txt || { cat err.txt; fail "bc7 of an HDR source says noth
 expect_no_file x.ktx2 x.dds
 expect_exit 2 mipgen in.png -o x.ktx2 --encode bc7 --compression zip
 expect_one_line_error mipgen "--zstd"
+# A header that claims a huge texture: the limits refuse it before a level
+# is read or inflated (the levels are read on the first decode).
+mipgen in.png -o z_small.ktx2 --encode bc1 --zstd 3
+python3 - <<'PY'
+import struct
+b = bytearray(open('z_small.ktx2', 'rb').read())
+struct.pack_into('<II', b, 20, 65536, 65536)  # pixelWidth, pixelHeight
+open('huge.ktx2', 'wb').write(b)
+PY
+expect_exit 1 /usr/bin/time -f "%M" -o peak.txt mipgen huge.ktx2 -o huge.exr
+grep -q "over the limit" err.txt || { cat err.txt; fail "a huge header is not refused by the limits"; }
+[ "$(tail -1 peak.txt)" -lt 200000 ] || fail "the refusal of a huge header took $(tail -1 peak.txt) KiB"
+expect_no_file huge.exr

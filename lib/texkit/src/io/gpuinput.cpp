@@ -38,6 +38,7 @@ private:
     ImageSpec spec_;
     int level_ = 0;
     bool normal_ = false;
+    bool loaded_ = false;  // tex_.levels hold the level data (else only their count)
     std::vector<std::vector<float>> decoded_;  // by level, spec_'s channels, as float codes/255 or values
     int out_channels() const;
     const std::vector<float>& decoded(int l);
@@ -82,6 +83,14 @@ const std::vector<float>& GpuInput::decoded(int l) {
     std::vector<float>& out = decoded_[size_t(l)];
     if (!out.empty())
         return out;
+    // The level data is read on the first decode, after the reader has held
+    // the header's sizes to its limits: a header that claims a huge texture
+    // allocates nothing before that.
+    if (!loaded_) {
+        GpuTexture full = read_gpu_texture(path_);
+        tex_.levels = std::move(full.levels);
+        loaded_ = true;
+    }
     const BlockFormat& f = tex_.format;
     const int w = tex_.level_width(l), h = tex_.level_height(l), nc = out_channels(), dn = decoded_channels(f);
     const size_t face_texels = size_t(w) * size_t(h);
@@ -150,12 +159,12 @@ std::unique_ptr<ImageInput> open_gpu_input(const std::string& path) {
     if (!ktx2 && !dds)
         return nullptr;
     if (ktx2)
-        return std::make_unique<GpuInput>(path, read_gpu_texture(path));
+        return std::make_unique<GpuInput>(path, read_gpu_texture_header(path));
     // A DDS file of a format texkit does not decode (uncompressed, legacy
     // formats, a volume) is OpenImageIO's; one cut short or of impossible
     // sizes is an error here.
     try {
-        return std::make_unique<GpuInput>(path, read_gpu_texture(path));
+        return std::make_unique<GpuInput>(path, read_gpu_texture_header(path));
     } catch (const UnsupportedGpuFormat&) {
         return nullptr;
     }
