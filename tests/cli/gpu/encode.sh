@@ -123,3 +123,7 @@ expect_exit 1 /usr/bin/time -f "%M" -o peak.txt mipgen huge.ktx2 -o huge.exr
 grep -q "over the limit" err.txt || { cat err.txt; fail "a huge header is not refused by the limits"; }
 [ "$(tail -1 peak.txt)" -lt 200000 ] || fail "the refusal of a huge header took $(tail -1 peak.txt) KiB"
 expect_no_file huge.exr
+# An RGB source in blocks of four channels reads back as RGB (texkit:channels).
+mipgen in.png -o rgb.ktx2 --encode bc7
+"$decode" rgb.ktx2 rgb.exr
+[ "$(iinfo -v rgb.exr | grep -c 'channel list: R, G, B$')" -eq 1 ] || { iinfo -v rgb.exr; fail "an RGB source's BC7 does not read back as RGB"; }

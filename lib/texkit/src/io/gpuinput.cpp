@@ -50,7 +50,7 @@ int GpuInput::out_channels() const {
     case BlockCodec::Bc5: return normal_ ? 3 : 2;
     case BlockCodec::Bc1:
     case BlockCodec::Bc6h: return 3;
-    default: return 4;
+    default: return tex_.attributes.get_string("texkit:channels") == "3" ? 3 : 4;  // an RGB source's
     }
 }
 

@@ -41,6 +41,9 @@ void GpuLevelWriter::add_level(const RowSource& img) {
         return;  // a strip's levels past its 1 x 1 faces (1 x 3, 1 x 1): a GPU cube map ends there
     if (tex_.levels.empty()) {
         tex_.width = img.width(), tex_.height = face_h, tex_.faces = faces;
+        // (Blocks of four channels hold an RGB source too: a reader gives
+        // back the source's channels.)
+        tex_.attributes.attribute("texkit:channels", std::to_string(img.nchannels()));
     } else if (faces != tex_.faces || img.width() != tex_.level_width(int(tex_.levels.size())) ||
                face_h != tex_.level_height(int(tex_.levels.size()))) {
         throw Error(final_path_, "a level of " + std::to_string(img.width()) + "x" + std::to_string(img.height()) +

@@ -88,7 +88,8 @@ namespace texkit {
 // or the recorded texkit:colorspace ("linear" when none); bc6h and HDR ASTC
 // give linear floats. Channels: bc4 one (Y), bc5 two (R G) or, for a normal
 // map (texkit:normalmap), three with z rebuilt as sqrt(1 - x^2 - y^2), bc1
-// and bc6h three, the rest four. A cube map is one image of W x 6W, the
+// and bc6h three, the rest four (three when texkit:channels says the source
+// had three). A cube map is one image of W x 6W, the
 // faces top to bottom (textureformat "CubeFace Environment", envmap
 // "cube"). Null when the file is neither container.
 std::unique_ptr<ImageInput> open_gpu_input(const std::string& path);
