@@ -108,11 +108,6 @@ void AstcCodec::decode(const uint8_t* blocks, size_t bytes, int w, int h, uint8_
     });
 }
 
-std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
-                                 int threads) {
-    return AstcCodec(f, threads, false).encode(rgba8, rgba32, w, h);
-}
-
 void astc_decode(const BlockFormat& f, const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8,
                  float* rgba32, int threads) {
     AstcCodec(f, threads, true).decode(blocks, bytes, w, h, rgba8, rgba32);

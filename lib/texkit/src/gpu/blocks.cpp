@@ -51,7 +51,7 @@ std::vector<T> rgba_of(const T* src, int w, int h, int nc, T opaque) {
 }
 
 void refuse_hdr_mismatch(const BlockFormat& f, bool floats) {
-    const bool half = f.codec == BlockCodec::Bc6h || (f.codec == BlockCodec::Astc && f.hdr);
+    const bool half = f.holds_halves();
     if (half != floats)
         throw Error("", f.word() + (half ? " holds half floats, not 8-bit codes" : " holds 8-bit codes, not floats"));
 }

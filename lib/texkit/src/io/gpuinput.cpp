@@ -12,8 +12,6 @@ namespace texkit {
 
 namespace {
 
-bool half_format(const BlockFormat& f) { return f.codec == BlockCodec::Bc6h || (f.codec == BlockCodec::Astc && f.hdr); }
-
 class GpuInput final : public CodecInput {
 public:
     GpuInput(std::string path, GpuTexture t) : path_(std::move(path)), tex_(std::move(t)) {
@@ -60,7 +58,7 @@ bool GpuInput::seek_subimage(int subimage, int miplevel) {
     level_ = miplevel;
     const int w = tex_.level_width(miplevel), h = tex_.level_height(miplevel) * tex_.faces;
     const BlockFormat& f = tex_.format;
-    spec_ = ImageSpec(w, h, out_channels(), half_format(f) ? TypeHalf : TypeUInt8);
+    spec_ = ImageSpec(w, h, out_channels(), f.holds_halves() ? TypeHalf : TypeUInt8);
     if (out_channels() == 1)
         spec_.channelnames = {"Y"};
     if (spec_.nchannels == 4) {
@@ -101,7 +99,7 @@ const std::vector<float>& GpuInput::decoded(int l) {
         level.bytes.assign(tex_.levels[size_t(l)].begin() + std::ptrdiff_t(n * size_t(face)),
                            tex_.levels[size_t(l)].begin() + std::ptrdiff_t(n * size_t(face + 1)));
         float* dst = out.data() + face_texels * size_t(face) * size_t(nc);
-        if (half_format(f)) {
+        if (f.holds_halves()) {
             const std::vector<float> v = decode_level_floats(f, level, 0);
             for (size_t i = 0; i < face_texels; ++i)
                 for (int c = 0; c < nc; ++c)

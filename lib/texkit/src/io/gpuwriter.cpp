@@ -9,8 +9,6 @@ namespace texkit::imageio {
 
 namespace {
 
-bool half_blocks(const BlockFormat& f) { return f.codec == BlockCodec::Bc6h || (f.codec == BlockCodec::Astc && f.hdr); }
-
 // The file's blocks: sRGB ones when colour is converted for a format that
 // has them.
 BlockFormat file_blocks(const ColorConfig& config, const TextureWriteOptions& opts) {
@@ -24,7 +22,7 @@ BlockFormat file_blocks(const ColorConfig& config, const TextureWriteOptions& op
 GpuLevelWriter::GpuLevelWriter(std::string path, std::string final_path, const ColorConfig& config,
                                const TextureWriteOptions& opts)
     : path_(std::move(path)), final_path_(std::move(final_path)), opts_(opts),
-      conv_(config, opts.colorspace, opts.data, half_blocks(opts.blocks) ? TypeFloat : TypeUInt8, true, opts.threads),
+      conv_(config, opts.colorspace, opts.data, opts.blocks.holds_halves() ? TypeFloat : TypeUInt8, true, opts.threads),
       encoder_(file_blocks(config, opts), opts.block_quality, opts.threads) {
     format_ = opts.format.empty() ? texture_format_for(final_path_) : opts.format;
     tex_.format = file_blocks(config, opts);
@@ -65,7 +63,7 @@ void GpuLevelWriter::add_face(const RowSource& img, int top, int rows_of_face, s
     for (int y0 = top; y0 < top + rows_of_face; y0 += band) {
         const int y1 = std::min(top + rows_of_face, y0 + band);
         const void* rows = conv_.band(img, y0, y1);
-        const BlockLevel blocks = half_blocks(f)
+        const BlockLevel blocks = f.holds_halves()
                                       ? encoder_.floats(static_cast<const float*>(rows), img.width(), y1 - y0, nc)
                                       : encoder_.codes(static_cast<const uint8_t*>(rows), img.width(), y1 - y0, nc);
         level.insert(level.end(), blocks.bytes.begin(), blocks.bytes.end());

@@ -65,7 +65,7 @@ std::vector<uint8_t> dfd_of(const BlockFormat& f, bool premultiplied, bool super
     put32(d, supercompressed ? 0 : uint32_t(f.block_bytes()));  // bytesPlane0
     put32(d, 0);
     // BC6H unsigned: a float sample; HDR ASTC a signed float one.
-    const bool is_float = f.codec == BlockCodec::Bc6h || (f.codec == BlockCodec::Astc && f.hdr);
+    const bool is_float = f.holds_halves();
     const uint32_t qualifiers = f.codec == BlockCodec::Bc6h ? 0x80 : is_float ? 0xC0 : 0;
     for (const Sample& s : samples) {
         put32(d, s.offset | (s.bits - 1) << 16 | (s.channel | qualifiers) << 24);

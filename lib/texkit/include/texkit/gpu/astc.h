@@ -30,9 +30,7 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// The same, a context for one call.
-std::vector<uint8_t> astc_encode(const BlockFormat& f, const uint8_t* rgba8, const float* rgba32, int w, int h,
-                                 int threads);
+// The same, a context for one call (decoding a level).
 // Decodes into rgba8 (LDR) or rgba32 (HDR), w x h x 4.
 void astc_decode(const BlockFormat& f, const uint8_t* blocks, size_t bytes, int w, int h, uint8_t* rgba8,
                  float* rgba32, int threads);

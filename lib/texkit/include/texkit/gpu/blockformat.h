@@ -43,6 +43,8 @@ struct BlockFormat {
     bool hdr = false;                        // half-float blocks: bc6h, HDR astc
 
     int block_bytes() const { return codec == BlockCodec::Bc1 || codec == BlockCodec::Bc4 ? 8 : 16; }
+    // Whether the blocks hold half floats (bc6h, HDR ASTC) rather than 8-bit codes.
+    bool holds_halves() const { return codec == BlockCodec::Bc6h || (codec == BlockCodec::Astc && hdr); }
     // The channels the blocks keep: 1 (bc4), 2 (bc5), 3 (bc6h) or 4.
     int channels() const;
     // Whether the format has an _SRGB variant (colour is then stored as sRGB codes).
