@@ -57,17 +57,25 @@ void refuse_hdr_mismatch(const BlockFormat& f, bool floats) {
 }
 
 // Runs block(bx, by, out) for every block of the level in parallel.
+// Runs block(bx, by, offset) for every block of a w x h level, offset its
+// first byte in the level's blocks, a row of blocks a task.
 template <class Block>
-BlockLevel each_block(const BlockFormat& f, int w, int h, int threads, Block block) {
-    BlockLevel level{w, h, std::vector<uint8_t>(f.level_bytes(w, h))};
+void for_each_block(const BlockFormat& f, int w, int h, int threads, Block block) {
     const int bw = f.blocks_x(w), bh = f.blocks_y(h);
     parallel_for(
         0, bh,
         [&](int64_t by) {
             for (int bx = 0; bx < bw; ++bx)
-                block(bx, int(by), &level.bytes[(size_t(by) * size_t(bw) + size_t(bx)) * size_t(f.block_bytes())]);
+                block(bx, int(by), (size_t(by) * size_t(bw) + size_t(bx)) * size_t(f.block_bytes()));
         },
         parallel_options(threads));
+}
+
+// The level's blocks, block(bx, by, out) encoding each into out.
+template <class Block>
+BlockLevel each_block(const BlockFormat& f, int w, int h, int threads, Block block) {
+    BlockLevel level{w, h, std::vector<uint8_t>(f.level_bytes(w, h))};
+    for_each_block(f, w, h, threads, [&](int bx, int by, size_t at) { block(bx, by, &level.bytes[at]); });
     return level;
 }
 
@@ -103,13 +111,13 @@ AstcCodec& LevelEncoder::astc() {
 
 BlockLevel LevelEncoder::codes(const uint8_t* codes, int w, int h, int nc) {
     const BlockFormat& f = f_;
-    const int quality = quality_, threads = threads_;
     refuse_hdr_mismatch(f, false);
     if (f.codec == BlockCodec::Astc)
         return {w, h, astc().encode(rgba_of<uint8_t>(codes, w, h, nc, 255).data(), nullptr, w, h)};
     const int bnc = decoded_channels(f);
-    const Bc7Options bc7{quality};
-    return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
+    const Bc7Options bc7{quality_};
+    const int quality = quality_;
+    return each_block(f, w, h, threads_, [&](int bx, int by, uint8_t* out) {
         uint8_t texels[64];
         gather<uint8_t>(codes, w, h, nc, bx, by, bnc, 255, texels);
         switch (f.codec) {
@@ -125,12 +133,11 @@ BlockLevel LevelEncoder::codes(const uint8_t* codes, int w, int h, int nc) {
 
 BlockLevel LevelEncoder::floats(const float* values, int w, int h, int nc) {
     const BlockFormat& f = f_;
-    const int quality = quality_, threads = threads_;
     refuse_hdr_mismatch(f, true);
     if (f.codec == BlockCodec::Astc)
         return {w, h, astc().encode(nullptr, rgba_of<float>(values, w, h, nc, 1.0f).data(), w, h)};
-    const Bc6hOptions options{quality};
-    return each_block(f, w, h, threads, [&](int bx, int by, uint8_t* out) {
+    const Bc6hOptions options{quality_};
+    return each_block(f, w, h, threads_, [&](int bx, int by, uint8_t* out) {
         float texels[48];
         gather<float>(values, w, h, nc, bx, by, 3, 1.0f, texels);
         encode_bc6h_block(texels, out, options);
@@ -156,25 +163,19 @@ std::vector<uint8_t> decode_level_codes(const BlockFormat& f, const BlockLevel& 
         astc_decode(f, level.bytes.data(), level.bytes.size(), w, h, out.data(), nullptr, threads);
         return out;
     }
-    const int bw = f.blocks_x(w), bh = f.blocks_y(h);
-    parallel_for(
-        0, bh,
-        [&](int64_t by) {
-            for (int bx = 0; bx < bw; ++bx) {
-                const uint8_t* in = &level.bytes[(size_t(by) * size_t(bw) + size_t(bx)) * size_t(f.block_bytes())];
-                uint8_t texels[64];
-                switch (f.codec) {
-                case BlockCodec::Bc1: decode_bc1_block(in, texels); break;
-                case BlockCodec::Bc3: decode_bc3_block(in, texels); break;
-                case BlockCodec::Bc4: decode_bc4_block(in, texels); break;
-                case BlockCodec::Bc5: decode_bc5_block(in, texels); break;
-                case BlockCodec::Bc7: decode_bc7_block(in, texels); break;
-                default: throw Error("", f.word() + " holds half floats, not 8-bit codes");
-                }
-                scatter<uint8_t>(texels, bnc, w, h, bx, int(by), out.data());
-            }
-        },
-        parallel_options(threads));
+    for_each_block(f, w, h, threads, [&](int bx, int by, size_t at) {
+        const uint8_t* in = &level.bytes[at];
+        uint8_t texels[64];
+        switch (f.codec) {
+        case BlockCodec::Bc1: decode_bc1_block(in, texels); break;
+        case BlockCodec::Bc3: decode_bc3_block(in, texels); break;
+        case BlockCodec::Bc4: decode_bc4_block(in, texels); break;
+        case BlockCodec::Bc5: decode_bc5_block(in, texels); break;
+        case BlockCodec::Bc7: decode_bc7_block(in, texels); break;
+        default: throw Error("", f.word() + " holds half floats, not 8-bit codes");
+        }
+        scatter<uint8_t>(texels, bnc, w, h, bx, by, out.data());
+    });
     return out;
 }
 
@@ -187,17 +188,11 @@ std::vector<float> decode_level_floats(const BlockFormat& f, const BlockLevel& l
         astc_decode(f, level.bytes.data(), level.bytes.size(), w, h, nullptr, out.data(), threads);
         return out;
     }
-    const int bw = f.blocks_x(w), bh = f.blocks_y(h);
-    parallel_for(
-        0, bh,
-        [&](int64_t by) {
-            for (int bx = 0; bx < bw; ++bx) {
-                float texels[48];
-                decode_bc6h_block(&level.bytes[(size_t(by) * size_t(bw) + size_t(bx)) * 16], texels);
-                scatter<float>(texels, 3, w, h, bx, int(by), out.data());
-            }
-        },
-        parallel_options(threads));
+    for_each_block(f, w, h, threads, [&](int bx, int by, size_t at) {
+        float texels[48];
+        decode_bc6h_block(&level.bytes[at], texels);
+        scatter<float>(texels, 3, w, h, bx, by, out.data());
+    });
     return out;
 }
 
