@@ -3,6 +3,7 @@
 
 #include "texkit/core/error.h"
 #include "texkit/gpu/blockformat.h"
+#include "texkit/io/gputexture.h"
 
 #include <cstdint>
 #include <cstring>
@@ -47,6 +48,10 @@ private:
     std::string path_;
     std::vector<uint8_t> bytes_;
 };
+
+// A KTX2 or DDS texture from its file's bytes (gputexture.h's readers):
+// the header alone, or with every level's data.
+GpuTexture read_texture(const Reader& r, bool header_only);
 
 // Every format texkit writes, for a container's number back to its format.
 std::vector<BlockFormat> known_block_formats();

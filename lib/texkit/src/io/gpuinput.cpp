@@ -1,8 +1,11 @@
 // KTX2 and DDS files as an ImageInput (gputexture.h).
 #include "texkit/core/error.h"
+#include "texkit/core/magic.h"
 #include "texkit/gpu/blocks.h"
 #include "texkit/io/codecs.h"
 #include "texkit/io/gputexture.h"
+
+#include "gpubytes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -14,7 +17,10 @@ namespace {
 
 class GpuInput final : public CodecInput {
 public:
-    GpuInput(std::string path, GpuTexture t) : path_(std::move(path)), tex_(std::move(t)) {
+    // The file's bytes are read once: the header now, the levels from the
+    // same bytes on the first decode.
+    GpuInput(gpubytes::Reader bytes, GpuTexture t)
+        : path_(bytes.path()), bytes_(std::move(bytes)), tex_(std::move(t)) {
         // (mipgen records texkit:normalmap 1, bumpnormal opengl or directx.)
         const std::string normal = tex_.attributes.get_string("texkit:normalmap");
         normal_ = tex_.format.codec == BlockCodec::Bc5 && !normal.empty() && normal != "0";
@@ -32,6 +38,7 @@ public:
 
 private:
     std::string path_;
+    gpubytes::Reader bytes_;
     GpuTexture tex_;
     ImageSpec spec_;
     int level_ = 0;
@@ -85,7 +92,7 @@ const std::vector<float>& GpuInput::decoded(int l) {
     // the header's sizes to its limits: a header that claims a huge texture
     // allocates nothing before that.
     if (!loaded_) {
-        GpuTexture full = read_gpu_texture(path_);
+        GpuTexture full = gpubytes::read_texture(bytes_, false);
         tex_.levels = std::move(full.levels);
         loaded_ = true;
     }
@@ -146,24 +153,20 @@ bool GpuInput::read_scanlines(int subimage, int miplevel, int ybegin, int yend, 
 }  // namespace
 
 std::unique_ptr<ImageInput> open_gpu_input(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f)
+    const std::string format = file_format(path);
+    if (format != "ktx2" && format != "dds")
         return nullptr;
-    uint8_t magic[12] = {};
-    const size_t n = std::fread(magic, 1, sizeof magic, f);
-    std::fclose(f);
-    static const uint8_t kKtx2[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
-    const bool ktx2 = n == 12 && std::memcmp(magic, kKtx2, 12) == 0, dds = n >= 4 && std::memcmp(magic, "DDS ", 4) == 0;
-    if (!ktx2 && !dds)
-        return nullptr;
-    if (ktx2)
-        return std::make_unique<GpuInput>(path, read_gpu_texture_header(path));
+    const bool ktx2 = format == "ktx2";
+    gpubytes::Reader bytes(path, gpubytes::read_bytes(path));
     // A DDS file of a format texkit does not decode (uncompressed, legacy
     // formats, a volume) is OpenImageIO's; one cut short or of impossible
     // sizes is an error here.
     try {
-        return std::make_unique<GpuInput>(path, read_gpu_texture_header(path));
+        GpuTexture header = gpubytes::read_texture(bytes, true);
+        return std::make_unique<GpuInput>(std::move(bytes), std::move(header));
     } catch (const UnsupportedGpuFormat&) {
+        if (ktx2)
+            throw;
         return nullptr;
     }
 }

@@ -56,22 +56,25 @@ std::vector<uint8_t> read_bytes(const std::string& path) {
 GpuTexture read_ktx2(const gpubytes::Reader& r, bool header_only);
 GpuTexture read_dds(const gpubytes::Reader& r, bool header_only);
 
-namespace {
+namespace gpubytes {
 
-GpuTexture read_any(const std::string& path, bool header_only) {
-    const gpubytes::Reader r(path, gpubytes::read_bytes(path));
+GpuTexture read_texture(const Reader& r, bool header_only) {
     static const uint8_t kKtx2[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
     if (r.size() >= 12 && std::memcmp(r.at(0, 12, "identifier"), kKtx2, 12) == 0)
         return read_ktx2(r, header_only);
     if (r.size() >= 4 && std::memcmp(r.at(0, 4, "magic"), "DDS ", 4) == 0)
         return read_dds(r, header_only);
-    throw Error(path, "is neither a KTX2 nor a DDS file");
+    throw Error(r.path(), "is neither a KTX2 nor a DDS file");
 }
 
-}  // namespace
+}  // namespace gpubytes
 
-GpuTexture read_gpu_texture(const std::string& path) { return read_any(path, false); }
-GpuTexture read_gpu_texture_header(const std::string& path) { return read_any(path, true); }
+GpuTexture read_gpu_texture(const std::string& path) {
+    return gpubytes::read_texture(gpubytes::Reader(path, gpubytes::read_bytes(path)), false);
+}
+GpuTexture read_gpu_texture_header(const std::string& path) {
+    return gpubytes::read_texture(gpubytes::Reader(path, gpubytes::read_bytes(path)), true);
+}
 
 std::string provenance_fingerprint(const std::string& tool, const std::string& version, const std::string& options,
                                    const std::string& source_hash) {
