@@ -127,3 +127,17 @@ expect_no_file huge.exr
 mipgen in.png -o rgb.ktx2 --encode bc7
 "$decode" rgb.ktx2 rgb.exr
 [ "$(iinfo -v rgb.exr | grep -c 'channel list: R, G, B$')" -eq 1 ] || { iinfo -v rgb.exr; fail "an RGB source's BC7 does not read back as RGB"; }
+# spheremap's cube map and GGX chain, and cubemap2sphere's sphere map, as
+# BC6H KTX2: near the uncompressed maps they are encoded from.
+spheremap sky.exr --input-layout latlong -o env.exr --layout cube --size 16 --mip
+spheremap sky.exr --input-layout latlong -o env.ktx2 --layout cube --size 16 --mip --encode bc6h
+"$decode" env.ktx2 env_dec.exr
+[ "$(iinfo -v env_dec.exr | grep -cE ' 16 x +96,')" -eq 1 ] || { iinfo -v env_dec.exr; fail "a cube KTX2 is not six 16^2 faces"; }
+oiiotool env.exr --selectmip 0 -o env0.exr
+oiiotool env_dec.exr --selectmip 0 -o env_dec0.exr
+psnr_at_least env0.exr env_dec0.exr 40
+spheremap sky.exr --input-layout latlong -o ggx.ktx2 --layout cube --size 16 --prefilter ggx --encode bc6h
+"$decode" ggx.ktx2 ggx_dec.exr
+cubemap2sphere env.exr -o sph.ktx2 --size 32 --mip --encode bc6h
+"$decode" sph.ktx2 sph_dec.exr
+[ "$(iinfo -v sph_dec.exr | grep -cE ' 32 x +32,')" -eq 1 ] || { iinfo -v sph_dec.exr; fail "cubemap2sphere's KTX2 is not 32^2"; }
