@@ -6,6 +6,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace texkit {
 
 namespace {
@@ -44,18 +48,46 @@ int assign(const uint8_t v[16], int v0, int v1, uint8_t idx[16]) {
     return total;
 }
 
+// The error alone of the palette of (v0, v1): the search's inner loop. The
+// sixteen texels' distances to an entry are bytes, so SSE2 takes a block in
+// one register (the same sums as assign's).
+int error_of(const uint8_t v[16], int v0, int v1) {
+    const Values p = palette_of(v0, v1);
+#if defined(__SSE2__)
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v));
+    __m128i m = _mm_set1_epi8(char(0xff));
+    for (int k = 0; k < 8; ++k) {
+        const __m128i e = _mm_set1_epi8(char(p[size_t(k)]));
+        m = _mm_min_epu8(m, _mm_or_si128(_mm_subs_epu8(x, e), _mm_subs_epu8(e, x)));
+    }
+    const __m128i zero = _mm_setzero_si128(), lo = _mm_unpacklo_epi8(m, zero), hi = _mm_unpackhi_epi8(m, zero);
+    __m128i s = _mm_add_epi32(_mm_madd_epi16(lo, lo), _mm_madd_epi16(hi, hi));
+    s = _mm_add_epi32(s, _mm_shuffle_epi32(s, _MM_SHUFFLE(1, 0, 3, 2)));
+    s = _mm_add_epi32(s, _mm_shuffle_epi32(s, _MM_SHUFFLE(2, 3, 0, 1)));
+    return _mm_cvtsi128_si32(s);
+#else
+    int total = 0;
+    for (int i = 0; i < 16; ++i) {
+        int best = 1 << 30;
+        for (int k = 0; k < 8; ++k) {
+            const int d = v[i] - p[size_t(k)];
+            best = std::min(best, d * d);
+        }
+        total += best;
+    }
+    return total;
+#endif
+}
+
+// The best palette found so far; its indices are made when wanted.
 struct Fit {
     int v0 = 0, v1 = 0, err = 1 << 30;
-    uint8_t idx[16] = {};
 };
 
 void consider(const uint8_t v[16], int v0, int v1, Fit& best) {
-    uint8_t idx[16];
-    const int e = assign(v, v0, v1, idx);
-    if (e < best.err) {
+    const int e = error_of(v, v0, v1);
+    if (e < best.err)
         best.v0 = v0, best.v1 = v1, best.err = e;
-        std::memcpy(best.idx, idx, 16);
-    }
 }
 
 // The eight-value palette: a window of endpoints around the extremes (its
@@ -70,9 +102,11 @@ void search_eight(const uint8_t v[16], int lo, int hi, int radius, Fit& best) {
 // indices (index k > 1 weighs value0 by (8 - k) / 7), rounded; false when
 // the indices do not separate them.
 bool least_squares_eight(const uint8_t v[16], const Fit& fit, int& v0, int& v1) {
+    uint8_t idx[16];
+    assign(v, fit.v0, fit.v1, idx);
     double aa = 0, ab = 0, bb = 0, ax = 0, bx = 0;
     for (int i = 0; i < 16; ++i) {
-        const int k = fit.idx[i];
+        const int k = idx[i];
         const double a = k == 0 ? 1.0 : k == 1 ? 0.0 : (8 - k) / 7.0, b = 1 - a;
         aa += a * a, ab += a * b, bb += b * b, ax += a * v[i], bx += b * v[i];
     }
@@ -128,9 +162,11 @@ void encode_values(const uint8_t* src, int stride, uint8_t out[8], int quality) 
         if (extremes && best.err > 0)
             search_six(v, radius, best);
     }
+    uint8_t idx[16];
+    assign(v, best.v0, best.v1, idx);
     uint64_t bits = 0;
     for (int i = 0; i < 16; ++i)
-        bits |= uint64_t(best.idx[i]) << (3 * i);
+        bits |= uint64_t(idx[i]) << (3 * i);
     out[0] = uint8_t(best.v0), out[1] = uint8_t(best.v1);
     for (int b = 0; b < 6; ++b)
         out[2 + b] = uint8_t(bits >> (8 * b));
