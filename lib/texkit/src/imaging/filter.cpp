@@ -98,6 +98,10 @@ float filter_eval(FilterKind f, float xf) {
 }
 
 AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
+    return axis_weights(f, n_in, n_out, [wrap, n_in](int k) { return wrap_index(wrap, k, n_in); });
+}
+
+AxisWeights axis_weights(FilterKind f, int n_in, int n_out, const std::function<int(int)>& index_of) {
     AxisWeights aw;
     aw.box_halving = f == FilterKind::Box && n_in == 2 * n_out;
     aw.offset.reserve(size_t(n_out) + 1);
@@ -125,7 +129,7 @@ AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap) {
             if (w == 0.0)
                 continue;
             total += w;
-            int idx = wrap_index(wrap, k, n_in);
+            int idx = index_of(k);
             if (idx < 0)
                 continue;  // black: weight counts, value is 0
             // Merge repeated indices (clamp, mirror, small periodic images).
@@ -194,12 +198,16 @@ Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
                int threads) {
     if (w <= 0 || h <= 0)
         throw Error("", "resample to an empty size");
+    return resample(src, axis_weights(f, src.width(), w, wrap.s), axis_weights(f, src.height(), h, wrap.t),
+                    threads);
+}
+
+Image resample(const RowSource& src, const AxisWeights& wx, const AxisWeights& wy, int threads) {
+    const int w = int(wx.offset.size()) - 1, h = int(wy.offset.size()) - 1;
     const int nc = src.nchannels();
     Image out = Image::uninitialized(w, h, nc);  // every value is written below
     out.channelnames = src.channelnames();
     out.alpha_channel = src.alpha_channel();
-    const AxisWeights wx = axis_weights(f, src.width(), w, wrap.s);
-    const AxisWeights wy = axis_weights(f, src.height(), h, wrap.t);
     // Vertical pass into a per-task row buffer, then the horizontal pass: no
     // full-size temporary, and each output row depends only on its own taps,
     // summed in a fixed order, so the thread count cannot change a bit.

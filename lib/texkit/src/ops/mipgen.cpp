@@ -1,6 +1,7 @@
 #include "texkit/ops/mipgen.h"
 #include "mipgen_kind.h"
 #include "mipgen_steps.h"
+#include "texkit/io/udim.h"
 #include "texkit/core/parallel.h"
 
 #include "texkit/sys/atomic.h"
@@ -109,6 +110,10 @@ MipgenPlan check_options(const MipgenOptions& o) {
         throw UsageError("INPUT", "no input image named");
     if (o.output.empty())
         throw UsageError("-o", "no output named");
+    if (is_udim_pattern(o.output))
+        throw UsageError("-o", "names a UDIM set, but INPUT " + o.input +
+                                   " is one image: name the set's tiles with the same token, e.g. "
+                                   "mipgen 'wood.<UDIM>.png' -o 'wood.<UDIM>.tx'");
     MipgenPlan plan;
     plan.layout = {texture_format_for(o.output), o.tile_w, o.tile_h, o.compression, o.encode, o.zstd};
     check_texture_layout(plan.layout);
@@ -164,6 +169,8 @@ void check_colour_spaces(const MipgenOptions& o, const ColorConfig& config, Mipg
 
 MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     using namespace mipgen_detail;
+    if (is_udim_pattern(opts.input))
+        return run_udim_set(opts, log);
     // 1. Everything that can be checked before reading a pixel, and what
     // the input is: its header, its kind (an environment's layout settles
     // the wraps), how it is read.
@@ -215,6 +222,13 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
 }
 
 void check_mipgen_options(const MipgenOptions& o) {
+    if (is_udim_pattern(o.input)) {
+        mipgen_detail::check_udim_options(o);
+        MipgenOptions tile = o;  // the first tile's names, for the checks of one texture
+        tile.input = udim_tile_path(o.input, 0, 0), tile.output = udim_tile_path(o.output, 0, 0);
+        mipgen_detail::check_options(tile);
+        return;
+    }
     const mipgen_detail::MipgenPlan plan = mipgen_detail::check_options(o);
     refuse_overwriting_inputs(plan.outputs, {o.input});
 }

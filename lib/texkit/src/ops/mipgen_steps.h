@@ -122,6 +122,16 @@ TextureWriteOptions texture_options(const MipgenOptions& o, const MipgenPlan& pl
 MipgenResult made(const MipgenOptions& o, const MipgenPlan& plan, const std::vector<LevelSize>& sizes,
                   const Log& log);
 
+// 1. What can be checked before reading a pixel (mipgen.cpp), and the
+// colour spaces named on the command line, in the config.
+MipgenPlan check_options(const MipgenOptions& o);
+void check_colour_spaces(const MipgenOptions& o, const ColorConfig& config, MipgenPlan& plan);
+
+// A UDIM set's run (mipgen_udim.cpp): INPUT and -o hold a tile token
+// (udim.h); and what it refuses before reading a pixel.
+MipgenResult run_udim_set(const MipgenOptions& o, const Log& log);
+void check_udim_options(const MipgenOptions& o);
+
 // The whole run as a cascade of bands, when it applies (else nullopt).
 std::optional<MipgenResult> run_cascade(const MipgenOptions& o, const RunInput& in,
                                         const ColorConfig& config, MipgenPlan plan,

@@ -64,6 +64,10 @@ struct AxisWeights {
 };
 
 AxisWeights axis_weights(FilterKind f, int n_in, int n_out, Wrap wrap);
+// The same with the index of input texel k (any integer) given by index_of,
+// -1 for black: the wrap above is index_of = wrap_index(wrap, k, n_in).
+// Repeated indices merge and the taps are in index order, as above.
+AxisWeights axis_weights(FilterKind f, int n_in, int n_out, const std::function<int(int)>& index_of);
 
 // Output row y of a separable resample from rows of in_width x nchannels
 // floats (row(i) gives input row i): the vertical taps into tmp, a row of
@@ -80,5 +84,19 @@ Image resample(const Image& img, int w, int h, FilterKind f, WrapModes wrap,
                int threads = 0);
 Image resample(const RowSource& src, int w, int h, FilterKind f, WrapModes wrap,
                int threads = 0);
+// The same with the weights given: the output is wx's by wy's outputs, and
+// their indices are src's columns and rows.
+Image resample(const RowSource& src, const AxisWeights& wx, const AxisWeights& wy, int threads = 0);
+
+// One tile of a UDIM set resampled with its neighbours' texels across its
+// edges (issue 25): tile(dx, dy) is the tile dx to the right and dy down in
+// memory order at the same level (tile(0, 0) itself), null where there is
+// none. Where a
+// neighbour exists the taps beyond the edge read it, so that the tiles of a
+// set filter as one big texture would; where it is missing the tile's own
+// wrap mode applies at that edge, and a tile with no neighbours resamples
+// exactly as resample() does. Every tile has tile(0, 0)'s size and channels.
+using TileAt = std::function<const Image*(int dx, int dy)>;
+Image resample_across_tiles(const TileAt& tile, int w, int h, FilterKind f, WrapModes wrap, int threads = 0);
 
 }  // namespace texkit

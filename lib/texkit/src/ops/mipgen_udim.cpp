@@ -1,0 +1,225 @@
+// run_mipgen on a UDIM set (issue 25): every tile that exists read, the
+// levels of all of them made together, level by level, so that each tile's
+// filter reads its neighbours' texels across its edges (resample_across_tiles),
+// and one texture written per tile, all committed together or none.
+#include "mipgen_kind.h"
+#include "mipgen_steps.h"
+
+#include "texkit/core/error.h"
+#include "texkit/core/hash.h"
+#include "texkit/imaging/filter.h"
+#include "texkit/io/udim.h"
+
+#include <algorithm>
+#include <future>
+#include <map>
+
+namespace texkit::mipgen_detail {
+
+namespace {
+
+// One tile of the set: its own options (input and output), plan, file and
+// level 0.
+struct UdimTileRun {
+    UdimTile tile;
+    MipgenOptions o;
+    MipgenPlan plan;
+    std::unique_ptr<RunInput> in;
+    MipgenSource src;
+    std::string hash;
+};
+
+// The tiles of a level, found by (u, v). Memory order runs down, texture
+// space's t up (texspace.h): the tile below in memory is v - 1.
+struct UdimLevel {
+    std::map<std::pair<int, int>, const Image*> at;
+    TileAt around(const UdimTile& t) const {
+        return [this, t](int dx, int dy) -> const Image* {
+            const auto it = at.find({t.u + dx, t.v - dy});
+            return it == at.end() ? nullptr : it->second;
+        };
+    }
+};
+
+std::string size_words(const Image& img) {
+    return std::to_string(img.width) + "x" + std::to_string(img.height) + " with " +
+           std::to_string(img.nchannels) + " channel(s)";
+}
+
+// 2. Each tile read (as floats: its neighbours read it too), checked
+// against the first, and prepared as a lone texture's level 0 is.
+std::vector<UdimTileRun> read_tiles(const MipgenOptions& o, const ColorConfig& config, Progress& progress,
+                                    Laps& laps, const Log& log) {
+    std::vector<UdimTileRun> runs;
+    for (const UdimTile& tile : find_udim_tiles(o.input)) {
+        UdimTileRun r;
+        r.tile = tile;
+        r.o = o;
+        r.o.input = tile.path;
+        r.o.output = udim_tile_path(o.output, tile.u, tile.v);
+        r.plan = check_options(r.o);
+        check_colour_spaces(r.o, config, r.plan);
+        r.in = std::make_unique<RunInput>(r.o.input, read_options(r.o, r.plan.data));
+        settle_input_kind(r.o, *r.in, log);
+        if (!r.o.env.empty())
+            throw Error(tile.path, "records an environment (" + r.o.env +
+                                       "); a UDIM tile is a plain texture: pyramid it on its own");
+        r.src = read_source(r.o, *r.in, config, progress, laps, log);
+        if (r.src.codes) {
+            r.hash = r.src.codes->hash();
+            r.src.img = r.src.codes->to_image(o.common.threads);
+            r.src.codes.reset();
+        } else {
+            r.hash = hash_pixels(r.src.img);
+        }
+        prepare_level0(r.o, r.src, log);
+        if (!runs.empty() && (r.src.img.width != runs[0].src.img.width || r.src.img.height != runs[0].src.img.height ||
+                              r.src.img.nchannels != runs[0].src.img.nchannels))
+            throw Error(tile.path, "is " + size_words(r.src.img) + ", but tile " +
+                                       udim_tile_name(o.input, runs[0].tile.u, runs[0].tile.v) + " (" +
+                                       runs[0].tile.path + ") is " + size_words(runs[0].src.img) +
+                                       ": every tile of a UDIM set has one size and channel layout");
+        runs.push_back(std::move(r));
+    }
+    return runs;
+}
+
+// The set's clamp range: the union of its tiles' (each float tile's own
+// range; an 8/16-bit one's is zero and up), the same for every tile.
+ChannelRange set_range(const std::vector<UdimTileRun>& runs) {
+    ChannelRange all;
+    for (const UdimTileRun& r : runs) {
+        const ChannelRange& c = r.src.clamp;
+        if (c.empty())
+            return {};
+        if (all.empty()) {
+            all = c;
+            continue;
+        }
+        for (size_t i = 0; i < all.lo.size(); ++i)
+            all.lo[i] = std::min(all.lo[i], c.lo[i]), all.hi[i] = std::max(all.hi[i], c.hi[i]);
+    }
+    return all;
+}
+
+// The provenance of the set: the options and every tile by its number and
+// pixels, so that a change to any tile (or a tile added or removed) dates
+// every texture of the set, whose edges read their neighbours.
+Provenance set_provenance(const MipgenOptions& o, const ColorConfig& config,
+                          const std::vector<UdimTileRun>& runs) {
+    std::string parts;
+    for (const UdimTileRun& r : runs)
+        parts += std::to_string(r.tile.u) + "," + std::to_string(r.tile.v) + "=" + r.hash + ";";
+    return make_provenance(o, config, hash_string(parts));
+}
+
+// 5. The levels of every tile, level by level, each written in a second
+// thread while the next is filtered.
+void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::vector<UdimTileRun>& runs,
+                       const std::vector<TextureWriteOptions>& wo, const ChannelRange& range,
+                       RunOutputs& out, Progress& progress) {
+    const std::vector<LevelSize> sizes = level_sizes(runs[0].src.img.width, runs[0].src.img.height);
+    std::vector<std::unique_ptr<TextureWriter>> writers;
+    std::vector<Image> level;
+    for (size_t t = 0; t < runs.size(); ++t) {
+        writers.push_back(std::make_unique<TextureWriter>(out.open(runs[t].o.output).temp_path(),
+                                                          runs[t].o.output, config, wo[t]));
+        level.push_back(std::move(runs[t].src.img));
+    }
+    auto write_all = [&writers](const std::vector<Image>* l) {
+        return std::async(std::launch::async, [&writers, l] {
+            for (size_t t = 0; t < writers.size(); ++t)
+                writers[t]->add_level(ImageRows((*l)[t]));
+        });
+    };
+    std::future<void> writing = write_all(&level);
+    const WrapModes wrap = filter_wrap(o.mip.wrap);
+    for (size_t k = 1; k < sizes.size(); ++k) {
+        progress.update("levels", int(k), int(sizes.size()));
+        UdimLevel at;
+        for (size_t t = 0; t < runs.size(); ++t)
+            at.at[{runs[t].tile.u, runs[t].tile.v}] = &level[t];
+        std::vector<Image> next;
+        for (size_t t = 0; t < runs.size(); ++t) {
+            next.push_back(resample_across_tiles(at.around(runs[t].tile), sizes[k].width, sizes[k].height,
+                                                 o.mip.filter, wrap, o.common.threads));
+            if (o.mip.normal_map)
+                renormalize_encoded_normals(next.back());
+            else
+                clamp_to_range(next.back(), range);
+        }
+        writing.get();  // level k-1 is in the files
+        level = std::move(next);
+        writing = write_all(&level);
+    }
+    writing.get();
+    for (auto& w : writers)
+        w->close();
+    progress.update("levels", int(sizes.size()), int(sizes.size()));
+}
+
+}  // namespace
+
+// What a UDIM set's run refuses before reading a pixel.
+void check_udim_options(const MipgenOptions& o) {
+    if (!is_udim_pattern(o.output))
+        throw UsageError("-o", o.input + " names a UDIM set: name each tile's texture with a tile token "
+                                         "too, e.g. -o 'wood.<UDIM>.tx'");
+    if (o.output == "-")
+        throw UsageError("-o", "a UDIM set makes one texture a tile: it cannot go to standard output");
+    if (o.env == "cube" || o.env == "latlong")
+        throw UsageError("--env" + std::string(o.env == "cube" ? "cube" : "latl"),
+                         "a UDIM set is a plain texture, not an environment");
+    if (keeps_all_levels(o))
+        throw UsageError(o.levels_out.empty() ? "--contact-sheet" : "--levels-out",
+                         "is for one texture, not a UDIM set: run mipgen on the tile alone");
+    if (o.mip.source == MipSource::Level0)
+        throw UsageError("--mip-source", "a UDIM set's levels are each made from the one before, across the "
+                                         "tiles' edges: drop --mip-source level0");
+    if (!o.common.depfile.empty() && is_udim_pattern(o.common.depfile))
+        throw UsageError("--depfile", "one depfile covers the whole set: name it without a tile token");
+}
+
+MipgenResult run_udim_set(const MipgenOptions& o, const Log& log) {
+    check_udim_options(o);
+    ColorConfig config(o.common.colorconfig);
+    Progress progress("mipgen", o.common);
+    Laps laps;
+    std::vector<UdimTileRun> runs = read_tiles(o, config, progress, laps, log);
+    std::vector<std::string> inputs, outputs;
+    for (const UdimTileRun& r : runs)
+        inputs.push_back(r.o.input), outputs.push_back(r.o.output);
+    refuse_overwriting_inputs(outputs, inputs);
+    log.info(o.input + ": " + std::to_string(runs.size()) + " tile(s), " + laps.lap("read"));
+
+    // -u stops here when every tile's texture records this set.
+    const Provenance prov = set_provenance(o, config, runs);
+    RunOutputs out(outputs, o.common.depfile);
+    std::vector<std::string> deps = inputs;
+    add_config_dependency(deps, config);
+    out.set_inputs(deps);
+    out.set_provenance(prov);
+    if (out.up_to_date(o.common.update))
+        return report_up_to_date(o, log);
+
+    MipgenPlan plan = runs[0].plan;
+    settle_output_type(runs[0].o, config, runs[0].src.info, plan, log);
+    const ChannelRange range = set_range(runs);
+    std::vector<TextureWriteOptions> wo;
+    for (UdimTileRun& r : runs) {
+        wo.push_back(texture_options(r.o, plan, *r.in));
+        if (!range.empty())
+            wo.back().attributes.attribute("texkit:clamp", clamp_words(range));
+        wo.back().attributes.attribute("texkit:udim", udim_tile_name(o.input, r.tile.u, r.tile.v));
+        prov.add_to(wo.back().attributes);
+    }
+    const std::vector<LevelSize> sizes = level_sizes(runs[0].src.img.width, runs[0].src.img.height);
+    write_tile_levels(o, config, runs, wo, range, out, progress);
+    log.info(laps.lap("filtered and wrote the levels"));
+    out.commit();
+    progress.finish();
+    log.info(o.output + ": " + std::to_string(runs.size()) + " texture(s), one a tile");
+    return made(o, plan, sizes, log);
+}
+
+}  // namespace texkit::mipgen_detail
