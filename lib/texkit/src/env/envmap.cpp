@@ -1,4 +1,5 @@
 #include "texkit/env/envmap.h"
+#include "texkit/io/udim.h"
 
 #include <algorithm>
 #include <cmath>
@@ -171,6 +172,16 @@ std::vector<std::string> cube_face_files(const std::string& pattern) {
 }
 
 std::vector<std::string> files_of_name(const std::string& name) {
+    if (is_udim_pattern(name)) {
+        std::vector<std::string> files;
+        try {
+            for (const UdimTile& t : find_udim_tiles(name))
+                files.push_back(t.path);
+        } catch (const Error&) {
+            return {name};  // no tile: the name itself, which a check finds missing
+        }
+        return files;
+    }
     return is_face_pattern(name) ? cube_face_files(name) : std::vector<std::string>{name};
 }
 

@@ -96,30 +96,29 @@ void sample_bilinear(const Image& level, float s, float t, WrapModes wrap, float
 
 namespace {
 
-void trilinear_at(const Pyramid& pyr, float s, float t, float lod, WrapModes wrap,
-                  float* out, float* tmp) {
-    const int nc = pyr[0].nchannels;
-    const int last = int(pyr.size()) - 1;
+// Trilinear at lod between the two levels around it, through bilinear(level,
+// s, t, out): a pyramid's levels, or a UDIM set's (sample below).
+template <class Bilinear>
+void trilinear_at(const Bilinear& bilinear, int nlevels, int nc, float s, float t, float lod, float* out,
+                  float* tmp) {
+    const int last = nlevels - 1;
     lod = std::clamp(std::isnan(lod) ? 0.0f : lod, 0.0f, float(last));  // NaN footprints: level 0
     const int l0 = std::min(int(std::floor(lod)), last);
     const float f = lod - float(l0);
-    sample_bilinear(pyr[l0], s, t, wrap, out);
+    bilinear(l0, s, t, out);
     if (f > 0.0f && l0 < last) {
-        sample_bilinear(pyr[l0 + 1], s, t, wrap, tmp);
+        bilinear(l0 + 1, s, t, tmp);
         for (int c = 0; c < nc; ++c)
             out[c] = out[c] * (1.0f - f) + tmp[c] * f;
     }
 }
 
-}  // namespace
-
-float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
-             const SampleOptions& opts, float* out) {
-    if (pyr.empty())
-        throw Error("", "sampling an empty pyramid");
-    const Image& base = pyr[0];
-    const int nc = base.nchannels;
-    const int last = int(pyr.size()) - 1;
+// The filtered lookups of sample() on levels of width x height at level 0:
+// bilinear(level, s, t, out) and nearest(s, t, out) look the levels up.
+template <class Bilinear, class Nearest>
+float sample_levels(const Bilinear& bilinear, const Nearest& nearest, int width, int height, int nlevels,
+                    int nc, float s, float t, const Footprint& fp, const SampleOptions& opts, float* out) {
+    const int last = nlevels - 1;
     // Scratch for two pixels: on the stack for the usual channel counts
     // (this runs once per rendered pixel), on the heap beyond.
     float stack[32];
@@ -131,20 +130,20 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
     }
     switch (opts.mode) {
     case SampleMode::Nearest:
-        sample_nearest(base, s, t, opts.wrap, out);
+        nearest(s, t, out);
         return 0.0f;
     case SampleMode::Bilinear:
-        sample_bilinear(base, s, t, opts.wrap, out);
+        bilinear(0, s, t, out);
         return 0.0f;
     case SampleMode::Trilinear: {
-        const float raw = williams_lod(fp, base.width, base.height) + opts.lod_bias;
+        const float raw = williams_lod(fp, width, height) + opts.lod_bias;
         float lod = std::clamp(std::isnan(raw) ? 0.0f : raw, 0.0f,
                                float(last));
-        trilinear_at(pyr, s, t, lod, opts.wrap, out, tmp);
+        trilinear_at(bilinear, nlevels, nc, s, t, lod, out, tmp);
         return lod;
     }
     case SampleMode::Anisotropic: {
-        const float W = float(base.width), H = float(base.height);
+        const float W = float(width), H = float(height);
         const float lx = std::hypot(fp.dsdx * W, fp.dtdx * H);
         const float ly = std::hypot(fp.dsdy * W, fp.dtdy * H);
         float major = std::max(lx, ly), minor = std::min(lx, ly);
@@ -165,7 +164,7 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
         float* scratch = tmp + nc;
         for (int i = 0; i < n; ++i) {
             const float u = (float(i) + 0.5f) / float(n) - 0.5f;
-            trilinear_at(pyr, s + u * ms, t + u * mt, lod, opts.wrap, probe, scratch);
+            trilinear_at(bilinear, nlevels, nc, s + u * ms, t + u * mt, lod, probe, scratch);
             for (int c = 0; c < nc; ++c)
                 out[c] += probe[c];
         }
@@ -175,6 +174,107 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
     }
     }
     return 0.0f;
+}
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
+
+// A UDIM set's bilinear lookup at one level: the tile (floor(s), floor(t))
+// and its taps, each from the tile it falls in (texture space's t runs up,
+// memory rows down: the row above a tile's top is the tile above's
+// bottom); a tap in a missing tile follows the home tile's wrap; no home
+// tile is black.
+void udim_bilinear(const UdimPyramids& set, int level, float s, float t, WrapModes wrap, float* out) {
+    const int nc = set.nchannels();
+    const int u = floor_to_int(s), v = floor_to_int(t);
+    const Pyramid* home = set.at(u, v);
+    if (!home) {
+        std::fill(out, out + nc, 0.0f);
+        return;
+    }
+    const Image& img = (*home)[size_t(level)];
+    const int w = img.width, h = img.height;
+    float fx, fy;
+    st_to_texel(s - float(u), t - float(v), w, h, fx, fy);
+    if (fx >= 0.0f && fy >= 0.0f && fx < float(w - 1) && fy < float(h - 1)) {
+        const int x = int(fx), y = int(fy);
+        const float* a = img.at(x, y);
+        const float* c = img.at(x, y + 1);
+        blend_corners(a, a + nc, c, c + nc, fx - float(x), fy - float(y), nc, out);
+        return;
+    }
+    const int x0 = floor_to_int(fx), y0 = floor_to_int(fy);
+    const float ax = std::isfinite(fx) ? fx - std::floor(fx) : 0.0f;
+    const float ay = std::isfinite(fy) ? fy - std::floor(fy) : 0.0f;
+    const float wx[2] = {1.0f - ax, ax}, wy[2] = {1.0f - ay, ay};
+    std::fill(out, out + nc, 0.0f);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const int x = x0 + i, y = y0 + j, dx = floor_div(x, w), dy = floor_div(y, h);
+            const float* p = nullptr;
+            if (const Pyramid* nb = (dx || dy) ? set.at(u + dx, v - dy) : home) {
+                p = (*nb)[size_t(level)].at(x - dx * w, y - dy * h);
+            } else {
+                const int xi = wrap_index(wrap.s, x, w), yi = wrap_index(wrap.t, y, h);
+                if (xi < 0 || yi < 0)
+                    continue;
+                p = img.at(xi, yi);
+            }
+            const float wgt = wx[i] * wy[j];
+            for (int c = 0; c < nc; ++c)
+                out[c] += wgt * p[c];
+        }
+}
+
+}  // namespace
+
+float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
+             const SampleOptions& opts, float* out) {
+    if (pyr.empty())
+        throw Error("", "sampling an empty pyramid");
+    const Image& base = pyr[0];
+    return sample_levels([&](int k, float ls, float lt, float* o) { sample_bilinear(pyr[size_t(k)], ls, lt, opts.wrap, o); },
+                         [&](float ls, float lt, float* o) { sample_nearest(base, ls, lt, opts.wrap, o); },
+                         base.width, base.height, int(pyr.size()), base.nchannels, s, t, fp, opts, out);
+}
+
+void UdimPyramids::add(int u, int v, Pyramid p) {
+    if (u < 0 || v < 0 || p.empty())
+        throw Error("", "a UDIM tile needs u, v >= 0 and levels");
+    if (!tiles_.empty() && (p.size() != tiles_[0].size() || p[0].width != tiles_[0][0].width ||
+                            p[0].height != tiles_[0][0].height || p[0].nchannels != tiles_[0][0].nchannels))
+        throw Error("", "every tile of a UDIM set has one size, channel count and number of levels");
+    if (at(u, v))
+        throw Error("", "a UDIM tile given twice");
+    tiles_.push_back(std::move(p));
+    where_.push_back({u, v});
+    cols_ = std::max(cols_, u + 1), rows_ = std::max(rows_, v + 1);
+    grid_.assign(size_t(cols_) * size_t(rows_), -1);
+    for (size_t i = 0; i < where_.size(); ++i)
+        grid_[size_t(where_[i].second) * size_t(cols_) + size_t(where_[i].first)] = int(i);
+}
+
+const Pyramid* UdimPyramids::at(int u, int v) const {
+    if (u < 0 || v < 0 || u >= cols_ || v >= rows_)
+        return nullptr;
+    const int i = grid_[size_t(v) * size_t(cols_) + size_t(u)];
+    return i < 0 ? nullptr : &tiles_[size_t(i)];
+}
+
+float sample(const UdimPyramids& set, float s, float t, const Footprint& fp, const SampleOptions& opts,
+             float* out) {
+    if (set.empty())
+        throw Error("", "sampling an empty UDIM set");
+    const Image& base = set.first()[0];
+    auto nearest = [&](float ls, float lt, float* o) {
+        const int u = floor_to_int(ls), v = floor_to_int(lt);
+        if (const Pyramid* p = set.at(u, v))
+            sample_nearest((*p)[0], ls - float(u), lt - float(v), opts.wrap, o);
+        else
+            std::fill(o, o + base.nchannels, 0.0f);
+    };
+    return sample_levels([&](int k, float ls, float lt, float* o) { udim_bilinear(set, k, ls, lt, opts.wrap, o); },
+                         nearest, base.width, base.height, int(set.first().size()), base.nchannels, s, t, fp,
+                         opts, out);
 }
 
 }  // namespace texkit

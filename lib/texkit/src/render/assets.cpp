@@ -2,6 +2,7 @@
 
 #include "texkit/io/assetkind.h"
 #include "texkit/io/inputs.h"
+#include "texkit/io/udim.h"
 #include "texkit/env/envconvert.h"
 
 #include "texkit/env/envinput.h"
@@ -56,7 +57,7 @@ const Texture* SceneAssets::shadow_texture(const SceneObject& o) {
         return nullptr;
     const Texture* t = texture(m.shadow_texture, AssetKind::ShadowTexture);
     const ImageSpec& spec = t->header;
-    if (spec.get_string_attribute("textureformat") == "Shadow" || t->levels[0].nchannels != 1)
+    if (spec.get_string_attribute("textureformat") == "Shadow" || t->base().nchannels != 1)
         throw Error(scene_.path, m.shadow_texture_path + ": '" + m.shadow_texture +
                                      "' is not a shadow texture (one channel of the light's fraction, from "
                                      "shadowbake --bake-object): a depth map is a light's \"shadow\"");
@@ -104,9 +105,13 @@ const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
     ro.data = data;
     ro.limits = opts_.limits;
     try {
-        const RunInput file(path, ro);
-        t->levels = file.pyramid(config_);
-        t->header = file.spec();
+        if (is_udim_pattern(path)) {
+            read_udim_set(path, ro, *t);
+        } else {
+            const RunInput file(path, ro);
+            t->levels = file.pyramid(config_);
+            t->header = file.spec();
+        }
     } catch (const Error& e) {
         throw Error(scene_.path, json_path(path) + ": " + e.message());
     }
@@ -116,10 +121,30 @@ const Texture* SceneAssets::texture(const std::string& path, AssetKind use) {
     } catch (const std::exception&) {
         t->wrap = {Wrap::Periodic, Wrap::Periodic};
     }
-    if (t->levels.size() == 1 && t->levels[0].width * t->levels[0].height > 1)
+    if (t->nlevels() == 1 && t->base().width * t->base().height > 1)
         warn(path + ": has no MIP levels, used at level 0 (make them with mipgen)");
     check_kind(path, use, *t);
     return (textures_[key] = std::move(t)).get();
+}
+
+// A UDIM set's tiles, each a MIP texture of the first one's size, channels
+// and levels; the header is the first tile's.
+void SceneAssets::read_udim_set(const std::string& pattern, const ReadOptions& ro, Texture& t) {
+    for (const UdimTile& tile : find_udim_tiles(pattern)) {
+        const RunInput file(tile.path, ro);
+        Pyramid levels = file.pyramid(config_);
+        if (!t.udim.empty() && (levels.size() != t.nlevels() || levels[0].width != t.base().width ||
+                                levels[0].height != t.base().height || levels[0].nchannels != t.base().nchannels))
+            throw Error(tile.path, "is " + std::to_string(levels[0].width) + "x" + std::to_string(levels[0].height) +
+                                       " with " + std::to_string(levels[0].nchannels) + " channel(s) and " +
+                                       std::to_string(levels.size()) + " level(s), unlike the set's first tile (" +
+                                       std::to_string(t.base().width) + "x" + std::to_string(t.base().height) +
+                                       ", " + std::to_string(t.base().nchannels) + ", " +
+                                       std::to_string(t.nlevels()) + "): make the set with one mipgen run");
+        if (t.udim.empty())
+            t.header = file.spec();
+        t.udim.add(tile.u, tile.v, std::move(levels));
+    }
 }
 
 // A warning where the file records another kind than its use, or, for a
@@ -132,7 +157,7 @@ void SceneAssets::check_kind(const std::string& path, AssetKind use, const Textu
         return;
     }
     if (use == AssetKind::NormalMap && recorded_kind(spec).kind == AssetKind::Unknown) {
-        const double score = normal_map_score(t.levels[0]);
+        const double score = normal_map_score(t.base());
         if (score < 0.75)
             warn(path + ": does not look like a normal map (" + std::to_string(int(score * 100 + 0.5)) +
                  "% of its texels are unit normals facing out): a colour texture? (bumpnormal makes normal maps)");

@@ -158,9 +158,9 @@ V3d FragmentShader::bumped_normal(const Triangle& d, const Fragment& f, V3d norm
     const SceneMaterial& mat = d.object->material;
     SampleOptions o = sampling_;
     o.wrap = d.assets->bump->wrap;
-    const int bc = d.assets->bump->levels[0].nchannels;
+    const int bc = d.assets->bump->base().nchannels;
     float* texel = f.texel(bc);
-    sample(d.assets->bump->levels, float(f.S), float(f.T), f.fp, o, texel);
+    d.assets->bump->sample(float(f.S), float(f.T), f.fp, o, texel);
     const double k = mat.bump_scale;
     if (!mat.normal_map.empty() && bc >= 3) {
         const V3d nt((texel[0] * 2 - 1) * k, (texel[1] * 2 - 1) * k, texel[2] * 2 - 1);
@@ -224,8 +224,8 @@ ShadowContext FragmentShader::shadow_context(const Triangle& d, const Fragment& 
         fp.dtdx = float(fp.dtdx / r.y), fp.dtdy = float(fp.dtdy / r.y);
         SampleOptions o = sampling_;
         o.wrap = st->wrap;
-        float* texel = f.texel(st->levels[0].nchannels);
-        sample(st->levels, float(f.S / r.x), float(f.T / r.y), fp, o, texel);
+        float* texel = f.texel(st->base().nchannels);
+        st->sample(float(f.S / r.x), float(f.T / r.y), fp, o, texel);
         sh.texture_light = d.object->material.shadow_light;
         sh.texture_visibility = std::clamp(double(texel[0]), 0.0, 1.0);
     }
@@ -238,9 +238,9 @@ V3d FragmentShader::textured(const Triangle& d, const Fragment& f, const V3d& co
     const SceneMaterial& mat = d.object->material;
     SampleOptions o = sampling_;
     o.wrap = d.assets->texture->wrap;
-    const int tc = d.assets->texture->levels[0].nchannels;
+    const int tc = d.assets->texture->base().nchannels;
     float* texel = f.texel(tc);
-    *lod = sample(d.assets->texture->levels, float(f.S), float(f.T), f.fp, o, texel);
+    *lod = d.assets->texture->sample(float(f.S), float(f.T), f.fp, o, texel);
     const V3d cta = tc >= 3 ? V3d(texel[0], texel[1], texel[2]) : V3d(texel[0], texel[0], texel[0]);
     const double at = tc == 4 ? texel[3] : tc == 2 ? texel[1] : 1.0;
     // OpenGL's environments take the texture's colour unassociated (our

@@ -16,11 +16,12 @@ std::vector<std::string> scene_files(const Scene& scene) {
     };
     for (const SceneObject& o : scene.objects) {
         add(o.obj_file);
-        add(o.material.texture);
-        add(o.material.normal_map);
-        add(o.material.bump_slopes);
-        add(o.material.shadow_texture);
-        add(o.material.irradiance);
+        // (A UDIM set's name stands for every tile of it.)
+        for (const std::string* name : {&o.material.texture, &o.material.normal_map, &o.material.bump_slopes,
+                                        &o.material.shadow_texture, &o.material.irradiance})
+            if (!name->empty())
+                for (const auto& f : files_of_name(*name))
+                    add(f);
         if (is_face_pattern(o.material.environment))
             for (const auto& f : cube_face_files(o.material.environment))
                 add(f);

@@ -2,6 +2,8 @@
 // an "obj" object as the Triangles objects of its OBJ file (obj.h).
 #include "scene_json.h"
 
+#include "texkit/io/udim.h"
+
 #include "texkit/env/envmap.h"  // is_face_pattern, cube_face_files
 #include "texkit/sys/files.h"
 #include "texkit/scene/obj.h"
@@ -40,6 +42,20 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
             for (const auto& f : cube_face_files(path))  // six cube faces
                 if (require_assets && !named_file_problem(f).empty())
                     n.fail(named_file_problem(f) + " (a face of '" + path + "')", key);
+            return path;
+        }
+        if (key != "environment" && key != "irradiance" && is_udim_pattern(path)) {
+            if (!require_assets)
+                return path;
+            std::vector<UdimTile> tiles;
+            try {
+                tiles = find_udim_tiles(path);  // a UDIM set: every tile there is
+            } catch (const Error& e) {
+                n.fail(e.message() + " ('" + path + "')", key);
+            }
+            for (const UdimTile& t : tiles)
+                if (!named_file_problem(t.path).empty())
+                    n.fail(named_file_problem(t.path) + " (a tile of '" + path + "')", key);
             return path;
         }
         if (require_assets && !named_file_problem(path).empty())

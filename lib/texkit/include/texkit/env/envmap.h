@@ -70,7 +70,7 @@ inline constexpr Word<CubeFace> kCubeFaceWords[] = {
 // Cube maps as files: a name with '%' is a pattern of six face files, '%'
 // replaced by each face's word, in OpenEXR's face order (as exrenvmap names
 // them). files_of_name is the files any name stands for: the six faces of a
-// pattern, else the one file.
+// pattern, the tiles of a UDIM set (io/udim.h), else the one file.
 std::vector<std::string> cube_face_files(const std::string& pattern);
 inline bool is_face_pattern(const std::string& name) {
     return name.find('%') != std::string::npos;

@@ -68,4 +68,28 @@ void sample_nearest(const Image& level, float s, float t, WrapModes wrap,
 float sample(const Pyramid& pyramid, float s, float t, const Footprint& fp,
              const SampleOptions& opts, float* out);
 
+// A UDIM set's pyramids (io/udim.h), every tile of one size, channel count
+// and number of levels: tile (u, v) covers s in [u, u + 1), t in [v, v + 1).
+class UdimPyramids {
+public:
+    void add(int u, int v, Pyramid levels);  // throws Error on a tile unlike the first
+    const Pyramid* at(int u, int v) const;   // null: no such tile
+    bool empty() const { return tiles_.empty(); }
+    const Pyramid& first() const { return tiles_.front(); }
+    int nchannels() const { return tiles_.front()[0].nchannels; }
+
+private:
+    std::vector<Pyramid> tiles_;
+    std::vector<std::pair<int, int>> where_;
+    std::vector<int> grid_;  // rows_ x cols_ indices into tiles_, -1 for none
+    int cols_ = 0, rows_ = 0;
+};
+
+// The lookup of sample() on a UDIM set: the tile under (s, t) (black where
+// there is none), and each bilinear tap from the tile it falls in, at the
+// same level, so that a footprint across a tile edge reads the neighbour
+// as one big texture would; a tap in a missing tile follows the wrap.
+float sample(const UdimPyramids& set, float s, float t, const Footprint& fp, const SampleOptions& opts,
+             float* out);
+
 }  // namespace texkit

@@ -26,10 +26,19 @@ namespace texkit {
 
 // A MIP texture (every level of mipgen's file, linear), its wrap modes and
 // its file's header (what it records: its kind, a shadow texture's light).
+// A UDIM set (io/udim.h) holds its tiles' pyramids instead, and its first
+// tile's header.
 struct Texture {
-    Pyramid levels;
+    Pyramid levels;      // one file's (empty for a UDIM set)
+    UdimPyramids udim;   // a UDIM set's tiles (empty for one file)
     WrapModes wrap;
     ImageSpec header;
+    const Image& base() const { return udim.empty() ? levels[0] : udim.first()[0]; }
+    size_t nlevels() const { return udim.empty() ? levels.size() : udim.first().size(); }
+    // sampler.h's lookup of the file or of the set.
+    float sample(float s, float t, const Footprint& fp, const SampleOptions& o, float* out) const {
+        return udim.empty() ? texkit::sample(levels, s, t, fp, o, out) : texkit::sample(udim, s, t, fp, o, out);
+    }
 };
 
 // An environment map and how it is looked up: a sphere map with eye-space
@@ -81,6 +90,7 @@ public:
 private:
     const Texture* texture(const std::string& path, AssetKind use);
     void check_kind(const std::string& path, AssetKind use, const Texture& t);
+    void read_udim_set(const std::string& pattern, const ReadOptions& ro, Texture& t);
     void check_sphere_view(const std::string& path, const std::string& view);
     void warn(const std::string& line);
     const Environment* environment(const std::string& path);
