@@ -65,6 +65,23 @@ int main(int argc, char** argv) {
         ->check(one_of(words_of(kFixNanWords)))
         ->group("Filtering");
 
+    app.add_option("--alpha-coverage", o.alpha_coverage,
+                   "Scale every level's alpha so that the fraction of texels above this cut-off is level "
+                   "0's (alpha-tested foliage and fences keep their coverage in the distance; e.g. 0.5)")
+        ->group("Filtering");
+    app.add_option("--mipimage", o.mipimages,
+                   "Use this image as the next level instead of filtering it (repeatable: the first is "
+                   "level 1); the levels below are made from it")
+        ->group("Filtering");
+    app.add_flag("--constant-color-detect", o.constant_color_detect,
+                 "If INPUT is one colour everywhere, write a texture of the tile's size of it (as maketx)")
+        ->group("Filtering");
+    app.add_flag("--monochrome-detect", o.monochrome_detect,
+                 "If R = G = B everywhere, write one channel (and alpha) (as maketx)")
+        ->group("Filtering");
+    app.add_flag("--opaque-detect", o.opaque_detect, "If alpha is 1 everywhere, drop it (as maketx)")
+        ->group("Filtering");
+
     app.add_option("--colorspace", o.colorspace,
                    "Colour space of INPUT, overriding what its file says (e.g. sRGB, linear)")
         ->check(colour_space())

@@ -76,7 +76,7 @@ man_example_commands() {
 }
 
 # example_outputs COMMAND: the files COMMAND says it writes: after -o (six
-# faces for a % pattern), --levels-out (level 0), --contact-sheet and
+# faces for a % pattern, a texture a tile for a <UDIM> one), --levels-out (level 0), --contact-sheet and
 # --depfile; the folder of mkdir -p.
 example_outputs() {
   local -a w
@@ -88,6 +88,12 @@ example_outputs() {
         f=${w[i]}
         if [[ $f == *%* && ${w[0]} != mipgen ]]; then
           for face in +X -X +Y -Y +Z -Z; do echo "${f//%/$face}"; done
+        elif [[ $f == *"<UDIM>"* ]]; then  # a UDIM set: a texture a tile of the input's
+          local in=${w[1]} t n
+          for t in ${in//<UDIM>/[0-9][0-9][0-9][0-9]}; do
+            n=${t#"${in%%<UDIM>*}"}
+            echo "${f//<UDIM>/${n:0:4}}"
+          done
         else
           echo "$f"
         fi ;;

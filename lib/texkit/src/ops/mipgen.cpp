@@ -1,6 +1,7 @@
 #include "texkit/ops/mipgen.h"
 #include "mipgen_kind.h"
 #include "mipgen_steps.h"
+#include "mipgen_extras.h"
 #include "texkit/io/udim.h"
 #include "texkit/core/parallel.h"
 
@@ -93,6 +94,15 @@ std::string MipgenOptions::canonical() const {
       << " env=" << (env.empty() ? "none" : env);
     if (!encode.empty())
         s << " encode=" << parse_block_format(encode).word() << " zstd=" << zstd;
+    // (Said only when given, so that the assets made before them stay up
+    // to date.)
+    if (constant_color_detect || monochrome_detect || opaque_detect)
+        s << " detect=" << (constant_color_detect ? "c" : "") << (monochrome_detect ? "m" : "")
+          << (opaque_detect ? "o" : "");
+    if (alpha_coverage >= 0)
+        s << " alphacoverage=" << alpha_coverage;
+    if (!mipimages.empty())
+        s << " mipimages=" << mipimages.size();  // (their pixels join the source's hash)
     return s.str();
 }
 
@@ -146,6 +156,10 @@ MipgenPlan check_options(const MipgenOptions& o) {
         throw UsageError(option, std::string(o.mip.normal_map ? "--normal-map" : "--data") +
                                      " textures are data, which no colour space converts: drop " + option);
     }
+    if (!o.mipimages.empty() && o.mip.source == MipSource::Level0)
+        throw UsageError("--mipimage", "the levels below an artist's level are made from it: drop --mip-source level0");
+    if (o.alpha_coverage >= 0 && (o.alpha_coverage <= 0 || o.alpha_coverage >= 1))
+        throw UsageError("--alpha-coverage", "the cut-off is an alpha between 0 and 1, exclusive (0.5 is the usual)");
     plan.outputs = {o.output, o.contact_sheet, o.common.depfile};
     return plan;
 }
@@ -177,7 +191,9 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     MipgenPlan plan = check_options(opts);
     ColorConfig config(opts.common.colorconfig);
     check_colour_spaces(opts, config, plan);
-    refuse_overwriting_inputs(plan.outputs, {opts.input});
+    std::vector<std::string> inputs = {opts.input};
+    inputs.insert(inputs.end(), opts.mipimages.begin(), opts.mipimages.end());
+    refuse_overwriting_inputs(plan.outputs, inputs);
     MipgenOptions o = opts;
     const RunInput in(o.input, read_options(o, plan.data));
     settle_input_kind(o, in, log);
@@ -188,6 +204,7 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     if (auto r = run_cascade(o, in, config, plan, progress, laps, log))
         return *r;
     MipgenSource src = read_source(o, in, config, progress, laps, log);
+    const std::vector<std::string> detected = apply_detections(o, src, log);
     const Provenance prov = make_provenance(o, config, src);
     // (-u: the texture records the provenance; the level images and the
     // contact sheet need only exist.)
@@ -207,6 +224,14 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
     TextureWriteOptions wo = texture_options(o, plan, in);
     if (!src.clamp.empty())
         wo.attributes.attribute("texkit:clamp", clamp_words(src.clamp));
+    if (!detected.empty()) {
+        std::string words;
+        for (const std::string& d : detected)
+            words += (words.empty() ? "" : ",") + d;
+        wo.attributes.attribute("texkit:detected", words);
+    }
+    if (o.alpha_coverage >= 0)
+        wo.attributes.attribute("texkit:alphacoverage", o.alpha_coverage);
     prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.
@@ -222,6 +247,8 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
 }
 
 void check_mipgen_options(const MipgenOptions& o) {
+    std::vector<std::string> inputs = {o.input};
+    inputs.insert(inputs.end(), o.mipimages.begin(), o.mipimages.end());
     if (is_udim_pattern(o.input)) {
         mipgen_detail::check_udim_options(o);
         MipgenOptions tile = o;  // the first tile's names, for the checks of one texture
@@ -230,7 +257,7 @@ void check_mipgen_options(const MipgenOptions& o) {
         return;
     }
     const mipgen_detail::MipgenPlan plan = mipgen_detail::check_options(o);
-    refuse_overwriting_inputs(plan.outputs, {o.input});
+    refuse_overwriting_inputs(plan.outputs, inputs);
 }
 
 }  // namespace texkit

@@ -1,4 +1,5 @@
 #include "mipgen_steps.h"
+#include "mipgen_extras.h"
 #include "mipgen_kind.h"
 
 #include "texkit/imaging/cascade.h"
@@ -21,7 +22,8 @@ namespace {
 // (write_levels), with the same pixels.
 bool cascade_applies(const MipgenOptions& o, const MipgenPlan& plan) {
     return (plan.layout.format == "tiff" || plan.layout.format == "openexr") && o.resize == ResizeMode::None && cascade_fits_kind(o) &&
-           !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o);
+           !o.mip.normal_map && o.mip.source == MipSource::Previous && !keeps_all_levels(o) &&
+           !reads_whole_source(o);
 }
 
 // What the header holds for the source's hash until it is known.

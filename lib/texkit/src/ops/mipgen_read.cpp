@@ -2,6 +2,7 @@
 // floats, its provenance and dependencies, and level 0 prepared for filtering.
 #include "mipgen_steps.h"
 #include "mipgen_kind.h"
+#include "mipgen_extras.h"
 
 #include "texkit/ops/mipgen.h"
 #include "texkit/core/parallel.h"
@@ -56,7 +57,7 @@ MipgenSource read_source(const MipgenOptions& o, const RunInput& in, const Color
     // Level 0 stays in the file's own 8/16-bit codes when nothing has to
     // change it (no resize, no renormalising): a quarter of the memory of
     // float, and its codes can be written back as they are.
-    if (o.resize == ResizeMode::None && !o.mip.normal_map)
+    if (o.resize == ResizeMode::None && !o.mip.normal_map && !reads_whole_source(o))
         src.codes = in.codes(config, &src.info);
     if (!src.codes)
         src.img = in.image(config, &src.info);
@@ -85,11 +86,14 @@ Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
 }
 Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
                            const MipgenSource& src) {
-    return make_provenance(o, config, src.codes ? src.codes->hash() : hash_pixels(src.img));
+    return make_provenance(o, config,
+                           with_mipimages_hash(o, config, o.data || o.mip.normal_map,
+                                               src.codes ? src.codes->hash() : hash_pixels(src.img)));
 }
 
 std::vector<std::string> dependencies(const MipgenOptions& o, const ColorConfig& config) {
     std::vector<std::string> deps = {o.input};
+    deps.insert(deps.end(), o.mipimages.begin(), o.mipimages.end());
     add_config_dependency(deps, config);
     return deps;
 }

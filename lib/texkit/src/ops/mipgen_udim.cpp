@@ -4,6 +4,7 @@
 // and one texture written per tile, all committed together or none.
 #include "mipgen_kind.h"
 #include "mipgen_steps.h"
+#include "mipgen_extras.h"
 
 #include "texkit/core/error.h"
 #include "texkit/core/hash.h"
@@ -121,18 +122,30 @@ void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::v
     const std::vector<LevelSize> sizes = level_sizes(runs[0].src.img.width, runs[0].src.img.height);
     std::vector<std::unique_ptr<TextureWriter>> writers;
     std::vector<Image> level;
+    // --alpha-coverage: each tile keeps its own level 0's, in the copies
+    // written (the levels are filtered from each other as they are).
+    const bool cover = o.alpha_coverage >= 0 && runs[0].src.img.alpha_channel >= 0;
+    std::vector<double> coverage;
     for (size_t t = 0; t < runs.size(); ++t) {
         writers.push_back(std::make_unique<TextureWriter>(out.open(runs[t].o.output).temp_path(),
                                                           runs[t].o.output, config, wo[t]));
+        coverage.push_back(cover ? alpha_coverage(runs[t].src.img, o.alpha_coverage) : 0.0);
         level.push_back(std::move(runs[t].src.img));
     }
-    auto write_all = [&writers](const std::vector<Image>* l) {
+    std::vector<Image> shown;  // the scaled copies being written
+    auto write_all = [&](const std::vector<Image>* l, bool level0) {
+        if (cover && !level0) {
+            shown = *l;
+            for (size_t t = 0; t < shown.size(); ++t)
+                scale_alpha_to_coverage(shown[t], coverage[t], o.alpha_coverage, stored_alpha_type(o, wo[0]));
+            l = &shown;
+        }
         return std::async(std::launch::async, [&writers, l] {
             for (size_t t = 0; t < writers.size(); ++t)
                 writers[t]->add_level(ImageRows((*l)[t]));
         });
     };
-    std::future<void> writing = write_all(&level);
+    std::future<void> writing = write_all(&level, true);
     const WrapModes wrap = filter_wrap(o.mip.wrap);
     for (size_t k = 1; k < sizes.size(); ++k) {
         progress.update("levels", int(k), int(sizes.size()));
@@ -150,7 +163,7 @@ void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::v
         }
         writing.get();  // level k-1 is in the files
         level = std::move(next);
-        writing = write_all(&level);
+        writing = write_all(&level, false);
     }
     writing.get();
     for (auto& w : writers)
@@ -176,6 +189,13 @@ void check_udim_options(const MipgenOptions& o) {
     if (o.mip.source == MipSource::Level0)
         throw UsageError("--mip-source", "a UDIM set's levels are each made from the one before, across the "
                                          "tiles' edges: drop --mip-source level0");
+    if (o.constant_color_detect || o.monochrome_detect || o.opaque_detect)
+        throw UsageError(o.constant_color_detect ? "--constant-color-detect"
+                         : o.monochrome_detect   ? "--monochrome-detect"
+                                                 : "--opaque-detect",
+                         "would give the tiles of a UDIM set different sizes or channels: run it on a tile alone");
+    if (!o.mipimages.empty())
+        throw UsageError("--mipimage", "names one texture's levels, not a UDIM set's");
     if (!o.common.depfile.empty() && is_udim_pattern(o.common.depfile))
         throw UsageError("--depfile", "one depfile covers the whole set: name it without a tile token");
 }

@@ -2,6 +2,7 @@
 // layout and metadata, the levels filtered and written as they come, and the
 // per-level views.
 #include "mipgen_steps.h"
+#include "mipgen_extras.h"
 #include "mipgen_kind.h"
 
 #include "texkit/ops/mipgen.h"
@@ -224,22 +225,35 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
     TextureWriter writer(main.temp_path(), o.output, config, wo);
     std::vector<std::unique_ptr<Image>> levels(nlevels);  // levels[0] unused: level0
     std::future<void> writing = std::async(std::launch::async, [&] { writer.add_level(level0); });
+    // --alpha-coverage: the levels are filtered from each other as they
+    // are, and written with their alpha scaled (never compounded).
+    const bool cover = o.alpha_coverage >= 0 && level0.alpha_channel() >= 0;
+    const double coverage = cover ? alpha_coverage(src.img, o.alpha_coverage) : 0.0;
+    std::unique_ptr<Image> shown;  // the scaled copy being written
     for (size_t k = 1; k < nlevels; ++k) {
         progress.update("levels", int(k), int(nlevels));
         const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
         auto next = std::make_unique<Image>(
-            from_previous ? next_level(ImageRows(*levels[k - 1]), sizes[k], o) : next_level(level0, sizes[k], o));
+            k <= o.mipimages.size() ? read_mipimage(o, config, k, sizes[k], level0, o.data || o.mip.normal_map)
+            : from_previous         ? next_level(ImageRows(*levels[k - 1]), sizes[k], o)
+                                    : next_level(level0, sizes[k], o));
         if (o.mip.normal_map)
             renormalize_encoded_normals(*next);
         else
             clamp_to_range(*next, src.clamp);
+        std::unique_ptr<Image> scaled;
+        if (cover) {
+            scaled = std::make_unique<Image>(*next);
+            scale_alpha_to_coverage(*scaled, coverage, o.alpha_coverage, stored_alpha_type(o, wo));
+        }
         writing.get();  // level k-1 is in the file
         if (!keep_all && k >= 2)
             levels[k - 1].reset();
         if (!keep_level0 && k == 1)
             src.codes.reset();  // level 0 is written and level 1 made from it
         levels[k] = std::move(next);
-        const Image& ready = *levels[k];
+        shown = std::move(scaled);
+        const Image& ready = shown ? *shown : *levels[k];
         writing = std::async(std::launch::async, [&writer, &ready] { writer.add_level(ImageRows(ready)); });
     }
     writing.get();

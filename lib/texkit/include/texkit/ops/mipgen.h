@@ -16,6 +16,7 @@
 #include "texkit/imaging/mipmap.h"
 
 #include <string>
+#include <vector>
 
 namespace texkit {
 
@@ -49,6 +50,14 @@ struct MipgenOptions {
     // "sphere"; "" = what INPUT records (none: a plain texture). Its wraps
     // are the layout's (periodic,clamp; clamp,clamp) unless wrap_given.
     std::string env;
+    // maketx's detections (issue 25), off by default as in maketx:
+    bool constant_color_detect = false;  // one colour: a small texture of it
+    bool monochrome_detect = false;      // R = G = B everywhere: one channel (and alpha)
+    bool opaque_detect = false;          // alpha 1 everywhere: alpha dropped
+    // --alpha-coverage CUTOFF: every level's alpha scaled so that the
+    // fraction of texels above CUTOFF is level 0's (Castano 2010); < 0 none.
+    float alpha_coverage = -1.0f;
+    std::vector<std::string> mipimages;  // --mipimage: levels 1, 2, ... as the artist made them
     bool wrap_given = false;      // --wrap, --swrap or --twrap was given
     bool layout_given = false;    // --tile or --compression was given (a GPU texture has neither)
     CommonOptions common;
