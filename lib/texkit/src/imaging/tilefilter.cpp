@@ -35,34 +35,36 @@ AxisWeights padded_weights(FilterKind f, int n_in, int n_out, Wrap wrap, int pad
 // tile that exists is that tile's; one in a missing tile is the tile's own
 // under its wrap modes (black: 0). Only the parts the weights read matter.
 Image padded_tile(const TileAt& tile, int pad, WrapModes wrap, int threads) {
-    const Image& self = *tile(0, 0);
-    const int n = self.width, m = self.height, nc = self.nchannels;
+    const RowSource& self = *tile(0, 0);
+    const int n = self.width(), m = self.height(), nc = self.nchannels();
     Image out = Image::uninitialized(n + 2 * pad, m + 2 * pad, nc);
-    out.channelnames = self.channelnames;
-    out.alpha_channel = self.alpha_channel;
+    out.channelnames = self.channelnames();
+    out.alpha_channel = self.alpha_channel();
     texkit::parallel_for_chunked(
         0, out.height, 0,
         [&](int64_t y0, int64_t y1) {
+            std::vector<float> scratch, own;
             for (int64_t Y = y0; Y < y1; ++Y) {
                 const int y = int(Y) - pad, dy = floor_div(y, m);
+                const int yi = wrap_index(wrap.t, y, m);
+                const float* own_row = yi < 0 ? nullptr : self.row(yi, own);  // a missing tile's texels
                 float* dst = out.row(int(Y));
                 for (int X = 0; X < out.width;) {
                     const int x = X - pad, dx = floor_div(x, n);
                     // A run of texels from one tile: to its right edge or the row's end.
                     const int run = std::min(out.width - X, (dx + 1) * n - x);
-                    const Image* t = tile(dx, dy);
-                    for (int i = 0; i < run; ++i) {
-                        float* d = dst + size_t(X + i) * nc;
-                        if (t) {
-                            const float* s = t->row(y - dy * m) + size_t(x + i - dx * n) * nc;
-                            std::copy(s, s + nc, d);
-                            continue;
+                    if (const RowSource* t = tile(dx, dy)) {
+                        const float* s = t->row(y - dy * m, scratch) + size_t(x - dx * n) * nc;
+                        std::copy(s, s + size_t(run) * nc, dst + size_t(X) * nc);
+                    } else {
+                        for (int i = 0; i < run; ++i) {
+                            float* d = dst + size_t(X + i) * nc;
+                            const int xi = wrap_index(wrap.s, x + i, n);
+                            if (xi < 0 || !own_row)
+                                std::fill(d, d + nc, 0.0f);
+                            else
+                                std::copy(own_row + size_t(xi) * nc, own_row + size_t(xi + 1) * nc, d);
                         }
-                        const int xi = wrap_index(wrap.s, x + i, n), yi = wrap_index(wrap.t, y, m);
-                        if (xi < 0 || yi < 0)
-                            std::fill(d, d + nc, 0.0f);
-                        else
-                            std::copy(self.row(yi) + size_t(xi) * nc, self.row(yi) + size_t(xi + 1) * nc, d);
                     }
                     X += run;
                 }
@@ -75,19 +77,17 @@ Image padded_tile(const TileAt& tile, int pad, WrapModes wrap, int threads) {
 }  // namespace
 
 Image resample_across_tiles(const TileAt& tile, int w, int h, FilterKind f, WrapModes wrap, int threads) {
-    const Image& self = *tile(0, 0);
+    const RowSource& self = *tile(0, 0);
     const bool left = tile(-1, 0), right = tile(1, 0), up = tile(0, -1), down = tile(0, 1);
     // A box halving reads no texel beyond the edges; nor does a tile alone.
-    const bool halving = f == FilterKind::Box && self.width == 2 * w && self.height == 2 * h;
+    const bool halving = f == FilterKind::Box && self.width() == 2 * w && self.height() == 2 * h;
     if (halving || !(left || right || up || down))
         return resample(self, w, h, f, wrap, threads);
-    const int pad = std::max(reach(f, self.width, w), reach(f, self.height, h));
+    const int pad = std::max(reach(f, self.width(), w), reach(f, self.height(), h));
     const Image padded = padded_tile(tile, pad, wrap, threads);
-    const AxisWeights wx = padded_weights(f, self.width, w, wrap.s, pad, left, right);
-    const AxisWeights wy = padded_weights(f, self.height, h, wrap.t, pad, up, down);
-    Image out = resample(ImageRows(padded), wx, wy, threads);
-    out.metadata = self.metadata;
-    return out;
+    const AxisWeights wx = padded_weights(f, self.width(), w, wrap.s, pad, left, right);
+    const AxisWeights wy = padded_weights(f, self.height(), h, wrap.t, pad, up, down);
+    return resample(ImageRows(padded), wx, wy, threads);
 }
 
 }  // namespace texkit

@@ -8,12 +8,14 @@
 
 #include "texkit/core/error.h"
 #include "texkit/core/hash.h"
+#include "texkit/core/parallel.h"
 #include "texkit/imaging/filter.h"
 #include "texkit/io/udim.h"
 
 #include <algorithm>
 #include <future>
 #include <map>
+#include <mutex>
 
 namespace texkit::mipgen_detail {
 
@@ -30,27 +32,35 @@ struct UdimTileRun {
     std::string hash;
 };
 
+// A level 0's size and channels: its codes', or its floats'.
+struct Shape {
+    int width, height, nchannels;
+    bool operator!=(const Shape& o) const { return width != o.width || height != o.height || nchannels != o.nchannels; }
+};
+Shape shape_of(const MipgenSource& s) {
+    return s.codes ? Shape{s.codes->width(), s.codes->height(), s.codes->nchannels()}
+                   : Shape{s.img.width, s.img.height, s.img.nchannels};
+}
+
 // The tiles of a level, found by (u, v). Memory order runs down, texture
 // space's t up (texspace.h): the tile below in memory is v - 1.
 struct UdimLevel {
-    std::map<std::pair<int, int>, const Image*> at;
+    std::map<std::pair<int, int>, const RowSource*> at;
     TileAt around(const UdimTile& t) const {
-        return [this, t](int dx, int dy) -> const Image* {
+        return [this, t](int dx, int dy) -> const RowSource* {
             const auto it = at.find({t.u + dx, t.v - dy});
             return it == at.end() ? nullptr : it->second;
         };
     }
 };
 
-std::string size_words(const Image& img) {
-    return std::to_string(img.width) + "x" + std::to_string(img.height) + " with " +
-           std::to_string(img.nchannels) + " channel(s)";
+std::string size_words(const Shape& s) {
+    return std::to_string(s.width) + "x" + std::to_string(s.height) + " with " + std::to_string(s.nchannels) +
+           " channel(s)";
 }
 
-// 2. Each tile read (as floats: its neighbours read it too), checked
-// against the first, and prepared as a lone texture's level 0 is.
-std::vector<UdimTileRun> read_tiles(const MipgenOptions& o, const ColorConfig& config, Progress& progress,
-                                    Laps& laps, const Log& log) {
+// 2a. Each tile's options, plan and header, in the set's order.
+std::vector<UdimTileRun> open_tiles(const MipgenOptions& o, const ColorConfig& config, const Log& log) {
     std::vector<UdimTileRun> runs;
     for (const UdimTile& tile : find_udim_tiles(o.input)) {
         UdimTileRun r;
@@ -65,24 +75,51 @@ std::vector<UdimTileRun> read_tiles(const MipgenOptions& o, const ColorConfig& c
         if (!r.o.env.empty())
             throw Error(tile.path, "records an environment (" + r.o.env +
                                        "); a UDIM tile is a plain texture: pyramid it on its own");
-        r.src = read_source(r.o, *r.in, config, progress, laps, log);
-        if (r.src.codes) {
-            r.hash = r.src.codes->hash();
-            r.src.img = r.src.codes->to_image(o.common.threads);
-            r.src.codes.reset();
-        } else {
-            r.hash = hash_pixels(r.src.img);
-        }
-        prepare_level0(r.o, r.src, log);
-        if (!runs.empty() && (r.src.img.width != runs[0].src.img.width || r.src.img.height != runs[0].src.img.height ||
-                              r.src.img.nchannels != runs[0].src.img.nchannels))
-            throw Error(tile.path, "is " + size_words(r.src.img) + ", but tile " +
-                                       udim_tile_name(o.input, runs[0].tile.u, runs[0].tile.v) + " (" +
-                                       runs[0].tile.path + ") is " + size_words(runs[0].src.img) +
-                                       ": every tile of a UDIM set has one size and channel layout");
         runs.push_back(std::move(r));
     }
     return runs;
+}
+
+// 2b. Every tile read, several at once (a PNG decodes on one thread), in
+// its codes where it can stay in them, prepared as a lone texture's level 0
+// is, then checked against the first. The first tile in the set's order
+// that fails is the error.
+void read_tiles(const std::string& pattern, std::vector<UdimTileRun>& runs, const ColorConfig& config,
+                Progress& progress, const Log& log) {
+    CommonOptions quiet = runs[0].o.common;
+    quiet.quiet = true, quiet.progress = false, quiet.verbose = false;
+    std::vector<std::exception_ptr> failed(runs.size());
+    std::mutex mutex;
+    int done = 0;
+    progress.update("reading tiles", 0, int(runs.size()));
+    parallel_for(
+        0, int64_t(runs.size()),
+        [&](int64_t t) {
+            UdimTileRun& r = runs[size_t(t)];
+            try {
+                Progress own("mipgen", quiet);
+                Laps laps;
+                r.src = read_source(r.o, *r.in, config, own, laps, log);
+                r.hash = r.src.codes ? r.src.codes->hash() : hash_pixels(r.src.img);
+                if (!r.src.codes)
+                    prepare_level0(r.o, r.src, log);
+            } catch (...) {
+                failed[size_t(t)] = std::current_exception();
+            }
+            std::lock_guard<std::mutex> lock(mutex);
+            progress.update("reading tiles", ++done, int(runs.size()));
+        },
+        parallel_options(runs[0].o.common.threads));
+    for (const std::exception_ptr& e : failed)
+        if (e)
+            std::rethrow_exception(e);
+    const Shape first = shape_of(runs[0].src);
+    for (const UdimTileRun& r : runs)
+        if (shape_of(r.src) != first)
+            throw Error(r.tile.path, "is " + size_words(shape_of(r.src)) + ", but tile " +
+                                         udim_tile_name(pattern, runs[0].tile.u, runs[0].tile.v) + " (" +
+                                         runs[0].tile.path + ") is " + size_words(first) +
+                                         ": every tile of a UDIM set has one size and channel layout");
 }
 
 // The set's clamp range: the union of its tiles' (each float tile's own
@@ -118,42 +155,58 @@ Provenance set_provenance(const MipgenOptions& o, const ColorConfig& config,
 // thread while the next is filtered.
 void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::vector<UdimTileRun>& runs,
                        const std::vector<TextureWriteOptions>& wo, const ChannelRange& range,
-                       RunOutputs& out, Progress& progress) {
-    const std::vector<LevelSize> sizes = level_sizes(runs[0].src.img.width, runs[0].src.img.height);
+                       const std::vector<LevelSize>& sizes, RunOutputs& out, Progress& progress) {
+    const size_t n = runs.size();
     std::vector<std::unique_ptr<TextureWriter>> writers;
-    std::vector<Image> level;
+    // Level 0 as read: in its codes (written back as they are) or floats.
+    std::vector<std::unique_ptr<RowSource>> float_rows;
+    std::vector<const RowSource*> views;
+    for (UdimTileRun& r : runs) {
+        writers.push_back(std::make_unique<TextureWriter>(out.open(r.o.output).temp_path(), r.o.output, config,
+                                                          wo[writers.size()]));
+        if (!r.src.codes)
+            float_rows.push_back(std::make_unique<ImageRows>(r.src.img));
+        views.push_back(r.src.codes ? static_cast<const RowSource*>(r.src.codes.get()) : float_rows.back().get());
+    }
     // --alpha-coverage: each tile keeps its own level 0's, in the copies
     // written (the levels are filtered from each other as they are).
-    const bool cover = o.alpha_coverage >= 0 && runs[0].src.img.alpha_channel >= 0;
+    const bool cover = o.alpha_coverage >= 0 && views[0]->alpha_channel() >= 0;
     std::vector<double> coverage;
-    for (size_t t = 0; t < runs.size(); ++t) {
-        writers.push_back(std::make_unique<TextureWriter>(out.open(runs[t].o.output).temp_path(),
-                                                          runs[t].o.output, config, wo[t]));
-        coverage.push_back(cover ? alpha_coverage(runs[t].src.img, o.alpha_coverage) : 0.0);
-        level.push_back(std::move(runs[t].src.img));
-    }
+    for (const UdimTileRun& r : runs)
+        coverage.push_back(cover ? alpha_coverage(r.src.img, o.alpha_coverage) : 0.0);
+    // The writers are independent: a level's tiles are written at once,
+    // while the next level is filtered.
     std::vector<Image> shown;  // the scaled copies being written
-    auto write_all = [&](const std::vector<Image>* l, bool level0) {
-        if (cover && !level0) {
-            shown = *l;
-            for (size_t t = 0; t < shown.size(); ++t)
+    auto write_all = [&](std::vector<const RowSource*> level, const std::vector<Image>* images) {
+        if (cover && images) {
+            shown = *images;
+            for (size_t t = 0; t < n; ++t)
                 scale_alpha_to_coverage(shown[t], coverage[t], o.alpha_coverage, stored_alpha_type(o, wo[0]));
-            l = &shown;
         }
-        return std::async(std::launch::async, [&writers, l] {
-            for (size_t t = 0; t < writers.size(); ++t)
-                writers[t]->add_level(ImageRows((*l)[t]));
+        const bool scaled = cover && images;
+        return std::async(std::launch::async, [&, level, scaled] {
+            parallel_for(
+                0, int64_t(n),
+                [&](int64_t t) {
+                    if (scaled)
+                        writers[size_t(t)]->add_level(ImageRows(shown[size_t(t)]));
+                    else
+                        writers[size_t(t)]->add_level(*level[size_t(t)]);
+                },
+                parallel_options(o.common.threads));
         });
     };
-    std::future<void> writing = write_all(&level, true);
+    std::future<void> writing = write_all(views, nullptr);
+    std::vector<Image> level;
+    std::vector<std::unique_ptr<ImageRows>> level_rows;
     const WrapModes wrap = filter_wrap(o.mip.wrap);
     for (size_t k = 1; k < sizes.size(); ++k) {
         progress.update("levels", int(k), int(sizes.size()));
         UdimLevel at;
-        for (size_t t = 0; t < runs.size(); ++t)
-            at.at[{runs[t].tile.u, runs[t].tile.v}] = &level[t];
+        for (size_t t = 0; t < n; ++t)
+            at.at[{runs[t].tile.u, runs[t].tile.v}] = views[t];
         std::vector<Image> next;
-        for (size_t t = 0; t < runs.size(); ++t) {
+        for (size_t t = 0; t < n; ++t) {
             next.push_back(resample_across_tiles(at.around(runs[t].tile), sizes[k].width, sizes[k].height,
                                                  o.mip.filter, wrap, o.common.threads));
             if (o.mip.normal_map)
@@ -162,8 +215,17 @@ void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::v
                 clamp_to_range(next.back(), range);
         }
         writing.get();  // level k-1 is in the files
+        if (k == 1)
+            for (UdimTileRun& r : runs)
+                r.src = MipgenSource{};  // level 0 is written and filtered from
         level = std::move(next);
-        writing = write_all(&level, false);
+        level_rows.clear();
+        views.clear();
+        for (const Image& img : level) {
+            level_rows.push_back(std::make_unique<ImageRows>(img));
+            views.push_back(level_rows.back().get());
+        }
+        writing = write_all(views, &level);
     }
     writing.get();
     for (auto& w : writers)
@@ -205,7 +267,8 @@ MipgenResult run_udim_set(const MipgenOptions& o, const Log& log) {
     ColorConfig config(o.common.colorconfig);
     Progress progress("mipgen", o.common);
     Laps laps;
-    std::vector<UdimTileRun> runs = read_tiles(o, config, progress, laps, log);
+    std::vector<UdimTileRun> runs = open_tiles(o, config, log);
+    read_tiles(o.input, runs, config, progress, log);
     std::vector<std::string> inputs, outputs;
     for (const UdimTileRun& r : runs)
         inputs.push_back(r.o.input), outputs.push_back(r.o.output);
@@ -233,8 +296,9 @@ MipgenResult run_udim_set(const MipgenOptions& o, const Log& log) {
         wo.back().attributes.attribute("texkit:udim", udim_tile_name(o.input, r.tile.u, r.tile.v));
         prov.add_to(wo.back().attributes);
     }
-    const std::vector<LevelSize> sizes = level_sizes(runs[0].src.img.width, runs[0].src.img.height);
-    write_tile_levels(o, config, runs, wo, range, out, progress);
+    const Shape shape = shape_of(runs[0].src);
+    const std::vector<LevelSize> sizes = level_sizes(shape.width, shape.height);
+    write_tile_levels(o, config, runs, wo, range, sizes, out, progress);
     log.info(laps.lap("filtered and wrote the levels"));
     out.commit();
     progress.finish();

@@ -96,7 +96,7 @@ Image resample(const RowSource& src, const AxisWeights& wx, const AxisWeights& w
 // set filter as one big texture would; where it is missing the tile's own
 // wrap mode applies at that edge, and a tile with no neighbours resamples
 // exactly as resample() does. Every tile has tile(0, 0)'s size and channels.
-using TileAt = std::function<const Image*(int dx, int dy)>;
+using TileAt = std::function<const RowSource*(int dx, int dy)>;
 Image resample_across_tiles(const TileAt& tile, int w, int h, FilterKind f, WrapModes wrap, int threads = 0);
 
 }  // namespace texkit
