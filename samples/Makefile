@@ -60,10 +60,11 @@ levels = $(foreach k,$(2),$(subst %d,$(k),$(1)))
 
 RENDERS := $(addprefix $(OUT)/,scene.png scene_levels.png checker_plane.png checker_plane_levels.png \
   bump.png reflect_sphere.png reflect_cube.png rough_spheres.png room.png ex12_2.png ex12_2_baked.png \
-  ex12_6_uv.exr ex12_6_depth.exr ex12_9.exr ex12_11_levels.exr ex12_11_levels.png)
+  ex12_6_uv.exr ex12_6_depth.exr ex12_9.exr ex12_11_levels.exr ex12_11_levels.png leaves_plain.png \
+  leaves_coverage.png)
 ASSETS := $(addprefix $(OUT)/,bricks.tx checker.tx checkerboard.tx odd.tx rock_normal.tx rock_slopes.exr \
   marble_normal.tx sky_cube.exr sky_ggx.exr sky_irradiance.exr sky_sphere.exr sky_sphere.png st_sphere.exr room_sphere.png \
-  scene_shadow.exr ex12_2_spot.exr ex12_2_floor_shadow.tx room_+X.exr room_lamp_+X.exr)
+  scene_shadow.exr ex12_2_spot.exr ex12_2_floor_shadow.tx room_+X.exr room_lamp_+X.exr leaf.tx leaf_coverage.tx)
 
 all: $(ASSETS) $(RENDERS)
 
@@ -90,6 +91,11 @@ $(SRC)/checkerboard.png: | $(SRC)
 $(SRC)/odd.png: | $(SRC)
 	$(RUN) oiiotool --pattern fill:topleft=1,0.5,0,1:topright=0,0.6,1,1:bottomleft=0.2,1,0.2,0.3:bottomright=1,1,1,1 \
 	  300x170 4 -d uint8 $(PNG_DATE) -o $@
+# A leaf mask (blurred noise, sharpened): alpha-tested foliage, 39% covered.
+$(SRC)/leaf.png: | $(SRC)
+	$(RUN) oiiotool --pattern constant:color=0.22,0.45,0.1 256x256 3 \
+	  --pattern noise:type=uniform:min=0:max=1:mono=1:seed=7 256x256 1 --blur 7x7 --subc 0.5 --mulc 12 \
+	  --addc 0.35 --clamp:min=0:max=1 --chappend --chnames R,G,B,A -d uint8 $(PNG_DATE) -o $@
 $(SRC)/sky.exr: | $(SRC)
 	$(RUN) oiiotool --pattern constant:color=40,38,30 12x12 3 \
 	  --pattern fill:top=0.15,0.3,0.8:bottom=0.75,0.82,0.95 512x128 3 \
@@ -121,6 +127,13 @@ $(OUT)/checkerboard.tx $(call levels,$(OUT)/checkerboard_%d.png,0 1 2 3 4 5 6 7 
 $(OUT)/odd.tx $(OUT)/odd_sheet.png &: $(SRC)/odd.png
 	$(RUN) mipgen $< -o $(OUT)/odd.tx --filter lanczos3 --wrap clamp --contact-sheet $(OUT)/odd_sheet.png \
 	  -u --depfile $(OUT)/odd.tx.d
+
+# The leaves' pyramid as filtered, and with every level's alpha scaled to
+# keep level 0's coverage at the 0.5 cut-off of leaves_*.json's alpha test.
+$(OUT)/leaf.tx: $(SRC)/leaf.png
+	$(RUN) mipgen $< -o $@ --wrap periodic -u --depfile $@.d
+$(OUT)/leaf_coverage.tx: $(SRC)/leaf.png
+	$(RUN) mipgen $< -o $@ --wrap periodic --alpha-coverage 0.5 -u --depfile $@.d
 
 # ---------------------------------------------------------------- bumpnormal
 # A tiling fBm rock as a normal map (pyramided with renormalised normals)
@@ -215,6 +228,11 @@ $(OUT)/room.png: room.json | $(call named,room.json)
 	$(RUN) texrender $< -o $@ -u --depfile $@.d
 $(OUT)/room_sphere.png: $(OUT)/room_+X.exr
 	$(RUN) cubemap2sphere '$(OUT)/room_%.exr' -o $@ --size 256 -u --depfile $@.d
+# A row of alpha-tested leaves into the distance, with each pyramid.
+$(OUT)/leaves_plain.png: leaves_plain.json | $(call named,leaves_plain.json)
+	$(RUN) texrender $< -o $@ -u --depfile $@.d
+$(OUT)/leaves_coverage.png: leaves_coverage.json | $(call named,leaves_coverage.json)
+	$(RUN) texrender $< -o $@ -u --depfile $@.d
 # Exercise 12.2: a unit cube at (2, 2, 1), a sphere of radius 1 at (4, 0, 1)
 # and a spot light at (0, 4, 1) aimed at the cube, with the spot's shadow
 # map; and again with the floor's baked shadow texture (12.1.2).
@@ -252,7 +270,8 @@ GALLERY_COPIES := scene scene_levels checker_plane checker_plane_levels bump ref
   room sky_sphere room_sphere
 GALLERY_MADE := ex12_2 ex12_2_baked bricks_sheet checker_sheet odd_sheet rock_normal_sheet rock_normal \
   rock_slopes marble_height marble_normal sky sky_sphere_view sky_cross room_cross st_sphere \
-  scene_shadow ex12_2_spot room_lamp_cross ex12_2_floor_shadow ex12_6_uv ex12_6_depth ex12_9 ex12_11_levels
+  scene_shadow ex12_2_spot room_lamp_cross ex12_2_floor_shadow ex12_6_uv ex12_6_depth ex12_9 ex12_11_levels \
+  leaves
 GALLERY_FILES := $(patsubst %,$(GALLERY)/%.png,$(GALLERY_COPIES) $(GALLERY_MADE))
 OIIO_OUT = $(PNG_DATE) --nosoftwareattrib -d uint8 -o $@
 
@@ -266,6 +285,8 @@ $(GALLERY)/ex12_2.png $(GALLERY)/ex12_2_baked.png: $(GALLERY)/%.png: $(OUT)/%.pn
 $(patsubst %,$(GALLERY)/%.png,bricks_sheet checker_sheet odd_sheet rock_normal_sheet): \
   $(GALLERY)/%.png: $(OUT)/%.png | $(GALLERY)
 	$(RUN) oiiotool $< --resize 512x0 $(OIIO_OUT)
+$(GALLERY)/leaves.png: $(OUT)/leaves_plain.png $(OUT)/leaves_coverage.png | $(GALLERY)
+	$(RUN) oiiotool $(OUT)/leaves_plain.png --ch R,G,B $(OUT)/leaves_coverage.png --ch R,G,B --mosaic 1x2 $(OIIO_OUT)
 $(GALLERY)/rock_normal.png: $(OUT)/rock_normal.png | $(GALLERY)
 	$(RUN) oiiotool $< --resize 256x256 $(OIIO_OUT)
 $(GALLERY)/rock_slopes.png: $(OUT)/rock_slopes.exr | $(GALLERY)

@@ -72,6 +72,8 @@ Image channels_of(const Image& img, const std::vector<int>& keep, const std::vec
 std::vector<std::string> apply_detections(const MipgenOptions& o, MipgenSource& src, const Log& log) {
     std::vector<std::string> found;
     Image& img = src.img;
+    if (img.pixels.empty())
+        return found;  // level 0 in its codes: no detection was asked (reads_whole_source)
     const int nc_before = img.nchannels;
     if (o.opaque_detect && opaque(img)) {
         std::vector<int> keep;
@@ -104,6 +106,8 @@ std::vector<std::string> apply_detections(const MipgenOptions& o, MipgenSource& 
         img = std::move(small);
         found.push_back("constant");
     }
+    if (found.empty())
+        return found;
     if (img.nchannels != nc_before) {
         src.info.nchannels = img.nchannels;
         if (!src.clamp.empty())

@@ -18,7 +18,7 @@ void drop_unread_assets(Scene& sc, Aov aov) {
     const bool geometry_only = aov != Aov::MipLevel;  // depth, normal, uv
     for (SceneObject& o : sc.objects) {
         SceneMaterial& m = o.material;
-        if (geometry_only)
+        if (geometry_only && m.alpha_test < 0)  // (an alpha test cuts the geometry by the texture)
             m.texture.clear();
         m.normal_map.clear();
         m.bump_slopes.clear();

@@ -111,6 +111,39 @@ void FragmentShader::shade(const DrawList& list, const DrawTriangle& t, const Fr
     }
 }
 
+bool FragmentShader::tests_alpha(const DrawTriangle& t) const {
+    return scene_.objects[t.object].material.alpha_test >= 0;
+}
+
+bool FragmentShader::shade_tested(const DrawList& list, const DrawTriangle& t, const double* l, float* px,
+                                  FragmentCounts& counts) const {
+    static const FaceShading kNoFace;
+    thread_local std::vector<float> scratch(16);
+    const Triangle d{t.setup, t.v, &scene_.objects[t.object], &assets_.material(t.object),
+                     t.face == DrawTriangle::kNoFace ? kNoFace : list.faces[t.face]};
+    FragmentBatch one;
+    one.add(l, px);
+    const PerspectiveLanes<simd::D4> lanes(t.setup, one.l, 1);
+    const std::array<simd::D4, 3> w = lanes.weights();
+    const LaneTexcoords tc = lane_texcoords(lanes, t.v);
+    Fragment f(t.setup, one.l[0], w, tc, 0, &scratch);
+    if (const Texture* tex = d.assets->texture) {
+        // The texture's alpha at the fragment, looked up as textured() does.
+        SampleOptions o = sampling_;
+        o.wrap = tex->wrap;
+        const int nc = tex->base().nchannels;
+        float* texel = f.texel(nc);
+        tex->sample(float(f.S), float(f.T), f.fp, o, texel);
+        const double alpha = nc == 4 ? texel[3] : nc == 2 ? texel[1] : 1.0;
+        if (!(alpha > d.object->material.alpha_test))
+            return false;
+    } else if (!(1.0 > d.object->material.alpha_test)) {
+        return false;
+    }
+    shade_one(d, f, px, counts);
+    return true;
+}
+
 void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, FragmentCounts& counts) const {
     if (aov_ == Aov::Depth) {
         px[0] = float(f.attr(d, [](const Corner& v) { return V3d(double(v.eye_depth), 0, 0); }).x);

@@ -32,6 +32,7 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
     m.diffuse = n.color("diffuse", m.diffuse);
     m.specular = n.color("specular", m.specular);
     m.shininess = n.number("shininess", m.shininess, 0, 1e4);
+    m.alpha_test = n.number("alpha_test", m.alpha_test, 0, 1);
     // Asset paths are relative to the scene file's folder.
     auto asset = [&](const std::string& key) {
         const std::string name = n.string(key, "");

@@ -73,6 +73,8 @@ void add_shape(Canon& c, const SceneObject& o) {
 
 void add_material(Canon& c, const SceneMaterial& m) {
     c.vec("diffuse", m.diffuse).vec("specular", m.specular).num("shininess", m.shininess);
+    if (m.alpha_test >= 0)
+        c.num("alpha_test", m.alpha_test);  // (said only when set: older renders stay up to date)
     c.word("texture", m.texture).num("mode", int(m.mode)).vec("blend", m.blend_color).num("shading", int(m.shading));
     c.word("environment", m.environment).num("reflectivity", m.reflectivity);
     c.word("normal_map", m.normal_map).word("bump_slopes", m.bump_slopes).num("bump_scale", m.bump_scale);

@@ -32,6 +32,12 @@
 //       buffer's channels; counts.textured for those it textures (the loop
 //       counts the fragments)
 // and is a template parameter, not a virtual call: the loop is hot.
+// A shader with kAlphaTest also has
+//   bool tests_alpha(uint32_t i) const;   whether triangle i is alpha-tested
+//   bool shade_tested(uint32_t i, const double* l, float* px, FragmentCounts& counts) const;
+//       one sample: false (px untouched) where its texture's alpha fails
+// and an alpha-tested triangle's samples are shaded one at a time before
+// the depth is written: a sample that fails leaves the buffer as it was.
 #pragma once
 
 #include "texkit/core/simd.h"
@@ -42,6 +48,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 namespace texkit {
@@ -86,6 +93,12 @@ struct DrawOptions {
 // header and reload the loop's state from memory at every sample: the
 // bands of shadowbake's depth pass took 4% more instructions than the two
 // loops this one replaces; flattened, 7% fewer.)
+// Whether a shader says kAlphaTest = true (none need say false).
+template <class S, class = void>
+struct alpha_tests : std::false_type {};
+template <class S>
+struct alpha_tests<S, std::void_t<decltype(S::kAlphaTest)>> : std::bool_constant<S::kAlphaTest> {};
+
 #if defined(__GNUC__)
 #define TEXKIT_DRAW_FLATTEN __attribute__((flatten))
 #else
@@ -97,6 +110,19 @@ TEXKIT_DRAW_FLATTEN void draw_band(const std::vector<uint32_t>& triangles, int y
     using Batch = FragmentBatchOf<Shader::kBatch>;
     for (const uint32_t i : triangles) {
         const TriangleSetup& t = shader.setup(i);
+        if constexpr (alpha_tests<Shader>::value) {
+            if (shader.tests_alpha(i)) {
+                rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
+                    const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];
+                    float& zb = buf.depth(x, y);
+                    if (float(z) < zb && shader.shade_tested(i, l, buf.samples.at(x, y), counts)) {
+                        zb = float(z);
+                        ++counts.fragments;
+                    }
+                });
+                continue;
+            }
+        }
         Batch batch;
         rasterize_rows(t, y0, y1, [&](int x, int y, const double* l) {
             const double z = l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2];

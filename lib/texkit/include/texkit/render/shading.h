@@ -117,6 +117,12 @@ public:
     // counts.textured: the fragments that looked up a colour texture.
     void shade(const DrawList& list, const DrawTriangle& d, const FragmentBatch& batch,
                FragmentCounts& counts) const;
+    // An alpha-tested triangle's one sample (screen barycentrics l): false,
+    // px untouched, where the colour texture's alpha there is not above the
+    // material's alpha_test; else its values into px, as shade does.
+    bool shade_tested(const DrawList& list, const DrawTriangle& d, const double* l, float* px,
+                      FragmentCounts& counts) const;
+    bool tests_alpha(const DrawTriangle& d) const;
 
 private:
     struct Fragment;
@@ -146,9 +152,14 @@ private:
 // interface) that render_scene draws the bins with.
 struct FrameShader {
     static constexpr int kBatch = simd::kLanes;  // (shade interpolates the lanes together)
+    static constexpr bool kAlphaTest = true;
     const FragmentShader& shader;
     const DrawList& list;
 
+    bool tests_alpha(uint32_t i) const { return shader.tests_alpha(list.triangles[i]); }
+    bool shade_tested(uint32_t i, const double* l, float* px, FragmentCounts& counts) const {
+        return shader.shade_tested(list, list.triangles[i], l, px, counts);
+    }
     const TriangleSetup& setup(uint32_t i) const { return list.triangles[i].setup; }
     void shade(uint32_t i, const FragmentBatch& batch, FragmentCounts& counts) const {
         shader.shade(list, list.triangles[i], batch, counts);

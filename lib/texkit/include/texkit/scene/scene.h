@@ -46,6 +46,10 @@ struct SceneMaterial {
     std::string texture_path;  // the JSON path, for messages
     std::string json_path;     // the material's ("objects[2].material", or the OBJ's file)
     TextureMode mode = TextureMode::Modulate;
+    // Alpha testing (OpenGL's GL_ALPHA_TEST, GL_GREATER): a fragment whose
+    // texture alpha is not above this is not drawn at all (no colour, no
+    // depth), as foliage and fences are cut out; < 0: none.
+    double alpha_test = -1;
     Imath::V3f blend_color{1, 1, 1};
     Shading shading = Shading::Gouraud;
     // Environment reflection (12.1.1, 12.1.4-5): a sphere map (looked up in
