@@ -47,6 +47,8 @@ add_library(OpenColorIO::OpenColorIO ALIAS PkgConfig::OCIO)
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+# Intel ISA-L: PNG's inflate (io/png/pngfast.cpp), 1.75x zlib's speed.
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 # PNG decoding through libspng where it beats libpng through OpenImageIO
 # (bench/pngdecode.cpp; pngread.h).
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)

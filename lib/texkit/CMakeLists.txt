@@ -58,7 +58,7 @@ texkit_layer(gpu "GPU block formats: BC1-BC5, BC6H and BC7 (texkit's own), ASTC 
   DEPENDS core PRIVATE astcenc::astcenc)
 texkit_layer(io "sniffing, reading and writing images: png, tiff, exr, hdr, jpeg, ktx2, dds, OpenImageIO's plugin, provenance"
   DEPENDS imaging sys gpu
-  PRIVATE PkgConfig::ZSTD PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::SPNG PkgConfig::JPEG
+  PRIVATE PkgConfig::ZSTD PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::ZLIB PkgConfig::ISAL PkgConfig::SPNG PkgConfig::JPEG
           OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
 texkit_layer(env "environment mappings, lookups, conversions, inputs and prefiltering (GGX, irradiance, SH, DFG)"
   DEPENDS io PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json)

@@ -246,6 +246,39 @@ TEST(PngRead, TruncatedFileIsOneErrorNamingIt) {
     EXPECT_THROW(PngRowReader::open(dir + "/missing.png"), Error);
 }
 
+// texkit's own decoding of the plain layouts (io/png/pngfast.h) checks what
+// libspng checked: an IDAT's CRC, a scanline's filter type, the adler32.
+TEST(PngRead, CorruptImageDataIsOneErrorNamingIt) {
+    const std::string dir = texkit_test::scratch("pngread_corrupt");
+    const std::string path = texkit_png(dir + "/a.png", 64, 32, 3, texkit::TypeDesc::UINT8, "");
+    std::ifstream f(path, std::ios::binary);
+    const Bytes b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    size_t idat = 8;  // the first IDAT's data
+    while (std::memcmp(&b[idat + 4], "IDAT", 4) != 0)
+        idat += 12 + (size_t(b[idat]) << 24 | size_t(b[idat + 1]) << 16 | size_t(b[idat + 2]) << 8 | b[idat + 3]);
+    for (const char* what : {"data", "crc"}) {
+        Bytes c = b;
+        const std::string bad = dir + "/" + what + ".png";
+        const size_t len = size_t(c[idat]) << 24 | size_t(c[idat + 1]) << 16 | size_t(c[idat + 2]) << 8 | c[idat + 3];
+        c[std::string(what) == "data" ? idat + 8 + len / 2 : idat + 8 + len] ^= 0x5a;
+        std::ofstream(bad, std::ios::binary).write(reinterpret_cast<const char*>(c.data()), std::streamsize(c.size()));
+        try {
+            spng_codes(bad, 8);
+            FAIL() << what << ": a corrupt file read without error";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.subject(), bad);
+            // (A byte of data changed fails the adler32 or the CRC, whichever comes first.)
+            EXPECT_TRUE(e.message().find("CRC") != std::string::npos ||
+                        e.message().find("adler32") != std::string::npos) << e.message();
+            EXPECT_EQ(e.message().find('\n'), std::string::npos) << e.message();
+        }
+        OIIO::ImageSpec keep;
+        auto in = OIIO::ImageInput::open(bad, &keep);
+        std::vector<unsigned char> px(64 * 32 * 3);
+        EXPECT_FALSE(in && in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data())) << what << ": OpenImageIO reads it";
+    }
+}
+
 TEST(PngRead, RowsAreReadInOrder) {
     const std::string dir = texkit_test::scratch("pngread_order");
     auto r = PngRowReader::open(texkit_png(dir + "/a.png", 4, 9, 1, texkit::TypeDesc::UINT8, ""));

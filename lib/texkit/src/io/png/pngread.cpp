@@ -1,5 +1,7 @@
 #include "texkit/io/pngread.h"
 
+#include "pngfast.h"
+
 #include "texkit/core/error.h"
 #include "texkit/sys/files.h"
 
@@ -126,6 +128,7 @@ struct PngRowReader::Impl {
     size_t row_bytes = 0;
     int next_row = 0;
     std::vector<unsigned char> whole;  // an interlaced image, decoded at once
+    std::unique_ptr<PngFastRows> fast;  // the plain layouts' rows (pngfast.h)
 
     ~Impl() {
         if (ctx)
@@ -175,6 +178,10 @@ std::unique_ptr<PngRowReader> PngRowReader::open(const std::string& path) {
 // Starts the decoder on the first read: row by row, or an interlaced
 // image whole (its passes interleave the rows).
 void PngRowReader::Impl::start_decoding() {
+    if (PngFastRows::takes(header)) {
+        fast = std::make_unique<PngFastRows>(path, spec.width, spec.height, spec.nchannels, header.bit_depth);
+        return;
+    }
     if (header.interlaced) {
         whole.resize(row_bytes * size_t(spec.height));
         if (const int rc = spng_decode_image(ctx, whole.data(), whole.size(), target.fmt, target.flags))
@@ -195,6 +202,10 @@ void PngRowReader::read_rows(int y0, int y1, void* dst) {
         m.start_decoding();
     auto* out = static_cast<unsigned char*>(dst);
     for (int y = y0; y < y1; ++y, out += m.row_bytes) {
+        if (m.fast) {
+            m.fast->read_row(out);
+            continue;
+        }
         if (m.header.interlaced) {
             std::memcpy(out, m.whole.data() + size_t(y) * m.row_bytes, m.row_bytes);
             continue;
@@ -206,9 +217,12 @@ void PngRowReader::read_rows(int y0, int y1, void* dst) {
     m.next_row = y1;
     // The rest of the file after the last row: the image data's CRC
     // (unchecked until the stream ends) and the chunks up to IEND.
-    if (y1 == m.spec.height && y1 > y0)
-        if (const int rc = spng_decode_chunks(m.ctx))
+    if (y1 == m.spec.height && y1 > y0) {
+        if (m.fast)
+            m.fast->finish();
+        else if (const int rc = spng_decode_chunks(m.ctx))
             m.fail("truncated or corrupt", rc);
+    }
 }
 
 int PngRowReader::width() const { return impl_->spec.width; }
