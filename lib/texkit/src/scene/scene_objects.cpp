@@ -26,6 +26,39 @@ const std::pair<SceneObject::Kind, const char*> kObjects[] = {{SceneObject::Kind
                                                                {SceneObject::Kind::Triangles, "triangles"},
                                                                {SceneObject::Kind::Obj, "obj"}};
 
+// A material's file named by key: relative to the scene file's folder, and
+// (require_assets) every file it stands for there: six cube faces of an
+// environment's % pattern, the tiles of a texture's UDIM set.
+std::string material_asset(Node& n, const std::string& key, const std::string& dir, bool require_assets) {
+    const std::string name = n.string(key, "");
+    if (name.empty())
+        return name;
+    const std::string path = name[0] == '/' ? name : dir + name;
+    if (key == "environment" && is_face_pattern(path)) {
+        for (const auto& f : cube_face_files(path))  // six cube faces
+            if (require_assets && !named_file_problem(f).empty())
+                n.fail(named_file_problem(f) + " (a face of '" + path + "')", key);
+        return path;
+    }
+    if (key != "environment" && key != "irradiance" && is_udim_pattern(path)) {
+        if (!require_assets)
+            return path;
+        std::vector<UdimTile> tiles;
+        try {
+            tiles = find_udim_tiles(path);  // a UDIM set: every tile there is
+        } catch (const Error& e) {
+            n.fail(e.message() + " ('" + path + "')", key);
+        }
+        for (const UdimTile& t : tiles)
+            if (!named_file_problem(t.path).empty())
+                n.fail(named_file_problem(t.path) + " (a tile of '" + path + "')", key);
+        return path;
+    }
+    if (require_assets && !named_file_problem(path).empty())
+        n.fail(named_file_problem(path), key);
+    return path;
+}
+
 SceneMaterial read_material(Node n, const std::string& dir, const std::vector<SceneLight>& lights,
                             bool require_assets) {
     SceneMaterial m;
@@ -33,36 +66,7 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
     m.specular = n.color("specular", m.specular);
     m.shininess = n.number("shininess", m.shininess, 0, 1e4);
     m.alpha_test = n.number("alpha_test", m.alpha_test, 0, 1);
-    // Asset paths are relative to the scene file's folder.
-    auto asset = [&](const std::string& key) {
-        const std::string name = n.string(key, "");
-        if (name.empty())
-            return name;
-        const std::string path = name[0] == '/' ? name : dir + name;
-        if (key == "environment" && is_face_pattern(path)) {
-            for (const auto& f : cube_face_files(path))  // six cube faces
-                if (require_assets && !named_file_problem(f).empty())
-                    n.fail(named_file_problem(f) + " (a face of '" + path + "')", key);
-            return path;
-        }
-        if (key != "environment" && key != "irradiance" && is_udim_pattern(path)) {
-            if (!require_assets)
-                return path;
-            std::vector<UdimTile> tiles;
-            try {
-                tiles = find_udim_tiles(path);  // a UDIM set: every tile there is
-            } catch (const Error& e) {
-                n.fail(e.message() + " ('" + path + "')", key);
-            }
-            for (const UdimTile& t : tiles)
-                if (!named_file_problem(t.path).empty())
-                    n.fail(named_file_problem(t.path) + " (a tile of '" + path + "')", key);
-            return path;
-        }
-        if (require_assets && !named_file_problem(path).empty())
-            n.fail(named_file_problem(path), key);
-        return path;
-    };
+    auto asset = [&](const std::string& key) { return material_asset(n, key, dir, require_assets); };
     m.texture = asset("texture");
     if (!m.texture.empty())
         m.texture_path = n.path("texture");
