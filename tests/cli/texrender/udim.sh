@@ -58,3 +58,31 @@ expect_no_file odd_out.png
 plane 'none.<UDIM>.tx' 2 none.json
 expect_exit 1 texrender none.json -o none.png
 expect_one_line_error texrender 'none.<UDIM>.tx'
+
+# A 2 x 2 set (t up: 1011 and 1012 are the picture's top half), where the
+# seams cross and a corner past the set's edge continues the tile above or
+# below: the same render as the big texture, corners and all.
+oiiotool --pattern checker:width=8:height=8:color1=0.9,0.5,0.2:color2=0.1,0.4,0.35 256x256 3 \
+  --pattern noise:type=gaussian:mean=0:stddev=0.05:seed=5 256x256 3 --add -d uint8 -o sq.png
+oiiotool sq.png --cut 128x128+0+128 --origin +0+0 -o q.1001.png
+oiiotool sq.png --cut 128x128+128+128 --origin +0+0 -o q.1002.png
+oiiotool sq.png --cut 128x128+0+0 --origin +0+0 -o q.1011.png
+oiiotool sq.png --cut 128x128+128+0 --origin +0+0 -o q.1012.png
+mipgen sq.png -o sq.tx --wrap clamp
+mipgen 'q.<UDIM>.png' -o 'q.<UDIM>.tx' --wrap clamp
+square() {  # square TEXTURE REPEAT FILE
+  cat >"$3" <<JSON
+{"camera": {"position": [0, 1.0, 1.6], "look_at": [0, 0, -0.2], "fov": 50},
+ "image": {"width": 320, "height": 240, "background": [0.3, 0.3, 0.3], "samples": 1},
+ "objects": [{"type": "plane", "scale": [2, 1, 2], "repeat": [$2, $2],
+              "material": {"texture": "$1", "mode": "replace"}}]}
+JSON
+}
+square sq.tx 1 sq.json
+square 'q.<UDIM>.tx' 2 q.json
+texrender sq.json -o sq_render.png
+texrender q.json -o q_render.png
+psnr_at_least sq_render.png q_render.png 50
+# (Every pixel within two codes: before a missing corner tile was looked up
+# an axis at a time, the set's right edge on the t = 1 seam was 17 codes off.)
+idiff_ok sq_render.png q_render.png -fail 0.008

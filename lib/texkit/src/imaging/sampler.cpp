@@ -214,10 +214,20 @@ void udim_bilinear(const UdimPyramids& set, int level, float s, float t, WrapMod
             if (const Pyramid* nb = (dx || dy) ? set.at(u + dx, v - dy) : home) {
                 p = (*nb)[size_t(level)].at(x - dx * w, y - dy * h);
             } else {
+                // A missing tile, an axis at a time (as mipgen's levels are
+                // made, tilefilter.cpp): the neighbour above or below with s
+                // wrapped, then the one beside with t wrapped, then home.
                 const int xi = wrap_index(wrap.s, x, w), yi = wrap_index(wrap.t, y, h);
-                if (xi < 0 || yi < 0)
+                const Pyramid* across = dy ? set.at(u, v - dy) : nullptr;
+                const Pyramid* beside = !across && dx && yi >= 0 ? set.at(u + dx, v) : nullptr;
+                if (across && xi >= 0)
+                    p = (*across)[size_t(level)].at(xi, y - dy * h);
+                else if (beside)
+                    p = (*beside)[size_t(level)].at(x - dx * w, yi);
+                else if (!across && xi >= 0 && yi >= 0)
+                    p = img.at(xi, yi);
+                else
                     continue;
-                p = img.at(xi, yi);
             }
             const float wgt = wx[i] * wy[j];
             for (int c = 0; c < nc; ++c)

@@ -32,8 +32,9 @@ AxisWeights padded_weights(FilterKind f, int n_in, int n_out, Wrap wrap, int pad
 }
 
 // The tile with pad texels of its surroundings each side. A texel in a
-// tile that exists is that tile's; one in a missing tile is the tile's own
-// under its wrap modes (black: 0). Only the parts the weights read matter.
+// tile that exists is that tile's; one in a missing tile is found by the
+// tile's wrap modes (black: 0), an axis at a time. Only the parts the
+// weights read matter.
 Image padded_tile(const TileAt& tile, int pad, WrapModes wrap, int threads) {
     const RowSource& self = *tile(0, 0);
     const int n = self.width(), m = self.height(), nc = self.nchannels();
@@ -57,13 +58,22 @@ Image padded_tile(const TileAt& tile, int pad, WrapModes wrap, int threads) {
                         const float* s = t->row(y - dy * m, scratch) + size_t(x - dx * n) * nc;
                         std::copy(s, s + size_t(run) * nc, dst + size_t(X) * nc);
                     } else {
+                        // A missing tile: one axis wrapped at a time, so that a
+                        // corner past the set's edge continues the neighbour
+                        // above or below (wrapped across), then the one beside,
+                        // then the tile's own texels.
+                        const RowSource* across = dy != 0 ? tile(0, dy) : nullptr;
+                        const RowSource* beside = !across && dx != 0 && yi >= 0 ? tile(dx, 0) : nullptr;
+                        const float* from = across ? across->row(y - dy * m, scratch)
+                                            : beside ? beside->row(yi, scratch)
+                                                     : own_row;
                         for (int i = 0; i < run; ++i) {
                             float* d = dst + size_t(X + i) * nc;
-                            const int xi = wrap_index(wrap.s, x + i, n);
-                            if (xi < 0 || !own_row)
+                            const int xi = beside ? x + i - dx * n : wrap_index(wrap.s, x + i, n);
+                            if (xi < 0 || !from)
                                 std::fill(d, d + nc, 0.0f);
                             else
-                                std::copy(own_row + size_t(xi) * nc, own_row + size_t(xi + 1) * nc, d);
+                                std::copy(from + size_t(xi) * nc, from + size_t(xi + 1) * nc, d);
                         }
                     }
                     X += run;
