@@ -19,11 +19,13 @@ int main(int argc, char** argv) {
         "mipgen"};
     app.footer("Example:\n  mipgen brick.png -o brick.tx --wrap periodic\n"
                "See mipgen(1) for the details.");
-    app.add_option("INPUT", o.input, "Source image (any format OpenImageIO reads); - for standard input")
+    app.add_option("INPUT", o.input,
+                   "Source image (any format OpenImageIO reads); - for standard input; a UDIM set's "
+                   "tiles with <UDIM>, <UVTILE>, <U>/<V> or <u>/<v> in the name (quote it)")
         ->required();
     app.add_option("-o,--output", o.output,
                    "Output texture: .exr, .tif, .tiff or .tx, or a GPU texture .ktx2 or .dds (with --encode); "
-                   "- for standard output")
+                   "- for standard output; a UDIM set's with a tile token, one texture a tile")
         ->required();
 
     app.add_option("--filter", filter,
@@ -72,9 +74,11 @@ int main(int argc, char** argv) {
     app.add_option("--mipimage", o.mipimages,
                    "Use this image as the next level instead of filtering it (repeatable: the first is "
                    "level 1); the levels below are made from it")
+        ->expected(1)
+        ->allow_extra_args(false)
         ->group("Filtering");
     app.add_flag("--constant-color-detect", o.constant_color_detect,
-                 "If INPUT is one colour everywhere, write a texture of the tile's size of it (as maketx)")
+                 "If INPUT is one colour everywhere, write that colour as a texture of one tile's size (as maketx)")
         ->group("Filtering");
     app.add_flag("--monochrome-detect", o.monochrome_detect,
                  "If R = G = B everywhere, write one channel (and alpha) (as maketx)")

@@ -77,6 +77,22 @@ bool is_udim_pattern(std::string_view name) {
     return false;
 }
 
+void check_udim_pattern(const std::string& pattern, const std::string& subject) {
+    namespace fs = std::filesystem;
+    if (is_udim_pattern(fs::path(pattern).parent_path().string()))
+        throw UsageError(subject, pattern + ": the tile token belongs in the file name, not in a folder");
+    bool u = false, v = false;
+    for (const Part& p : split(pattern)) {
+        if (!p.token)
+            continue;
+        u = u || p.kind == Token::Udim || p.kind == Token::UvTile || p.kind == Token::UpperU || p.kind == Token::LowerU;
+        v = v || p.kind == Token::Udim || p.kind == Token::UvTile || p.kind == Token::UpperV || p.kind == Token::LowerV;
+    }
+    if (!u || !v)
+        throw UsageError(subject, pattern + ": names the tiles' " + (u ? "u" : "v") + " but not their " +
+                                      (u ? "v" : "u") + ": add " + (u ? "<V>" : "<U>") + ", or use <UDIM> or <UVTILE>");
+}
+
 std::string udim_tile_path(std::string_view pattern, int u, int v) {
     std::string out;
     for (const Part& p : split(pattern)) {
@@ -113,8 +129,7 @@ std::vector<UdimTile> find_udim_tiles(const std::string& pattern) {
     namespace fs = std::filesystem;
     const fs::path p(pattern);
     const std::string dir = p.parent_path().string(), name = p.filename().string();
-    if (is_udim_pattern(dir))
-        throw UsageError(pattern, "the tile token belongs in the file name, not in a folder");
+    check_udim_pattern(pattern, "INPUT");
     // The file name as a regular expression: a group of digits a token.
     std::string re;
     std::vector<Token> groups;

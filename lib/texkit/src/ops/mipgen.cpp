@@ -230,8 +230,11 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
             words += (words.empty() ? "" : ",") + d;
         wo.attributes.attribute("texkit:detected", words);
     }
-    if (o.alpha_coverage >= 0)
+    if (o.alpha_coverage >= 0 && src.img.alpha_channel >= 0)
         wo.attributes.attribute("texkit:alphacoverage", o.alpha_coverage);
+    else if (o.alpha_coverage >= 0)
+        log.warn(o.input + ": has no alpha channel" + std::string(plan.data ? " (with --data no channel is alpha)" : "") +
+                 ": --alpha-coverage changes nothing");
     prov.add_to(wo.attributes);
 
     // 5. The levels, filtered and written as they come.

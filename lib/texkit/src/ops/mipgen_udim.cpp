@@ -113,6 +113,11 @@ void read_tiles(const std::string& pattern, std::vector<UdimTileRun>& runs, cons
     for (const std::exception_ptr& e : failed)
         if (e)
             std::rethrow_exception(e);
+    for (const UdimTileRun& r : runs)
+        if (r.src.info.type != runs[0].src.info.type)
+            log.warn(r.tile.path + ": is " + to_string(r.src.info.type) + ", the set's first tile " +
+                     to_string(runs[0].src.info.type) + ": every texture of the set is written as the first "
+                     "tile's type unless -d says another");
     const Shape first = shape_of(runs[0].src);
     for (const UdimTileRun& r : runs)
         if (shape_of(r.src) != first)
@@ -233,6 +238,22 @@ void write_tile_levels(const MipgenOptions& o, const ColorConfig& config, std::v
     progress.update("levels", int(sizes.size()), int(sizes.size()));
 }
 
+// The textures of the set's name whose tile is gone: left as they are (a
+// run removes nothing it did not write), but said, since texrender would
+// still read them.
+void warn_orphans(const MipgenOptions& o, const std::vector<std::string>& outputs, const Log& log) {
+    std::vector<UdimTile> existing;
+    try {
+        existing = find_udim_tiles(o.output);
+    } catch (const Error&) {
+        return;  // none yet
+    }
+    for (const UdimTile& t : existing)
+        if (std::find(outputs.begin(), outputs.end(), t.path) == outputs.end())
+            log.warn(t.path + ": a texture of this set whose tile " + udim_tile_path(o.input, t.u, t.v) +
+                     " is gone: delete it, or texrender still reads it as the set's");
+}
+
 }  // namespace
 
 // What a UDIM set's run refuses before reading a pixel.
@@ -240,6 +261,8 @@ void check_udim_options(const MipgenOptions& o) {
     if (!is_udim_pattern(o.output))
         throw UsageError("-o", o.input + " names a UDIM set: name each tile's texture with a tile token "
                                          "too, e.g. -o 'wood.<UDIM>.tx'");
+    check_udim_pattern(o.input, "INPUT");
+    check_udim_pattern(o.output, "-o");
     if (o.output == "-")
         throw UsageError("-o", "a UDIM set makes one texture a tile: it cannot go to standard output");
     if (o.env == "cube" || o.env == "latlong")
@@ -274,6 +297,7 @@ MipgenResult run_udim_set(const MipgenOptions& o, const Log& log) {
         inputs.push_back(r.o.input), outputs.push_back(r.o.output);
     refuse_overwriting_inputs(outputs, inputs);
     log.info(o.input + ": " + std::to_string(runs.size()) + " tile(s), " + laps.lap("read"));
+    warn_orphans(o, outputs, log);
 
     // -u stops here when every tile's texture records this set.
     const Provenance prov = set_provenance(o, config, runs);

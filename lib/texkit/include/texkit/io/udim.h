@@ -25,6 +25,10 @@ struct UdimTile {
 // Whether name holds a tile token.
 bool is_udim_pattern(std::string_view name);
 
+// Throws UsageError(subject, ...) unless pattern's tokens are all in its
+// file name and name both u and v (<UDIM>, <UVTILE>, or <U>/<u> with <V>/<v>).
+void check_udim_pattern(const std::string& pattern, const std::string& subject);
+
 // The file of tile (u, v) under pattern. Throws UsageError when the pattern
 // cannot name it (<UDIM> beyond ten columns).
 std::string udim_tile_path(std::string_view pattern, int u, int v);
