@@ -13,6 +13,9 @@
 #include "texkit/io/udim.h"
 
 #include <algorithm>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <future>
 #include <map>
 #include <mutex>
@@ -287,6 +290,14 @@ void check_udim_options(const MipgenOptions& o) {
 
 MipgenResult run_udim_set(const MipgenOptions& o, const Log& log) {
     check_udim_options(o);
+    // A set allocates and frees a level of every tile at a time: kept in
+    // the heap (not handed back to the kernel and faulted in anew, about
+    // 2 ms a MiB on the machines measured), the next levels reuse it. The
+    // peak is the same (bench/README.md, UDIM sets).
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
     ColorConfig config(o.common.colorconfig);
     Progress progress("mipgen", o.common);
     Laps laps;
