@@ -79,6 +79,10 @@ mipgen leaf.png -o plain.exr -d float
 oiiotool cov.exr --selectmip 3 --unpremult --ch R,G,B -o cov_rgb.exr
 oiiotool plain.exr --selectmip 3 --unpremult --ch R,G,B -o plain_rgb.exr
 idiff_ok plain_rgb.exr cov_rgb.exr -fail 1e-5
+# Without alpha it changes nothing: said, and not recorded as done.
+mipgen mono.png -o noalpha.tx --alpha-coverage 0.5 2>err.txt
+grep -q "has no alpha channel" err.txt || { cat err.txt; fail "--alpha-coverage without alpha was not said"; }
+iinfo -v noalpha.tx | grep -q "texkit:alphacoverage" && fail "noalpha.tx records an alpha coverage"
 expect_exit 2 mipgen leaf.png -o bad.tx --alpha-coverage 1.5
 expect_one_line_error mipgen --alpha-coverage
 

@@ -107,3 +107,21 @@ expect_exit 2 mipgen 's.<UDIM>.exr' -o one.tx
 expect_one_line_error mipgen '<UDIM>'
 expect_exit 2 mipgen t.1001.exr -o 'x.<UDIM>.tx'
 expect_one_line_error mipgen 'one image'
+# A token in a folder, or u without v: refused before reading, and by
+# --check-args (what texkit-batch asks).
+expect_exit 2 mipgen 'd.<UDIM>/a.png' -o 'd.<UDIM>/a.tx'
+expect_one_line_error mipgen 'not in a folder'
+expect_exit 2 mipgen --check-args 'd.<UDIM>/a.png' -o 'd.<UDIM>/a.tx'
+expect_exit 2 mipgen 's.<UDIM>.exr' -o 'w.<U>.tx'
+expect_one_line_error mipgen 'add <V>'
+expect_exit 2 mipgen --check-args 's.<UDIM>.exr' -o 'w.<U>.tx'
+expect_no_file w.1.tx w.2.tx
+# A texture of the set whose tile is gone is left, and said; a tile of
+# another bit depth is said.
+mipgen 's.<UDIM>.exr' -o 'gone.<UDIM>.tx'
+mkdir -p g && cp s.1001.exr s.1002.exr g/ && cp gone.1012.tx g/
+oiiotool s.1002.exr -d float -o g/s.1002.exr
+(cd g && mipgen 's.<UDIM>.exr' -o 'gone.<UDIM>.tx' 2>../err.txt)
+grep -q "gone.1012.tx: a texture of this set whose tile s.1012.exr is gone" err.txt || { cat err.txt; fail "the orphan was not said"; }
+grep -q "s.1002.exr: is float, the set's first tile half" err.txt || { cat err.txt; fail "the other bit depth was not said"; }
+[ -f g/gone.1012.tx ] || fail "the orphan was removed"

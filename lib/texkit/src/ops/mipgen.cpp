@@ -250,8 +250,6 @@ MipgenResult run_mipgen(const MipgenOptions& opts, const Log& log) {
 }
 
 void check_mipgen_options(const MipgenOptions& o) {
-    std::vector<std::string> inputs = {o.input};
-    inputs.insert(inputs.end(), o.mipimages.begin(), o.mipimages.end());
     if (is_udim_pattern(o.input)) {
         mipgen_detail::check_udim_options(o);
         MipgenOptions tile = o;  // the first tile's names, for the checks of one texture
@@ -260,6 +258,8 @@ void check_mipgen_options(const MipgenOptions& o) {
         return;
     }
     const mipgen_detail::MipgenPlan plan = mipgen_detail::check_options(o);
+    std::vector<std::string> inputs = {o.input};
+    inputs.insert(inputs.end(), o.mipimages.begin(), o.mipimages.end());
     refuse_overwriting_inputs(plan.outputs, inputs);
 }
 
