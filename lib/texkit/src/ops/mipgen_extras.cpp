@@ -211,11 +211,17 @@ void scale_alpha_to_coverage(Image& img, double coverage, float cutoff, TypeDesc
     }
 }
 
-Image read_mipimage(const MipgenOptions& o, const ColorConfig& config, size_t k, LevelSize size,
-                    const RowSource& level0, bool data) {
+std::vector<Image> read_mipimages(const MipgenOptions& o, const ColorConfig& config, bool data) {
+    std::vector<Image> levels;
+    for (const std::string& f : o.mipimages)
+        levels.push_back(RunInput(f, read_options(o, data)).image(config));
+    return levels;
+}
+
+const Image& mipimage_level(const MipgenOptions& o, const std::vector<Image>& mipimages, size_t k, LevelSize size,
+                            const RowSource& level0) {
     const std::string& path = o.mipimages[k - 1];
-    const RunInput in(path, read_options(o, data));
-    Image img = in.image(config);
+    const Image& img = mipimages[k - 1];
     if (img.width != size.width || img.height != size.height)
         throw Error(path, "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", but level " +
                               std::to_string(k) + " of " + o.input + " is " + std::to_string(size.width) + "x" +
@@ -228,13 +234,12 @@ Image read_mipimage(const MipgenOptions& o, const ColorConfig& config, size_t k,
     return img;
 }
 
-std::string with_mipimages_hash(const MipgenOptions& o, const ColorConfig& config, bool data,
-                                const std::string& source_hash) {
-    if (o.mipimages.empty())
+std::string with_mipimages_hash(const std::vector<Image>& mipimages, const std::string& source_hash) {
+    if (mipimages.empty())
         return source_hash;
     std::string parts = source_hash;
-    for (const std::string& f : o.mipimages)
-        parts += ";" + hash_pixels(RunInput(f, read_options(o, data)).image(config));
+    for (const Image& img : mipimages)
+        parts += ";" + hash_pixels(img);
     return hash_string(parts);
 }
 

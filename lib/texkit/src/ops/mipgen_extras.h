@@ -31,13 +31,14 @@ inline TypeDesc stored_alpha_type(const MipgenOptions& o, const TextureWriteOpti
     return o.encode.empty() ? wo.type : wo.blocks.holds_halves() ? TypeDesc::HALF : TypeDesc::UINT8;
 }
 
-// Level k (from 1) as the k-th --mipimage: read as level 0 is, and of its
-// size and channels (else an Error naming the file).
-Image read_mipimage(const MipgenOptions& o, const ColorConfig& config, size_t k, LevelSize size,
-                    const RowSource& level0, bool data);
+// Every --mipimage, read as level 0 is (once: for -u's hash and as its
+// level); level k (from 1) as the k-th of them, of its size and channels
+// (else an Error naming the file).
+std::vector<Image> read_mipimages(const MipgenOptions& o, const ColorConfig& config, bool data);
+const Image& mipimage_level(const MipgenOptions& o, const std::vector<Image>& mipimages, size_t k, LevelSize size,
+                            const RowSource& level0);
 
 // The source's hash with every --mipimage's pixels, for -u.
-std::string with_mipimages_hash(const MipgenOptions& o, const ColorConfig& config, bool data,
-                                const std::string& source_hash);
+std::string with_mipimages_hash(const std::vector<Image>& mipimages, const std::string& source_hash);
 
 }  // namespace texkit::mipgen_detail

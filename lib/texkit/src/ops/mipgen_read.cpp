@@ -73,6 +73,7 @@ MipgenSource read_source(const MipgenOptions& o, const RunInput& in, const Color
     check_normal_map(o, in, src.img, log);
     if (clamps(o) && (src.codes || is_integer_type(info.type)))
         src.clamp = zero_and_up(src.codes ? src.codes->nchannels() : src.img.nchannels);
+    src.mipimages = read_mipimages(o, config, data);
     return src;
 }
 
@@ -87,8 +88,7 @@ Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
 Provenance make_provenance(const MipgenOptions& o, const ColorConfig& config,
                            const MipgenSource& src) {
     return make_provenance(o, config,
-                           with_mipimages_hash(o, config, o.data || o.mip.normal_map,
-                                               src.codes ? src.codes->hash() : hash_pixels(src.img)));
+                           with_mipimages_hash(src.mipimages, src.codes ? src.codes->hash() : hash_pixels(src.img)));
 }
 
 std::vector<std::string> dependencies(const MipgenOptions& o, const ColorConfig& config) {

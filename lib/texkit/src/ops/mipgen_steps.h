@@ -54,6 +54,7 @@ struct MipgenSource {
     std::unique_ptr<SourceCodes> codes;  // level 0 in its codes, or null
     Image img;                           // level 0 as floats, when codes is null
     ChannelRange clamp;                  // the range levels are clamped to (clamp_range), or none
+    std::vector<Image> mipimages;        // --mipimage's levels 1, 2, ..., as read
     int width() const { return codes ? codes->width() : img.width; }
     int height() const { return codes ? codes->height() : img.height; }
 };

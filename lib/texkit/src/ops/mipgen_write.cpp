@@ -234,7 +234,7 @@ std::vector<std::unique_ptr<Image>> write_levels(const MipgenOptions& o, const C
         progress.update("levels", int(k), int(nlevels));
         const bool from_previous = o.mip.source == MipSource::Previous && k > 1;
         auto next = std::make_unique<Image>(
-            k <= o.mipimages.size() ? read_mipimage(o, config, k, sizes[k], level0, o.data || o.mip.normal_map)
+            k <= src.mipimages.size() ? mipimage_level(o, src.mipimages, k, sizes[k], level0)
             : from_previous         ? next_level(ImageRows(*levels[k - 1]), sizes[k], o)
                                     : next_level(level0, sizes[k], o));
         if (o.mip.normal_map)
