@@ -165,7 +165,7 @@ TEST(Sampler, NonFiniteInputsAreSafe) {
     const float bad[] = {nan, inf, -inf, 1e30f, -1e30f};
     for (const auto wrap : {texkit::Wrap::Clamp, texkit::Wrap::Periodic, texkit::Wrap::Mirror, texkit::Wrap::Black})
         for (const auto mode : {texkit::SampleMode::Nearest, texkit::SampleMode::Bilinear,
-                                texkit::SampleMode::Trilinear, texkit::SampleMode::Anisotropic})
+                                texkit::SampleMode::Trilinear, texkit::SampleMode::Anisotropic, texkit::SampleMode::Ewa})
             for (const float v : bad) {
                 texkit::SampleOptions o;
                 o.mode = mode;

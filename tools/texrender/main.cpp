@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
                    "What to write: beauty (default), depth, normal, uv or miplevel (the level "
                    "Williams' selection chose)")
         ->check(one_of(words_of(kAovWords)));
-    app.add_option("--sampling", o.sampling, "Texture filter: nearest, bilinear, trilinear (default), anisotropic")
+    app.add_option("--sampling", o.sampling, "Texture filter: nearest, bilinear, trilinear (default), anisotropic, ewa (elliptical)")
         ->check(one_of(words_of(kSampleModeWords)));
     add_datatype_option(app, o.datatype,
                         "Pixel type: uint8, uint16, half, float (default uint8 for .png, half for .exr, "

@@ -3,6 +3,8 @@
 #include "texkit/core/error.h"
 #include "texkit/core/texspace.h"
 
+#include "ewa.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -40,6 +42,22 @@ inline int floor_to_int(float v) {
         return 1000000000;
     return int(std::floor(v));
 }
+
+// Scratch for two pixels of nc channels: on the stack for the usual
+// channel counts (a lookup runs once per rendered pixel), on the heap
+// beyond.
+class Scratch {
+public:
+    explicit Scratch(int nc) {
+        if (nc > 16)
+            heap_.resize(size_t(nc) * 2);
+    }
+    float* get() { return heap_.empty() ? stack_ : heap_.data(); }
+
+private:
+    float stack_[32];
+    std::vector<float> heap_;
+};
 
 }  // namespace
 
@@ -119,16 +137,10 @@ template <class Bilinear, class Nearest>
 float sample_levels(const Bilinear& bilinear, const Nearest& nearest, int width, int height, int nlevels,
                     int nc, float s, float t, const Footprint& fp, const SampleOptions& opts, float* out) {
     const int last = nlevels - 1;
-    // Scratch for two pixels: on the stack for the usual channel counts
-    // (this runs once per rendered pixel), on the heap beyond.
-    float stack[32];
-    std::vector<float> heap;
-    float* tmp = stack;
-    if (nc > 16) {
-        heap.resize(size_t(nc) * 2);
-        tmp = heap.data();
-    }
+    Scratch scratch_space(nc);
+    float* tmp = scratch_space.get();
     switch (opts.mode) {
+    case SampleMode::Ewa:  // (sample() sends it to ewa::lookup)
     case SampleMode::Nearest:
         nearest(s, t, out);
         return 0.0f;
@@ -178,11 +190,32 @@ float sample_levels(const Bilinear& bilinear, const Nearest& nearest, int width,
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
 
+// A UDIM set's texel (x, y) of level `level`, counted from the home tile
+// (u, v)'s own (texture space's t runs up, memory rows down: the row above
+// a tile's top is the tile above's bottom): from the tile it falls in; in a
+// missing tile, an axis at a time (as mipgen's levels are made,
+// tilefilter.cpp): the neighbour above or below with x wrapped, then the
+// one beside with y wrapped, then home's own wrap. Null: black.
+const float* udim_texel(const UdimPyramids& set, const Pyramid& home, int u, int v, int level, int x, int y,
+                        WrapModes wrap) {
+    const Image& img = home[size_t(level)];
+    const int w = img.width, h = img.height, dx = floor_div(x, w), dy = floor_div(y, h);
+    if (!dx && !dy)
+        return img.at(x, y);
+    if (const Pyramid* nb = set.at(u + dx, v - dy))
+        return (*nb)[size_t(level)].at(x - dx * w, y - dy * h);
+    const int xi = wrap_index(wrap.s, x, w), yi = wrap_index(wrap.t, y, h);
+    const Pyramid* across = dy ? set.at(u, v - dy) : nullptr;
+    const Pyramid* beside = !across && dx && yi >= 0 ? set.at(u + dx, v) : nullptr;
+    if (across)
+        return xi >= 0 ? (*across)[size_t(level)].at(xi, y - dy * h) : nullptr;
+    if (beside)
+        return (*beside)[size_t(level)].at(x - dx * w, yi);
+    return xi >= 0 && yi >= 0 ? img.at(xi, yi) : nullptr;
+}
+
 // A UDIM set's bilinear lookup at one level: the tile (floor(s), floor(t))
-// and its taps, each from the tile it falls in (texture space's t runs up,
-// memory rows down: the row above a tile's top is the tile above's
-// bottom); a tap in a missing tile follows the home tile's wrap; no home
-// tile is black.
+// and its taps, each from udim_texel; no home tile is black.
 void udim_bilinear(const UdimPyramids& set, int level, float s, float t, WrapModes wrap, float* out) {
     const int nc = set.nchannels();
     const int u = floor_to_int(s), v = floor_to_int(t);
@@ -209,31 +242,15 @@ void udim_bilinear(const UdimPyramids& set, int level, float s, float t, WrapMod
     std::fill(out, out + nc, 0.0f);
     for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 2; ++i) {
-            const int x = x0 + i, y = y0 + j, dx = floor_div(x, w), dy = floor_div(y, h);
-            const float* p = nullptr;
-            if (const Pyramid* nb = (dx || dy) ? set.at(u + dx, v - dy) : home) {
-                p = (*nb)[size_t(level)].at(x - dx * w, y - dy * h);
-            } else {
-                // A missing tile, an axis at a time (as mipgen's levels are
-                // made, tilefilter.cpp): the neighbour above or below with s
-                // wrapped, then the one beside with t wrapped, then home.
-                const int xi = wrap_index(wrap.s, x, w), yi = wrap_index(wrap.t, y, h);
-                const Pyramid* across = dy ? set.at(u, v - dy) : nullptr;
-                const Pyramid* beside = !across && dx && yi >= 0 ? set.at(u + dx, v) : nullptr;
-                if (across && xi >= 0)
-                    p = (*across)[size_t(level)].at(xi, y - dy * h);
-                else if (beside)
-                    p = (*beside)[size_t(level)].at(x - dx * w, yi);
-                else if (!across && xi >= 0 && yi >= 0)
-                    p = img.at(xi, yi);
-                else
-                    continue;
-            }
+            const float* p = udim_texel(set, *home, u, v, level, x0 + i, y0 + j, wrap);
+            if (!p)
+                continue;
             const float wgt = wx[i] * wy[j];
             for (int c = 0; c < nc; ++c)
                 out[c] += wgt * p[c];
         }
 }
+
 
 }  // namespace
 
@@ -242,6 +259,23 @@ float sample(const Pyramid& pyr, float s, float t, const Footprint& fp,
     if (pyr.empty())
         throw Error("", "sampling an empty pyramid");
     const Image& base = pyr[0];
+    if (opts.mode == SampleMode::Ewa) {
+        // Periodic: the coordinate brought into [0, 1) first, as bilinear
+        // does, so that far repeats keep their precision.
+        if (opts.wrap.s == Wrap::Periodic && std::isfinite(s))
+            s -= std::floor(s);
+        if (opts.wrap.t == Wrap::Periodic && std::isfinite(t))
+            t -= std::floor(t);
+        Scratch tmp(base.nchannels);
+        return ewa::lookup(pyr,
+                           [&](int k, int x, int y) -> const float* {
+                               const Image& im = pyr[size_t(k)];
+                               const int xi = wrap_index(opts.wrap.s, x, im.width);
+                               const int yi = wrap_index(opts.wrap.t, y, im.height);
+                               return xi < 0 || yi < 0 ? nullptr : im.at(xi, yi);
+                           },
+                           s, t, fp, opts, out, tmp.get());
+    }
     return sample_levels([&](int k, float ls, float lt, float* o) { sample_bilinear(pyr[size_t(k)], ls, lt, opts.wrap, o); },
                          [&](float ls, float lt, float* o) { sample_nearest(base, ls, lt, opts.wrap, o); },
                          base.width, base.height, int(pyr.size()), base.nchannels, s, t, fp, opts, out);
@@ -275,6 +309,19 @@ float sample(const UdimPyramids& set, float s, float t, const Footprint& fp, con
     if (set.empty())
         throw Error("", "sampling an empty UDIM set");
     const Image& base = set.first()[0];
+    if (opts.mode == SampleMode::Ewa) {
+        // From the home tile under (s, t), its coordinates its own; texels
+        // past its edges from udim_texel.
+        const int u = floor_to_int(s), v = floor_to_int(t);
+        const Pyramid* home = set.at(u, v);
+        if (!home) {
+            std::fill(out, out + base.nchannels, 0.0f);
+            return 0.0f;
+        }
+        Scratch tmp(base.nchannels);
+        return ewa::lookup(*home, [&](int k, int x, int y) { return udim_texel(set, *home, u, v, k, x, y, opts.wrap); },
+                           s - float(u), t - float(v), fp, opts, out, tmp.get());
+    }
     auto nearest = [&](float ls, float lt, float* o) {
         const int u = floor_to_int(ls), v = floor_to_int(lt);
         if (const Pyramid* p = set.at(u, v))

@@ -34,6 +34,14 @@ FragmentShader::FragmentShader(const Scene& scene, const Camera& camera, const S
     sampling_.mode = sampling;
 }
 
+SampleOptions FragmentShader::options_for(const SceneMaterial& m, const Texture& tex) const {
+    SampleOptions o = sampling_;
+    if (m.sampling)
+        o.mode = *m.sampling;
+    o.wrap = tex.wrap;
+    return o;
+}
+
 bool FragmentShader::carries_diffuse(const SceneObject& o) const {
     return !o.colors.empty() && (o.material.shading != Shading::Gouraud || assets_.any_shadow() ||
                                  !o.material.shadow_texture.empty());
@@ -129,8 +137,7 @@ bool FragmentShader::shade_tested(const DrawList& list, const DrawTriangle& t, c
     Fragment f(t.setup, one.l[0], w, tc, 0, &scratch);
     if (const Texture* tex = d.assets->texture) {
         // The texture's alpha at the fragment, looked up as textured() does.
-        SampleOptions o = sampling_;
-        o.wrap = tex->wrap;
+        const SampleOptions o = options_for(d.object->material, *tex);
         const int nc = tex->base().nchannels;
         float* texel = f.texel(nc);
         tex->sample(float(f.S), float(f.T), f.fp, o, texel);
@@ -189,8 +196,7 @@ void FragmentShader::shade_one(const Triangle& d, Fragment& f, float* px, Fragme
 // perturbation from slopes.
 V3d FragmentShader::bumped_normal(const Triangle& d, const Fragment& f, V3d normal) const {
     const SceneMaterial& mat = d.object->material;
-    SampleOptions o = sampling_;
-    o.wrap = d.assets->bump->wrap;
+    const SampleOptions o = options_for(mat, *d.assets->bump);
     const int bc = d.assets->bump->base().nchannels;
     float* texel = f.texel(bc);
     d.assets->bump->sample(float(f.S), float(f.T), f.fp, o, texel);
@@ -255,8 +261,7 @@ ShadowContext FragmentShader::shadow_context(const Triangle& d, const Fragment& 
         Footprint fp = f.fp;
         fp.dsdx = float(fp.dsdx / r.x), fp.dsdy = float(fp.dsdy / r.x);
         fp.dtdx = float(fp.dtdx / r.y), fp.dtdy = float(fp.dtdy / r.y);
-        SampleOptions o = sampling_;
-        o.wrap = st->wrap;
+        const SampleOptions o = options_for(d.object->material, *st);
         float* texel = f.texel(st->base().nchannels);
         st->sample(float(f.S / r.x), float(f.T / r.y), fp, o, texel);
         sh.texture_light = d.object->material.shadow_light;
@@ -269,8 +274,7 @@ ShadowContext FragmentShader::shadow_context(const Triangle& d, const Fragment& 
 // for the miplevel AOV).
 V3d FragmentShader::textured(const Triangle& d, const Fragment& f, const V3d& color, float* lod) const {
     const SceneMaterial& mat = d.object->material;
-    SampleOptions o = sampling_;
-    o.wrap = d.assets->texture->wrap;
+    const SampleOptions o = options_for(mat, *d.assets->texture);
     const int tc = d.assets->texture->base().nchannels;
     float* texel = f.texel(tc);
     *lod = d.assets->texture->sample(float(f.S), float(f.T), f.fp, o, texel);

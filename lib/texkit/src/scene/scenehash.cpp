@@ -75,6 +75,8 @@ void add_material(Canon& c, const SceneMaterial& m) {
     c.vec("diffuse", m.diffuse).vec("specular", m.specular).num("shininess", m.shininess);
     if (m.alpha_test >= 0)
         c.num("alpha_test", m.alpha_test);  // (said only when set: older renders stay up to date)
+    if (m.sampling)
+        c.num("sampling", int(*m.sampling));  // (the same)
     c.word("texture", m.texture).num("mode", int(m.mode)).vec("blend", m.blend_color).num("shading", int(m.shading));
     c.word("environment", m.environment).num("reflectivity", m.reflectivity);
     c.word("normal_map", m.normal_map).word("bump_slopes", m.bump_slopes).num("bump_scale", m.bump_scale);

@@ -14,6 +14,10 @@
 //   trilinear    bilinear on the two levels around lod, blended
 //   anisotropic  several trilinear probes along the major axis of the
 //                footprint, at the lod of the minor axis (at most max_aniso)
+//   ewa          an elliptical weighted average (Heckbert) of the texels of
+//                the level the minor axis selects, weighted by the pixel's
+//                own footprint (src/imaging/ewa.h); eccentricity clamped to
+//                max_aniso
 #pragma once
 
 #include "texkit/imaging/mipmap.h"
@@ -23,10 +27,11 @@
 
 namespace texkit {
 
-enum class SampleMode { Nearest, Bilinear, Trilinear, Anisotropic };
+enum class SampleMode { Nearest, Bilinear, Trilinear, Anisotropic, Ewa };
 inline constexpr Word<SampleMode> kSampleModeWords[] = {
     {SampleMode::Nearest, "nearest"}, {SampleMode::Bilinear, "bilinear"},
-    {SampleMode::Trilinear, "trilinear"}, {SampleMode::Anisotropic, "anisotropic"}};
+    {SampleMode::Trilinear, "trilinear"}, {SampleMode::Anisotropic, "anisotropic"},
+    {SampleMode::Ewa, "ewa"}};
 SampleMode parse_samplemode(std::string_view word);
 const char* to_string(SampleMode m);
 

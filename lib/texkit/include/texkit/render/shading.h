@@ -140,6 +140,9 @@ private:
     Imath::V3d physical(const Triangle& d, const Fragment& f, const Imath::V3d& normal,
                         const Imath::V3d& color) const;
     ShadowContext shadow_context(const Triangle& d, const Fragment& f) const;
+    // How the material's texture tex is looked up: its sampling, else
+    // --sampling's, with tex's wrap.
+    SampleOptions options_for(const SceneMaterial& m, const Texture& tex) const;
 
     const Scene& scene_;
     const Camera& camera_;

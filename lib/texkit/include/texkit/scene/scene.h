@@ -9,10 +9,12 @@
 #pragma once
 
 #include "texkit/core/limits.h"
+#include "texkit/imaging/sampler.h"
 
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathVec.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,10 @@ struct SceneMaterial {
     // texture alpha is not above this is not drawn at all (no colour, no
     // depth), as foliage and fences are cut out; < 0: none.
     double alpha_test = -1;
+    // The filter of this material's textures (colour, bump, shadow
+    // texture), over texrender's --sampling: "ewa" for a floor seen at a
+    // grazing angle, "nearest" for pixel art. None: --sampling's.
+    std::optional<SampleMode> sampling;
     Imath::V3f blend_color{1, 1, 1};
     Shading shading = Shading::Gouraud;
     // Environment reflection (12.1.1, 12.1.4-5): a sphere map (looked up in

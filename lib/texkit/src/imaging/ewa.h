@@ -1,0 +1,392 @@
+// Elliptical filtering of a MIP pyramid (issue 26), sampler.cpp's
+// SampleMode::Ewa, after Heckbert's elliptical weighted average: the texels
+// of the level that the footprint's minor axis selects, each weighted by
+// how much of the pixel it stands for, summed and normalised.
+//
+// The weight is not a Gaussian of the footprint. texrender's truth is the
+// pixel's area average of the bilinear level 0, which to first order is the
+// texture seen through the kernel
+//     k = P (x) tent
+// with P the pixel's footprint (the unit pixel square mapped through the
+// 2 x 2 Jacobian J from pixel steps to texels: a parallelogram) and tent
+// the bilinear reconstruction. P is the set |n1.d| <= e1, |n2.d| <= e2
+// (n1, n2 the unit normals of its edges, e1, e2 its half-widths across
+// them), and k is taken as the product of two profiles across those edges,
+//     w(d) = K(n1.d; e1) K(n2.d; e2),  K = box[-e, e] (x) reconstruction
+// (the tent has one second moment, 1/6 texel^2, in every direction, so a
+// tent of half-width 1 across each pair of edges keeps it). On level 0 the
+// reconstruction is that tent; on a coarser level it is a box of one texel,
+// since those texels are their cells' averages already (a tent there would
+// blur twice). Under magnification P shrinks to a point and w to the tent:
+// the lookup becomes bilinear, where pbrt's EWA finds no texel in its
+// ellipse.
+//
+// Level: lod = log2(sigma2 / kMinorTexels) (sigma2 the footprint's minor
+// singular value in level-0 texels), blended between the two levels around
+// it as trilinear is. Eccentricity: sigma1 / sigma2 is clamped to
+// max_aniso by lengthening the minor axis (as pbrt does), which moves the
+// lookup up a level; a footprint past the coarsest level is shrunk to it.
+// So a lookup reads at most about (2 kMinorTexels max_aniso + 2) x
+// (2 kMinorTexels + 2) texels of its finer level.
+#pragma once
+
+#include "texkit/core/texspace.h"
+#include "texkit/imaging/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace texkit::ewa {
+
+// The minor axis's length, in texels of the finer level read: 2 to 4.
+// On the receding checker plane (tests/cli/texrender/ewa.sh) 1 gives
+// 34.8 dB from the truth, 1.5 40.3, 2 43.2 and 4 45.2; the work grows as
+// its square.
+inline constexpr float kMinorTexels = 2.0f;
+
+// floor(a / b) for b > 0.
+inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
+
+// K(q; e): the box [-e, e] convolved with the reconstruction, scaled to a
+// peak of 1 (only ratios of weights matter, and a peak of 1 keeps a tiny e
+// from underflowing).
+class Profile {
+public:
+    Profile(float e, bool tent) : e_(std::max(e, 1e-4f)), tent_(tent) {
+        reach_ = e_ + (tent ? 1.0f : 0.5f);
+        const float peak = tent ? 2.0f * tent_cdf(e_) - 1.0f : std::min(2.0f * e_, 1.0f);
+        inv_peak_ = 1.0f / peak;
+    }
+    float reach() const { return reach_; }
+    bool tent() const { return tent_; }
+    template <bool Tent>
+    float at(float q) const {
+        if constexpr (Tent)
+            return (tent_cdf(q + e_) - tent_cdf(q - e_)) * inv_peak_;
+        const float len = std::min(q + e_, 0.5f) - std::max(q - e_, -0.5f);
+        return std::max(len, 0.0f) * inv_peak_;
+    }
+    float operator()(float q) const { return tent_ ? at<true>(q) : at<false>(q); }
+#if defined(__GNUC__)
+    // Four arguments at once, lane by lane the same arithmetic as at().
+    typedef float F4 __attribute__((vector_size(16)));
+    template <bool Tent>
+    F4 at4(F4 q) const {
+        const F4 e = {e_, e_, e_, e_};
+        if constexpr (Tent)
+            return (tent_cdf4(q + e) - tent_cdf4(q - e)) * inv_peak_;
+        const F4 half = {0.5f, 0.5f, 0.5f, 0.5f}, zero = {0, 0, 0, 0};
+        const F4 hi = q + e, lo = q - e;
+        const F4 len = (hi < half ? hi : half) - (lo > -half ? lo : -half);
+        return (len > zero ? len : zero) * inv_peak_;
+    }
+#endif
+
+private:
+    float e_, reach_, inv_peak_;
+    bool tent_;
+    // The integral of the unit-area tent of half-width 1 up to u:
+    // 0.5 (u + 1)^2 below 0, 1 - 0.5 (1 - u)^2 above (one expression, no
+    // branches).
+    static float tent_cdf(float u) {
+        const float v = std::clamp(u, -1.0f, 1.0f);
+        return 0.5f + v - 0.5f * v * std::fabs(v);
+    }
+#if defined(__GNUC__)
+    static F4 tent_cdf4(F4 u) {
+        const F4 one = {1, 1, 1, 1};
+        F4 v = u < -one ? -one : u;
+        v = v > one ? one : v;
+        const F4 av = v < 0 ? -v : v;
+        return 0.5f + v - 0.5f * v * av;
+    }
+#endif
+};
+
+// The footprint as a Jacobian: j1, j2 the texel steps (level 0) of one
+// pixel step along x and along y; texel rows run down, t up.
+struct Jacobian {
+    float x1, y1, x2, y2;
+};
+
+// J with its minor singular value raised to at least sigma1 / max_aniso
+// (and a footprint of no size, or not finite, made a point); writes the
+// minor singular value after the clamp.
+inline Jacobian clamp_eccentricity(Jacobian j, int max_aniso, float* minor) {
+    if (!(std::isfinite(j.x1) && std::isfinite(j.y1) && std::isfinite(j.x2) && std::isfinite(j.y2)))
+        j = {0, 0, 0, 0};
+    // The singular values and right singular vectors: eigen of J^T J.
+    const double a = double(j.x1) * j.x1 + double(j.y1) * j.y1, c = double(j.x2) * j.x2 + double(j.y2) * j.y2;
+    const double b = double(j.x1) * j.x2 + double(j.y1) * j.y2;
+    const double mid = 0.5 * (a + c), off = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+    const double s1 = std::sqrt(mid + off), s2 = std::sqrt(std::max(0.0, mid - off));
+    if (!(s1 > 1e-6)) {
+        *minor = 1e-6f;  // a point: the profiles become the reconstruction
+        return {1e-6f, 0, 0, 1e-6f};
+    }
+    const double s2c = std::max(s2, s1 / double(std::max(1, max_aniso)));
+    *minor = float(s2c);
+    if (s2c <= s2)
+        return j;
+    // v1 (pixel space) from whichever row of J^T J - s1^2 cannot vanish.
+    double v1x = a >= c ? b : mid + off - c, v1y = a >= c ? mid + off - a : b;
+    double vl = std::hypot(v1x, v1y);
+    if (!(vl > 0))
+        v1x = a >= c ? 1 : 0, v1y = a >= c ? 0 : 1, vl = 1;
+    v1x /= vl, v1y /= vl;
+    const double v2x = -v1y, v2y = v1x;
+    // J v2 = s2 u2; past a degenerate J, u2 is perpendicular to J v1.
+    double ux = j.x1 * v2x + j.x2 * v2y, uy = j.y1 * v2x + j.y2 * v2y;
+    if (s2 > 1e-9 * s1) {
+        ux /= s2, uy /= s2;
+    } else {
+        const double px = (j.x1 * v1x + j.x2 * v1y) / s1, py = (j.y1 * v1x + j.y2 * v1y) / s1;
+        ux = -py, uy = px;
+    }
+    // J' = J + (s2' - s2) u2 v2^T.
+    const double g = s2c - s2;
+    return {float(j.x1 + g * ux * v2x), float(j.y1 + g * uy * v2x), float(j.x2 + g * ux * v2y),
+            float(j.y2 + g * uy * v2y)};
+}
+
+// The weighted sum of one run of texels along a row or a column: n texels
+// from p, stride floats apart (nc channels each; NC > 0 fixes nc), texel
+// i's profile arguments q1 + i d1 and q2 + i d2. Four texels at a time, their weights lane by lane (which
+// the compiler makes vector arithmetic), then added in order.
+template <int NC, bool Tent>
+void weigh_run(const float* p, size_t stride, int n, int nc, float q1, float q2, float d1, float d2,
+               const Profile& k1, const Profile& k2, float* acc, float& sum) {
+    // (Sums in locals: through acc and sum, which might alias p, every
+    // texel would store them.)
+    constexpr int kMax = NC > 0 ? NC : 1;
+    float a[kMax] = {}, total = 0.0f;
+    float* to = NC > 0 ? a : acc;
+    if constexpr (NC > 0)
+        nc = NC;
+    auto add = [&](float w, const float* t) {
+        total += w;
+        for (int c = 0; c < nc; ++c)
+            to[c] += w * t[c];
+    };
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        float w[4];
+#if defined(__GNUC__)
+        const Profile::F4 f = {float(i), float(i + 1), float(i + 2), float(i + 3)};
+        const Profile::F4 v = k1.at4<Tent>(q1 + f * d1) * k2.at4<Tent>(q2 + f * d2);
+        for (int l = 0; l < 4; ++l)
+            w[l] = v[l];
+#else
+        for (int l = 0; l < 4; ++l)
+            w[l] = k1.at<Tent>(q1 + float(i + l) * d1) * k2.at<Tent>(q2 + float(i + l) * d2);
+#endif
+        for (int l = 0; l < 4; ++l)
+            add(w[l], p + size_t(i + l) * stride);
+    }
+    for (; i < n; ++i)
+        add(k1.at<Tent>(q1 + float(i) * d1) * k2.at<Tent>(q2 + float(i) * d2), p + size_t(i) * stride);
+    sum += total;
+    if constexpr (NC > 0)
+        for (int c = 0; c < NC; ++c)
+            acc[c] += a[c];
+}
+
+template <int NC>
+void weigh_run(const float* p, size_t stride, int n, int nc, float q1, float q2, float d1, float d2, const Profile& k1,
+               const Profile& k2, float* acc, float& sum) {
+    if (k1.tent())
+        weigh_run<NC, true>(p, stride, n, nc, q1, q2, d1, d2, k1, k2, acc, sum);
+    else
+        weigh_run<NC, false>(p, stride, n, nc, q1, q2, d1, d2, k1, k2, acc, sum);
+}
+
+// One level's weighted sum around (cx, cy) (texels of that level) for the
+// footprint j (in that level's texels). Rows inside img are read in place;
+// elsewhere texel(x, y) gives a texel's channels, or null for black (its
+// weight still counts, as bilinear's does).
+template <class Texel>
+void filter_level(const Image& img, const Texel& texel, float cx, float cy, const Jacobian& j, bool tent,
+                  float* out) {
+    const int nc = img.nchannels;
+    const float det = j.x1 * j.y2 - j.y1 * j.x2;
+    const float l1 = std::hypot(j.x1, j.y1), l2 = std::hypot(j.x2, j.y2);
+    // n1 is normal to the edges along j2, n2 to those along j1.
+    const float n1x = -j.y2 / l2, n1y = j.x2 / l2, n2x = -j.y1 / l1, n2y = j.x1 / l1;
+    const float e1 = 0.5f * std::fabs(det) / l2, e2 = 0.5f * std::fabs(det) / l1;
+    const Profile k1(e1, tent), k2(e2, tent);
+    const float A = k1.reach(), B = k2.reach();
+    const float dn = n1x * n2y - n1y * n2x;  // != 0: j1, j2 are independent
+    const float DX = (std::fabs(n2y) * A + std::fabs(n1y) * B) / std::fabs(dn);
+    const float DY = (std::fabs(n2x) * A + std::fabs(n1x) * B) / std::fabs(dn);
+    std::fill(out, out + nc, 0.0f);
+    // A footprint smaller than a texel: the reconstruction is most of the
+    // kernel, and it lies along the texel axes, not the footprint's edges
+    // (a product of tents across a rotated or sheared footprint's edges is
+    // no bilinear tent). From a quarter texel down to none, the kernel
+    // turns into the tent along x and y over the footprint's box.
+    const float alpha = std::clamp((std::max(e1, e2) - 0.25f) / 0.75f, 0.0f, 1.0f);
+    if (alpha < 1.0f) {
+        const Profile kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), tent);
+        const Profile ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), tent);
+        const float rx = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
+        const float ry = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
+        float sum = 0.0f;
+        for (int y = int(std::ceil(cy - ry)); y <= int(std::floor(cy + ry)); ++y)
+            for (int x = int(std::ceil(cx - rx)); x <= int(std::floor(cx + rx)); ++x) {
+                const float dx = float(x) - cx, dy = float(y) - cy;
+                float w = (1.0f - alpha) * kx(dx) * ky(dy);
+                if (alpha > 0.0f)
+                    w += alpha * k1(n1x * dx + n1y * dy) * k2(n2x * dx + n2y * dy);
+                sum += w;
+                const float* p = w > 0.0f ? texel(x, y) : nullptr;
+                if (p)
+                    for (int c = 0; c < nc; ++c)
+                        out[c] += w * p[c];
+            }
+        const float inv = sum > 0.0f ? 1.0f / sum : 0.0f;
+        for (int c = 0; c < nc; ++c)
+            out[c] *= inv;
+        return;
+    }
+    float sum = 0.0f;
+    // Runs along the footprint's longer extent, rows or columns: a
+    // receding plane's footprint is tall and thin, and a run's set-up
+    // costs as much as a few texels. Axis a is along the runs, b across.
+    const bool columns = DY > DX;
+    const float ca = columns ? cy : cx, cb = columns ? cx : cy;
+    const float n1a = columns ? n1y : n1x, n1b = columns ? n1x : n1y;
+    const float n2a = columns ? n2y : n2x, n2b = columns ? n2x : n2y;
+    const float DA = columns ? DY : DX, DB = columns ? DX : DY;
+    const int len_a = columns ? img.height : img.width;
+    const size_t stride = columns ? size_t(img.width) * size_t(nc) : size_t(nc);
+    const int b0 = int(std::ceil(cb - DB)), b1 = int(std::floor(cb + DB));
+    // (Where the whole box lies in the level, every run is read in place.)
+    const int len_b = columns ? img.width : img.height;
+    const bool inside = b0 >= 0 && b1 < len_b && ca - DA >= 0.0f && ca + DA < float(len_a - 1);
+    // A slab |na (a - ca) + nb db| < reach bounds a - ca to an interval
+    // whose ends move by -nb / na a run; with na = 0 it bounds db alone.
+    struct Slab {
+        bool open;
+        float inv, nb, reach;
+    };
+    auto make_slab = [](float na, float nb, float reach) {
+        return std::fabs(na) > 1e-6f ? Slab{false, 1.0f / na, nb, reach} : Slab{true, 0.0f, nb, reach};
+    };
+    const Slab s1 = make_slab(n1a, n1b, A), s2 = make_slab(n2a, n2b, B);
+    for (int b = b0; b <= b1; ++b) {
+        const float db = float(b) - cb;
+        // The run's range along a: inside both slabs, and the box.
+        float lo = -DA, hi = DA;
+        auto clip = [&](const Slab& sl) {
+            const float c = sl.nb * db;
+            if (sl.open) {
+                if (std::fabs(c) >= sl.reach)
+                    hi = lo - 2.0f;
+                return;
+            }
+            const float u = (-sl.reach - c) * sl.inv, v = (sl.reach - c) * sl.inv;
+            lo = std::max(lo, std::min(u, v)), hi = std::min(hi, std::max(u, v));
+        };
+        clip(s1);
+        clip(s2);
+        const int aa = int(std::ceil(ca + lo)), ab = int(std::floor(ca + hi));
+        if (ab < aa)
+            continue;
+        const float q1 = n1a * (float(aa) - ca) + n1b * db, q2 = n2a * (float(aa) - ca) + n2b * db;
+        if (inside) {
+            const float* p = columns ? img.at(b, aa) : img.at(aa, b);
+            const int n = ab - aa + 1;
+            if (nc == 4)
+                weigh_run<4>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
+            else if (nc == 3)
+                weigh_run<3>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
+            else if (nc == 1)
+                weigh_run<1>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
+            else
+                weigh_run<0>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
+            continue;
+        }
+        // The run in pieces of one period of the level along a (where a
+        // wrap, or a UDIM set's next tile, takes over): a piece whose
+        // texels lie evenly along memory is read in place, any other
+        // (mirrored, clamped, black) texel by texel.
+        for (int pa = aa; pa <= ab;) {
+            const int pb = std::min(ab, (floor_div(pa, len_a) + 1) * len_a - 1);
+            const int n = pb - pa + 1;
+            const float r1 = q1 + float(pa - aa) * n1a, r2 = q2 + float(pa - aa) * n2a;
+            const float* first = columns ? texel(b, pa) : texel(pa, b);
+            const float* last = columns ? texel(b, pb) : texel(pb, b);
+            if (first && last &&
+                uintptr_t(last) == uintptr_t(first) + size_t(n - 1) * stride * sizeof(float)) {
+                if (nc == 4)
+                    weigh_run<4>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
+                else if (nc == 3)
+                    weigh_run<3>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
+                else if (nc == 1)
+                    weigh_run<1>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
+                else
+                    weigh_run<0>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
+            } else {
+                for (int i = 0; i < n; ++i) {
+                    const float w = k1(r1 + float(i) * n1a) * k2(r2 + float(i) * n2a);  // (as weigh_run)
+                    sum += w;
+                    if (const float* p = columns ? texel(b, pa + i) : texel(pa + i, b))
+                        for (int c = 0; c < nc; ++c)
+                            out[c] += w * p[c];
+                }
+            }
+            pa = pb + 1;
+        }
+    }
+    const float inv = sum > 0.0f ? 1.0f / sum : 0.0f;
+    for (int c = 0; c < nc; ++c)
+        out[c] *= inv;
+}
+
+// The lookup at (s, t) in the levels (a pyramid, or a UDIM set's home
+// tile), texel(k, x, y) level k's texels as above. Writes nc floats to out
+// (tmp: nc more); returns the lod used.
+template <class Texel>
+float lookup(const Pyramid& levels, const Texel& texel, float s, float t, const Footprint& fp,
+             const SampleOptions& opts, float* out, float* tmp) {
+    const int W = levels[0].width, H = levels[0].height, nc = levels[0].nchannels;
+    const int nlevels = int(levels.size());
+    float minor;
+    Jacobian j = clamp_eccentricity({fp.dsdx * float(W), -fp.dtdx * float(H), fp.dsdy * float(W), -fp.dtdy * float(H)},
+                                    opts.max_aniso, &minor);
+    const int last = nlevels - 1;
+    float lod = std::log2(minor / kMinorTexels) + opts.lod_bias;
+    if (!(lod > 0.0f))
+        lod = 0.0f;
+    if (lod > float(last)) {
+        // Past the coarsest level: the footprint shrunk to its size there.
+        const float k = std::exp2(float(last) - lod);
+        j = {j.x1 * k, j.y1 * k, j.x2 * k, j.y2 * k};
+        lod = float(last);
+    }
+    const int l0 = std::min(int(lod), last);
+    const float f = lod - float(l0);
+    auto level = [&](int k, float* o) {
+        const Image& img = levels[size_t(k)];
+        const int w = img.width, h = img.height;
+        const float sx = float(w) / float(W), sy = float(h) / float(H);
+        float cx, cy;
+        st_to_texel(s, t, w, h, cx, cy);
+        // (NaN or far coordinates: somewhere inside int range, where every
+        // wrap mode still gives texels.)
+        auto tame = [](float v) { return std::isnan(v) ? 0.0f : std::clamp(v, -1e8f, 1e8f); };
+        cx = tame(cx), cy = tame(cy);
+        filter_level(img, [&](int x, int y) { return texel(k, x, y); }, cx, cy,
+                     Jacobian{j.x1 * sx, j.y1 * sy, j.x2 * sx, j.y2 * sy}, k == 0, o);
+    };
+    level(l0, out);
+    if (f > 0.0f && l0 < last) {
+        level(l0 + 1, tmp);
+        for (int c = 0; c < nc; ++c)
+            out[c] = out[c] * (1.0f - f) + tmp[c] * f;
+    }
+    return lod;
+}
+
+}  // namespace texkit::ewa

@@ -1,0 +1,204 @@
+// Elliptical filtering (SampleMode::Ewa, src/imaging/ewa.h): known answers
+// and the truth it tends to, the pixel's area average of bilinear level 0.
+#include "helpers.h"
+#include "texkit/core/texspace.h"
+#include "texkit/imaging/sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace texkit;
+
+namespace {
+
+SampleOptions ewa(Wrap w) {
+    SampleOptions o;
+    o.mode = SampleMode::Ewa;
+    o.wrap = {w, w};
+    return o;
+}
+
+Pyramid pyramid_of(const Image& img, Wrap w, FilterKind f = FilterKind::Box) {
+    MipOptions mo;
+    mo.filter = f;
+    mo.wrap = {w, w};
+    return build_pyramid(img, mo);
+}
+
+// A footprint of a pixel whose axes are a x b texels of a size x size map,
+// the a axis at angle radians from s.
+Footprint rotated(float a, float b, float angle, int size) {
+    const float c = std::cos(angle), s = std::sin(angle);
+    return {a * c / float(size), a * s / float(size), -b * s / float(size), b * c / float(size)};
+}
+
+// The truth for an affine pixel: the mean of bilinear level 0 over the
+// pixel's parallelogram, n x n points.
+float area_average(const Image& level0, float s, float t, const Footprint& fp, WrapModes wrap, int n = 48) {
+    double sum = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const float u = (float(i) + 0.5f) / float(n) - 0.5f, v = (float(j) + 0.5f) / float(n) - 0.5f;
+            float out;
+            sample_bilinear(level0, s + u * fp.dsdx + v * fp.dsdy, t + u * fp.dtdx + v * fp.dtdy, wrap, &out);
+            sum += out;
+        }
+    return float(sum / (double(n) * n));
+}
+
+Image checker(int size, int square) {
+    Image img(size, size, 1);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            img.at(x, y)[0] = float(((x / square) + (y / square)) & 1);
+    return img;
+}
+
+}  // namespace
+
+// The weights are normalised: a constant texture gives its constant for any
+// footprint, long, thin, rotated, tiny or larger than the texture.
+TEST(Ewa, AConstantTextureGivesItsConstant) {
+    Image img(32, 32, 3);
+    for (size_t i = 0; i < img.npixels(); ++i)
+        img.pixels[3 * i] = 0.25f, img.pixels[3 * i + 1] = 0.5f, img.pixels[3 * i + 2] = 0.75f;
+    for (Wrap w : {Wrap::Clamp, Wrap::Periodic, Wrap::Mirror}) {
+        const Pyramid p = pyramid_of(img, w, FilterKind::Mitchell);
+        for (float a : {0.01f, 1.0f, 5.0f, 40.0f, 1000.0f})
+            for (float ratio : {1.0f, 3.0f, 30.0f})
+                for (float angle : {0.0f, 0.4f, 1.3f}) {
+                    float out[3];
+                    sample(p, 0.93f, 0.07f, rotated(a, a / ratio, angle, 32), ewa(w), out);
+                    EXPECT_NEAR(out[0], 0.25f, 1e-5f) << a << " " << ratio << " " << angle;
+                    EXPECT_NEAR(out[1], 0.5f, 1e-5f);
+                    EXPECT_NEAR(out[2], 0.75f, 1e-5f);
+                }
+    }
+}
+
+// Under magnification the footprint is a point and the kernel the tent:
+// the lookup is bilinear (where pbrt's EWA finds no texel).
+TEST(Ewa, UnderMagnificationItIsBilinear) {
+    const Image img = texkit_test::noise_image(16, 16, 1, 7);
+    const Pyramid p = pyramid_of(img, Wrap::Periodic);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> st(-0.5f, 1.5f);
+    for (int k = 0; k < 200; ++k) {
+        const float s = st(rng), t = st(rng);
+        float e, b;
+        const float lod = sample(p, s, t, rotated(0.001f, 0.0005f, 0.3f, 16), ewa(Wrap::Periodic), &e);
+        sample_bilinear(img, s, t, {Wrap::Periodic, Wrap::Periodic}, &b);
+        EXPECT_EQ(lod, 0.0f);
+        EXPECT_NEAR(e, b, 2e-4f) << s << ", " << t;
+    }
+}
+
+// The kernel of level 0 (the footprint's box convolved with the bilinear
+// tent) reproduces a linear function: on a ramp in s every footprint that
+// level 0 serves gives s itself. A coarser level's texels are cells (a box,
+// not a tent), which bias a ramp by up to 4% of one of its texels.
+TEST(Ewa, ARampIsReproduced) {
+    const Image img = texkit_test::ramp_s(256, 256);
+    const Pyramid p = pyramid_of(img, Wrap::Clamp);
+    float want;
+    sample_bilinear(img, 0.4f, 0.55f, {Wrap::Clamp, Wrap::Clamp}, &want);
+    for (float a : {0.5f, 1.5f, 3.0f, 12.0f, 40.0f})
+        for (float ratio : {1.0f, 4.0f, 16.0f})
+            for (float angle : {0.0f, 0.7f, 1.5708f}) {
+                float out;
+                const float lod = sample(p, 0.4f, 0.55f, rotated(a, a / ratio, angle, 256), ewa(Wrap::Clamp), &out);
+                const float texel = std::exp2(std::ceil(lod)) / 256;  // (the coarser level's texel, in s)
+                EXPECT_NEAR(out, want, lod == 0.0f ? 2e-4f : 0.05f * texel)
+                    << a << " " << ratio << " " << angle << " lod " << lod;
+            }
+}
+
+// A footprint one period wide across stripes averages them exactly: the
+// pixel's box has no response at the stripes' frequency and its harmonics.
+TEST(Ewa, AFootprintOfOnePeriodGivesTheMean) {
+    Image stripes(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            stripes.at(x, y)[0] = float((x / 4) & 1);
+    const Pyramid p = pyramid_of(stripes, Wrap::Periodic);
+    for (float s : {0.0f, 0.013f, 0.3f, 0.77f}) {
+        float out;
+        // 8 texels (one period) across, 1 along the stripes.
+        sample(p, s, 0.5f, Footprint{8.0f / 64, 0, 0, 1.0f / 64}, ewa(Wrap::Periodic), &out);
+        EXPECT_NEAR(out, 0.5f, 1e-5f) << s;
+    }
+}
+
+// The eccentricity is clamped to max_aniso by lengthening the minor axis:
+// 64 x 1 texels with max_aniso 16 is read as 64 x 4, at the level where 4
+// texels are 2 (kMinorTexels).
+TEST(Ewa, EccentricityIsClampedAndMovesUpALevel) {
+    const Pyramid p = pyramid_of(checker(256, 8), Wrap::Periodic);
+    SampleOptions o = ewa(Wrap::Periodic);
+    float out;
+    EXPECT_NEAR(sample(p, 0.5f, 0.5f, Footprint{64.0f / 256, 0, 0, 1.0f / 256}, o, &out), 1.0f, 1e-4f);
+    o.max_aniso = 64;
+    EXPECT_NEAR(sample(p, 0.5f, 0.5f, Footprint{64.0f / 256, 0, 0, 1.0f / 256}, o, &out), 0.0f, 1e-4f);
+    // A footprint past the coarsest level reads the coarsest.
+    EXPECT_EQ(sample(p, 0.5f, 0.5f, rotated(1e5f, 1e4f, 0.2f, 256), o, &out), float(p.size() - 1));
+    EXPECT_NEAR(out, 0.5f, 1e-5f);
+}
+
+// Closer to the truth (the pixel's area average) than the anisotropic
+// probes, over long rotated footprints on a checker.
+TEST(Ewa, CloserToTheAreaAverageThanAnisotropic) {
+    const Image img = checker(128, 4);
+    const Pyramid p = pyramid_of(img, Wrap::Periodic, FilterKind::Mitchell);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> st(0.0f, 1.0f), ang(0.0f, 3.1416f), len(1.5f, 14.0f);
+    SampleOptions an = ewa(Wrap::Periodic);
+    an.mode = SampleMode::Anisotropic;
+    double err_ewa = 0, err_aniso = 0;
+    const int n = 150;
+    for (int k = 0; k < n; ++k) {
+        const float a = len(rng);
+        const Footprint fp = rotated(a, a / 6.0f, ang(rng), 128);
+        const float s = st(rng), t = st(rng);
+        const float truth = area_average(img, s, t, fp, an.wrap);
+        float e, v;
+        sample(p, s, t, fp, ewa(Wrap::Periodic), &e);
+        sample(p, s, t, fp, an, &v);
+        err_ewa += double(e - truth) * (e - truth);
+        err_aniso += double(v - truth) * (v - truth);
+    }
+    const double rms_ewa = std::sqrt(err_ewa / n), rms_aniso = std::sqrt(err_aniso / n);
+    EXPECT_LT(rms_ewa, 0.6 * rms_aniso) << "EWA " << rms_ewa << ", anisotropic " << rms_aniso;
+    EXPECT_LT(rms_ewa, 0.05) << "EWA " << rms_ewa;
+}
+
+// On a UDIM set a footprint across a tile edge reads the neighbour as one
+// big texture would: a 2 x 1 set of the halves of one image (box levels,
+// which never cross the edge) against the whole image.
+TEST(Ewa, AUdimSetReadsAcrossItsTiles) {
+    const Image whole = texkit_test::noise_image(128, 64, 1, 5);
+    Image left(64, 64, 1), right(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            left.at(x, y)[0] = whole.at(x, y)[0], right.at(x, y)[0] = whole.at(x + 64, y)[0];
+    MipOptions mo;
+    mo.filter = FilterKind::Box;
+    mo.wrap = {Wrap::Clamp, Wrap::Clamp};
+    UdimPyramids set;
+    set.add(0, 0, build_pyramid(left, mo));
+    set.add(1, 0, build_pyramid(right, mo));
+    Pyramid big = build_pyramid(whole, mo);
+    big.resize(set.first().size());  // (the same levels: down to 1 x 1 of a tile, 2 x 1 of the whole)
+    const SampleOptions o = ewa(Wrap::Clamp);
+    for (float s : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
+        for (float a : {1.0f, 4.0f, 9.0f}) {
+            const Footprint tile_fp = rotated(a, a / 3.0f, 0.5f, 64);
+            const Footprint big_fp{tile_fp.dsdx / 2, tile_fp.dtdx, tile_fp.dsdy / 2, tile_fp.dtdy};
+            float u, b;
+            const float lu = sample(set, s, 0.5f, tile_fp, o, &u);
+            const float lb = sample(big, s / 2, 0.5f, big_fp, o, &b);
+            EXPECT_NEAR(lu, lb, 1e-4f);
+            EXPECT_NEAR(u, b, 1e-4f) << s << " " << a;
+        }
+}
