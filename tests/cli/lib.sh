@@ -112,6 +112,12 @@ make_checker() {
   oiiotool --pattern checker:width=1:height=1:color1=1,1,1:color2=0,0,0 "$2x$2" 3 -d uint8 -o "$1"
 }
 
+# psnr_of A B: the PSNR of B against A (oiiotool --diff, peak 1), or
+# nothing when they are identical.
+psnr_of() {
+  oiiotool "$1" $(colour_only "$1") "$2" $(colour_only "$2") --diff 2>&1 | awk '/Peak SNR/ {print $4}' || true
+}
+
 # psnr_at_least A B DB: the PSNR of B against A (oiiotool --diff, peak 1)
 # is at least DB decibels.
 # (texrender's beauty images carry a coverage alpha; the colour is compared.)
