@@ -51,3 +51,5 @@ texkit_bench(plain_gldepth plain_gldepth.cpp tinyobjloader::tinyobjloader OpenEX
 # The quality figures of bench/gpu_vs_peers.sh (issue 24): PSNR, a normal
 # map's mean angle, tonemapped PSNR, all through OpenImageIO's readers.
 texkit_bench(gpu_quality gpu_quality.cpp OpenImageIO::OpenImageIO)
+# texkit's lookups on testtex's own mapping (bench/filtering_study.sh).
+texkit_bench(texwarp texwarp.cpp texkit::texkit OpenImageIO::OpenImageIO)

@@ -50,6 +50,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <string>
 #include <utility>
@@ -74,6 +76,23 @@ GLint gl_wrap(Wrap w) {
     case Wrap::Black: return GL_CLAMP_TO_BORDER;
     default: return GL_CLAMP_TO_EDGE;
     }
+}
+
+// TEXKIT_GLREF_ANISO=N: anisotropic filtering of at most N
+// (GL_EXT_texture_filter_anisotropic) for the bound 2D texture, for
+// bench/filtering_study.sh; unset: none, as OpenGL's default. Exits 3 when
+// the driver does not expose the extension.
+void set_anisotropy() {
+    const char* n = std::getenv("TEXKIT_GLREF_ANISO");
+    if (!n || !*n)
+        return;
+    const char* ext = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+    if (!ext || !std::strstr(ext, "GL_EXT_texture_filter_anisotropic")) {
+        std::fprintf(stderr, "texkit_glref: this OpenGL has no GL_EXT_texture_filter_anisotropic\n");
+        std::exit(3);
+    }
+    constexpr GLenum kMaxAnisotropy = 0x84FE;  // GL_TEXTURE_MAX_ANISOTROPY_EXT
+    glTexParameterf(GL_TEXTURE_2D, kMaxAnisotropy, GLfloat(std::atof(n)));
 }
 
 GLuint upload_texture(const std::string& path, const ColorConfig& config) {
@@ -112,6 +131,7 @@ GLuint upload_texture(const std::string& path, const ColorConfig& config) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                     levels.size() > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    set_anisotropy();
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(wrap.s));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(wrap.t));
     const GLfloat border[4] = {0, 0, 0, 0};

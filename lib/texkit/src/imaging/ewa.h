@@ -17,13 +17,13 @@
 // tent of half-width 1 across each pair of edges keeps it). On level 0 the
 // reconstruction is that tent; on a coarser level it is a box of one texel,
 // since those texels are their cells' averages already (a tent there would
-// blur twice). Under magnification P shrinks to a point and w to the tent:
-// the lookup becomes bilinear, where pbrt's EWA finds no texel in its
-// ellipse.
+// blur twice). Under magnification P shrinks to a point, and the kernel
+// turns into the tents along x and y (filter_level): the lookup becomes
+// bilinear, where pbrt's EWA finds no texel in its ellipse.
 //
 // Level: lod = log2(sigma2 / kMinorTexels) (sigma2 the footprint's minor
-// singular value in level-0 texels), blended between the two levels around
-// it as trilinear is. Eccentricity: sigma1 / sigma2 is clamped to
+// singular value in level-0 texels), the next level blended in over the
+// upper half of each octave. Eccentricity: sigma1 / sigma2 is clamped to
 // max_aniso by lengthening the minor axis (as pbrt does), which moves the
 // lookup up a level; a footprint past the coarsest level is shrunk to it.
 // So a lookup reads at most about (2 kMinorTexels max_aniso + 2) x
@@ -40,9 +40,9 @@
 namespace texkit::ewa {
 
 // The minor axis's length, in texels of the finer level read: 2 to 4.
-// On the receding checker plane (tests/cli/texrender/ewa.sh) 1 gives
-// 34.8 dB from the truth, 1.5 40.3, 2 43.2 and 4 45.2; the work grows as
-// its square.
+// On the receding checker plane (tests/cli/texrender/ewa.sh, blending
+// over whole octaves) 1 gives 34.8 dB from the truth, 1.5 40.3, 2 43.2 and
+// 4 45.2; the work at the coarser levels grows as its square.
 inline constexpr float kMinorTexels = 2.0f;
 
 // floor(a / b) for b > 0.
@@ -150,13 +150,42 @@ inline Jacobian clamp_eccentricity(Jacobian j, int max_aniso, float* minor) {
             float(j.y2 + g * uy * v2y)};
 }
 
-// The weighted sum of one run of texels along a row or a column: n texels
-// from p, stride floats apart (nc channels each; NC > 0 fixes nc), texel
-// i's profile arguments q1 + i d1 and q2 + i d2. Four texels at a time, their weights lane by lane (which
-// the compiler makes vector arithmetic), then added in order.
-template <int NC, bool Tent>
-void weigh_run(const float* p, size_t stride, int n, int nc, float q1, float q2, float d1, float d2,
-               const Profile& k1, const Profile& k2, float* acc, float& sum) {
+// The weight of texel i of a run (a row or a column of one level):
+//     alpha k1(q1 + i d1) k2(q2 + i d2) + beta kx(qx + i)
+// the product across the footprint's edges, and (beta > 0, a footprint
+// under a texel of level 0: filter_level) the tent along the run's axis
+// times the other axis's tent, beta.
+struct RunWeights {
+    const Profile *k1, *k2, *kx;
+    float q1, q2, d1, d2, alpha, qx, beta;
+
+    template <bool Tent, bool Mixed>
+    float at(int i) const {
+        const float fi = float(i);
+        float w = k1->at<Tent>(q1 + fi * d1) * k2->at<Tent>(q2 + fi * d2);
+        if constexpr (Mixed)
+            w = alpha * w + beta * kx->at<true>(qx + fi);
+        return w;
+    }
+#if defined(__GNUC__)
+    // Texels i to i + 3, lane by lane the same arithmetic as at().
+    template <bool Tent, bool Mixed>
+    Profile::F4 at4(int i) const {
+        const Profile::F4 f = {float(i), float(i + 1), float(i + 2), float(i + 3)};
+        Profile::F4 w = k1->at4<Tent>(q1 + f * d1) * k2->at4<Tent>(q2 + f * d2);
+        if constexpr (Mixed)
+            w = alpha * w + beta * kx->at4<true>(qx + f);
+        return w;
+    }
+#endif
+};
+
+// The weighted sum of a run of n texels from p, stride floats apart (nc
+// channels each; NC > 0 fixes nc), into acc and sum. Four texels at a
+// time, their weights lane by lane (vector arithmetic), then added in
+// order.
+template <int NC, bool Tent, bool Mixed>
+void weigh_run(const float* p, size_t stride, int n, int nc, const RunWeights& rw, float* acc, float& sum) {
     // (Sums in locals: through acc and sum, which might alias p, every
     // texel would store them.)
     constexpr int kMax = NC > 0 ? NC : 1;
@@ -173,97 +202,144 @@ void weigh_run(const float* p, size_t stride, int n, int nc, float q1, float q2,
     for (; i + 4 <= n; i += 4) {
         float w[4];
 #if defined(__GNUC__)
-        const Profile::F4 f = {float(i), float(i + 1), float(i + 2), float(i + 3)};
-        const Profile::F4 v = k1.at4<Tent>(q1 + f * d1) * k2.at4<Tent>(q2 + f * d2);
+        const Profile::F4 v = rw.at4<Tent, Mixed>(i);
         for (int l = 0; l < 4; ++l)
             w[l] = v[l];
 #else
         for (int l = 0; l < 4; ++l)
-            w[l] = k1.at<Tent>(q1 + float(i + l) * d1) * k2.at<Tent>(q2 + float(i + l) * d2);
+            w[l] = rw.at<Tent, Mixed>(i + l);
 #endif
         for (int l = 0; l < 4; ++l)
             add(w[l], p + size_t(i + l) * stride);
     }
     for (; i < n; ++i)
-        add(k1.at<Tent>(q1 + float(i) * d1) * k2.at<Tent>(q2 + float(i) * d2), p + size_t(i) * stride);
+        add(rw.at<Tent, Mixed>(i), p + size_t(i) * stride);
     sum += total;
     if constexpr (NC > 0)
         for (int c = 0; c < NC; ++c)
             acc[c] += a[c];
 }
 
-template <int NC>
-void weigh_run(const float* p, size_t stride, int n, int nc, float q1, float q2, float d1, float d2, const Profile& k1,
-               const Profile& k2, float* acc, float& sum) {
-    if (k1.tent())
-        weigh_run<NC, true>(p, stride, n, nc, q1, q2, d1, d2, k1, k2, acc, sum);
+template <bool Tent, bool Mixed>
+void weigh_run(const float* p, size_t stride, int n, int nc, const RunWeights& rw, float* acc, float& sum) {
+    if (nc == 4)
+        weigh_run<4, Tent, Mixed>(p, stride, n, nc, rw, acc, sum);
+    else if (nc == 3)
+        weigh_run<3, Tent, Mixed>(p, stride, n, nc, rw, acc, sum);
+    else if (nc == 1)
+        weigh_run<1, Tent, Mixed>(p, stride, n, nc, rw, acc, sum);
     else
-        weigh_run<NC, false>(p, stride, n, nc, q1, q2, d1, d2, k1, k2, acc, sum);
+        weigh_run<0, Tent, Mixed>(p, stride, n, nc, rw, acc, sum);
 }
 
+// One level's texels and their runs: a run is read in place where it lies
+// in the level; elsewhere in pieces of one period of the level along the
+// run (where a wrap, or a UDIM set's next tile, takes over), a piece whose
+// texels lie evenly along memory in place, any other (mirrored, clamped,
+// black) texel by texel through texel(x, y), which gives a texel's
+// channels or null for black (its weight still counts, as bilinear's
+// does).
+template <class Texel>
+struct LevelRuns {
+    const Image& img;
+    const Texel& texel;
+    bool columns;  // runs along y (else x)
+    bool tent;     // level 0's reconstruction (else a coarser level's box)
+
+    int len() const { return columns ? img.height : img.width; }
+    size_t stride() const { return columns ? size_t(img.width) * size_t(img.nchannels) : size_t(img.nchannels); }
+    const float* at(int a, int b) const { return columns ? texel(b, a) : texel(a, b); }
+
+    // The run a in [aa, ab] at b, rw's texel 0 at aa.
+    template <bool Mixed>
+    void add(int b, int aa, int ab, bool inside, const RunWeights& rw, float* out, float& sum) const {
+        const int nc = img.nchannels, n_a = len();
+        if (inside) {
+            const float* p = columns ? img.at(b, aa) : img.at(aa, b);
+            dispatch<Mixed>(p, ab - aa + 1, rw, out, sum);
+            return;
+        }
+        for (int pa = aa; pa <= ab;) {
+            const int pb = std::min(ab, (floor_div(pa, n_a) + 1) * n_a - 1);
+            const int n = pb - pa + 1;
+            RunWeights piece = rw;
+            const float off = float(pa - aa);
+            piece.q1 += off * rw.d1, piece.q2 += off * rw.d2, piece.qx += off;
+            const float *first = at(pa, b), *last = at(pb, b);
+            if (first && last && uintptr_t(last) == uintptr_t(first) + size_t(n - 1) * stride() * sizeof(float)) {
+                dispatch<Mixed>(first, n, piece, out, sum);
+            } else {
+                for (int i = 0; i < n; ++i) {
+                    const float w = tent ? piece.at<true, Mixed>(i) : piece.at<false, Mixed>(i);  // (as weigh_run)
+                    sum += w;
+                    if (const float* p = at(pa + i, b))
+                        for (int c = 0; c < nc; ++c)
+                            out[c] += w * p[c];
+                }
+            }
+            pa = pb + 1;
+        }
+    }
+
+    template <bool Mixed>
+    void dispatch(const float* p, int n, const RunWeights& rw, float* out, float& sum) const {
+        if (tent)
+            weigh_run<true, Mixed>(p, stride(), n, img.nchannels, rw, out, sum);
+        else
+            weigh_run<false, Mixed>(p, stride(), n, img.nchannels, rw, out, sum);
+    }
+};
+
 // One level's weighted sum around (cx, cy) (texels of that level) for the
-// footprint j (in that level's texels). Rows inside img are read in place;
-// elsewhere texel(x, y) gives a texel's channels, or null for black (its
-// weight still counts, as bilinear's does).
+// footprint j (in that level's texels), normalised; tent: level 0.
 template <class Texel>
 void filter_level(const Image& img, const Texel& texel, float cx, float cy, const Jacobian& j, bool tent,
                   float* out) {
     const int nc = img.nchannels;
     const float det = j.x1 * j.y2 - j.y1 * j.x2;
-    const float l1 = std::hypot(j.x1, j.y1), l2 = std::hypot(j.x2, j.y2);
+    // (sqrt of the sum, not hypot: the clamped footprint is of texel scale.)
+    const float l1 = std::sqrt(j.x1 * j.x1 + j.y1 * j.y1), l2 = std::sqrt(j.x2 * j.x2 + j.y2 * j.y2);
     // n1 is normal to the edges along j2, n2 to those along j1.
     const float n1x = -j.y2 / l2, n1y = j.x2 / l2, n2x = -j.y1 / l1, n2y = j.x1 / l1;
     const float e1 = 0.5f * std::fabs(det) / l2, e2 = 0.5f * std::fabs(det) / l1;
     const Profile k1(e1, tent), k2(e2, tent);
     const float A = k1.reach(), B = k2.reach();
     const float dn = n1x * n2y - n1y * n2x;  // != 0: j1, j2 are independent
-    const float DX = (std::fabs(n2y) * A + std::fabs(n1y) * B) / std::fabs(dn);
-    const float DY = (std::fabs(n2x) * A + std::fabs(n1x) * B) / std::fabs(dn);
-    std::fill(out, out + nc, 0.0f);
-    // A footprint smaller than a texel: the reconstruction is most of the
-    // kernel, and it lies along the texel axes, not the footprint's edges
-    // (a product of tents across a rotated or sheared footprint's edges is
-    // no bilinear tent). From a quarter texel down to none, the kernel
-    // turns into the tent along x and y over the footprint's box.
-    const float alpha = std::clamp((std::max(e1, e2) - 0.25f) / 0.75f, 0.0f, 1.0f);
-    if (alpha < 1.0f) {
-        const Profile kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), tent);
-        const Profile ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), tent);
-        const float rx = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
-        const float ry = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
-        float sum = 0.0f;
-        for (int y = int(std::ceil(cy - ry)); y <= int(std::floor(cy + ry)); ++y)
-            for (int x = int(std::ceil(cx - rx)); x <= int(std::floor(cx + rx)); ++x) {
-                const float dx = float(x) - cx, dy = float(y) - cy;
-                float w = (1.0f - alpha) * kx(dx) * ky(dy);
-                if (alpha > 0.0f)
-                    w += alpha * k1(n1x * dx + n1y * dy) * k2(n2x * dx + n2y * dy);
-                sum += w;
-                const float* p = w > 0.0f ? texel(x, y) : nullptr;
-                if (p)
-                    for (int c = 0; c < nc; ++c)
-                        out[c] += w * p[c];
-            }
-        const float inv = sum > 0.0f ? 1.0f / sum : 0.0f;
-        for (int c = 0; c < nc; ++c)
-            out[c] *= inv;
-        return;
+    float DX = (std::fabs(n2y) * A + std::fabs(n1y) * B) / std::fabs(dn);
+    float DY = (std::fabs(n2x) * A + std::fabs(n1x) * B) / std::fabs(dn);
+    // A footprint under a texel of level 0: the reconstruction is most of
+    // the kernel, and it lies along the texel axes, not the footprint's
+    // edges (a product of tents across a rotated or sheared footprint's
+    // edges is no bilinear tent). From a texel down to a quarter, the
+    // kernel turns into the tents along x and y over the footprint's box
+    // (mixed; on testtex's warp, a texel to a quarter is 36.6 dB from the
+    // truth, half to a quarter 36.0, and all tents along x and y 27.6). (A
+    // coarser level is read only where the footprint spans a texel of it or
+    // more.)
+    const float alpha = tent ? std::clamp((std::max(e1, e2) - 0.25f) / 0.75f, 0.0f, 1.0f) : 1.0f;
+    const bool mixed = alpha < 1.0f;
+    const Profile kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), true);
+    const Profile ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), true);
+    if (mixed) {
+        // The runs are rows, over the union of both kernels' boxes.
+        DX = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
+        DY = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
     }
+    std::fill(out, out + nc, 0.0f);
     float sum = 0.0f;
     // Runs along the footprint's longer extent, rows or columns: a
     // receding plane's footprint is tall and thin, and a run's set-up
     // costs as much as a few texels. Axis a is along the runs, b across.
-    const bool columns = DY > DX;
+    const bool columns = !mixed && DY > DX;
+    const LevelRuns<Texel> runs{img, texel, columns, tent};
     const float ca = columns ? cy : cx, cb = columns ? cx : cy;
     const float n1a = columns ? n1y : n1x, n1b = columns ? n1x : n1y;
     const float n2a = columns ? n2y : n2x, n2b = columns ? n2x : n2y;
     const float DA = columns ? DY : DX, DB = columns ? DX : DY;
-    const int len_a = columns ? img.height : img.width;
-    const size_t stride = columns ? size_t(img.width) * size_t(nc) : size_t(nc);
     const int b0 = int(std::ceil(cb - DB)), b1 = int(std::floor(cb + DB));
     // (Where the whole box lies in the level, every run is read in place.)
     const int len_b = columns ? img.width : img.height;
-    const bool inside = b0 >= 0 && b1 < len_b && ca - DA >= 0.0f && ca + DA < float(len_a - 1);
+    const bool inside = b0 >= 0 && b1 < len_b && ca - DA >= 0.0f && ca + DA < float(runs.len() - 1);
     // A slab |na (a - ca) + nb db| < reach bounds a - ca to an interval
     // whose ends move by -nb / na a run; with na = 0 it bounds db alone.
     struct Slab {
@@ -288,56 +364,27 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
             const float u = (-sl.reach - c) * sl.inv, v = (sl.reach - c) * sl.inv;
             lo = std::max(lo, std::min(u, v)), hi = std::min(hi, std::max(u, v));
         };
-        clip(s1);
-        clip(s2);
+        const float beta = mixed ? (1.0f - alpha) * ky(db) : 0.0f;
+        if (alpha > 0.0f) {
+            clip(s1);
+            clip(s2);
+        } else {
+            hi = lo - 2.0f;
+        }
+        if (beta > 0.0f) {
+            // Mixed: with the tents' span along x.
+            const float r = kx.reach();
+            lo = hi < lo ? -r : std::min(lo, -r), hi = std::max(hi, r);
+        }
         const int aa = int(std::ceil(ca + lo)), ab = int(std::floor(ca + hi));
         if (ab < aa)
             continue;
-        const float q1 = n1a * (float(aa) - ca) + n1b * db, q2 = n2a * (float(aa) - ca) + n2b * db;
-        if (inside) {
-            const float* p = columns ? img.at(b, aa) : img.at(aa, b);
-            const int n = ab - aa + 1;
-            if (nc == 4)
-                weigh_run<4>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
-            else if (nc == 3)
-                weigh_run<3>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
-            else if (nc == 1)
-                weigh_run<1>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
-            else
-                weigh_run<0>(p, stride, n, nc, q1, q2, n1a, n2a, k1, k2, out, sum);
-            continue;
-        }
-        // The run in pieces of one period of the level along a (where a
-        // wrap, or a UDIM set's next tile, takes over): a piece whose
-        // texels lie evenly along memory is read in place, any other
-        // (mirrored, clamped, black) texel by texel.
-        for (int pa = aa; pa <= ab;) {
-            const int pb = std::min(ab, (floor_div(pa, len_a) + 1) * len_a - 1);
-            const int n = pb - pa + 1;
-            const float r1 = q1 + float(pa - aa) * n1a, r2 = q2 + float(pa - aa) * n2a;
-            const float* first = columns ? texel(b, pa) : texel(pa, b);
-            const float* last = columns ? texel(b, pb) : texel(pb, b);
-            if (first && last &&
-                uintptr_t(last) == uintptr_t(first) + size_t(n - 1) * stride * sizeof(float)) {
-                if (nc == 4)
-                    weigh_run<4>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
-                else if (nc == 3)
-                    weigh_run<3>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
-                else if (nc == 1)
-                    weigh_run<1>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
-                else
-                    weigh_run<0>(first, stride, n, nc, r1, r2, n1a, n2a, k1, k2, out, sum);
-            } else {
-                for (int i = 0; i < n; ++i) {
-                    const float w = k1(r1 + float(i) * n1a) * k2(r2 + float(i) * n2a);  // (as weigh_run)
-                    sum += w;
-                    if (const float* p = columns ? texel(b, pa + i) : texel(pa + i, b))
-                        for (int c = 0; c < nc; ++c)
-                            out[c] += w * p[c];
-                }
-            }
-            pa = pb + 1;
-        }
+        const float da = float(aa) - ca;
+        const RunWeights rw{&k1, &k2, &kx, n1a * da + n1b * db, n2a * da + n2b * db, n1a, n2a, alpha, da, beta};
+        if (mixed)
+            runs.template add<true>(b, aa, ab, inside, rw, out, sum);
+        else
+            runs.template add<false>(b, aa, ab, inside, rw, out, sum);
     }
     const float inv = sum > 0.0f ? 1.0f / sum : 0.0f;
     for (int c = 0; c < nc; ++c)
@@ -381,10 +428,16 @@ float lookup(const Pyramid& levels, const Texel& texel, float s, float t, const 
                      Jacobian{j.x1 * sx, j.y1 * sy, j.x2 * sx, j.y2 * sy}, k == 0, o);
     };
     level(l0, out);
-    if (f > 0.0f && l0 < last) {
+    // The next level blended in over the upper half of each octave only:
+    // the finer level is the nearer the truth (its minor axis spans 2 to 4
+    // texels, the next's 1 to 2), and a blend over the whole octave costs
+    // 1.3 dB on the checker plane (44.3 -> 43.0). The result stays
+    // continuous in the footprint.
+    const float g = std::clamp(2.0f * f - 1.0f, 0.0f, 1.0f);
+    if (g > 0.0f && l0 < last) {
         level(l0 + 1, tmp);
         for (int c = 0; c < nc; ++c)
-            out[c] = out[c] * (1.0f - f) + tmp[c] * f;
+            out[c] = out[c] * (1.0f - g) + tmp[c] * g;
     }
     return lod;
 }

@@ -45,6 +45,8 @@ inline int wrap_index(Wrap w, int i, int n) {
     case Wrap::Black: return -1;
     case Wrap::Clamp: return i < 0 ? 0 : n - 1;
     case Wrap::Periodic: {
+        if (i >= -n && i < 2 * n)  // (one period out, as filters reach: no division)
+            return i < 0 ? i + n : i - n;
         int m = i % n;
         return m < 0 ? m + n : m;
     }
