@@ -54,4 +54,16 @@ for env in env_sphere env_cube; do
   # The truth is not texrender's own image: the comparison could fail.
   awk -v t="$tr_disc" 'BEGIN {exit !(t > 0)}' || fail "$env: texrender's image is the truth"
 done
+# --sampling ewa on the sphere map (issue 26): each cell of the pixel's
+# reflection an elliptical lookup of its own footprint, nearer the truth
+# than the default on the disc and on the rim (measured: 0.00552 and
+# 0.00863 against 0.00613 and 0.00928).
+texrender mirror_env_sphere.json -o ewa_env_sphere.exr -d float --sampling ewa
+"$truth" mirror_env_sphere.json truth_ewa.exr ewa_env_sphere.exr tr_env_sphere.exr >rms_ewa.txt ||
+  fail "texkit_reflection_truth ewa"
+cat rms_ewa.txt
+read -r _ _ ewa_disc _ ewa_rim _ _ _ _ < <(grep "^ewa_" rms_ewa.txt)
+read -r _ _ tr_disc _ tr_rim _ _ _ _ < <(grep "^tr_" rms_ewa.txt)
+awk -v e="$ewa_disc" -v t="$tr_disc" -v er="$ewa_rim" -v tr="$tr_rim" 'BEGIN {exit !(e < t && er < tr)}' ||
+  fail "EWA's reflections ($ewa_disc disc, $ewa_rim rim) are not nearer the truth than the default's ($tr_disc, $tr_rim)"
 exit 0

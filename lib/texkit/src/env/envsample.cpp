@@ -262,6 +262,19 @@ Imath::V2d EnvironmentMap::texel_change(const Imath::V3d& dir, const Imath::V3d&
     return {du.dot(e1) / texel_angle_, du.dot(e2) / texel_angle_};
 }
 
+double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V2d& a, const Imath::V2d& b,
+                                  float* out) const {
+    if (layout_ != EnvLayout::Sphere)
+        return -1;
+    const Imath::V2d st = sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
+    const double w = latlong_[0].width, h = latlong_[0].height;
+    SampleOptions o;
+    o.mode = SampleMode::Ewa;
+    o.wrap = {Wrap::Clamp, Wrap::Clamp};
+    const Footprint fp{float(a.x / w), float(a.y / h), float(b.x / w), float(b.y / h)};
+    return sample(latlong_, float(st.x), float(st.y), fp, o, out);
+}
+
 void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {
     if (layout_ == EnvLayout::Sphere) {
         const Image& level = latlong_[size_t(l)];
