@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace texkit::ewa {
 
@@ -44,6 +45,17 @@ namespace texkit::ewa {
 // over whole octaves) 1 gives 34.8 dB from the truth, 1.5 40.3, 2 43.2 and
 // 4 45.2; the work at the coarser levels grows as its square.
 inline constexpr float kMinorTexels = 2.0f;
+
+// floor(v) and ceil(v) as ints, for |v| < 2^31 (the callers' coordinates
+// are tamed to 1e8): without SSE4.1, std::floor is a call.
+inline int ifloor(float v) {
+    const int i = int(v);
+    return i - (float(i) > v);
+}
+inline int iceil(float v) {
+    const int i = int(v);
+    return i + (float(i) < v);
+}
 
 // floor(a / b) for b > 0.
 inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
@@ -156,15 +168,16 @@ inline Jacobian clamp_eccentricity(Jacobian j, int max_aniso, float* minor) {
 // under a texel of level 0: filter_level) the tent along the run's axis
 // times the other axis's tent, beta.
 struct RunWeights {
-    const Profile *k1, *k2, *kx;
-    float q1, q2, d1, d2, alpha, qx, beta;
+    const Profile *k1, *k2;
+    const float* kx;  // mixed: kx(qx + i) for the run's texels, from texel 0
+    float q1, q2, d1, d2, alpha, beta;
 
     template <bool Tent, bool Mixed>
     float at(int i) const {
         const float fi = float(i);
         float w = k1->at<Tent>(q1 + fi * d1) * k2->at<Tent>(q2 + fi * d2);
         if constexpr (Mixed)
-            w = alpha * w + beta * kx->at<true>(qx + fi);
+            w = alpha * w + beta * kx[i];
         return w;
     }
 #if defined(__GNUC__)
@@ -173,8 +186,11 @@ struct RunWeights {
     Profile::F4 at4(int i) const {
         const Profile::F4 f = {float(i), float(i + 1), float(i + 2), float(i + 3)};
         Profile::F4 w = k1->at4<Tent>(q1 + f * d1) * k2->at4<Tent>(q2 + f * d2);
-        if constexpr (Mixed)
-            w = alpha * w + beta * kx->at4<true>(qx + f);
+        if constexpr (Mixed) {
+            Profile::F4 x;
+            std::memcpy(&x, kx + i, sizeof x);
+            w = alpha * w + beta * x;
+        }
         return w;
     }
 #endif
@@ -264,7 +280,9 @@ struct LevelRuns {
             const int n = pb - pa + 1;
             RunWeights piece = rw;
             const float off = float(pa - aa);
-            piece.q1 += off * rw.d1, piece.q2 += off * rw.d2, piece.qx += off;
+            piece.q1 += off * rw.d1, piece.q2 += off * rw.d2;
+            if (Mixed)
+                piece.kx += pa - aa;
             const float *first = at(pa, b), *last = at(pb, b);
             if (first && last && uintptr_t(last) == uintptr_t(first) + size_t(n - 1) * stride() * sizeof(float)) {
                 dispatch<Mixed>(first, n, piece, out, sum);
@@ -320,10 +338,20 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
     const bool mixed = alpha < 1.0f;
     const Profile kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), true);
     const Profile ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), true);
+    // Mixed: the tent along x, a column of the box at a time (the same for
+    // every row), with room for vector reads past its end.
+    constexpr int kCols = 64;
+    float kxt[kCols + 4];
+    int x0 = 0;
     if (mixed) {
         // The runs are rows, over the union of both kernels' boxes.
         DX = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
         DY = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
+        DX = std::min(DX, float(kCols / 2 - 1));  // (a sheared sliver's box: the kernel is the tents there)
+        x0 = iceil(cx - DX);
+        const int x1 = ifloor(cx + DX);
+        for (int x = x0; x <= x1 + 4 && x - x0 < kCols + 4; ++x)
+            kxt[x - x0] = x <= x1 ? kx(float(x) - cx) : 0.0f;
     }
     std::fill(out, out + nc, 0.0f);
     float sum = 0.0f;
@@ -336,7 +364,7 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
     const float n1a = columns ? n1y : n1x, n1b = columns ? n1x : n1y;
     const float n2a = columns ? n2y : n2x, n2b = columns ? n2x : n2y;
     const float DA = columns ? DY : DX, DB = columns ? DX : DY;
-    const int b0 = int(std::ceil(cb - DB)), b1 = int(std::floor(cb + DB));
+    const int b0 = iceil(cb - DB), b1 = ifloor(cb + DB);
     // (Where the whole box lies in the level, every run is read in place.)
     const int len_b = columns ? img.width : img.height;
     const bool inside = b0 >= 0 && b1 < len_b && ca - DA >= 0.0f && ca + DA < float(runs.len() - 1);
@@ -376,11 +404,12 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
             const float r = kx.reach();
             lo = hi < lo ? -r : std::min(lo, -r), hi = std::max(hi, r);
         }
-        const int aa = int(std::ceil(ca + lo)), ab = int(std::floor(ca + hi));
+        const int aa = iceil(ca + lo), ab = ifloor(ca + hi);
         if (ab < aa)
             continue;
         const float da = float(aa) - ca;
-        const RunWeights rw{&k1, &k2, &kx, n1a * da + n1b * db, n2a * da + n2b * db, n1a, n2a, alpha, da, beta};
+        const RunWeights rw{&k1, &k2, mixed ? kxt + (aa - x0) : nullptr, n1a * da + n1b * db, n2a * da + n2b * db,
+                            n1a, n2a, alpha, beta};
         if (mixed)
             runs.template add<true>(b, aa, ab, inside, rw, out, sum);
         else
