@@ -97,6 +97,7 @@ bench: build
 	bash bench/spheremap_prefilter.sh
 	bash bench/gpu_vs_peers.sh
 	bash bench/udim_vs_peers.sh
+	bash bench/filtering_study.sh
 
 # The tools into $(PREFIX)/bin, their man pages (section 1 and texrender.5)
 # into $(PREFIX)/share/man, their bash completion into

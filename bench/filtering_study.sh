@@ -215,6 +215,30 @@ EOF
   echo
   echo "![PSNR against time](filtering/psnr_time.svg)"
   echo
+  echo "## What it shows"
+  echo
+  echo "| scene | texkit ewa (dB) | best other filter (dB) | ewa's time / texkit anisotropic's |"
+  echo "| --- | ---: | --- | ---: |"
+  for s in plane photo sphere warp-checker warp-photo; do
+    awk -F'\t' -v s=$s '$1==s && $2=="texkit ewa" {e=$3; et=$4}
+      $1==s && $2=="texkit anisotropic" {at=$4}
+      $1==s && $2!="texkit ewa" && $3>b {b=$3; bn=$2}
+      END {printf "| %s | %.1f | %s, %.1f | %.2f |\n", s, e, bn, b, et/at}' "$results"
+  done
+  cat <<'EOF2'
+
+- EWA is the nearest to the truth on every scene, texkit's anisotropic
+  probes next; OpenImageIO's anisotropic mode and llvmpipe's anisotropic 16
+  are further. Trilinear (everyone's) blurs along the minor axis of every
+  long footprint: 10 to 30 dB off on the receding planes.
+- llvmpipe's anisotropic filtering (Mesa 22) is no nearer than its
+  trilinear on the photo and the sphere: it trades blur for aliasing.
+- The times of texrender and llvmpipe are whole renders: rasterising,
+  shading and writing cost the same in every row, and nearest's row is
+  about their floor. texkit's warp rows are its lookups alone, and there
+  EWA costs 2 to 2.5 times the anisotropic probes (the goal was 2).
+
+EOF2
   for s in plane photo sphere warp-checker warp-photo; do
     echo "## $s"
     echo
