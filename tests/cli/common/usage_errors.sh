@@ -75,7 +75,7 @@ sweep() {
             m=(--bias "--bias: needs a number")
             n=(--bias big "--bias: 'big' is not a number") ;;
     texrender) u=(--samplng nearest "--samplng: unknown option (did you mean --sampling?)")
-            w=(--sampling trilnear "--sampling: 'trilnear' is not one of nearest, bilinear, trilinear, anisotropic (did you mean 'trilinear'?)")
+            w=(--sampling trilnear "--sampling: 'trilnear' is not one of nearest, bilinear, trilinear, anisotropic, ewa (did you mean 'trilinear'?)")
             m=(--aov "--aov: needs one of beauty, depth, normal, uv, miplevel")
             n=(--size 2.5 "--size: '2.5' is not a whole number") ;;
   esac

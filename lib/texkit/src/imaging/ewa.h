@@ -71,6 +71,7 @@ public:
         inv_peak_ = 1.0f / peak;
     }
     float reach() const { return reach_; }
+    float half_width() const { return e_; }
     bool tent() const { return tent_; }
     template <bool Tent>
     float at(float q) const {
@@ -308,51 +309,92 @@ struct LevelRuns {
     }
 };
 
+// One level's kernel for the footprint j (in that level's texels): the
+// profiles k1, k2 across the edges (normals n1, n2), and where the
+// footprint is under a texel of level 0 (mixed) the tents kx, ky along x
+// and y over its box, weighted 1 - alpha; DX, DY the box of them all.
+struct LevelKernel {
+    float n1x, n1y, n2x, n2y, alpha, DX, DY;
+    Profile k1, k2, kx, ky;
+
+    LevelKernel(const Jacobian& j, bool tent)
+        // (sqrt of the sum, not hypot: the clamped footprint is of texel
+        // scale.) n1 is normal to the edges along j2, n2 to those along j1.
+        : n1x(-j.y2 / std::sqrt(j.x2 * j.x2 + j.y2 * j.y2)), n1y(j.x2 / std::sqrt(j.x2 * j.x2 + j.y2 * j.y2)),
+          n2x(-j.y1 / std::sqrt(j.x1 * j.x1 + j.y1 * j.y1)), n2y(j.x1 / std::sqrt(j.x1 * j.x1 + j.y1 * j.y1)),
+          k1(0.5f * std::fabs(det(j)) / std::sqrt(j.x2 * j.x2 + j.y2 * j.y2), tent),
+          k2(0.5f * std::fabs(det(j)) / std::sqrt(j.x1 * j.x1 + j.y1 * j.y1), tent),
+          kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), true), ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), true) {
+        const float A = k1.reach(), B = k2.reach();
+        const float dn = std::fabs(n1x * n2y - n1y * n2x);  // != 0: j1, j2 are independent
+        DX = (std::fabs(n2y) * A + std::fabs(n1y) * B) / dn;
+        DY = (std::fabs(n2x) * A + std::fabs(n1x) * B) / dn;
+        // A footprint under a texel of level 0: the reconstruction is most
+        // of the kernel, and it lies along the texel axes, not the
+        // footprint's edges (a product of tents across a rotated or sheared
+        // footprint's edges is no bilinear tent). From a texel down to a
+        // quarter, the kernel turns into the tents along x and y over the
+        // footprint's box (on testtex's warp, a texel to a quarter is 36.6
+        // dB from the truth, half to a quarter 36.0, and all tents along x
+        // and y 27.6). (A coarser level is read only where the footprint
+        // spans a texel of it or more.)
+        alpha = tent ? std::clamp((std::max(k1.half_width(), k2.half_width()) - 0.25f) / 0.75f, 0.0f, 1.0f) : 1.0f;
+        if (mixed()) {
+            // The runs are rows, over the union of both kernels' boxes.
+            DX = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
+            DY = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
+        }
+    }
+    bool mixed() const { return alpha < 1.0f; }
+    static float det(const Jacobian& j) { return j.x1 * j.y2 - j.y1 * j.x2; }
+};
+
+// A slab |na (a - ca) + nb db| < reach: on the run db from the centre, an
+// interval of a - ca whose ends move by -nb / na a run; with na = 0 it
+// bounds db alone.
+class Slab {
+public:
+    Slab(float na, float nb, float reach)
+        : open_(!(std::fabs(na) > 1e-6f)), inv_(open_ ? 0.0f : 1.0f / na), nb_(nb), reach_(reach) {}
+    // [lo, hi] cut to the slab (emptied: hi < lo).
+    void clip(float db, float& lo, float& hi) const {
+        const float c = nb_ * db;
+        if (open_) {
+            if (std::fabs(c) >= reach_)
+                hi = lo - 2.0f;
+            return;
+        }
+        const float u = (-reach_ - c) * inv_, v = (reach_ - c) * inv_;
+        lo = std::max(lo, std::min(u, v)), hi = std::min(hi, std::max(u, v));
+    }
+
+private:
+    bool open_;
+    float inv_, nb_, reach_;
+};
+
 // One level's weighted sum around (cx, cy) (texels of that level) for the
 // footprint j (in that level's texels), normalised; tent: level 0.
 template <class Texel>
 void filter_level(const Image& img, const Texel& texel, float cx, float cy, const Jacobian& j, bool tent,
                   float* out) {
     const int nc = img.nchannels;
-    const float det = j.x1 * j.y2 - j.y1 * j.x2;
-    // (sqrt of the sum, not hypot: the clamped footprint is of texel scale.)
-    const float l1 = std::sqrt(j.x1 * j.x1 + j.y1 * j.y1), l2 = std::sqrt(j.x2 * j.x2 + j.y2 * j.y2);
-    // n1 is normal to the edges along j2, n2 to those along j1.
-    const float n1x = -j.y2 / l2, n1y = j.x2 / l2, n2x = -j.y1 / l1, n2y = j.x1 / l1;
-    const float e1 = 0.5f * std::fabs(det) / l2, e2 = 0.5f * std::fabs(det) / l1;
-    const Profile k1(e1, tent), k2(e2, tent);
-    const float A = k1.reach(), B = k2.reach();
-    const float dn = n1x * n2y - n1y * n2x;  // != 0: j1, j2 are independent
-    float DX = (std::fabs(n2y) * A + std::fabs(n1y) * B) / std::fabs(dn);
-    float DY = (std::fabs(n2x) * A + std::fabs(n1x) * B) / std::fabs(dn);
-    // A footprint under a texel of level 0: the reconstruction is most of
-    // the kernel, and it lies along the texel axes, not the footprint's
-    // edges (a product of tents across a rotated or sheared footprint's
-    // edges is no bilinear tent). From a texel down to a quarter, the
-    // kernel turns into the tents along x and y over the footprint's box
-    // (mixed; on testtex's warp, a texel to a quarter is 36.6 dB from the
-    // truth, half to a quarter 36.0, and all tents along x and y 27.6). (A
-    // coarser level is read only where the footprint spans a texel of it or
-    // more.)
-    const float alpha = tent ? std::clamp((std::max(e1, e2) - 0.25f) / 0.75f, 0.0f, 1.0f) : 1.0f;
-    const bool mixed = alpha < 1.0f;
-    const Profile kx(0.5f * (std::fabs(j.x1) + std::fabs(j.x2)), true);
-    const Profile ky(0.5f * (std::fabs(j.y1) + std::fabs(j.y2)), true);
+    LevelKernel kn(j, tent);
+    const bool mixed = kn.mixed();
+    const float n1x = kn.n1x, n1y = kn.n1y, n2x = kn.n2x, n2y = kn.n2y, alpha = kn.alpha;
     // Mixed: the tent along x, a column of the box at a time (the same for
     // every row), with room for vector reads past its end.
     constexpr int kCols = 64;
     float kxt[kCols + 4];
     int x0 = 0;
     if (mixed) {
-        // The runs are rows, over the union of both kernels' boxes.
-        DX = alpha > 0.0f ? std::max(DX, kx.reach()) : kx.reach();
-        DY = alpha > 0.0f ? std::max(DY, ky.reach()) : ky.reach();
-        DX = std::min(DX, float(kCols / 2 - 1));  // (a sheared sliver's box: the kernel is the tents there)
-        x0 = iceil(cx - DX);
-        const int x1 = ifloor(cx + DX);
+        kn.DX = std::min(kn.DX, float(kCols / 2 - 1));  // (a sheared sliver's box: the kernel is the tents there)
+        x0 = iceil(cx - kn.DX);
+        const int x1 = ifloor(cx + kn.DX);
         for (int x = x0; x <= x1 + 4 && x - x0 < kCols + 4; ++x)
-            kxt[x - x0] = x <= x1 ? kx(float(x) - cx) : 0.0f;
+            kxt[x - x0] = x <= x1 ? kn.kx(float(x) - cx) : 0.0f;
     }
+    const float DX = kn.DX, DY = kn.DY, A = kn.k1.reach(), B = kn.k2.reach();
     std::fill(out, out + nc, 0.0f);
     float sum = 0.0f;
     // Runs along the footprint's longer extent, rows or columns: a
@@ -368,47 +410,28 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
     // (Where the whole box lies in the level, every run is read in place.)
     const int len_b = columns ? img.width : img.height;
     const bool inside = b0 >= 0 && b1 < len_b && ca - DA >= 0.0f && ca + DA < float(runs.len() - 1);
-    // A slab |na (a - ca) + nb db| < reach bounds a - ca to an interval
-    // whose ends move by -nb / na a run; with na = 0 it bounds db alone.
-    struct Slab {
-        bool open;
-        float inv, nb, reach;
-    };
-    auto make_slab = [](float na, float nb, float reach) {
-        return std::fabs(na) > 1e-6f ? Slab{false, 1.0f / na, nb, reach} : Slab{true, 0.0f, nb, reach};
-    };
-    const Slab s1 = make_slab(n1a, n1b, A), s2 = make_slab(n2a, n2b, B);
+    const Slab s1(n1a, n1b, A), s2(n2a, n2b, B);
     for (int b = b0; b <= b1; ++b) {
         const float db = float(b) - cb;
         // The run's range along a: inside both slabs, and the box.
         float lo = -DA, hi = DA;
-        auto clip = [&](const Slab& sl) {
-            const float c = sl.nb * db;
-            if (sl.open) {
-                if (std::fabs(c) >= sl.reach)
-                    hi = lo - 2.0f;
-                return;
-            }
-            const float u = (-sl.reach - c) * sl.inv, v = (sl.reach - c) * sl.inv;
-            lo = std::max(lo, std::min(u, v)), hi = std::min(hi, std::max(u, v));
-        };
-        const float beta = mixed ? (1.0f - alpha) * ky(db) : 0.0f;
+        const float beta = mixed ? (1.0f - alpha) * kn.ky(db) : 0.0f;
         if (alpha > 0.0f) {
-            clip(s1);
-            clip(s2);
+            s1.clip(db, lo, hi);
+            s2.clip(db, lo, hi);
         } else {
             hi = lo - 2.0f;
         }
         if (beta > 0.0f) {
             // Mixed: with the tents' span along x.
-            const float r = kx.reach();
+            const float r = kn.kx.reach();
             lo = hi < lo ? -r : std::min(lo, -r), hi = std::max(hi, r);
         }
         const int aa = iceil(ca + lo), ab = ifloor(ca + hi);
         if (ab < aa)
             continue;
         const float da = float(aa) - ca;
-        const RunWeights rw{&k1, &k2, mixed ? kxt + (aa - x0) : nullptr, n1a * da + n1b * db, n2a * da + n2b * db,
+        const RunWeights rw{&kn.k1, &kn.k2, mixed ? kxt + (aa - x0) : nullptr, n1a * da + n1b * db, n2a * da + n2b * db,
                             n1a, n2a, alpha, beta};
         if (mixed)
             runs.template add<true>(b, aa, ab, inside, rw, out, sum);

@@ -34,6 +34,20 @@ Reflection reflect_view(const V3d& eye, const V3d& p, const V3d& n0, const V3d& 
     return {v - n * (2 * nv), dv - (dn * nv + n * (dn.dot(v) + n.dot(dv))) * 2};
 }
 
+// A corner attribute (attr(corner), three floats) at the fragment, and its
+// screen derivatives along x and y.
+template <class Tri, class Frag, class Attr>
+V3d with_slopes(const Tri& d, const Frag& f, Attr attr, V3d& dx, V3d& dy) {
+    V3d v;
+    for (int k = 0; k < 3; ++k) {
+        double x, y;
+        v[k] = f.in.value(double(attr(d.v[0])[k]), double(attr(d.v[1])[k]), double(attr(d.v[2])[k]), &x, &y);
+        dx[k] = x;
+        dy[k] = y;
+    }
+    return v;
+}
+
 // A pixel's lookups: up to kMinorLookups across its footprint's minor axis,
 // up to kLookups in all.
 constexpr int kMinorLookups = 2, kLookups = 32;
@@ -64,19 +78,9 @@ V3d FragmentShader::reflected(const Triangle& d, const Fragment& f, const V3d& n
 // or at the footprint's, whichever is coarser.
 V3d FragmentShader::mirror_radiance(const Triangle& d, const Fragment& f, const V3d& normal, const Environment& env,
                                     double min_lod) const {
-    V3d P, Px, Py, Nx, Ny;
-    for (int k = 0; k < 3; ++k) {
-        double dx, dy;
-        P[k] = f.in.value(double(d.v[0].world[k]), double(d.v[1].world[k]), double(d.v[2].world[k]), &dx, &dy);
-        Px[k] = dx;
-        Py[k] = dy;
-    }
-    for (int k = 0; k < 3; ++k) {
-        double dx, dy;
-        f.in.value(double(d.v[0].normal[k]), double(d.v[1].normal[k]), double(d.v[2].normal[k]), &dx, &dy);
-        Nx[k] = dx;
-        Ny[k] = dy;
-    }
+    V3d Px, Py, Nx, Ny;
+    const V3d P = with_slopes(d, f, [](const auto& c) { return c.world; }, Px, Py);
+    with_slopes(d, f, [](const auto& c) { return c.normal; }, Nx, Ny);
     const EnvironmentMap& map = *env.map;
     auto to_map = [&](const V3d& r) { return env.eye_space ? camera_.to_eye(r) : r; };
     const Reflection rx = reflect_view(camera_.pos, P, normal, Px, Nx);
