@@ -173,9 +173,13 @@ struct RunWeights {
     const float* kx;  // mixed: kx(qx + i) for the run's texels, from texel 0
     float q1, q2, d1, d2, alpha, beta;
 
+    // (Mixed with alpha 0, a footprint under a quarter texel: the tents
+    // alone, 0 times the product being 0.)
     template <bool Tent, bool Mixed>
     float at(int i) const {
         const float fi = float(i);
+        if (Mixed && alpha == 0.0f)
+            return beta * kx[i];
         float w = k1->at<Tent>(q1 + fi * d1) * k2->at<Tent>(q2 + fi * d2);
         if constexpr (Mixed)
             w = alpha * w + beta * kx[i];
@@ -186,12 +190,15 @@ struct RunWeights {
     template <bool Tent, bool Mixed>
     Profile::F4 at4(int i) const {
         const Profile::F4 f = {float(i), float(i + 1), float(i + 2), float(i + 3)};
-        Profile::F4 w = k1->at4<Tent>(q1 + f * d1) * k2->at4<Tent>(q2 + f * d2);
+        Profile::F4 x = {};
         if constexpr (Mixed) {
-            Profile::F4 x;
             std::memcpy(&x, kx + i, sizeof x);
-            w = alpha * w + beta * x;
+            if (alpha == 0.0f)
+                return beta * x;
         }
+        Profile::F4 w = k1->at4<Tent>(q1 + f * d1) * k2->at4<Tent>(q2 + f * d2);
+        if constexpr (Mixed)
+            w = alpha * w + beta * x;
         return w;
     }
 #endif
