@@ -54,16 +54,19 @@ for env in env_sphere env_cube; do
   # The truth is not texrender's own image: the comparison could fail.
   awk -v t="$tr_disc" 'BEGIN {exit !(t > 0)}' || fail "$env: texrender's image is the truth"
 done
-# --sampling ewa on the sphere map (issue 26): each cell of the pixel's
-# reflection an elliptical lookup of its own footprint, nearer the truth
-# than the default on the disc and on the rim (measured: 0.00552 and
-# 0.00863 against 0.00613 and 0.00928).
-texrender mirror_env_sphere.json -o ewa_env_sphere.exr -d float --sampling ewa
-"$truth" mirror_env_sphere.json truth_ewa.exr ewa_env_sphere.exr tr_env_sphere.exr >rms_ewa.txt ||
-  fail "texkit_reflection_truth ewa"
-cat rms_ewa.txt
-read -r _ _ ewa_disc _ ewa_rim _ _ _ _ < <(grep "^ewa_" rms_ewa.txt)
-read -r _ _ tr_disc _ tr_rim _ _ _ _ < <(grep "^tr_" rms_ewa.txt)
-awk -v e="$ewa_disc" -v t="$tr_disc" -v er="$ewa_rim" -v tr="$tr_rim" 'BEGIN {exit !(e < t && er < tr)}' ||
-  fail "EWA's reflections ($ewa_disc disc, $ewa_rim rim) are not nearer the truth than the default's ($tr_disc, $tr_rim)"
+# --sampling ewa (issue 26): each cell of the pixel's reflection an
+# elliptical lookup of its own footprint (on a cube map, where it stays
+# inside a face), nearer the truth than the default on the disc and on the
+# rim. Measured: sphere map 0.00552 and 0.00863 against 0.00613 and 0.00928,
+# cube map 0.00635 and 0.01075 against 0.00750 and 0.01094.
+for env in env_sphere env_cube; do
+  texrender "mirror_$env.json" -o "ewa_$env.exr" -d float --sampling ewa
+  "$truth" "mirror_$env.json" "truth_ewa_$env.exr" "ewa_$env.exr" "tr_$env.exr" >"rms_ewa_$env.txt" ||
+    fail "texkit_reflection_truth ewa $env"
+  cat "rms_ewa_$env.txt"
+  read -r _ _ ewa_disc _ ewa_rim _ _ _ _ < <(grep "^ewa_" "rms_ewa_$env.txt")
+  read -r _ _ tr_disc _ tr_rim _ _ _ _ < <(grep "^tr_" "rms_ewa_$env.txt")
+  awk -v e="$ewa_disc" -v t="$tr_disc" -v er="$ewa_rim" -v tr="$tr_rim" 'BEGIN {exit !(e < t && er < tr)}' ||
+    fail "$env: EWA's reflections ($ewa_disc disc, $ewa_rim rim) are not nearer the truth than the default's ($tr_disc, $tr_rim)"
+done
 exit 0

@@ -262,17 +262,49 @@ Imath::V2d EnvironmentMap::texel_change(const Imath::V3d& dir, const Imath::V3d&
     return {du.dot(e1) / texel_angle_, du.dot(e2) / texel_angle_};
 }
 
-double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V2d& a, const Imath::V2d& b,
+double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V3d& d1, const Imath::V3d& d2,
                                   float* out) const {
-    if (layout_ != EnvLayout::Sphere)
-        return -1;
-    const Imath::V2d st = sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
-    const double w = latlong_[0].width, h = latlong_[0].height;
+    using Imath::V2d;
     SampleOptions o;
     o.mode = SampleMode::Ewa;
     o.wrap = {Wrap::Clamp, Wrap::Clamp};
-    const Footprint fp{float(a.x / w), float(a.y / h), float(b.x / w), float(b.y / h)};
-    return sample(latlong_, float(st.x), float(st.y), fp, o, out);
+    if (layout_ == EnvLayout::Sphere) {
+        const V2d st = sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
+        const double w = latlong_[0].width, h = latlong_[0].height;
+        const V2d a = texel_change(dir, d1), b = texel_change(dir, d2);
+        const Footprint fp{float(a.x / w), float(a.y / h), float(b.x / w), float(b.y / h)};
+        return sample(latlong_, float(st.x), float(st.y), fp, o, out);
+    }
+    if (layout_ != EnvLayout::Cube)
+        return -1;
+    // The face's position (cube_face_position: the direction's point on the
+    // cube, dir / |dir_k|, scaled by (n - 1) / 2), its exact change, and the
+    // face image's texels (cube_pixel, affine).
+    const int n = faces_[0][0].width;
+    CubeFace face;
+    V2d pos;
+    cube_face_position(dir, n, face, pos);
+    const int k = int(face) / 2, u = k == 0 ? 1 : 0, v = k == 2 ? 1 : 2;
+    const double mk = std::abs(dir[k]), sk = dir[k] > 0 ? 1.0 : -1.0, half = (n - 1) / 2.0;
+    if (!(mk > 0))
+        return -1;
+    auto change = [&](const Imath::V3d& d) {
+        const double dk = sk * d[k];
+        return V2d((d[u] * mk - dir[u] * dk) / (mk * mk) * half, (d[v] * mk - dir[v] * dk) / (mk * mk) * half);
+    };
+    const V2d o0 = cube_pixel(face, V2d(0, 0), n), ex = cube_pixel(face, V2d(1, 0), n) - o0,
+              ey = cube_pixel(face, V2d(0, 1), n) - o0;
+    const V2d pa = change(d1), pb = change(d2);
+    const V2d ma = ex * pa.x + ey * pa.y, mb = ex * pb.x + ey * pb.y;
+    V2d m = cube_pixel(face, pos, n);
+    m.y -= double(int(face) * n);
+    // Inside the face with the kernel's reach (the footprint, a texel of
+    // each level it blends): else the caller's probes, which cross edges.
+    const double rx = std::abs(ma.x) + std::abs(mb.x) + 2, ry = std::abs(ma.y) + std::abs(mb.y) + 2;
+    if (!(m.x - rx >= 0 && m.x + rx <= n - 1 && m.y - ry >= 0 && m.y + ry <= n - 1))
+        return -1;
+    const Footprint fp{float(ma.x / n), float(-ma.y / n), float(mb.x / n), float(-mb.y / n)};
+    return sample(faces_[size_t(face)], float((m.x + 0.5) / n), float(1 - (m.y + 0.5) / n), fp, o, out);
 }
 
 void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {

@@ -104,15 +104,14 @@ V3d FragmentShader::mirror_radiance(const Triangle& d, const Fragment& f, const 
     }
     const int ec = map.nchannels();
     float* ev = f.texel(2 * ec);
-    // EWA (a sphere map's): each cell's own elliptical lookup, its
-    // footprint its part of the pixel's at its own direction.
+    // EWA (a sphere map's, a cube face's): each cell's own elliptical
+    // lookup, its footprint its part of the pixel's at its own direction;
+    // where the map has none (a lat-long map, a cell across a cube face's
+    // edge), the probe.
     const SceneMaterial& mat = d.object->material;
-    const bool ewa = min_lod < 0 && (mat.sampling ? *mat.sampling : sampling_.mode) == SampleMode::Ewa &&
-                     env.map->layout() == EnvLayout::Sphere;
-    if (ewa && n1 * n2 == 1) {
-        map.lookup_ewa(dir, a, b, ev);
+    const bool ewa = min_lod < 0 && (mat.sampling ? *mat.sampling : sampling_.mode) == SampleMode::Ewa;
+    if (ewa && n1 * n2 == 1 && map.lookup_ewa(dir, to_map(rx.dr), to_map(ry.dr), ev) >= 0)
         return ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
-    }
     if (min_lod >= 0) {
         map.lookup_lod(dir, std::max(min_lod, map.lod_for_texels(std::isfinite(major) ? major : 1e30)), ev);
         return ec >= 3 ? V3d(ev[0], ev[1], ev[2]) : V3d(ev[0], ev[0], ev[0]);
@@ -136,14 +135,10 @@ V3d FragmentShader::mirror_radiance(const Triangle& d, const Fragment& f, const 
             for (int i = 0; i < n1; ++i) {
                 const double t = (i + 0.5) / n1 - 0.5, u = (j + 0.5) / n2 - 0.5;
                 const V3d r = reflect_view(camera_.pos, P + dp1 * t + dp2 * u, normal + dn1 * t + dn2 * u);
-                if (ewa) {
-                    // The cell's sides: 1/n1 of a pixel along (ex, ey), 1/n2 across.
-                    const V3d dr1 = (rx.dr * ex + ry.dr * ey) / n1, dr2 = (ry.dr * ex - rx.dr * ey) / n2;
-                    const V3d rm = to_map(r);
-                    map.lookup_ewa(rm, map.texel_change(rm, to_map(dr1)), map.texel_change(rm, to_map(dr2)), probe);
-                } else {
+                // (EWA: the cell's sides, 1/n1 of a pixel along (ex, ey), 1/n2 across.)
+                if (!ewa || map.lookup_ewa(to_map(r), to_map((rx.dr * ex + ry.dr * ey) / n1),
+                                           to_map((ry.dr * ex - rx.dr * ey) / n2), probe) < 0)
                     map.lookup_lod(to_map(r), lod, probe);
-                }
                 for (int c = 0; c < ec; ++c)
                     ev[c] += probe[c] * weight;
             }

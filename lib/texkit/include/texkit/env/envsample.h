@@ -76,12 +76,13 @@ public:
     Imath::V2d texel_change(const Imath::V3d& dir, const Imath::V3d& d) const;
     double lod_for_texels(double texels) const;
 
-    // A sphere map's elliptical lookup (SampleMode::Ewa, sampler.h) along
-    // dir for the footprint whose texel changes (texel_change) across a
-    // pixel step in x and in y are a and b; returns the lod used, or -1
-    // (nothing written) for a lat-long or cube map, whose texels are not
-    // one plane's.
-    double lookup_ewa(const Imath::V3d& dir, const Imath::V2d& a, const Imath::V2d& b, float* out) const;
+    // The elliptical lookup (SampleMode::Ewa, sampler.h) along dir of the
+    // footprint whose sides are the changes d1 and d2 of dir (a pixel's
+    // steps): on a sphere map, or on a cube map's face where the footprint
+    // stays inside it. Returns the lod used, or -1 (nothing written) for a
+    // lat-long map (its texels are not a plane pyramid's) or a footprint
+    // across a cube face's edge.
+    double lookup_ewa(const Imath::V3d& dir, const Imath::V3d& d1, const Imath::V3d& d2, float* out) const;
 
 private:
     EnvLayout layout_ = EnvLayout::LatLong;
