@@ -30,6 +30,7 @@
 # Writes docs/filtering.md, docs/filtering/psnr_time.svg and the error
 # images docs/filtering/*_errors.png.
 #   bench/filtering_study.sh [ROUNDS]   (default 3)
+#   bench/filtering_study.sh --docs     (the page again from the last run's results)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
@@ -40,6 +41,8 @@ texwarp=${TEXKIT_TEXWARP:-$build/bench/texkit_bench_texwarp}
 out=${BENCH_OUT:-$here/out}/filtering
 docs=$root/docs
 rounds=${1:-3}
+docs_only=false
+[ "$rounds" = --docs ] && docs_only=true && rounds=$(cat "$out/rounds" 2>/dev/null || echo "?")
 photo=/usr/share/assimp/models/3DS/IMAGE2.jpg
 if [ ! -f "$photo" ]; then
   if [ "$(id -u)" = 0 ]; then
@@ -55,6 +58,9 @@ done
 mkdir -p "$out" "$docs/filtering"
 source "$here/lib.sh"
 cd "$out"
+results=$out/results.tsv
+if ! $docs_only; then
+echo "$rounds" >"$out/rounds"
 BENCH_TIMES=$out/times.txt
 : >"$BENCH_TIMES"
 export LP_NUM_THREADS=1
@@ -99,7 +105,6 @@ JSON
   echo "$f"
 }
 
-results=$out/results.tsv
 printf 'scene\tfilter\tpsnr\tns\n' >"$results"
 texkit_modes="nearest bilinear trilinear anisotropic ewa"
 for s in plane photo sphere; do
@@ -173,6 +178,8 @@ for s in warp-checker warp-photo; do
 done
 python3 "$here/plot_psnr_time.py" "$results" "$docs/filtering/psnr_time.svg"
 
+fi
+
 # docs/filtering.md
 {
   cat <<'EOF'
@@ -227,18 +234,20 @@ EOF
   done
   cat <<'EOF2'
 
-- EWA is the nearest to the truth on every scene, texkit's anisotropic
-  probes next; OpenImageIO's anisotropic mode and llvmpipe's anisotropic 16
-  are further. Trilinear (everyone's) blurs along the minor axis of every
-  long footprint: 10 to 30 dB off on the receding planes.
+- EWA is the nearest to the truth on every scene. On texrender's scenes
+  texkit's anisotropic probes come next and llvmpipe's anisotropic 16 well
+  behind; on testtex's warps OpenImageIO's anisotropic mode comes next,
+  ahead of texkit's probes. Trilinear (everyone's) blurs along the minor
+  axis of every long footprint: 10 to 30 dB off on the receding planes.
 - llvmpipe's anisotropic filtering (Mesa 22) is no nearer than its
   trilinear on the photo and the sphere: it trades blur for aliasing.
 - The times of texrender and llvmpipe are whole renders: rasterising,
   shading and writing cost the same in every row, and nearest's row is
-  about their floor. texkit's warp rows are its lookups alone, and there
-  EWA costs 2 to 2.5 times the anisotropic probes (the goal was 2).
-
+  about their floor. texkit's warp rows are its lookups alone.
 EOF2
+  awk -F'\t' '$1 ~ /^warp/ && $2=="texkit ewa" {e[$1]=$4} $1 ~ /^warp/ && $2=="texkit anisotropic" {a[$1]=$4}
+    END {lo=1e9; hi=0; for (k in e) {r=e[k]/a[k]; if (r<lo) lo=r; if (r>hi) hi=r}
+         printf "  There EWA costs %.1f to %.1f times the anisotropic probes (the goal was at most 2).\n\n", lo, hi}' "$results"
   for s in plane photo sphere warp-checker warp-photo; do
     echo "## $s"
     echo
