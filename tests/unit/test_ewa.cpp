@@ -3,17 +3,19 @@
 #include "helpers.h"
 #include "texkit/core/texspace.h"
 #include "texkit/imaging/sampler.h"
+#include "../../lib/texkit/src/imaging/ewa.h"  // (the kernel's clamp, tested on its own)
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace texkit;
 
 namespace {
 
-SampleOptions ewa(Wrap w) {
+SampleOptions ewa_options(Wrap w) {
     SampleOptions o;
     o.mode = SampleMode::Ewa;
     o.wrap = {w, w};
@@ -70,7 +72,7 @@ TEST(Ewa, AConstantTextureGivesItsConstant) {
             for (float ratio : {1.0f, 3.0f, 30.0f})
                 for (float angle : {0.0f, 0.4f, 1.3f}) {
                     float out[3];
-                    sample(p, 0.93f, 0.07f, rotated(a, a / ratio, angle, 32), ewa(w), out);
+                    sample(p, 0.93f, 0.07f, rotated(a, a / ratio, angle, 32), ewa_options(w), out);
                     EXPECT_NEAR(out[0], 0.25f, 1e-5f) << a << " " << ratio << " " << angle;
                     EXPECT_NEAR(out[1], 0.5f, 1e-5f);
                     EXPECT_NEAR(out[2], 0.75f, 1e-5f);
@@ -88,7 +90,7 @@ TEST(Ewa, UnderMagnificationItIsBilinear) {
     for (int k = 0; k < 200; ++k) {
         const float s = st(rng), t = st(rng);
         float e, b;
-        const float lod = sample(p, s, t, rotated(0.001f, 0.0005f, 0.3f, 16), ewa(Wrap::Periodic), &e);
+        const float lod = sample(p, s, t, rotated(0.001f, 0.0005f, 0.3f, 16), ewa_options(Wrap::Periodic), &e);
         sample_bilinear(img, s, t, {Wrap::Periodic, Wrap::Periodic}, &b);
         EXPECT_EQ(lod, 0.0f);
         EXPECT_NEAR(e, b, 2e-4f) << s << ", " << t;
@@ -108,7 +110,7 @@ TEST(Ewa, ARampIsReproduced) {
         for (float ratio : {1.0f, 4.0f, 16.0f})
             for (float angle : {0.0f, 0.7f, 1.5708f}) {
                 float out;
-                const float lod = sample(p, 0.4f, 0.55f, rotated(a, a / ratio, angle, 256), ewa(Wrap::Clamp), &out);
+                const float lod = sample(p, 0.4f, 0.55f, rotated(a, a / ratio, angle, 256), ewa_options(Wrap::Clamp), &out);
                 const float texel = std::exp2(std::ceil(lod)) / 256;  // (the coarser level's texel, in s)
                 EXPECT_NEAR(out, want, lod == 0.0f ? 2e-4f : 0.05f * texel)
                     << a << " " << ratio << " " << angle << " lod " << lod;
@@ -126,7 +128,7 @@ TEST(Ewa, AFootprintOfOnePeriodGivesTheMean) {
     for (float s : {0.0f, 0.013f, 0.3f, 0.77f}) {
         float out;
         // 8 texels (one period) across, 1 along the stripes.
-        sample(p, s, 0.5f, Footprint{8.0f / 64, 0, 0, 1.0f / 64}, ewa(Wrap::Periodic), &out);
+        sample(p, s, 0.5f, Footprint{8.0f / 64, 0, 0, 1.0f / 64}, ewa_options(Wrap::Periodic), &out);
         EXPECT_NEAR(out, 0.5f, 1e-5f) << s;
     }
 }
@@ -136,7 +138,7 @@ TEST(Ewa, AFootprintOfOnePeriodGivesTheMean) {
 // texels are 2 (kMinorTexels).
 TEST(Ewa, EccentricityIsClampedAndMovesUpALevel) {
     const Pyramid p = pyramid_of(checker(256, 8), Wrap::Periodic);
-    SampleOptions o = ewa(Wrap::Periodic);
+    SampleOptions o = ewa_options(Wrap::Periodic);
     float out;
     EXPECT_NEAR(sample(p, 0.5f, 0.5f, Footprint{64.0f / 256, 0, 0, 1.0f / 256}, o, &out), 1.0f, 1e-4f);
     o.max_aniso = 64;
@@ -153,7 +155,7 @@ TEST(Ewa, CloserToTheAreaAverageThanAnisotropic) {
     const Pyramid p = pyramid_of(img, Wrap::Periodic, FilterKind::Mitchell);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> st(0.0f, 1.0f), ang(0.0f, 3.1416f), len(1.5f, 14.0f);
-    SampleOptions an = ewa(Wrap::Periodic);
+    SampleOptions an = ewa_options(Wrap::Periodic);
     an.mode = SampleMode::Anisotropic;
     double err_ewa = 0, err_aniso = 0;
     const int n = 150;
@@ -163,7 +165,7 @@ TEST(Ewa, CloserToTheAreaAverageThanAnisotropic) {
         const float s = st(rng), t = st(rng);
         const float truth = area_average(img, s, t, fp, an.wrap);
         float e, v;
-        sample(p, s, t, fp, ewa(Wrap::Periodic), &e);
+        sample(p, s, t, fp, ewa_options(Wrap::Periodic), &e);
         sample(p, s, t, fp, an, &v);
         err_ewa += double(e - truth) * (e - truth);
         err_aniso += double(v - truth) * (v - truth);
@@ -190,7 +192,7 @@ TEST(Ewa, AUdimSetReadsAcrossItsTiles) {
     set.add(1, 0, build_pyramid(right, mo));
     Pyramid big = build_pyramid(whole, mo);
     big.resize(set.first().size());  // (the same levels: down to 1 x 1 of a tile, 2 x 1 of the whole)
-    const SampleOptions o = ewa(Wrap::Clamp);
+    const SampleOptions o = ewa_options(Wrap::Clamp);
     for (float s : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
         for (float a : {1.0f, 4.0f, 9.0f}) {
             const Footprint tile_fp = rotated(a, a / 3.0f, 0.5f, 64);
@@ -201,4 +203,69 @@ TEST(Ewa, AUdimSetReadsAcrossItsTiles) {
             EXPECT_NEAR(lu, lb, 1e-4f);
             EXPECT_NEAR(u, b, 1e-4f) << s << " " << a;
         }
+}
+
+// The clamp on footprints whose axes are nearly parallel (an edge-on
+// triangle): the minor singular value from the determinant, not from
+// mid - off, whose digits cancel; J' has exactly the clamped minor axis.
+TEST(Ewa, TheClampHoldsForNearlyParallelAxes) {
+    const ewa::Jacobian cases[] = {{45.07588577f, 0.67793471f, 18.59579277f, 0.27967802f},
+                                   {-1.5459621f, 26.515064f, -0.6099563f, 10.461467f},
+                                   {30, 0.5f, 30, -0.5f},
+                                   {64, 0, 0, 1}};
+    for (const ewa::Jacobian& j : cases) {
+        float minor;
+        const ewa::Jacobian c = ewa::clamp_eccentricity(j, 16, &minor);
+        // J'^T J''s eigenvalues: the squares of its singular values.
+        const double a = double(c.x1) * c.x1 + double(c.y1) * c.y1, cc = double(c.x2) * c.x2 + double(c.y2) * c.y2;
+        const double b = double(c.x1) * c.x2 + double(c.y1) * c.y2;
+        const double s1 = std::sqrt(0.5 * (a + cc) + std::sqrt(0.25 * (a - cc) * (a - cc) + b * b));
+        const double s2 = std::abs(double(c.x1) * c.y2 - double(c.y1) * c.x2) / s1;
+        const double want1 = std::sqrt(double(j.x1) * j.x1 + double(j.y1) * j.y1 + double(j.x2) * j.x2 +
+                                       double(j.y2) * j.y2);  // (the minor is negligible beside it)
+        EXPECT_NEAR(s1, want1, 0.01 * want1) << j.x1;
+        EXPECT_NEAR(s2, s1 / 16, 1e-3 * s1) << j.x1;
+        EXPECT_NEAR(minor, s1 / 16, 1e-3 * s1) << j.x1;
+    }
+}
+
+// Slivers past the default eccentricity, under a texel across (the mixed
+// kernel), with a constant texture: every weight read is a real one.
+TEST(Ewa, SliversReadOnlyTheirOwnWeights) {
+    Image img(256, 256, 1);
+    std::fill(img.pixels.begin(), img.pixels.end(), 0.625f);
+    const Pyramid p = pyramid_of(img, Wrap::Periodic);
+    for (int max_aniso : {16, 64, 256}) {
+        SampleOptions o = ewa_options(Wrap::Periodic);
+        o.max_aniso = max_aniso;
+        const Footprint fps[] = {{40.0f / 256, -0.5f / 256, 40.0f / 256, 0.5f / 256},
+                                 {45.07588577f / 256, -0.67793471f / 256, 18.59579277f / 256, -0.27967802f / 256},
+                                 {100.0f / 256, 0, 0, 0.01f / 256}};
+        for (const Footprint& fp : fps)
+            for (float s : {0.5f, 0.01f, 0.99f}) {
+                float out = -1;
+                sample(p, s, 0.5f, fp, o, &out);
+                EXPECT_NEAR(out, 0.625f, 1e-5f) << max_aniso << " at " << s;
+            }
+    }
+}
+
+// A lod bias moves the level and shrinks the footprint to it: a large
+// negative bias is level 0 at a bounded cost, a large positive one the
+// coarsest level.
+TEST(Ewa, ALodBiasMovesTheLevel) {
+    const Pyramid p = pyramid_of(checker(256, 8), Wrap::Periodic);
+    SampleOptions o = ewa_options(Wrap::Periodic);
+    float out;
+    const Footprint big = rotated(5000, 3000, 0.3f, 256);
+    o.lod_bias = -100;
+    EXPECT_EQ(sample(p, 0.5f, 0.5f, big, o, &out), 0.0f);
+    EXPECT_TRUE(out >= 0.0f && out <= 1.0f);
+    o.lod_bias = 100;
+    EXPECT_EQ(sample(p, 0.5f, 0.5f, rotated(4, 4, 0.3f, 256), o, &out), float(p.size() - 1));
+    EXPECT_NEAR(out, 0.5f, 1e-5f);
+    // An infinite footprint is the coarsest level, as trilinear's.
+    o.lod_bias = 0;
+    const float inf = std::numeric_limits<float>::infinity();
+    EXPECT_EQ(sample(p, 0.5f, 0.5f, Footprint{inf, 0, 0, inf}, o, &out), float(p.size() - 1));
 }

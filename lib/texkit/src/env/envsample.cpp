@@ -298,9 +298,14 @@ double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V3d& d1, c
     const V2d ma = ex * pa.x + ey * pa.y, mb = ex * pb.x + ey * pb.y;
     V2d m = cube_pixel(face, pos, n);
     m.y -= double(int(face) * n);
-    // Inside the face with the kernel's reach (the footprint, a texel of
-    // each level it blends): else the caller's probes, which cross edges.
-    const double rx = std::abs(ma.x) + std::abs(mb.x) + 2, ry = std::abs(ma.y) + std::abs(mb.y) + 2;
+    // Inside the face with the kernel's reach: else the caller's probes,
+    // which cross edges. The reach: the footprint with its minor axis
+    // lengthened to the eccentricity's clamp, and a texel of the coarser
+    // level it blends (at most its minor axis: kMinorTexels is 2) on each
+    // side.
+    const double s1 = std::max(std::hypot(ma.x, ma.y), std::hypot(mb.x, mb.y));
+    const double s2 = std::max({std::abs(ma.x * mb.y - ma.y * mb.x) / std::max(s1, 1e-30), s1 / 16, 1.0});
+    const double rx = std::abs(ma.x) + std::abs(mb.x) + 3 * s2, ry = std::abs(ma.y) + std::abs(mb.y) + 3 * s2;
     if (!(m.x - rx >= 0 && m.x + rx <= n - 1 && m.y - ry >= 0 && m.y + ry <= n - 1))
         return -1;
     const Footprint fp{float(ma.x / n), float(-ma.y / n), float(mb.x / n), float(-mb.y / n)};

@@ -127,40 +127,44 @@ struct Jacobian {
 // (and a footprint of no size, or not finite, made a point); writes the
 // minor singular value after the clamp.
 inline Jacobian clamp_eccentricity(Jacobian j, int max_aniso, float* minor) {
-    if (!(std::isfinite(j.x1) && std::isfinite(j.y1) && std::isfinite(j.x2) && std::isfinite(j.y2)))
+    // NaN: no footprint (a point); infinite: the largest (the coarsest
+    // level, as trilinear's lod).
+    if (std::isnan(j.x1) || std::isnan(j.y1) || std::isnan(j.x2) || std::isnan(j.y2))
         j = {0, 0, 0, 0};
+    auto tame = [](float v) { return std::clamp(v, -1e30f, 1e30f); };
+    j = {tame(j.x1), tame(j.y1), tame(j.x2), tame(j.y2)};
     // The singular values and right singular vectors: eigen of J^T J.
     const double a = double(j.x1) * j.x1 + double(j.y1) * j.y1, c = double(j.x2) * j.x2 + double(j.y2) * j.y2;
     const double b = double(j.x1) * j.x2 + double(j.y1) * j.y2;
     const double mid = 0.5 * (a + c), off = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-    const double s1 = std::sqrt(mid + off), s2 = std::sqrt(std::max(0.0, mid - off));
+    const double s1 = std::sqrt(mid + off);
     if (!(s1 > 1e-6)) {
         *minor = 1e-6f;  // a point: the profiles become the reconstruction
         return {1e-6f, 0, 0, 1e-6f};
     }
+    // The minor singular value from |det J| = s1 s2 (mid - off loses its
+    // digits to cancellation when J's columns are nearly parallel, as on an
+    // edge-on triangle).
+    const double det = double(j.x1) * j.y2 - double(j.y1) * j.x2;
+    const double s2 = std::abs(det) / s1;
     const double s2c = std::max(s2, s1 / double(std::max(1, max_aniso)));
     *minor = float(s2c);
     if (s2c <= s2)
         return j;
-    // v1 (pixel space) from whichever row of J^T J - s1^2 cannot vanish.
-    double v1x = a >= c ? b : mid + off - c, v1y = a >= c ? mid + off - a : b;
-    double vl = std::hypot(v1x, v1y);
-    if (!(vl > 0))
-        v1x = a >= c ? 1 : 0, v1y = a >= c ? 0 : 1, vl = 1;
-    v1x /= vl, v1y /= vl;
-    const double v2x = -v1y, v2y = v1x;
-    // J v2 = s2 u2; past a degenerate J, u2 is perpendicular to J v1.
-    double ux = j.x1 * v2x + j.x2 * v2y, uy = j.y1 * v2x + j.y2 * v2y;
-    if (s2 > 1e-9 * s1) {
-        ux /= s2, uy /= s2;
-    } else {
-        const double px = (j.x1 * v1x + j.x2 * v1y) / s1, py = (j.y1 * v1x + j.y2 * v1y) / s1;
-        ux = -py, uy = px;
-    }
-    // J' = J + (s2' - s2) u2 v2^T.
-    const double g = s2c - s2;
-    return {float(j.x1 + g * ux * v2x), float(j.y1 + g * uy * v2x), float(j.x2 + g * ux * v2y),
-            float(j.y2 + g * uy * v2y)};
+    // v1 (pixel space) from the row of J^T J - s1^2 farther from vanishing,
+    // u1 = J v1 / s1; then J' = s1 u1 v1^T + s2' u2 v2^T with v2 and u2
+    // perpendicular to them, u2's sign keeping J's orientation. (Neither is
+    // divided by s2, which may be nothing but noise.)
+    double v1x = a >= c ? mid + off - c : b, v1y = a >= c ? b : mid + off - a;
+    const double vl = std::hypot(v1x, v1y);
+    v1x = vl > 0 ? v1x / vl : (a >= c ? 1 : 0), v1y = vl > 0 ? v1y / vl : (a >= c ? 0 : 1);
+    double u1x = j.x1 * v1x + j.x2 * v1y, u1y = j.y1 * v1x + j.y2 * v1y;
+    const double ul = std::hypot(u1x, u1y);
+    u1x = ul > 0 ? u1x / ul : 1, u1y = ul > 0 ? u1y / ul : 0;
+    const double sg = det < 0 ? -1.0 : 1.0;
+    const double v2x = -v1y, v2y = v1x, u2x = -u1y * sg, u2y = u1x * sg;
+    return {float(s1 * u1x * v1x + s2c * u2x * v2x), float(s1 * u1y * v1x + s2c * u2y * v2x),
+            float(s1 * u1x * v1y + s2c * u2x * v2y), float(s1 * u1y * v1y + s2c * u2y * v2y)};
 }
 
 // The weight of texel i of a run (a row or a column of one level):
@@ -391,7 +395,7 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
     const float n1x = kn.n1x, n1y = kn.n1y, n2x = kn.n2x, n2y = kn.n2y, alpha = kn.alpha;
     // Mixed: the tent along x, a column of the box at a time (the same for
     // every row), with room for vector reads past its end.
-    constexpr int kCols = 64;
+    constexpr int kCols = 128;
     float kxt[kCols + 4];
     int x0 = 0;
     if (mixed) {
@@ -430,9 +434,9 @@ void filter_level(const Image& img, const Texel& texel, float cx, float cy, cons
             hi = lo - 2.0f;
         }
         if (beta > 0.0f) {
-            // Mixed: with the tents' span along x.
+            // Mixed: with the tents' span along x (within the table's box).
             const float r = kn.kx.reach();
-            lo = hi < lo ? -r : std::min(lo, -r), hi = std::max(hi, r);
+            lo = std::max(hi < lo ? -r : std::min(lo, -r), -DA), hi = std::min(std::max(hi, r), DA);
         }
         const int aa = iceil(ca + lo), ab = ifloor(ca + hi);
         if (ab < aa)
@@ -462,14 +466,14 @@ float lookup(const Pyramid& levels, const Texel& texel, float s, float t, const 
     Jacobian j = clamp_eccentricity({fp.dsdx * float(W), -fp.dtdx * float(H), fp.dsdy * float(W), -fp.dtdy * float(H)},
                                     opts.max_aniso, &minor);
     const int last = nlevels - 1;
-    float lod = std::log2(minor / kMinorTexels) + opts.lod_bias;
-    if (!(lod > 0.0f))
-        lod = 0.0f;
-    if (lod > float(last)) {
-        // Past the coarsest level: the footprint shrunk to its size there.
-        const float k = std::exp2(float(last) - lod);
+    const float base = std::log2(minor / kMinorTexels);
+    float lod = base + opts.lod_bias;
+    lod = !(lod > 0.0f) ? 0.0f : std::min(lod, float(last));
+    if (lod < base) {
+        // Past the coarsest level, or a bias toward the finer ones: the
+        // footprint shrunk to the level's own size there.
+        const float k = std::exp2(lod - base);
         j = {j.x1 * k, j.y1 * k, j.x2 * k, j.y2 * k};
-        lod = float(last);
     }
     const int l0 = std::min(int(lod), last);
     const float f = lod - float(l0);
