@@ -269,3 +269,30 @@ TEST(Ewa, ALodBiasMovesTheLevel) {
     const float inf = std::numeric_limits<float>::infinity();
     EXPECT_EQ(sample(p, 0.5f, 0.5f, Footprint{inf, 0, 0, inf}, o, &out), float(p.size() - 1));
 }
+
+// The same across a tile's top edge: a 1 x 2 set (tile (0, 1) above (0, 0),
+// as texture space's t runs up and memory's rows down) against the whole.
+TEST(Ewa, AUdimSetReadsAcrossItsTopEdge) {
+    const Image whole = texkit_test::noise_image(64, 128, 1, 9);
+    Image top(64, 64, 1), bottom(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            top.at(x, y)[0] = whole.at(x, y)[0], bottom.at(x, y)[0] = whole.at(x, y + 64)[0];
+    MipOptions mo;
+    mo.filter = FilterKind::Box;
+    mo.wrap = {Wrap::Clamp, Wrap::Clamp};
+    UdimPyramids set;
+    set.add(0, 0, build_pyramid(bottom, mo));
+    set.add(0, 1, build_pyramid(top, mo));
+    Pyramid big = build_pyramid(whole, mo);
+    big.resize(set.first().size());
+    const SampleOptions o = ewa_options(Wrap::Clamp);
+    for (float t : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
+        for (float a : {1.0f, 4.0f, 9.0f}) {
+            const Footprint tile_fp = rotated(a, a / 3.0f, 1.1f, 64);
+            const Footprint big_fp{tile_fp.dsdx, tile_fp.dtdx / 2, tile_fp.dsdy, tile_fp.dtdy / 2};
+            float u, b;
+            EXPECT_NEAR(sample(set, 0.5f, t, tile_fp, o, &u), sample(big, 0.5f, t / 2, big_fp, o, &b), 1e-4f);
+            EXPECT_NEAR(u, b, 1e-4f) << t << " " << a;
+        }
+}
