@@ -107,6 +107,12 @@ expect_exit 2 mipgen 's.<UDIM>.exr' -o one.tx
 expect_one_line_error mipgen '<UDIM>'
 expect_exit 2 mipgen t.1001.exr -o 'x.<UDIM>.tx'
 expect_one_line_error mipgen 'one image'
+# A format no name tells: said of -o's pattern (not of its first tile),
+# before a tile is read; nothing written.
+expect_exit 2 mipgen 's.<UDIM>.exr' -o 'x.<UDIM>.xyz'
+expect_one_line_error mipgen "-o: 'x.<UDIM>.xyz': cannot tell the texture format"
+grep -q "1001" err.txt && fail "the format error names a tile: $(cat err.txt)"
+expect_no_file x.1001.xyz
 # A token in a folder, or u without v: refused before reading, and by
 # --check-args (what texkit-batch asks).
 expect_exit 2 mipgen 'd.<UDIM>/a.png' -o 'd.<UDIM>/a.tx'

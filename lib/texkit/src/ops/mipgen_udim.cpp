@@ -10,6 +10,7 @@
 #include "texkit/core/hash.h"
 #include "texkit/core/parallel.h"
 #include "texkit/imaging/filter.h"
+#include "texkit/io/imageio.h"
 #include "texkit/io/udim.h"
 
 #include <algorithm>
@@ -268,6 +269,12 @@ void check_udim_options(const MipgenOptions& o) {
     check_udim_pattern(o.output, "-o");
     if (o.output == "-")
         throw UsageError("-o", "a UDIM set makes one texture a tile: it cannot go to standard output");
+    // The tiles' format from the pattern's name, said of -o (not of a tile).
+    try {
+        texture_format_for(o.output);
+    } catch (const UsageError& e) {
+        throw UsageError("-o", "'" + o.output + "': " + e.what());
+    }
     if (o.env == "cube" || o.env == "latlong")
         throw UsageError("--env" + std::string(o.env == "cube" ? "cube" : "latl"),
                          "a UDIM set is a plain texture, not an environment");
