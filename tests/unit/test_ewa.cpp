@@ -192,17 +192,21 @@ TEST(Ewa, AUdimSetReadsAcrossItsTiles) {
     set.add(1, 0, build_pyramid(right, mo));
     Pyramid big = build_pyramid(whole, mo);
     big.resize(set.first().size());  // (the same levels: down to 1 x 1 of a tile, 2 x 1 of the whole)
-    const SampleOptions o = ewa_options(Wrap::Clamp);
-    for (float s : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
-        for (float a : {1.0f, 4.0f, 9.0f}) {
-            const Footprint tile_fp = rotated(a, a / 3.0f, 0.5f, 64);
-            const Footprint big_fp{tile_fp.dsdx / 2, tile_fp.dtdx, tile_fp.dsdy / 2, tile_fp.dtdy};
-            float u, b;
-            const float lu = sample(set, s, 0.5f, tile_fp, o, &u);
-            const float lb = sample(big, s / 2, 0.5f, big_fp, o, &b);
-            EXPECT_NEAR(lu, lb, 1e-4f);
-            EXPECT_NEAR(u, b, 1e-4f) << s << " " << a;
-        }
+    // (And the anisotropic probes, each bilinear tap from the tile it falls in.)
+    for (const SampleMode mode : {SampleMode::Ewa, SampleMode::Anisotropic}) {
+        SampleOptions o = ewa_options(Wrap::Clamp);
+        o.mode = mode;
+        for (float s : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
+            for (float a : {1.0f, 4.0f, 9.0f}) {
+                const Footprint tile_fp = rotated(a, a / 3.0f, 0.5f, 64);
+                const Footprint big_fp{tile_fp.dsdx / 2, tile_fp.dtdx, tile_fp.dsdy / 2, tile_fp.dtdy};
+                float u, b;
+                const float lu = sample(set, s, 0.5f, tile_fp, o, &u);
+                const float lb = sample(big, s / 2, 0.5f, big_fp, o, &b);
+                EXPECT_NEAR(lu, lb, 1e-4f);
+                EXPECT_NEAR(u, b, 1e-4f) << to_string(mode) << " " << s << " " << a;
+            }
+    }
 }
 
 // The clamp on footprints whose axes are nearly parallel (an edge-on
