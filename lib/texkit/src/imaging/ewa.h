@@ -57,9 +57,6 @@ inline int iceil(float v) {
     return i + (float(i) < v);
 }
 
-// floor(a / b) for b > 0.
-inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
-
 // K(q; e): the box [-e, e] convolved with the reconstruction, scaled to a
 // peak of 1 (only ratios of weights matter, and a peak of 1 keeps a tiny e
 // from underflowing).
@@ -72,7 +69,6 @@ public:
     }
     float reach() const { return reach_; }
     float half_width() const { return e_; }
-    bool tent() const { return tent_; }
     template <bool Tent>
     float at(float q) const {
         if constexpr (Tent)

@@ -188,8 +188,6 @@ float sample_levels(const Bilinear& bilinear, const Nearest& nearest, int width,
     return 0.0f;
 }
 
-int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
-
 // A UDIM set's texel (x, y) of level `level`, counted from the home tile
 // (u, v)'s own (texture space's t runs up, memory rows down: the row above
 // a tile's top is the tile above's bottom): from the tile it falls in; in a
@@ -250,7 +248,6 @@ void udim_bilinear(const UdimPyramids& set, int level, float s, float t, WrapMod
                 out[c] += wgt * p[c];
         }
 }
-
 
 }  // namespace
 

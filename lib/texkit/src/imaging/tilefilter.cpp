@@ -11,8 +11,6 @@ namespace texkit {
 
 namespace {
 
-int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
-
 // How far beyond an edge the taps of n_in -> n_out reach, in input texels.
 int reach(FilterKind f, int n_in, int n_out) {
     const double scale = std::max(1.0, double(n_in) / double(n_out));

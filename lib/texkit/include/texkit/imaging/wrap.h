@@ -37,6 +37,9 @@ std::string to_string(const WrapModes& w);  // always "S,T"
 // The accepted words, for --help and error messages: "black, clamp, ...".
 const char* wrap_words();
 
+// floor(a / b) for b > 0: which period of n = b texels index a falls in.
+inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((b - 1 - a) / b); }
+
 // Maps integer texel index i to [0, n), or returns -1 when the texel is black.
 inline int wrap_index(Wrap w, int i, int n) {
     if (i >= 0 && i < n)
