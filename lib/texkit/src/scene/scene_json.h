@@ -6,6 +6,7 @@
 
 #include "texkit/core/error.h"
 #include "texkit/core/suggest.h"
+#include "texkit/core/words.h"
 #include "texkit/scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -29,6 +30,16 @@ inline std::string join(const std::string& path, const std::string& key) {
 
 // One JSON object, read strictly: every key must be asked for; check_done()
 // reports the first one that was not (an unknown key, probably a typo).
+// A word table's entries, as Node::word reads them.
+template <class E>
+E entry_value(const std::pair<E, const char*>& p) { return p.first; }
+template <class E>
+const char* entry_word(const std::pair<E, const char*>& p) { return p.second; }
+template <class E>
+E entry_value(const Word<E>& w) { return w.value; }
+template <class E>
+const char* entry_word(const Word<E>& w) { return w.word; }
+
 class Node {
 public:
     Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {
@@ -104,18 +115,19 @@ public:
             fail("must be a string, not " + std::string(v.type_name()), key);
         return v.get<std::string>();
     }
-    template <class E, size_t N>
-    E word(const std::string& key, E def, const std::pair<E, const char*> (&words)[N]) {
+    // words: pairs (value, word), or a Word table (words.h).
+    template <class E, class Entry, size_t N>
+    E word(const std::string& key, E def, const Entry (&words)[N]) {
         if (!has(key))
             return def;
         const std::string w = string(key, "");
         std::string list;
         std::vector<std::string> names;
-        for (const auto& p : words) {
-            if (w == p.second)
-                return p.first;
-            list += (list.empty() ? "" : ", ") + std::string(p.second);
-            names.push_back(p.second);
+        for (const Entry& p : words) {
+            if (w == entry_word(p))
+                return entry_value(p);
+            list += (list.empty() ? "" : ", ") + std::string(entry_word(p));
+            names.push_back(entry_word(p));
         }
         fail("'" + w + "' is not one of " + list + did_you_mean(w, names), key);
     }

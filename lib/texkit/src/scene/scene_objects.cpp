@@ -66,12 +66,8 @@ SceneMaterial read_material(Node n, const std::string& dir, const std::vector<Sc
     m.specular = n.color("specular", m.specular);
     m.shininess = n.number("shininess", m.shininess, 0, 1e4);
     m.alpha_test = n.number("alpha_test", m.alpha_test, 0, 1);
-    if (n.has("sampling")) {
-        std::pair<SampleMode, const char*> modes[std::size(kSampleModeWords)];
-        for (size_t i = 0; i < std::size(kSampleModeWords); ++i)
-            modes[i] = {kSampleModeWords[i].value, kSampleModeWords[i].word};
-        m.sampling = n.word("sampling", SampleMode::Trilinear, modes);
-    }
+    if (n.has("sampling"))
+        m.sampling = n.word("sampling", SampleMode::Trilinear, kSampleModeWords);
     auto asset = [&](const std::string& key) { return material_asset(n, key, dir, require_assets); };
     m.texture = asset("texture");
     if (!m.texture.empty())
