@@ -58,6 +58,31 @@ Image checker(int size, int square) {
     return img;
 }
 
+// A one-channel image of two 64^2 tiles as a UDIM set, side by side
+// (tiles (0, 0) and (1, 0)) or one above the other ((0, 1) above (0, 0):
+// texture space's t runs up, memory's rows down), beside the image's own
+// pyramid with the set's levels (down to 1 x 1 of a tile). Box levels and
+// clamp: a box halving never crosses a tile's edge.
+struct TwoTiles {
+    UdimPyramids set;
+    Pyramid big;
+    TwoTiles(const Image& whole, bool side_by_side) {
+        Image first(64, 64, 1), second(64, 64, 1);  // left and right, or bottom and top
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                first.at(x, y)[0] = side_by_side ? whole.at(x, y)[0] : whole.at(x, y + 64)[0];
+                second.at(x, y)[0] = side_by_side ? whole.at(x + 64, y)[0] : whole.at(x, y)[0];
+            }
+        MipOptions mo;
+        mo.filter = FilterKind::Box;
+        mo.wrap = {Wrap::Clamp, Wrap::Clamp};
+        set.add(0, 0, build_pyramid(first, mo));
+        set.add(side_by_side ? 1 : 0, side_by_side ? 0 : 1, build_pyramid(second, mo));
+        big = build_pyramid(whole, mo);
+        big.resize(set.first().size());
+    }
+};
+
 }  // namespace
 
 // The weights are normalised: a constant texture gives its constant for any
@@ -179,19 +204,9 @@ TEST(Ewa, CloserToTheAreaAverageThanAnisotropic) {
 // big texture would: a 2 x 1 set of the halves of one image (box levels,
 // which never cross the edge) against the whole image.
 TEST(Ewa, AUdimSetReadsAcrossItsTiles) {
-    const Image whole = texkit_test::noise_image(128, 64, 1, 5);
-    Image left(64, 64, 1), right(64, 64, 1);
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x)
-            left.at(x, y)[0] = whole.at(x, y)[0], right.at(x, y)[0] = whole.at(x + 64, y)[0];
-    MipOptions mo;
-    mo.filter = FilterKind::Box;
-    mo.wrap = {Wrap::Clamp, Wrap::Clamp};
-    UdimPyramids set;
-    set.add(0, 0, build_pyramid(left, mo));
-    set.add(1, 0, build_pyramid(right, mo));
-    Pyramid big = build_pyramid(whole, mo);
-    big.resize(set.first().size());  // (the same levels: down to 1 x 1 of a tile, 2 x 1 of the whole)
+    const TwoTiles two(texkit_test::noise_image(128, 64, 1, 5), true);
+    const UdimPyramids& set = two.set;
+    const Pyramid& big = two.big;
     // (And the anisotropic probes, each bilinear tap from the tile it falls in.)
     for (const SampleMode mode : {SampleMode::Ewa, SampleMode::Anisotropic}) {
         SampleOptions o = ewa_options(Wrap::Clamp);
@@ -277,19 +292,9 @@ TEST(Ewa, ALodBiasMovesTheLevel) {
 // The same across a tile's top edge: a 1 x 2 set (tile (0, 1) above (0, 0),
 // as texture space's t runs up and memory's rows down) against the whole.
 TEST(Ewa, AUdimSetReadsAcrossItsTopEdge) {
-    const Image whole = texkit_test::noise_image(64, 128, 1, 9);
-    Image top(64, 64, 1), bottom(64, 64, 1);
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x)
-            top.at(x, y)[0] = whole.at(x, y)[0], bottom.at(x, y)[0] = whole.at(x, y + 64)[0];
-    MipOptions mo;
-    mo.filter = FilterKind::Box;
-    mo.wrap = {Wrap::Clamp, Wrap::Clamp};
-    UdimPyramids set;
-    set.add(0, 0, build_pyramid(bottom, mo));
-    set.add(0, 1, build_pyramid(top, mo));
-    Pyramid big = build_pyramid(whole, mo);
-    big.resize(set.first().size());
+    const TwoTiles two(texkit_test::noise_image(64, 128, 1, 9), false);
+    const UdimPyramids& set = two.set;
+    const Pyramid& big = two.big;
     const SampleOptions o = ewa_options(Wrap::Clamp);
     for (float t : {0.9f, 0.98f, 1.0f, 1.03f, 1.2f})
         for (float a : {1.0f, 4.0f, 9.0f}) {
