@@ -58,6 +58,14 @@ expect_no_file odd_out.png
 plane 'none.<UDIM>.tx' 2 none.json
 expect_exit 1 texrender none.json -o none.png
 expect_one_line_error texrender 'none.<UDIM>.tx'
+expect_no_file none.png
+# A token in a folder: the pattern named once, and no word of mipgen's
+# (it said "INPUT: 'd.<UDIM>/a.tx': d.<UDIM>/a.tx: ...").
+plane 'd.<UDIM>/a.tx' 2 folder.json
+expect_exit 1 texrender folder.json -o folder.png
+expect_one_line_error texrender "texture: d.<UDIM>/a.tx: the tile token belongs in the file name"
+! grep -q "INPUT" err.txt || fail "texrender's error speaks of mipgen's INPUT: $(cat err.txt)"
+expect_no_file folder.png
 
 # A 2 x 2 set (t up: 1011 and 1012 are the picture's top half), where the
 # seams cross and a corner past the set's edge continues the tile above or

@@ -129,7 +129,7 @@ std::vector<UdimTile> find_udim_tiles(const std::string& pattern) {
     namespace fs = std::filesystem;
     const fs::path p(pattern);
     const std::string dir = p.parent_path().string(), name = p.filename().string();
-    check_udim_pattern(pattern, "INPUT");
+    check_udim_pattern(pattern, "");  // (its message names the pattern, as the others here)
     // The file name as a regular expression: a group of digits a token.
     std::string re;
     std::vector<Token> groups;

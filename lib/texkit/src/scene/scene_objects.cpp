@@ -47,7 +47,7 @@ std::string material_asset(Node& n, const std::string& key, const std::string& d
         try {
             tiles = find_udim_tiles(path);  // a UDIM set: every tile there is
         } catch (const Error& e) {
-            n.fail("'" + path + "': " + e.message(), key);
+            n.fail(e.message(), key);  // (it names the pattern)
         }
         for (const UdimTile& t : tiles)
             if (!named_file_problem(t.path).empty())
