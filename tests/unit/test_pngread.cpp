@@ -279,6 +279,25 @@ TEST(PngRead, CorruptImageDataIsOneErrorNamingIt) {
     }
 }
 
+// Sizes whose last fill of the inflated-row buffer (pngfast.cpp: 32 KiB of
+// window and a quarter MiB of rows) ends a byte or two before the image
+// data: ISA-L has then taken all of its input and still holds the last bytes
+// (8192x4096 RGBA is another). The reader took that for a truncated file.
+TEST(PngRead, AStreamWhoseLastBytesWaitInTheInflaterIsRead) {
+    const std::string dir = texkit_test::scratch("pngread_held");
+    struct Size { int w, h, nc; };
+    for (const Size& z : {Size{910, 80, 4}, Size{248, 296, 4}, Size{330, 890, 1}}) {
+        texkit::ImageSpec spec(z.w, z.h, z.nc, texkit::TypeDesc::UINT8);
+        Bytes codes(spec.image_bytes());
+        std::mt19937 rng(7);
+        for (size_t i = 0; i < codes.size(); ++i)  // a ramp with noise: deflate's codes, not stored blocks
+            codes[i] = (unsigned char)((i / size_t(z.nc)) % size_t(z.w) * 200 / size_t(z.w) + rng() % 9);
+        const std::string path = dir + "/" + std::to_string(z.w) + ".png";
+        write_png(path, path, spec, codes.data());
+        expect_same_as_oiio(path);
+    }
+}
+
 TEST(PngRead, RowsAreReadInOrder) {
     const std::string dir = texkit_test::scratch("pngread_order");
     auto r = PngRowReader::open(texkit_png(dir + "/a.png", 4, 9, 1, texkit::TypeDesc::UINT8, ""));

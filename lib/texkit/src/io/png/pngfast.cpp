@@ -150,8 +150,11 @@ struct PngFastRows::Impl {
         std::memmove(raw.data(), raw.data() + from, raw_end - from);
         raw_end -= from, raw_pos -= from;
         while (raw_end < raw.size() && z.block_state != ISAL_BLOCK_FINISH) {
-            if (z.avail_in == 0 && !refill())
-                fail("the image data ends before its last row");
+            // (With no input left, ISA-L may still hold inflated bytes that
+            // did not fit the last time: the stream has ended only when a
+            // call with room gives nothing.)
+            const bool input = z.avail_in != 0 || refill();
+            const size_t before = raw_end;
             z.next_out = raw.data() + raw_end;
             z.avail_out = uint32_t(raw.size() - raw_end);
             const int rc = isal_inflate(&z);
@@ -160,6 +163,8 @@ struct PngFastRows::Impl {
                 fail(rc == ISAL_INCORRECT_CHECKSUM ? "the image data's adler32 does not match"
                                                     : "the image data is not a valid zlib stream");
             raw_end = size_t(z.next_out - raw.data());
+            if (!input && raw_end == before && z.block_state != ISAL_BLOCK_FINISH)
+                fail("the image data ends before its last row");
         }
     }
     void unfilter(const unsigned char* src, int filter) {
