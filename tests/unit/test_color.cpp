@@ -4,12 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <cmath>
+#include <limits>
+#include <vector>
 #include <cstdlib>
 
 using namespace texkit;
 
 namespace {
+float bits_float(uint32_t b) {
+    float f;
+    std::memcpy(&f, &b, sizeof f);
+    return f;
+}
 double srgb_to_linear(double v) {
     return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
 }
@@ -114,4 +122,44 @@ TEST(Color, EncoderSendsNanToZero) {
     EXPECT_EQ(dst[0], 0);
     EXPECT_EQ(dst[1], 255);
     EXPECT_EQ(dst[2], 0);
+}
+
+// 8-bit colour codes come from a table of each step's code where the step
+// has one: they must be, float for float, the rounding of encode() itself.
+TEST(Color, EightBitCodesAreTheRoundedEncoding) {
+    ColorConfig cfg;
+    for (const char* space : {"sRGB", "Gamma2.2"}) {
+        Encoder enc(cfg, cfg.resolve(space));
+        ASSERT_FALSE(enc.identity()) << space;
+        std::vector<float> v;
+        // Every 37th float from 0 to 1.5 (both ends of many steps, and many
+        // code boundaries), then the edges: NaN, negatives, zero, infinity,
+        // the table's top and past it.
+        for (uint32_t b = 0; b <= 0x3fc00000u; b += 37)
+            v.push_back(bits_float(b));
+        for (uint32_t b = 0x3f000000u; b < 0x3f000000u + 70000u; ++b)  // a dense run: every float
+            v.push_back(bits_float(b));
+        for (float x : {std::nanf(""), -1.0f, -0.0f, 0.0f, 1e-30f, 1.0f, 255.9f, 256.0f, 300.0f,
+                        std::numeric_limits<float>::infinity()})
+            v.push_back(x);
+        std::vector<uint8_t> got(v.size());
+        enc.to_codes(v.data(), got.data(), v.size(), 1, -1, false, 255.0f);
+        size_t wrong = 0, first = v.size();
+        for (size_t i = 0; i < v.size(); ++i) {
+            float q = enc.encode(v[i]) * 255.0f + 0.5f;
+            q = q >= 0.0f ? (q > 255.0f ? 255.0f : q) : 0.0f;
+            if (got[i] != uint8_t(q) && wrong++ == 0)
+                first = i;
+        }
+        EXPECT_EQ(wrong, 0u) << space << ": first at " << (first < v.size() ? v[first] : 0.0f);
+        // The same through the alpha paths that share the table: opaque, and
+        // unassociated (PNG) colour divided by its alpha.
+        const float px[8] = {0.2f, 0.5f, 0.8f, 1.0f, 0.1f, 0.2f, 0.3f, 0.5f};
+        uint8_t codes[8];
+        enc.to_codes(px, codes, 2, 4, 3, true, 255.0f);
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(codes[c], uint8_t(enc.encode(px[c]) * 255.0f + 0.5f)) << space;
+            EXPECT_EQ(codes[4 + c], uint8_t(enc.encode(px[4 + c] / 0.5f) * 255.0f + 0.5f)) << space;
+        }
+    }
 }

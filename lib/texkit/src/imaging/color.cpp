@@ -8,6 +8,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -294,19 +295,31 @@ inline float bits_float(uint32_t b) {
 // OCIO the first time a value of that binade is encoded: an image's values
 // span a few binades, and the whole table cost a small texture's bake more
 // than its pixels did (a third of a 256x256 mipgen run).
+//
+// Beside it, for 8-bit files, each table step's code where the step has one
+// (kMixed where a code boundary falls inside it), filled a block at a time
+// as well. encode() is linear inside a step, so a code that the step's
+// first and last float both give is the code of every float between: the
+// table gives exactly what encode() and the rounding give, without them.
 struct Encoder::Table {
     static constexpr uint32_t kBlockShift = 23 - kEncShift;  // entries a binade: 2048
     static constexpr uint32_t kBlocks = (kEncSize + (1u << kBlockShift) - 1) >> kBlockShift;
+    static constexpr uint16_t kMixed = 0xffff;
     const ColorConfig& config;
     std::string to;
     std::vector<float> values;
     std::unique_ptr<std::atomic<bool>[]> ready;
+    std::vector<uint16_t> codes8;  // a step's 8-bit code, or kMixed
+    std::unique_ptr<std::atomic<bool>[]> codes_ready;
     std::mutex mutex;
 
     Table(const ColorConfig& c, std::string t)
-        : config(c), to(std::move(t)), values(kEncSize), ready(new std::atomic<bool>[kBlocks]) {
-        for (uint32_t k = 0; k < kBlocks; ++k)
+        : config(c), to(std::move(t)), values(kEncSize), ready(new std::atomic<bool>[kBlocks]),
+          codes8(kEncSize), codes_ready(new std::atomic<bool>[kBlocks]) {
+        for (uint32_t k = 0; k < kBlocks; ++k) {
             ready[k].store(false, std::memory_order_relaxed);
+            codes_ready[k].store(false, std::memory_order_relaxed);
+        }
     }
     // Entries i and i + 1 (the interpolation's two ends), filled.
     const float* pair(uint32_t i) {
@@ -332,6 +345,48 @@ struct Encoder::Table {
             values[i] = rgb[size_t(i - b) * 3];
         ready[block].store(true, std::memory_order_release);
     }
+    float encode(float v) {
+        if (!(v > 0.0f))
+            return pair(0)[0];
+        uint32_t b = float_bits(v);
+        if (b >= kEncTop)
+            return pair(kEncTop >> kEncShift)[0];
+        const uint32_t i = b >> kEncShift;
+        const float lo = bits_float(i << kEncShift), hi = bits_float((i + 1) << kEncShift);
+        const float f = (v - lo) / (hi - lo);
+        const float* t = pair(i);
+        return t[0] + f * (t[1] - t[0]);
+    }
+    // What to_codes() gives a colour value at maxcode 255.
+    static uint8_t quant8(float e) {
+        float q = e * 255.0f + 0.5f;
+        q = q >= 0.0f ? (q > 255.0f ? 255.0f : q) : 0.0f;  // NaN -> 0
+        return uint8_t(q);
+    }
+    uint8_t code8(float v) {
+        const uint32_t b = float_bits(v);
+        if (!(v > 0.0f) || b >= kEncTop)
+            return quant8(encode(v));
+        const uint32_t i = b >> kEncShift, block = i >> kBlockShift;
+        if (!codes_ready[block].load(std::memory_order_acquire))
+            fill_codes(block);
+        const uint16_t c = codes8[i];
+        return c != kMixed ? uint8_t(c) : quant8(encode(v));
+    }
+    void fill_codes(uint32_t block) {
+        ensure(block);
+        ensure(block + 1);  // (the block's last step ends in the next)
+        std::lock_guard<std::mutex> lock(mutex);
+        if (codes_ready[block].load(std::memory_order_relaxed))
+            return;
+        const uint32_t b = block << kBlockShift, e = std::min(kEncTop >> kEncShift, b + (1u << kBlockShift));
+        for (uint32_t i = b; i < e; ++i) {
+            const uint8_t first = quant8(encode(bits_float(i << kEncShift)));
+            const uint8_t last = quant8(encode(bits_float(((i + 1) << kEncShift) - 1)));
+            codes8[i] = first == last ? first : kMixed;
+        }
+        codes_ready[block].store(true, std::memory_order_release);
+    }
 };
 
 Encoder::Encoder(const ColorConfig& config, const std::string& to) {
@@ -342,20 +397,7 @@ Encoder::Encoder(const ColorConfig& config, const std::string& to) {
 
 Encoder::~Encoder() = default;
 
-float Encoder::encode(float v) const {
-    if (identity_)
-        return v;
-    if (!(v > 0.0f))
-        return table_->pair(0)[0];
-    uint32_t b = float_bits(v);
-    if (b >= kEncTop)
-        return table_->pair(kEncTop >> kEncShift)[0];
-    const uint32_t i = b >> kEncShift;
-    const float lo = bits_float(i << kEncShift), hi = bits_float((i + 1) << kEncShift);
-    const float f = (v - lo) / (hi - lo);
-    const float* t = table_->pair(i);
-    return t[0] + f * (t[1] - t[0]);
-}
+float Encoder::encode(float v) const { return identity_ ? v : table_->encode(v); }
 
 template <typename T>
 void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
@@ -374,10 +416,17 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
         }
         return;
     }
+    // A colour value's code: through the table of codes at 8 bits.
+    auto coded = [&](float v) -> T {
+        if constexpr (std::is_same_v<T, uint8_t>)
+            if (!identity_ && maxcode == 255.0f)
+                return table_->code8(v);
+        return quant(encode(v));
+    };
     for (size_t i = 0; i < npixels; ++i, src += nc, dst += nc) {
         if (a < 0) {
             for (int c = 0; c < nc; ++c)
-                dst[c] = quant(is_colour_channel(c, nc, a) ? encode(src[c]) : src[c]);
+                dst[c] = is_colour_channel(c, nc, a) ? coded(src[c]) : quant(src[c]);
             continue;
         }
         // Associated codes are premultiplied by the alpha CODE, so that a
@@ -392,10 +441,9 @@ void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
             else if (!is_colour_channel(c, nc, a))
                 dst[c] = quant(src[c]);  // data channels: neither encoded nor premultiplied
             else if (alpha == 1.0f)
-                dst[c] = quant(encode(src[c]));
+                dst[c] = coded(src[c]);
             else if (alpha > 0.0f)
-                dst[c] = quant(unassociated ? encode(src[c] / alpha)
-                                            : afrac * encode(src[c] / alpha));
+                dst[c] = unassociated ? coded(src[c] / alpha) : quant(afrac * encode(src[c] / alpha));
             else
                 dst[c] = T(0);
         }
