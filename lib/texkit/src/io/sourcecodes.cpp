@@ -122,29 +122,51 @@ void SourceCodes::Impl::done_before(int y, Consumer who) const {
         std::vector<unsigned char>().swap(bands_[size_t(b)]);
 }
 
-const float* SourceCodes::Impl::row(int y, std::vector<float>& scratch) const {
-    const size_t n = size_t(width_) * nchannels_;
-    scratch.resize(n);
-    float* out = scratch.data();
-    const int nc = nchannels_;
-    const std::vector<float>* t = tables_.data();
-    if (type_ == TypeDesc::UINT16) {
-        const uint16_t* in = reinterpret_cast<const uint16_t*>(row_codes(y));
-        for (size_t i = 0; i < n; ++i)
-            out[i] = t[i % nc][in[i]];
-    } else {
-        const uint8_t* in = row_codes(y);
-        for (size_t i = 0; i < n; ++i)
-            out[i] = t[i % nc][in[i]];
-    }
-    if (unassociated_)
-        for (int x = 0; x < width_; ++x) {
-            float* p = out + size_t(x) * nc;
+namespace {
+
+// A row of codes through each channel's table, colour times alpha when the
+// codes are unassociated (alpha < 0: none); NC is the channel count, or 0
+// for any count.
+template <int NC, typename Code>
+void codes_to_linear(const Code* in, float* out, int width, int nc_any, const std::vector<float>* tables,
+                     int alpha) {
+    const int nc = NC ? NC : nc_any;
+    const float* t[4] = {};
+    if (NC)
+        for (int c = 0; c < NC; ++c)
+            t[c] = tables[c].data();
+    for (int x = 0; x < width; ++x, in += nc, out += nc) {
+        for (int c = 0; c < nc; ++c)
+            out[c] = NC ? t[c][in[c]] : tables[c][in[c]];
+        if (alpha >= 0)
             for (int c = 0; c < nc; ++c)
-                if (c != alpha_)
-                    p[c] *= p[alpha_];
-        }
-    return out;
+                if (c != alpha)
+                    out[c] *= out[alpha];
+    }
+}
+
+template <typename Code>
+void codes_to_linear(const Code* in, float* out, int width, int nc, const std::vector<float>* tables, int alpha) {
+    switch (nc) {
+    case 1: return codes_to_linear<1>(in, out, width, nc, tables, alpha);
+    case 2: return codes_to_linear<2>(in, out, width, nc, tables, alpha);
+    case 3: return codes_to_linear<3>(in, out, width, nc, tables, alpha);
+    case 4: return codes_to_linear<4>(in, out, width, nc, tables, alpha);
+    default: return codes_to_linear<0>(in, out, width, nc, tables, alpha);
+    }
+}
+
+}  // namespace
+
+const float* SourceCodes::Impl::row(int y, std::vector<float>& scratch) const {
+    scratch.resize(size_t(width_) * nchannels_);
+    const int alpha = unassociated_ ? alpha_ : -1;
+    if (type_ == TypeDesc::UINT16)
+        codes_to_linear(reinterpret_cast<const uint16_t*>(row_codes(y)), scratch.data(), width_, nchannels_,
+                        tables_.data(), alpha);
+    else
+        codes_to_linear(row_codes(y), scratch.data(), width_, nchannels_, tables_.data(), alpha);
+    return scratch.data();
 }
 
 bool SourceCodes::Impl::codes(int y0, int y1, TypeDesc t, const std::string& cs,
