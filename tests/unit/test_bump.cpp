@@ -207,6 +207,29 @@ TEST(Bump, FusedNormalsEqualTheTwoStepOnes) {
     }
 }
 
+// bumpnormal writes slopes (and their first MIP level) from SlopeRows: they
+// must be bump_slopes()' image, value for value, whatever the options.
+TEST(Bump, SlopeRowsAreTheSlopeImagesRows) {
+    Image h = texkit_test::noise_image(31, 17, 1, 4);
+    for (DerivKernel k : {DerivKernel::Forward, DerivKernel::Central, DerivKernel::Scharr})
+        for (bool invert : {false, true}) {
+            SlopeOptions o;
+            o.kernel = k;
+            o.invert = invert;
+            o.scale = 0.37f;
+            o.wrap = {Wrap::Periodic, Wrap::Black};
+            const Image b = bump_slopes(h, height_derivatives(h, o), o);
+            const SlopeRows rows(h, o);
+            EXPECT_EQ(rows.channelnames(), b.channelnames);
+            std::vector<float> scratch;
+            for (int y = 0; y < h.height; ++y) {
+                const float* r = rows.row(y, scratch);
+                for (int i = 0; i < h.width * 6; ++i)
+                    ASSERT_EQ(r[i], b.row(y)[i]) << "row " << y << ", value " << i;
+            }
+        }
+}
+
 TEST(Bump, NormalRowsAreTheNormalImagesRows) {
     Image h = texkit_test::noise_image(31, 17, 1, 2);
     SlopeOptions o;

@@ -140,22 +140,43 @@ Image normals_from_height(const Image& height, const SlopeOptions& opts, bool di
     return out;
 }
 
+namespace {
+
+// One texel's six slope channels (bump_slopes()).
+void put_slopes(float h, float bs, float bt, float* o) {
+    o[0] = h;
+    o[1] = bs;
+    o[2] = bt;
+    o[3] = bs * bs;
+    o[4] = bt * bt;
+    o[5] = bs * bt;
+}
+
+}  // namespace
+
 Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& opts) {
     Image out = Image::uninitialized(height.width, height.height, 6);
     out.channelnames = {"b0_h", "b1_dhds", "b2_dhdt", "b3_dhds2", "b4_dhdt2", "b5_dh2dsdt"};
     out.alpha_channel = -1;
     const float k = opts.invert ? -opts.scale : opts.scale;
     const size_t n = height.npixels();
-    for (size_t i = 0; i < n; ++i) {
-        const float bs = derivs.pixels[2 * i], bt = derivs.pixels[2 * i + 1];
-        float* o = out.pixels.data() + 6 * i;
-        o[0] = height.pixels[i] * k;
-        o[1] = bs;
-        o[2] = bt;
-        o[3] = bs * bs;
-        o[4] = bt * bt;
-        o[5] = bs * bt;
-    }
+    for (size_t i = 0; i < n; ++i)
+        put_slopes(height.pixels[i] * k, derivs.pixels[2 * i], derivs.pixels[2 * i + 1], out.pixels.data() + 6 * i);
+    return out;
+}
+
+SlopeRows::SlopeRows(const Image& height, const SlopeOptions& opts) : height_(height), opts_(opts) {
+    check_height(height);
+    neighbour_columns(height, opts, left_, right_);
+}
+
+const float* SlopeRows::row(int y, std::vector<float>& scratch) const {
+    scratch.resize(size_t(height_.width) * 6);
+    float* out = scratch.data();
+    const float k = opts_.invert ? -opts_.scale : opts_.scale;
+    const float* h = height_.row(y);
+    row_derivatives(height_, opts_, left_, right_, y,
+                    [&](int x, float ds, float dt) { put_slopes(h[x] * k, ds, dt, out + 6 * x); });
     return out;
 }
 

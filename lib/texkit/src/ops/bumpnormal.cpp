@@ -255,8 +255,8 @@ void warn_if_steep(const BumpnormalOptions& o, const Image& height, const Log& l
 }
 
 // 3. The asset from the height: the height itself (scaled, inverted),
-// normals when they are MIP-mapped, or slopes. Flat normals are left empty:
-// write_asset() makes them from the heights a band of rows at a time.
+// or normals when they are MIP-mapped. Flat normals and slopes are left
+// empty: write_asset() makes them from the heights a band of rows at a time.
 Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, TypeDesc type,
                  const Image& height, const Log& log) {
     Image out;
@@ -277,10 +277,9 @@ Image make_asset(const BumpnormalOptions& o, const SlopeOptions& so, TypeDesc ty
         }
     } else if (o.kind == BumpKind::Normal && o.mip) {
         out = normals_from_height(height, so, o.directx);
-    } else if (o.kind == BumpKind::Normal) {
-        // Written straight from the heights, a band of rows at a time.
     } else {
-        out = bump_slopes(height, height_derivatives(height, so), so);
+        // Flat normals and slopes: written straight from the heights, a band
+        // of rows at a time (NormalRows, SlopeRows).
     }
     out.alpha_channel = -1;
     return out;
@@ -306,7 +305,7 @@ ParamValueList asset_attributes(const BumpnormalOptions& o, const SlopeOptions& 
 
 // 4. (cont.) --mip: the asset's pyramid as one tiled texture.
 void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
-                       const SlopeOptions& so, Image out, const ParamValueList& attrs,
+                       const SlopeOptions& so, const Image& height, Image out, const ParamValueList& attrs,
                        const AtomicFile& main, const ColorConfig& raw_config, Progress& progress) {
     TextureWriteOptions wo = texture_write_options(plan.layout, plan.type, "", true, o.common.threads);
     wo.attributes = attrs;
@@ -319,7 +318,22 @@ void write_mip_texture(const BumpnormalOptions& o, const BumpnormalPlan& plan,
     mo.wrap = so.wrap;
     mo.normal_map = o.kind == BumpKind::Normal;
     mo.threads = o.common.threads;
-    Pyramid levels = build_pyramid(std::move(out), mo, [&](int k, int n) { progress.update("levels", k, n); });
+    const auto level_progress = [&](int k, int n) { progress.update("levels", k, n); };
+    if (o.kind == BumpKind::Slopes) {
+        // Level 0 from the heights as it is read (a 4096^2 slopes texture
+        // is 400 MB of floats that were only ever read twice).
+        const SlopeRows slopes(height, so);
+        const std::vector<Image> rest = build_levels(slopes, mo, level_progress);
+        std::vector<ImageRows> rows;
+        rows.reserve(rest.size());
+        std::vector<const RowSource*> levels{&slopes};
+        for (const Image& level : rest)
+            levels.push_back(&rows.emplace_back(level));
+        progress.update("writing", 0, 1);
+        write_texture(main.temp_path(), o.output, levels, raw_config, wo);
+        return;
+    }
+    Pyramid levels = build_pyramid(std::move(out), mo, level_progress);
     progress.update("writing", 0, 1);
     write_texture(main.temp_path(), o.output, levels, raw_config, wo);
 }
@@ -331,14 +345,17 @@ void write_asset(const BumpnormalOptions& o, BumpnormalPlan& plan, const SlopeOp
     AtomicFile& main = plan.out.open(o.output);
     ColorConfig raw_config("", false);  // data only: no conversion happens
     if (o.mip) {
-        write_mip_texture(o, plan, so, std::move(out), attrs, main, raw_config, progress);
+        write_mip_texture(o, plan, so, height, std::move(out), attrs, main, raw_config, progress);
         progress.update("writing", 1, 1);
     } else {
         if (plan.layout.format == "tiff" || plan.layout.format == "openexr")
             attrs.attribute("compression", o.compression);
         const NormalRows normals(height, so, o.directx);
+        const SlopeRows slopes(height, so);
         const ImageRows image(out);
-        const RowSource& rows = o.kind == BumpKind::Normal ? static_cast<const RowSource&>(normals) : image;
+        const RowSource& rows = o.kind == BumpKind::Normal   ? static_cast<const RowSource&>(normals)
+                                : o.kind == BumpKind::Slopes ? static_cast<const RowSource&>(slopes)
+                                                             : image;
         write_flat(main.temp_path(), o.output, ProgressRows(rows, progress, "writing rows"), raw_config,
                    plan.type, "", true, attrs, o.common.threads);
     }

@@ -94,6 +94,26 @@ private:
     std::vector<int> left_, right_;
 };
 
+// The six channels of bump_slopes() as rows computed when asked for: a
+// writer and a pyramid's first level read them, and the slopes of level 0
+// never exist whole. Keeps a reference to height.
+class SlopeRows final : public RowSource {
+public:
+    SlopeRows(const Image& height, const SlopeOptions& opts);
+    int width() const override { return height_.width; }
+    int height() const override { return height_.height; }
+    int nchannels() const override { return 6; }
+    int alpha_channel() const override { return -1; }
+    const std::vector<std::string>& channelnames() const override { return names_; }
+    const float* row(int y, std::vector<float>& scratch) const override;
+
+private:
+    const Image& height_;
+    SlopeOptions opts_;
+    std::vector<std::string> names_ = {"b0_h", "b1_dhds", "b2_dhdt", "b3_dhds2", "b4_dhdt2", "b5_dh2dsdt"};
+    std::vector<int> left_, right_;
+};
+
 // Blinn's perturbed normal (not normalised) and displaced point.
 Imath::V3d blinn_normal(const Imath::V3d& r_u, const Imath::V3d& r_v, double b_s, double b_t);
 Imath::V3d displaced_point(const Imath::V3d& p, const Imath::V3d& n, double b);
