@@ -168,28 +168,47 @@ struct PngFastRows::Impl {
         }
     }
     void unfilter(const unsigned char* src, int filter) {
+        if (filter < 0 || filter > 4)
+            fail("a scanline has filter type " + std::to_string(filter));
+        switch (bpp) {  // (a constant pixel size lets the compiler keep a pixel in registers)
+        case 1: return unfilter_row<1>(src, filter);
+        case 2: return unfilter_row<2>(src, filter);
+        case 3: return unfilter_row<3>(src, filter);
+        case 4: return unfilter_row<4>(src, filter);
+        case 6: return unfilter_row<6>(src, filter);
+        case 8: return unfilter_row<8>(src, filter);
+        default: return unfilter_row<0>(src, filter);
+        }
+    }
+    // PNG's five filters undone on one row; B is bpp, or 0 for any.
+    template <int B>
+    void unfilter_row(const unsigned char* src, int filter) {
         unsigned char* r = row.data();
         const unsigned char* p = prior.data();
-        const size_t n = row_bytes, b = size_t(bpp);
+        const size_t n = row_bytes, b = B ? size_t(B) : size_t(bpp);
         switch (filter) {
         case 0: std::memcpy(r, src, n); break;
         case 1:
-            for (size_t i = 0; i < n; ++i)
-                r[i] = uint8_t(src[i] + (i >= b ? r[i - b] : 0));
+            std::memcpy(r, src, std::min(b, n));
+            for (size_t i = b; i < n; ++i)
+                r[i] = uint8_t(src[i] + r[i - b]);
             break;
         case 2:
             for (size_t i = 0; i < n; ++i)
                 r[i] = uint8_t(src[i] + p[i]);
             break;
         case 3:
-            for (size_t i = 0; i < n; ++i)
-                r[i] = uint8_t(src[i] + ((i >= b ? r[i - b] : 0) + p[i]) / 2);
+            for (size_t i = 0; i < std::min(b, n); ++i)
+                r[i] = uint8_t(src[i] + p[i] / 2);
+            for (size_t i = b; i < n; ++i)
+                r[i] = uint8_t(src[i] + (r[i - b] + p[i]) / 2);
             break;
-        case 4:
-            for (size_t i = 0; i < n; ++i)
-                r[i] = uint8_t(src[i] + (i >= b ? paeth(r[i - b], p[i], p[i - b]) : p[i]));
+        default:
+            for (size_t i = 0; i < std::min(b, n); ++i)
+                r[i] = uint8_t(src[i] + p[i]);
+            for (size_t i = b; i < n; ++i)
+                r[i] = uint8_t(src[i] + paeth(r[i - b], p[i], p[i - b]));
             break;
-        default: fail("a scanline has filter type " + std::to_string(filter));
         }
     }
 };
