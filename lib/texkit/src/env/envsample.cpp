@@ -312,21 +312,24 @@ double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V3d& d1, c
     return sample(faces_[size_t(face)], float((m.x + 0.5) / n), float(1 - (m.y + 0.5) / n), fp, o, out);
 }
 
-void EnvironmentMap::probe(int l, const Imath::V3d& dir, float* dst) const {
-    if (layout_ == EnvLayout::Sphere) {
-        const Image& level = latlong_[size_t(l)];
-        const Imath::V2d st =
-            sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
-        sample_bilinear(level, float(st.x), float(st.y), {Wrap::Clamp, Wrap::Clamp}, dst);
-    } else if (layout_ == EnvLayout::LatLong) {
-        const Image& base = latlong_[0];
-        bilinear_latlong(l, latlong_pixel(dir, base.width, base.height), dst);
-    } else {
-        CubeFace face;
-        Imath::V2d pos;
-        cube_face_position(dir, faces_[0][0].width, face, pos);
-        bilinear_cube(l, face, pos, dst);
-    }
+EnvironmentMap::Place EnvironmentMap::place(const Imath::V3d& dir) const {
+    Place p;
+    if (layout_ == EnvLayout::Sphere)
+        p.pos = sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
+    else if (layout_ == EnvLayout::LatLong)
+        p.pos = latlong_pixel(dir, latlong_[0].width, latlong_[0].height);
+    else
+        cube_face_position(dir, faces_[0][0].width, p.face, p.pos);
+    return p;
+}
+
+void EnvironmentMap::probe(int l, const Place& where, float* dst) const {
+    if (layout_ == EnvLayout::Sphere)
+        sample_bilinear(latlong_[size_t(l)], float(where.pos.x), float(where.pos.y), {Wrap::Clamp, Wrap::Clamp}, dst);
+    else if (layout_ == EnvLayout::LatLong)
+        bilinear_latlong(l, where.pos, dst);
+    else
+        bilinear_cube(l, where.face, where.pos, dst);
 }
 
 void EnvironmentMap::lookup_lod(const Imath::V3d& dir, double lod, float* out) const {
@@ -334,7 +337,8 @@ void EnvironmentMap::lookup_lod(const Imath::V3d& dir, double lod, float* out) c
     const int last = int(levels0.size()) - 1;
     const int l0 = std::clamp(int(lod), 0, last);
     const float f = float(lod - l0);
-    probe(l0, dir, out);
+    const Place where = place(dir);
+    probe(l0, where, out);
     if (f > 0.0f && l0 < last) {
         constexpr int kStack = 16;
         float stack[kStack];
@@ -344,7 +348,7 @@ void EnvironmentMap::lookup_lod(const Imath::V3d& dir, double lod, float* out) c
             heap.resize(size_t(nchannels_));
             b = heap.data();
         }
-        probe(l0 + 1, dir, b);
+        probe(l0 + 1, where, b);
         for (int c = 0; c < nchannels_; ++c)
             out[c] += f * (b[c] - out[c]);
     }

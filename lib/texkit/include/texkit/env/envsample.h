@@ -95,7 +95,14 @@ private:
     EnvironmentMap() = default;
     void build(const Image& img, Image* owned, const MipOptions& mip);
     void set_scales_and_angle();
-    void probe(int lod, const Imath::V3d& dir, float* out) const;
+    // Where a direction falls in the map's level 0, worked out once for the
+    // levels that a lookup reads.
+    struct Place {
+        Imath::V2d pos;                  // sphere: (s, t); lat-long: pixel; cube: face position
+        CubeFace face = CubeFace::PosX;  // (a cube map's)
+    };
+    Place place(const Imath::V3d& dir) const;
+    void probe(int lod, const Place& where, float* out) const;
     void bilinear_latlong(int lod, const Imath::V2d& pixel0, float* out) const;
     void bilinear_cube(int lod, CubeFace face, const Imath::V2d& pos0, float* out) const;
     void bilinear_cube_slow(int lod, CubeFace face, const Imath::V2d& p, float* out) const;
