@@ -25,28 +25,35 @@ build local
 # re-run completes the build.
 copy cluster
 cancel_mid_run() {  # SIGNAL MIN_TX: cancel the running jobs once MIN_TX pyramids exist
-  make -C cluster -j2 TEXKIT_BIN="$TEXKIT_BIN" RUN="$RUN" >>cancelled.log 2>&1 &
-  local make_pid=$! running="" sent=""
-  # Until make ends: a job can end between squeue and scancel (scancel then
-  # fails), so try again on the next running one.
-  while kill -0 $make_pid 2>/dev/null; do
-    if [ -z "$sent" ] && [ "$(find cluster/out -name '*.tx' 2>/dev/null | wc -l)" -ge "$2" ]; then
-      running=$(squeue -h -t R -o %i | head -2)
-      if [ -n "$running" ]; then
-        if [ "$1" = KILL ]; then
-          scancel --signal=KILL --full $running 2>/dev/null && sent=$running
-        else
-          scancel $running 2>/dev/null && sent=$running
+  # The tools are quick (most samples bake in tens of milliseconds), so a
+  # cancel can miss every job; the build is then whole, and the next try
+  # starts again from nothing (at most three tries).
+  local try
+  for try in 1 2 3; do
+    make -C cluster -j2 TEXKIT_BIN="$TEXKIT_BIN" RUN="$RUN" >>cancelled.log 2>&1 &
+    local make_pid=$! running="" sent=""
+    # Until make ends: a job can end between squeue and scancel (scancel then
+    # fails), so try again on the next running one.
+    while kill -0 $make_pid 2>/dev/null; do
+      if [ -z "$sent" ] && [ "$(find cluster/out -name '*.tx' 2>/dev/null | wc -l)" -ge "$2" ]; then
+        running=$(squeue -h -t R -o %i | head -2)
+        if [ -n "$running" ]; then
+          if [ "$1" = KILL ]; then
+            scancel --signal=KILL --full $running 2>/dev/null && sent=$running
+          else
+            scancel $running 2>/dev/null && sent=$running
+          fi
         fi
       fi
+      sleep 0.05
+    done
+    if ! wait $make_pid; then
+      cancelled=$((cancelled + 1))
+      break
     fi
-    sleep 0.1
+    echo "(make finished before a cancel reached a job: try $try)"
+    [ "$try" = 3 ] || rm -rf cluster/out
   done
-  if wait $make_pid; then
-    echo "(make finished before a cancel reached a job)"
-  else
-    cancelled=$((cancelled + 1))
-  fi
   # A job ended by SIGTERM removed its temporary; one killed may leave it
   # (the next run that writes that output sweeps it).
   local left; left=$(find cluster/out -name '.*.tmp-*' | wc -l)
