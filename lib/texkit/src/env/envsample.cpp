@@ -268,22 +268,22 @@ double EnvironmentMap::lookup_ewa(const Imath::V3d& dir, const Imath::V3d& d1, c
     SampleOptions o;
     o.mode = SampleMode::Ewa;
     o.wrap = {Wrap::Clamp, Wrap::Clamp};
+    if (layout_ == EnvLayout::LatLong)
+        return -1;
+    const Place where = place(dir);
     if (layout_ == EnvLayout::Sphere) {
-        const V2d st = sphere_st(Imath::V3d(dir.dot(frame_x_), dir.dot(frame_y_), dir.dot(frame_z_)));
+        const V2d st = where.pos;
         const double w = latlong_[0].width, h = latlong_[0].height;
         const V2d a = texel_change(dir, d1), b = texel_change(dir, d2);
         const Footprint fp{float(a.x / w), float(a.y / h), float(b.x / w), float(b.y / h)};
         return sample(latlong_, float(st.x), float(st.y), fp, o, out);
     }
-    if (layout_ != EnvLayout::Cube)
-        return -1;
     // The face's position (cube_face_position: the direction's point on the
     // cube, dir / |dir_k|, scaled by (n - 1) / 2), its exact change, and the
     // face image's texels (cube_pixel, affine).
     const int n = faces_[0][0].width;
-    CubeFace face;
-    V2d pos;
-    cube_face_position(dir, n, face, pos);
+    const CubeFace face = where.face;
+    const V2d pos = where.pos;
     const int k = int(face) / 2, u = k == 0 ? 1 : 0, v = k == 2 ? 1 : 2;
     const double mk = std::abs(dir[k]), sk = dir[k] > 0 ? 1.0 : -1.0, half = (n - 1) / 2.0;
     if (!(mk > 0))

@@ -142,6 +142,11 @@ Image normals_from_height(const Image& height, const SlopeOptions& opts, bool di
 
 namespace {
 
+// maketx's names of the six slope channels.
+std::vector<std::string> slope_channel_names() {
+    return {"b0_h", "b1_dhds", "b2_dhdt", "b3_dhds2", "b4_dhdt2", "b5_dh2dsdt"};
+}
+
 // One texel's six slope channels (bump_slopes()).
 void put_slopes(float h, float bs, float bt, float* o) {
     o[0] = h;
@@ -156,7 +161,7 @@ void put_slopes(float h, float bs, float bt, float* o) {
 
 Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& opts) {
     Image out = Image::uninitialized(height.width, height.height, 6);
-    out.channelnames = {"b0_h", "b1_dhds", "b2_dhdt", "b3_dhds2", "b4_dhdt2", "b5_dh2dsdt"};
+    out.channelnames = slope_channel_names();
     out.alpha_channel = -1;
     const float k = opts.invert ? -opts.scale : opts.scale;
     const size_t n = height.npixels();
@@ -165,10 +170,13 @@ Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& 
     return out;
 }
 
-SlopeRows::SlopeRows(const Image& height, const SlopeOptions& opts) : height_(height), opts_(opts) {
+HeightRows::HeightRows(const Image& height, const SlopeOptions& opts, std::vector<std::string> names)
+    : height_(height), opts_(opts), names_(std::move(names)) {
     check_height(height);
     neighbour_columns(height, opts, left_, right_);
 }
+
+SlopeRows::SlopeRows(const Image& height, const SlopeOptions& opts) : HeightRows(height, opts, slope_channel_names()) {}
 
 const float* SlopeRows::row(int y, std::vector<float>& scratch) const {
     scratch.resize(size_t(height_.width) * 6);
@@ -181,10 +189,7 @@ const float* SlopeRows::row(int y, std::vector<float>& scratch) const {
 }
 
 NormalRows::NormalRows(const Image& height, const SlopeOptions& opts, bool directx)
-    : height_(height), opts_(opts), directx_(directx) {
-    check_height(height);
-    neighbour_columns(height, opts, left_, right_);
-}
+    : HeightRows(height, opts, {"R", "G", "B"}), directx_(directx) {}
 
 const float* NormalRows::row(int y, std::vector<float>& scratch) const {
     scratch.resize(size_t(height_.width) * 3);

@@ -289,6 +289,14 @@ inline float bits_float(uint32_t b) {
     return v;
 }
 
+// A value of [0, 1] to a code 0..maxcode, rounded; NaN -> 0.
+template <typename T>
+inline T quantize(float e, float maxcode) {
+    float q = e * maxcode + 0.5f;
+    q = q >= 0.0f ? (q > maxcode ? maxcode : q) : 0.0f;
+    return T(q);  // truncation of a non-negative value: floor
+}
+
 }  // namespace
 
 // The table is 276,482 entries, one binade of 2048 a block, filled through
@@ -358,11 +366,7 @@ struct Encoder::Table {
         return t[0] + f * (t[1] - t[0]);
     }
     // What to_codes() gives a colour value at maxcode 255.
-    static uint8_t quant8(float e) {
-        float q = e * 255.0f + 0.5f;
-        q = q >= 0.0f ? (q > 255.0f ? 255.0f : q) : 0.0f;  // NaN -> 0
-        return uint8_t(q);
-    }
+    static uint8_t quant8(float e) { return quantize<uint8_t>(e, 255.0f); }
     uint8_t code8(float v) {
         const uint32_t b = float_bits(v);
         if (!(v > 0.0f) || b >= kEncTop)
@@ -402,18 +406,11 @@ float Encoder::encode(float v) const { return identity_ ? v : table_->encode(v);
 template <typename T>
 void Encoder::to_codes(const float* src, T* dst, size_t npixels, int nc, int a,
                        bool unassociated, float maxcode) const {
-    auto quant = [maxcode](float e) {
-        float q = e * maxcode + 0.5f;
-        q = q >= 0.0f ? (q > maxcode ? maxcode : q) : 0.0f;  // NaN -> 0
-        return T(q);  // truncation of a non-negative value: floor
-    };
+    auto quant = [maxcode](float e) { return quantize<T>(e, maxcode); };
     if (identity_ && a < 0) {  // data: a plain rounding loop the compiler vectorises
         const size_t n = npixels * size_t(nc);
-        for (size_t i = 0; i < n; ++i) {
-            float q = src[i] * maxcode + 0.5f;
-            q = q >= 0.0f ? (q > maxcode ? maxcode : q) : 0.0f;  // NaN -> 0
-            dst[i] = T(q);
-        }
+        for (size_t i = 0; i < n; ++i)
+            dst[i] = quantize<T>(src[i], maxcode);
         return;
     }
     // A colour value's code: through the table of codes at 8 bits.

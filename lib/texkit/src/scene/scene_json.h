@@ -28,8 +28,6 @@ inline std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
 }
 
-// One JSON object, read strictly: every key must be asked for; check_done()
-// reports the first one that was not (an unknown key, probably a typo).
 // A word table's entries, as Node::word reads them.
 template <class E>
 E entry_value(const std::pair<E, const char*>& p) { return p.first; }
@@ -40,6 +38,8 @@ E entry_value(const Word<E>& w) { return w.value; }
 template <class E>
 const char* entry_word(const Word<E>& w) { return w.word; }
 
+// One JSON object, read strictly: every key must be asked for; check_done()
+// reports the first one that was not (an unknown key, probably a typo).
 class Node {
 public:
     Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {

@@ -73,45 +73,40 @@ Image normals_from_height(const Image& height, const SlopeOptions& opts, bool di
 // as opts says.
 Image bump_slopes(const Image& height, const Image& derivs, const SlopeOptions& opts);
 
-// The normals of normals_from_height() as rows computed when asked for
-// (rows.h): a writer turns them into codes band by band, and the float
-// normal image never exists. Keeps a reference to height.
-class NormalRows final : public RowSource {
+// Rows made from a height field's derivatives when asked for (rows.h): a
+// writer, or a pyramid's first level, reads them band by band, and the
+// image they make never exists whole. Keeps a reference to height.
+class HeightRows : public RowSource {
 public:
-    NormalRows(const Image& height, const SlopeOptions& opts, bool directx);
     int width() const override { return height_.width; }
     int height() const override { return height_.height; }
-    int nchannels() const override { return 3; }
+    int nchannels() const override { return int(names_.size()); }
     int alpha_channel() const override { return -1; }
     const std::vector<std::string>& channelnames() const override { return names_; }
-    const float* row(int y, std::vector<float>& scratch) const override;
 
-private:
+protected:
+    HeightRows(const Image& height, const SlopeOptions& opts, std::vector<std::string> names);
     const Image& height_;
     SlopeOptions opts_;
-    bool directx_;
-    std::vector<std::string> names_ = {"R", "G", "B"};
-    std::vector<int> left_, right_;
+    std::vector<std::string> names_;
+    std::vector<int> left_, right_;  // each column's neighbours through the wrap
 };
 
-// The six channels of bump_slopes() as rows computed when asked for: a
-// writer and a pyramid's first level read them, and the slopes of level 0
-// never exist whole. Keeps a reference to height.
-class SlopeRows final : public RowSource {
+// The normals of normals_from_height(), row by row.
+class NormalRows final : public HeightRows {
 public:
-    SlopeRows(const Image& height, const SlopeOptions& opts);
-    int width() const override { return height_.width; }
-    int height() const override { return height_.height; }
-    int nchannels() const override { return 6; }
-    int alpha_channel() const override { return -1; }
-    const std::vector<std::string>& channelnames() const override { return names_; }
+    NormalRows(const Image& height, const SlopeOptions& opts, bool directx);
     const float* row(int y, std::vector<float>& scratch) const override;
 
 private:
-    const Image& height_;
-    SlopeOptions opts_;
-    std::vector<std::string> names_ = {"b0_h", "b1_dhds", "b2_dhdt", "b3_dhds2", "b4_dhdt2", "b5_dh2dsdt"};
-    std::vector<int> left_, right_;
+    bool directx_;
+};
+
+// The six channels of bump_slopes(), row by row.
+class SlopeRows final : public HeightRows {
+public:
+    SlopeRows(const Image& height, const SlopeOptions& opts);
+    const float* row(int y, std::vector<float>& scratch) const override;
 };
 
 // Blinn's perturbed normal (not normalised) and displaced point.
